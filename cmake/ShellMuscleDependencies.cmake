@@ -1,0 +1,14 @@
+# Every dependency is a Debian 12 package (scripts/setup-debian.sh installs them).
+# Versions and quirks: see docs/build.md.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Simbody 3.7 REQUIRED CONFIG)
+# libccd 2.1 ships a config that calls itself 2.0, so no version is requested.
+find_package(ccd REQUIRED CONFIG)
+# assimp 5.2.5 ships a config that calls itself 5.2.4.
+find_package(assimp REQUIRED CONFIG)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+find_package(tinyxml2 REQUIRED CONFIG)
+find_package(PNG REQUIRED)
+find_package(ZLIB REQUIRED)
+find_package(Threads REQUIRED)

@@ -1,0 +1,11 @@
+include(CMakePackageConfigHelpers)
+set(SHELLMUSCLE_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/ShellMuscle)
+install(EXPORT ShellMuscleTargets NAMESPACE ShellMuscle:: DESTINATION ${SHELLMUSCLE_CMAKE_DIR})
+configure_package_config_file(${CMAKE_CURRENT_SOURCE_DIR}/cmake/ShellMuscleConfig.cmake.in
+    ${CMAKE_CURRENT_BINARY_DIR}/ShellMuscleConfig.cmake INSTALL_DESTINATION ${SHELLMUSCLE_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/ShellMuscleConfigVersion.cmake
+    COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/ShellMuscleConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/ShellMuscleConfigVersion.cmake
+        DESTINATION ${SHELLMUSCLE_CMAKE_DIR})
+install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/assets/ DESTINATION ${CMAKE_INSTALL_DATADIR}/shellmuscle/assets)

@@ -1,0 +1,18 @@
+# shellmuscle-verify: the verification program. Every *Checks.cpp here registers checks of a suite.
+file(GLOB check_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*Checks.cpp)
+add_executable(shellmuscle-verify main.cpp VerifyRegistry.cpp ${check_sources})
+target_link_libraries(shellmuscle-verify PRIVATE ShellMuscle::shellmuscle ShellMuscle::bodies
+                                                 ShellMuscle::controllers)
+target_compile_definitions(shellmuscle-verify PRIVATE
+    SHELLMUSCLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    SHELLMUSCLE_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+install(TARGETS shellmuscle-verify RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+if(SHELLMUSCLE_BUILD_TESTS)
+    # Suites with registered checks; add a suite here when its first *Checks.cpp lands.
+    set(SHELLMUSCLE_VERIFY_SUITES)
+    foreach(suite ${SHELLMUSCLE_VERIFY_SUITES})
+        add_test(NAME verify.${suite} COMMAND shellmuscle-verify ${suite})
+        set_tests_properties(verify.${suite} PROPERTIES TIMEOUT 900)
+    endforeach()
+endif()

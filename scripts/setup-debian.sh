@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# Installs every package shellmuscle needs on Debian 12 (run as root, or through sudo).
+set -euo pipefail
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO=sudo; fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends \
+    build-essential cmake pkg-config git clang-format \
+    libeigen3-dev libsimbody-dev libccd-dev libassimp-dev coinor-libipopt-dev \
+    libtinyxml2-dev libpng-dev zlib1g-dev \
+    libgtest-dev libgmock-dev libbenchmark-dev
