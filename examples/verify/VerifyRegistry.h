@@ -57,6 +57,6 @@ struct Registrar {
 #define SHELLMUSCLE_VERIFY_CONCAT2(a, b) a##b
 #define SHELLMUSCLE_VERIFY_CONCAT(a, b) SHELLMUSCLE_VERIFY_CONCAT2(a, b)
 /// Registers `function` (std::vector<Row>(const Options&)) as check `name` of `suite`.
-#define SHELLMUSCLE_VERIFY_CHECK(suite, name, function)                            \
-    static const ::shellmuscle::verify::Registrar SHELLMUSCLE_VERIFY_CONCAT(       \
+#define SHELLMUSCLE_VERIFY_CHECK(suite, name, function)                      \
+    static const ::shellmuscle::verify::Registrar SHELLMUSCLE_VERIFY_CONCAT( \
         shellmuscleVerifyRegistrar, __LINE__)(suite, name, function)

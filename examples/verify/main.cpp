@@ -17,18 +17,22 @@ using shellmuscle::verify::Row;
 namespace {
 
 std::string csvField(const std::string& text) {
-    if (text.find_first_of(",\"\n") == std::string::npos) return text;
+    if (text.find_first_of(",\"\n") == std::string::npos)
+        return text;
     std::string quoted = "\"";
-    for (char c : text) quoted += (c == '"') ? std::string("\"\"") : std::string(1, c);
+    for (char c : text)
+        quoted += (c == '"') ? std::string("\"\"") : std::string(1, c);
     return quoted + "\"";
 }
 
 void printUsage(std::ostream& out) {
     std::set<std::string> suites;
-    for (const auto& check : registry()) suites.insert(check.suite);
+    for (const auto& check : registry())
+        suites.insert(check.suite);
     out << "usage: shellmuscle-verify [--quick] [--convergence] [--list] [suite ...|all]\n"
         << "suites:";
-    for (const auto& s : suites) out << " " << s;
+    for (const auto& s : suites)
+        out << " " << s;
     out << "\n";
 }
 
@@ -58,7 +62,8 @@ int main(int argc, char** argv) {
         }
     }
     std::set<std::string> known;
-    for (const auto& check : registry()) known.insert(check.suite);
+    for (const auto& check : registry())
+        known.insert(check.suite);
     for (const auto& suite : wanted) {
         if (suite != "all" && !known.count(suite)) {
             std::cerr << "shellmuscle-verify: unknown suite '" << suite << "'\n";
@@ -69,14 +74,16 @@ int main(int argc, char** argv) {
     const bool all = wanted.empty() || wanted.count("all");
     if (list) {
         for (const auto& check : registry())
-            if (all || wanted.count(check.suite)) std::cout << check.suite << "," << check.name << "\n";
+            if (all || wanted.count(check.suite))
+                std::cout << check.suite << "," << check.name << "\n";
         return 0;
     }
 
     std::cout << "suite,check,reference,computed,rel_error,tolerance,status\n" << std::flush;
     int failed = 0, total = 0;
     for (const auto& check : registry()) {
-        if (!all && !wanted.count(check.suite)) continue;
+        if (!all && !wanted.count(check.suite))
+            continue;
         std::vector<Row> rows;
         try {
             rows = check.run(options);
@@ -89,7 +96,8 @@ int main(int argc, char** argv) {
         for (auto& row : rows) {
             row.suite = check.suite;
             ++total;
-            if (!row.passed) ++failed;
+            if (!row.passed)
+                ++failed;
             std::ostringstream line;
             line << std::setprecision(6) << row.suite << "," << csvField(row.check) << ","
                  << row.reference << "," << row.computed << "," << row.relError << ","
@@ -97,7 +105,6 @@ int main(int argc, char** argv) {
             std::cout << line.str() << "\n" << std::flush;
         }
     }
-    std::cerr << "shellmuscle-verify: " << (total - failed) << " passed, " << failed
-              << " failed\n";
+    std::cerr << "shellmuscle-verify: " << (total - failed) << " passed, " << failed << " failed\n";
     return failed == 0 ? 0 : 1;
 }

@@ -31,7 +31,8 @@ void BSplineBasis::evaluate(double u, int numDerivatives, int& span, BasisDeriva
         ndu[j][j] = saved;
     }
     ders.setZero(nd + 1, p + 1);
-    for (int j = 0; j <= p; ++j) ders(0, j) = ndu[j][p];
+    for (int j = 0; j <= p; ++j)
+        ders(0, j) = ndu[j][p];
     const int ndNonZero = std::min(nd, p);  // derivatives above the degree vanish
 
     double a[2][kMaxBSplineDegree + 1];
@@ -62,7 +63,8 @@ void BSplineBasis::evaluate(double u, int numDerivatives, int& span, BasisDeriva
     // Multiply by p! / (p-k)!.
     double factor = p;
     for (int k = 1; k <= ndNonZero; ++k) {
-        for (int j = 0; j <= p; ++j) ders(k, j) *= factor;
+        for (int j = 0; j <= p; ++j)
+            ders(k, j) *= factor;
         factor *= (p - k);
     }
 }
@@ -75,7 +77,8 @@ std::vector<double> BSplineBasis::evaluateAll(double u, int derivativeOrder) con
     BasisDerivatives ders;
     evaluate(u, derivativeOrder, span, ders);
     const int p = getDegree();
-    for (int j = 0; j <= p; ++j) all[span - p + j] = ders(derivativeOrder, j);
+    for (int j = 0; j <= p; ++j)
+        all[span - p + j] = ders(derivativeOrder, j);
     return all;
 }
 

@@ -10,7 +10,8 @@ int main() {
     const shellmuscle::KnotVector knots = shellmuscle::KnotVector::openUniform(2, 4);
     const shellmuscle::BSplineBasis basis(knots);
     double sum = 0;
-    for (double value : basis.evaluateAll(0.37, 0)) sum += value;
+    for (double value : basis.evaluateAll(0.37, 0))
+        sum += value;
     std::cout << "partition of unity: " << sum << "\n";
     return std::abs(sum - 1.0) < 1e-12 ? 0 : 1;
 }

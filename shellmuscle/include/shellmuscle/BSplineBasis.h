@@ -19,9 +19,8 @@ constexpr int kMaxBasisDerivative = 2;
 /// Values and derivatives of the p+1 basis functions that are non-zero on one knot span.
 /// Row k holds the k-th derivative (k = 0..kMaxBasisDerivative), column j the function
 /// N_{span-p+j}. Fixed maximum size: evaluating never allocates.
-using BasisDerivatives =
-    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kMaxBasisDerivative + 1,
-                  kMaxBSplineDegree + 1>;
+using BasisDerivatives = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor,
+                                       kMaxBasisDerivative + 1, kMaxBSplineDegree + 1>;
 
 /// The B-spline basis of a knot vector. Cheap to copy; evaluation is allocation-free.
 class BSplineBasis {

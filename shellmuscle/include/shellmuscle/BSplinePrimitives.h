@@ -6,8 +6,8 @@
 
 namespace shellmuscle {
 
-/// Flat rectangle [0, lengthX] x [0, lengthY] in the z = 0 plane, degree (p, q), one element; refine
-/// with BSplineSurface::refine. Units of the lengths (m).
+/// Flat rectangle [0, lengthX] x [0, lengthY] in the z = 0 plane, degree (p, q), one element;
+/// refine with BSplineSurface::refine. Units of the lengths (m).
 BSplineSurface makeRectangle(double lengthX, double lengthY, int degreeU, int degreeV);
 
 /// Exact cylinder patch of radius R about the x axis: u along the axis x in [0, length], v along

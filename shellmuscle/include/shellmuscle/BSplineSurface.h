@@ -76,8 +76,8 @@ public:
     SurfaceDerivatives evaluateDerivatives(double u, double v,
                                            const Eigen::Matrix3Xd& controlPoints) const;
 
-    /// Knot insertion (Boehm): inserts u `times` times into the u (or v) knot vector. The surface is
-    /// geometrically unchanged.
+    /// Knot insertion (Boehm): inserts u `times` times into the u (or v) knot vector. The surface
+    /// is geometrically unchanged.
     BSplineSurface insertKnotU(double u, int times = 1) const;
     BSplineSurface insertKnotV(double u, int times = 1) const;
     /// h-refinement: splits every element into `divisionsU` x `divisionsV` equal parts.
