@@ -1,0 +1,32 @@
+#pragma once
+/// @file
+/// The query a rigid obstacle (a bone) answers so that shells can be in contact with it. Bones of
+/// bodies/ implement it from their meshes; tests implement it analytically (sphere, cylinder).
+
+#include <Eigen/Core>
+
+namespace shellmuscle {
+
+/// Result of a signed-distance query at a point Q, everything in the surface's own frame B.
+struct ContactQuery {
+    /// Signed distance from Q to the surface (m): > 0 outside the solid, < 0 inside.
+    double distance_m = 0;
+    /// Unit outward normal at the closest point (the gradient of the distance at Q).
+    Eigen::Vector3d n_B = Eigen::Vector3d::UnitZ();
+    /// Closest point on the surface, measured from B's origin (m).
+    Eigen::Vector3d p_BClosest = Eigen::Vector3d::Zero();
+};
+
+/// A closed rigid surface that answers signed-distance queries in its frame B. Implementations
+/// must be thread-safe for concurrent const queries (muscles are solved in parallel).
+class ContactSurface {
+public:
+    virtual ~ContactSurface() = default;
+    /// Signed distance, normal and closest point at p_BQ (m, in frame B).
+    virtual ContactQuery findSignedDistance(const Eigen::Vector3d& p_BQ) const = 0;
+    /// Queries farther than this from the surface (m) may return a distance that is only a lower
+    /// bound, with an approximate normal: contact code uses it as a broad phase.
+    virtual double getExactBand_m() const { return 1e300; }
+};
+
+}  // namespace shellmuscle
