@@ -38,10 +38,14 @@ TEST(ActiveForceLengthTest, ThelenGaussianValues) {
 
 TEST(ActiveForceLengthTest, BlemkerPiecesAreContinuous) {
     ActiveForceLength fl(ForceLengthShape::Blemker2005);
-    for (double knot : {0.4, 0.6, 1.4, 1.6}) {
+    for (double knot : {0.4, 0.6, 1.4, 1.6})
         EXPECT_NEAR(fl.evaluate(knot - 1e-12).value, fl.evaluate(knot + 1e-12).value, 1e-10);
+    // The published curve is smooth where it meets zero but has a slope kink (3.6 vs 3.2) at
+    // 0.6 and 1.4: a solver using it must tolerate that.
+    for (double knot : {0.4, 1.6})
         EXPECT_NEAR(fl.evaluate(knot - 1e-9).derivative, fl.evaluate(knot + 1e-9).derivative, 1e-6);
-    }
+    EXPECT_NEAR(fl.evaluate(0.6 - 1e-9).derivative, 3.6, 1e-6);
+    EXPECT_NEAR(fl.evaluate(0.6 + 1e-9).derivative, 3.2, 1e-6);
     EXPECT_DOUBLE_EQ(fl.evaluate(0.3).value, 0.0);
     EXPECT_DOUBLE_EQ(fl.evaluate(1.7).value, 0.0);
     EXPECT_NEAR(fl.evaluate(0.6).value, 0.36, 1e-14);
