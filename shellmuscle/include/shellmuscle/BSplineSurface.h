@@ -41,7 +41,9 @@ public:
     /// Non-rational surface. controlPoints is 3 x (numBasisU * numBasisV).
     /// @throws shellmuscle::Error if the number of control points does not match the knots
     BSplineSurface(KnotVector knotsU, KnotVector knotsV, Eigen::Matrix3Xd controlPoints);
-    /// Rational (NURBS) surface; weights must be positive, one per control point.
+    /// Rational (NURBS) surface; weights must be positive, one per control point. Weights that are
+    /// all equal describe a polynomial surface: they are replaced by ones and isRational() is
+    /// false.
     /// @throws shellmuscle::Error on size mismatch or non-positive weights
     BSplineSurface(KnotVector knotsU, KnotVector knotsV, Eigen::Matrix3Xd controlPoints,
                    Eigen::VectorXd weights);
@@ -66,7 +68,10 @@ public:
     /// Weights, all 1 for a non-rational surface.
     const Eigen::VectorXd& getWeights() const { return m_weights; }
 
-    /// Rational basis functions and derivatives at (u, v); allocation-free.
+    /// Rational basis functions and derivatives at (u, v); allocation-free. Column c = a + (p+1) b
+    /// belongs to control point (spanU - p + a, spanV - q + b). Parameters outside the domain are
+    /// clamped to it.
+    /// @throws shellmuscle::Error if u or v is not finite
     void evaluateBasis(double u, double v, SurfaceBasisValues& out) const;
     /// Point on the surface.
     Eigen::Vector3d evaluate(double u, double v) const;
