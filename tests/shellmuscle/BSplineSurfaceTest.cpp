@@ -166,5 +166,207 @@ TEST(BSplineSurface, EvaluateDerivativesWithOtherControlPoints) {
     EXPECT_THROW(s.evaluateDerivatives(0.3, 0.4, Eigen::Matrix3Xd::Zero(3, 5)), Error);
 }
 
+// Largest distance between two surfaces over random points of the (shared) domain, plus corners.
+double maxDistance(const BSplineSurface& a, const BSplineSurface& b) {
+    double d = 0.0;
+    for (auto [u, v] : samplePoints(a, 400, 11))
+        d = std::max(d, (a.evaluate(u, v) - b.evaluate(u, v)).norm());
+    return d;
+}
+
+// Unclamped (uniform) knots in both directions, rational.
+BSplineSurface makeUnclampedRationalSurface() {
+    const KnotVector ku = KnotVector::uniform(3, 6), kv = KnotVector::uniform(2, 5);
+    Eigen::Matrix3Xd P(3, 30);
+    Eigen::VectorXd w(30);
+    for (int k = 0; k < 30; ++k) {
+        P.col(k) << k % 6, k / 6, std::cos(0.8 * k);
+        w[k] = 1.2 + 0.5 * std::sin(1.1 * k);
+    }
+    return BSplineSurface(ku, kv, P, w);
+}
+
+TEST(BSplineSurface, KnotInsertionKeepsTheSurface) {
+    for (const BSplineSurface& s :
+         {makeWavyRationalSurface(), makeWavyPolynomialSurface(), makeUnclampedRationalSurface()}) {
+        const BSplineSurface a = s.insertKnotU(0.37);
+        EXPECT_EQ(a.getNumU(), s.getNumU() + 1);
+        EXPECT_EQ(a.getNumV(), s.getNumV());
+        EXPECT_EQ(a.isRational(), s.isRational());
+        EXPECT_LT(maxDistance(s, a), kExact);
+        const BSplineSurface b = s.insertKnotV(0.61, 2);
+        EXPECT_EQ(b.getNumV(), s.getNumV() + 2);
+        EXPECT_EQ(b.getKnotsV().getMultiplicity(0.61), 2);
+        EXPECT_LT(maxDistance(s, b), kExact);
+        EXPECT_EQ(s.insertKnotU(0.37, 0).getNumU(), s.getNumU());
+    }
+    // Raising an existing knot to full multiplicity p (C0).
+    const BSplineSurface s = makeWavyRationalSurface();
+    const BSplineSurface c = s.insertKnotU(0.5);
+    EXPECT_EQ(c.getKnotsU().getMultiplicity(0.5), 3);
+    EXPECT_LT(maxDistance(s, c), kExact);
+}
+
+TEST(BSplineSurface, KnotInsertionRejectsBadInput) {
+    const BSplineSurface s = makeWavyRationalSurface();
+    EXPECT_THROW(s.insertKnotU(0.5, 2), Error);  // multiplicity 4 > degree 3
+    EXPECT_THROW(s.insertKnotU(0.0), Error);     // domain end
+    EXPECT_THROW(s.insertKnotU(1.5), Error);
+    EXPECT_THROW(s.insertKnotV(std::nan("")), Error);
+    EXPECT_THROW(s.insertKnotV(0.5, -1), Error);
+    try {
+        s.insertKnotU(0.5, 2);
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("more than the degree"), std::string::npos)
+            << e.what();
+    }
+}
+
+TEST(BSplineSurface, RefineSplitsElementsAndKeepsTheSurface) {
+    for (const BSplineSurface& s : {makeWavyRationalSurface(), makeUnclampedRationalSurface()}) {
+        const BSplineSurface r = s.refine(3, 2);
+        EXPECT_EQ(r.getKnotsU().getNumElements(), 3 * s.getKnotsU().getNumElements());
+        EXPECT_EQ(r.getKnotsV().getNumElements(), 2 * s.getKnotsV().getNumElements());
+        EXPECT_EQ(r.getNumU(), s.getNumU() + 2 * s.getKnotsU().getNumElements());
+        EXPECT_EQ(r.getNumV(), s.getNumV() + s.getKnotsV().getNumElements());
+        EXPECT_LT(maxDistance(s, r), kExact);
+        // The first and second derivatives are those of the same surface as well.
+        const SurfaceDerivatives a = s.evaluateDerivatives(0.23, 0.71);
+        const SurfaceDerivatives b = r.evaluateDerivatives(0.23, 0.71);
+        EXPECT_LT((a.xu - b.xu).norm(), 1e-10);
+        EXPECT_LT((a.xuv - b.xuv).norm(), 1e-9);
+        EXPECT_LT((a.xvv - b.xvv).norm(), 1e-9);
+    }
+    EXPECT_EQ(makeWavyRationalSurface().refine(1, 1).getNumControlPoints(),
+              makeWavyRationalSurface().getNumControlPoints());
+    EXPECT_THROW(makeWavyRationalSurface().refine(0, 2), Error);
+}
+
+TEST(BSplineSurface, DegreeElevationKeepsTheSurfaceAndContinuity) {
+    for (const BSplineSurface& s :
+         {makeWavyRationalSurface(), makeWavyPolynomialSurface(), makeUnclampedRationalSurface()}) {
+        const BSplineSurface a = s.elevateDegreeU();
+        EXPECT_EQ(a.getDegreeU(), s.getDegreeU() + 1);
+        EXPECT_EQ(a.getNumU(), s.getNumU() + s.getKnotsU().getNumElements());
+        EXPECT_EQ(a.getKnotsU().getDomainStart(), s.getKnotsU().getDomainStart());
+        EXPECT_EQ(a.getKnotsU().getDomainEnd(), s.getKnotsU().getDomainEnd());
+        for (double knot : s.getKnotsU().getBreakpoints())
+            EXPECT_EQ(a.getKnotsU().getMultiplicity(knot), s.getKnotsU().getMultiplicity(knot) + 1);
+        EXPECT_EQ(a.isRational(), s.isRational());
+        EXPECT_LT(maxDistance(s, a), kExact);
+        const BSplineSurface b = s.elevateDegreeV(2);
+        EXPECT_EQ(b.getDegreeV(), s.getDegreeV() + 2);
+        for (double knot : s.getKnotsV().getBreakpoints())
+            EXPECT_EQ(b.getKnotsV().getMultiplicity(knot), s.getKnotsV().getMultiplicity(knot) + 2);
+        EXPECT_LT(maxDistance(s, b), kExact);
+        const BSplineSurface c = s.elevateDegreeU(2).elevateDegreeV().refine(2, 2);
+        EXPECT_LT(maxDistance(s, c), kExact);
+    }
+    EXPECT_THROW(makeWavyRationalSurface().elevateDegreeU(6), Error);  // 3 + 6 > 8
+    EXPECT_THROW(makeWavyRationalSurface().elevateDegreeV(-1), Error);
+}
+
+TEST(BSplineSurface, FitReproducesASurfaceOfTheSpace) {
+    const BSplineSurface s = makeWavyPolynomialSurface();
+    std::vector<double> pu, pv;
+    for (int a = 0; a < 13; ++a)
+        pu.push_back(std::pow(a / 12.0, 1.3));  // non-uniform, ends included
+    for (int b = 0; b < 9; ++b)
+        pv.push_back(-1.0 + 3.0 * b / 8.0 + 0.05 * std::sin(b));
+    pv.back() = 2.0;
+    Eigen::Matrix3Xd points(3, pu.size() * pv.size());
+    for (size_t b = 0; b < pv.size(); ++b)
+        for (size_t a = 0; a < pu.size(); ++a)
+            points.col(a + pu.size() * b) = s.evaluate(pu[a], pv[b]);
+    const BSplineSurface fit =
+        BSplineSurface::fitLeastSquares(points, pu, pv, s.getKnotsU(), s.getKnotsV());
+    EXPECT_FALSE(fit.isRational());
+    const double controlError =
+        (fit.getControlPoints() - s.getControlPoints()).cwiseAbs().maxCoeff();
+    RecordProperty("maxControlPointError", std::to_string(controlError));
+    EXPECT_LT(controlError, 1e-10);
+    EXPECT_LT(maxDistance(s, fit), 1e-10);
+}
+
+TEST(BSplineSurface, FitOfAPlaneWithChordLengthParameters) {
+    // Unevenly spaced points on the plane z = 0.5 x - y. The fit is linear and applied per
+    // coordinate, so its control points, and with them the whole fitted surface, lie on the plane.
+    const int numU = 8, numV = 6;
+    Eigen::Matrix3Xd points(3, numU * numV);
+    for (int b = 0; b < numV; ++b)
+        for (int a = 0; a < numU; ++a) {
+            const double x = 0.1 * a * a, y = 0.3 * b + 0.02 * a;
+            points.col(a + numU * b) << x, y, 0.5 * x - y;
+        }
+    const auto [pu, pv] = BSplineSurface::chordLengthParameters(points, numU, numV);
+    ASSERT_EQ(pu.size(), size_t(numU));
+    ASSERT_EQ(pv.size(), size_t(numV));
+    EXPECT_EQ(pu.front(), 0.0);
+    EXPECT_EQ(pu.back(), 1.0);
+    for (int a = 1; a < numU; ++a)
+        EXPECT_GT(pu[a], pu[a - 1]);
+    // Every grid line along u is the first one shifted, so the average is that line's
+    // normalised chord length.
+    double total = 0.0;
+    std::vector<double> chord(numU, 0.0);
+    for (int a = 1; a < numU; ++a)
+        chord[a] = total += (points.col(a) - points.col(a - 1)).norm();
+    for (int a = 0; a < numU; ++a)
+        EXPECT_NEAR(pu[a], chord[a] / total, 1e-14) << a;
+    // Along v the grid lines are straight and evenly spaced.
+    for (int b = 0; b < numV; ++b)
+        EXPECT_NEAR(pv[b], b / (numV - 1.0), 1e-14);
+    const BSplineSurface fit = BSplineSurface::fitLeastSquares(
+        points, pu, pv, KnotVector::openUniform(2, 3), KnotVector::openUniform(2, 2));
+    for (auto [u, v] : samplePoints(fit, 100)) {
+        const Eigen::Vector3d x = fit.evaluate(u, v);
+        EXPECT_NEAR(x.z() - 0.5 * x.x() + x.y(), 0.0, 1e-12);
+    }
+}
+
+TEST(BSplineSurface, FitRejectsUnderdeterminedProblems) {
+    const KnotVector k = KnotVector::openUniform(2, 4);  // 6 basis functions
+    std::vector<double> five = {0, 0.25, 0.5, 0.75, 1};
+    std::vector<double> six = {0, 0.2, 0.4, 0.6, 0.8, 1};
+    EXPECT_THROW(BSplineSurface::fitLeastSquares(Eigen::Matrix3Xd::Zero(3, 30), five, six, k, k),
+                 Error);
+    try {
+        BSplineSurface::fitLeastSquares(Eigen::Matrix3Xd::Zero(3, 30), five, six, k, k);
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("underdetermined in u"), std::string::npos)
+            << e.what();
+    }
+    // Enough points, but none in the last two elements: the last basis functions are not fixed.
+    std::vector<double> clustered = {0, 0.05, 0.1, 0.2, 0.3, 0.4, 0.45, 0.5};
+    try {
+        BSplineSurface::fitLeastSquares(Eigen::Matrix3Xd::Zero(3, 48), six, clustered, k, k);
+        ADD_FAILURE() << "expected an error";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("underdetermined in v"), std::string::npos)
+            << e.what();
+    }
+    EXPECT_THROW(BSplineSurface::fitLeastSquares(Eigen::Matrix3Xd::Zero(3, 35), six, six, k, k),
+                 Error);
+    std::vector<double> outside = {0, 0.2, 0.4, 0.6, 0.8, 1.2};
+    EXPECT_THROW(BSplineSurface::fitLeastSquares(Eigen::Matrix3Xd::Zero(3, 36), six, outside, k, k),
+                 Error);
+}
+
+TEST(BSplineSurface, ChordLengthSkipsDegenerateLines) {
+    // A fan: grid line b = 0 along u collapses to one point (a pole).
+    const int numU = 5, numV = 4;
+    Eigen::Matrix3Xd points(3, numU * numV);
+    for (int b = 0; b < numV; ++b)
+        for (int a = 0; a < numU; ++a)
+            points.col(a + numU * b) << b * std::cos(0.3 * a), b * std::sin(0.3 * a), 0.0;
+    const auto [pu, pv] = BSplineSurface::chordLengthParameters(points, numU, numV);
+    for (int a = 0; a < numU; ++a)
+        EXPECT_NEAR(pu[a], a / (numU - 1.0), 1e-14);
+    for (double value : pu)
+        EXPECT_TRUE(std::isfinite(value));
+    EXPECT_THROW(BSplineSurface::chordLengthParameters(Eigen::Matrix3Xd::Zero(3, 20), 5, 4), Error);
+    EXPECT_THROW(BSplineSurface::chordLengthParameters(points, 4, 4), Error);
+}
+
 }  // namespace
 }  // namespace shellmuscle
