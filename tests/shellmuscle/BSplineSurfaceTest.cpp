@@ -4,10 +4,19 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
+#include <string>
 
 namespace shellmuscle {
 namespace {
+
+// Measured errors are recorded in the test XML output (--gtest_output=xml).
+std::string formatNumber(double x) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.3e", x);
+    return buffer;
+}
 
 constexpr double kExact = 1e-12;
 
@@ -131,7 +140,7 @@ TEST(BSplineSurface, RationalBasisDerivativesMatchFiniteDifferences) {
                           std::abs(b.values(4, c) - fdUV), std::abs(b.values(5, c) - fdVV)});
         }
     }
-    RecordProperty("maxFiniteDifferenceError", std::to_string(maxError));
+    RecordProperty("maxFiniteDifferenceError", formatNumber(maxError));
 }
 
 TEST(BSplineSurface, EvaluateDerivativesMatchFiniteDifferences) {
@@ -283,7 +292,7 @@ TEST(BSplineSurface, FitReproducesASurfaceOfTheSpace) {
     EXPECT_FALSE(fit.isRational());
     const double controlError =
         (fit.getControlPoints() - s.getControlPoints()).cwiseAbs().maxCoeff();
-    RecordProperty("maxControlPointError", std::to_string(controlError));
+    RecordProperty("maxControlPointError", formatNumber(controlError));
     EXPECT_LT(controlError, 1e-10);
     EXPECT_LT(maxDistance(s, fit), 1e-10);
 }
