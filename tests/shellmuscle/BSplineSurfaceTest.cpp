@@ -197,12 +197,23 @@ TEST(BSplineSurface, EvaluateDerivativesWithOtherControlPoints) {
 }
 
 // Largest distance between two surfaces over random points of the (shared) domain, plus corners.
+// The largest value seen is recorded per test in the XML output.
+double g_largestDistance = 0.0;
 double maxDistance(const BSplineSurface& a, const BSplineSurface& b) {
     double d = 0.0;
     for (auto [u, v] : samplePoints(a, 400, 11))
         d = std::max(d, (a.evaluate(u, v) - b.evaluate(u, v)).norm());
+    g_largestDistance = std::max(g_largestDistance, d);
     return d;
 }
+
+// Resets and records g_largestDistance around a test body.
+struct DistanceRecorder {
+    DistanceRecorder() { g_largestDistance = 0.0; }
+    ~DistanceRecorder() {
+        testing::Test::RecordProperty("maxDistance", formatNumber(g_largestDistance));
+    }
+};
 
 // Unclamped (uniform) knots in both directions, rational.
 BSplineSurface makeUnclampedRationalSurface() {
@@ -217,6 +228,7 @@ BSplineSurface makeUnclampedRationalSurface() {
 }
 
 TEST(BSplineSurface, KnotInsertionKeepsTheSurface) {
+    const DistanceRecorder recorder;
     for (const BSplineSurface& s :
          {makeWavyRationalSurface(), makeWavyPolynomialSurface(), makeUnclampedRationalSurface()}) {
         const BSplineSurface a = s.insertKnotU(0.37);
@@ -253,6 +265,7 @@ TEST(BSplineSurface, KnotInsertionRejectsBadInput) {
 }
 
 TEST(BSplineSurface, RefineSplitsElementsAndKeepsTheSurface) {
+    const DistanceRecorder recorder;
     for (const BSplineSurface& s : {makeWavyRationalSurface(), makeUnclampedRationalSurface()}) {
         const BSplineSurface r = s.refine(3, 2);
         EXPECT_EQ(r.getKnotsU().getNumElements(), 3 * s.getKnotsU().getNumElements());
@@ -273,6 +286,7 @@ TEST(BSplineSurface, RefineSplitsElementsAndKeepsTheSurface) {
 }
 
 TEST(BSplineSurface, DegreeElevationKeepsTheSurfaceAndContinuity) {
+    const DistanceRecorder recorder;
     for (const BSplineSurface& s :
          {makeWavyRationalSurface(), makeWavyPolynomialSurface(), makeUnclampedRationalSurface()}) {
         const BSplineSurface a = s.elevateDegreeU();
@@ -297,6 +311,7 @@ TEST(BSplineSurface, DegreeElevationKeepsTheSurfaceAndContinuity) {
 }
 
 TEST(BSplineSurface, FitReproducesASurfaceOfTheSpace) {
+    const DistanceRecorder recorder;
     const BSplineSurface s = makeWavyPolynomialSurface();
     std::vector<double> pu, pv;
     for (int a = 0; a < 13; ++a)
