@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 
 #include <array>
+#include <utility>
 #include <vector>
 
 namespace shellmuscle {
@@ -81,17 +82,27 @@ public:
     SurfaceDerivatives evaluateDerivatives(double u, double v,
                                            const Eigen::Matrix3Xd& controlPoints) const;
 
-    /// Knot insertion (Boehm): inserts u `times` times into the u (or v) knot vector. The surface
-    /// is geometrically unchanged.
+    /// Knot insertion (Boehm, in homogeneous coordinates w P, w): inserts u `times` times into
+    /// the u (or v) knot vector. The surface is geometrically unchanged.
+    /// @throws shellmuscle::Error if u is not strictly inside the domain, times < 0, or the knot
+    /// would be repeated more than the degree
     BSplineSurface insertKnotU(double u, int times = 1) const;
     BSplineSurface insertKnotV(double u, int times = 1) const;
-    /// h-refinement: splits every element into `divisionsU` x `divisionsV` equal parts.
+    /// h-refinement: splits every element into `divisionsU` x `divisionsV` equal parts (knot
+    /// insertion of the interior points).
+    /// @throws shellmuscle::Error if a division count is below 1
     BSplineSurface refine(int divisionsU, int divisionsV) const;
-    /// Degree elevation by `times` in u (or v); geometry unchanged, continuity kept.
+    /// Degree elevation by `times` in u (or v); geometry unchanged, continuity kept: every
+    /// distinct knot value of the domain gets `times` more copies (knots outside the domain of an
+    /// unclamped vector are kept). The new homogeneous control points are the exact solution of
+    /// a collocation problem in the elevated space, which contains the original surface.
+    /// @throws shellmuscle::Error if times < 0 or the degree would exceed kMaxBSplineDegree
     BSplineSurface elevateDegreeU(int times = 1) const;
     BSplineSurface elevateDegreeV(int times = 1) const;
 
-    /// Least-squares fit of a non-rational surface with the given knots to a grid of points.
+    /// Least-squares fit of a non-rational surface with the given knots to a grid of points. The
+    /// tensor-product problem separates into a u and a v least-squares problem (solved by
+    /// pivoted QR, which is the normal-equation solution without squaring the condition number).
     /// @param points   3 x (numPointsU * numPointsV), point (a, b) in column a + numPointsU * b
     /// @param paramsU  parameter of each grid column a (within the u domain), likewise paramsV
     /// @throws shellmuscle::Error if the grid is too small for the basis or the fit is singular
