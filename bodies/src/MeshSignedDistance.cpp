@@ -117,10 +117,10 @@ inline int closestOnTriangle(const double* q, const double* a, const double* ab,
     return kFace;
 }
 
-inline double boxDistanceSq(const double* q, const double* lo, const double* hi) {
+inline double boxDistanceSq(const double* q, const float* lo, const float* hi) {
     double d2 = 0;
     for (int i = 0; i < 3; ++i) {
-        const double below = lo[i] - q[i], above = q[i] - hi[i];
+        const double below = double(lo[i]) - q[i], above = q[i] - double(hi[i]);
         const double d = below > 0 ? below : (above > 0 ? above : 0.0);
         d2 += d * d;
     }
@@ -205,6 +205,7 @@ MeshSignedDistance::MeshSignedDistance(const TriangleMesh& mesh) : m_source(mesh
             tri.a[i] = a[i];
             tri.ab[i] = b[i] - a[i];
             tri.ac[i] = c[i] - a[i];
+            tri.n[i] = faceNormal[t][i];
             f.face[i] = faceNormal[t][i];
             for (int e = 0; e < 3; ++e)
                 f.edge[e][i] = edgeNormal[3 * t + e][i];
@@ -235,8 +236,10 @@ void MeshSignedDistance::build(std::vector<int>& triangles, int begin, int end,
         }
         Node& node = m_nodes[w.node];
         for (int i = 0; i < 3; ++i) {
-            node.lo[i] = box.min()[i];
-            node.hi[i] = box.max()[i];
+            const float lo = static_cast<float>(box.min()[i]);
+            const float hi = static_cast<float>(box.max()[i]);
+            node.lo[i] = double(lo) > box.min()[i] ? std::nextafter(lo, -INFINITY) : lo;
+            node.hi[i] = double(hi) < box.max()[i] ? std::nextafter(hi, INFINITY) : hi;
         }
         if (w.end - w.begin <= kLeafSize) {
             node.first = w.begin;
@@ -261,6 +264,11 @@ void MeshSignedDistance::build(std::vector<int>& triangles, int begin, int end,
 
 void MeshSignedDistance::testTriangle(const double q[3], int slot, Closest& best) const {
     const Triangle& tri = m_triangles[slot];
+    // The distance to the triangle's plane bounds the distance to the triangle from below.
+    const double plane =
+        tri.n[0] * (q[0] - tri.a[0]) + tri.n[1] * (q[1] - tri.a[1]) + tri.n[2] * (q[2] - tri.a[2]);
+    if (plane * plane >= best.distanceSq)
+        return;
     double c[3];
     const int region = closestOnTriangle(q, tri.a, tri.ab, tri.ac, c);
     const double d2 = (q[0] - c[0]) * (q[0] - c[0]) + (q[1] - c[1]) * (q[1] - c[1]) +

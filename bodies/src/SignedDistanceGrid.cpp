@@ -34,9 +34,9 @@ SignedDistanceGrid::SignedDistanceGrid(std::shared_ptr<const MeshSignedDistance>
     const std::string where = "SignedDistanceGrid of mesh '" + m_exact->getSource() + "': ";
     if (!(options.spacing_m > 0) || !std::isfinite(options.spacing_m))
         throw Error(where + "spacing must be positive, got " + std::to_string(options.spacing_m));
-    if (!(options.bandWidth_m >= options.spacing_m) || !std::isfinite(options.bandWidth_m)) {
+    if (!(options.bandWidth_m >= 2 * options.spacing_m) || !std::isfinite(options.bandWidth_m)) {
         throw Error(where + "band width " + std::to_string(options.bandWidth_m) +
-                    " m must be finite and at least the spacing " +
+                    " m must be finite and at least twice the spacing " +
                     std::to_string(options.spacing_m) + " m");
     }
     m_h = options.spacing_m;
@@ -75,24 +75,21 @@ void SignedDistanceGrid::buildGrid() {
     m_blockHalfDiagonal_m = 0.5 * std::sqrt(3.0) * blockEdge;
     m_blockSlot.assign(numBlocksTotal, -1);
     m_blockInfo.resize(numBlocksTotal);
-
-    auto blockCorner = [&](size_t b) {
-        const int bx = static_cast<int>(b % m_numBlocks[0]);
-        const int by = static_cast<int>((b / m_numBlocks[0]) % m_numBlocks[1]);
-        const int bz = static_cast<int>(b / (size_t(m_numBlocks[0]) * m_numBlocks[1]));
-        return Eigen::Vector3d(m_origin_B + blockEdge * Eigen::Vector3d(bx, by, bz));
-    };
+    const int nbx = m_numBlocks[0], nby = m_numBlocks[1];
 
     int numThreads = m_options.numThreads > 0
                          ? m_options.numThreads
                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     numThreads = std::min(numThreads, 64);
+    // Runs body(begin, end, hint) over chunks of [0, count) on the worker threads.
     auto runParallel = [numThreads](size_t count, const auto& body) {
+        constexpr size_t kChunk = 256;
         std::atomic<size_t> next{0};
         auto worker = [&]() {
             int hint = -1;
-            for (size_t b = next++; b < count; b = next++)
-                body(b, hint);
+            for (size_t begin = next.fetch_add(kChunk); begin < count;
+                 begin = next.fetch_add(kChunk))
+                body(begin, std::min(count, begin + kChunk), hint);
         };
         std::vector<std::thread> threads;
         for (int t = 1; t < numThreads; ++t)
@@ -101,15 +98,23 @@ void SignedDistanceGrid::buildGrid() {
         for (auto& t : threads)
             t.join();
     };
+    auto blockCentre = [&](size_t b) {
+        const int bx = static_cast<int>(b % nbx), by = static_cast<int>((b / nbx) % nby);
+        const int bz = static_cast<int>(b / (size_t(nbx) * nby));
+        return Eigen::Vector3d(m_origin_B +
+                               blockEdge * (Eigen::Vector3d(bx, by, bz).array() + 0.5).matrix());
+    };
 
-    // Pass 1: which blocks can contain points within the band (1-Lipschitz distance).
-    runParallel(numBlocksTotal, [&](size_t b, int& hint) {
-        const Eigen::Vector3d centre = blockCorner(b) + Eigen::Vector3d::Constant(0.5 * blockEdge);
-        const ContactQuery q = m_exact->findSignedDistance(centre, hint);
-        BlockInfo& info = m_blockInfo[b];
-        info.centreDistance_m = static_cast<float>(q.distance_m);
-        for (int i = 0; i < 3; ++i)
-            info.n[i] = static_cast<float>(q.n_B[i]);
+    // Pass 1: exact distance at every block centre; a block is active if it can contain points
+    // within the band (the distance is 1-Lipschitz).
+    runParallel(numBlocksTotal, [&](size_t begin, size_t end, int& hint) {
+        for (size_t b = begin; b < end; ++b) {
+            const ContactQuery q = m_exact->findSignedDistance(blockCentre(b), hint);
+            BlockInfo& info = m_blockInfo[b];
+            info.centreDistance_m = static_cast<float>(q.distance_m);
+            for (int i = 0; i < 3; ++i)
+                info.n[i] = static_cast<float>(q.n_B[i]);
+        }
     });
     std::vector<size_t> active;
     for (size_t b = 0; b < numBlocksTotal; ++b) {
@@ -120,34 +125,166 @@ void SignedDistanceGrid::buildGrid() {
         }
     }
     m_numActiveBlocks = static_cast<int>(active.size());
-    m_values.assign(active.size() * kBlockSize, 0.0f);
 
-    // Pass 2: exact distances at the nodes of active blocks, nodes -1 .. kBlockCells + 1.
-    runParallel(active.size(), [&](size_t slot, int& hint) {
-        const Eigen::Vector3d corner = blockCorner(active[slot]);
+    // Pass 2: the distinct nodes the active blocks need (blocks share their aprons), as keys of
+    // node (i, j, k), i in [-1, numCells + 1], sorted so that neighbours are computed in turn.
+    const std::int64_t sx = m_numCells[0] + 3, sy = m_numCells[1] + 3;
+    auto nodeKey = [sx, sy](int i, int j, int k) {
+        return (std::int64_t(k) + 1) * sx * sy + (std::int64_t(j) + 1) * sx + (i + 1);
+    };
+    std::vector<std::int64_t> keys;
+    keys.reserve(active.size() * 600);
+    for (size_t b : active) {
+        const int bx = static_cast<int>(b % nbx), by = static_cast<int>((b / nbx) % nby);
+        const int bz = static_cast<int>(b / (size_t(nbx) * nby));
+        for (int k = -1; k <= kBlockCells + 1; ++k)
+            for (int j = -1; j <= kBlockCells + 1; ++j)
+                for (int i = -1; i <= kBlockCells + 1; ++i)
+                    keys.push_back(
+                        nodeKey(bx * kBlockCells + i, by * kBlockCells + j, bz * kBlockCells + k));
+    }
+    std::sort(keys.begin(), keys.end());
+    keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+
+    // Pass 3: node values, coarse to fine. Only nodes with |d| <= needed (band + the stencil
+    // reach 2 sqrt(3) h) must be exact. Nodes on the stride-8 lattice get exact distances. A node
+    // of a finer level first takes a lower bound from its nearest coarser node Q, |d(p)| >=
+    // |d(Q)| - |p - Q| with the sign of d(Q) (valid whether Q holds the exact distance or itself
+    // a bound); if that bound exceeds `needed` the node keeps it. Otherwise a search bounded by
+    // `needed` either finds the exact distance or proves |d(p)| > needed, which is cheap even
+    // deep inside a convex part, where a full search would test many nearly equidistant
+    // triangles.
+    const double needed = m_options.bandWidth_m + 2 * std::sqrt(3.0) * m_h + 1e-9;
+    std::vector<float> nodeValue(keys.size());
+    std::vector<char> nodeExact(keys.size());
+    auto decode = [sx, sy](std::int64_t key, int ijk[3]) {
+        ijk[0] = static_cast<int>(key % sx) - 1;
+        ijk[1] = static_cast<int>((key / sx) % sy) - 1;
+        ijk[2] = static_cast<int>(key / (sx * sy)) - 1;
+    };
+    auto nodePosition = [this](const int ijk[3]) {
+        return Eigen::Vector3d(m_origin_B + m_h * Eigen::Vector3d(ijk[0], ijk[1], ijk[2]));
+    };
+    // Level of a node: 0 on the stride-8 lattice, 1 on stride 4, 2 on stride 2, 3 otherwise.
+    auto levelOf = [](const int ijk[3]) {
+        int level = 0;
+        for (int a = 0; a < 3; ++a) {
+            const int m = ((ijk[a] % 8) + 8) % 8;
+            level = std::max(level, m == 0 ? 0 : (m % 4 == 0 ? 1 : (m % 2 == 0 ? 2 : 3)));
+        }
+        return level;
+    };
+    std::vector<std::vector<size_t>> byLevel(4);
+    for (size_t n = 0; n < keys.size(); ++n) {
+        int ijk[3];
+        decode(keys[n], ijk);
+        byLevel[levelOf(ijk)].push_back(n);
+    }
+    for (int level = 0; level < 4; ++level) {
+        const std::vector<size_t>& nodes = byLevel[level];
+        const int parentStride = 16 >> level;  // level 1 -> 8, 2 -> 4, 3 -> 2
+        runParallel(nodes.size(), [&](size_t begin, size_t end, int& hint) {
+            for (size_t m = begin; m < end; ++m) {
+                const size_t n = nodes[m];
+                int ijk[3];
+                decode(keys[n], ijk);
+                const Eigen::Vector3d p = nodePosition(ijk);
+                if (level > 0) {
+                    // Nearest node of the coarser lattice (rounding down on ties).
+                    int parent[3];
+                    for (int a = 0; a < 3; ++a) {
+                        const int r = ((ijk[a] % parentStride) + parentStride) % parentStride;
+                        parent[a] = ijk[a] - r + (r > parentStride / 2 ? parentStride : 0);
+                    }
+                    const std::int64_t key = nodeKey(parent[0], parent[1], parent[2]);
+                    const auto it = std::lower_bound(keys.begin(), keys.end(), key);
+                    if (it != keys.end() && *it == key) {
+                        const double v = nodeValue[it - keys.begin()];
+                        const double bound = std::abs(v) - (p - nodePosition(parent)).norm();
+                        if (bound > needed) {
+                            nodeValue[n] = static_cast<float>(v >= 0 ? bound : -bound);
+                            nodeExact[n] = 0;
+                            continue;
+                        }
+                        ContactQuery q;
+                        if (m_exact->findSignedDistanceWithin(p, needed, q)) {
+                            nodeValue[n] = static_cast<float>(q.distance_m);
+                            nodeExact[n] = 1;
+                            continue;
+                        }
+                        if (bound > 0) {  // |d(p)| > needed, sign of the parent
+                            const double value = std::max(needed, bound);
+                            nodeValue[n] = static_cast<float>(v >= 0 ? value : -value);
+                            nodeExact[n] = 0;
+                            continue;
+                        }
+                    }
+                }
+                nodeValue[n] = static_cast<float>(m_exact->findSignedDistance(p, hint).distance_m);
+                nodeExact[n] = 1;
+            }
+        });
+    }
+
+    // Pass 4: copy into the blocks with their aprons, and flag the cells whose 4^3 stencil is
+    // exact.
+    m_values.assign(active.size() * kBlockSize, 0.0f);
+    m_cellExact.assign(active.size() * (kBlockCells * kBlockCells * kBlockCells / 64), 0);
+    std::vector<char> exact(kBlockSize);
+    for (size_t slot = 0; slot < active.size(); ++slot) {
+        const size_t b = active[slot];
+        const int bx = static_cast<int>(b % nbx), by = static_cast<int>((b / nbx) % nby);
+        const int bz = static_cast<int>(b / (size_t(nbx) * nby));
         float* values = &m_values[slot * kBlockSize];
         for (int k = 0; k < kBlockNodes; ++k) {
             for (int j = 0; j < kBlockNodes; ++j) {
+                // Nodes of one row are consecutive keys.
+                const std::int64_t first = nodeKey(bx * kBlockCells - 1, by * kBlockCells + j - 1,
+                                                   bz * kBlockCells + k - 1);
+                const size_t n = std::lower_bound(keys.begin(), keys.end(), first) - keys.begin();
                 for (int i = 0; i < kBlockNodes; ++i) {
-                    const Eigen::Vector3d p = corner + m_h * Eigen::Vector3d(i - 1, j - 1, k - 1);
-                    values[(k * kBlockNodes + j) * kBlockNodes + i] =
-                        static_cast<float>(m_exact->findSignedDistance(p, hint).distance_m);
+                    const int index = (k * kBlockNodes + j) * kBlockNodes + i;
+                    values[index] = nodeValue[n + i];
+                    exact[index] = nodeExact[n + i];
                 }
             }
         }
-    });
+        std::uint64_t* mask = &m_cellExact[slot * 8];
+        for (int k = 0; k < kBlockCells; ++k) {
+            for (int j = 0; j < kBlockCells; ++j) {
+                for (int i = 0; i < kBlockCells; ++i) {
+                    bool all = true;
+                    for (int c = 0; c < 4 && all; ++c)
+                        for (int r = 0; r < 4 && all; ++r)
+                            for (int q = 0; q < 4 && all; ++q)
+                                all = exact[((k + c) * kBlockNodes + (j + r)) * kBlockNodes +
+                                            (i + q)] != 0;
+                    if (all) {
+                        const int cell = (k * kBlockCells + j) * kBlockCells + i;
+                        mask[cell >> 6] |= std::uint64_t(1) << (cell & 63);
+                    }
+                }
+            }
+        }
+    }
 }
 
 bool SignedDistanceGrid::isInterpolated(const Eigen::Vector3d& p_BQ) const {
-    int block = 0, stride = 1;
+    int block = 0, stride = 1, local[3];
     for (int a = 0; a < 3; ++a) {
         const double x = (p_BQ[a] - m_origin_B[a]) * m_invH;
         if (!(x >= 0 && x < m_numCells[a]))
             return false;
-        block += stride * (static_cast<int>(x) / kBlockCells);
+        const int cell = static_cast<int>(x), b = cell / kBlockCells;
+        local[a] = cell - b * kBlockCells;
+        block += stride * b;
         stride *= m_numBlocks[a];
     }
-    return m_blockSlot[block] >= 0;
+    const int slot = m_blockSlot[block];
+    if (slot < 0)
+        return false;
+    const int cell = (local[2] * kBlockCells + local[1]) * kBlockCells + local[0];
+    return (m_cellExact[static_cast<size_t>(slot) * 8 + (cell >> 6)] >> (cell & 63)) & 1;
 }
 
 ContactQuery SignedDistanceGrid::findSignedDistance(const Eigen::Vector3d& p_BQ) const {
@@ -156,7 +293,7 @@ ContactQuery SignedDistanceGrid::findSignedDistance(const Eigen::Vector3d& p_BQ)
     for (int a = 0; a < 3; ++a) {
         const double x = (p_BQ[a] - m_origin_B[a]) * m_invH;
         if (!(x >= 0 && x < m_numCells[a]))
-            return findOutsideBand(p_BQ, -1);
+            return findOutsideBand(p_BQ, -1, -1, local);
         const int cell = static_cast<int>(x);
         t[a] = x - cell;
         const int b = cell / kBlockCells;
@@ -166,7 +303,10 @@ ContactQuery SignedDistanceGrid::findSignedDistance(const Eigen::Vector3d& p_BQ)
     }
     const int slot = m_blockSlot[block];
     if (slot < 0)
-        return findOutsideBand(p_BQ, block);
+        return findOutsideBand(p_BQ, block, slot, local);
+    const int cell = (local[2] * kBlockCells + local[1]) * kBlockCells + local[0];
+    if (!((m_cellExact[static_cast<size_t>(slot) * 8 + (cell >> 6)] >> (cell & 63)) & 1))
+        return findOutsideBand(p_BQ, block, slot, local);
 
     double wx[4], dwx[4], wy[4], dwy[4], wz[4], dwz[4];
     catmullRom(t[0], wx, dwx);
@@ -204,7 +344,8 @@ ContactQuery SignedDistanceGrid::findSignedDistance(const Eigen::Vector3d& p_BQ)
     return result;
 }
 
-ContactQuery SignedDistanceGrid::findOutsideBand(const Eigen::Vector3d& p_BQ, int block) const {
+ContactQuery SignedDistanceGrid::findOutsideBand(const Eigen::Vector3d& p_BQ, int block, int slot,
+                                                 const int local[3]) const {
     if (m_options.exactOutsideBand)
         return m_exact->findSignedDistance(p_BQ);
     ContactQuery result;
@@ -219,12 +360,24 @@ ContactQuery SignedDistanceGrid::findOutsideBand(const Eigen::Vector3d& p_BQ, in
         result.p_BClosest = onBox;
         return result;
     }
-    // In an empty block: |distance| >= |distance at the centre| - half diagonal > band.
     const BlockInfo& info = m_blockInfo[block];
-    const double centre = info.centreDistance_m;
-    const double bound = std::abs(centre) - m_blockHalfDiagonal_m;
-    result.distance_m = centre >= 0 ? bound : -bound;
     result.n_B = Eigen::Vector3d(info.n[0], info.n[1], info.n[2]).normalized();
+    if (slot < 0) {
+        // In an empty block: |distance| >= |distance at the centre| - half diagonal > band.
+        const double centre = info.centreDistance_m;
+        const double bound = std::abs(centre) - m_blockHalfDiagonal_m;
+        result.distance_m = centre >= 0 ? bound : -bound;
+    } else {
+        // A cell whose stencil has a node farther than band + 2 sqrt(3) h, all within
+        // 2 sqrt(3) h of Q: |distance| > band. The sign is that of the cell's corner node when
+        // that node is farther from the surface than from Q.
+        const float corner =
+            m_values[static_cast<size_t>(slot) * kBlockSize +
+                     ((local[2] + 1) * kBlockNodes + (local[1] + 1)) * kBlockNodes + local[0] + 1];
+        if (!(std::abs(double(corner)) > std::sqrt(3.0) * m_h))
+            return m_exact->findSignedDistance(p_BQ);
+        result.distance_m = corner > 0 ? m_options.bandWidth_m : -m_options.bandWidth_m;
+    }
     result.p_BClosest = p_BQ - result.distance_m * result.n_B;
     return result;
 }
@@ -235,7 +388,7 @@ double SignedDistanceGrid::getExactBand_m() const {
 
 size_t SignedDistanceGrid::calcMemoryBytes() const {
     return m_values.size() * sizeof(float) + m_blockSlot.size() * sizeof(int) +
-           m_blockInfo.size() * sizeof(BlockInfo);
+           m_blockInfo.size() * sizeof(BlockInfo) + m_cellExact.size() * sizeof(std::uint64_t);
 }
 
 }  // namespace shellmuscle

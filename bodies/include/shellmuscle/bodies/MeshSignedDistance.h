@@ -58,13 +58,14 @@ public:
 
 private:
     struct Node {
-        double lo[3], hi[3];
+        float lo[3], hi[3];  // rounded outwards, so the box still bounds its triangles
         int first;  // leaf: first triangle slot; inner: index of the left child (right = first + 1)
         int count;  // leaf: number of triangles (> 0); inner: 0
     };
-    // Triangle geometry in tree order (hot data): vertex a and edges b - a, c - a.
+    // Triangle geometry in tree order (hot data): vertex a, edges b - a, c - a, unit normal
+    // (zero if degenerate) for a cheap plane-distance rejection.
     struct Triangle {
-        double a[3], ab[3], ac[3];
+        double a[3], ab[3], ac[3], n[3];
     };
     // Pseudo-normals for the sign (cold data), in tree order.
     struct Features {

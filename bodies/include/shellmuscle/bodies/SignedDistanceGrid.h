@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -19,9 +20,10 @@ struct SignedDistanceGridOptions {
     /// Grid spacing h (m, > 0): the interpolation error scales with h^2 times the surface
     /// curvature, plus a fraction of h near sharp edges.
     double spacing_m = 1e-3;
-    /// Half width of the band around the surface answered from the grid (m, >= spacing_m):
-    /// every point with |distance| <= bandWidth_m is interpolated, farther points may be too.
-    double bandWidth_m = 5e-3;
+    /// Half width of the band around the surface answered from the grid (m, >= 2 spacing_m):
+    /// every point with |distance| <= bandWidth_m is interpolated from exact node values;
+    /// farther points go to the fallback (some just beyond the band are interpolated too).
+    double bandWidth_m = 3e-3;
     /// Outside the band: true = exact query of the mesh (always correct, slower); false = a
     /// cheap lower bound of |distance| with the sign and an approximate normal (see
     /// ContactSurface::getExactBand_m).
@@ -33,6 +35,9 @@ struct SignedDistanceGridOptions {
 /// Signed distance stored at the nodes of a regular grid (spacing h) in blocks of 8^3 cells,
 /// allocated only where the block can hold points within the band of the surface. Each block
 /// carries a one-node apron, so the 4 x 4 x 4 nodes a query needs always lie in one block.
+/// Node values are exact mesh distances wherever a query in the band can need them; nodes
+/// provably farther than band + 2 sqrt(3) h hold a lower bound instead, and cells that would
+/// use one are flagged so that their queries go to the fallback.
 ///
 /// Values are interpolated with the tensor product of Catmull-Rom cubics (interpolating, C1
 /// across cells, exact for quadratics) and differentiated analytically: the normal is the
@@ -82,7 +87,8 @@ private:
     };
 
     void buildGrid();
-    ContactQuery findOutsideBand(const Eigen::Vector3d& p_BQ, int block) const;
+    ContactQuery findOutsideBand(const Eigen::Vector3d& p_BQ, int block, int slot,
+                                 const int local[3]) const;
 
     std::shared_ptr<const MeshSignedDistance> m_exact;
     SignedDistanceGridOptions m_options;
@@ -95,6 +101,9 @@ private:
     std::vector<int> m_blockSlot;  // per block: index into m_values / kBlockSize, or -1
     std::vector<BlockInfo> m_blockInfo;
     std::vector<float> m_values;  // signed distances (m) of active blocks' nodes
+    /// Per active block, 512 bits: cell c (x fastest) is interpolated only if its bit is set
+    /// (all 64 nodes of its stencil hold exact distances).
+    std::vector<std::uint64_t> m_cellExact;
 };
 
 }  // namespace shellmuscle
