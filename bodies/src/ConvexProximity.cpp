@@ -51,14 +51,23 @@ ccd_t makeCcd(const ConvexProximityOptions& options) {
     ccd.center1 = centre;
     ccd.center2 = centre;
     ccd.max_iterations = options.maxIterations;
-    ccd.epa_tolerance = options.tolerance_m;
+    // libccd's EPA stops when a new support point lies within sqrt(epa_tolerance) of the
+    // nearest face (it compares squared distances), so pass the square to get tolerance_m.
+    ccd.epa_tolerance = options.tolerance_m * options.tolerance_m;
     ccd.mpr_tolerance = options.tolerance_m;
     ccd.dist_tolerance = options.tolerance_m;
     return ccd;
 }
 
-ConvexPenetration toPenetration(int status, double depth, const ccd_vec3_t& dir,
-                                const ccd_vec3_t& pos) {
+Eigen::Vector3d findSupport_G(const PosedHull& h, const Eigen::Vector3d& d_G) {
+    return h.R_GB * h.hull->findSupportPoint_B(h.R_GB.transpose() * d_G) + h.p_GB;
+}
+
+// libccd's contact position averages polytope vertices and can lie outside the overlap; use
+// instead the midpoint of the two deepest points along the separation direction n: A's
+// support along n and B's support along -n.
+ConvexPenetration toPenetration(int status, double depth, const ccd_vec3_t& dir, const PosedHull& a,
+                                const PosedHull& b) {
     ConvexPenetration result;
     if (status != 0)
         return result;
@@ -68,7 +77,8 @@ ConvexPenetration toPenetration(int status, double depth, const ccd_vec3_t& dir,
     const double norm = result.direction_G.norm();
     if (norm > 0)
         result.direction_G /= norm;
-    result.p_GContact = Eigen::Vector3d(pos.v[0], pos.v[1], pos.v[2]);
+    result.p_GContact =
+        0.5 * (findSupport_G(a, result.direction_G) + findSupport_G(b, -result.direction_G));
     return result;
 }
 
@@ -95,7 +105,7 @@ ConvexPenetration ConvexProximity::calcPenetrationMpr(const ConvexHull& a,
     ccd_real_t depth = 0;
     ccd_vec3_t dir, pos;
     const int status = ccdMPRPenetration(&pa, &pb, &ccd, &depth, &dir, &pos);
-    return toPenetration(status, depth, dir, pos);
+    return toPenetration(status, depth, dir, pa, pb);
 }
 
 ConvexPenetration ConvexProximity::calcPenetration(const ConvexHull& a,
@@ -109,7 +119,7 @@ ConvexPenetration ConvexProximity::calcPenetration(const ConvexHull& a,
     const int status = ccdGJKPenetration(&pa, &pb, &ccd, &depth, &dir, &pos);
     if (status == -2)
         throw Error("ConvexProximity: libccd ran out of memory in EPA");
-    return toPenetration(status, depth, dir, pos);
+    return toPenetration(status, depth, dir, pa, pb);
 }
 
 double ConvexProximity::calcSignedDistance(const ConvexHull& a, const Eigen::Isometry3d& X_GA,

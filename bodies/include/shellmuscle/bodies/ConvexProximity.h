@@ -13,7 +13,7 @@ namespace shellmuscle {
 /// Options of ConvexProximity.
 struct ConvexProximityOptions {
     /// Convergence tolerance of MPR and EPA (m): depths and distances are accurate to about this.
-    double tolerance_m = 1e-8;
+    double tolerance_m = 1e-7;
     /// Iteration limit of GJK, MPR and EPA.
     unsigned long maxIterations = 500;
 };
@@ -25,7 +25,8 @@ struct ConvexPenetration {
     double depth_m = 0;
     /// Unit direction in which B must move to separate (roughly from A towards B).
     Eigen::Vector3d direction_G = Eigen::Vector3d::UnitX();
-    /// A point in the overlap where a contact force would act (m, in G).
+    /// Where a contact force would act (m, in G): midway between A's deepest point along
+    /// direction_G and B's deepest point against it.
     Eigen::Vector3d p_GContact = Eigen::Vector3d::Zero();
 };
 
