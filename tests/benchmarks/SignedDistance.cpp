@@ -1,7 +1,8 @@
 // Signed-distance queries per second: exact BVH query vs precomputed grid, on a sphere mesh and
 // on the default model's scapula and humerus (when assets/default_model has them), for points
-// in the contact band around the surface. Prints the grid/BVH speed ratio and accuracy at the
-// end. Run: build/bin/bench_SignedDistance [--benchmark_filter=...]
+// within 3 mm of the surface (the contact band), and for far points (6-40 mm) the exact query
+// against the grid's cheap bound. Prints the BVH/grid CPU-time ratio and the grid's accuracy at
+// the end. Run: build/bin/bench_SignedDistance [--benchmark_filter=...]
 
 #include <shellmuscle/bodies/MeshLoader.h>
 #include <shellmuscle/bodies/MeshPrimitives.h>
@@ -28,7 +29,9 @@ struct Case {
     std::string skipReason;  // non-empty: the mesh is not available
     std::shared_ptr<const MeshSignedDistance> exact;
     std::unique_ptr<SignedDistanceGrid> grid;
-    std::vector<Eigen::Vector3d> points;  // query points within the band of the surface
+    std::unique_ptr<SignedDistanceGrid> boundedGrid;  // exactOutsideBand = false
+    std::vector<Eigen::Vector3d> points;              // query points within 3 mm of the surface
+    std::vector<Eigen::Vector3d> farPoints;  // 6 to 40 mm from the surface (outside the band)
     double buildBvh_s = 0, buildGrid_s = 0;
 };
 
@@ -80,6 +83,8 @@ Case& getCase(const std::string& name) {
         options.bandWidth_m = kBand;
         c.grid = std::make_unique<SignedDistanceGrid>(c.exact, options);
         auto t2 = std::chrono::steady_clock::now();
+        options.exactOutsideBand = false;
+        c.boundedGrid = std::make_unique<SignedDistanceGrid>(c.exact, options);
         c.buildBvh_s = std::chrono::duration<double>(t1 - t0).count();
         c.buildGrid_s = std::chrono::duration<double>(t2 - t1).count();
     } catch (const std::exception& e) {
@@ -97,21 +102,30 @@ Case& getCase(const std::string& name) {
         if (std::abs(c.exact->findSignedDistance(p).distance_m) <= 3e-3)
             c.points.push_back(p);
     }
+    std::uniform_real_distribution<double> far(6e-3, 40e-3);
+    while (static_cast<int>(c.farPoints.size()) < kNumPoints) {
+        const Eigen::Vector3d p = mesh.vertices_m.col(vertex(rng)) +
+                                  far(rng) * Eigen::Vector3d(g(rng), g(rng), g(rng)).normalized();
+        if (std::abs(c.exact->findSignedDistance(p).distance_m) > kBand)
+            c.farPoints.push_back(p);
+    }
     return c;
 }
 
 template <class Query>
-void runQueries(benchmark::State& state, const std::string& name, const Query& query) {
+void runQueries(benchmark::State& state, const std::string& name, const Query& query,
+                bool farPoints = false) {
     Case& c = getCase(name);
     if (!c.skipReason.empty()) {
         state.SkipWithError(c.skipReason.c_str());
         return;
     }
+    const std::vector<Eigen::Vector3d>& points = farPoints ? c.farPoints : c.points;
     size_t i = 0;
     for (auto _ : state) {
-        const ContactQuery q = query(c, c.points[i]);
+        const ContactQuery q = query(c, points[i]);
         benchmark::DoNotOptimize(q);
-        i = (i + 1) % c.points.size();
+        i = (i + 1) % points.size();
     }
     state.SetItemsProcessed(state.iterations());
 }
@@ -148,6 +162,22 @@ void BM_Grid(benchmark::State& state, const std::string& name) {
     });
 }
 
+void BM_BvhFar(benchmark::State& state, const std::string& name) {
+    runQueries(
+        state, name,
+        [](const Case& c, const Eigen::Vector3d& p) { return c.exact->findSignedDistance(p); },
+        true);
+}
+
+void BM_GridBoundFar(benchmark::State& state, const std::string& name) {
+    runQueries(
+        state, name,
+        [](const Case& c, const Eigen::Vector3d& p) {
+            return c.boundedGrid->findSignedDistance(p);
+        },
+        true);
+}
+
 // Collects the per-query times to print the ratios after the table.
 class RatioReporter : public benchmark::ConsoleReporter {
 public:
@@ -155,10 +185,10 @@ public:
         ConsoleReporter::ReportRuns(runs);
         for (const auto& run : runs) {
             if (!run.error_occurred && run.iterations > 0)
-                times[run.benchmark_name()] = run.GetAdjustedRealTime();
+                times[run.benchmark_name()] = run.GetAdjustedCPUTime();
         }
     }
-    std::map<std::string, double> times;  // ns per query
+    std::map<std::string, double> times;  // CPU ns per query (robust on a shared machine)
 };
 
 }  // namespace
@@ -169,6 +199,8 @@ int main(int argc, char** argv) {
         benchmark::RegisterBenchmark(("Bvh/" + m).c_str(), BM_Bvh, m);
         benchmark::RegisterBenchmark(("BvhWarm/" + m).c_str(), BM_BvhWarm, m);
         benchmark::RegisterBenchmark(("Grid/" + m).c_str(), BM_Grid, m);
+        benchmark::RegisterBenchmark(("BvhFar/" + m).c_str(), BM_BvhFar, m);
+        benchmark::RegisterBenchmark(("GridBoundFar/" + m).c_str(), BM_GridBoundFar, m);
     }
     benchmark::Initialize(&argc, argv);
     RatioReporter reporter;

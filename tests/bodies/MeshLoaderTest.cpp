@@ -8,6 +8,7 @@
 #include <shellmuscle/bodies/MeshCheck.h>
 #include <shellmuscle/bodies/MeshLoader.h>
 #include <shellmuscle/bodies/MeshPrimitives.h>
+#include <shellmuscle/bodies/MeshSignedDistance.h>
 
 #include <gtest/gtest.h>
 
@@ -262,6 +263,25 @@ TEST_F(MeshLoaderTest, OpenMeshLoadsButFailsTheClosedCheck) {
         const std::string message = e.what();
         EXPECT_NE(message.find(path), std::string::npos) << message;
         EXPECT_NE(message.find("3 open boundary edges"), std::string::npos) << message;
+    }
+}
+
+TEST_F(MeshLoaderTest, NonManifoldMeshLoadsButIsRefusedForDistance) {
+    // Two tetrahedra sharing one edge (a "bow tie" of solids): four triangles on that edge.
+    const std::string path = dir.file("bow_tie.obj");
+    meshtest::writeText(path,
+                        "v 0 0 0\nv 0 0 1\nv 1 0 0\nv 0.5 1 0.5\nv -1 0 0\nv -0.5 -1 0.5\n"
+                        "f 1 3 2\nf 1 2 4\nf 2 3 4\nf 1 4 3\n"
+                        "f 1 2 5\nf 1 6 2\nf 2 6 5\nf 1 5 6\n");
+    const TriangleMesh loaded = MeshLoader::load(path);
+    EXPECT_EQ(MeshCheck::calc(loaded).numNonManifoldEdges, 1);
+    try {
+        MeshSignedDistance query(loaded);
+        ADD_FAILURE() << "signed distance of a non-manifold mesh";
+    } catch (const Error& e) {
+        const std::string message = e.what();
+        EXPECT_NE(message.find(path), std::string::npos) << message;
+        EXPECT_NE(message.find("1 non-manifold edges"), std::string::npos) << message;
     }
 }
 
