@@ -27,6 +27,107 @@ int findRoot(std::vector<int>& parent, int i) {
     return i;
 }
 
+// Whether segment q0-q1 meets triangle (a, b, c), boundaries included (Moeller-Trumbore with
+// the ray parameter limited to the segment). Segments parallel to the plane never count.
+bool segmentHitsTriangle(const Eigen::Vector3d& q0, const Eigen::Vector3d& q1,
+                         const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                         const Eigen::Vector3d& c) {
+    const Eigen::Vector3d e1 = b - a, e2 = c - a, dir = q1 - q0;
+    const Eigen::Vector3d pvec = dir.cross(e2);
+    const double det = e1.dot(pvec);
+    const double scale = e1.norm() * e2.norm() * dir.norm();
+    if (!(std::abs(det) > 1e-12 * scale))
+        return false;
+    const double inv = 1.0 / det;
+    const Eigen::Vector3d tvec = q0 - a;
+    const double u = tvec.dot(pvec) * inv;
+    if (u < 0 || u > 1)
+        return false;
+    const Eigen::Vector3d qvec = tvec.cross(e1);
+    const double v = dir.dot(qvec) * inv;
+    if (v < 0 || u + v > 1)
+        return false;
+    const double t = e2.dot(qvec) * inv;
+    return t >= 0 && t <= 1;
+}
+
+// Counts intersecting pairs of vertex-disjoint triangles. Triangles go into the cells of a hash
+// grid (cell = mean triangle box size) covered by their boxes; each pair is tested once, in the
+// cell holding the lower corner of the overlap of their boxes.
+void findSelfIntersections(const TriangleMesh& mesh, const std::vector<char>& usable,
+                           MeshCheck& check) {
+    const auto& V = mesh.vertices_m;
+    const auto& T = mesh.triangles;
+    const int nt = mesh.getNumTriangles();
+    std::vector<Eigen::AlignedBox3d> boxes(nt);
+    double meanSize = 0;
+    int count = 0;
+    for (int t = 0; t < nt; ++t) {
+        if (!usable[t])
+            continue;
+        for (int c = 0; c < 3; ++c)
+            boxes[t].extend(V.col(T(c, t)));
+        meanSize += boxes[t].sizes().maxCoeff();
+        ++count;
+    }
+    if (count < 2 || !(meanSize > 0))
+        return;
+    const double cell = meanSize / count;
+    const Eigen::Vector3d origin = V.rowwise().minCoeff();
+    auto cellOf = [&](const Eigen::Vector3d& p) {
+        return ((p - origin) / cell).array().floor().cast<std::int64_t>().matrix().eval();
+    };
+    auto key = [](const Eigen::Matrix<std::int64_t, 3, 1>& c) {
+        return (c[2] * 2097152 + c[1]) * 2097152 + c[0];  // cells per axis < 2^21
+    };
+    const Eigen::Matrix<std::int64_t, 3, 1> extent = cellOf(V.rowwise().maxCoeff());
+    if (extent.maxCoeff() >= 2097152)
+        return;  // absurdly fine relative to the size; skip rather than mis-hash
+    std::vector<std::pair<std::int64_t, int>> entries;
+    for (int t = 0; t < nt; ++t) {
+        if (!usable[t])
+            continue;
+        const auto lo = cellOf(boxes[t].min()), hi = cellOf(boxes[t].max());
+        if ((hi - lo).maxCoeff() > 64)
+            continue;  // a huge sliver: pairs with it are still found from the other side
+        for (auto z = lo[2]; z <= hi[2]; ++z)
+            for (auto y = lo[1]; y <= hi[1]; ++y)
+                for (auto x = lo[0]; x <= hi[0]; ++x)
+                    entries.emplace_back(key({x, y, z}), t);
+    }
+    std::sort(entries.begin(), entries.end());
+    for (size_t i = 0; i < entries.size();) {
+        size_t j = i;
+        while (j < entries.size() && entries[j].first == entries[i].first)
+            ++j;
+        for (size_t p = i; p < j; ++p) {
+            for (size_t q = p + 1; q < j; ++q) {
+                const int s = entries[p].second, t = entries[q].second;
+                if (!boxes[s].intersects(boxes[t]))
+                    continue;
+                if (key(cellOf(boxes[s].intersection(boxes[t]).min())) != entries[i].first)
+                    continue;
+                bool shared = false;
+                for (int a = 0; a < 3; ++a)
+                    for (int b = 0; b < 3; ++b)
+                        shared = shared || T(a, s) == T(b, t);
+                if (shared)
+                    continue;
+                const Eigen::Vector3d ps[3] = {V.col(T(0, s)), V.col(T(1, s)), V.col(T(2, s))};
+                const Eigen::Vector3d pt[3] = {V.col(T(0, t)), V.col(T(1, t)), V.col(T(2, t))};
+                bool hit = false;
+                for (int e = 0; e < 3 && !hit; ++e) {
+                    hit = segmentHitsTriangle(ps[e], ps[(e + 1) % 3], pt[0], pt[1], pt[2]) ||
+                          segmentHitsTriangle(pt[e], pt[(e + 1) % 3], ps[0], ps[1], ps[2]);
+                }
+                if (hit && check.numSelfIntersections++ == 0)
+                    check.exampleSelfIntersection = {std::min(s, t), std::max(s, t)};
+            }
+        }
+        i = j;
+    }
+}
+
 std::string edgeText(const std::array<int, 2>& e) {
     return "between vertices " + std::to_string(e[0]) + " and " + std::to_string(e[1]);
 }
@@ -163,6 +264,8 @@ MeshCheck MeshCheck::calc(const TriangleMesh& mesh, double degenerateTolerance) 
         if (componentVolume[t] < 0)
             ++check.numInwardComponents;
     }
+    if (check.numNonFiniteVertices == 0)
+        findSelfIntersections(mesh, usable, check);
     return check;
 }
 
@@ -173,7 +276,7 @@ bool MeshCheck::isClosedManifold() const {
 
 bool MeshCheck::isClosedOutwardSurface() const {
     return isClosedManifold() && numNonFiniteVertices == 0 && numInconsistentEdges == 0 &&
-           numInwardComponents == 0 && signedVolume_m3 > 0;
+           numInwardComponents == 0 && signedVolume_m3 > 0 && numSelfIntersections == 0;
 }
 
 std::vector<std::string> MeshCheck::describeProblems() const {
@@ -213,6 +316,13 @@ std::vector<std::string> MeshCheck::describeProblems() const {
              << " components have negative volume (total signed volume " << signedVolume_m3
              << " m^3); triangles must be counter-clockwise seen from outside";
         add(text.str());
+    }
+    if (numSelfIntersections > 0) {
+        add(std::to_string(numSelfIntersections) +
+            " pairs of intersecting triangles (e.g. triangles " +
+            std::to_string(exampleSelfIntersection[0]) + " and " +
+            std::to_string(exampleSelfIntersection[1]) +
+            "): the surface passes through itself or components overlap");
     }
     if (numDegenerateTriangles > 0) {
         add(std::to_string(numDegenerateTriangles) +

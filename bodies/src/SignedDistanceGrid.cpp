@@ -24,6 +24,41 @@ inline void catmullRom(double t, double w[4], double dw[4]) {
     dw[3] = 0.5 * (3 * t2 - 2 * t);
 }
 
+// Tricubic Catmull-Rom interpolation in one cell: node (local + m - 1) of the cell sits at index
+// local + m of the block array thanks to the apron. Returns the value and the gradient in units
+// of value per cell.
+inline double interpolateCell(const float* base, int nodesPerEdge, const int local[3],
+                              const double t[3], double gradient[3]) {
+    double wx[4], dwx[4], wy[4], dwy[4], wz[4], dwz[4];
+    catmullRom(t[0], wx, dwx);
+    catmullRom(t[1], wy, dwy);
+    catmullRom(t[2], wz, dwz);
+    double value = 0, gx = 0, gy = 0, gz = 0;
+    for (int c = 0; c < 4; ++c) {
+        double s = 0, sx = 0, sy = 0;
+        for (int b = 0; b < 4; ++b) {
+            const float* row =
+                base + ((local[2] + c) * nodesPerEdge + (local[1] + b)) * nodesPerEdge + local[0];
+            const double f0 = row[0], f1 = row[1], f2 = row[2], f3 = row[3];
+            const double r = wx[0] * f0 + wx[1] * f1 + wx[2] * f2 + wx[3] * f3;
+            const double rx = dwx[0] * f0 + dwx[1] * f1 + dwx[2] * f2 + dwx[3] * f3;
+            s += wy[b] * r;
+            sx += wy[b] * rx;
+            sy += dwy[b] * r;
+        }
+        value += wz[c] * s;
+        gx += wz[c] * sx;
+        gy += wz[c] * sy;
+        gz += dwz[c] * s;
+    }
+    gradient[0] = gx, gradient[1] = gy, gradient[2] = gz;
+    return value;
+}
+
+inline bool testBit(const std::uint64_t* mask, int bit) {
+    return (mask[bit >> 6] >> (bit & 63)) & 1;
+}
+
 }  // namespace
 
 SignedDistanceGrid::SignedDistanceGrid(std::shared_ptr<const MeshSignedDistance> exact,
@@ -226,47 +261,80 @@ void SignedDistanceGrid::buildGrid() {
         });
     }
 
-    // Pass 4: copy into the blocks with their aprons, and flag the cells whose 4^3 stencil is
-    // exact.
+    // Pass 4: copy into the blocks with their aprons; flag the cells whose 4^3 stencil is exact,
+    // and among those the cells where the interpolant matches the exact distance at the cell
+    // centre within the tolerance (where it does not, the mesh has features too sharp or thin
+    // for the spacing, and queries there go to the exact search).
     m_values.assign(active.size() * kBlockSize, 0.0f);
-    m_cellExact.assign(active.size() * (kBlockCells * kBlockCells * kBlockCells / 64), 0);
-    std::vector<char> exact(kBlockSize);
-    for (size_t slot = 0; slot < active.size(); ++slot) {
-        const size_t b = active[slot];
-        const int bx = static_cast<int>(b % nbx), by = static_cast<int>((b / nbx) % nby);
-        const int bz = static_cast<int>(b / (size_t(nbx) * nby));
-        float* values = &m_values[slot * kBlockSize];
-        for (int k = 0; k < kBlockNodes; ++k) {
-            for (int j = 0; j < kBlockNodes; ++j) {
-                // Nodes of one row are consecutive keys.
-                const std::int64_t first = nodeKey(bx * kBlockCells - 1, by * kBlockCells + j - 1,
-                                                   bz * kBlockCells + k - 1);
-                const size_t n = std::lower_bound(keys.begin(), keys.end(), first) - keys.begin();
-                for (int i = 0; i < kBlockNodes; ++i) {
-                    const int index = (k * kBlockNodes + j) * kBlockNodes + i;
-                    values[index] = nodeValue[n + i];
-                    exact[index] = nodeExact[n + i];
-                }
-            }
-        }
-        std::uint64_t* mask = &m_cellExact[slot * 8];
-        for (int k = 0; k < kBlockCells; ++k) {
-            for (int j = 0; j < kBlockCells; ++j) {
-                for (int i = 0; i < kBlockCells; ++i) {
-                    bool all = true;
-                    for (int c = 0; c < 4 && all; ++c)
-                        for (int r = 0; r < 4 && all; ++r)
-                            for (int q = 0; q < 4 && all; ++q)
-                                all = exact[((k + c) * kBlockNodes + (j + r)) * kBlockNodes +
-                                            (i + q)] != 0;
-                    if (all) {
-                        const int cell = (k * kBlockCells + j) * kBlockCells + i;
-                        mask[cell >> 6] |= std::uint64_t(1) << (cell & 63);
+    constexpr int kMaskWords = kBlockCells * kBlockCells * kBlockCells / 64;
+    m_cellExact.assign(active.size() * kMaskWords, 0);
+    m_cellAccurate.assign(active.size() * kMaskWords, 0);
+    const double cellTolerance = m_options.cellTolerance_h * m_h;
+    std::atomic<long> numChecked{0}, numInaccurate{0};
+    runParallel(active.size(), [&](size_t begin, size_t end, int& hint) {
+        std::vector<char> exact(kBlockSize);
+        for (size_t slot = begin; slot < end; ++slot) {
+            const size_t b = active[slot];
+            const int bx = static_cast<int>(b % nbx), by = static_cast<int>((b / nbx) % nby);
+            const int bz = static_cast<int>(b / (size_t(nbx) * nby));
+            float* values = &m_values[slot * kBlockSize];
+            for (int k = 0; k < kBlockNodes; ++k) {
+                for (int j = 0; j < kBlockNodes; ++j) {
+                    // Nodes of one row are consecutive keys.
+                    const std::int64_t first = nodeKey(
+                        bx * kBlockCells - 1, by * kBlockCells + j - 1, bz * kBlockCells + k - 1);
+                    const size_t n =
+                        std::lower_bound(keys.begin(), keys.end(), first) - keys.begin();
+                    for (int i = 0; i < kBlockNodes; ++i) {
+                        const int index = (k * kBlockNodes + j) * kBlockNodes + i;
+                        values[index] = nodeValue[n + i];
+                        exact[index] = nodeExact[n + i];
                     }
                 }
             }
+            std::uint64_t* exactMask = &m_cellExact[slot * kMaskWords];
+            std::uint64_t* accurateMask = &m_cellAccurate[slot * kMaskWords];
+            long checked = 0, inaccurate = 0;
+            for (int k = 0; k < kBlockCells; ++k) {
+                for (int j = 0; j < kBlockCells; ++j) {
+                    for (int i = 0; i < kBlockCells; ++i) {
+                        bool all = true;
+                        for (int c = 0; c < 4 && all; ++c)
+                            for (int r = 0; r < 4 && all; ++r)
+                                for (int q = 0; q < 4 && all; ++q)
+                                    all = exact[((k + c) * kBlockNodes + (j + r)) * kBlockNodes +
+                                                (i + q)] != 0;
+                        if (!all)
+                            continue;
+                        const int cell = (k * kBlockCells + j) * kBlockCells + i;
+                        exactMask[cell >> 6] |= std::uint64_t(1) << (cell & 63);
+                        bool accurate = true;
+                        if (cellTolerance > 0) {
+                            const int local[3] = {i, j, k};
+                            const double half[3] = {0.5, 0.5, 0.5};
+                            double g[3];
+                            const double interpolated =
+                                interpolateCell(values, kBlockNodes, local, half, g);
+                            const Eigen::Vector3d centre =
+                                m_origin_B + m_h * Eigen::Vector3d(bx * kBlockCells + i + 0.5,
+                                                                   by * kBlockCells + j + 0.5,
+                                                                   bz * kBlockCells + k + 0.5);
+                            const double d = m_exact->findSignedDistance(centre, hint).distance_m;
+                            accurate = std::abs(interpolated - d) <= cellTolerance;
+                            ++checked;
+                            inaccurate += !accurate;
+                        }
+                        if (accurate)
+                            accurateMask[cell >> 6] |= std::uint64_t(1) << (cell & 63);
+                    }
+                }
+            }
+            numChecked += checked;
+            numInaccurate += inaccurate;
         }
-    }
+    });
+    m_numCheckedCells = numChecked;
+    m_numInaccurateCells = numInaccurate;
 }
 
 bool SignedDistanceGrid::isInterpolated(const Eigen::Vector3d& p_BQ) const {
@@ -284,7 +352,8 @@ bool SignedDistanceGrid::isInterpolated(const Eigen::Vector3d& p_BQ) const {
     if (slot < 0)
         return false;
     const int cell = (local[2] * kBlockCells + local[1]) * kBlockCells + local[0];
-    return (m_cellExact[static_cast<size_t>(slot) * 8 + (cell >> 6)] >> (cell & 63)) & 1;
+    return testBit(&m_cellExact[static_cast<size_t>(slot) * 8], cell) &&
+           testBit(&m_cellAccurate[static_cast<size_t>(slot) * 8], cell);
 }
 
 ContactQuery SignedDistanceGrid::findSignedDistance(const Eigen::Vector3d& p_BQ) const {
@@ -305,34 +374,17 @@ ContactQuery SignedDistanceGrid::findSignedDistance(const Eigen::Vector3d& p_BQ)
     if (slot < 0)
         return findOutsideBand(p_BQ, block, slot, local);
     const int cell = (local[2] * kBlockCells + local[1]) * kBlockCells + local[0];
-    if (!((m_cellExact[static_cast<size_t>(slot) * 8 + (cell >> 6)] >> (cell & 63)) & 1))
+    if (!testBit(&m_cellExact[static_cast<size_t>(slot) * 8], cell))
         return findOutsideBand(p_BQ, block, slot, local);
 
-    double wx[4], dwx[4], wy[4], dwy[4], wz[4], dwz[4];
-    catmullRom(t[0], wx, dwx);
-    catmullRom(t[1], wy, dwy);
-    catmullRom(t[2], wz, dwz);
-    // Node (local + m - 1) of the cell sits at array index local + m thanks to the apron.
+    // Cells where interpolation was found inaccurate at build time (sharp or thin features
+    // relative to h) are answered exactly.
+    if (!testBit(&m_cellAccurate[static_cast<size_t>(slot) * 8], cell))
+        return m_exact->findSignedDistance(p_BQ);
     const float* base = &m_values[static_cast<size_t>(slot) * kBlockSize];
-    double value = 0, gx = 0, gy = 0, gz = 0;
-    for (int c = 0; c < 4; ++c) {
-        double s = 0, sx = 0, sy = 0;
-        for (int b = 0; b < 4; ++b) {
-            const float* row =
-                base + ((local[2] + c) * kBlockNodes + (local[1] + b)) * kBlockNodes + local[0];
-            const double f0 = row[0], f1 = row[1], f2 = row[2], f3 = row[3];
-            const double r = wx[0] * f0 + wx[1] * f1 + wx[2] * f2 + wx[3] * f3;
-            const double rx = dwx[0] * f0 + dwx[1] * f1 + dwx[2] * f2 + dwx[3] * f3;
-            s += wy[b] * r;
-            sx += wy[b] * rx;
-            sy += dwy[b] * r;
-        }
-        value += wz[c] * s;
-        gx += wz[c] * sx;
-        gy += wz[c] * sy;
-        gz += dwz[c] * s;
-    }
-    const Eigen::Vector3d gradient = m_invH * Eigen::Vector3d(gx, gy, gz);
+    double g[3];
+    const double value = interpolateCell(base, kBlockNodes, local, t, g);
+    const Eigen::Vector3d gradient = m_invH * Eigen::Vector3d(g[0], g[1], g[2]);
     const double norm = gradient.norm();
     // A vanishing gradient only occurs on the medial axis deep inside: ask the mesh there.
     if (!(norm > 1e-3))
@@ -388,7 +440,8 @@ double SignedDistanceGrid::getExactBand_m() const {
 
 size_t SignedDistanceGrid::calcMemoryBytes() const {
     return m_values.size() * sizeof(float) + m_blockSlot.size() * sizeof(int) +
-           m_blockInfo.size() * sizeof(BlockInfo) + m_cellExact.size() * sizeof(std::uint64_t);
+           m_blockInfo.size() * sizeof(BlockInfo) +
+           (m_cellExact.size() + m_cellAccurate.size()) * sizeof(std::uint64_t);
 }
 
 }  // namespace shellmuscle

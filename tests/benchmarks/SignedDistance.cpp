@@ -67,6 +67,15 @@ Case& getCase(const std::string& name) {
     try {
         if (name == "sphere") {
             mesh = MeshPrimitives::makeIcosphere(0.024, 5);  // 20480 triangles, humeral-head size
+        } else if (name.rfind("das3-", 0) == 0) {
+            // Third-party OpenSim meshes, read in place (needs the .vtp reader of the importer).
+            const std::string path = std::string(SHELLMUSCLE_SHARED_DATA_DIR) +
+                                     "/das3-arm-model/Geometry/r" + name.substr(5) + ".vtp";
+            if (!std::filesystem::exists(path)) {
+                c.skipReason = "shared data absent: " + path;
+                return c;
+            }
+            mesh = MeshLoader::load(path);
         } else {
             const std::string path = findAsset(name);
             if (path.empty()) {
@@ -194,7 +203,8 @@ public:
 }  // namespace
 
 int main(int argc, char** argv) {
-    const std::vector<std::string> meshes = {"sphere", "scapula", "humerus"};
+    const std::vector<std::string> meshes = {"sphere", "scapula", "humerus", "das3-scapula",
+                                             "das3-humerus"};
     for (const auto& m : meshes) {
         benchmark::RegisterBenchmark(("Bvh/" + m).c_str(), BM_Bvh, m);
         benchmark::RegisterBenchmark(("BvhWarm/" + m).c_str(), BM_BvhWarm, m);
@@ -211,7 +221,7 @@ int main(int argc, char** argv) {
     for (const auto& m : meshes) {
         Case& c = getCase(m);
         if (!c.skipReason.empty()) {
-            std::printf("%-9s skipped: %s\n", m.c_str(), c.skipReason.c_str());
+            std::printf("%-12s skipped: %s\n", m.c_str(), c.skipReason.c_str());
             continue;
         }
         double worst = 0;
@@ -222,7 +232,7 @@ int main(int argc, char** argv) {
         const double ratio = (bvh != reporter.times.end() && grid != reporter.times.end())
                                  ? bvh->second / grid->second
                                  : 0.0;
-        std::printf("%-9s %9d  %13.3f  %14.3f  %7.1f  %13.1f  %.4f\n", m.c_str(),
+        std::printf("%-12s %9d  %13.3f  %14.3f  %7.1f  %13.1f  %.4f\n", m.c_str(),
                     c.exact->getNumTriangles(), c.buildBvh_s, c.buildGrid_s,
                     c.grid->calcMemoryBytes() / 1e6, ratio, worst / kSpacing);
     }

@@ -149,6 +149,40 @@ TEST(MeshCheck, OneInwardComponentOfTwo) {
     EXPECT_FALSE(check.isClosedOutwardSurface());
 }
 
+TriangleMesh twoCubes(const Eigen::Vector3d& offset) {
+    TriangleMesh a = makeCube(), mesh = makeCube();
+    mesh.vertices_m.conservativeResize(3, 2 * a.getNumVertices());
+    mesh.vertices_m.rightCols(a.getNumVertices()) = a.vertices_m.colwise() + offset;
+    mesh.triangles.conservativeResize(3, 2 * a.getNumTriangles());
+    mesh.triangles.rightCols(a.getNumTriangles()) = a.triangles.array() + a.getNumVertices();
+    return mesh;
+}
+
+TEST(MeshCheck, OverlappingComponentsIntersect) {
+    const MeshCheck apart = MeshCheck::calc(twoCubes(Eigen::Vector3d(1.5, 0, 0)));
+    EXPECT_EQ(apart.numComponents, 2);
+    EXPECT_EQ(apart.numSelfIntersections, 0);
+    EXPECT_TRUE(apart.isClosedOutwardSurface());
+    const MeshCheck overlapping = MeshCheck::calc(twoCubes(Eigen::Vector3d(0.5, 0.3, 0.2)));
+    EXPECT_GT(overlapping.numSelfIntersections, 0);
+    EXPECT_GE(overlapping.exampleSelfIntersection[0], 0);
+    EXPECT_LT(overlapping.exampleSelfIntersection[0], 12);  // one triangle of each cube
+    EXPECT_GE(overlapping.exampleSelfIntersection[1], 12);
+    EXPECT_FALSE(overlapping.isClosedOutwardSurface());
+    EXPECT_NE(joined(overlapping.describeProblems()).find("intersecting triangles"),
+              std::string::npos);
+}
+
+TEST(MeshCheck, FoldedSurfaceIntersectsItself) {
+    // Push one vertex of a fine sphere through the opposite side.
+    TriangleMesh mesh = MeshPrimitives::makeIcosphere(1.0, 2);
+    mesh.vertices_m.col(0) *= -1.3;
+    const MeshCheck check = MeshCheck::calc(mesh);
+    EXPECT_TRUE(check.isClosedManifold());
+    EXPECT_GT(check.numSelfIntersections, 0);
+    EXPECT_FALSE(check.isClosedOutwardSurface());
+}
+
 TEST(MeshCheck, DuplicateVerticesOpenTheSurface) {
     // Give one triangle its own copy of a vertex: one duplicate and four boundary edges.
     TriangleMesh mesh = makeCube();

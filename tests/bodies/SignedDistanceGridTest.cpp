@@ -124,6 +124,7 @@ TEST_F(SphereGrid, BoundOutsideTheBand) {
     options.spacing_m = kSpacing;
     options.bandWidth_m = kBand;
     options.exactOutsideBand = false;
+    options.cellTolerance_h = 0;  // not what this test is about; halves the build
     const SignedDistanceGrid bounded(exact, options);
     EXPECT_EQ(bounded.getExactBand_m(), kBand);
     std::mt19937 rng(4);
@@ -193,6 +194,57 @@ TEST(SignedDistanceGrid, BoxErrorAwayFromEdgesAndNearThem) {
     // interpolating a kink of slope jump J on a grid of spacing h errs by up to about J h / 4
     // (the linear-interpolation error of |x| at mid-cell). Measured: about 0.19 h.
     EXPECT_LE(worstAll, std::sqrt(2.0) / 4 * h);
+}
+
+TEST_F(SphereGrid, SmoothSurfacePassesTheCellCheck) {
+    // The default check (0.1 h) finds nothing to fall back on for a sphere finely meshed
+    // relative to h, and neither does a 10x stricter one.
+    EXPECT_GT(grid->getNumCheckedCells(), 10000);
+    EXPECT_EQ(grid->getNumInaccurateCells(), 0);
+    SignedDistanceGridOptions options;
+    options.spacing_m = kSpacing;
+    options.bandWidth_m = kBand;
+    options.cellTolerance_h = 0.01;
+    EXPECT_EQ(SignedDistanceGrid(exact, options).getNumInaccurateCells(), 0);
+}
+
+TEST(SignedDistanceGrid, CellCheckSendsSharpFeaturesToTheExactQuery) {
+    // A 1.6 mm plate on a 1 mm grid: its edges and thin interior cannot be interpolated well.
+    auto exact = std::make_shared<const MeshSignedDistance>(
+        MeshPrimitives::makeBox(Eigen::Vector3d(0.02, 0.02, 0.0008), 4));
+    SignedDistanceGridOptions options;
+    options.spacing_m = 1e-3;
+    options.bandWidth_m = 3e-3;
+    options.cellTolerance_h = 0;
+    const SignedDistanceGrid unchecked(exact, options);
+    options.cellTolerance_h = 0.1;
+    const SignedDistanceGrid checked(exact, options);
+    EXPECT_EQ(unchecked.getNumCheckedCells(), 0);
+    EXPECT_GT(checked.getNumInaccurateCells(), 0);
+    std::mt19937 rng(6);
+    std::uniform_real_distribution<double> u(-0.023, 0.023);
+    double worstUnchecked = 0, worstChecked = 0;
+    int fallbacks = 0;
+    for (int n = 0; n < 20000;) {
+        const Eigen::Vector3d p(u(rng), u(rng), u(rng));
+        const double d = exact->findSignedDistance(p).distance_m;
+        if (std::abs(d) > 3e-3)
+            continue;
+        ++n;
+        EXPECT_TRUE(unchecked.isInterpolated(p));
+        const double e = checked.findSignedDistance(p).distance_m;
+        if (!checked.isInterpolated(p)) {
+            ++fallbacks;
+            EXPECT_EQ(e, d);  // answered by the exact query
+        }
+        worstChecked = std::max(worstChecked, std::abs(e - d));
+        worstUnchecked =
+            std::max(worstUnchecked, std::abs(unchecked.findSignedDistance(p).distance_m - d));
+    }
+    RecordProperty("plate_error_unchecked_over_h", std::to_string(worstUnchecked / 1e-3));
+    RecordProperty("plate_error_checked_over_h", std::to_string(worstChecked / 1e-3));
+    EXPECT_GT(fallbacks, 0);
+    EXPECT_LT(worstChecked, worstUnchecked);
 }
 
 TEST(SignedDistanceGrid, RejectsBadOptions) {

@@ -59,16 +59,23 @@ struct MeshCheck {
     int numInwardComponents = 0;
     /// Signed volume enclosed by all triangles (m^3); negative for an inward-oriented mesh.
     double signedVolume_m3 = 0;
+    /// Pairs of triangles that share no vertex but intersect (an edge of one crosses the
+    /// other): the surface passes through itself, or two components overlap. Inside-outside is
+    /// then ambiguous, so signed distances jump and volumes count overlaps twice. Coplanar
+    /// overlaps and folds at a shared vertex are not detected.
+    int numSelfIntersections = 0;
+    std::array<int, 2> exampleSelfIntersection = {-1, -1};  ///< two triangle indices
 
     /// Checks `mesh`. degenerateTolerance is the relative collinearity threshold described above.
-    /// Never throws; O(n log n) in the number of triangles.
+    /// Never throws; about O(n log n) in the number of triangles (the intersection test uses a
+    /// spatial hash of the triangles' boxes).
     static MeshCheck calc(const TriangleMesh& mesh, double degenerateTolerance = 1e-12);
 
     bool isEmpty() const { return numTriangles == 0 || numVertices == 0; }
     /// No boundary and no non-manifold edges (and nothing invalid).
     bool isClosedManifold() const;
-    /// Closed, manifold, consistently oriented, every component outward, all data finite and
-    /// valid: what mass properties and signed-distance queries require.
+    /// Closed, manifold, consistently oriented, every component outward, not self-intersecting,
+    /// all data finite and valid: what mass properties and signed-distance queries require.
     bool isClosedOutwardSurface() const;
     /// One line per problem found (errors first, then harmless findings such as degenerate
     /// triangles or duplicate vertices); empty for a clean mesh.

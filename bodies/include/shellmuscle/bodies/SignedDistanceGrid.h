@@ -28,6 +28,11 @@ struct SignedDistanceGridOptions {
     /// cheap lower bound of |distance| with the sign and an approximate normal (see
     /// ContactSurface::getExactBand_m).
     bool exactOutsideBand = true;
+    /// Accuracy check of each cell at build time, as a fraction of spacing_m: where the
+    /// interpolated distance at a cell's centre differs from the exact one by more than this,
+    /// queries in that cell are answered exactly instead (sharp edges, thin plates or narrow
+    /// gaps that the grid cannot resolve). <= 0 disables the check (and halves the build time).
+    double cellTolerance_h = 0.1;
     /// Threads used to fill the grid (0 = all hardware threads).
     int numThreads = 0;
 };
@@ -46,7 +51,8 @@ struct SignedDistanceGridOptions {
 /// bisector planes of mesh edges.
 ///
 /// Node values are exact mesh distances (MeshSignedDistance). Queries outside the allocated
-/// blocks go to that exact query (or return a bound, per the options). Queries are const, do not
+/// blocks go to that exact query (or return a bound, per the options), and so do queries in
+/// cells that failed the build-time accuracy check (cellTolerance_h). Queries are const, do not
 /// allocate and may run concurrently.
 class SignedDistanceGrid : public ContactSurface {
 public:
@@ -66,6 +72,10 @@ public:
 
     /// Whether p_BQ is answered from the grid (true) or by the fallback (false).
     bool isInterpolated(const Eigen::Vector3d& p_BQ) const;
+    /// Cells checked at build time, and those of them answered exactly because interpolation
+    /// missed the tolerance there.
+    long getNumCheckedCells() const { return m_numCheckedCells; }
+    long getNumInaccurateCells() const { return m_numInaccurateCells; }
     double getSpacing_m() const { return m_h; }
     double getBandWidth_m() const { return m_options.bandWidth_m; }
     int getNumActiveBlocks() const { return m_numActiveBlocks; }
@@ -101,9 +111,10 @@ private:
     std::vector<int> m_blockSlot;  // per block: index into m_values / kBlockSize, or -1
     std::vector<BlockInfo> m_blockInfo;
     std::vector<float> m_values;  // signed distances (m) of active blocks' nodes
-    /// Per active block, 512 bits: cell c (x fastest) is interpolated only if its bit is set
-    /// (all 64 nodes of its stencil hold exact distances).
-    std::vector<std::uint64_t> m_cellExact;
+    /// Per active block, 512 bits: cell c (x fastest) has a stencil of exact node distances
+    /// (m_cellExact), and passed the accuracy check at its centre (m_cellAccurate).
+    std::vector<std::uint64_t> m_cellExact, m_cellAccurate;
+    long m_numCheckedCells = 0, m_numInaccurateCells = 0;
 };
 
 }  // namespace shellmuscle
