@@ -29,7 +29,8 @@ class MeshSignedDistance : public ContactSurface {
 public:
     /// Builds the hierarchy (O(n log n)); the mesh is copied.
     /// @throws shellmuscle::Error naming the mesh source unless it is a closed, consistently
-    /// outward-oriented manifold (MeshCheck::requireClosedOutwardSurface)
+    /// outward-oriented manifold without self-intersections
+    /// (MeshCheck::requireClosedOutwardSurface): the pseudo-normal sign needs all of that
     explicit MeshSignedDistance(const TriangleMesh& mesh);
 
     /// Signed distance (m, > 0 outside), outward normal and closest point at p_BQ.
