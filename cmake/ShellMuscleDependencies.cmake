@@ -2,6 +2,7 @@
 # Versions and quirks: see docs/build.md.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Simbody 3.7 REQUIRED CONFIG)
+include(ShellMuscleSimbodyFlags)
 # libccd 2.1 ships a config that calls itself 2.0, so no version is requested.
 find_package(ccd REQUIRED CONFIG)
 # assimp 5.2.5 ships a config that calls itself 5.2.4.

@@ -7,5 +7,6 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/ShellMuscleConfigVe
     COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/ShellMuscleConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/ShellMuscleConfigVersion.cmake
+              ${CMAKE_CURRENT_SOURCE_DIR}/cmake/ShellMuscleSimbodyFlags.cmake
         DESTINATION ${SHELLMUSCLE_CMAKE_DIR})
 install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/assets/ DESTINATION ${CMAKE_INSTALL_DATADIR}/shellmuscle/assets)

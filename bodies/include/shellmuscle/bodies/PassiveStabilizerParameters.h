@@ -1,0 +1,71 @@
+#pragma once
+/// @file
+/// Parameters of the passive structures that keep the shoulder skeleton together when the muscles
+/// are off: joint capsules (rotational spring-dampers on SC, AC, GH), the soft glenohumeral
+/// ball-and-socket (translational spring-damper) and the compliant scapulothoracic contact. The
+/// conoid and trapezoid ligaments carry their own parameters in the model description.
+///
+/// The defaults are engineering choices for a stable passive model, not measured tissue values:
+/// they hold the clavicle, scapula and hanging arm near the rest posture under gravity with a
+/// 2 kg hand load while keeping the stiffest mode (the GH spring, about 40 Hz for the arm) cheap
+/// for explicit integrators. Later issues (muscles) may lower the capsule stiffness or add neutral
+/// zones once muscles carry the load.
+
+namespace shellmuscle {
+
+/// A joint capsule as an isotropic rotational spring-damper about the rest posture. With the
+/// rotation angle phi of the child relative to its rest orientation in the parent (rad, in
+/// [0, pi]) and unit axis a, the elastic torque on the child is -k (phi - phiNeutral) a when
+/// phi > phiNeutral and zero inside the neutral zone; its potential energy is
+/// k (phi - phiNeutral)^2 / 2. The damping torque -c (w_child - w_parent) is always active.
+struct JointCapsuleParameters {
+    double stiffness_Nmprad = 0;  ///< k (N m/rad), >= 0
+    double neutralZone_rad = 0;   ///< phiNeutral (rad), in [0, pi); 0 = plain torsional spring
+    double damping_Nmsprad = 0;   ///< c (N m s/rad), >= 0
+};
+
+/// The soft glenohumeral joint: a linear, isotropic translational spring-damper between the
+/// humeral head centre (on the humerus) and its socket location on the scapula (where the head
+/// centre sits in the rest posture). Force on the humerus: -k r - c r_dot with r the head centre
+/// minus the socket location and r_dot its rate in the scapula frame.
+struct GlenohumeralTranslationParameters {
+    double stiffness_Npm = 2e5;  ///< k (N/m), > 0: 0.27 mm head translation under 55 N
+    double damping_Nspm = 300;   ///< c (N s/m), >= 0: damping ratio about 0.2 for a 5.6 kg arm
+};
+
+/// Compliant, frictionless scapulothoracic contact, per contact point of the scapula (Hunt and
+/// Crossley 1975): with penetration delta = -distance > 0 of the point into the thorax surface
+/// and penetration rate delta_dot, the normal force is
+///     f = k delta^1.5 (1 + c delta_dot),  clipped at f >= 0 (no adhesion),
+/// along the thorax surface's outward normal on the scapula, the opposite on the thorax.
+/// Potential energy k delta^2.5 / 2.5.
+struct ScapulothoracicContactParameters {
+    double stiffness_Npm1p5 = 2e7;  ///< k (N/m^1.5), > 0: 632 N per point at 1 mm
+    double dissipation_spm = 2.0;   ///< c (s/m), >= 0
+};
+
+/// All passive stabilisers of the shoulder skeleton.
+struct PassiveStabilizerParameters {
+    /// Sternoclavicular capsule: carries the moment of shoulder girdle and arm about SC.
+    JointCapsuleParameters sternoclavicular{100.0, 0.0, 0.02};
+    /// Acromioclavicular capsule (besides the conoid and trapezoid ligaments).
+    JointCapsuleParameters acromioclavicular{50.0, 0.0, 0.02};
+    /// Glenohumeral capsule: rotation of the humerus relative to the scapula.
+    JointCapsuleParameters glenohumeral{5.0, 0.0, 0.5};
+    GlenohumeralTranslationParameters glenohumeralTranslation;
+    ScapulothoracicContactParameters scapulothoracicContact;
+
+    /// The same stiffnesses with every damping coefficient set to zero (capsules, GH spring,
+    /// contact). Ligament damping lives in the model description.
+    PassiveStabilizerParameters withoutDamping() const {
+        PassiveStabilizerParameters p = *this;
+        p.sternoclavicular.damping_Nmsprad = 0;
+        p.acromioclavicular.damping_Nmsprad = 0;
+        p.glenohumeral.damping_Nmsprad = 0;
+        p.glenohumeralTranslation.damping_Nspm = 0;
+        p.scapulothoracicContact.dissipation_spm = 0;
+        return p;
+    }
+};
+
+}  // namespace shellmuscle
