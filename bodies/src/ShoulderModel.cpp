@@ -275,6 +275,9 @@ void ShoulderModel::build() {
 SimTK::State ShoulderModel::initializeState() {
     SimTK::State state = m_system.realizeTopology();
     m_system.realizeModel(state);
+    // prescribed q and u (the elbow) are written into the state by prescribe(), not by realize()
+    m_system.realize(state, SimTK::Stage::Time);
+    m_system.prescribe(state);
     m_system.realize(state, SimTK::Stage::Position);
     return state;
 }

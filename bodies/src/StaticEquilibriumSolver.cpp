@@ -43,7 +43,8 @@ StaticEquilibriumSolver::StaticEquilibriumSolver(const SimTK::MultibodySystem& s
 
 double StaticEquilibriumSolver::calcResidualNorm(const SimTK::State& state) const {
     SimTK::State s = state;
-    m_system->realize(s, SimTK::Stage::Instance);
+    m_system->realize(s, SimTK::Stage::Time);
+    m_system->prescribe(s);
     const auto& freeU = m_system->getMatterSubsystem().getFreeUIndex(s);
     zeroFreeSpeeds(s, freeU);
     SimTK::Vector work;
@@ -73,7 +74,8 @@ StaticEquilibriumSolver::Result StaticEquilibriumSolver::solve(SimTK::State& sta
     // Newton on Euler-angle q: nq = nu for every mobilizer
     SimTK::State s;
     matter.convertToEulerAngles(state, s);
-    system.realize(s, SimTK::Stage::Instance);
+    system.realize(s, SimTK::Stage::Time);
+    system.prescribe(s);
     const SimTK::Array_<SimTK::QIndex> freeQ = matter.getFreeQIndex(s);
     const SimTK::Array_<SimTK::UIndex> freeU = matter.getFreeUIndex(s);
     if (freeQ.size() != freeU.size())
@@ -136,7 +138,8 @@ StaticEquilibriumSolver::Result StaticEquilibriumSolver::solve(SimTK::State& sta
 
     SimTK::State out;
     matter.convertToQuaternions(s, out);
-    system.realize(out, SimTK::Stage::Instance);
+    system.realize(out, SimTK::Stage::Time);
+    system.prescribe(out);
     zeroFreeSpeeds(out, matter.getFreeUIndex(out));
     system.realize(out, SimTK::Stage::Dynamics);
     state = out;
