@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 
 #include <array>
+#include <utility>
 #include <vector>
 
 namespace shellmuscle {
@@ -41,7 +42,9 @@ public:
     /// Non-rational surface. controlPoints is 3 x (numBasisU * numBasisV).
     /// @throws shellmuscle::Error if the number of control points does not match the knots
     BSplineSurface(KnotVector knotsU, KnotVector knotsV, Eigen::Matrix3Xd controlPoints);
-    /// Rational (NURBS) surface; weights must be positive, one per control point.
+    /// Rational (NURBS) surface; weights must be positive, one per control point. Weights that are
+    /// all equal describe a polynomial surface: they are replaced by ones and isRational() is
+    /// false.
     /// @throws shellmuscle::Error on size mismatch or non-positive weights
     BSplineSurface(KnotVector knotsU, KnotVector knotsV, Eigen::Matrix3Xd controlPoints,
                    Eigen::VectorXd weights);
@@ -66,7 +69,10 @@ public:
     /// Weights, all 1 for a non-rational surface.
     const Eigen::VectorXd& getWeights() const { return m_weights; }
 
-    /// Rational basis functions and derivatives at (u, v); allocation-free.
+    /// Rational basis functions and derivatives at (u, v); allocation-free. Column c = a + (p+1) b
+    /// belongs to control point (spanU - p + a, spanV - q + b). Parameters outside the domain are
+    /// clamped to it.
+    /// @throws shellmuscle::Error if u or v is not finite
     void evaluateBasis(double u, double v, SurfaceBasisValues& out) const;
     /// Point on the surface.
     Eigen::Vector3d evaluate(double u, double v) const;
@@ -76,17 +82,27 @@ public:
     SurfaceDerivatives evaluateDerivatives(double u, double v,
                                            const Eigen::Matrix3Xd& controlPoints) const;
 
-    /// Knot insertion (Boehm): inserts u `times` times into the u (or v) knot vector. The surface
-    /// is geometrically unchanged.
+    /// Knot insertion (Boehm, in homogeneous coordinates w P, w): inserts u `times` times into
+    /// the u (or v) knot vector. The surface is geometrically unchanged.
+    /// @throws shellmuscle::Error if u is not strictly inside the domain, times < 0, or the knot
+    /// would be repeated more than the degree
     BSplineSurface insertKnotU(double u, int times = 1) const;
     BSplineSurface insertKnotV(double u, int times = 1) const;
-    /// h-refinement: splits every element into `divisionsU` x `divisionsV` equal parts.
+    /// h-refinement: splits every element into `divisionsU` x `divisionsV` equal parts (knot
+    /// insertion of the interior points).
+    /// @throws shellmuscle::Error if a division count is below 1
     BSplineSurface refine(int divisionsU, int divisionsV) const;
-    /// Degree elevation by `times` in u (or v); geometry unchanged, continuity kept.
+    /// Degree elevation by `times` in u (or v); geometry unchanged, continuity kept: every
+    /// distinct knot value of the domain gets `times` more copies (knots outside the domain of an
+    /// unclamped vector are kept). The new homogeneous control points are the exact solution of
+    /// a collocation problem in the elevated space, which contains the original surface.
+    /// @throws shellmuscle::Error if times < 0 or the degree would exceed kMaxBSplineDegree
     BSplineSurface elevateDegreeU(int times = 1) const;
     BSplineSurface elevateDegreeV(int times = 1) const;
 
-    /// Least-squares fit of a non-rational surface with the given knots to a grid of points.
+    /// Least-squares fit of a non-rational surface with the given knots to a grid of points. The
+    /// tensor-product problem separates into a u and a v least-squares problem (solved by
+    /// pivoted QR, which is the normal-equation solution without squaring the condition number).
     /// @param points   3 x (numPointsU * numPointsV), point (a, b) in column a + numPointsU * b
     /// @param paramsU  parameter of each grid column a (within the u domain), likewise paramsV
     /// @throws shellmuscle::Error if the grid is too small for the basis or the fit is singular
