@@ -1,7 +1,10 @@
-// Builds against the installed package and evaluates a B-spline basis: proves headers, library and
-// exported targets are complete.
+// Builds against the installed package, evaluates a B-spline basis and builds the Simbody shoulder
+// skeleton: proves headers, libraries, exported targets and the Simbody compile flags (see
+// cmake/ShellMuscleSimbodyFlags.cmake) are complete.
 #include <shellmuscle/BSplineBasis.h>
 #include <shellmuscle/KnotVector.h>
+#include <shellmuscle/bodies/PrimitiveShoulderDescription.h>
+#include <shellmuscle/bodies/ShoulderModel.h>
 
 #include <cmath>
 #include <iostream>
@@ -13,5 +16,12 @@ int main() {
     for (double value : basis.evaluateAll(0.37, 0))
         sum += value;
     std::cout << "partition of unity: " << sum << "\n";
-    return std::abs(sum - 1.0) < 1e-12 ? 0 : 1;
+
+    // a Simbody State made by consumer code (crashes if NDEBUG disagrees with the library)
+    shellmuscle::ShoulderModel model(shellmuscle::makePrimitiveShoulderDescription(),
+                                     shellmuscle::makePrimitiveShoulderContactSurfaces());
+    SimTK::State state = model.initializeState();
+    model.getSystem().realize(state, SimTK::Stage::Acceleration);
+    std::cout << "shoulder skeleton: " << state.getNU() << " mobilities\n";
+    return std::abs(sum - 1.0) < 1e-12 && state.getNU() == 13 ? 0 : 1;
 }

@@ -6,10 +6,13 @@
 /// conoid and trapezoid ligaments carry their own parameters in the model description.
 ///
 /// The defaults are engineering choices for a stable passive model, not measured tissue values:
-/// they hold the clavicle, scapula and hanging arm near the rest posture under gravity with a
-/// 2 kg hand load while keeping the stiffest mode (the GH spring, about 40 Hz for the arm) cheap
-/// for explicit integrators. Later issues (muscles) may lower the capsule stiffness or add neutral
-/// zones once muscles carry the load.
+/// they hold the clavicle, scapula and hanging arm within a few degrees of the rest posture under
+/// gravity with a 2 kg hand load (SC 4.3 deg, AC 3.4 deg, GH 2.3 deg, GH head translation 0.3 mm
+/// in the primitive model). Capsule damping on SC and AC is small on purpose: the clavicle's
+/// inertia about its long axis is tiny (about 5e-6 kg m^2), so a damping of c N m s/rad there is
+/// a decay rate of c / 5e-6 1/s that an explicit integrator must resolve; its spin mode against
+/// the capsule stiffness (about 5000 rad/s) already sets the RK-Merson step (about 0.7 ms). Later
+/// issues (muscles) may lower the capsule stiffness or add neutral zones once muscles carry load.
 
 namespace shellmuscle {
 
@@ -29,8 +32,9 @@ struct JointCapsuleParameters {
 /// centre sits in the rest posture). Force on the humerus: -k r - c r_dot with r the head centre
 /// minus the socket location and r_dot its rate in the scapula frame.
 struct GlenohumeralTranslationParameters {
-    double stiffness_Npm = 2e5;  ///< k (N/m), > 0: 0.27 mm head translation under 55 N
-    double damping_Nspm = 300;   ///< c (N s/m), >= 0: damping ratio about 0.2 for a 5.6 kg arm
+    double stiffness_Npm = 2e5;  ///< k (N/m), > 0: 0.28 mm head translation under 55 N
+    /// c (N s/m), >= 0: damping ratio 0.14-0.18 for an arm of 5.7-3.7 kg (30-37 Hz).
+    double damping_Nspm = 300;
 };
 
 /// Compliant, frictionless scapulothoracic contact, per contact point of the scapula (Hunt and
@@ -41,16 +45,19 @@ struct GlenohumeralTranslationParameters {
 /// Potential energy k delta^2.5 / 2.5.
 struct ScapulothoracicContactParameters {
     double stiffness_Npm1p5 = 2e7;  ///< k (N/m^1.5), > 0: 632 N per point at 1 mm
-    double dissipation_spm = 2.0;   ///< c (s/m), >= 0
+    double dissipation_spm = 2.0;   ///< c (s/m), >= 0: +20 % force at 0.1 m/s approach
 };
 
 /// All passive stabilisers of the shoulder skeleton.
 struct PassiveStabilizerParameters {
-    /// Sternoclavicular capsule: carries the moment of shoulder girdle and arm about SC.
+    /// Sternoclavicular capsule: carries the moment of shoulder girdle and arm about SC
+    /// (100 N m/rad, no neutral zone, 0.02 N m s/rad).
     JointCapsuleParameters sternoclavicular{100.0, 0.0, 0.02};
-    /// Acromioclavicular capsule (besides the conoid and trapezoid ligaments).
+    /// Acromioclavicular capsule, besides the conoid and trapezoid ligaments (50 N m/rad, no
+    /// neutral zone, 0.02 N m s/rad).
     JointCapsuleParameters acromioclavicular{50.0, 0.0, 0.02};
-    /// Glenohumeral capsule: rotation of the humerus relative to the scapula.
+    /// Glenohumeral capsule: rotation of the humerus relative to the scapula (5 N m/rad, no
+    /// neutral zone, 0.5 N m s/rad).
     JointCapsuleParameters glenohumeral{5.0, 0.0, 0.5};
     GlenohumeralTranslationParameters glenohumeralTranslation;
     ScapulothoracicContactParameters scapulothoracicContact;

@@ -1,0 +1,80 @@
+// Suite "skeleton": the passive shoulder skeleton (muscles off) holding a hanging arm.
+// Per hand load (0 and 2 kg): after settling (damped integration, then Newton on q with u = 0),
+// - the glenohumeral joint force carries the weight of everything below it (humerus,
+//   forearm + hand, load; masses from the description): vertical component against the weight,
+//   relative error <= 1e-6, and the horizontal remainder <= 1e-6 of the weight;
+// - the scapula stays on the thorax: largest contact-point penetration <= 1 mm;
+// - no drift: largest displacement of the medial epicondyle EM over 10 s of further simulation
+//   (RK-Merson, accuracy 1e-5) <= 1 mm.
+// Model: the primitive right shoulder (makePrimitiveShoulderDescription) until the default model
+// is on main.
+
+#include "VerifyRegistry.h"
+
+#include <shellmuscle/bodies/PrimitiveShoulderDescription.h>
+#include <shellmuscle/bodies/ShoulderModel.h>
+#include <shellmuscle/bodies/StaticEquilibriumSolver.h>
+
+#include <cmath>
+#include <sstream>
+
+namespace shellmuscle::verify {
+namespace {
+
+constexpr double kWeightTolerance = 1e-6;
+constexpr double kMaxPenetration_m = 1e-3;
+constexpr double kMaxDrift_m = 1e-3;
+constexpr double kDriftTime_s = 10.0;
+
+std::vector<Row> hangingArm(double load_kg, const Options& options) {
+    ShoulderModelOptions modelOptions;
+    modelOptions.handLoad_kg = load_kg;
+    ShoulderModel model(makePrimitiveShoulderDescription(), makePrimitiveShoulderContactSurfaces(),
+                        modelOptions);
+    SimTK::State state = model.initializeState();
+
+    StaticEquilibriumSolver::Options solverOptions;
+    solverOptions.settleTime_s = 0.5;
+    solverOptions.tolerance = 1e-10;
+    StaticEquilibriumSolver(model.getSystem(), solverOptions).solve(state);
+    model.getSystem().realize(state, SimTK::Stage::Velocity);
+
+    std::ostringstream prefix;
+    prefix << "hanging arm, " << load_kg << " kg in hand: ";
+    const double weight_N = model.getOptions().gravity_mps2 * model.getMassBelowGlenohumeral_kg();
+    const GlenohumeralForce gh = model.calcGlenohumeralForce(state);
+    std::vector<Row> rows;
+    rows.push_back(match(prefix.str() + "GH force, vertical (N) vs weight below GH", weight_N,
+                         gh.f_G_N.y(), kWeightTolerance));
+    rows.push_back(bound(prefix.str() + "GH force, horizontal / weight", kWeightTolerance,
+                         std::hypot(gh.f_G_N.x(), gh.f_G_N.z()) / weight_N));
+    rows.push_back(bound(prefix.str() + "max scapulothoracic penetration (m)", kMaxPenetration_m,
+                         model.calcMaxScapulothoracicPenetration_m(state)));
+
+    const Eigen::Vector3d em0 = model.findLandmarkLocationInGround(state, bone::kHumerus, "EM");
+    SimTK::RungeKuttaMersonIntegrator integrator(model.getSystem());
+    integrator.setAccuracy(1e-5);
+    SimTK::TimeStepper stepper(model.getSystem(), integrator);
+    stepper.initialize(state);
+    const double duration_s = options.quick ? 1.0 : kDriftTime_s;
+    double drift_m = 0;
+    const int samples = static_cast<int>(std::round(duration_s / 0.01));
+    for (int i = 1; i <= samples; ++i) {
+        stepper.stepTo(state.getTime() + 0.01 * i);
+        const Eigen::Vector3d em =
+            model.findLandmarkLocationInGround(integrator.getState(), bone::kHumerus, "EM");
+        drift_m = std::max(drift_m, (em - em0).norm());
+    }
+    std::ostringstream driftName;
+    driftName << prefix.str() << "max EM displacement over " << duration_s << " s (m)";
+    rows.push_back(bound(driftName.str(), kMaxDrift_m, drift_m));
+    return rows;
+}
+
+SHELLMUSCLE_VERIFY_CHECK("skeleton", "static hanging arm, no load",
+                         [](const Options& o) { return hangingArm(0.0, o); });
+SHELLMUSCLE_VERIFY_CHECK("skeleton", "static hanging arm, 2 kg",
+                         [](const Options& o) { return hangingArm(2.0, o); });
+
+}  // namespace
+}  // namespace shellmuscle::verify
