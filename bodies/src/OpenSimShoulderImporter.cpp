@@ -3,6 +3,7 @@
 #include <shellmuscle/bodies/VtpReader.h>
 
 #include <Eigen/Dense>
+#include <Eigen/Eigenvalues>
 
 #include <algorithm>
 #include <cctype>
@@ -512,11 +513,19 @@ private:
             Eigen::Vector3d moment = Eigen::Vector3d::Zero();
             std::vector<std::pair<double, Eigen::Vector3d>> parts;
             std::vector<Eigen::Matrix3d> inertias;
+            std::string invalid;
             for (const auto& bodyPath : w.bodies) {
                 const OpenSimBody* body = nullptr;
                 for (const auto& ob : m_model.bodies)
                     if (ob.path == bodyPath)
                         body = &ob;
+                const Eigen::Vector3d principal =
+                    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(body->getInertiaMatrix())
+                        .eigenvalues();
+                if (body->mass_kg > 0 &&
+                    (principal(0) < 0 || principal(0) + principal(1) < principal(2) * (1 - 1e-9)))
+                    invalid +=
+                        (invalid.empty() ? "" : ", ") + body->name + " " + formatVector(principal);
                 const Eigen::Isometry3d X_SBody = w.X_GS.inverse() * m_poses.at(bodyPath);
                 const Eigen::Vector3d com_S = X_SBody * body->massCenter_m;
                 const Eigen::Matrix3d R = X_SBody.linear();
@@ -535,6 +544,10 @@ private:
                            (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
             }
             b.mass_kg = mass;
+            if (!invalid.empty())
+                warn("inertias of the " + name + "'s bodies that violate the triangle inequality " +
+                     "(principal moments, kg m^2): " + invalid);
+            I_S = repairInertia(name, I_S);
             b.p_BCom_m = X_BS * com_S;
             b.I_BCom_kgm2 = X_BS.linear() * I_S * X_BS.linear().transpose();
             for (const auto& [lname, p_S] : w.landmarks_S)
@@ -549,6 +562,25 @@ private:
             }
             m_out.bones.push_back(b);
         }
+    }
+
+    // Simbody accepts only inertias whose principal moments obey the triangle inequality; some
+    // published models violate it. The smallest principal moment is raised just enough.
+    Eigen::Matrix3d repairInertia(const std::string& bone, const Eigen::Matrix3d& I) {
+        if (!m_options.repairInertias)
+            return I;
+        const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(I);
+        Eigen::Vector3d moments = eigen.eigenvalues();  // ascending
+        const Eigen::Vector3d before = moments;
+        moments(1) = std::max(moments(1), 0.0);
+        moments(2) = std::max(moments(2), 0.0);
+        moments(0) = std::max({moments(0), moments(2) - moments(1), 0.0});
+        if (moments == before)
+            return I;
+        warn("the " + bone + "'s inertia had principal moments " + formatVector(before) +
+             " kg m^2, which Simbody rejects; the smallest raised to " + formatVector(moments) +
+             " (repairInertias)");
+        return eigen.eigenvectors() * moments.asDiagonal() * eigen.eigenvectors().transpose();
     }
 
     BoneDescription& updBone(const std::string& name) { return m_out.updBone(name); }

@@ -55,6 +55,11 @@ struct OpenSimShoulderImportOptions {
     /// Coordinate values (rad or m) that replace the model's defaults for the rest pose.
     OpenSimCoordinateValues coordinateOverrides;
 
+    /// Make each bone's inertia acceptable to Simbody: if its principal moments violate the
+    /// triangle inequality (as the thoracoscapular clavicle and scapula do), raise the smallest
+    /// one to the difference of the other two, keeping the principal axes (with a warning).
+    bool repairInertias = true;
+
     bool loadMeshes = true;
     /// Reads a mesh file into its frame's coordinates (before the geometry's scale factors).
     /// Default: readVtpPolyData() for .vtp; other extensions are skipped with a warning.
@@ -81,7 +86,7 @@ struct OpenSimShoulderImportOptions {
 /// 2. Bones: thorax, clavicle, scapula, humerus from the name lists; forearm = the listed
 ///    forearm bodies and (by default) everything they carry, merged rigidly at the rest pose:
 ///    masses add, the centre of mass is the mass-weighted mean, inertias add after the
-///    parallel-axis shift to the common centre of mass.
+///    parallel-axis shift to the common centre of mass; see `repairInertias`.
 /// 3. Landmarks: markers on a bone's bodies, under their own names and, through
 ///    `markerLandmarks`, under ISB names. Joint centres stand in where a landmark is missing:
 ///    SC (sternoclavicular centre, on the clavicle), GH (glenohumeral centre, on the humerus and
