@@ -1115,13 +1115,14 @@ private:
         }
         const OpenSimJoint* thoraxJoint =
             m_kinematics.findParentJoint(m_bones.at(bone::kThorax).bodies.front());
+        const Eigen::Vector3d g_T = m_X_GT.linear().transpose() * m_model.gravity_G;
+        m_out.gravity_T_mps2 = g_T;
         if (thoraxJoint) {
-            const Eigen::Vector3d g_T = m_X_GT.linear().transpose() * m_model.gravity_G;
-            warnAt(thoraxJoint->line,
-                   "joint '" + thoraxJoint->name +
-                       "' (ground to thorax) not used: the thorax is the fixed base; gravity " +
-                       formatVector(m_model.gravity_G) + " m/s^2 in ground is " +
-                       formatVector(g_T) + " in the thorax frame at rest");
+            warnAt(thoraxJoint->line, "joint '" + thoraxJoint->name +
+                                          "' (ground to thorax) not used: the thorax is the fixed "
+                                          "base at its rest pose; gravity " +
+                                          formatVector(m_model.gravity_G) + " m/s^2 in ground is " +
+                                          formatVector(g_T) + " in the thorax frame at rest");
         }
         for (const auto& wrap : m_model.wrapObjects)
             if (!m_usedWraps.count(&wrap))

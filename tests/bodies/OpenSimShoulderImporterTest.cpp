@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 #include <Eigen/Eigenvalues>
 
+#include <algorithm>
 #include <filesystem>
 #include <set>
 #include <string>
@@ -365,6 +366,38 @@ TEST(OpenSimShoulderImporter, UnusedElementsAreListed) {
           "landmark AC on the clavicle is the scapula's AC"})
         EXPECT_TRUE(hasWarning(das, fragment)) << fragment;
     EXPECT_EQ(das.musclePaths.size(), 164u);
+}
+
+TEST(OpenSimShoulderImporter, InertiasAreMadeAcceptableToSimbody) {
+    SKIP_WITHOUT_DATA();
+    const OpenSimModel model = readOpenSimModel(kSubject);
+    const auto principal = [](const Eigen::Matrix3d& I) {
+        return Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(I).eigenvalues().eval();
+    };
+    // The thoracoscapular scapula's principal moments violate the triangle inequality.
+    const Eigen::Vector3d original = principal(model.getBody("scapula").getInertiaMatrix());
+    ASSERT_LT(original(0) + original(1), original(2));
+    const ShoulderModelDescription d = OpenSimShoulderImporter().importModel(model);
+    for (const auto& b : d.bones) {
+        const Eigen::Vector3d m = principal(b.I_BCom_kgm2);
+        EXPECT_GE(m(0) + m(1), m(2) * (1 - 1e-12)) << b.name;
+        EXPECT_GE(m(0), 0.0) << b.name;
+    }
+    // Only the smallest moment moves (to the difference of the other two), which may reorder them.
+    const Eigen::Vector3d repaired = principal(d.getBone(bone::kScapula).I_BCom_kgm2);
+    std::vector<double> expected = {original(2) - original(1), original(1), original(2)};
+    std::sort(expected.begin(), expected.end());
+    for (int i = 0; i < 3; ++i)
+        EXPECT_NEAR(repaired(i), expected[i], 1e-15) << i;
+    EXPECT_TRUE(hasWarning(d, "the scapula's inertia had principal moments"));
+    OpenSimShoulderImportOptions asGiven;
+    asGiven.repairInertias = false;
+    const Eigen::Vector3d kept = principal(
+        OpenSimShoulderImporter(asGiven).importModel(model).getBone(bone::kScapula).I_BCom_kgm2);
+    EXPECT_LT((kept - original).norm(), 1e-15);
+    // Gravity in the thorax frame: the thoracoscapular thorax is tilted at rest.
+    EXPECT_NEAR(d.gravity_T_mps2.norm(), model.gravity_G.norm(), 1e-12);
+    EXPECT_GT(d.gravity_T_mps2.head<1>().norm(), 0.1);
 }
 
 TEST(OpenSimShoulderImporter, OpenSimFramesOptionKeepsTheBodyFrames) {

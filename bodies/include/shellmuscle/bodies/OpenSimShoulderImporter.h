@@ -126,7 +126,8 @@ struct OpenSimShoulderImportOptions {
 /// 9. Muscle paths: every path actuator's points active at the rest pose (conditional points
 ///    in range, moving points evaluated at the rest coordinates) on mapped bones; points on
 ///    other bodies are dropped, paths left with fewer than 2 points skipped (warnings).
-/// 10. Warnings: every element not used, e.g. the ScapulothoracicJoint's ellipsoid, wrap
+/// 10. Gravity: the model's gravity expressed in the thorax frame at rest (gravity_T_mps2).
+/// 11. Warnings: every element not used, e.g. the ScapulothoracicJoint's ellipsoid, wrap
 ///    objects and path wraps, coupler and other constraints, coordinate actuators and other
 ///    forces, probes, unmapped bodies with mass, missing meshes, moving/conditional points.
 class OpenSimShoulderImporter {

@@ -114,6 +114,9 @@ struct ShoulderModelDescription {
     ElbowDescription elbow;
     ScapulothoracicContactDescription scapulothoracic;
     std::vector<MusclePathDescription> musclePaths;
+    /// Gravity in the thorax frame (m/s^2). An imported model whose thorax is tilted in its
+    /// ground frame at rest gives a vector off the thorax's -y axis.
+    Eigen::Vector3d gravity_T_mps2 = Eigen::Vector3d(0, -9.80665, 0);
     /// Elements of the source that were not used (e.g. unsupported OpenSim components).
     std::vector<std::string> warnings;
 
