@@ -105,3 +105,36 @@ TEST(ForceVelocityTest, RejectsBadParameters) {
     EXPECT_THROW(ForceVelocity(10.0, -1.0), Error);
     EXPECT_THROW(ForceVelocity(10.0, 0.25, 0.9), Error);
 }
+
+TEST(MuscleCurveIntegralTest, IntegralsDifferentiateToTheCurves) {
+    for (auto shape : {ForceLengthShape::ThelenGaussian, ForceLengthShape::Blemker2005}) {
+        ActiveForceLength fl(shape);
+        EXPECT_EQ(fl.evaluateIntegral(0.0), 0.0);
+        for (double l : {0.3, 0.45, 0.55, 0.7, 0.95, 1.05, 1.3, 1.45, 1.55, 1.7}) {
+            const double fd =
+                (fl.evaluateIntegral(l + kFdStep) - fl.evaluateIntegral(l - kFdStep)) /
+                (2 * kFdStep);
+            EXPECT_NEAR(fd, fl.evaluate(l).value, kFdTolerance) << "at " << l;
+        }
+    }
+    for (auto shape : {PassiveFiberShape::ThelenExponential, PassiveFiberShape::Blemker2005}) {
+        PassiveFiberForce fp(shape);
+        EXPECT_EQ(fp.evaluateIntegral(0.9), 0.0);
+        for (double l : {1.05, 1.2, 1.39, 1.41, 1.6}) {
+            const double fd =
+                (fp.evaluateIntegral(l + kFdStep) - fp.evaluateIntegral(l - kFdStep)) /
+                (2 * kFdStep);
+            EXPECT_NEAR(fd, fp.evaluate(l).value, kFdTolerance * (1 + fd)) << "at " << l;
+        }
+    }
+}
+
+TEST(MuscleCurveIntegralTest, AreasUnderTheActiveCurves) {
+    // Blemker 2005: 2 * 0.024 (rising and falling cubic pieces) + 0.8 - 8/3 * 0.064 on the plateau.
+    ActiveForceLength blemker(ForceLengthShape::Blemker2005);
+    EXPECT_NEAR(blemker.evaluateIntegral(2.0), 2 * 0.024 + 0.8 - 8.0 / 3.0 * 0.064, 1e-14);
+    // The Gaussian over the whole line is sqrt(pi w); from 0 to 2 it misses two tails.
+    ActiveForceLength gaussian(ForceLengthShape::ThelenGaussian);
+    EXPECT_NEAR(gaussian.evaluateIntegral(2.0),
+                std::sqrt(M_PI * 0.45) * std::erf(1 / std::sqrt(0.45)), 1e-14);
+}

@@ -26,7 +26,11 @@ public:
     explicit ActiveForceLength(ForceLengthShape shape = ForceLengthShape::ThelenGaussian,
                                double gaussianWidth = 0.45);
     CurveValue evaluate(double normalizedStretch) const;
+    /// Antiderivative int_0^l f_L(s) ds (dimensionless), the active fibre energy for a fixed
+    /// activation: closed form (erf for the Gaussian, cubic pieces for Blemker 2005).
+    double evaluateIntegral(double normalizedStretch) const;
     ForceLengthShape getShape() const { return m_shape; }
+    double getGaussianWidth() const { return m_width; }
 
 private:
     ForceLengthShape m_shape;
@@ -47,6 +51,9 @@ class PassiveFiberForce {
 public:
     explicit PassiveFiberForce(PassiveFiberShape shape = PassiveFiberShape::Blemker2005);
     CurveValue evaluate(double normalizedStretch) const;
+    /// Antiderivative int_0^l f_P(s) ds (dimensionless; zero for l <= 1), the passive fibre
+    /// energy: closed form.
+    double evaluateIntegral(double normalizedStretch) const;
     PassiveFiberShape getShape() const { return m_shape; }
 
 private:
