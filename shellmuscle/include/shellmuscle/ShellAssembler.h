@@ -1,0 +1,79 @@
+#pragma once
+/// @file
+/// Assembly of the reduced residual and sparse tangent of a shell system: the shell's internal
+/// energy (element loop over the precomputed quadrature points) plus any energy terms, mapped to
+/// the free degrees of freedom of a ShellDofMap.
+
+#include <shellmuscle/ShellCouplingGraph.h>
+#include <shellmuscle/ShellDofMap.h>
+#include <shellmuscle/ShellEnergyTerm.h>
+#include <shellmuscle/ShellKinematics.h>
+#include <shellmuscle/ShellModel.h>
+
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+
+#include <memory>
+#include <vector>
+
+namespace shellmuscle {
+
+/// Summary of one assembly.
+struct ShellAssemblyResult {
+    /// Total potential energy: internal strain energy plus the terms' energies (J).
+    double energy = 0;
+    /// Internal strain energy alone (J).
+    double internalEnergy = 0;
+    /// Norm of the internal forces at all control-point coordinates, constrained ones included
+    /// (reactions), and of the terms' forces (N): the force scale of convergence tests.
+    double internalForceNorm = 0;
+    double termForceNorm = 0;
+    /// False if some quadrature point left the material's domain or the surface degenerated.
+    bool valid = true;
+};
+
+/// Builds the sparsity pattern once (initialize) and re-assembles into it (assemble): the tangent
+/// values are zeroed and added through precomputed indices, without allocation.
+class ShellAssembler {
+public:
+    using Terms = std::vector<std::shared_ptr<ShellEnergyTerm>>;
+
+    /// Builds the coupling graph, the reduced sparse pattern and the scatter maps. The model,
+    /// dof map and terms must outlive the assembler's use (or re-initialize).
+    void initialize(const ShellModel& model, const ShellDofMap& dofs, const Terms& terms);
+    bool isInitialized() const { return m_model != nullptr; }
+
+    /// Assembles at control points x_G (3 x N) and load factor: energy, full gradient, reduced
+    /// residual and (if wantTangent) the reduced tangent.
+    ShellAssemblyResult assemble(const Eigen::Matrix3Xd& x_G, double loadFactor,
+                                 bool wantTangent);
+
+    /// Gradient of the total energy at every control-point coordinate (3 x N, N), constrained
+    /// ones included: at a fixed control point it is the force the support exerts on the shell.
+    const Eigen::Matrix3Xd& getFullGradient() const { return m_gradient; }
+    /// Reduced residual r = T^T dE/dx (free degrees of freedom, N).
+    const Eigen::VectorXd& getResidual() const { return m_residual; }
+    /// Reduced tangent dr/dq; both triangles are stored (non-symmetric terms allowed).
+    const Eigen::SparseMatrix<double>& getTangent() const { return m_tangent; }
+    const ShellCouplingGraph& getGraph() const { return m_graph; }
+
+private:
+    void assembleInternal(const Eigen::Matrix3Xd& x_G, bool wantTangent,
+                          ShellAssemblyResult& result);
+
+    const ShellModel* m_model = nullptr;
+    const ShellDofMap* m_dofs = nullptr;
+    const Terms* m_terms = nullptr;
+    ShellCouplingGraph m_graph;
+    Eigen::SparseMatrix<double> m_tangent;
+    std::vector<int> m_pairValueIndex;  // 9 per pair: value index of (c, d), or -1
+    std::vector<Eigen::Matrix3d> m_blocks;
+    Eigen::Matrix3Xd m_gradient, m_termGradient;
+    Eigen::VectorXd m_residual;
+    // Element workspace.
+    ShellKinematics m_kinematics;
+    Eigen::Matrix3Xd m_elementX, m_elementGradient;
+    std::vector<Eigen::Matrix3d> m_elementBlocks, m_DBn, m_DBm;
+};
+
+}  // namespace shellmuscle

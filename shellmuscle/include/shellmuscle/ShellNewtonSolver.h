@@ -1,0 +1,141 @@
+#pragma once
+/// @file
+/// Static equilibrium of a shell system by Newton's method with line search and load stepping.
+
+#include <shellmuscle/ShellAssembler.h>
+#include <shellmuscle/ShellDofMap.h>
+#include <shellmuscle/ShellEnergyTerm.h>
+#include <shellmuscle/ShellModel.h>
+
+#include <Eigen/Core>
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseLU>
+
+#include <memory>
+#include <vector>
+
+namespace shellmuscle {
+
+/// Settings of ShellNewtonSolver. Defaults suit warm-started muscle solves and the benchmarks.
+struct ShellNewtonOptions {
+    /// Newton iterations allowed per load step.
+    int maxIterations = 30;
+    /// Converged when |r| <= residualTolerance * F, F = max(|internal forces incl. reactions|,
+    /// |term forces|) (dimensionless) ...
+    double residualTolerance = 1e-8;
+    /// ... and the last increment max |dq| <= incrementTolerance * (size of the reference
+    /// bounding box) (dimensionless).
+    double incrementTolerance = 1e-6;
+    /// Equal load steps a solve starts with (>= 1); failed steps are halved.
+    int numLoadSteps = 1;
+    /// Step halvings allowed in one solve before it gives up.
+    int maxStepHalvings = 12;
+    /// Backtracking line search on the energy (all terms conservative) or on |r| (otherwise).
+    bool lineSearch = true;
+    /// Backtracking halvings per line search.
+    int maxLineSearchSteps = 6;
+    /// Predict each load step by linear extrapolation of the two previous ones (within a solve).
+    bool extrapolate = true;
+};
+
+/// What a solve did.
+struct ShellNewtonReport {
+    bool converged = false;
+    /// Newton iterations (tangent factorisations) over all load steps.
+    int iterations = 0;
+    /// Accepted load steps and step halvings.
+    int loadSteps = 0;
+    int stepHalvings = 0;
+    /// Line-search step reductions over the solve.
+    int lineSearchCuts = 0;
+    /// |r| (N) at every iteration of every load step, in order.
+    std::vector<double> residualHistory;
+    /// Final |r| (N) and the force scale F it was compared with.
+    double residualNorm = 0;
+    double forceScale = 0;
+    /// True if the sparse LU solver was used (a non-symmetric term is present).
+    bool usedLU = false;
+};
+
+/// Solves r(x) = dE/dq = 0 for a shell (ShellModel), its constraints (ShellDofMap) and any energy
+/// terms (loads, contact). The state is the current control points; each solve starts from it
+/// (warm start). The sparsity pattern and the symbolic factorisation are built once and rebuilt
+/// only when the constraints' topology or the set of terms changes.
+///
+/// A solve moves from the current load factor and prescribed displacements to the requested load
+/// factor and the dof map's current prescribed values, in load steps; a failed step is halved.
+/// If no step size works, the solve throws ConvergenceError and the state is left as it was.
+class ShellNewtonSolver {
+public:
+    using Terms = std::vector<std::shared_ptr<ShellEnergyTerm>>;
+
+    ShellNewtonSolver(ShellModel model, ShellDofMap dofs, const ShellNewtonOptions& options = {});
+
+    const ShellModel& getModel() const { return m_model; }
+    /// Writable model: material and per-point parameters may change between solves.
+    ShellModel& updModel() { return m_model; }
+    const ShellDofMap& getDofMap() const { return m_dofs; }
+    /// Writable constraints; a topology change is detected at the next solve.
+    ShellDofMap& updDofMap() { return m_dofs; }
+    const ShellNewtonOptions& getOptions() const { return m_options; }
+    ShellNewtonOptions& updOptions() { return m_options; }
+
+    void addTerm(std::shared_ptr<ShellEnergyTerm> term);
+    const Terms& getTerms() const { return m_terms; }
+
+    /// Current control points (3 x N, m).
+    const Eigen::Matrix3Xd& getPositions() const { return m_x; }
+    /// Sets the state; the positions are projected on the constraints (ties and fixed values).
+    void setPositions(const Eigen::Matrix3Xd& x_G);
+    /// Returns to the reference configuration at load factor 0.
+    void resetToReference();
+    double getLoadFactor() const { return m_loadFactor; }
+
+    /// Newton solve to load factor `loadFactor` and the current prescribed displacements.
+    /// @throws shellmuscle::ConvergenceError if it fails (state unchanged)
+    ShellNewtonReport solve(double loadFactor = 1.0);
+    /// Linear analysis: one Newton step from the current state (the reference, for a linear
+    /// analysis of a St.Venant–Kirchhoff shell) to `loadFactor` and the prescribed values.
+    /// @throws shellmuscle::ConvergenceError if the tangent is singular
+    ShellNewtonReport solveLinear(double loadFactor = 1.0);
+
+    /// Assembles at the current state (for tests and reactions).
+    ShellAssemblyResult assemble(bool wantTangent = true);
+    /// Results of the last assembly: reduced residual and tangent, and the full gradient
+    /// (3 x N; at a fixed control point the force its support exerts on the shell, N).
+    const Eigen::VectorXd& getResidual() const { return m_assembler.getResidual(); }
+    const Eigen::SparseMatrix<double>& getTangent() const { return m_assembler.getTangent(); }
+    const Eigen::Matrix3Xd& getFullGradient() const { return m_assembler.getFullGradient(); }
+    /// Number of free degrees of freedom.
+    int getNumFreeDofs() const { return m_dofs.getNumFreeDofs(); }
+
+private:
+    void ensureInitialized();
+    bool factorizeAndSolve(const Eigen::VectorXd& rhs, Eigen::VectorXd& solution);
+    bool runNewton(double loadFactor, ShellNewtonReport& report);
+    ShellTermInput makeInput(double loadFactor) const {
+        return ShellTermInput{m_model, m_x, loadFactor, false};
+    }
+
+    ShellModel m_model;
+    ShellDofMap m_dofs;
+    ShellNewtonOptions m_options;
+    Terms m_terms;
+    ShellAssembler m_assembler;
+    bool m_needsInitialization = true;
+    int m_builtRevision = -1;
+    bool m_symmetric = true;
+    bool m_conservative = true;
+    bool m_analyzed = false;
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> m_ldlt;
+    Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> m_lu;
+    double m_lengthScale = 1.0;
+
+    Eigen::Matrix3Xd m_x;
+    double m_loadFactor = 0.0;
+    // Scratch.
+    Eigen::Matrix3Xd m_trialX;
+    Eigen::VectorXd m_dq, m_q, m_fixed;
+};
+
+}  // namespace shellmuscle

@@ -1,0 +1,52 @@
+#include <shellmuscle/ShellPressureLoad.h>
+
+#include <Eigen/Geometry>
+
+namespace shellmuscle {
+
+namespace {
+Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
+    Eigen::Matrix3d S;
+    S << 0, -v[2], v[1], v[2], 0, -v[0], -v[1], v[0], 0;
+    return S;
+}
+}  // namespace
+
+void ShellPressureLoad::addContribution(const ShellTermInput& in, ShellTermOutput& out) const {
+    const ShellModel& model = in.model;
+    const int nE = model.getNumElementControlPoints();
+    if (m_kinematics.getNumControlPoints() != nE) {
+        m_kinematics.resize(nE);
+        m_elementX.resize(3, nE);
+    }
+    const double p = in.loadFactor * m_pressure_Pa;
+    double volume = 0;
+    for (int e = 0; e < model.getNumElements(); ++e) {
+        const int* cps = model.getElementControlPoints(e);
+        for (int i = 0; i < nE; ++i)
+            m_elementX.col(i) = in.x_G.col(cps[i]);
+        const int first = model.getElementFirstQuadraturePoint(e);
+        for (int q = first; q < first + model.getNumQuadraturePointsPerElement(); ++q) {
+            const auto basis = model.getBasis(q);
+            const double w = model.getQuadraturePoint(q).weight;
+            m_kinematics.compute(basis, m_elementX, false);
+            const ShellPointGeometry& g = m_kinematics.getGeometry();
+            const Eigen::Vector3d t = g.a1.cross(g.a2);
+            volume += w * g.x.dot(t) / 3.0;
+            for (int k = 0; k < nE; ++k)
+                out.addGradient(cps[k], (-p * w * basis(0, k)) * t);
+            if (!in.wantTangent)
+                continue;
+            // d t / d x_l = R_l,v [a1]x - R_l,u [a2]x.
+            const Eigen::Matrix3d S1 = skew(g.a1), S2 = skew(g.a2);
+            for (int l = 0; l < nE; ++l) {
+                const Eigen::Matrix3d T = basis(2, l) * S1 - basis(1, l) * S2;
+                for (int k = 0; k < nE; ++k)
+                    out.addElementTangent(e, k, l, (-p * w * basis(0, k)) * T, nE);
+            }
+        }
+    }
+    out.addEnergy(-p * volume);
+}
+
+}  // namespace shellmuscle
