@@ -37,6 +37,9 @@ public:
     int getNumChannels() const { return m_channels; }
     const std::string& getName() const { return m_name; }
     bool isImage() const { return m_image != nullptr; }
+    /// Size in pixels of an image texture; 0 for function and constant textures.
+    int getImageWidth() const { return m_image ? m_image->width : 0; }
+    int getImageHeight() const { return m_image ? m_image->height : 0; }
 
     /// Samples all channels at (s, t) into values[0 .. getNumChannels()-1]; s, t are clamped to
     /// [0, 1]. Allocation-free.
