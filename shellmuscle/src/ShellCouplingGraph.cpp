@@ -20,7 +20,8 @@ ShellCouplingGraph::ShellCouplingGraph(const ShellModel& model,
         if (pair.first < 0 || pair.first >= numPoints || pair.second < 0 ||
             pair.second >= numPoints)
             throw Error("ShellCouplingGraph: coupling (" + std::to_string(pair.first) + ", " +
-                        std::to_string(pair.second) + ") names a control point that does not exist");
+                        std::to_string(pair.second) +
+                        ") names a control point that does not exist");
         neighbours[pair.first].push_back(pair.second);
         neighbours[pair.second].push_back(pair.first);
     }

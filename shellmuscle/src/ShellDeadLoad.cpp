@@ -38,11 +38,10 @@ void ShellDeadLoad::addEdgeForce(const ShellModel& model, ShellEdge edge,
     const BSplineSurface& surface = model.getReferenceSurface();
     const bool alongV = (edge == ShellEdge::UMin || edge == ShellEdge::UMax);
     const KnotVector& knots = alongV ? surface.getKnotsV() : surface.getKnotsU();
-    const double fixedParameter =
-        edge == ShellEdge::UMin   ? surface.getKnotsU().getDomainStart()
-        : edge == ShellEdge::UMax ? surface.getKnotsU().getDomainEnd()
-        : edge == ShellEdge::VMin ? surface.getKnotsV().getDomainStart()
-                                  : surface.getKnotsV().getDomainEnd();
+    const double fixedParameter = edge == ShellEdge::UMin   ? surface.getKnotsU().getDomainStart()
+                                  : edge == ShellEdge::UMax ? surface.getKnotsU().getDomainEnd()
+                                  : edge == ShellEdge::VMin ? surface.getKnotsV().getDomainStart()
+                                                            : surface.getKnotsV().getDomainEnd();
     const GaussLegendreRule rule(knots.getDegree() + 1);
     const std::vector<double> breaks = knots.getBreakpoints();
     SurfaceBasisValues basis;
@@ -56,8 +55,8 @@ void ShellDeadLoad::addEdgeForce(const ShellModel& model, ShellEdge edge,
             Eigen::Vector3d tangent = Eigen::Vector3d::Zero();
             const int row = alongV ? 2 : 1;
             for (int c = 0; c < basis.count; ++c)
-                tangent += basis.values(row, c) *
-                           surface.getControlPoints().col(basis.controlPoint[c]);
+                tangent +=
+                    basis.values(row, c) * surface.getControlPoints().col(basis.controlPoint[c]);
             const double ds = w * tangent.norm();
             for (int c = 0; c < basis.count; ++c)
                 if (basis.values(0, c) != 0.0)

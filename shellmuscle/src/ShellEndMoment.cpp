@@ -22,11 +22,10 @@ ShellEndMoment::ShellEndMoment(const ShellModel& model, ShellEdge edge,
     const BSplineSurface& surface = model.getReferenceSurface();
     const bool alongV = (edge == ShellEdge::UMin || edge == ShellEdge::UMax);
     const KnotVector& knots = alongV ? surface.getKnotsV() : surface.getKnotsU();
-    const double fixedParameter =
-        edge == ShellEdge::UMin   ? surface.getKnotsU().getDomainStart()
-        : edge == ShellEdge::UMax ? surface.getKnotsU().getDomainEnd()
-        : edge == ShellEdge::VMin ? surface.getKnotsV().getDomainStart()
-                                  : surface.getKnotsV().getDomainEnd();
+    const double fixedParameter = edge == ShellEdge::UMin   ? surface.getKnotsU().getDomainStart()
+                                  : edge == ShellEdge::UMax ? surface.getKnotsU().getDomainEnd()
+                                  : edge == ShellEdge::VMin ? surface.getKnotsV().getDomainStart()
+                                                            : surface.getKnotsV().getDomainEnd();
     m_weights.assign(m_outer.size(), 0.0);
     const GaussLegendreRule rule(knots.getDegree() + 1);
     const std::vector<double> breaks = knots.getBreakpoints();

@@ -25,10 +25,11 @@ ShellModel::ShellModel(BSplineSurface reference, std::shared_ptr<const ShellMate
     checkParameters(parameters, "ShellModel");
     const int p = m_surface.getDegreeU(), q = m_surface.getDegreeV();
     if (m_options.bending && (p < 2 || q < 2))
-        throw Error("ShellModel: a Kirchhoff-Love shell with bending needs degree >= 2 in u and v "
-                    "(C1 continuity), the surface has degrees (" +
-                    std::to_string(p) + ", " + std::to_string(q) +
-                    "); elevate the degree or use a membrane (ShellModelOptions::bending = false)");
+        throw Error(
+            "ShellModel: a Kirchhoff-Love shell with bending needs degree >= 2 in u and v "
+            "(C1 continuity), the surface has degrees (" +
+            std::to_string(p) + ", " + std::to_string(q) +
+            "); elevate the degree or use a membrane (ShellModelOptions::bending = false)");
     const int numGaussU = m_options.numGaussU > 0 ? m_options.numGaussU : p + 1;
     const int numGaussV = m_options.numGaussV > 0 ? m_options.numGaussV : q + 1;
     const GaussLegendreRule ruleU(numGaussU), ruleV(numGaussV);
@@ -77,8 +78,8 @@ ShellModel::ShellModel(BSplineSurface reference, std::shared_ptr<const ShellMate
                         values.values.leftCols(nE);
 
                     // Reference geometry from the same basis values the solver uses.
-                    Eigen::Vector3d X = Eigen::Vector3d::Zero(), Xu = X, Xv = X, Xuu = X,
-                                    Xuv = X, Xvv = X;
+                    Eigen::Vector3d X = Eigen::Vector3d::Zero(), Xu = X, Xv = X, Xuu = X, Xuv = X,
+                                    Xvv = X;
                     for (int c = 0; c < nE; ++c) {
                         const Eigen::Vector3d Pk = P.col(connectivity[c]);
                         X += values.values(0, c) * Pk;
@@ -91,19 +92,19 @@ ShellModel::ShellModel(BSplineSurface reference, std::shared_ptr<const ShellMate
                     const Eigen::Vector3d normal = Xu.cross(Xv);
                     const double J = normal.norm();
                     if (!(J > 0) || !std::isfinite(J))
-                        throw Error("ShellModel: the reference surface is degenerate "
-                                    "(|A1 x A2| = " +
-                                    std::to_string(J) + ") at quadrature point (u, v) = (" +
-                                    std::to_string(point.u) + ", " + std::to_string(point.v) +
-                                    ")");
+                        throw Error(
+                            "ShellModel: the reference surface is degenerate "
+                            "(|A1 x A2| = " +
+                            std::to_string(J) + ") at quadrature point (u, v) = (" +
+                            std::to_string(point.u) + ", " + std::to_string(point.v) + ")");
                     point.X = X;
                     point.A1 = Xu;
                     point.A2 = Xv;
                     point.A3 = normal / J;
                     point.area_m2 = point.weight * J;
                     point.A = Eigen::Vector3d(Xu.dot(Xu), Xv.dot(Xv), Xu.dot(Xv));
-                    point.B = Eigen::Vector3d(Xuu.dot(point.A3), Xvv.dot(point.A3),
-                                              Xuv.dot(point.A3));
+                    point.B =
+                        Eigen::Vector3d(Xuu.dot(point.A3), Xvv.dot(point.A3), Xuv.dot(point.A3));
                 }
             }
         }

@@ -12,8 +12,8 @@ ShellNewtonSolver::ShellNewtonSolver(ShellModel model, ShellDofMap dofs,
     : m_model(std::move(model)), m_dofs(std::move(dofs)), m_options(options) {
     if (m_dofs.getNumControlPoints() != m_model.getNumControlPoints())
         throw Error("ShellNewtonSolver: the dof map has " +
-                    std::to_string(m_dofs.getNumControlPoints()) +
-                    " control points, the model " + std::to_string(m_model.getNumControlPoints()));
+                    std::to_string(m_dofs.getNumControlPoints()) + " control points, the model " +
+                    std::to_string(m_model.getNumControlPoints()));
     m_x = m_model.getReferenceControlPoints();
     const Eigen::Vector3d extent = m_x.rowwise().maxCoeff() - m_x.rowwise().minCoeff();
     m_lengthScale = extent.norm() > 0 ? extent.norm() : 1.0;
@@ -29,8 +29,8 @@ void ShellNewtonSolver::addTerm(std::shared_ptr<ShellEnergyTerm> term) {
 void ShellNewtonSolver::setPositions(const Eigen::Matrix3Xd& x_G) {
     if (x_G.cols() != m_model.getNumControlPoints() || !x_G.allFinite())
         throw Error("ShellNewtonSolver::setPositions: expected " +
-                    std::to_string(m_model.getNumControlPoints()) +
-                    " finite control points, got " + std::to_string(x_G.cols()));
+                    std::to_string(m_model.getNumControlPoints()) + " finite control points, got " +
+                    std::to_string(x_G.cols()));
     m_dofs.calcDisplacements(x_G, m_q, m_fixed);
     m_dofs.calcPositions(m_q, m_fixed, m_x);
 }
@@ -127,11 +127,11 @@ bool ShellNewtonSolver::runNewton(double loadFactor, ShellNewtonReport& report) 
         m_dofs.addIncrement(m_dq, alpha, m_trialX);
         ShellAssemblyResult trial = m_assembler.assemble(m_trialX, loadFactor, true);
         bool trialHasTangent = true;
-        if (opt.lineSearch) {
+        if (opt.lineSearch != ShellLineSearch::None) {
             for (int cut = 0;; ++cut) {
                 const double trialResidual = m_assembler.getResidual().norm();
                 bool accept = trial.valid && std::isfinite(trialResidual);
-                if (accept) {
+                if (accept && opt.lineSearch == ShellLineSearch::Backtracking) {
                     if (useEnergy)
                         accept = trial.energy <= energy0 + 1e-4 * alpha * slope ||
                                  trialResidual < residual;

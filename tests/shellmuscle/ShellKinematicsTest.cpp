@@ -2,8 +2,8 @@
 #include <shellmuscle/ShellKinematics.h>
 #include <shellmuscle/ShellMaterial.h>
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include <cmath>
 #include <cstdio>

@@ -120,9 +120,9 @@ TEST(StVenantKirchhoffShellMaterial, CartesianPlaneStressValues) {
     StVenantKirchhoffShellMaterial material(E, nu);
     ShellMaterialParameters params;
     params.thickness_m = t;
-    const ShellSectionState s = makeState(Eigen::Vector3d(1, 1, 0), Eigen::Vector3d::Zero(),
-                                          Eigen::Vector3d(1e-3, 0, 0), Eigen::Vector3d(0, 0, 2.0),
-                                          true);
+    const ShellSectionState s =
+        makeState(Eigen::Vector3d(1, 1, 0), Eigen::Vector3d::Zero(), Eigen::Vector3d(1e-3, 0, 0),
+                  Eigen::Vector3d(0, 0, 2.0), true);
     ShellSectionResponse r;
     material.calcSectionResponse(s, params, true, r);
     const double factor = E / (1 - nu * nu);
@@ -145,10 +145,9 @@ TEST(NeoHookeanShellMaterial, SmallStrainLimitIsIncompressibleHooke) {
     const Eigen::Vector3d A(1.2, 0.9, 0.3);
     for (bool bending : {false, true}) {
         ShellSectionResponse r;
-        material.calcSectionResponse(
-            makeState(A, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(),
-                      bending),
-            params, true, r);
+        material.calcSectionResponse(makeState(A, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(),
+                                               Eigen::Vector3d::Zero(), bending),
+                                     params, true, r);
         double detA = 0;
         const Eigen::Vector3d H = calcInverseMetric(A, detA);
         const Eigen::Matrix3d C = 2 * mu * (H * H.transpose() + calcSymmetricProductVoigt(H));

@@ -12,8 +12,8 @@ namespace shellmuscle {
 /// thickness change included; Kiendl et al. 2015 eq. 44–48).
 ///
 /// - Membrane-only state: closed form at the mid-surface, W = t mu/2 (A^ab a_ab + det A/det a - 3),
-///   n^ab = mu t (A^ab - (det A/det a) a^ab), C^abcd = mu t (det A/det a) (2 a^ab a^cd + a^ac a^bd +
-///   a^ad a^bc).
+///   n^ab = mu t (A^ab - (det A/det a) a^ab), C^abcd = mu t (det A/det a) (2 a^ab a^cd + a^ac a^bd
+///   + a^ad a^bc).
 /// - With bending: Gauss integration through the thickness of the same law on the shifted metrics
 ///   g_ab = a_ab - 2 theta3 b_ab and G_ab = A_ab - 2 theta3 B_ab (theta3 in [-t/2, t/2], quadratic
 ///   terms in theta3 and the shell shifter neglected), giving n = int S, m = int theta3 S and the

@@ -45,8 +45,7 @@ public:
 
     /// Assembles at control points x_G (3 x N) and load factor: energy, full gradient, reduced
     /// residual and (if wantTangent) the reduced tangent.
-    ShellAssemblyResult assemble(const Eigen::Matrix3Xd& x_G, double loadFactor,
-                                 bool wantTangent);
+    ShellAssemblyResult assemble(const Eigen::Matrix3Xd& x_G, double loadFactor, bool wantTangent);
 
     /// Gradient of the total energy at every control-point coordinate (3 x N, N), constrained
     /// ones included: at a fixed control point it is the force the support exerts on the shell.

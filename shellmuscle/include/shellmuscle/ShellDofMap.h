@@ -24,8 +24,9 @@ namespace shellmuscle {
 /// with X the reference control points and u_k the local displacement, whose components are free
 /// degrees of freedom q_d or prescribed values.
 ///
-/// Changing which slots are fixed or tied, or a frame, changes the topology (getTopologyRevision());
-/// solvers then rebuild their sparsity pattern. Changing a prescribed value does not.
+/// Changing which slots are fixed or tied, or a frame, changes the topology
+/// (getTopologyRevision()); solvers then rebuild their sparsity pattern. Changing a prescribed
+/// value does not.
 class ShellDofMap {
 public:
     /// All control points free, identity frames.

@@ -33,7 +33,11 @@ class ShellTermOutput {
 public:
     ShellTermOutput(const ShellCouplingGraph& graph, double& energy, Eigen::Matrix3Xd& gradient,
                     std::vector<Eigen::Matrix3d>& blocks, bool& valid)
-        : m_graph(graph), m_energy(energy), m_gradient(gradient), m_blocks(blocks), m_valid(valid) {}
+        : m_graph(graph),
+          m_energy(energy),
+          m_gradient(gradient),
+          m_blocks(blocks),
+          m_valid(valid) {}
 
     void addEnergy(double energy) { m_energy += energy; }
     /// Adds dE/dx_k.

@@ -6,9 +6,9 @@
 /// Conventions (used by every material and by ShellKinematics):
 /// - Surface tensors are stored in Voigt order [11, 22, 12] in the covariant basis (a1, a2).
 /// - Membrane strain eps_ab = (a_ab - A_ab) / 2 and bending strain kappa_ab = B_ab - b_ab, where
-///   b_ab = x_,ab . a3 (a3 = a1 x a2 / |a1 x a2|); a surface bent towards its normal a3 therefore has
-///   b > 0 and the bending strain of bending it further towards a3 is negative.
-///   The through-thickness Green–Lagrange strain is E_ab(theta3) = eps_ab + theta3 kappa_ab.
+///   b_ab = x_,ab . a3 (a3 = a1 x a2 / |a1 x a2|); a surface bent towards its normal a3 therefore
+///   has b > 0 and the bending strain of bending it further towards a3 is negative. The
+///   through-thickness Green–Lagrange strain is E_ab(theta3) = eps_ab + theta3 kappa_ab.
 /// - Strain vectors carry the engineering shear: eps = [eps_11, eps_22, 2 eps_12], likewise kappa,
 ///   and the resultants are the contravariant components n = [n^11, n^22, n^12] (N/m) and
 ///   m = [m^11, m^22, m^12] (N), so that the virtual work per reference area is

@@ -30,14 +30,14 @@ struct ShellModelOptions {
 /// One quadrature point with its reference geometry (everything in the frame of the control
 /// points, lengths in m).
 struct ShellQuadraturePoint {
-    int element = 0;            ///< element (knot span) the point lies in
-    double u = 0, v = 0;        ///< parametric coordinates
-    double weight = 0;          ///< Gauss weight in parameter space (du dv)
-    double area_m2 = 0;         ///< weight * |A1 x A2|: the reference area it represents
-    Eigen::Vector3d X;          ///< reference position
-    Eigen::Vector3d A1, A2, A3; ///< reference covariant base vectors and unit normal
-    Eigen::Vector3d A;          ///< reference metric A_ab, Voigt [11, 22, 12]
-    Eigen::Vector3d B;          ///< reference curvature B_ab = X_,ab . A3, Voigt [11, 22, 12]
+    int element = 0;             ///< element (knot span) the point lies in
+    double u = 0, v = 0;         ///< parametric coordinates
+    double weight = 0;           ///< Gauss weight in parameter space (du dv)
+    double area_m2 = 0;          ///< weight * |A1 x A2|: the reference area it represents
+    Eigen::Vector3d X;           ///< reference position
+    Eigen::Vector3d A1, A2, A3;  ///< reference covariant base vectors and unit normal
+    Eigen::Vector3d A;           ///< reference metric A_ab, Voigt [11, 22, 12]
+    Eigen::Vector3d B;           ///< reference curvature B_ab = X_,ab . A3, Voigt [11, 22, 12]
 };
 
 /// Geometry, quadrature and material of one shell. The reference surface fixes the topology

@@ -16,6 +16,19 @@
 
 namespace shellmuscle {
 
+/// When the Newton solver shortens a step.
+enum class ShellLineSearch {
+    /// Always take the full Newton step (a step into an invalid state fails the load step).
+    None,
+    /// Halve the step only while the trial state is invalid (an inverted element, a degenerate
+    /// surface, non-finite residual). Cheap and keeps the quadratic convergence of Newton on large
+    /// rotations, where full steps temporarily raise the energy.
+    Safeguard,
+    /// Backtracking (Armijo) on the energy when all terms are conservative and the step is a
+    /// descent direction, otherwise on |r|; a trial is also accepted if it lowers |r|.
+    Backtracking,
+};
+
 /// Settings of ShellNewtonSolver. Defaults suit warm-started muscle solves and the benchmarks.
 struct ShellNewtonOptions {
     /// Newton iterations allowed per load step.
@@ -30,12 +43,14 @@ struct ShellNewtonOptions {
     int numLoadSteps = 1;
     /// Step halvings allowed in one solve before it gives up.
     int maxStepHalvings = 12;
-    /// Backtracking line search on the energy (all terms conservative) or on |r| (otherwise).
-    bool lineSearch = true;
-    /// Backtracking halvings per line search.
+    /// Line-search strategy.
+    ShellLineSearch lineSearch = ShellLineSearch::Safeguard;
+    /// Step halvings per line search.
     int maxLineSearchSteps = 6;
-    /// Predict each load step by linear extrapolation of the two previous ones (within a solve).
-    bool extrapolate = true;
+    /// Predict each load step by linear extrapolation of the displacements of the two previous
+    /// steps (within a solve). Helps smooth membrane problems; hurts large rotations, where
+    /// extrapolated displacements stretch the shell.
+    bool extrapolate = false;
 };
 
 /// What a solve did.
@@ -70,6 +85,9 @@ public:
     using Terms = std::vector<std::shared_ptr<ShellEnergyTerm>>;
 
     ShellNewtonSolver(ShellModel model, ShellDofMap dofs, const ShellNewtonOptions& options = {});
+    // The assembler refers to the model and dof map held here: not copyable or movable.
+    ShellNewtonSolver(const ShellNewtonSolver&) = delete;
+    ShellNewtonSolver& operator=(const ShellNewtonSolver&) = delete;
 
     const ShellModel& getModel() const { return m_model; }
     /// Writable model: material and per-point parameters may change between solves.
@@ -90,6 +108,8 @@ public:
     /// Returns to the reference configuration at load factor 0.
     void resetToReference();
     double getLoadFactor() const { return m_loadFactor; }
+    /// Sets the load factor of the current state (e.g. to evaluate it at full load).
+    void setLoadFactor(double loadFactor) { m_loadFactor = loadFactor; }
 
     /// Newton solve to load factor `loadFactor` and the current prescribed displacements.
     /// @throws shellmuscle::ConvergenceError if it fails (state unchanged)
