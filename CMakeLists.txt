@@ -22,6 +22,12 @@ include(GNUInstallDirs)
 include(ShellMuscleDependencies)
 include(ShellMuscleTargets)
 
+# Before any add_subdirectory: tests declared in examples/ (verify suites, example smoke runs)
+# are only registered with ctest if testing is enabled when their directory is processed.
+if(SHELLMUSCLE_BUILD_TESTS)
+    enable_testing()
+endif()
+
 add_subdirectory(shellmuscle)
 add_subdirectory(bodies)
 add_subdirectory(controllers)
@@ -29,7 +35,6 @@ if(SHELLMUSCLE_BUILD_EXAMPLES)
     add_subdirectory(examples)
 endif()
 if(SHELLMUSCLE_BUILD_TESTS)
-    enable_testing()
     add_subdirectory(tests)
 endif()
 
