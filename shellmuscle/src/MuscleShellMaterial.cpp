@@ -88,6 +88,11 @@ double MuscleShellMaterial::calcFibreStretch(const ShellSectionState& state,
 FibreStress MuscleShellMaterial::calcFibreStress(double lambda, const ShellMaterialParameters& p,
                                                  double* energy) const {
     checkParameters(p);
+    return evaluateFibre(lambda, p, energy);
+}
+
+FibreStress MuscleShellMaterial::evaluateFibre(double lambda, const ShellMaterialParameters& p,
+                                               double* energy) const {
     const MuscleMaterialProperties& props = m_properties;
     const double r = p.tendonRatio;
     const double lambdaOpt = props.optimalFibreStretch;
@@ -184,7 +189,7 @@ void MuscleShellMaterial::calcSectionResponse(const ShellSectionState& state,
         if (!(c > 0))
             return false;
         const double lambda = std::sqrt(c);
-        const FibreStress fibre = calcFibreStress(lambda, parameters, &psiFibre);
+        const FibreStress fibre = evaluateFibre(lambda, parameters, &psiFibre);
         psi = mu * psiMatrix + psiFibre;
         S = mu * S + (fibre.total / lambda) * F;
         if (wantTangent) {

@@ -50,6 +50,10 @@ enum class FibreDirectionEncoding {
 /// along the parametric direction from the origin edge to the insertion edge (default UMin to
 /// UMax): f = A1/|A1| or A2/|A2|, with the sign pointing to the insertion.
 ///
+/// Sharp boundaries: a C1 basis cannot carry a jump of strain, so a sharp muscle–tendon boundary
+/// (a step in the tendon ratio) rings in the strains unless it lies on a knot line made C0 by a
+/// repeated knot (BSplineSurface::insertKnotU/V); otherwise blend it over a few elements.
+///
 /// Validation: image textures must have at least 2 x 2 pixels (and exactly the size set with
 /// setRequiredImageSize, if any) and the channel count the field needs; sampled values outside a
 /// field's range throw. All errors are shellmuscle::Error naming the texture and the field.

@@ -131,6 +131,9 @@ private:
     static Eigen::Vector3d calcFibreTensor(const Eigen::Vector3d& A,
                                            const ShellMaterialParameters& parameters);
     void checkParameters(const ShellMaterialParameters& parameters) const;
+    // calcFibreStress without the parameter checks (done once per section).
+    FibreStress evaluateFibre(double stretch, const ShellMaterialParameters& parameters,
+                              double* energy) const;
 
     MuscleMaterialProperties m_properties;
     ActiveForceLength m_forceLength;
