@@ -22,7 +22,8 @@ include(GNUInstallDirs)
 include(ShellMuscleDependencies)
 include(ShellMuscleTargets)
 
-# Before any add_subdirectory: examples/verify registers its suites as ctests too.
+# Before any add_subdirectory: tests declared in examples/ (verify suites, example smoke runs)
+# are only registered with ctest if testing is enabled when their directory is processed.
 if(SHELLMUSCLE_BUILD_TESTS)
     enable_testing()
 endif()
