@@ -21,7 +21,7 @@ class SphereGrid : public ::testing::Test {
 protected:
     static constexpr double kRadius = 0.02;
     static constexpr double kSpacing = 1e-3;
-    static constexpr double kBand = 4e-3;
+    static constexpr double kBand = 3e-3;
     // Built once for all tests of the fixture (about a second).
     static void SetUpTestSuite() {
         exact =
