@@ -22,6 +22,11 @@ include(GNUInstallDirs)
 include(ShellMuscleDependencies)
 include(ShellMuscleTargets)
 
+# Before the examples: their verification suites register ctests (examples/verify).
+if(SHELLMUSCLE_BUILD_TESTS)
+    enable_testing()
+endif()
+
 add_subdirectory(shellmuscle)
 add_subdirectory(bodies)
 add_subdirectory(controllers)
@@ -29,7 +34,6 @@ if(SHELLMUSCLE_BUILD_EXAMPLES)
     add_subdirectory(examples)
 endif()
 if(SHELLMUSCLE_BUILD_TESTS)
-    enable_testing()
     add_subdirectory(tests)
 endif()
 

@@ -89,9 +89,8 @@ struct OpenSimShoulderImportOptions {
 ///    parallel-axis shift to the common centre of mass; see `repairInertias`.
 /// 3. Landmarks: markers on a bone's bodies, under their own names and, through
 ///    `markerLandmarks`, under ISB names. Joint centres stand in where a landmark is missing:
-///    SC (sternoclavicular centre, on the clavicle), GH (glenohumeral centre, on the humerus and
-///    on the scapula); AC is shared: a clavicle without AC takes the scapula's at the rest pose
-///    and vice versa.
+///    SC (sternoclavicular centre, on the clavicle), GH (glenohumeral centre, on the humerus);
+///    AC is shared: a clavicle without AC takes the scapula's at the rest pose and vice versa.
 /// 4. ISB frames (Wu et al. 2005) when `useIsbFrames`: thorax (IJ, PX, C7, T8), clavicle (SC,
 ///    AC and the thorax y axis at rest), scapula (AA, TS, AI), humerus (GH, EL, EM), forearm
 ///    (US, RS with EL, EM at rest); a bone whose landmarks are incomplete keeps its OpenSim
