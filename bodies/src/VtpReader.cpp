@@ -272,6 +272,12 @@ std::string readBinaryPayload(const FileSettings& settings, ByteReader& reader,
     if (total != expectedBytes)
         fail(where, what + ": the compressed blocks hold " + std::to_string(total) +
                         " bytes, expected " + std::to_string(expectedBytes));
+    // zlib cannot expand data more than about 1032 times: reject sizes the file cannot hold
+    // before allocating them.
+    if (total / 1100 > reader.getMaxRemaining())
+        fail(where, what + ": " + std::to_string(total) +
+                        " uncompressed bytes cannot come from the " +
+                        std::to_string(reader.getMaxRemaining()) + " bytes of data left");
     std::string sizes;
     if (!reader.read(static_cast<std::size_t>(numBlocks * settings.headerSize), sizes, error))
         fail(where, what + ": compression header: " + error);
@@ -400,8 +406,9 @@ std::vector<T> readDataArray(const FileSettings& settings, const tinyxml2::XMLEl
 
     std::vector<T> values;
     if (format == "ascii") {
-        values.reserve(expectedCount);
         const char* p = getText(array);
+        // Each value takes at least two characters: never reserve more than the text can hold.
+        values.reserve(std::min(expectedCount, std::strlen(p) / 2 + 1));
         while (true) {
             while (*p == ' ' || *p == '\n' || *p == '\r' || *p == '\t')
                 ++p;
