@@ -1,13 +1,16 @@
 #include <shellmuscle/Error.h>
 #include <shellmuscle/ShellAssembler.h>
 
+#include <Eigen/OrderingMethods>
+
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace shellmuscle {
 
 void ShellAssembler::initialize(const ShellModel& model, const ShellDofMap& dofs,
-                                const Terms& terms) {
+                                const Terms& terms, bool symmetric) {
     if (dofs.getNumControlPoints() != model.getNumControlPoints())
         throw Error("ShellAssembler: the dof map has " +
                     std::to_string(dofs.getNumControlPoints()) + " control points, the model " +
@@ -15,12 +18,13 @@ void ShellAssembler::initialize(const ShellModel& model, const ShellDofMap& dofs
     m_model = &model;
     m_dofs = &dofs;
     m_terms = &terms;
+    m_symmetric = symmetric;
     std::vector<std::pair<int, int>> extra;
     for (const auto& term : terms)
         term->appendCouplings(model, extra);
     m_graph = ShellCouplingGraph(model, extra);
 
-    // Reduced pattern: every free (row, column) pair of every coupled control-point pair.
+    // Full pattern in dof order: every free (row, column) of every coupled control-point pair.
     const int numPairs = m_graph.getNumPairs();
     const int numFree = dofs.getNumFreeDofs();
     std::vector<Eigen::Triplet<double>> triplets;
@@ -34,8 +38,30 @@ void ShellAssembler::initialize(const ShellModel& model, const ShellDofMap& dofs
                     triplets.emplace_back(row, col, 1.0);
             }
     }
+    Eigen::SparseMatrix<double> pattern(numFree, numFree);
+    pattern.setFromTriplets(triplets.begin(), triplets.end());
+
+    // Fill-reducing order, once: the factorisation then runs on the matrix as stored.
+    m_permutation.resize(numFree);
+    if (numFree > 0) {
+        Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> inverse;
+        Eigen::AMDOrdering<int> amd;
+        amd(pattern, inverse);
+        const Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> forward =
+            inverse.inverse();
+        for (int d = 0; d < numFree; ++d)
+            m_permutation[d] = forward.indices()[d];
+    }
+    const auto keep = [this](int row, int col) { return !m_symmetric || row <= col; };
+    std::vector<Eigen::Triplet<double>> stored;
+    stored.reserve(triplets.size());
+    for (const auto& t : triplets) {
+        const int row = m_permutation[t.row()], col = m_permutation[t.col()];
+        if (keep(row, col))
+            stored.emplace_back(row, col, 1.0);
+    }
     m_tangent.resize(numFree, numFree);
-    m_tangent.setFromTriplets(triplets.begin(), triplets.end());
+    m_tangent.setFromTriplets(stored.begin(), stored.end());
     m_tangent.makeCompressed();
     const int* outer = m_tangent.outerIndexPtr();
     const int* inner = m_tangent.innerIndexPtr();
@@ -44,13 +70,22 @@ void ShellAssembler::initialize(const ShellModel& model, const ShellDofMap& dofs
         const int k = m_graph.getPairRow(p), l = m_graph.getPairColumn(p);
         for (int c = 0; c < 3; ++c)
             for (int d = 0; d < 3; ++d) {
-                const int row = dofs.getDof(k, c), col = dofs.getDof(l, d);
-                if (row < 0 || col < 0)
+                const int rowDof = dofs.getDof(k, c), colDof = dofs.getDof(l, d);
+                if (rowDof < 0 || colDof < 0)
+                    continue;
+                const int row = m_permutation[rowDof], col = m_permutation[colDof];
+                if (!keep(row, col))
                     continue;
                 const int* it = std::lower_bound(inner + outer[col], inner + outer[col + 1], row);
                 m_pairValueIndex[9 * static_cast<size_t>(p) + 3 * c + d] =
                     static_cast<int>(it - inner);
             }
+    }
+    m_diagonalIndex.assign(numFree, -1);
+    for (int col = 0; col < numFree; ++col) {
+        const int* it = std::lower_bound(inner + outer[col], inner + outer[col + 1], col);
+        if (it != inner + outer[col + 1] && *it == col)
+            m_diagonalIndex[col] = static_cast<int>(it - inner);
     }
     m_blocks.assign(numPairs, Eigen::Matrix3d::Zero());
     const int numPoints = model.getNumControlPoints();
@@ -61,7 +96,9 @@ void ShellAssembler::initialize(const ShellModel& model, const ShellDofMap& dofs
     m_kinematics.resize(nE);
     m_elementX.resize(3, nE);
     m_elementGradient.resize(3, nE);
-    m_elementBlocks.assign(static_cast<size_t>(nE) * nE, Eigen::Matrix3d::Zero());
+    m_elementBlocks.setZero(9, nE * nE);
+    m_U.setZero(9, nE);
+    m_V.setZero(9, nE);
     m_DBn.assign(nE, Eigen::Matrix3d::Zero());
     m_DBm.assign(nE, Eigen::Matrix3d::Zero());
 }
@@ -84,14 +121,13 @@ void ShellAssembler::assembleInternal(const Eigen::Matrix3Xd& x_G, bool wantTang
             m_elementX.col(i) = x_G.col(cps[i]);
         m_elementGradient.setZero();
         if (wantTangent)
-            for (int l = 0; l < nE; ++l)
-                for (int k = 0; k <= l; ++k)
-                    m_elementBlocks[k + nE * l].setZero();
+            m_elementBlocks.setZero();
 
         const int firstPoint = model.getElementFirstQuadraturePoint(e);
         for (int qi = firstPoint; qi < firstPoint + perElement; ++qi) {
             const ShellQuadraturePoint& point = model.getQuadraturePoint(qi);
-            if (!m_kinematics.compute(model.getBasis(qi), m_elementX, bending)) {
+            const auto basis = model.getBasis(qi);
+            if (!m_kinematics.compute(basis, m_elementX, bending)) {
                 result.valid = false;
                 continue;
             }
@@ -120,19 +156,31 @@ void ShellAssembler::assembleInternal(const Eigen::Matrix3Xd& x_G, bool wantTang
             if (!wantTangent)
                 continue;
 
-            m_kinematics.prepareSecondDerivatives(wn, wm);
             const Eigen::Matrix<double, 6, 6> D = w * response.tangent;
             if (!bending) {
+                // Block (k, l) = Bm_k^T D Bm_l + g_kl I with Bm_k^T = [R_k,u a1 | R_k,v a2 |
+                // R_k,u a2 + R_k,v a1], so it is R_k,u U_l + R_k,v V_l with
+                //   U_l = a1 r0 + a2 r2 + (n0 R_l,u + n2 R_l,v) I,
+                //   V_l = a2 r1 + a1 r2 + (n1 R_l,v + n2 R_l,u) I,   r_i = row i of D Bm_l.
                 const Eigen::Matrix3d Dmm = D.topLeftCorner<3, 3>();
-                for (int l = 0; l < nE; ++l)
-                    m_DBn[l] = Dmm * m_kinematics.getMembraneDerivative(l);
-                for (int l = 0; l < nE; ++l)
-                    for (int k = 0; k <= l; ++k) {
-                        Eigen::Matrix3d& K = m_elementBlocks[k + nE * l];
-                        K.noalias() += m_kinematics.getMembraneDerivative(k).transpose() * m_DBn[l];
-                        K.diagonal().array() += m_kinematics.calcMembraneSecondDerivative(k, l);
-                    }
+                for (int l = 0; l < nE; ++l) {
+                    const Eigen::Matrix3d DB = Dmm * m_kinematics.getMembraneDerivative(l);
+                    const double Ru = basis(1, l), Rv = basis(2, l);
+                    Eigen::Map<Eigen::Matrix3d> U(m_U.col(l).data()), V(m_V.col(l).data());
+                    U.noalias() = g.a1 * DB.row(0) + g.a2 * DB.row(2);
+                    V.noalias() = g.a2 * DB.row(1) + g.a1 * DB.row(2);
+                    U.diagonal().array() += wn[0] * Ru + wn[2] * Rv;
+                    V.diagonal().array() += wn[1] * Rv + wn[2] * Ru;
+                }
+                for (int l = 0; l < nE; ++l) {
+                    const auto Ul = m_U.col(l);
+                    const auto Vl = m_V.col(l);
+                    for (int k = 0; k <= l; ++k)
+                        m_elementBlocks.col(k + nE * l).noalias() +=
+                            basis(1, k) * Ul + basis(2, k) * Vl;
+                }
             } else {
+                m_kinematics.prepareSecondDerivatives(wn, wm);
                 const Eigen::Matrix3d Dmm = D.topLeftCorner<3, 3>(), Dmb = D.topRightCorner<3, 3>(),
                                       Dbm = D.bottomLeftCorner<3, 3>(),
                                       Dbb = D.bottomRightCorner<3, 3>();
@@ -144,7 +192,7 @@ void ShellAssembler::assembleInternal(const Eigen::Matrix3Xd& x_G, bool wantTang
                 }
                 for (int l = 0; l < nE; ++l)
                     for (int k = 0; k <= l; ++k) {
-                        Eigen::Matrix3d& K = m_elementBlocks[k + nE * l];
+                        Eigen::Map<Eigen::Matrix3d> K(m_elementBlocks.col(k + nE * l).data());
                         K.noalias() += m_kinematics.getMembraneDerivative(k).transpose() * m_DBn[l];
                         K.noalias() += m_kinematics.getBendingDerivative(k).transpose() * m_DBm[l];
                         K += m_kinematics.calcSecondDerivativeBlock(k, l);
@@ -158,7 +206,8 @@ void ShellAssembler::assembleInternal(const Eigen::Matrix3Xd& x_G, bool wantTang
             const int* pairs = m_graph.getElementPairs(e);
             for (int l = 0; l < nE; ++l)
                 for (int k = 0; k <= l; ++k) {
-                    const Eigen::Matrix3d& K = m_elementBlocks[k + nE * l];
+                    const Eigen::Map<const Eigen::Matrix3d> K(
+                        m_elementBlocks.col(k + nE * l).data());
                     m_blocks[pairs[k + nE * l]] += K;
                     if (k != l)
                         m_blocks[pairs[l + nE * k]] += K.transpose();
@@ -204,17 +253,53 @@ ShellAssemblyResult ShellAssembler::assemble(const Eigen::Matrix3Xd& x_G, double
         const int numPairs = m_graph.getNumPairs();
         for (int p = 0; p < numPairs; ++p) {
             const int k = m_graph.getPairRow(p), l = m_graph.getPairColumn(p);
-            Eigen::Matrix3d K = m_blocks[p];
-            if (m_dofs->hasRotatedFrame(k) || m_dofs->hasRotatedFrame(l))
-                K = m_dofs->getFrame(k).transpose() * K * m_dofs->getFrame(l);
             const int* index = &m_pairValueIndex[9 * static_cast<size_t>(p)];
-            for (int c = 0; c < 3; ++c)
-                for (int d = 0; d < 3; ++d)
-                    if (index[3 * c + d] >= 0)
-                        values[index[3 * c + d]] += K(c, d);
+            if (m_dofs->hasRotatedFrame(k) || m_dofs->hasRotatedFrame(l)) {
+                const Eigen::Matrix3d K =
+                    m_dofs->getFrame(k).transpose() * m_blocks[p] * m_dofs->getFrame(l);
+                for (int c = 0; c < 3; ++c)
+                    for (int d = 0; d < 3; ++d)
+                        if (index[3 * c + d] >= 0)
+                            values[index[3 * c + d]] += K(c, d);
+            } else {
+                const Eigen::Matrix3d& K = m_blocks[p];
+                for (int c = 0; c < 3; ++c)
+                    for (int d = 0; d < 3; ++d)
+                        if (index[3 * c + d] >= 0)
+                            values[index[3 * c + d]] += K(c, d);
+            }
         }
     }
     return result;
+}
+
+double ShellAssembler::calcMaxDiagonal() const {
+    double maxDiagonal = 0;
+    const double* values = m_tangent.valuePtr();
+    for (int index : m_diagonalIndex)
+        if (index >= 0)
+            maxDiagonal = std::max(maxDiagonal, std::abs(values[index]));
+    return maxDiagonal;
+}
+
+void ShellAssembler::multiplyFullTangent(const Eigen::Matrix3Xd& dx, Eigen::Matrix3Xd& y) const {
+    y.setZero(3, dx.cols());
+    for (int p = 0; p < m_graph.getNumPairs(); ++p)
+        y.col(m_graph.getPairRow(p)) += m_blocks[p] * dx.col(m_graph.getPairColumn(p));
+}
+
+Eigen::MatrixXd ShellAssembler::calcDenseTangent() const {
+    const int n = static_cast<int>(m_tangent.rows());
+    const Eigen::MatrixXd stored = Eigen::MatrixXd(m_tangent);
+    Eigen::MatrixXd dense(n, n);
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) {
+            int row = m_permutation[i], col = m_permutation[j];
+            if (m_symmetric && row > col)
+                std::swap(row, col);
+            dense(i, j) = stored(row, col);
+        }
+    return dense;
 }
 
 }  // namespace shellmuscle

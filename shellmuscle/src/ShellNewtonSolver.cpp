@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace shellmuscle {
@@ -43,12 +44,13 @@ void ShellNewtonSolver::resetToReference() {
 void ShellNewtonSolver::ensureInitialized() {
     if (!m_needsInitialization && m_dofs.getTopologyRevision() == m_builtRevision)
         return;
-    m_assembler.initialize(m_model, m_dofs, m_terms);
     m_symmetric = std::all_of(m_terms.begin(), m_terms.end(),
                               [](const auto& term) { return term->isSymmetric(); });
+    m_assembler.initialize(m_model, m_dofs, m_terms, m_symmetric);
     m_conservative = std::all_of(m_terms.begin(), m_terms.end(),
                                  [](const auto& term) { return term->isConservative(); });
     m_analyzed = false;
+    m_haveFactorization = false;
     m_builtRevision = m_dofs.getTopologyRevision();
     m_needsInitialization = false;
     // New ties or frames: project the state on the constraints.
@@ -61,8 +63,18 @@ ShellAssemblyResult ShellNewtonSolver::assemble(bool wantTangent) {
     return m_assembler.assemble(m_x, m_loadFactor, wantTangent);
 }
 
-bool ShellNewtonSolver::factorizeAndSolve(const Eigen::VectorXd& rhs, Eigen::VectorXd& solution) {
+bool ShellNewtonSolver::calcNewtonIncrement(Eigen::VectorXd& dq) {
+    ensureInitialized();
+    const ShellAssemblyResult result = m_assembler.assemble(m_x, m_loadFactor, true);
+    if (!result.valid)
+        return false;
+    m_rhs = -m_assembler.getResidual();
+    return factorizeAndSolve(m_rhs, dq);
+}
+
+bool ShellNewtonSolver::factorize() {
     const Eigen::SparseMatrix<double>& K = m_assembler.getTangent();
+    m_haveFactorization = false;
     if (m_symmetric) {
         if (!m_analyzed) {
             m_ldlt.analyzePattern(K);
@@ -71,7 +83,6 @@ bool ShellNewtonSolver::factorizeAndSolve(const Eigen::VectorXd& rhs, Eigen::Vec
         m_ldlt.factorize(K);
         if (m_ldlt.info() != Eigen::Success)
             return false;
-        solution = m_ldlt.solve(rhs);
     } else {
         if (!m_analyzed) {
             m_lu.analyzePattern(K);
@@ -80,21 +91,47 @@ bool ShellNewtonSolver::factorizeAndSolve(const Eigen::VectorXd& rhs, Eigen::Vec
         m_lu.factorize(K);
         if (m_lu.info() != Eigen::Success)
             return false;
-        solution = m_lu.solve(rhs);
     }
+    m_haveFactorization = true;
+    return true;
+}
+
+bool ShellNewtonSolver::solveFactorized(const Eigen::VectorXd& rhs, Eigen::VectorXd& solution) {
+    const std::vector<int>& permutation = m_assembler.getPermutation();
+    const int n = static_cast<int>(rhs.size());
+    m_permutedRhs.resize(n);
+    for (int d = 0; d < n; ++d)
+        m_permutedRhs[permutation[d]] = rhs[d];
+    if (m_symmetric)
+        m_permutedSolution = m_ldlt.solve(m_permutedRhs);
+    else
+        m_permutedSolution = m_lu.solve(m_permutedRhs);
+    solution.resize(n);
+    for (int d = 0; d < n; ++d)
+        solution[d] = m_permutedSolution[permutation[d]];
     return solution.allFinite();
+}
+
+bool ShellNewtonSolver::factorizeAndSolve(const Eigen::VectorXd& rhs, Eigen::VectorXd& solution) {
+    return factorize() && solveFactorized(rhs, solution);
 }
 
 bool ShellNewtonSolver::runNewton(double loadFactor, ShellNewtonReport& report) {
     const ShellNewtonOptions& opt = m_options;
     ShellAssemblyResult current;
-    bool haveAssembly = false;
+    bool haveResidual = false;  // current holds the assembly at m_x
+    bool haveTangent = false;   // ... including the tangent
     bool haveIncrement = false;
+    bool refresh = !opt.reuseTangent || !m_haveFactorization;
     double lastIncrement = 0;
+    double previousResidual = 0;
     for (int iteration = 0;; ++iteration) {
-        if (!haveAssembly)
-            current = m_assembler.assemble(m_x, loadFactor, true);
-        haveAssembly = false;
+        if (!haveResidual) {
+            const bool wantTangent = refresh;
+            current = m_assembler.assemble(m_x, loadFactor, wantTangent);
+            haveTangent = wantTangent;
+        }
+        haveResidual = false;
         if (!current.valid)
             return false;
         const double residual = m_assembler.getResidual().norm();
@@ -104,29 +141,63 @@ bool ShellNewtonSolver::runNewton(double loadFactor, ShellNewtonReport& report) 
         report.forceScale = forceScale;
         if (!std::isfinite(residual))
             return false;
-        const bool residualOk = residual <= opt.residualTolerance * forceScale;
+        if (haveTangent)
+            m_maxDiagonal = m_assembler.calcMaxDiagonal();
+        const double roundOff = 16.0 * std::numeric_limits<double>::epsilon() * m_maxDiagonal *
+                                m_x.lpNorm<Eigen::Infinity>() *
+                                std::sqrt(static_cast<double>(m_dofs.getNumFreeDofs()));
+        const bool residualOk = residual <= std::max(opt.residualTolerance * forceScale, roundOff);
+        // Error left after the last correction dq: about |dq| rho / (1 - rho) with the residual
+        // contraction rho of that iteration (|dq| itself when the iteration did not contract).
+        double errorEstimate = lastIncrement;
+        if (haveIncrement && previousResidual > 0) {
+            const double rho = residual / previousResidual;
+            if (rho < 0.5)
+                errorEstimate = lastIncrement * rho / (1.0 - rho);
+        }
         const bool incrementOk =
-            !haveIncrement || lastIncrement <= opt.incrementTolerance * m_lengthScale;
+            !haveIncrement || errorEstimate <= opt.incrementTolerance * m_lengthScale;
         if (residualOk && incrementOk)
             return true;
         if (iteration >= opt.maxIterations)
             return false;
+        // Modified Newton: refactorise when the reused tangent stops reducing |r| fast enough.
+        if (opt.reuseTangent && iteration > 0 && residual > opt.refreshRatio * previousResidual)
+            refresh = true;
+        previousResidual = residual;
 
-        const Eigen::VectorXd rhs = -m_assembler.getResidual();
-        if (!factorizeAndSolve(rhs, m_dq))
+        m_rhs = -m_assembler.getResidual();
+        if (refresh) {
+            if (!haveTangent) {
+                current = m_assembler.assemble(m_x, loadFactor, true);
+                if (!current.valid)
+                    return false;
+            }
+            m_maxDiagonal = m_assembler.calcMaxDiagonal();
+            if (!factorize()) {
+                m_haveFactorization = false;
+                return false;
+            }
+            ++report.factorizations;
+            refresh = !opt.reuseTangent;
+        }
+        if (!solveFactorized(m_rhs, m_dq))
             return false;
         ++report.iterations;
 
-        // Line search. The first trial also assembles the tangent: it is reused by the next
-        // iteration when the full step is accepted (the usual case).
+        // Line search. Without tangent reuse the first trial also assembles the tangent: it is
+        // reused by the next iteration when the full step is accepted (the usual case).
         const double energy0 = current.energy;
-        const double slope = -rhs.dot(m_dq);  // d energy / d alpha at alpha = 0
+        const double slope = -m_rhs.dot(m_dq);  // d energy / d alpha at alpha = 0
         const bool useEnergy = m_conservative && slope < 0 && std::isfinite(energy0);
         double alpha = 1.0;
         m_trialX = m_x;
         m_dofs.addIncrement(m_dq, alpha, m_trialX);
-        ShellAssemblyResult trial = m_assembler.assemble(m_trialX, loadFactor, true);
-        bool trialHasTangent = true;
+        // In the quadratic regime |r_next| / F ~ (|r| / F)^2: when that already meets the
+        // tolerance the trial is most likely the converged state and needs no tangent.
+        const double relative = forceScale > 0 ? residual / forceScale : 1.0;
+        bool trialHasTangent = refresh && relative * relative > opt.residualTolerance;
+        ShellAssemblyResult trial = m_assembler.assemble(m_trialX, loadFactor, trialHasTangent);
         if (opt.lineSearch != ShellLineSearch::None) {
             for (int cut = 0;; ++cut) {
                 const double trialResidual = m_assembler.getResidual().norm();
@@ -158,11 +229,45 @@ bool ShellNewtonSolver::runNewton(double loadFactor, ShellNewtonReport& report) 
         m_x.swap(m_trialX);
         lastIncrement = alpha * m_dq.lpNorm<Eigen::Infinity>();
         haveIncrement = true;
-        if (trialHasTangent) {
-            current = trial;
-            haveAssembly = true;
-        }
+        current = trial;
+        haveResidual = true;
+        haveTangent = trialHasTangent;
     }
+}
+
+bool ShellNewtonSolver::predictPrescribedMotion(double loadFactor, const Eigen::VectorXd& newFixed,
+                                                ShellNewtonReport& report) {
+    // Prescribed increment in Cartesian coordinates.
+    const int numPoints = m_model.getNumControlPoints();
+    m_motion.setZero(3, numPoints);
+    for (int k = 0; k < numPoints; ++k) {
+        Eigen::Vector3d du = Eigen::Vector3d::Zero();
+        for (int c = 0; c < 3; ++c) {
+            const int f = m_dofs.getFixedIndex(k, c);
+            if (f >= 0)
+                du[c] = newFixed[f] - m_fixed[f];
+        }
+        m_motion.col(k) = m_dofs.getFrame(k) * du;
+    }
+    // With tangent reuse the last blocks and factorisation stand in for the current ones.
+    const bool reuse = m_options.reuseTangent && m_haveFactorization;
+    const ShellAssemblyResult result = m_assembler.assemble(m_x, loadFactor, !reuse);
+    if (!result.valid)
+        return false;
+    if (!reuse) {
+        if (!factorize())
+            return false;
+        ++report.factorizations;
+    }
+    m_assembler.multiplyFullTangent(m_motion, m_coupling);
+    m_dofs.reduce(m_coupling, m_rhs);
+    m_rhs = -(m_assembler.getResidual() + m_rhs);
+    if (!solveFactorized(m_rhs, m_dq))
+        return false;
+    ++report.iterations;
+    m_q += m_dq;
+    m_dofs.calcPositions(m_q, newFixed, m_x);
+    return true;
 }
 
 ShellNewtonReport ShellNewtonSolver::solve(double loadFactor) {
@@ -190,14 +295,18 @@ ShellNewtonReport ShellNewtonSolver::solve(double loadFactor) {
         stepStart = m_x;
         m_dofs.calcDisplacements(m_x, m_q, m_fixed);
         const Eigen::VectorXd acceptedQ = m_q;
-        if (m_options.extrapolate && previousS >= 0.0)
-            m_q += (m_q - previousQ) * ((s1 - s) / (s - previousS));
-        m_fixed = fixed0 + s1 * (fixedTarget - fixed0);
-        m_dofs.calcPositions(m_q, m_fixed, m_x);
         const double lambda = startLoad + s1 * (loadFactor - startLoad);
-
+        const Eigen::VectorXd newFixed = fixed0 + s1 * (fixedTarget - fixed0);
         const int iterationsBefore = report.iterations;
-        const bool ok = m_dofs.getNumFreeDofs() == 0 || runNewton(lambda, report);
+        bool ok = true;
+        if (m_dofs.getNumFreeDofs() > 0 && (newFixed - m_fixed).lpNorm<Eigen::Infinity>() > 0) {
+            ok = predictPrescribedMotion(lambda, newFixed, report);
+        } else {
+            if (m_options.extrapolate && previousS >= 0.0)
+                m_q += (m_q - previousQ) * ((s1 - s) / (s - previousS));
+            m_dofs.calcPositions(m_q, newFixed, m_x);
+        }
+        ok = ok && (m_dofs.getNumFreeDofs() == 0 || runNewton(lambda, report));
         if (ok) {
             previousQ = acceptedQ;
             previousS = s;
@@ -213,6 +322,7 @@ ShellNewtonReport ShellNewtonSolver::solve(double loadFactor) {
             continue;
         }
         m_x = stepStart;
+        m_haveFactorization = false;  // a retry starts from a fresh tangent
         ++report.stepHalvings;
         if (report.stepHalvings > m_options.maxStepHalvings) {
             m_x = startX;

@@ -103,7 +103,7 @@ TEST_P(ShellSystemDerivatives, ResidualIsEnergyGradientAndTangentIsResidualJacob
     const ShellAssemblyResult r0 = evaluate(q0, true);
     ASSERT_TRUE(r0.valid);
     const Eigen::VectorXd residual = solver.getResidual();
-    const Eigen::MatrixXd tangent = Eigen::MatrixXd(solver.getTangent());
+    const Eigen::MatrixXd tangent = solver.calcDenseTangent();
 
     double maxGradientError = 0, maxTangentError = 0;
     const double gradientScale = residual.lpNorm<Eigen::Infinity>();

@@ -266,6 +266,47 @@ TEST(ShellNewtonSolver, WarmStartAndPrescribedMotion) {
     EXPECT_LT(warm.iterations, first.iterations);
 }
 
+TEST(ShellNewtonSolver, TangentReuseConvergesToTheSameSolution) {
+    // Same warm-started sequence of motions with full and with modified Newton.
+    Eigen::Matrix3Xd results[2];
+    int factorizations[2] = {0, 0}, iterations[2] = {0, 0};
+    for (int reuse = 0; reuse < 2; ++reuse) {
+        Strip strip = makeStrip(0.5);
+        ShellNewtonSolver& solver = *strip.solver;
+        solver.updOptions().reuseTangent = reuse != 0;
+        solver.solve(1.0);
+        const Eigen::Matrix3Xd X = solver.getModel().getReferenceControlPoints();
+        for (int step = 1; step <= 5; ++step)
+            for (int k : solver.getModel().getEdgeControlPoints(ShellEdge::UMin, 0)) {
+                solver.updDofMap().setPrescribedPosition(
+                    k, X.col(k) + Eigen::Vector3d(0, 0, 1e-3 * step));
+                const ShellNewtonReport report = solver.solve(1.0);
+                factorizations[reuse] += report.factorizations;
+                iterations[reuse] += report.iterations;
+            }
+        results[reuse] = solver.getPositions();
+    }
+    EXPECT_LT((results[0] - results[1]).lpNorm<Eigen::Infinity>(), 1e-7);
+    EXPECT_EQ(factorizations[0], iterations[0]);
+    EXPECT_LT(factorizations[1], iterations[1]);
+}
+
+TEST(ShellNewtonSolver, PrescribedMotionPredictorMovesFreePoints) {
+    // A rigid translation of every clamped point is met by the predictor exactly: the free
+    // points follow and Newton has nothing left to do.
+    Strip strip = makeStrip(0.0);
+    ShellNewtonSolver& solver = *strip.solver;
+    const Eigen::Matrix3Xd X = solver.getModel().getReferenceControlPoints();
+    for (int row = 0; row < 2; ++row)
+        for (int k : solver.getModel().getEdgeControlPoints(ShellEdge::UMin, row))
+            solver.updDofMap().setPrescribedPosition(k, X.col(k) + Eigen::Vector3d(0.1, 0.2, 0.3));
+    const ShellNewtonReport report = solver.solve(1.0);
+    EXPECT_EQ(report.iterations, 1);
+    for (int k = 0; k < X.cols(); ++k)
+        EXPECT_LT((solver.getPositions().col(k) - X.col(k) - Eigen::Vector3d(0.1, 0.2, 0.3)).norm(),
+                  1e-12);
+}
+
 TEST(ShellNewtonSolver, NonConvergenceThrowsAndKeepsState) {
     Strip strip = makeStrip(5.0);
     ShellNewtonSolver& solver = *strip.solver;

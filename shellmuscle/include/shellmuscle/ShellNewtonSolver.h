@@ -33,11 +33,14 @@ enum class ShellLineSearch {
 struct ShellNewtonOptions {
     /// Newton iterations allowed per load step.
     int maxIterations = 30;
-    /// Converged when |r| <= residualTolerance * F, F = max(|internal forces incl. reactions|,
-    /// |term forces|) (dimensionless) ...
+    /// Converged when |r| <= max(residualTolerance * F, round-off floor), F = max(|internal
+    /// forces incl. reactions|, |term forces|) (dimensionless), the floor 16 eps k_max |x|_max
+    /// sqrt(n) (k_max the largest tangent diagonal entry) being what rounding leaves when the true
+    /// forces vanish (e.g. a rigid motion without loads) ...
     double residualTolerance = 1e-8;
-    /// ... and the last increment max |dq| <= incrementTolerance * (size of the reference
-    /// bounding box) (dimensionless).
+    /// ... and the estimated displacement error max|dq| rho / (1 - rho) (dq the last correction,
+    /// rho its residual contraction; max|dq| if rho >= 1/2) <= incrementTolerance * (size of the
+    /// reference bounding box) (dimensionless).
     double incrementTolerance = 1e-6;
     /// Equal load steps a solve starts with (>= 1); failed steps are halved.
     int numLoadSteps = 1;
@@ -47,6 +50,12 @@ struct ShellNewtonOptions {
     ShellLineSearch lineSearch = ShellLineSearch::Safeguard;
     /// Step halvings per line search.
     int maxLineSearchSteps = 6;
+    /// Modified Newton: keep the factorised tangent (also across solves, while the pattern is
+    /// unchanged) and refactorise only when an iteration reduces |r| by less than
+    /// refreshRatio. Cheaper per iteration for warm-started re-solves after small motions;
+    /// convergence becomes linear.
+    bool reuseTangent = false;
+    double refreshRatio = 0.25;
     /// Predict each load step by linear extrapolation of the displacements of the two previous
     /// steps (within a solve). Helps smooth membrane problems; hurts large rotations, where
     /// extrapolated displacements stretch the shell.
@@ -56,8 +65,10 @@ struct ShellNewtonOptions {
 /// What a solve did.
 struct ShellNewtonReport {
     bool converged = false;
-    /// Newton iterations (tangent factorisations) over all load steps.
+    /// Newton iterations (linear solves) over all load steps.
     int iterations = 0;
+    /// Tangent factorisations (equal to iterations unless reuseTangent is on).
+    int factorizations = 0;
     /// Accepted load steps and step halvings.
     int loadSteps = 0;
     int stepHalvings = 0;
@@ -79,6 +90,9 @@ struct ShellNewtonReport {
 ///
 /// A solve moves from the current load factor and prescribed displacements to the requested load
 /// factor and the dof map's current prescribed values, in load steps; a failed step is halved.
+/// A step that moves prescribed values starts with a consistent predictor, K_ff dq = -(r +
+/// K_fp du_p), so that the free control points follow the prescribed ones instead of starting
+/// from a distorted state.
 /// If no step size works, the solve throws ConvergenceError and the state is left as it was.
 class ShellNewtonSolver {
 public:
@@ -119,20 +133,32 @@ public:
     /// @throws shellmuscle::ConvergenceError if the tangent is singular
     ShellNewtonReport solveLinear(double loadFactor = 1.0);
 
+    /// One Newton iteration without changing the state: assembles the residual and tangent at the
+    /// current state and load factor, factorises and solves K dq = -r (returned; free dofs, m).
+    /// @return false if the tangent is singular or the state invalid
+    bool calcNewtonIncrement(Eigen::VectorXd& dq);
+
     /// Assembles at the current state (for tests and reactions).
     ShellAssemblyResult assemble(bool wantTangent = true);
     /// Results of the last assembly: reduced residual and tangent, and the full gradient
     /// (3 x N; at a fixed control point the force its support exerts on the shell, N).
     const Eigen::VectorXd& getResidual() const { return m_assembler.getResidual(); }
+    /// The tangent as the assembler stores it (permuted, see ShellAssembler).
     const Eigen::SparseMatrix<double>& getTangent() const { return m_assembler.getTangent(); }
+    /// The tangent as a dense matrix in dof order (for tests; allocates).
+    Eigen::MatrixXd calcDenseTangent() const { return m_assembler.calcDenseTangent(); }
     const Eigen::Matrix3Xd& getFullGradient() const { return m_assembler.getFullGradient(); }
     /// Number of free degrees of freedom.
     int getNumFreeDofs() const { return m_dofs.getNumFreeDofs(); }
 
 private:
     void ensureInitialized();
+    bool factorize();
+    bool solveFactorized(const Eigen::VectorXd& rhs, Eigen::VectorXd& solution);
     bool factorizeAndSolve(const Eigen::VectorXd& rhs, Eigen::VectorXd& solution);
     bool runNewton(double loadFactor, ShellNewtonReport& report);
+    bool predictPrescribedMotion(double loadFactor, const Eigen::VectorXd& newFixed,
+                                 ShellNewtonReport& report);
     ShellTermInput makeInput(double loadFactor) const {
         return ShellTermInput{m_model, m_x, loadFactor, false};
     }
@@ -147,15 +173,19 @@ private:
     bool m_symmetric = true;
     bool m_conservative = true;
     bool m_analyzed = false;
-    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> m_ldlt;
+    bool m_haveFactorization = false;
+    // The assembler stores the upper triangle in a fill-reducing order already.
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Upper, Eigen::NaturalOrdering<int>>
+        m_ldlt;
     Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> m_lu;
     double m_lengthScale = 1.0;
+    double m_maxDiagonal = 0.0;  // of the last assembled tangent (N/m)
 
     Eigen::Matrix3Xd m_x;
     double m_loadFactor = 0.0;
     // Scratch.
-    Eigen::Matrix3Xd m_trialX;
-    Eigen::VectorXd m_dq, m_q, m_fixed;
+    Eigen::Matrix3Xd m_trialX, m_motion, m_coupling;
+    Eigen::VectorXd m_dq, m_q, m_fixed, m_rhs, m_permutedRhs, m_permutedSolution;
 };
 
 }  // namespace shellmuscle
