@@ -113,8 +113,7 @@ Sample runScordelisLo(const Mesh& mesh) {
         solver.getModel().getNumU() - 1, solver.getModel().getNumV() - 1);
     const double w =
         solver.getModel().getReferenceControlPoints()(2, corner) - solver.getPositions()(2, corner);
-    Sample sample{mesh, solver.getModel().getNumControlPoints(), {w}, elapsedSince(start)};
-    return sample;
+    return Sample{mesh, solver.getModel().getNumControlPoints(), {w}, elapsedSince(start), 1};
 }
 
 // ---- Pinched cylinder (linear) ------------------------------------------------------------
@@ -141,7 +140,7 @@ Sample runPinchedCylinder(const Mesh& mesh) {
     solver.solveLinear(1.0);
     const double w =
         solver.getModel().getReferenceControlPoints()(2, corner) - solver.getPositions()(2, corner);
-    return Sample{mesh, solver.getModel().getNumControlPoints(), {w}, elapsedSince(start)};
+    return Sample{mesh, solver.getModel().getNumControlPoints(), {w}, elapsedSince(start), 1};
 }
 
 // ---- Pinched hemisphere (linear) ----------------------------------------------------------
@@ -182,7 +181,7 @@ Sample runPinchedHemisphere(const Mesh& mesh, double polarStart = 0.0) {
     solver.solveLinear(1.0);
     const double ux =
         solver.getPositions()(0, loadX) - solver.getModel().getReferenceControlPoints()(0, loadX);
-    return Sample{mesh, solver.getModel().getNumControlPoints(), {ux}, elapsedSince(start)};
+    return Sample{mesh, solver.getModel().getNumControlPoints(), {ux}, elapsedSince(start), 1};
 }
 
 std::vector<Row> checkScordelisLo(const Options& options) {
@@ -216,6 +215,13 @@ std::vector<Row> checkPinchedHemisphere(const Options& options) {
     const Sample s = runStudy(options, "Pinched hemisphere (full, degenerate pole): u_x at load",
                               {"u_load"}, {reference}, meshes, {4, 12, 12},
                               [](const Mesh& m) { return runPinchedHemisphere(m); });
+    if (options.convergence) {
+        // For information only: the variant with an 18 degree polar hole (reference about
+        // 0.093-0.094), whose hole edge is free.
+        runStudy(options, "Pinched hemisphere, 18 deg polar hole (information, no row): u_x",
+                 {"u_load"}, {0.0935}, {{4, 8, 8}, {4, 16, 16}, {4, 24, 24}}, {4, 8, 8},
+                 [](const Mesh& m) { return runPinchedHemisphere(m, 18.0 * M_PI / 180.0); });
+    }
     return {match("pinched hemisphere, radial displacement at a load (degree " +
                       std::to_string(s.mesh.degree) + ", " + std::to_string(s.mesh.elementsU) +
                       "x" + std::to_string(s.mesh.elementsV) + " elements, quarter, with pole)",
