@@ -6,51 +6,56 @@
 
 namespace shellmuscle {
 
-PrescribedFunctionMotion::PrescribedFunctionMotion(std::shared_ptr<const SimTK::Function> function)
-    : m_function(std::move(function)) {
-    if (!m_function)
+PrescribedFunctionMotion::PrescribedFunctionMotion(
+    std::vector<std::shared_ptr<const SimTK::Function>> functions)
+    : m_functions(std::move(functions)) {
+    if (m_functions.empty())
         throw Error("PrescribedFunctionMotion: no function given");
-    if (m_function->getArgumentSize() != 1)
-        throw Error(
-            "PrescribedFunctionMotion: the function must take one argument (time), it "
-            "takes " +
-            std::to_string(m_function->getArgumentSize()));
+    for (std::size_t i = 0; i < m_functions.size(); ++i) {
+        if (!m_functions[i])
+            throw Error("PrescribedFunctionMotion: function " + std::to_string(i) + " is null");
+        if (m_functions[i]->getArgumentSize() != 1)
+            throw Error("PrescribedFunctionMotion: function " + std::to_string(i) +
+                        " must take one argument (time), it takes " +
+                        std::to_string(m_functions[i]->getArgumentSize()));
+    }
 }
 
-double PrescribedFunctionMotion::evaluate(const SimTK::State& state, int nq,
-                                          int derivativeOrder) const {
-    if (nq != 1)
+void PrescribedFunctionMotion::evaluate(const SimTK::State& state, int nq, int derivativeOrder,
+                                        SimTK::Real* out) const {
+    if (nq != static_cast<int>(m_functions.size()))
         throw Error("PrescribedFunctionMotion: the mobilizer has " + std::to_string(nq) +
-                    " coordinates, expected 1");
+                    " coordinates but " + std::to_string(m_functions.size()) +
+                    " functions are given");
     // A Vector view on a stack value avoids a heap allocation per evaluation.
     const double t = state.getTime();
     const SimTK::Vector x(1, &t, true);
-    double value = 0;
-    if (derivativeOrder == 0) {
-        value = m_function->calcValue(x);
-    } else {
-        static const SimTK::Array_<int> kFirst(1, 0), kSecond(2, 0);
-        value = m_function->calcDerivative(derivativeOrder == 1 ? kFirst : kSecond, x);
+    static const SimTK::Array_<int> kFirst(1, 0), kSecond(2, 0);
+    for (int i = 0; i < nq; ++i) {
+        const SimTK::Function& f = *m_functions[i];
+        const double value = derivativeOrder == 0   ? f.calcValue(x)
+                             : derivativeOrder == 1 ? f.calcDerivative(kFirst, x)
+                                                    : f.calcDerivative(kSecond, x);
+        if (!std::isfinite(value))
+            throw Error("PrescribedFunctionMotion: function " + std::to_string(i) +
+                        " is not finite at t = " + std::to_string(t) + " s");
+        out[i] = value;
     }
-    if (!std::isfinite(value))
-        throw Error("PrescribedFunctionMotion: the function is not finite at t = " +
-                    std::to_string(t) + " s");
-    return value;
 }
 
 void PrescribedFunctionMotion::calcPrescribedPosition(const SimTK::State& state, int nq,
                                                       SimTK::Real* q) const {
-    q[0] = evaluate(state, nq, 0);
+    evaluate(state, nq, 0, q);
 }
 
 void PrescribedFunctionMotion::calcPrescribedPositionDot(const SimTK::State& state, int nq,
                                                          SimTK::Real* qdot) const {
-    qdot[0] = evaluate(state, nq, 1);
+    evaluate(state, nq, 1, qdot);
 }
 
 void PrescribedFunctionMotion::calcPrescribedPositionDotDot(const SimTK::State& state, int nq,
                                                             SimTK::Real* qdotdot) const {
-    qdotdot[0] = evaluate(state, nq, 2);
+    evaluate(state, nq, 2, qdotdot);
 }
 
 }  // namespace shellmuscle

@@ -111,6 +111,11 @@ void checkOptions(const ShoulderModelDescription& d, const ShoulderModelOptions&
     if (!(o.handLoad_kg >= 0) || !std::isfinite(o.handLoad_kg))
         throw Error(describe(d) + ": hand load must be finite and >= 0 kg, got " +
                     std::to_string(o.handLoad_kg));
+    if (!o.thoraxMotion.empty() && o.thoraxMotion.size() != 6)
+        throw Error(describe(d) +
+                    ": the thorax motion needs 6 functions (3 angles, 3 "
+                    "translations), got " +
+                    std::to_string(o.thoraxMotion.size()));
 }
 
 }  // namespace
@@ -151,10 +156,18 @@ void ShoulderModel::build() {
     const BoneDescription& humerusD = d.getBone(bone::kHumerus);
     const BoneDescription& forearmD = d.getBone(bone::kForearm);
 
-    // thorax welded to ground
+    // thorax welded to ground, or moved by six prescribed coordinates
     SimTK::Body::Rigid thoraxBody(makeMassProperties(d, thoraxD, 0, Eigen::Vector3d::Zero()));
-    SimTK::MobilizedBody::Weld thorax(m_matter.Ground(), toTransform(thoraxD.X_TB), thoraxBody,
-                                      SimTK::Transform());
+    SimTK::MobilizedBody thorax;
+    if (m_options.thoraxMotion.empty()) {
+        thorax = SimTK::MobilizedBody::Weld(m_matter.Ground(), toTransform(thoraxD.X_TB),
+                                            thoraxBody, SimTK::Transform());
+    } else {
+        SimTK::MobilizedBody::Bushing moving(m_matter.Ground(), toTransform(thoraxD.X_TB),
+                                             thoraxBody, SimTK::Transform());
+        SimTK::Motion::Custom(moving, new PrescribedFunctionMotion(m_options.thoraxMotion));
+        thorax = moving;
+    }
 
     // clavicle on the sternoclavicular ball
     const Eigen::Matrix3d R_TC = (thoraxD.X_TB.inverse() * clavicleD.X_TB).linear();

@@ -288,3 +288,46 @@ TEST(ShoulderModel, HangingArmGlenohumeralForceCarriesTheWeight) {
 
 }  // namespace
 }  // namespace shellmuscle
+
+namespace shellmuscle {
+namespace {
+
+TEST(ShoulderModel, PrescribedThoraxMotionCarriesTheShoulder) {
+    // trunk rotating about its vertical axis and swaying forward
+    ShoulderModelOptions options;
+    const auto zero = std::make_shared<SimTK::Function::Constant>(0.0, 1);
+    options.thoraxMotion = {zero, std::make_shared<SimTK::Function::Sinusoid>(0.3, 2.0, 0.0),
+                            zero, std::make_shared<SimTK::Function::Sinusoid>(0.05, 3.0, 0.0),
+                            zero, zero};
+    ShoulderModel model(makePrimitiveShoulderDescription(), makePrimitiveShoulderContactSurfaces(),
+                        options);
+    SimTK::State state = model.initializeState();
+    EXPECT_EQ(state.getNU(), 6 + 13);
+    SimTK::RungeKuttaMersonIntegrator integrator(model.getSystem());
+    integrator.setAccuracy(1e-5);
+    SimTK::TimeStepper stepper(model.getSystem(), integrator);
+    stepper.initialize(state);
+    double maxHeadOffset_m = 0;
+    for (int i = 1; i <= 10; ++i) {
+        stepper.stepTo(0.05 * i);
+        const SimTK::State& s = integrator.getState();
+        const double t = s.getTime();
+        // the thorax follows the functions exactly
+        const SimTK::Transform& X_GT = model.getMobilizedBody(bone::kThorax).getBodyTransform(s);
+        EXPECT_NEAR(X_GT.p()[0], 0.05 * std::sin(3.0 * t), 1e-12);
+        const SimTK::Vec3 angles = X_GT.R().convertRotationToBodyFixedXYZ();
+        EXPECT_NEAR(angles[1], 0.3 * std::sin(2.0 * t), 1e-12);
+        // and the arm stays in the shoulder
+        maxHeadOffset_m =
+            std::max(maxHeadOffset_m, model.calcGlenohumeralForce(s).displacement_m.norm());
+    }
+    EXPECT_LT(maxHeadOffset_m, 2e-3);
+    ShoulderModelOptions bad;
+    bad.thoraxMotion = {zero, zero};
+    EXPECT_THROW(ShoulderModel(makePrimitiveShoulderDescription(),
+                               makePrimitiveShoulderContactSurfaces(), bad),
+                 Error);
+}
+
+}  // namespace
+}  // namespace shellmuscle

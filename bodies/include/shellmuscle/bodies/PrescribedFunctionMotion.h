@@ -1,22 +1,29 @@
 #pragma once
 /// @file
-/// Prescribes the single coordinate of a one-dof mobilizer as a function of time.
+/// Prescribes the coordinates of a mobilizer as functions of time.
 
 #include <Simbody.h>
 
 #include <memory>
+#include <vector>
 
 namespace shellmuscle {
 
-/// Motion::Custom implementation: q(t) = f(t) for a mobilizer with one q (Pin, Slider), with
-/// q_dot = f'(t) and q_ddot = f''(t) from the function's derivatives. Used for the elbow
-/// flexion, which the motion data prescribe instead of simulating the elbow muscles.
+/// Motion::Custom implementation: q_i(t) = f_i(t) for every coordinate of a mobilizer whose
+/// q are its u (Pin, Slider, Bushing, ...), with q_dot = f'(t) and q_ddot = f''(t) from the
+/// functions' derivatives. Used for the elbow flexion, which the motion data prescribe instead of
+/// simulating the elbow muscles, and for an optional thorax motion.
 class PrescribedFunctionMotion : public SimTK::Motion::Custom::Implementation {
 public:
-    /// @param function one argument (time, s), value in the coordinate's unit (rad for a Pin);
-    /// must supply first and second derivatives. @throws shellmuscle::Error if null or if its
-    /// argument size is not 1.
-    explicit PrescribedFunctionMotion(std::shared_ptr<const SimTK::Function> function);
+    /// @param functions one per coordinate, each of one argument (time, s), value in the
+    /// coordinate's unit (rad or m); each must supply first and second derivatives.
+    /// @throws shellmuscle::Error if empty, if one is null or takes other than one argument.
+    explicit PrescribedFunctionMotion(
+        std::vector<std::shared_ptr<const SimTK::Function>> functions);
+    /// A single coordinate (e.g. a Pin).
+    explicit PrescribedFunctionMotion(std::shared_ptr<const SimTK::Function> function)
+        : PrescribedFunctionMotion(
+              std::vector<std::shared_ptr<const SimTK::Function>>{std::move(function)}) {}
 
     Implementation* clone() const override { return new PrescribedFunctionMotion(*this); }
     SimTK::Motion::Level getLevel(const SimTK::State&) const override {
@@ -29,9 +36,9 @@ public:
                                       SimTK::Real* qdotdot) const override;
 
 private:
-    double evaluate(const SimTK::State& state, int nq, int derivativeOrder) const;
+    void evaluate(const SimTK::State& state, int nq, int derivativeOrder, SimTK::Real* out) const;
 
-    std::shared_ptr<const SimTK::Function> m_function;
+    std::vector<std::shared_ptr<const SimTK::Function>> m_functions;
 };
 
 }  // namespace shellmuscle

@@ -22,7 +22,8 @@
 namespace shellmuscle {
 
 /// The shoulder skeleton as a SimTK::MultibodySystem:
-/// - thorax welded to ground (X_GT = the thorax's X_TB, normally identity; gravity along -Y);
+/// - thorax welded to ground (X_GT = the thorax's X_TB, normally identity; gravity along -Y),
+///   or moved by a prescribed Bushing (ShoulderModelOptions::thoraxMotion);
 /// - clavicle on a Ball mobilizer at the sternoclavicular centre, scapula on a Ball at the
 ///   acromioclavicular centre, conoid and trapezoid ligaments as TensionOnlyLigament;
 /// - scapula free-hanging on the thorax through ScapulothoracicContactForce (no ellipsoid joint,

@@ -8,6 +8,7 @@
 #include <Simbody.h>
 
 #include <memory>
+#include <vector>
 
 namespace shellmuscle {
 
@@ -24,6 +25,12 @@ struct ShoulderModelOptions {
     /// second derivatives (SimTK::Function::Constant, ::Sinusoid, ::Linear, a Spline from motion
     /// data). Null: constant at the description's elbow.flexion_rad.
     std::shared_ptr<const SimTK::Function> elbowFlexion_rad;
+    /// Prescribed thorax motion: empty for a thorax welded to ground at its description pose
+    /// X_GT0 (the thorax's X_TB, normally identity); otherwise six functions of time (s): body-
+    /// fixed X-Y-Z rotation angles (rad) and then the translation (m, in the X_GT0 axes) of the
+    /// thorax relative to X_GT0 (a Simbody Bushing mobilizer, singular at a middle angle of
+    /// +-90 deg). Gravity stays along -Y of ground.
+    std::vector<std::shared_ptr<const SimTK::Function>> thoraxMotion;
     PassiveStabilizerParameters passive;
 };
 
