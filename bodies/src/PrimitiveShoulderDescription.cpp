@@ -71,6 +71,7 @@ ShoulderModelDescription makePrimitiveShoulderDescription() {
     ShoulderModelDescription d;
     d.name = "primitive right shoulder";
     d.source = "shellmuscle::makePrimitiveShoulderDescription()";
+    d.gravity_T_mps2 = Vector3d(0, -9.81, 0);
 
     // landmarks in the thorax frame (m)
     const Vector3d IJ(0, 0, 0), PX(0.02, -0.17, 0), C7(-0.14, 0.02, 0), T8(-0.16, -0.19, 0);

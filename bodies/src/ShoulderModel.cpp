@@ -105,9 +105,9 @@ void checkJoint(const ShoulderModelDescription& d, const BallJointDescription& j
 }
 
 void checkOptions(const ShoulderModelDescription& d, const ShoulderModelOptions& o) {
-    if (!(o.gravity_mps2 >= 0) || !std::isfinite(o.gravity_mps2))
-        throw Error(describe(d) + ": gravity must be finite and >= 0 m/s^2, got " +
-                    std::to_string(o.gravity_mps2));
+    if (!d.gravity_T_mps2.allFinite())
+        throw Error(describe(d) + ": gravity " + formatVector(d.gravity_T_mps2) +
+                    " m/s^2 is not finite");
     if (!(o.handLoad_kg >= 0) || !std::isfinite(o.handLoad_kg))
         throw Error(describe(d) + ": hand load must be finite and >= 0 kg, got " +
                     std::to_string(o.handLoad_kg));
@@ -222,7 +222,10 @@ void ShoulderModel::build() {
                         "' is not part of the shoulder skeleton (thorax, clavicle, scapula, "
                         "humerus, forearm)");
 
-    SimTK::Force::Gravity(m_forces, m_matter, SimTK::UnitVec3(0, -1, 0), m_options.gravity_mps2);
+    // gravity given in the thorax frame, fixed in ground at the thorax's rest pose
+    const SimTK::Vec3 g_G = toVec3(thoraxD.X_TB.linear() * d.gravity_T_mps2);
+    if (g_G.norm() > 0)
+        SimTK::Force::Gravity(m_forces, m_matter, SimTK::UnitVec3(g_G), g_G.norm());
 
     // joint capsules measure rotation between the mobilizer frames F and M, zero at rest
     const PassiveStabilizerParameters& passive = m_options.passive;
@@ -340,6 +343,10 @@ GlenohumeralForce ShoulderModel::calcGlenohumeralForce(const SimTK::State& state
 
 double ShoulderModel::calcMaxScapulothoracicPenetration_m(const SimTK::State& state) const {
     return m_contact ? m_contact->calcMaxPenetration_m(state) : 0.0;
+}
+
+Eigen::Vector3d ShoulderModel::getGravity_G_mps2() const {
+    return m_description.getBone(bone::kThorax).X_TB.linear() * m_description.gravity_T_mps2;
 }
 
 double ShoulderModel::getMassBelowGlenohumeral_kg() const {

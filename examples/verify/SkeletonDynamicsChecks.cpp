@@ -41,13 +41,16 @@ std::vector<Row> hangingArm(double load_kg, const Options& options) {
 
     std::ostringstream prefix;
     prefix << "hanging arm, " << load_kg << " kg in hand: ";
-    const double weight_N = model.getOptions().gravity_mps2 * model.getMassBelowGlenohumeral_kg();
+    // static balance of humerus + forearm: the joint force is minus their weight
+    const Eigen::Vector3d g_G = model.getGravity_G_mps2();
+    const Eigen::Vector3d up = -g_G.normalized();
+    const double weight_N = g_G.norm() * model.getMassBelowGlenohumeral_kg();
     const GlenohumeralForce gh = model.calcGlenohumeralForce(state);
     std::vector<Row> rows;
-    rows.push_back(match(prefix.str() + "GH force, vertical (N) vs weight below GH", weight_N,
-                         gh.f_G_N.y(), kWeightTolerance));
-    rows.push_back(bound(prefix.str() + "GH force, horizontal / weight", kWeightTolerance,
-                         std::hypot(gh.f_G_N.x(), gh.f_G_N.z()) / weight_N));
+    rows.push_back(match(prefix.str() + "GH force along -gravity (N) vs weight below GH", weight_N,
+                         gh.f_G_N.dot(up), kWeightTolerance));
+    rows.push_back(bound(prefix.str() + "GH force across gravity / weight", kWeightTolerance,
+                         (gh.f_G_N - gh.f_G_N.dot(up) * up).norm() / weight_N));
     rows.push_back(bound(prefix.str() + "max scapulothoracic penetration (m)", kMaxPenetration_m,
                          model.calcMaxScapulothoracicPenetration_m(state)));
 

@@ -276,6 +276,7 @@ TEST(ShoulderModel, HangingArmGlenohumeralForceCarriesTheWeight) {
         model.getSystem().realize(state, SimTK::Stage::Velocity);
         const GlenohumeralForce f = model.calcGlenohumeralForce(state);
         const double weight_N = kG * model.getMassBelowGlenohumeral_kg();
+        EXPECT_EQ(model.getGravity_G_mps2(), Eigen::Vector3d(0, -kG, 0));
         EXPECT_NEAR((f.f_G_N - Eigen::Vector3d(0, weight_N, 0)).norm() / weight_N, 0, 1e-9)
             << "load " << load_kg;
         EXPECT_NEAR(f.getMagnitude_N(), weight_N, 1e-9 * weight_N);
@@ -327,6 +328,29 @@ TEST(ShoulderModel, PrescribedThoraxMotionCarriesTheShoulder) {
     EXPECT_THROW(ShoulderModel(makePrimitiveShoulderDescription(),
                                makePrimitiveShoulderContactSurfaces(), bad),
                  Error);
+}
+
+}  // namespace
+}  // namespace shellmuscle
+
+namespace shellmuscle {
+namespace {
+
+TEST(ShoulderModel, GravityComesFromTheDescription) {
+    // a tilted gravity (as from an imported model whose thorax leans): the settled GH force is
+    // minus the arm's weight along it
+    ShoulderModelDescription d = makePrimitiveShoulderDescription();
+    d.gravity_T_mps2 = Eigen::Vector3d(1.0, -9.7, 0.8);
+    ShoulderModel model(d, makePrimitiveShoulderContactSurfaces());
+    EXPECT_NEAR((model.getGravity_G_mps2() - d.gravity_T_mps2).norm(), 0, 1e-15);
+    SimTK::State state = model.initializeState();
+    StaticEquilibriumSolver(model.getSystem()).solve(state);
+    model.getSystem().realize(state, SimTK::Stage::Velocity);
+    const Eigen::Vector3d expected = -model.getMassBelowGlenohumeral_kg() * d.gravity_T_mps2;
+    EXPECT_NEAR((model.calcGlenohumeralForce(state).f_G_N - expected).norm(), 0,
+                1e-9 * expected.norm());
+    d.gravity_T_mps2.x() = NAN;
+    EXPECT_THROW(ShoulderModel(d, makePrimitiveShoulderContactSurfaces()), Error);
 }
 
 }  // namespace

@@ -22,8 +22,9 @@
 namespace shellmuscle {
 
 /// The shoulder skeleton as a SimTK::MultibodySystem:
-/// - thorax welded to ground (X_GT = the thorax's X_TB, normally identity; gravity along -Y),
-///   or moved by a prescribed Bushing (ShoulderModelOptions::thoraxMotion);
+/// - thorax welded to ground (X_GT = the thorax's X_TB, normally identity), or moved by a
+///   prescribed Bushing (ShoulderModelOptions::thoraxMotion); gravity is the description's
+///   gravity_T_mps2, fixed in ground at the thorax's rest pose;
 /// - clavicle on a Ball mobilizer at the sternoclavicular centre, scapula on a Ball at the
 ///   acromioclavicular centre, conoid and trapezoid ligaments as TensionOnlyLigament;
 /// - scapula free-hanging on the thorax through ScapulothoracicContactForce (no ellipsoid joint,
@@ -94,6 +95,8 @@ public:
     /// Largest penetration of a scapular contact point into the thorax (m, >= 0); Position stage.
     double calcMaxScapulothoracicPenetration_m(const SimTK::State& state) const;
 
+    /// Gravitational acceleration in ground (m/s^2).
+    Eigen::Vector3d getGravity_G_mps2() const;
     /// Mass carried by the glenohumeral joint in a static posture: humerus, forearm + hand and
     /// the hand load, from the description and options (kg).
     double getMassBelowGlenohumeral_kg() const;

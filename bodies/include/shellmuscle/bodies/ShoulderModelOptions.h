@@ -1,7 +1,8 @@
 #pragma once
 /// @file
-/// Options of the Simbody shoulder skeleton that are not part of the anatomy: gravity, the load
-/// in the hand, the prescribed elbow motion and the passive stabilisers.
+/// Options of the Simbody shoulder skeleton that are not part of the anatomy: the load in the
+/// hand, the prescribed elbow and thorax motion and the passive stabilisers. Gravity comes from
+/// the description (ShoulderModelDescription::gravity_T_mps2).
 
 #include <shellmuscle/bodies/PassiveStabilizerParameters.h>
 
@@ -14,9 +15,6 @@ namespace shellmuscle {
 
 /// How ShoulderModel builds the multibody system from a ShoulderModelDescription.
 struct ShoulderModelOptions {
-    /// Gravitational acceleration (m/s^2), >= 0, along -Y of the thorax frame (thorax welded to
-    /// ground with X_GT = identity, so -Y of ground too).
-    double gravity_mps2 = 9.81;
     /// Mass held in the hand (kg), >= 0: a point mass at the description's elbow.p_ForearmHand_m
     /// merged into the forearm body, so it adds weight and inertia. Fixed at topology: changing
     /// it needs a new ShoulderModel.
