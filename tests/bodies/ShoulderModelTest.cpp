@@ -1,8 +1,11 @@
 // The shoulder skeleton built from the primitive description: structure and rest posture, input
 // errors, prescribed elbow, energy conservation without damping, dissipation with it, internal
-// force balance, and the static hanging arm whose GH force carries the arm's weight.
+// force balance, the static hanging arm whose GH force carries the arm's weight, prescribed thorax
+// motion, gravity from the description, and the OpenSim models of the shared data.
 
 #include <shellmuscle/Error.h>
+#include <shellmuscle/bodies/EllipsoidContactSurface.h>
+#include <shellmuscle/bodies/OpenSimShoulderImporter.h>
 #include <shellmuscle/bodies/PrimitiveShoulderDescription.h>
 #include <shellmuscle/bodies/ShoulderModel.h>
 #include <shellmuscle/bodies/StaticEquilibriumSolver.h>
@@ -11,6 +14,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 
 namespace shellmuscle {
 namespace {
@@ -287,12 +291,6 @@ TEST(ShoulderModel, HangingArmGlenohumeralForceCarriesTheWeight) {
     }
 }
 
-}  // namespace
-}  // namespace shellmuscle
-
-namespace shellmuscle {
-namespace {
-
 TEST(ShoulderModel, PrescribedThoraxMotionCarriesTheShoulder) {
     // trunk rotating about its vertical axis and swaying forward
     ShoulderModelOptions options;
@@ -330,12 +328,6 @@ TEST(ShoulderModel, PrescribedThoraxMotionCarriesTheShoulder) {
                  Error);
 }
 
-}  // namespace
-}  // namespace shellmuscle
-
-namespace shellmuscle {
-namespace {
-
 TEST(ShoulderModel, GravityComesFromTheDescription) {
     // a tilted gravity (as from an imported model whose thorax leans): the settled GH force is
     // minus the arm's weight along it
@@ -351,6 +343,40 @@ TEST(ShoulderModel, GravityComesFromTheDescription) {
                 1e-9 * expected.norm());
     d.gravity_T_mps2.x() = NAN;
     EXPECT_THROW(ShoulderModel(d, makePrimitiveShoulderContactSurfaces()), Error);
+}
+
+TEST(ShoulderModel, BuildsAndSettlesImportedOpenSimModels) {
+    namespace fs = std::filesystem;
+    const fs::path data(SHELLMUSCLE_SHARED_DATA_DIR);
+    if (!fs::exists(data))
+        GTEST_SKIP() << "shared data folder " << data << " absent: skipping the imported models";
+    // The bone meshes of these models are open surfaces, so they give no signed distance; a
+    // small ellipsoid deep inside the thorax stands in, and the scapula hangs on its joints.
+    const ShoulderModel::ContactSurfaceMap surfaces{
+        {bone::kThorax,
+         std::make_shared<EllipsoidContactSurface>(Eigen::Vector3d::Constant(0.01))}};
+    for (const char* file :
+         {"das3-arm-model/das4_v4.osim", "thoracoscapular-seth2019/TSM_subject_noWeight.osim",
+          "opensim-core-thoracoscapular/ThoracoscapularShoulderModel.osim"}) {
+        const fs::path path = data / file;
+        if (!fs::exists(path)) {
+            ADD_FAILURE() << path << " missing from the shared data";
+            continue;
+        }
+        const ShoulderModelDescription d = OpenSimShoulderImporter().importFile(path.string());
+        ShoulderModel model(d, surfaces);
+        SimTK::State state = model.initializeState();
+        StaticEquilibriumSolver(model.getSystem()).solve(state);
+        model.getSystem().realize(state, SimTK::Stage::Velocity);
+        const Eigen::Vector3d expected = -model.getMassBelowGlenohumeral_kg() * d.gravity_T_mps2;
+        EXPECT_NEAR((model.calcGlenohumeralForce(state).f_G_N - expected).norm(), 0,
+                    1e-9 * expected.norm())
+            << file;
+        // the passive joints hold the hanging arm within 20 degrees of the rest posture
+        for (const auto* capsule : model.getJointCapsules())
+            EXPECT_LT(capsule->calcRotationAngle_rad(state), 20 * M_PI / 180)
+                << file << " " << capsule->getName();
+    }
 }
 
 }  // namespace
