@@ -1,4 +1,5 @@
 #include <shellmuscle/bodies/EllipsoidContactSurface.h>
+#include <shellmuscle/bodies/MeshPrimitives.h>
 #include <shellmuscle/bodies/PrimitiveShoulderDescription.h>
 
 #include <Eigen/Geometry>
@@ -86,6 +87,12 @@ ShoulderModelDescription makePrimitiveShoulderDescription() {
         makeBone(bone::kThorax, 20.0, kThoraxCentre_T, Vector3d(0.35, 0.20, 0.30).asDiagonal(),
                  Eigen::Isometry3d::Identity());
     thorax.landmarks_B_m = {{"IJ", IJ}, {"PX", PX}, {"C7", C7}, {"T8", T8}};
+    // the ellipsoid as a closed mesh: a unit icosphere (20480 triangles) scaled to the radii
+    thorax.mesh = MeshPrimitives::makeIcosphere(1.0, 5);
+    for (int i = 0; i < thorax.mesh.getNumVertices(); ++i)
+        thorax.mesh.vertices_m.col(i) =
+            kThoraxCentre_T + thorax.mesh.vertices_m.col(i).cwiseProduct(kThoraxRadii_m);
+    thorax.mesh.source = "primitive shoulder: thorax ellipsoid (icosphere, 5 subdivisions)";
 
     // clavicle (ISB): origin SC, Z to AC, X perpendicular to Z and Y_T, forward
     const Vector3d zC = (AC - SC).normalized();

@@ -141,8 +141,9 @@ StaticEquilibriumSolver::Result StaticEquilibriumSolver::solve(SimTK::State& sta
     system.realize(out, SimTK::Stage::Time);
     system.prescribe(out);
     zeroFreeSpeeds(out, matter.getFreeUIndex(out));
-    system.realize(out, SimTK::Stage::Dynamics);
+    // realize after the copy: a copied State does not carry every cache entry over as valid
     state = out;
+    system.realize(state, SimTK::Stage::Dynamics);
     if (result.residualNorm > m_options.tolerance)
         throw ConvergenceError(
             "StaticEquilibriumSolver: no equilibrium within " + std::to_string(result.iterations) +

@@ -5,6 +5,7 @@
 
 #include <shellmuscle/Error.h>
 #include <shellmuscle/bodies/EllipsoidContactSurface.h>
+#include <shellmuscle/bodies/MeshSignedDistance.h>
 #include <shellmuscle/bodies/OpenSimShoulderImporter.h>
 #include <shellmuscle/bodies/PrimitiveShoulderDescription.h>
 #include <shellmuscle/bodies/ShoulderModel.h>
@@ -343,6 +344,29 @@ TEST(ShoulderModel, GravityComesFromTheDescription) {
                 1e-9 * expected.norm());
     d.gravity_T_mps2.x() = NAN;
     EXPECT_THROW(ShoulderModel(d, makePrimitiveShoulderContactSurfaces()), Error);
+}
+
+TEST(ShoulderModel, MeshThoraxAgreesWithAnalyticEllipsoid) {
+    // The same hanging arm against the thorax as the exact ellipsoid and as its mesh (signed
+    // distance of the mesh layer): the settled scapula differs by the faceting only.
+    const ShoulderModelDescription d = makePrimitiveShoulderDescription();
+    const auto mesh = std::make_shared<MeshSignedDistance>(d.getBone(bone::kThorax).mesh);
+    ShoulderModelOptions options;
+    options.handLoad_kg = 2.0;
+    std::vector<Eigen::Vector3d> ai;
+    std::vector<double> penetration;
+    for (const std::shared_ptr<const ContactSurface>& surface :
+         {makePrimitiveShoulderContactSurfaces().at(bone::kThorax),
+          std::shared_ptr<const ContactSurface>(mesh)}) {
+        ShoulderModel model(d, {{bone::kThorax, surface}}, options);
+        SimTK::State state = model.initializeState();
+        StaticEquilibriumSolver(model.getSystem()).solve(state);
+        ai.push_back(model.findLandmarkLocationInGround(state, bone::kScapula, "AI"));
+        penetration.push_back(model.calcMaxScapulothoracicPenetration_m(state));
+        ASSERT_GT(model.findScapulothoracicContact()->calcNumPointsInContact(state), 0);
+    }
+    EXPECT_LT((ai[0] - ai[1]).norm(), 1e-3);
+    EXPECT_NEAR(penetration[0], penetration[1], 2e-5);
 }
 
 TEST(ShoulderModel, BuildsAndSettlesImportedOpenSimModels) {

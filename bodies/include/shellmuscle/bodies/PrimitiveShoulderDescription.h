@@ -17,7 +17,8 @@ namespace shellmuscle {
 /// model's own landmarks (thorax: origin IJ, Y up, Z right; clavicle: origin SC, Z to AC;
 /// scapula: origin AA, Z from TS to AA; humerus: origin GH, Y from the epicondyle midpoint to GH);
 /// the forearm + hand frame sits at the elbow centre, parallel to the humerus frame at zero
-/// flexion. Bones have no meshes; masses (kg): clavicle 0.16, scapula 0.70, humerus 2.0,
+/// flexion. Only the thorax has a mesh (the ellipsoid below as an inscribed icosphere of 20480
+/// triangles, vertices on the ellipsoid); masses (kg): clavicle 0.16, scapula 0.70, humerus 2.0,
 /// forearm + hand 1.65. Scapulothoracic contact points lie 0.2 mm outside the thorax ellipsoid
 /// in the rest posture; the conoid and trapezoid ligaments are just slack there.
 ShoulderModelDescription makePrimitiveShoulderDescription();
