@@ -346,6 +346,24 @@ TEST(ShoulderModel, GravityComesFromTheDescription) {
     EXPECT_THROW(ShoulderModel(d, makePrimitiveShoulderContactSurfaces()), Error);
 }
 
+TEST(ShoulderModel, ForceSubsystemsAddedBeforeInitializationAct) {
+    // The muscle subsystem will join this way: a second force subsystem pulling the humerus
+    // forward must show up in the settled GH force.
+    ShoulderModel model(makePrimitiveShoulderDescription(), makePrimitiveShoulderContactSurfaces());
+    SimTK::GeneralForceSubsystem extra(model.updSystem());
+    const SimTK::Vec3 pull_G(5.0, 2.0, -1.0);
+    SimTK::Force::ConstantForce(extra, model.getMobilizedBody(bone::kHumerus),
+                                SimTK::Vec3(0, -0.1, 0), pull_G);
+    SimTK::State state = model.initializeState();
+    StaticEquilibriumSolver(model.getSystem()).solve(state);
+    model.getSystem().realize(state, SimTK::Stage::Velocity);
+    const Eigen::Vector3d expected =
+        -model.getMassBelowGlenohumeral_kg() * model.getGravity_G_mps2() -
+        Eigen::Vector3d(pull_G[0], pull_G[1], pull_G[2]);
+    EXPECT_NEAR((model.calcGlenohumeralForce(state).f_G_N - expected).norm(), 0,
+                1e-9 * expected.norm());
+}
+
 TEST(ShoulderModel, MeshThoraxAgreesWithAnalyticEllipsoid) {
     // The same hanging arm against the thorax as the exact ellipsoid and as its mesh (signed
     // distance of the mesh layer): the settled scapula differs by the faceting only.
