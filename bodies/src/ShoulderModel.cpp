@@ -105,12 +105,17 @@ void checkJoint(const ShoulderModelDescription& d, const BallJointDescription& j
 }
 
 void checkOptions(const ShoulderModelDescription& d, const ShoulderModelOptions& o) {
-    if (!(o.gravity_mps2 >= 0) || !std::isfinite(o.gravity_mps2))
-        throw Error(describe(d) + ": gravity must be finite and >= 0 m/s^2, got " +
-                    std::to_string(o.gravity_mps2));
+    if (!d.gravity_T_mps2.allFinite())
+        throw Error(describe(d) + ": gravity " + formatVector(d.gravity_T_mps2) +
+                    " m/s^2 is not finite");
     if (!(o.handLoad_kg >= 0) || !std::isfinite(o.handLoad_kg))
         throw Error(describe(d) + ": hand load must be finite and >= 0 kg, got " +
                     std::to_string(o.handLoad_kg));
+    if (!o.thoraxMotion.empty() && o.thoraxMotion.size() != 6)
+        throw Error(describe(d) +
+                    ": the thorax motion needs 6 functions (3 angles, 3 "
+                    "translations), got " +
+                    std::to_string(o.thoraxMotion.size()));
 }
 
 }  // namespace
@@ -151,10 +156,18 @@ void ShoulderModel::build() {
     const BoneDescription& humerusD = d.getBone(bone::kHumerus);
     const BoneDescription& forearmD = d.getBone(bone::kForearm);
 
-    // thorax welded to ground
+    // thorax welded to ground, or moved by six prescribed coordinates
     SimTK::Body::Rigid thoraxBody(makeMassProperties(d, thoraxD, 0, Eigen::Vector3d::Zero()));
-    SimTK::MobilizedBody::Weld thorax(m_matter.Ground(), toTransform(thoraxD.X_TB), thoraxBody,
-                                      SimTK::Transform());
+    SimTK::MobilizedBody thorax;
+    if (m_options.thoraxMotion.empty()) {
+        thorax = SimTK::MobilizedBody::Weld(m_matter.Ground(), toTransform(thoraxD.X_TB),
+                                            thoraxBody, SimTK::Transform());
+    } else {
+        SimTK::MobilizedBody::Bushing moving(m_matter.Ground(), toTransform(thoraxD.X_TB),
+                                             thoraxBody, SimTK::Transform());
+        SimTK::Motion::Custom(moving, new PrescribedFunctionMotion(m_options.thoraxMotion));
+        thorax = moving;
+    }
 
     // clavicle on the sternoclavicular ball
     const Eigen::Matrix3d R_TC = (thoraxD.X_TB.inverse() * clavicleD.X_TB).linear();
@@ -209,7 +222,10 @@ void ShoulderModel::build() {
                         "' is not part of the shoulder skeleton (thorax, clavicle, scapula, "
                         "humerus, forearm)");
 
-    SimTK::Force::Gravity(m_forces, m_matter, SimTK::UnitVec3(0, -1, 0), m_options.gravity_mps2);
+    // gravity given in the thorax frame, fixed in ground at the thorax's rest pose
+    const SimTK::Vec3 g_G = toVec3(thoraxD.X_TB.linear() * d.gravity_T_mps2);
+    if (g_G.norm() > 0)
+        SimTK::Force::Gravity(m_forces, m_matter, SimTK::UnitVec3(g_G), g_G.norm());
 
     // joint capsules measure rotation between the mobilizer frames F and M, zero at rest
     const PassiveStabilizerParameters& passive = m_options.passive;
@@ -327,6 +343,10 @@ GlenohumeralForce ShoulderModel::calcGlenohumeralForce(const SimTK::State& state
 
 double ShoulderModel::calcMaxScapulothoracicPenetration_m(const SimTK::State& state) const {
     return m_contact ? m_contact->calcMaxPenetration_m(state) : 0.0;
+}
+
+Eigen::Vector3d ShoulderModel::getGravity_G_mps2() const {
+    return m_description.getBone(bone::kThorax).X_TB.linear() * m_description.gravity_T_mps2;
 }
 
 double ShoulderModel::getMassBelowGlenohumeral_kg() const {

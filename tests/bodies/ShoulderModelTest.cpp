@@ -1,8 +1,12 @@
 // The shoulder skeleton built from the primitive description: structure and rest posture, input
 // errors, prescribed elbow, energy conservation without damping, dissipation with it, internal
-// force balance, and the static hanging arm whose GH force carries the arm's weight.
+// force balance, the static hanging arm whose GH force carries the arm's weight, prescribed thorax
+// motion, gravity from the description, and the OpenSim models of the shared data.
 
 #include <shellmuscle/Error.h>
+#include <shellmuscle/bodies/EllipsoidContactSurface.h>
+#include <shellmuscle/bodies/MeshSignedDistance.h>
+#include <shellmuscle/bodies/OpenSimShoulderImporter.h>
 #include <shellmuscle/bodies/PrimitiveShoulderDescription.h>
 #include <shellmuscle/bodies/ShoulderModel.h>
 #include <shellmuscle/bodies/StaticEquilibriumSolver.h>
@@ -11,6 +15,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 
 namespace shellmuscle {
 namespace {
@@ -276,6 +281,7 @@ TEST(ShoulderModel, HangingArmGlenohumeralForceCarriesTheWeight) {
         model.getSystem().realize(state, SimTK::Stage::Velocity);
         const GlenohumeralForce f = model.calcGlenohumeralForce(state);
         const double weight_N = kG * model.getMassBelowGlenohumeral_kg();
+        EXPECT_EQ(model.getGravity_G_mps2(), Eigen::Vector3d(0, -kG, 0));
         EXPECT_NEAR((f.f_G_N - Eigen::Vector3d(0, weight_N, 0)).norm() / weight_N, 0, 1e-9)
             << "load " << load_kg;
         EXPECT_NEAR(f.getMagnitude_N(), weight_N, 1e-9 * weight_N);
@@ -283,6 +289,135 @@ TEST(ShoulderModel, HangingArmGlenohumeralForceCarriesTheWeight) {
         // a settled state does not move
         model.getSystem().realize(state, SimTK::Stage::Acceleration);
         EXPECT_LT(state.getUDot().normInf(), 1e-6);
+    }
+}
+
+TEST(ShoulderModel, PrescribedThoraxMotionCarriesTheShoulder) {
+    // trunk rotating about its vertical axis and swaying forward
+    ShoulderModelOptions options;
+    const auto zero = std::make_shared<SimTK::Function::Constant>(0.0, 1);
+    options.thoraxMotion = {zero, std::make_shared<SimTK::Function::Sinusoid>(0.3, 2.0, 0.0),
+                            zero, std::make_shared<SimTK::Function::Sinusoid>(0.05, 3.0, 0.0),
+                            zero, zero};
+    ShoulderModel model(makePrimitiveShoulderDescription(), makePrimitiveShoulderContactSurfaces(),
+                        options);
+    SimTK::State state = model.initializeState();
+    EXPECT_EQ(state.getNU(), 6 + 13);
+    SimTK::RungeKuttaMersonIntegrator integrator(model.getSystem());
+    integrator.setAccuracy(1e-5);
+    SimTK::TimeStepper stepper(model.getSystem(), integrator);
+    stepper.initialize(state);
+    double maxHeadOffset_m = 0;
+    for (int i = 1; i <= 10; ++i) {
+        stepper.stepTo(0.05 * i);
+        const SimTK::State& s = integrator.getState();
+        const double t = s.getTime();
+        // the thorax follows the functions exactly
+        const SimTK::Transform& X_GT = model.getMobilizedBody(bone::kThorax).getBodyTransform(s);
+        EXPECT_NEAR(X_GT.p()[0], 0.05 * std::sin(3.0 * t), 1e-12);
+        const SimTK::Vec3 angles = X_GT.R().convertRotationToBodyFixedXYZ();
+        EXPECT_NEAR(angles[1], 0.3 * std::sin(2.0 * t), 1e-12);
+        // and the arm stays in the shoulder
+        maxHeadOffset_m =
+            std::max(maxHeadOffset_m, model.calcGlenohumeralForce(s).displacement_m.norm());
+    }
+    EXPECT_LT(maxHeadOffset_m, 2e-3);
+    ShoulderModelOptions bad;
+    bad.thoraxMotion = {zero, zero};
+    EXPECT_THROW(ShoulderModel(makePrimitiveShoulderDescription(),
+                               makePrimitiveShoulderContactSurfaces(), bad),
+                 Error);
+}
+
+TEST(ShoulderModel, GravityComesFromTheDescription) {
+    // a tilted gravity (as from an imported model whose thorax leans): the settled GH force is
+    // minus the arm's weight along it
+    ShoulderModelDescription d = makePrimitiveShoulderDescription();
+    d.gravity_T_mps2 = Eigen::Vector3d(1.0, -9.7, 0.8);
+    ShoulderModel model(d, makePrimitiveShoulderContactSurfaces());
+    EXPECT_NEAR((model.getGravity_G_mps2() - d.gravity_T_mps2).norm(), 0, 1e-15);
+    SimTK::State state = model.initializeState();
+    StaticEquilibriumSolver(model.getSystem()).solve(state);
+    model.getSystem().realize(state, SimTK::Stage::Velocity);
+    const Eigen::Vector3d expected = -model.getMassBelowGlenohumeral_kg() * d.gravity_T_mps2;
+    EXPECT_NEAR((model.calcGlenohumeralForce(state).f_G_N - expected).norm(), 0,
+                1e-9 * expected.norm());
+    d.gravity_T_mps2.x() = NAN;
+    EXPECT_THROW(ShoulderModel(d, makePrimitiveShoulderContactSurfaces()), Error);
+}
+
+TEST(ShoulderModel, ForceSubsystemsAddedBeforeInitializationAct) {
+    // The muscle subsystem will join this way: a second force subsystem pulling the humerus
+    // forward must show up in the settled GH force.
+    ShoulderModel model(makePrimitiveShoulderDescription(), makePrimitiveShoulderContactSurfaces());
+    SimTK::GeneralForceSubsystem extra(model.updSystem());
+    const SimTK::Vec3 pull_G(5.0, 2.0, -1.0);
+    SimTK::Force::ConstantForce(extra, model.getMobilizedBody(bone::kHumerus),
+                                SimTK::Vec3(0, -0.1, 0), pull_G);
+    SimTK::State state = model.initializeState();
+    StaticEquilibriumSolver(model.getSystem()).solve(state);
+    model.getSystem().realize(state, SimTK::Stage::Velocity);
+    const Eigen::Vector3d expected =
+        -model.getMassBelowGlenohumeral_kg() * model.getGravity_G_mps2() -
+        Eigen::Vector3d(pull_G[0], pull_G[1], pull_G[2]);
+    EXPECT_NEAR((model.calcGlenohumeralForce(state).f_G_N - expected).norm(), 0,
+                1e-9 * expected.norm());
+}
+
+TEST(ShoulderModel, MeshThoraxAgreesWithAnalyticEllipsoid) {
+    // The same hanging arm against the thorax as the exact ellipsoid and as its mesh (signed
+    // distance of the mesh layer): the settled scapula differs by the faceting only.
+    const ShoulderModelDescription d = makePrimitiveShoulderDescription();
+    const auto mesh = std::make_shared<MeshSignedDistance>(d.getBone(bone::kThorax).mesh);
+    ShoulderModelOptions options;
+    options.handLoad_kg = 2.0;
+    std::vector<Eigen::Vector3d> ai;
+    std::vector<double> penetration;
+    for (const std::shared_ptr<const ContactSurface>& surface :
+         {makePrimitiveShoulderContactSurfaces().at(bone::kThorax),
+          std::shared_ptr<const ContactSurface>(mesh)}) {
+        ShoulderModel model(d, {{bone::kThorax, surface}}, options);
+        SimTK::State state = model.initializeState();
+        StaticEquilibriumSolver(model.getSystem()).solve(state);
+        ai.push_back(model.findLandmarkLocationInGround(state, bone::kScapula, "AI"));
+        penetration.push_back(model.calcMaxScapulothoracicPenetration_m(state));
+        ASSERT_GT(model.findScapulothoracicContact()->calcNumPointsInContact(state), 0);
+    }
+    EXPECT_LT((ai[0] - ai[1]).norm(), 1e-3);
+    EXPECT_NEAR(penetration[0], penetration[1], 2e-5);
+}
+
+TEST(ShoulderModel, BuildsAndSettlesImportedOpenSimModels) {
+    namespace fs = std::filesystem;
+    const fs::path data(SHELLMUSCLE_SHARED_DATA_DIR);
+    if (!fs::exists(data))
+        GTEST_SKIP() << "shared data folder " << data << " absent: skipping the imported models";
+    // The bone meshes of these models are open surfaces, so they give no signed distance; a
+    // small ellipsoid deep inside the thorax stands in, and the scapula hangs on its joints.
+    const ShoulderModel::ContactSurfaceMap surfaces{
+        {bone::kThorax,
+         std::make_shared<EllipsoidContactSurface>(Eigen::Vector3d::Constant(0.01))}};
+    for (const char* file :
+         {"das3-arm-model/das4_v4.osim", "thoracoscapular-seth2019/TSM_subject_noWeight.osim",
+          "opensim-core-thoracoscapular/ThoracoscapularShoulderModel.osim"}) {
+        const fs::path path = data / file;
+        if (!fs::exists(path)) {
+            ADD_FAILURE() << path << " missing from the shared data";
+            continue;
+        }
+        const ShoulderModelDescription d = OpenSimShoulderImporter().importFile(path.string());
+        ShoulderModel model(d, surfaces);
+        SimTK::State state = model.initializeState();
+        StaticEquilibriumSolver(model.getSystem()).solve(state);
+        model.getSystem().realize(state, SimTK::Stage::Velocity);
+        const Eigen::Vector3d expected = -model.getMassBelowGlenohumeral_kg() * d.gravity_T_mps2;
+        EXPECT_NEAR((model.calcGlenohumeralForce(state).f_G_N - expected).norm(), 0,
+                    1e-9 * expected.norm())
+            << file;
+        // the passive joints hold the hanging arm within 20 degrees of the rest posture
+        for (const auto* capsule : model.getJointCapsules())
+            EXPECT_LT(capsule->calcRotationAngle_rad(state), 20 * M_PI / 180)
+                << file << " " << capsule->getName();
     }
 }
 
