@@ -1,0 +1,64 @@
+// Writes shellmuscle's default shoulder model (model.json and one OBJ per bone) into a directory
+// and prints what it contains. The committed assets are regenerated with
+//   shellmuscle-generate-default-model assets/default_model
+// from the repository root; tests/bodies/DefaultModelTest.cpp checks that they match.
+
+#include <shellmuscle/Error.h>
+#include <shellmuscle/bodies/DefaultModelGenerator.h>
+#include <shellmuscle/bodies/ModelJson.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <string>
+
+namespace {
+
+void printUsage() {
+    std::printf(
+        "usage: shellmuscle-generate-default-model [directory]\n"
+        "  Writes model.json and <bone>.obj of the default right-shoulder model into directory\n"
+        "  (default: default_model in the current folder) and prints a summary.\n");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    std::string directory = "default_model";
+    for (int i = 1; i < argc; ++i) {
+        if (!std::strcmp(argv[i], "-h") || !std::strcmp(argv[i], "--help")) {
+            printUsage();
+            return 0;
+        }
+        if (argv[i][0] == '-') {
+            std::fprintf(stderr, "unknown option '%s'\n", argv[i]);
+            printUsage();
+            return 2;
+        }
+        directory = argv[i];
+    }
+    try {
+        const auto start = std::chrono::steady_clock::now();
+        const shellmuscle::DefaultModelGenerator generator;
+        const shellmuscle::ShoulderModelDescription model = generator.calcDescription();
+        shellmuscle::ModelJson::writeModelDirectory(model, directory);
+        const double seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+        std::printf("%s written to %s in %.1f s\n", model.name.c_str(),
+                    std::filesystem::absolute(directory).string().c_str(), seconds);
+        std::printf("%-10s %9s %9s %9s %10s\n", "bone", "vertices", "triangles", "mass_kg",
+                    "landmarks");
+        for (const auto& b : model.bones)
+            std::printf("%-10s %9d %9d %9.4f %10zu\n", b.name.c_str(), b.mesh.getNumVertices(),
+                        b.mesh.getNumTriangles(), b.mass_kg, b.landmarks_B_m.size());
+        for (const auto& l : model.ligaments)
+            std::printf("ligament %-10s rest length %.1f mm, stiffness %.0f N/mm\n",
+                        l.name.c_str(), 1e3 * l.restLength_m, 1e-3 * l.stiffness_Npm);
+    } catch (const shellmuscle::Error& e) {
+        std::fprintf(stderr, "error: %s\n", e.what());
+        return 1;
+    }
+    return 0;
+}
