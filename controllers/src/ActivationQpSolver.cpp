@@ -63,6 +63,9 @@ public:
         opts.SetStringValue("mehrotra_algorithm", "yes");
         opts.SetStringValue("mu_strategy", "adaptive");
         opts.SetStringValue("linear_solver", "mumps");
+        // MUMPS allocates (and the C library returns) its workspace at every solve; the default
+        // 1000 % extra workspace made a 7-variable solve cost 4.7 ms CPU here, 10 % gives 2.8 ms
+        opts.SetIntegerValue("mumps_mem_percent", 10);
         if (app->Initialize() != Ipopt::Solve_Succeeded) {
             throw Error("ActivationQpSolver: Ipopt failed to initialise");
         }

@@ -10,11 +10,6 @@
 
 namespace shellmuscle {
 
-namespace {
-// an activation this close to a bound counts as on it
-constexpr double kBoundTolerance = 1e-6;
-}  // namespace
-
 class InverseController::Impl {
 public:
     Impl(const SimTK::MultibodySystem& s, const ActuatorModel& a, std::vector<LandmarkTarget> t,
@@ -153,10 +148,15 @@ TrackingStep InverseController::solveStep(SimTK::State& state, bool initial) {
             throw Error(msg.str());
         }
         c.matter.calcStationJacobian(state, t.landmark.body, t.landmark.p_BL_m, c.JS);
+        Eigen::Vector3d positionError(pT[0] - p[0], pT[1] - p[1], pT[2] - p[2]);
+        const double errorNorm = positionError.norm();
+        if (errorNorm > o.maxPositionError_m) {
+            positionError *= o.maxPositionError_m / errorNorm;
+        }
         for (int r = 0; r < 3; ++r) {
             step.landmarks_G_m[3 * l + r] = p[r];
             step.targets_G_m[3 * l + r] = pT[r];
-            const double wanted = aT[r] + kv * (vT[r] - v[r]) + kp * (pT[r] - p[r]);
+            const double wanted = aT[r] + kv * (vT[r] - v[r]) + kp * positionError[r];
             double dot = 0;
             for (int i = 0; i < n; ++i) {
                 double s = 0;
@@ -208,23 +208,16 @@ TrackingStep InverseController::solveStep(SimTK::State& state, bool initial) {
         residual2 += e * e;
     }
     step.accelerationResidual_mps2 = std::sqrt(residual2 / L);
-    bool onBound = false;
     c.eNext.resize(n);
     for (int i = 0; i < n; ++i) {
-        const double a = r.activations[i];
         const ActivationDynamics& dynamics = c.actuators.getActivationDynamics(i);
+        const double a = r.activations[i];
         const double aMin = dynamics.getParameters().minActivation;
-        // at the upper bound, or at a lower bound set by the deactivation rate (not by aMin)
-        const bool atUpper = a > c.problem.upper[i] - kBoundTolerance;
-        const bool atRateLimitedLower =
-            a < c.problem.lower[i] + kBoundTolerance && c.problem.lower[i] > aMin + kBoundTolerance;
-        onBound = onBound || atUpper || atRateLimitedLower;
         c.eNext[i] = initial ? (a - aMin) / (1.0 - aMin)
                              : dynamics.calcExcitationForActivation(c.aNow[i], a, h);
     }
-    step.status = (onBound && step.accelerationResidual_mps2 > o.saturationResidual_mps2)
-                      ? StepStatus::Saturated
-                      : StepStatus::Tracked;
+    step.status = step.accelerationResidual_mps2 > o.saturationResidual_mps2 ? StepStatus::Saturated
+                                                                             : StepStatus::Tracked;
     c.actuators.setExcitations(state, c.eNext);
     if (initial) {
         c.actuators.setActivations(state, r.activations);

@@ -40,8 +40,8 @@ struct ControlRunResult {
 
 /// Per step k at t_k (every 1 / rate_Hz s), with the state realized at t_k:
 /// 1. wanted landmark accelerations by a critically damped PD chase of the targets,
-///    acc_wanted = acc_T + kv (v_T - v) + kp (p_T - p), kp = omega^2, kv = 2 zeta omega
-///    (target evaluated at t_k + lookAhead_s);
+///    acc_wanted = acc_T + kv (v_T - v) + kp clamp(p_T - p), kp = omega^2, kv = 2 zeta omega
+///    (target evaluated at t_k + lookAhead_s; the position error clamped to maxPositionError_m);
 /// 2. the landmark accelerations are affine in the activations a at the current state:
 ///    M udot = f(state) + T (a - a_now) with T the actuators' generalized forces per unit
 ///    activation, so acc_l(a) = acc_l,now + J_l M^-1 T (a - a_now) (J_l from calcStationJacobian,
@@ -55,21 +55,25 @@ struct ControlRunResult {
 ///    t_(k+1) equals the solution (CMC-style, Thelen 2003: the activation lags the command by one
 ///    step, which the PD chase absorbs);
 /// 5. integrate to t_(k+1) (RK-Merson) with the excitations held.
-/// A failed solve keeps the previous excitations; a solve whose solution lies on the activation
-/// bounds with an acceleration residual above saturationResidual_mps2 is a saturated step (target
-/// out of reach). Both are reported (time, status) and the run goes on.
+/// A failed solve keeps the previous excitations; a solve that leaves an RMS acceleration residual
+/// above saturationResidual_mps2 is a saturated step: the target is out of reach at this step
+/// (activations held at their bounds, or the wanted direction is not actuated, e.g. an arm at full
+/// stretch). Both are reported (time, status) and the run goes on.
 class InverseController {
 public:
     struct Options {
-        double rate_Hz = 100;                   ///< control rate (Hz); default 100
-        double naturalFrequency_radps = 30;     ///< PD chase omega (rad/s): kp = omega^2
-        double dampingRatio = 1.0;              ///< PD chase zeta: kv = 2 zeta omega
-        double lookAhead_s = 0;                 ///< target time offset (s)
-        double regularization = 1e-4;           ///< eps, weight of |a|^2 ((m/s^2)^2)
-        double smoothness = 0;                  ///< s, weight of |a - a_prev|^2 ((m/s^2)^2)
-        double saturationResidual_mps2 = 0.05;  ///< RMS residual above which a bound-limited
-                                                ///< step is reported as saturated (m/s^2)
-        double integratorAccuracy = 1e-6;       ///< RK-Merson relative accuracy
+        double rate_Hz = 100;                ///< control rate (Hz); default 100
+        double naturalFrequency_radps = 30;  ///< PD chase omega (rad/s): kp = omega^2
+        double dampingRatio = 1.0;           ///< PD chase zeta: kv = 2 zeta omega
+        double lookAhead_s = 0;              ///< target time offset (s)
+        /// The position error in the PD chase is clamped to this length (m), so that a far or
+        /// unreachable target asks for a bounded acceleration instead of a bang-bang swing.
+        double maxPositionError_m = 0.05;
+        double regularization = 1e-4;  ///< eps, weight of |a|^2 ((m/s^2)^2)
+        double smoothness = 0;         ///< s, weight of |a - a_prev|^2 ((m/s^2)^2)
+        /// RMS acceleration residual above which a step is reported as saturated (m/s^2)
+        double saturationResidual_mps2 = 0.05;
+        double integratorAccuracy = 1e-6;  ///< RK-Merson relative accuracy
         ActivationQpSolver::Options solver;
         /// Receives warnings (saturated or failed steps); default prints to std::cerr.
         /// At most maxWarnings are passed on; all are counted in the result.
