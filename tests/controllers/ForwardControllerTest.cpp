@@ -1,0 +1,79 @@
+// Forward control: piecewise-linear excitation tables, their CSV reader, and a run whose
+// activations follow the exact activation dynamics under the sampled excitations.
+
+#include <shellmuscle/Error.h>
+#include <shellmuscle/controllers/ForwardController.h>
+#include <shellmuscle/controllers/PlanarArmModel.h>
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+namespace shellmuscle {
+namespace {
+
+constexpr double kTolerance = 1e-12;
+
+TEST(ExcitationTable, InterpolatesLinearlyAndHoldsTheEnds) {
+    Eigen::VectorXd t(3);
+    t << 0.0, 1.0, 2.0;
+    Eigen::MatrixXd v(1, 3);
+    v << 0.0, 1.0, 0.5;
+    const ExcitationTable table({"m"}, t, v);
+    EXPECT_NEAR(table.calcExcitation(0, -1.0), 0.0, kTolerance);
+    EXPECT_NEAR(table.calcExcitation(0, 0.25), 0.25, kTolerance);
+    EXPECT_NEAR(table.calcExcitation(0, 1.5), 0.75, kTolerance);
+    EXPECT_NEAR(table.calcExcitation(0, 3.0), 0.5, kTolerance);
+    v(0, 1) = 1.5;
+    EXPECT_THROW(ExcitationTable({"m"}, t, v), Error);
+}
+
+TEST(ExcitationTable, ReadsCsvAndNamesBadLines) {
+    const std::string path = ::testing::TempDir() + "shellmuscle_excitations.csv";
+    std::ofstream(path) << "time,shoulder_flexor,elbow_flexor\n0,0,0.1\n1,1,0.1\n";
+    const ExcitationTable table = ExcitationTable::readCsv(path);
+    EXPECT_NEAR(table.calcExcitation(0, 0.5), 0.5, kTolerance);
+    const std::string bad = ::testing::TempDir() + "shellmuscle_excitations_bad.csv";
+    std::ofstream(bad) << "time,a\n0,0\n1,abc\n";
+    try {
+        ExcitationTable::readCsv(bad);
+        FAIL();
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find(bad + ":3:"), std::string::npos) << e.what();
+    }
+}
+
+TEST(ForwardController, ActivationsFollowSampledExcitations) {
+    PlanarArmModel arm;
+    SimTK::State state = arm.makeState();
+    state.updQ()[1] = 1.0;
+    Eigen::VectorXd t(2);
+    t << 0.0, 0.3;
+    Eigen::MatrixXd v(2, 2);
+    v << 0.0, 1.0,  // shoulder_flexor ramps up
+        0.5, 0.5;   // elbow_flexor constant
+    ExcitationTable table({"shoulder_flexor", "elbow_flexor"}, t, v);
+    ForwardController controller(arm.getSystem(), arm.getActuators(), table,
+                                 {arm.getHandLandmark()}, 100, 1e-9);
+    const ControlRunResult result = controller.run(state, 0.3);
+    ASSERT_TRUE(result.completed);
+    ASSERT_EQ(result.steps, 30);
+    // activation of muscle 0 from the exact step solution with the excitations held per step
+    const ActivationDynamics& dynamics = arm.getActuators().getActivationDynamics(0);
+    double a = dynamics.getParameters().minActivation;
+    for (const TrackingStep& s : result.log.getSteps()) {
+        EXPECT_NEAR(s.excitations[0], table.calcExcitation(0, s.time_s), kTolerance);
+        EXPECT_NEAR(s.excitations[5], 0.0, kTolerance);  // not in the table
+        EXPECT_NEAR(s.activations[0], a, 1e-6);
+        a = dynamics.calcActivationAfter(a, s.excitations[0], 0.01);
+    }
+    Eigen::VectorXd final;
+    arm.getActuators().getActivations(state, final);
+    EXPECT_NEAR(final[0], a, 1e-6);
+    EXPECT_THROW(ForwardController(arm.getSystem(), arm.getActuators(),
+                                   ExcitationTable({"nobody"}, t, v.topRows(1))),
+                 Error);
+}
+
+}  // namespace
+}  // namespace shellmuscle
