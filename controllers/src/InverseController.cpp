@@ -235,7 +235,7 @@ ControlRunResult InverseController::run(SimTK::State& state, double endTime_s) {
     }
     ControlLoop loop(m_impl->system, m_impl->actuators, m_options.rate_Hz,
                      m_options.integratorAccuracy);
-    return loop.run(
+    ControlRunResult result = loop.run(
         state, endTime_s, std::move(landmarkNames),
         [this](SimTK::State& s) { return calcAndSetExcitations(s); },
         [this](const ControlEvent& e, int count) {
@@ -243,6 +243,17 @@ ControlRunResult InverseController::run(SimTK::State& state, double endTime_s) {
                 m_options.warn(e.message);
             }
         });
+    if (!result.events.empty()) {
+        std::ostringstream msg;
+        msg << "inverse control summary: " << result.saturatedSteps << " saturated and "
+            << result.solverFailedSteps << " failed steps of " << result.steps;
+        if (static_cast<int>(result.events.size()) > m_options.maxWarnings) {
+            msg << " (" << result.events.size() - m_options.maxWarnings
+                << " step warnings not shown)";
+        }
+        m_options.warn(msg.str());
+    }
+    return result;
 }
 
 }  // namespace shellmuscle
