@@ -78,8 +78,9 @@ TEST(InverseController, OutOfReachTargetSaturatesWarnsAndCompletes) {
     EXPECT_TRUE(result.completed);
     EXPECT_EQ(result.steps, 100);
     EXPECT_GT(result.saturatedSteps, 0);
+    // one per affected step up to maxWarnings, then the run's summary
     EXPECT_EQ(warnings,
-              std::min(result.saturatedSteps + result.solverFailedSteps, options.maxWarnings));
+              std::min(result.saturatedSteps + result.solverFailedSteps, options.maxWarnings) + 1);
     EXPECT_EQ(result.events.size(),
               static_cast<size_t>(result.saturatedSteps + result.solverFailedSteps));
     EXPECT_GE(result.minActivation, 0.0);
