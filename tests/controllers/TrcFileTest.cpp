@@ -2,6 +2,7 @@
 // is present), unit conversion, missing samples, and errors naming file and line.
 
 #include <shellmuscle/Error.h>
+#include <shellmuscle/controllers/LandmarkTarget.h>
 #include <shellmuscle/controllers/TrcFile.h>
 
 #include <gtest/gtest.h>
@@ -44,6 +45,27 @@ TEST(TrcFile, Abd01MatchesItsHeader) {
     EXPECT_EQ(m.getMarkerNames().front(), "gu");
     // first sample of the first marker, -74.708 mm in the file
     EXPECT_NEAR(m.getPositions_m(0)(0, 0), -0.074708, 1e-12);
+}
+
+TEST(TrcFile, Abd01BecomesSmoothLandmarkTargets) {
+    if (!std::filesystem::exists(kAbd01)) {
+        GTEST_SKIP() << "shared data absent: " << kAbd01;
+    }
+    MarkerTrajectories m = readTrcFile(kAbd01);
+    m.fillGaps();
+    m.lowPassFilter(6.0);
+    // the elbow marker as the target of a humerus landmark (body index only names the landmark)
+    const std::vector<Landmark> landmarks = {{"EL", SimTK::MobilizedBodyIndex(1), SimTK::Vec3(0)}};
+    const std::vector<LandmarkTarget> targets = makeMarkerTargets(m, landmarks, {{"EL", "EpL"}});
+    ASSERT_EQ(targets.size(), 1u);
+    Eigen::Vector3d p, v, a;
+    const int k = m.getMarkerIndex("EpL");
+    for (int j = 10; j < m.getNumFrames() - 10; j += 50) {
+        targets[0].target->calcTarget(m.getTimes_s()[j], p, v, a);
+        EXPECT_NEAR((p - m.getPositions_m(k).col(j)).norm(), 0, 1e-9);
+        EXPECT_TRUE(v.allFinite() && a.allFinite());
+        EXPECT_LT(a.norm(), 50.0);  // filtered: no marker jitter amplified into accelerations
+    }
 }
 
 TEST(TrcFile, ConvertsUnitsAndKeepsMissingSamples) {
