@@ -5,6 +5,7 @@
 #include <shellmuscle/KnotVector.h>
 #include <shellmuscle/bodies/PrimitiveShoulderDescription.h>
 #include <shellmuscle/bodies/ShoulderModel.h>
+#include <shellmuscle/controllers/ActivationQpSolver.h>
 
 #include <cmath>
 #include <iostream>
@@ -23,5 +24,17 @@ int main() {
     SimTK::State state = model.initializeState();
     model.getSystem().realize(state, SimTK::Stage::Acceleration);
     std::cout << "shoulder skeleton: " << state.getNU() << " mobilities\n";
-    return std::abs(sum - 1.0) < 1e-12 && state.getNU() == 13 ? 0 : 1;
+
+    // the controllers library links Ipopt privately: a solve proves the link line is complete
+    shellmuscle::ActivationQpProblem qp;
+    qp.A = Eigen::MatrixXd::Identity(2, 2);
+    qp.d = Eigen::Vector2d(0.25, 2.0);
+    qp.rowWeights = Eigen::Vector2d::Ones();
+    qp.lower = Eigen::Vector2d::Zero();
+    qp.upper = Eigen::Vector2d::Ones();
+    shellmuscle::ActivationQpSolver solver;
+    const Eigen::VectorXd a = solver.solve(qp).activations;
+    std::cout << "activation QP: " << a.transpose() << "\n";
+    const bool qpOk = std::abs(a[0] - 0.25) < 1e-6 && std::abs(a[1] - 1.0) < 1e-6;
+    return std::abs(sum - 1.0) < 1e-12 && state.getNU() == 13 && qpOk ? 0 : 1;
 }
