@@ -6,6 +6,8 @@
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
 
+#include <cstdlib>
+
 namespace shellmuscle {
 
 namespace {
@@ -66,6 +68,30 @@ public:
         // MUMPS allocates (and the C library returns) its workspace at every solve; the default
         // 1000 % extra workspace made a 7-variable solve cost 4.7 ms CPU here, 10 % gives 2.8 ms
         opts.SetIntegerValue("mumps_mem_percent", 10);
+        for (const auto& [name, value] : o.ipoptOptions) {
+            // the registered type of the option decides how the value is read
+            const Ipopt::SmartPtr<const Ipopt::RegisteredOption> option =
+                app->RegOptions()->GetOption(name);
+            bool ok = Ipopt::IsValid(option);
+            if (ok) {
+                char* end = nullptr;
+                const double number = std::strtod(value.c_str(), &end);
+                const bool isNumber = end != value.c_str() && *end == '\0';
+                switch (option->Type()) {
+                    case Ipopt::OT_Number:
+                        ok = isNumber && opts.SetNumericValue(name, number);
+                        break;
+                    case Ipopt::OT_Integer:
+                        ok = isNumber && opts.SetIntegerValue(name, static_cast<int>(number));
+                        break;
+                    default:
+                        ok = opts.SetStringValue(name, value);
+                }
+            }
+            if (!ok) {
+                throw Error("ActivationQpSolver: Ipopt rejected option " + name + " = " + value);
+            }
+        }
         if (app->Initialize() != Ipopt::Solve_Succeeded) {
             throw Error("ActivationQpSolver: Ipopt failed to initialise");
         }

@@ -119,3 +119,26 @@ TEST(ActivationQpSolver, BadDataIsAnError) {
 
 }  // namespace
 }  // namespace shellmuscle
+
+namespace shellmuscle {
+namespace {
+
+TEST(ActivationQpSolver, PassesFurtherIpoptOptionsAndRejectsUnknownOnes) {
+    ActivationQpSolver::Options options;
+    options.ipoptOptions = {
+        {"mehrotra_algorithm", "no"}, {"mumps_pivtol", "0"}, {"max_iter", "50"}};
+    ActivationQpSolver solver(options);
+    ActivationQpProblem p = makeProblem(9, 7, 1, 1e20);
+    const ActivationQpSolver::Result& r = solver.solve(p);
+    ASSERT_TRUE(r.succeeded);
+    const Eigen::VectorXd reference = ActivationQpSolver::solveUnconstrained(p);
+    EXPECT_LE((r.activations - reference).norm() / reference.norm(), kClosedFormTolerance);
+    ActivationQpSolver::Options bad;
+    bad.ipoptOptions = {{"no_such_option", "1"}};
+    EXPECT_THROW(ActivationQpSolver{bad}, Error);
+    bad.ipoptOptions = {{"max_iter", "many"}};
+    EXPECT_THROW(ActivationQpSolver{bad}, Error);
+}
+
+}  // namespace
+}  // namespace shellmuscle

@@ -7,6 +7,8 @@
 
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace shellmuscle {
 
@@ -34,6 +36,9 @@ public:
         bool warmStart = true;      ///< start from the previous solution and multipliers
         double warmStartMu = 1e-6;  ///< Ipopt `mu_init` for warm-started solves
         int printLevel = 0;         ///< Ipopt `print_level` (0 silent .. 12)
+        /// Further Ipopt options (name, value) set after the defaults, e.g.
+        /// {"mehrotra_algorithm", "no"}; integers, reals (with . or e) and strings by their look.
+        std::vector<std::pair<std::string, std::string>> ipoptOptions;
     };
 
     struct Result {
