@@ -2,6 +2,7 @@
 
 #include <shellmuscle/Error.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -10,7 +11,7 @@ namespace shellmuscle {
 
 ControlRunResult ControlLoop::run(
     SimTK::State& state, double endTime_s, std::vector<std::string> landmarkNames,
-    const std::function<TrackingStep(SimTK::State&)>& step,
+    const std::function<TrackingStep(SimTK::State&, double)>& step,
     const std::function<void(const ControlEvent&, int)>& report) const {
     const auto wallStart = std::chrono::steady_clock::now();
     std::vector<std::string> actuatorNames;
@@ -21,7 +22,8 @@ ControlRunResult ControlLoop::run(
     result.log = TrackingLog(std::move(landmarkNames), std::move(actuatorNames));
     const double t0 = state.getTime();
     const double h = 1.0 / m_rate_Hz;
-    const int steps = static_cast<int>(std::floor((endTime_s - t0) / h + 1e-9));
+    // the last step is shorter when the duration is not a multiple of the control period
+    const int steps = std::max(0, static_cast<int>(std::ceil((endTime_s - t0) / h - 1e-9)));
     result.log.reserve(steps);
     result.minActivation = 1e300;
     result.maxActivation = -1e300;
@@ -35,8 +37,8 @@ ControlRunResult ControlLoop::run(
     SimTK::RungeKuttaMersonIntegrator integrator(m_system);
     integrator.setAccuracy(m_accuracy);
     for (int k = 0; k < steps; ++k) {
-        const double tNext = t0 + (k + 1) * h;
-        TrackingStep record = step(state);
+        const double tNext = std::min(t0 + (k + 1) * h, endTime_s);
+        TrackingStep record = step(state, tNext - state.getTime());
         noteActivations(state);
         if (record.status == StepStatus::Saturated || record.status == StepStatus::SolverFailed) {
             ControlEvent e;

@@ -1,7 +1,8 @@
 #pragma once
 // The fixed-rate loop shared by the inverse and forward controllers: call the step function at
-// every control time, hold its excitations while RK-Merson integrates to the next control time,
-// collect the records and the summary.
+// every control time (with the length of the coming interval, shorter for a last partial one), hold
+// its excitations while RK-Merson integrates to the next control time, collect the records and the
+// summary.
 
 #include <shellmuscle/controllers/ActuatorModel.h>
 #include <shellmuscle/controllers/InverseController.h>
@@ -18,7 +19,7 @@ public:
 
     ControlRunResult run(SimTK::State& state, double endTime_s,
                          std::vector<std::string> landmarkNames,
-                         const std::function<TrackingStep(SimTK::State&)>& step,
+                         const std::function<TrackingStep(SimTK::State&, double)>& step,
                          const std::function<void(const ControlEvent&, int)>& report) const;
 
 private:

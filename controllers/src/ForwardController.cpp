@@ -146,7 +146,7 @@ ControlRunResult ForwardController::run(SimTK::State& state, double endTime_s) {
     const SimTK::SimbodyMatterSubsystem& matter = m_system.getMatterSubsystem();
     const int n = m_actuators.getNumActuators();
     Eigen::VectorXd e(n);
-    auto step = [&](SimTK::State& s) {
+    auto step = [&](SimTK::State& s, double) {
         TrackingStep r;
         r.time_s = s.getTime();
         r.status = StepStatus::Prescribed;

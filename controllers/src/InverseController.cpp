@@ -94,17 +94,16 @@ InverseController::InverseController(const SimTK::MultibodySystem& system,
 InverseController::~InverseController() = default;
 
 TrackingStep InverseController::calcAndSetExcitations(SimTK::State& state) {
-    return solveStep(state, false);
+    return solveStep(state, false, 1.0 / m_options.rate_Hz);
 }
 
 TrackingStep InverseController::initializeActivations(SimTK::State& state) {
-    return solveStep(state, true);
+    return solveStep(state, true, 1.0 / m_options.rate_Hz);
 }
 
-TrackingStep InverseController::solveStep(SimTK::State& state, bool initial) {
+TrackingStep InverseController::solveStep(SimTK::State& state, bool initial, double h) {
     Impl& c = *m_impl;
     const Options& o = m_options;
-    const double h = 1.0 / o.rate_Hz;
     const int n = c.actuators.getNumActuators();
     const int nu = state.getNU();
     const int L = static_cast<int>(c.targets.size());
@@ -237,7 +236,7 @@ ControlRunResult InverseController::run(SimTK::State& state, double endTime_s) {
                      m_options.integratorAccuracy);
     ControlRunResult result = loop.run(
         state, endTime_s, std::move(landmarkNames),
-        [this](SimTK::State& s) { return calcAndSetExcitations(s); },
+        [this](SimTK::State& s, double h) { return solveStep(s, false, h); },
         [this](const ControlEvent& e, int count) {
             if (count <= m_options.maxWarnings) {
                 m_options.warn(e.message);

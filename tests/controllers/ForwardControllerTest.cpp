@@ -70,6 +70,10 @@ TEST(ForwardController, ActivationsFollowSampledExcitations) {
     Eigen::VectorXd final;
     arm.getActuators().getActivations(state, final);
     EXPECT_NEAR(final[0], a, 1e-6);
+    // a duration that is not a multiple of the control period ends exactly at the end time
+    const ControlRunResult partial = controller.run(state, 0.355);
+    EXPECT_EQ(partial.steps, 6);
+    EXPECT_NEAR(state.getTime(), 0.355, 1e-12);
     EXPECT_THROW(ForwardController(arm.getSystem(), arm.getActuators(),
                                    ExcitationTable({"nobody"}, t, v.topRows(1))),
                  Error);

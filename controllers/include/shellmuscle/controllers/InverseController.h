@@ -106,7 +106,7 @@ public:
     const Options& getOptions() const { return m_options; }
 
 private:
-    TrackingStep solveStep(SimTK::State& state, bool initial);
+    TrackingStep solveStep(SimTK::State& state, bool initial, double step_s);
     class Impl;
     std::unique_ptr<Impl> m_impl;
     Options m_options;
