@@ -8,8 +8,6 @@
 #include <Eigen/Dense>
 
 #include <array>
-#include <chrono>
-#include <cstdio>
 #include <cmath>
 #include <vector>
 
@@ -55,11 +53,19 @@ using implicit::smoothMax;
 using implicit::smoothMin;
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr double toRad(double deg) { return deg * kPi / 180.0; }
+constexpr double toRad(double deg) {
+    return deg * kPi / 180.0;
+}
 
-Mat3 rotX(double a) { return Eigen::AngleAxisd(a, Vec3::UnitX()).toRotationMatrix(); }
-Mat3 rotY(double a) { return Eigen::AngleAxisd(a, Vec3::UnitY()).toRotationMatrix(); }
-Mat3 rotZ(double a) { return Eigen::AngleAxisd(a, Vec3::UnitZ()).toRotationMatrix(); }
+Mat3 rotX(double a) {
+    return Eigen::AngleAxisd(a, Vec3::UnitX()).toRotationMatrix();
+}
+Mat3 rotY(double a) {
+    return Eigen::AngleAxisd(a, Vec3::UnitY()).toRotationMatrix();
+}
+Mat3 rotZ(double a) {
+    return Eigen::AngleAxisd(a, Vec3::UnitZ()).toRotationMatrix();
+}
 
 Iso makePose(const Mat3& R, const Vec3& p) {
     Iso X = Iso::Identity();
@@ -132,10 +138,10 @@ constexpr double kScapulaAnteriorTilt = toRad(10);
 constexpr double kTStoAA = 0.120;
 constexpr double kTStoAI = 0.117;
 constexpr double kMedialBorderAngle = toRad(8);  // AI medial of TS in the scapular plane
-constexpr double kScapulaGap = 0.002;         // anterior face of the blade to the ribcage
+constexpr double kScapulaGap = 0.002;            // anterior face of the blade to the ribcage
 constexpr double kBladeThickness = 0.004;
 constexpr double kMedialBorderRadius = 0.0025;
-constexpr double kBladeLift = 0.012;          // lateral blade lifts off the ribcage
+constexpr double kBladeLift = 0.012;  // lateral blade lifts off the ribcage
 const Vec3 kGlenoidCentre_Sc(0.018, -0.039, -0.030);
 constexpr double kGlenoidRetroversion = toRad(5);
 constexpr double kGlenoidInclination = toRad(5);
@@ -159,8 +165,8 @@ const Vec3 kElbowCentre_H(0.006, -0.298, 0.0);  // trochlea-capitulum centre
 // forearm and hand, in a frame D at the elbow centre with the thorax's axes (rest posture)
 const Vec3 kUS_D(-0.006, -0.262, -0.022);
 const Vec3 kRS_D(0.004, -0.270, 0.030);
-constexpr double kHandLength = 0.190;   // wrist crease to fingertip
-constexpr double kMet3Distance = 0.085; // wrist joint centre to MET3 (de Leva's hand length)
+constexpr double kHandLength = 0.190;    // wrist crease to fingertip
+constexpr double kMet3Distance = 0.085;  // wrist joint centre to MET3 (de Leva's hand length)
 
 // inertia (de Leva 1996, males)
 constexpr double kUpperArmMassFraction = 0.0271, kUpperArmCom = 0.5772;
@@ -218,29 +224,30 @@ struct Layout {
     Iso X_TD, X_TF;
 };
 
-Vec3 calcACInAcromion() { return Vec3(0.022, 0.0035, -0.020); }
+Vec3 calcACInAcromion() {
+    return Vec3(0.022, 0.0035, -0.020);
+}
 
 Layout calcLayout() {
     Layout L;
-    L.AC_T = kSC + kClavicleLength * Vec3(-std::sin(kClavicleRetraction) *
-                                              std::cos(kClavicleElevation),
-                                          std::sin(kClavicleElevation),
-                                          std::cos(kClavicleRetraction) *
-                                              std::cos(kClavicleElevation));
+    L.AC_T =
+        kSC + kClavicleLength * Vec3(-std::sin(kClavicleRetraction) * std::cos(kClavicleElevation),
+                                     std::sin(kClavicleElevation),
+                                     std::cos(kClavicleRetraction) * std::cos(kClavicleElevation));
     L.X_TC = calcClavicleFrame(kSC, L.AC_T);
 
     // scapula orientation, then the acromion plate (its long axis along the thorax's anterior
     // direction, its normal the scapula's Y axis) and AC on its medial edge
-    const Mat3 R_TSc = rotY(kScapulaProtraction) * rotX(-kScapulaUpwardRotation) *
-                       rotZ(-kScapulaAnteriorTilt);
+    const Mat3 R_TSc =
+        rotY(kScapulaProtraction) * rotX(-kScapulaUpwardRotation) * rotZ(-kScapulaAnteriorTilt);
     Vec3 u = R_TSc.transpose() * Vec3::UnitX();
     u = (u - u.y() * Vec3::UnitY()).normalized();
     L.X_ScA = makeFrame(Vec3::Zero(), u, Vec3::UnitY(), u.cross(Vec3::UnitY()));
     L.AC_Sc = L.X_ScA * calcACInAcromion();
     L.X_TSc = makePose(R_TSc, L.AC_T - R_TSc * L.AC_Sc);
     L.TS_Sc = Vec3(0, 0, -kTStoAA);
-    L.AI_Sc = L.TS_Sc + kTStoAI * Vec3(0, -std::cos(kMedialBorderAngle),
-                                       -std::sin(kMedialBorderAngle));
+    L.AI_Sc =
+        L.TS_Sc + kTStoAI * Vec3(0, -std::cos(kMedialBorderAngle), -std::sin(kMedialBorderAngle));
 
     // ribcage half-depth and half-width such that TS and AI (on the posterior face of the medial
     // border) lie on the ribcage at the border's thickness
@@ -317,8 +324,8 @@ struct ThoraxShape {
         // sternum: manubrium under IJ, body down to PX
         const double manubrium =
             implicit::ellipsoid(p, Vec3(-0.004, -0.024, 0), Vec3(0.009, 0.025, 0.026));
-        const double body = implicit::capsule(p, Vec3(-0.002, -0.045, 0),
-                                              kPX + Vec3(-0.007, 0.007, 0), 0.007);
+        const double body =
+            implicit::capsule(p, Vec3(-0.002, -0.045, 0), kPX + Vec3(-0.007, 0.007, 0), 0.007);
         f = smoothMin(f, smoothMin(manubrium, body, 0.01), 0.01);
         return f;
     }
@@ -336,8 +343,8 @@ struct ClavicleShape {
     static Vec3 calcCentreline(double s) {
         // S-shape: anterior convexity on the medial 62 %, concavity laterally, C1 at s0
         constexpr double s0 = 0.62, A = 0.012, B = A * (1 - s0) / s0;
-        const double bow = s < s0 ? A * std::sin(kPi * s / s0)
-                                  : -B * std::sin(kPi * (s - s0) / (1 - s0));
+        const double bow =
+            s < s0 ? A * std::sin(kPi * s / s0) : -B * std::sin(kPi * (s - s0) / (1 - s0));
         // the bone lies behind SC (its most ventral point) and in front of AC (the most dorsal
         // point of the acromioclavicular joint)
         const double offset = -0.010 * (1 - s) * (1 - s) + 0.008 * s * s;
@@ -392,16 +399,16 @@ struct ScapulaShape {
     std::vector<Vec3> medialBorder, lateralBorder;
     std::vector<double> lateralBorderRadius;
     Vec3 crestStart, crestMiddle, crestEnd, neckStart, neckEnd;
-    Iso X_GSc;  // into the glenoid frame G: x anterior, y superior, z normal
+    Iso X_GSc;    // into the glenoid frame G: x anterior, y superior, z normal
     Iso X_BoxSc;  // into the frame of the acromion plate's box
     Vec3 coracoidBase, coracoidKnuckle, coracoidTip;
     Vec3 conoidOnCoracoid, trapezoidOnCoracoid;
 
-    double calcRibDistance(const Vec3& q) const {
-        return ribcageDistance(L.X_TSc * q, L.ribRadii);
-    }
+    double calcRibDistance(const Vec3& q) const { return ribcageDistance(L.X_TSc * q, L.ribRadii); }
     static double calcLift(double z) { return kBladeLift * implicit::smoothStep(-0.085, -0.03, z); }
-    static double calcBladeMid(double z) { return kScapulaGap + calcLift(z) + 0.5 * kBladeThickness; }
+    static double calcBladeMid(double z) {
+        return kScapulaGap + calcLift(z) + 0.5 * kBladeThickness;
+    }
 
     // The point of the scapular chart (y, z) whose ribcage distance is depth (m).
     Vec3 calcBladePoint(double y, double z, double depth) const {
@@ -434,12 +441,11 @@ struct ScapulaShape {
             outline.col(i) = Eigen::Vector2d(pts[i][0], pts[i][1]);
 
         // thick medial border along the rim, from the superior angle through TS to AI
-        const double mb[][2] = {{0.046, -0.110}, {0.030, -0.1155}, {0.0, -0.1185},
+        const double mb[][2] = {{0.046, -0.110},   {0.030, -0.1155},  {0.0, -0.1185},
                                 {-0.030, -0.1195}, {-0.060, -0.1235}, {-0.090, -0.1295},
                                 {-0.110, -0.1340}};
         for (const auto& q : mb)
-            medialBorder.push_back(
-                calcBladePoint(q[0], q[1], kScapulaGap + kMedialBorderRadius));
+            medialBorder.push_back(calcBladePoint(q[0], q[1], kScapulaGap + kMedialBorderRadius));
         // glenoid frame
         const Vec3& gn = L.glenoidNormal_Sc;
         const Vec3& gs = L.glenoidSuperior_Sc;
@@ -448,12 +454,12 @@ struct ScapulaShape {
         // lateral border from the infraglenoid tubercle to the inferior angle
         lateralBorder.push_back(kGlenoidCentre_Sc - 0.0175 * gs - 0.008 * gn);
         lateralBorderRadius.push_back(0.0065);
-        const double lb[][3] = {{-0.062, -0.047, 0.0060},
-                                {-0.090, -0.081, 0.0050},
-                                {-0.108, -0.120, 0.0035}};
+        const double lb[][3] = {
+            {-0.062, -0.047, 0.0060}, {-0.090, -0.081, 0.0050}, {-0.108, -0.120, 0.0035}};
         for (const auto& q : lb) {
             // the border's anterior side flush with the blade's anterior face
-            lateralBorder.push_back(calcBladePoint(q[0], q[1], kScapulaGap + calcLift(q[1]) + q[2]));
+            lateralBorder.push_back(
+                calcBladePoint(q[0], q[1], kScapulaGap + calcLift(q[1]) + q[2]));
             lateralBorderRadius.push_back(q[2]);
         }
         // spine: a crest from TS to the acromion, rising behind the ISB plane (TS, AA) on its way
@@ -492,14 +498,15 @@ struct ScapulaShape {
     double operator()(const Vec3& q) const {
         double f = calcBlade(q);
         for (size_t i = 0; i + 1 < medialBorder.size(); ++i)
-            f = smoothMin(f, implicit::capsule(q, medialBorder[i], medialBorder[i + 1],
-                                               kMedialBorderRadius),
-                          0.002);
+            f = smoothMin(
+                f, implicit::capsule(q, medialBorder[i], medialBorder[i + 1], kMedialBorderRadius),
+                0.002);
         for (size_t i = 0; i + 1 < lateralBorder.size(); ++i)
-            f = smoothMin(f, implicit::taperedCapsule(q, lateralBorder[i], lateralBorder[i + 1],
-                                                      lateralBorderRadius[i],
-                                                      lateralBorderRadius[i + 1]),
-                          0.004);
+            f = smoothMin(
+                f,
+                implicit::taperedCapsule(q, lateralBorder[i], lateralBorder[i + 1],
+                                         lateralBorderRadius[i], lateralBorderRadius[i + 1]),
+                0.004);
         // spine: crest and the wall between the crest and the blade
         // thin where it meets the medial border (as thick as the border), then a rounded lip
         const double crest = smoothMin(
@@ -507,40 +514,38 @@ struct ScapulaShape {
             implicit::capsule(q, crestMiddle, crestEnd, kCrestRadius), 0.002);
         const double crestX =
             q.z() < crestMiddle.z()
-                ? crestStart.x() + (crestMiddle.x() - crestStart.x()) *
-                                       (q.z() - crestStart.z()) / (crestMiddle.z() - crestStart.z())
-                : crestMiddle.x() + (crestEnd.x() - crestMiddle.x()) *
-                                        (q.z() - crestMiddle.z()) / (crestEnd.z() - crestMiddle.z());
+                ? crestStart.x() + (crestMiddle.x() - crestStart.x()) * (q.z() - crestStart.z()) /
+                                       (crestMiddle.z() - crestStart.z())
+                : crestMiddle.x() + (crestEnd.x() - crestMiddle.x()) * (q.z() - crestMiddle.z()) /
+                                        (crestEnd.z() - crestMiddle.z());
         double wall = smoothMax(std::abs(q.y()) - 0.0035, crestX - q.x(), 0.002);
         wall = smoothMax(wall, calcBladeMid(q.z()) - calcRibDistance(q), 0.002);
         // only over the blade (not beyond its lateral angle, where the thorax is far)
         wall = smoothMax(wall, implicit::polygon2d(Eigen::Vector2d(q.z(), q.y()), outline), 0.002);
         wall = smoothMax(wall, q.x() - 0.07, 0.002);
-        wall = smoothMax(wall, std::max(L.TS_Sc.z() + 0.002 - q.z(), q.z() - crestEnd.z()),
-                         0.002);
+        wall = smoothMax(wall, std::max(L.TS_Sc.z() + 0.002 - q.z(), q.z() - crestEnd.z()), 0.002);
         f = smoothMin(f, smoothMin(crest, wall, 0.003), 0.004);
         // acromion plate, AA at its posterolateral corner
-        const double acromion = implicit::roundedBox(X_BoxSc * q, Vec3(0.0195, 0.001, 0.008), 0.003);
+        const double acromion =
+            implicit::roundedBox(X_BoxSc * q, Vec3(0.0195, 0.001, 0.008), 0.003);
         f = smoothMin(f, acromion, 0.005);
         // neck and glenoid: a pad cut flat at the rim and hollowed by a sphere
         f = smoothMin(f, implicit::capsule(q, neckStart, neckEnd, 0.010), 0.008);
         const Vec3 g = X_GSc * q;
         // elliptic cylinder: rim of the glenoid's size, face kGlenoidRimHeight above the centre
-        const double rim = implicit::ellipsoid(Vec3(g.x(), g.y(), 0),
-                                               Vec3(kGlenoidHalfWidth + 0.0005,
-                                                    kGlenoidHalfHeight + 0.0005, 1.0));
+        const double rim =
+            implicit::ellipsoid(Vec3(g.x(), g.y(), 0),
+                                Vec3(kGlenoidHalfWidth + 0.0005, kGlenoidHalfHeight + 0.0005, 1.0));
         double pad = smoothMax(rim, std::abs(g.z() + 0.006) - (0.006 + kGlenoidRimHeight), 0.003);
-        pad = smoothMax(pad, -implicit::sphere(g, Vec3(0, 0, kGlenoidSphereRadius),
-                                               kGlenoidSphereRadius),
-                        0.002);
+        pad = smoothMax(
+            pad, -implicit::sphere(g, Vec3(0, 0, kGlenoidSphereRadius), kGlenoidSphereRadius),
+            0.002);
         f = smoothMin(f, pad, 0.004);
         // coracoid
-        const double coracoid =
-            smoothMin(implicit::taperedCapsule(q, coracoidBase, coracoidKnuckle, 0.008,
-                                               kCoracoidRadius),
-                      implicit::taperedCapsule(q, coracoidKnuckle, coracoidTip, kCoracoidRadius,
-                                               0.005),
-                      0.004);
+        const double coracoid = smoothMin(
+            implicit::taperedCapsule(q, coracoidBase, coracoidKnuckle, 0.008, kCoracoidRadius),
+            implicit::taperedCapsule(q, coracoidKnuckle, coracoidTip, kCoracoidRadius, 0.005),
+            0.004);
         f = smoothMin(f, coracoid, 0.005);
         return f;
     }
@@ -555,36 +560,35 @@ struct HumerusShape {
     double operator()(const Vec3& p) const {
         // head sphere and the metaphysis that carries it
         double f = implicit::sphere(p, Vec3::Zero(), kHeadRadius);
-        f = smoothMin(f, implicit::ellipsoid(p, Vec3(0.003, -0.020, 0.010),
-                                             Vec3(0.019, 0.024, 0.019)),
+        f = smoothMin(f,
+                      implicit::ellipsoid(p, Vec3(0.003, -0.020, 0.010), Vec3(0.019, 0.024, 0.019)),
                       0.006);
         // greater (lateral) and lesser (anterior) tubercles
-        f = smoothMin(f, implicit::ellipsoid(p, Vec3(0.004, 0.002, 0.022),
-                                             Vec3(0.012, 0.014, 0.009)),
-                      0.005);
-        f = smoothMin(f, implicit::ellipsoid(p, Vec3(0.019, -0.010, 0.002),
-                                             Vec3(0.007, 0.010, 0.007)),
+        f = smoothMin(
+            f, implicit::ellipsoid(p, Vec3(0.004, 0.002, 0.022), Vec3(0.012, 0.014, 0.009)), 0.005);
+        f = smoothMin(f,
+                      implicit::ellipsoid(p, Vec3(0.019, -0.010, 0.002), Vec3(0.007, 0.010, 0.007)),
                       0.004);
         // shaft, with the deltoid tuberosity laterally
         const Vec3 s0(0.003, -0.035, 0.007), s1(0.0, -0.150, 0.002), s2(-0.001, -0.245, 0.0);
         f = smoothMin(f, implicit::taperedCapsule(p, s0, s1, 0.016, 0.0115), 0.01);
         f = smoothMin(f, implicit::taperedCapsule(p, s1, s2, 0.0115, 0.011), 0.006);
-        f = smoothMin(f, implicit::ellipsoid(p, Vec3(0.002, -0.115, 0.009),
-                                             Vec3(0.006, 0.018, 0.005)),
+        f = smoothMin(f,
+                      implicit::ellipsoid(p, Vec3(0.002, -0.115, 0.009), Vec3(0.006, 0.018, 0.005)),
                       0.004);
         // distal end: condylar block, epicondyles, trochlea and capitulum
-        f = smoothMin(f, implicit::ellipsoid(p, Vec3(-0.002, -0.270, 0.0),
-                                             Vec3(0.0095, 0.022, 0.024)),
+        f = smoothMin(f,
+                      implicit::ellipsoid(p, Vec3(-0.002, -0.270, 0.0), Vec3(0.0095, 0.022, 0.024)),
                       0.012);
-        f = smoothMin(f, implicit::ellipsoid(p, L.EM_H + Vec3(0, 0.002, 0.007),
-                                             Vec3(0.008, 0.009, 0.007)),
-                      0.005);
-        f = smoothMin(f, implicit::ellipsoid(p, L.EL_H + Vec3(0, 0.002, -0.006),
-                                             Vec3(0.007, 0.008, 0.006)),
-                      0.005);
-        f = smoothMin(f, implicit::taperedCapsule(p, kElbowCentre_H + Vec3(0, 0, -0.020),
-                                                  kElbowCentre_H + Vec3(0, 0, 0.019), 0.0105,
-                                                  0.0095),
+        f = smoothMin(
+            f, implicit::ellipsoid(p, L.EM_H + Vec3(0, 0.002, 0.007), Vec3(0.008, 0.009, 0.007)),
+            0.005);
+        f = smoothMin(
+            f, implicit::ellipsoid(p, L.EL_H + Vec3(0, 0.002, -0.006), Vec3(0.007, 0.008, 0.006)),
+            0.005);
+        f = smoothMin(f,
+                      implicit::taperedCapsule(p, kElbowCentre_H + Vec3(0, 0, -0.020),
+                                               kElbowCentre_H + Vec3(0, 0, 0.019), 0.0105, 0.0095),
                       0.005);
         return f;
     }
@@ -601,43 +605,45 @@ struct ForearmShape {
     double operator()(const Vec3& p) const {
         // ulna: olecranon, shaft, head
         double ulna = implicit::ellipsoid(p, Vec3(-0.016, 0.0, -0.008), Vec3(0.008, 0.012, 0.009));
-        ulna = smoothMin(ulna, implicit::taperedCapsule(p, Vec3(-0.006, -0.006, -0.010),
-                                                        kUS_D + Vec3(0.0, 0.0045, 0.003), 0.010,
-                                                        0.0045),
+        ulna = smoothMin(ulna,
+                         implicit::taperedCapsule(p, Vec3(-0.006, -0.006, -0.010),
+                                                  kUS_D + Vec3(0.0, 0.0045, 0.003), 0.010, 0.0045),
                          0.008);
-        ulna = smoothMin(ulna, implicit::ellipsoid(p, kUS_D + Vec3(0.001, 0.011, 0.006),
-                                                   Vec3(0.008, 0.009, 0.008)),
-                         0.004);
+        ulna = smoothMin(
+            ulna,
+            implicit::ellipsoid(p, kUS_D + Vec3(0.001, 0.011, 0.006), Vec3(0.008, 0.009, 0.008)),
+            0.004);
         // radius: head, shaft widening distally, distal end
         double radius = implicit::sphere(p, Vec3(0.004, -0.012, 0.016), 0.0105);
-        radius = smoothMin(radius, implicit::taperedCapsule(p, Vec3(0.004, -0.020, 0.016),
-                                                            Vec3(0.004, -0.235, 0.020), 0.0075,
-                                                            0.010),
+        radius = smoothMin(radius,
+                           implicit::taperedCapsule(p, Vec3(0.004, -0.020, 0.016),
+                                                    Vec3(0.004, -0.235, 0.020), 0.0075, 0.010),
                            0.006);
-        radius = smoothMin(radius, implicit::ellipsoid(p, Vec3(0.002, -0.252, 0.016),
-                                                       Vec3(0.011, 0.013, 0.017)),
-                           0.008);
-        radius = smoothMin(radius, implicit::capsule(p, Vec3(0.003, -0.255, 0.026),
-                                                     kRS_D + Vec3(0, 0.004, -0.002), 0.004),
-                           0.004);
+        radius = smoothMin(
+            radius, implicit::ellipsoid(p, Vec3(0.002, -0.252, 0.016), Vec3(0.011, 0.013, 0.017)),
+            0.008);
+        radius = smoothMin(
+            radius,
+            implicit::capsule(p, Vec3(0.003, -0.255, 0.026), kRS_D + Vec3(0, 0.004, -0.002), 0.004),
+            0.004);
         // proximal and distal radioulnar joints and the carpus join the two bones and the hand
         double f = smoothMin(ulna, radius, 0.012);
-        f = smoothMin(f, implicit::ellipsoid(p, Vec3(0.0, -0.016, 0.003), Vec3(0.008, 0.010, 0.012)),
-                      0.006);
-        f = smoothMin(f, implicit::ellipsoid(p, wrist + Vec3(-0.001, -0.006, -0.002),
-                                             Vec3(0.011, 0.013, 0.027)),
-                      0.008);
+        f = smoothMin(
+            f, implicit::ellipsoid(p, Vec3(0.0, -0.016, 0.003), Vec3(0.008, 0.010, 0.012)), 0.006);
+        f = smoothMin(
+            f,
+            implicit::ellipsoid(p, wrist + Vec3(-0.001, -0.006, -0.002), Vec3(0.011, 0.013, 0.027)),
+            0.008);
         // hand in anatomical position (palm forward): palm, fingers, thumb
         // the palm starts below the styloids (the carpus joins it to the forearm)
         const Vec3 palm = wrist + Vec3(0.003, -0.065, 0.0);
         const Vec3 fingers = wrist + Vec3(0.004, -0.150, -0.002);
         const double hand =
             smoothMin(implicit::roundedBox(p - palm, Vec3(0.008, 0.037, 0.036), 0.007),
-                      implicit::roundedBox(p - fingers, Vec3(0.004, 0.038, 0.031), 0.0065),
-                      0.012);
-        const double thumb = implicit::taperedCapsule(p, wrist + Vec3(0.010, -0.025, 0.030),
-                                                      wrist + Vec3(0.026, -0.095, 0.036), 0.011,
-                                                      0.008);
+                      implicit::roundedBox(p - fingers, Vec3(0.004, 0.038, 0.031), 0.0065), 0.012);
+        const double thumb =
+            implicit::taperedCapsule(p, wrist + Vec3(0.010, -0.025, 0.030),
+                                     wrist + Vec3(0.026, -0.095, 0.036), 0.011, 0.008);
         f = smoothMin(f, smoothMin(hand, thumb, 0.01), 0.012);
         return f;
     }
@@ -651,11 +657,7 @@ TriangleMesh meshBone(const std::function<double(const Vec3&)>& f, const Eigen::
     options.gridSpacing_m = gridSpacing_m;
     options.targetEdgeLength_m = edgeLength_m;
     options.chordTolerance_m = 0.15e-3 + 0.02 * edgeLength_m;
-    long long calls = 0;
-    auto counted = [&](const Vec3& p) { ++calls; return f(p); };
-    auto t0 = std::chrono::steady_clock::now();
-    TriangleMesh mesh = ImplicitSurfaceMesher(counted, box, options, name).calcMesh();
-    std::fprintf(stderr, "DEBUG %s: %.2f s, %lld evaluations\n", name.c_str(), std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), calls);
+    TriangleMesh mesh = ImplicitSurfaceMesher(f, box, options, name).calcMesh();
     mesh.source = "DefaultModelGenerator:" + name;
     return mesh;
 }
@@ -674,8 +676,8 @@ void calcUniformSolid(const TriangleMesh& mesh, double& volume, Vec3& centroid, 
         volume += v;
         first += v * (a + b + c) / 4.0;
         const Vec3 s = a + b + c;
-        second += v / 20.0 * (a * a.transpose() + b * b.transpose() + c * c.transpose() +
-                              s * s.transpose());
+        second += v / 20.0 *
+                  (a * a.transpose() + b * b.transpose() + c * c.transpose() + s * s.transpose());
     }
     centroid = first / volume;
     const Mat3 secondAboutCentroid = second - volume * centroid * centroid.transpose();
@@ -685,8 +687,8 @@ void calcUniformSolid(const TriangleMesh& mesh, double& volume, Vec3& centroid, 
 // Segment inertia from de Leva's radii of gyration: about the axes (sagittal, longitudinal,
 // transverse), with the longitudinal axis along `axis` and the sagittal axis as close to `front`
 // as possible, all in the same frame.
-Mat3 calcSegmentInertia(double mass_kg, double length_m, const double gyration[3],
-                        const Vec3& axis, const Vec3& front) {
+Mat3 calcSegmentInertia(double mass_kg, double length_m, const double gyration[3], const Vec3& axis,
+                        const Vec3& front) {
     const Vec3 y = axis.normalized();
     const Vec3 x = (front - front.dot(y) * y).normalized();
     Mat3 R;
@@ -702,7 +704,9 @@ Mat3 shiftInertia(const Mat3& I_com, double mass_kg, const Vec3& d) {
     return I_com + mass_kg * (d.squaredNorm() * Mat3::Identity() - d * d.transpose());
 }
 
-Vec3 toBone(const Iso& X_TB, const Vec3& p_T) { return X_TB.inverse() * p_T; }
+Vec3 toBone(const Iso& X_TB, const Vec3& p_T) {
+    return X_TB.inverse() * p_T;
+}
 
 }  // namespace
 
@@ -724,9 +728,9 @@ ShoulderModelDescription DefaultModelGenerator::calcDescription() const {
     thorax.p_BCom_m = kRibCentre;
     {
         const Vec3 r2 = L.ribRadii.cwiseProduct(L.ribRadii);
-        thorax.I_BCom_kgm2 = (thorax.mass_kg / 5.0 *
-                              Vec3(r2.y() + r2.z(), r2.x() + r2.z(), r2.x() + r2.y()))
-                                 .asDiagonal();
+        thorax.I_BCom_kgm2 =
+            (thorax.mass_kg / 5.0 * Vec3(r2.y() + r2.z(), r2.x() + r2.z(), r2.x() + r2.y()))
+                .asDiagonal();
     }
     thorax.X_TB = Iso::Identity();
 
@@ -734,10 +738,9 @@ ShoulderModelDescription DefaultModelGenerator::calcDescription() const {
     BoneDescription clavicle;
     clavicle.name = bone::kClavicle;
     const ClavicleShape clavicleShape;
-    clavicle.mesh = meshBone(clavicleShape,
-                             Eigen::AlignedBox3d(Vec3(-0.035, -0.025, -0.02),
-                                                 Vec3(0.035, 0.025, 0.175)),
-                             0.0014, 0.0045, bone::kClavicle);
+    clavicle.mesh = meshBone(
+        clavicleShape, Eigen::AlignedBox3d(Vec3(-0.035, -0.025, -0.02), Vec3(0.035, 0.025, 0.175)),
+        0.0014, 0.0045, bone::kClavicle);
     clavicle.X_TB = L.X_TC;
     const Vec3 AC_C = toBone(L.X_TC, L.AC_T);
     clavicle.landmarks_B_m = {{"SC", Vec3::Zero()}, {"AC", AC_C}};
@@ -745,42 +748,40 @@ ShoulderModelDescription DefaultModelGenerator::calcDescription() const {
     // line (inferior), found on the surface along rays from the centreline
     const double sConoid = 1 - kConoidFromAC / kClavicleLength;
     const double sTrapezoid = 1 - kTrapezoidFromAC / kClavicleLength;
-    const Vec3 conoidOnClavicle =
-        findSurfaceAlongRay(clavicleShape, ClavicleShape::calcCentreline(sConoid),
-                            Vec3(-0.3, -1, 0), 0.03);
-    const Vec3 trapezoidOnClavicle =
-        findSurfaceAlongRay(clavicleShape, ClavicleShape::calcCentreline(sTrapezoid),
-                            Vec3(0.1, -1, 0), 0.03);
+    const Vec3 conoidOnClavicle = findSurfaceAlongRay(
+        clavicleShape, ClavicleShape::calcCentreline(sConoid), Vec3(-0.3, -1, 0), 0.03);
+    const Vec3 trapezoidOnClavicle = findSurfaceAlongRay(
+        clavicleShape, ClavicleShape::calcCentreline(sTrapezoid), Vec3(0.1, -1, 0), 0.03);
 
     // ---- scapula
     const Iso X_ScC = L.X_TSc.inverse() * L.X_TC;
     const ScapulaShape scapulaShape(L, X_ScC * conoidOnClavicle, X_ScC * trapezoidOnClavicle);
     BoneDescription scapula;
     scapula.name = bone::kScapula;
-    scapula.mesh = meshBone(scapulaShape,
-                            Eigen::AlignedBox3d(Vec3(-0.03, -0.135, -0.15), Vec3(0.09, 0.075, 0.03)),
-                            0.0014, 0.005, bone::kScapula);
+    scapula.mesh = meshBone(
+        scapulaShape, Eigen::AlignedBox3d(Vec3(-0.03, -0.135, -0.15), Vec3(0.09, 0.075, 0.03)),
+        0.0014, 0.005, bone::kScapula);
     scapula.X_TB = L.X_TSc;
-    const Vec3 AS = scapulaShape.calcBladePoint(0.046, -0.110, kScapulaGap + 2 * kMedialBorderRadius);
-    scapula.landmarks_B_m = {{"AA", Vec3::Zero()},
-                             {"TS", L.TS_Sc},
-                             {"AI", L.AI_Sc},
-                             {"AC", L.AC_Sc},
-                             {"PC", findSurfaceAlongRay(scapulaShape, scapulaShape.coracoidTip,
-                                                        scapulaShape.coracoidTip -
-                                                            scapulaShape.coracoidKnuckle,
-                                                        0.03)},
-                             {"AS", AS},
-                             {"GC", kGlenoidCentre_Sc},
-                             {"GH", L.GH_Sc}};
+    const Vec3 AS =
+        scapulaShape.calcBladePoint(0.046, -0.110, kScapulaGap + 2 * kMedialBorderRadius);
+    scapula.landmarks_B_m = {
+        {"AA", Vec3::Zero()},
+        {"TS", L.TS_Sc},
+        {"AI", L.AI_Sc},
+        {"AC", L.AC_Sc},
+        {"PC", findSurfaceAlongRay(scapulaShape, scapulaShape.coracoidTip,
+                                   scapulaShape.coracoidTip - scapulaShape.coracoidKnuckle, 0.03)},
+        {"AS", AS},
+        {"GC", kGlenoidCentre_Sc},
+        {"GH", L.GH_Sc}};
 
     // ---- humerus
     const HumerusShape humerusShape{L};
     BoneDescription humerus;
     humerus.name = bone::kHumerus;
-    humerus.mesh = meshBone(humerusShape,
-                            Eigen::AlignedBox3d(Vec3(-0.035, -0.325, -0.055), Vec3(0.04, 0.035, 0.05)),
-                            0.0018, 0.006, bone::kHumerus);
+    humerus.mesh = meshBone(
+        humerusShape, Eigen::AlignedBox3d(Vec3(-0.035, -0.325, -0.055), Vec3(0.04, 0.035, 0.05)),
+        0.0018, 0.006, bone::kHumerus);
     humerus.X_TB = L.X_TH;
     humerus.landmarks_B_m = {{"GH", Vec3::Zero()}, {"EM", L.EM_H}, {"EL", L.EL_H}};
 
@@ -798,9 +799,8 @@ ShoulderModelDescription DefaultModelGenerator::calcDescription() const {
     const Vec3 handAxis_D = Vec3(0.004, -1, -0.002).normalized();
     const Vec3 met3_D = wrist_D + kMet3Distance * handAxis_D;
     const Vec3 handCentre_D = wrist_D + kHandCom * kMet3Distance * handAxis_D + Vec3(0.012, 0, 0);
-    forearm.landmarks_B_m = {{"US", X_FD * kUS_D},
-                             {"RS", X_FD * kRS_D},
-                             {"HC", X_FD * handCentre_D}};
+    forearm.landmarks_B_m = {
+        {"US", X_FD * kUS_D}, {"RS", X_FD * kRS_D}, {"HC", X_FD * handCentre_D}};
 
     // ---- segment inertias
     {
@@ -819,8 +819,8 @@ ShoulderModelDescription DefaultModelGenerator::calcDescription() const {
         const double upperArmLength = elbow_H.norm();
         humerus.mass_kg = kUpperArmMassFraction * kBodyMass_kg;
         humerus.p_BCom_m = kUpperArmCom * elbow_H;
-        humerus.I_BCom_kgm2 = calcSegmentInertia(humerus.mass_kg, upperArmLength,
-                                                 kUpperArmGyration, -elbow_H, Vec3::UnitX());
+        humerus.I_BCom_kgm2 = calcSegmentInertia(humerus.mass_kg, upperArmLength, kUpperArmGyration,
+                                                 -elbow_H, Vec3::UnitX());
         // forearm and hand as one rigid segment
         const Vec3 wrist_F = X_FD * wrist_D, met3_F = X_FD * met3_D;
         const Vec3 front_F = X_FD.linear() * Vec3::UnitX();
@@ -828,8 +828,8 @@ ShoulderModelDescription DefaultModelGenerator::calcDescription() const {
         const double mHand = kHandMassFraction * kBodyMass_kg;
         const Vec3 comForearm = kForearmCom * wrist_F;  // the elbow centre is F's origin
         const Vec3 comHand = wrist_F + kHandCom * (met3_F - wrist_F);
-        const Mat3 IForearm = calcSegmentInertia(mForearm, wrist_F.norm(), kForearmGyration,
-                                                 -wrist_F, front_F);
+        const Mat3 IForearm =
+            calcSegmentInertia(mForearm, wrist_F.norm(), kForearmGyration, -wrist_F, front_F);
         const Mat3 IHand = calcSegmentInertia(mHand, (met3_F - wrist_F).norm(), kHandGyration,
                                               wrist_F - met3_F, front_F);
         forearm.mass_kg = mForearm + mHand;
@@ -841,10 +841,9 @@ ShoulderModelDescription DefaultModelGenerator::calcDescription() const {
     // ---- joints, ligaments, glenoid, head, elbow, contact points
     model.sternoclavicular = {"sternoclavicular", bone::kThorax, bone::kClavicle, kSC,
                               Vec3::Zero()};
-    model.acromioclavicular = {"acromioclavicular", bone::kClavicle, bone::kScapula, AC_C,
-                               L.AC_Sc};
-    auto makeLigament = [&](const std::string& name, const Vec3& onClavicle,
-                            const Vec3& onScapula, double stiffness) {
+    model.acromioclavicular = {"acromioclavicular", bone::kClavicle, bone::kScapula, AC_C, L.AC_Sc};
+    auto makeLigament = [&](const std::string& name, const Vec3& onClavicle, const Vec3& onScapula,
+                            double stiffness) {
         LigamentDescription lig;
         lig.name = name;
         lig.origin = {bone::kScapula, onScapula};
@@ -879,10 +878,9 @@ ShoulderModelDescription DefaultModelGenerator::calcDescription() const {
 
     // scapulothoracic contact: anterior face of the medial border and of the inferior angle
     // region, at the blade's gap from the ribcage
-    const double contact[][2] = {{0.040, -0.107}, {0.020, -0.112}, {0.0, -0.114},
-                                 {-0.030, -0.115}, {-0.060, -0.119}, {-0.085, -0.124},
-                                 {-0.103, -0.128}, {-0.100, -0.112}, {-0.070, -0.100},
-                                 {-0.030, -0.098}};
+    const double contact[][2] = {
+        {0.040, -0.107},  {0.020, -0.112},  {0.0, -0.114},    {-0.030, -0.115}, {-0.060, -0.119},
+        {-0.085, -0.124}, {-0.103, -0.128}, {-0.100, -0.112}, {-0.070, -0.100}, {-0.030, -0.098}};
     for (const auto& c : contact) {
         // from inside the blade towards the ribcage, onto the anterior surface
         const Vec3 inside = scapulaShape.calcBladePoint(c[0], c[1], kScapulaGap + 0.002);

@@ -29,8 +29,8 @@ std::string findDefaultShoulderModelDirectory() {
     if (const char* env = std::getenv("SHELLMUSCLE_ASSETS_DIR"); env && *env) {
         const fs::path folder = fs::path(env) / kModelFolder;
         if (!holdsModel(folder))
-            throw Error("SHELLMUSCLE_ASSETS_DIR is set to '" + std::string(env) +
-                        "' but '" + (folder / "model.json").string() + "' does not exist");
+            throw Error("SHELLMUSCLE_ASSETS_DIR is set to '" + std::string(env) + "' but '" +
+                        (folder / "model.json").string() + "' does not exist");
         return folder.string();
     }
     std::vector<fs::path> tried;

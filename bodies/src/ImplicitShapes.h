@@ -25,7 +25,9 @@ inline double smoothMin(double a, double b, double k) {
 }
 
 /// Smooth maximum (smooth intersection) with blend width k (m).
-inline double smoothMax(double a, double b, double k) { return -smoothMin(-a, -b, k); }
+inline double smoothMax(double a, double b, double k) {
+    return -smoothMin(-a, -b, k);
+}
 
 /// Hermite smoothstep from 0 at e0 to 1 at e1.
 inline double smoothStep(double e0, double e1, double x) {
@@ -53,8 +55,8 @@ inline double taperedCapsule(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
     return (p - (a + t * (b - a))).norm() - (ra + t * (rb - ra));
 }
 
-inline double capsule(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
-                      const Eigen::Vector3d& b, double radius) {
+inline double capsule(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                      double radius) {
     return taperedCapsule(p, a, b, radius, radius);
 }
 

@@ -173,8 +173,8 @@ WorkMesh runMarchingTetrahedra(const Function& f, const Eigen::AlignedBox3d& box
     const int ny = static_cast<int>(std::ceil(extent.y() / h)) + 1;
     const int nz = static_cast<int>(std::ceil(extent.z() / h)) + 1;
     auto index = [&](int i, int j, int k) {
-        return static_cast<std::int64_t>(i) + nx * (static_cast<std::int64_t>(j) +
-                                                    ny * static_cast<std::int64_t>(k));
+        return static_cast<std::int64_t>(i) +
+               nx * (static_cast<std::int64_t>(j) + ny * static_cast<std::int64_t>(k));
     };
     auto point = [&](int i, int j, int k) { return Vec3(origin + h * Vec3(i, j, k)); };
 
@@ -200,8 +200,8 @@ WorkMesh runMarchingTetrahedra(const Function& f, const Eigen::AlignedBox3d& box
     for (int k = 0; k < nz; ++k)
         for (int j = 0; j < ny; ++j)
             for (int i = 0; i < nx; ++i) {
-                const bool onBoundary = i == 0 || j == 0 || k == 0 || i == nx - 1 ||
-                                        j == ny - 1 || k == nz - 1;
+                const bool onBoundary =
+                    i == 0 || j == 0 || k == 0 || i == nx - 1 || j == ny - 1 || k == nz - 1;
                 if (onBoundary && value[index(i, j, k)] < 0)
                     throw Error("Implicit solid '" + name +
                                 "' reaches the boundary of its meshing box; enlarge the box");
@@ -215,9 +215,8 @@ WorkMesh runMarchingTetrahedra(const Function& f, const Eigen::AlignedBox3d& box
         auto corner = [](int m) { return Vec3(m & 1, (m >> 1) & 1, (m >> 2) & 1); };
         for (int t = 0; t < 6; ++t) {
             const int a = 0, b = 1 << perms[t][0], c = b | (1 << perms[t][1]), d = 7;
-            const double det = (corner(b) - corner(a))
-                                   .cross(corner(c) - corner(a))
-                                   .dot(corner(d) - corner(a));
+            const double det =
+                (corner(b) - corner(a)).cross(corner(c) - corner(a)).dot(corner(d) - corner(a));
             tets[t] = det > 0 ? std::array<int, 4>{a, b, c, d} : std::array<int, 4>{a, c, b, d};
         }
     }
@@ -228,8 +227,8 @@ WorkMesh runMarchingTetrahedra(const Function& f, const Eigen::AlignedBox3d& box
     WorkMesh m;
     std::unordered_map<std::uint64_t, int> edgeVertex;
     auto vertexOnEdge = [&](std::int64_t ga, const Vec3& pa, std::int64_t gb, const Vec3& pb) {
-        const std::uint64_t key =
-            (static_cast<std::uint64_t>(std::min(ga, gb)) << 32) | static_cast<std::uint64_t>(std::max(ga, gb));
+        const std::uint64_t key = (static_cast<std::uint64_t>(std::min(ga, gb)) << 32) |
+                                  static_cast<std::uint64_t>(std::max(ga, gb));
         auto it = edgeVertex.find(key);
         if (it != edgeVertex.end())
             return it->second;
@@ -603,8 +602,9 @@ TriangleMesh compactAndValidate(const WorkMesh& m, const std::string& name) {
         const auto& l = link[v];
         int current = l.front().first, steps = 0;
         do {
-            auto it = std::find_if(l.begin(), l.end(),
-                                   [&](const std::pair<int, int>& p) { return p.first == current; });
+            auto it = std::find_if(l.begin(), l.end(), [&](const std::pair<int, int>& p) {
+                return p.first == current;
+            });
             current = it->second;
             ++steps;
         } while (current != l.front().first && steps <= static_cast<int>(l.size()));
@@ -629,8 +629,8 @@ TriangleMesh ImplicitSurfaceMesher::calcMesh() const {
     m.buildIncidence();
 
     const double target = m_options.targetEdgeLength_m;
-    const FaceCheck check{f, std::cos(m_options.maxNormalDeviation_rad),
-                          m_options.chordTolerance_m, 4.0 / 3.0 * target,
+    const FaceCheck check{f, std::cos(m_options.maxNormalDeviation_rad), m_options.chordTolerance_m,
+                          4.0 / 3.0 * target,
                           1e-4 * m_options.gridSpacing_m * m_options.gridSpacing_m};
     for (int round = 0; round < m_options.rounds; ++round) {
         runCollapses(m, 0.8 * target, check);

@@ -31,11 +31,11 @@ public:
     using Function = std::function<double(const Eigen::Vector3d&)>;
 
     struct Options {
-        double gridSpacing_m = 0.002;        ///< marching-tetrahedra grid step (m)
-        double targetEdgeLength_m = 0.005;   ///< edges are coarsened up to about this length (m)
-        double chordTolerance_m = 2e-4;      ///< max |f| at a new face centroid (m)
-        double maxNormalDeviation_rad = 0.6; ///< max angle between a face normal and the gradient
-        int rounds = 3;                      ///< collapse + flip + relax rounds
+        double gridSpacing_m = 0.002;         ///< marching-tetrahedra grid step (m)
+        double targetEdgeLength_m = 0.005;    ///< edges are coarsened up to about this length (m)
+        double chordTolerance_m = 2e-4;       ///< max |f| at a new face centroid (m)
+        double maxNormalDeviation_rad = 0.6;  ///< max angle between a face normal and the gradient
+        int rounds = 3;                       ///< collapse + flip + relax rounds
         int relaxIterationsPerRound = 3;
     };
 

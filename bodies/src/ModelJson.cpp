@@ -24,7 +24,9 @@ constexpr const char* kFormatName = "shellmuscle-shoulder-model";
 
 // ---- writing
 
-OrderedJson toJson(const Eigen::Vector3d& v) { return OrderedJson::array({v.x(), v.y(), v.z()}); }
+OrderedJson toJson(const Eigen::Vector3d& v) {
+    return OrderedJson::array({v.x(), v.y(), v.z()});
+}
 
 OrderedJson toJson(const Eigen::Matrix3d& m) {
     OrderedJson rows = OrderedJson::array();
@@ -116,7 +118,8 @@ public:
         const Eigen::Vector3d v = getVector(object, path, key);
         // written values are unit to round-off; a hand-edited file may carry a few digits
         if (std::abs(v.norm() - 1) > 1e-3)
-            fail(path + "/" + key, "expected a unit vector (norm " + std::to_string(v.norm()) + ")");
+            fail(path + "/" + key,
+                 "expected a unit vector (norm " + std::to_string(v.norm()) + ")");
         return v.normalized();
     }
 
@@ -257,9 +260,9 @@ ShoulderModelDescription ModelJson::parse(const std::string& text, const std::st
     if (version != kFormatVersion)
         r.fail("/formatVersion", "unsupported version " + std::to_string(version) +
                                      " (this reader knows " + std::to_string(kFormatVersion) + ")");
-    const double meshScale =
-        r.has(root, "meshScale_m_per_unit") ? r.getPositive(root, "", "meshScale_m_per_unit", false)
-                                            : 1.0;
+    const double meshScale = r.has(root, "meshScale_m_per_unit")
+                                 ? r.getPositive(root, "", "meshScale_m_per_unit", false)
+                                 : 1.0;
 
     ShoulderModelDescription model;
     model.name = r.getString(root, "", "name");
@@ -288,15 +291,13 @@ ShoulderModelDescription ModelJson::parse(const std::string& text, const std::st
         b.mass_kg = r.getPositive(jb, p, "mass_kg", true);
         b.p_BCom_m = r.getVector(jb, p, "p_BCom_m");
         b.I_BCom_kgm2 = r.getMatrix(jb, p, "I_BCom_kgm2");
-        if ((b.I_BCom_kgm2 - b.I_BCom_kgm2.transpose()).norm() >
-            1e-9 * (1 + b.I_BCom_kgm2.norm()))
+        if ((b.I_BCom_kgm2 - b.I_BCom_kgm2.transpose()).norm() > 1e-9 * (1 + b.I_BCom_kgm2.norm()))
             r.fail(p + "/I_BCom_kgm2", "inertia is not symmetric");
         const Json& landmarks = r.get(jb, p, "landmarks_B_m");
         if (!landmarks.is_object())
             r.fail(p + "/landmarks_B_m", "expected an object of name: [x, y, z]");
         for (auto it = landmarks.begin(); it != landmarks.end(); ++it)
-            b.landmarks_B_m[it.key()] =
-                r.getVector(it.value(), p + "/landmarks_B_m/" + it.key());
+            b.landmarks_B_m[it.key()] = r.getVector(it.value(), p + "/landmarks_B_m/" + it.key());
         const Json& X = r.get(jb, p, "X_TB");
         const Eigen::Matrix3d R = r.getMatrix(X, p + "/X_TB", "R_TB");
         if ((R.transpose() * R - Eigen::Matrix3d::Identity()).norm() > 1e-6 || R.determinant() < 0)
@@ -370,8 +371,7 @@ ShoulderModelDescription ModelJson::parse(const std::string& text, const std::st
         const Json& path = r.getArray(jm, p, "pathPoints");
         for (size_t k = 0; k < path.size(); ++k) {
             const std::string pk = p + "/pathPoints/" + std::to_string(k);
-            PointOnBone point{r.getString(path[k], pk, "bone"),
-                              r.getVector(path[k], pk, "p_B_m")};
+            PointOnBone point{r.getString(path[k], pk, "bone"), r.getVector(path[k], pk, "p_B_m")};
             requireBone(point.bone, pk + "/bone");
             m.pathPoints.push_back(point);
         }
@@ -414,8 +414,9 @@ void ModelJson::writeModelDirectory(const ShoulderModelDescription& model,
         const std::string file = b.name + ".obj";
         ObjFile::write(b.mesh, (fs::path(directory) / file).string(),
                        model.name + ": " + b.name + " (right side)\nframe: the bone's frame (" +
-                           "ISB, Wu et al. 2005), units: m\n" + std::to_string(b.mesh.getNumVertices()) +
-                           " vertices, " + std::to_string(b.mesh.getNumTriangles()) +
+                           "ISB, Wu et al. 2005), units: m\n" +
+                           std::to_string(b.mesh.getNumVertices()) + " vertices, " +
+                           std::to_string(b.mesh.getNumTriangles()) +
                            " triangles; source: " + b.mesh.source);
         meshFiles[b.name] = file;
     }

@@ -82,8 +82,7 @@ TriangleMesh ObjFile::read(const std::string& path, double scale_m_per_unit) {
     return mesh;
 }
 
-void ObjFile::write(const TriangleMesh& mesh, const std::string& path,
-                    const std::string& header) {
+void ObjFile::write(const TriangleMesh& mesh, const std::string& path, const std::string& header) {
     std::FILE* file = std::fopen(path.c_str(), "w");
     if (!file)
         throw Error("Cannot write mesh file '" + path + "'");

@@ -21,8 +21,7 @@ public:
 
     /// Writes coordinates in metres with 10 decimals (0.1 nm) after the comment lines of header.
     /// @throws shellmuscle::Error if the file cannot be written
-    static void write(const TriangleMesh& mesh, const std::string& path,
-                      const std::string& header);
+    static void write(const TriangleMesh& mesh, const std::string& path, const std::string& header);
 };
 
 }  // namespace shellmuscle

@@ -54,8 +54,8 @@ int main(int argc, char** argv) {
             std::printf("%-10s %9d %9d %9.4f %10zu\n", b.name.c_str(), b.mesh.getNumVertices(),
                         b.mesh.getNumTriangles(), b.mass_kg, b.landmarks_B_m.size());
         for (const auto& l : model.ligaments)
-            std::printf("ligament %-10s rest length %.1f mm, stiffness %.0f N/mm\n",
-                        l.name.c_str(), 1e3 * l.restLength_m, 1e-3 * l.stiffness_Npm);
+            std::printf("ligament %-10s rest length %.1f mm, stiffness %.0f N/mm\n", l.name.c_str(),
+                        1e3 * l.restLength_m, 1e-3 * l.stiffness_Npm);
     } catch (const shellmuscle::Error& e) {
         std::fprintf(stderr, "error: %s\n", e.what());
         return 1;

@@ -1,36 +1,45 @@
 // Suite "skeleton": the passive shoulder skeleton (muscles off) holding a hanging arm.
-// Per hand load (0 and 2 kg): after settling (damped integration, then Newton on q with u = 0),
+// Per model and hand load (0 and 2 kg): after settling (damped integration, then Newton on q with
+// u = 0),
 // - the glenohumeral joint force carries the weight of everything below it (humerus,
 //   forearm + hand, load; masses from the description): vertical component against the weight,
 //   relative error <= 1e-6, and the horizontal remainder <= 1e-6 of the weight;
-// - the scapula stays on the thorax: largest contact-point penetration <= 1 mm;
+// - the scapula stays on the thorax: largest contact-point penetration <= 1 mm, and it does not
+//   lift off: at least one contact point carries load (the count is the row's computed value);
 // - no drift: largest displacement of the medial epicondyle EM over 10 s of further simulation
-//   (RK-Merson, accuracy 1e-5) <= 1 mm.
-// Model: the primitive right shoulder (makePrimitiveShoulderDescription) until the default model
-// is on main.
+//   (RK-Merson, accuracy 1e-5) <= 1 mm (1 s with --quick).
+// Models: the embedded default model (assets/default_model, thorax contact on the exact signed
+// distance of its closed mesh) and the primitive shoulder (makePrimitiveShoulderDescription),
+// kept because its thorax is an analytic ellipsoid: the same rows without mesh faceting.
 
 #include "VerifyRegistry.h"
 
+#include <shellmuscle/bodies/DefaultShoulderModel.h>
+#include <shellmuscle/bodies/MeshContactSurfaces.h>
 #include <shellmuscle/bodies/PrimitiveShoulderDescription.h>
 #include <shellmuscle/bodies/ShoulderModel.h>
 #include <shellmuscle/bodies/StaticEquilibriumSolver.h>
+
+#include "SkeletonHangingArm.h"
 
 #include <cmath>
 #include <sstream>
 
 namespace shellmuscle::verify {
-namespace {
 
-constexpr double kWeightTolerance = 1e-6;
-constexpr double kMaxPenetration_m = 1e-3;
-constexpr double kMaxDrift_m = 1e-3;
-constexpr double kDriftTime_s = 10.0;
+std::vector<Row> calcHangingArmRows(const std::string& label,
+                                    const ShoulderModelDescription& description,
+                                    const ShoulderModel::ContactSurfaceMap& surfaces,
+                                    double load_kg, const Options& options,
+                                    HangingArmReport* report) {
+    constexpr double kWeightTolerance = 1e-6;
+    constexpr double kMaxPenetration_m = 1e-3;
+    constexpr double kMaxDrift_m = 1e-3;
+    constexpr double kDriftTime_s = 10.0;
 
-std::vector<Row> hangingArm(double load_kg, const Options& options) {
     ShoulderModelOptions modelOptions;
     modelOptions.handLoad_kg = load_kg;
-    ShoulderModel model(makePrimitiveShoulderDescription(), makePrimitiveShoulderContactSurfaces(),
-                        modelOptions);
+    ShoulderModel model(description, surfaces, modelOptions);
     SimTK::State state = model.initializeState();
 
     StaticEquilibriumSolver::Options solverOptions;
@@ -40,7 +49,7 @@ std::vector<Row> hangingArm(double load_kg, const Options& options) {
     model.getSystem().realize(state, SimTK::Stage::Velocity);
 
     std::ostringstream prefix;
-    prefix << "hanging arm, " << load_kg << " kg in hand: ";
+    prefix << label << ", hanging arm, " << load_kg << " kg in hand: ";
     // static balance of humerus + forearm: the joint force is minus their weight
     const Eigen::Vector3d g_G = model.getGravity_G_mps2();
     const Eigen::Vector3d up = -g_G.normalized();
@@ -51,8 +60,23 @@ std::vector<Row> hangingArm(double load_kg, const Options& options) {
                          gh.f_G_N.dot(up), kWeightTolerance));
     rows.push_back(bound(prefix.str() + "GH force across gravity / weight", kWeightTolerance,
                          (gh.f_G_N - gh.f_G_N.dot(up) * up).norm() / weight_N));
+    const double penetration_m = model.calcMaxScapulothoracicPenetration_m(state);
     rows.push_back(bound(prefix.str() + "max scapulothoracic penetration (m)", kMaxPenetration_m,
-                         model.calcMaxScapulothoracicPenetration_m(state)));
+                         penetration_m));
+    int inContact = 0;
+    if (const ScapulothoracicContactForce* contact = model.findScapulothoracicContact()) {
+        inContact = contact->calcNumPointsInContact(state);
+        // at least one point loaded: a row "computed >= 1" as 1 / count <= 1
+        Row r = bound(prefix.str() + "scapular contact points in contact (1 / count)", 1.0,
+                      inContact > 0 ? 1.0 / inContact : INFINITY);
+        rows.push_back(r);
+    }
+    if (report) {
+        report->weight_N = weight_N;
+        report->ghForceUp_N = gh.f_G_N.dot(up);
+        report->penetration_m = penetration_m;
+        report->pointsInContact = inContact;
+    }
 
     const Eigen::Vector3d em0 = model.findLandmarkLocationInGround(state, bone::kHumerus, "EM");
     SimTK::RungeKuttaMersonIntegrator integrator(model.getSystem());
@@ -74,10 +98,26 @@ std::vector<Row> hangingArm(double load_kg, const Options& options) {
     return rows;
 }
 
-SHELLMUSCLE_VERIFY_CHECK("skeleton", "static hanging arm, no load",
-                         [](const Options& o) { return hangingArm(0.0, o); });
-SHELLMUSCLE_VERIFY_CHECK("skeleton", "static hanging arm, 2 kg",
-                         [](const Options& o) { return hangingArm(2.0, o); });
+namespace {
+
+std::vector<Row> defaultModelHangingArm(double load_kg, const Options& options) {
+    const ShoulderModelDescription d = loadDefaultShoulderModel();
+    return calcHangingArmRows("default model", d, makeMeshContactSurfaces(d), load_kg, options);
+}
+
+std::vector<Row> primitiveHangingArm(double load_kg, const Options& options) {
+    return calcHangingArmRows("primitive model", makePrimitiveShoulderDescription(),
+                              makePrimitiveShoulderContactSurfaces(), load_kg, options);
+}
+
+SHELLMUSCLE_VERIFY_CHECK("skeleton", "default model: static hanging arm, no load",
+                         [](const Options& o) { return defaultModelHangingArm(0.0, o); });
+SHELLMUSCLE_VERIFY_CHECK("skeleton", "default model: static hanging arm, 2 kg",
+                         [](const Options& o) { return defaultModelHangingArm(2.0, o); });
+SHELLMUSCLE_VERIFY_CHECK("skeleton", "primitive model: static hanging arm, no load",
+                         [](const Options& o) { return primitiveHangingArm(0.0, o); });
+SHELLMUSCLE_VERIFY_CHECK("skeleton", "primitive model: static hanging arm, 2 kg",
+                         [](const Options& o) { return primitiveHangingArm(2.0, o); });
 
 }  // namespace
 }  // namespace shellmuscle::verify

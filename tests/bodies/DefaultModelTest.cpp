@@ -13,9 +13,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
-#include <cstdint>
 #include <fstream>
 #include <functional>
 #include <map>
@@ -52,7 +52,9 @@ struct TempDir {
     }
 };
 
-Vec3 vertex(const TriangleMesh& m, int t, int k) { return m.vertices_m.col(m.triangles(k, t)); }
+Vec3 vertex(const TriangleMesh& m, int t, int k) {
+    return m.vertices_m.col(m.triangles(k, t));
+}
 
 // ---- geometry helpers written for the test (independent of the library's mesh code)
 
@@ -86,10 +88,9 @@ Vec3 closestPointOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const V
 double distanceToMesh(const Vec3& p, const TriangleMesh& m) {
     double best = 1e9;
     for (int t = 0; t < m.getNumTriangles(); ++t)
-        best = std::min(best,
-                        (p - closestPointOnTriangle(p, vertex(m, t, 0), vertex(m, t, 1),
-                                                    vertex(m, t, 2)))
-                            .norm());
+        best = std::min(
+            best, (p - closestPointOnTriangle(p, vertex(m, t, 0), vertex(m, t, 1), vertex(m, t, 2)))
+                      .norm());
     return best;
 }
 
@@ -107,7 +108,9 @@ double windingNumber(const Vec3& p, const TriangleMesh& m) {
     return total / (4 * kPi);
 }
 
-bool isInside(const Vec3& p, const TriangleMesh& m) { return windingNumber(p, m) > 0.5; }
+bool isInside(const Vec3& p, const TriangleMesh& m) {
+    return windingNumber(p, m) > 0.5;
+}
 
 bool segmentCrossesTriangle(const Vec3& p, const Vec3& q, const Vec3& a, const Vec3& b,
                             const Vec3& c) {
@@ -175,7 +178,9 @@ MeshReport inspectMesh(const TriangleMesh& m) {
     std::vector<int> parent(nv);
     for (int v = 0; v < nv; ++v)
         parent[v] = v;
-    std::function<int(int)> find = [&](int v) { return parent[v] == v ? v : parent[v] = find(parent[v]); };
+    std::function<int(int)> find = [&](int v) {
+        return parent[v] == v ? v : parent[v] = find(parent[v]);
+    };
     for (int t = 0; t < nf; ++t)
         for (int k = 1; k < 3; ++k)
             parent[find(m.triangles(k, t))] = find(m.triangles(0, t));
@@ -200,9 +205,9 @@ MeshReport inspectMesh(const TriangleMesh& m) {
     for (const auto& e : edgeFace) {
         auto o = edgeFace.find({e.first.second, e.first.first});
         if (o != edgeFace.end())
-            r.maxDihedral_rad = std::max(
-                r.maxDihedral_rad,
-                std::acos(std::clamp(normal[e.second].dot(normal[o->second]), -1.0, 1.0)));
+            r.maxDihedral_rad =
+                std::max(r.maxDihedral_rad,
+                         std::acos(std::clamp(normal[e.second].dot(normal[o->second]), -1.0, 1.0)));
     }
     // self-intersections: uniform grid over triangle bounding boxes
     Eigen::AlignedBox3d box;
@@ -287,7 +292,9 @@ void expectSamePose(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, cons
 
 class DefaultModel : public ::testing::Test {
 protected:
-    static void SetUpTestSuite() { s_model = new ShoulderModelDescription(loadDefaultShoulderModel()); }
+    static void SetUpTestSuite() {
+        s_model = new ShoulderModelDescription(loadDefaultShoulderModel());
+    }
     static void TearDownTestSuite() {
         delete s_model;
         s_model = nullptr;
@@ -308,7 +315,9 @@ ShoulderModelDescription* DefaultModel::s_model = nullptr;
 
 void compareDescriptions(const ShoulderModelDescription& a, const ShoulderModelDescription& b) {
     auto near = [](double x, double y) { return std::abs(x - y) <= kFileTolerance; };
-    auto nearV = [](const Vec3& x, const Vec3& y) { return (x - y).cwiseAbs().maxCoeff() <= kFileTolerance; };
+    auto nearV = [](const Vec3& x, const Vec3& y) {
+        return (x - y).cwiseAbs().maxCoeff() <= kFileTolerance;
+    };
     EXPECT_EQ(a.name, b.name);
     ASSERT_EQ(a.bones.size(), b.bones.size());
     for (size_t i = 0; i < a.bones.size(); ++i) {
@@ -350,7 +359,8 @@ void compareDescriptions(const ShoulderModelDescription& a, const ShoulderModelD
     EXPECT_TRUE(nearV(a.glenoid.n_ScNormal, b.glenoid.n_ScNormal));
     EXPECT_TRUE(nearV(a.glenoid.e_ScSuperior, b.glenoid.e_ScSuperior));
     EXPECT_TRUE(near(a.glenoid.rimRadiusSuperiorInferior_m, b.glenoid.rimRadiusSuperiorInferior_m));
-    EXPECT_TRUE(near(a.glenoid.rimRadiusAnteriorPosterior_m, b.glenoid.rimRadiusAnteriorPosterior_m));
+    EXPECT_TRUE(
+        near(a.glenoid.rimRadiusAnteriorPosterior_m, b.glenoid.rimRadiusAnteriorPosterior_m));
     EXPECT_TRUE(nearV(a.humeralHead.p_HCentre_m, b.humeralHead.p_HCentre_m));
     EXPECT_TRUE(near(a.humeralHead.radius_m, b.humeralHead.radius_m));
     EXPECT_TRUE(nearV(a.elbow.p_HCentre_m, b.elbow.p_HCentre_m));
@@ -391,8 +401,9 @@ TEST(DefaultModelAssets, RegeneratedAssetsMatchTheCommittedOnes) {
     compareDescriptions(fresh, committed);
     // and the in-memory description agrees with the files up to their 0.1 nm rounding
     for (const BoneDescription& b : generated.bones)
-        EXPECT_LE((b.mesh.vertices_m - committed.getBone(b.name).mesh.vertices_m).cwiseAbs().maxCoeff(),
-                  1e-10)
+        EXPECT_LE(
+            (b.mesh.vertices_m - committed.getBone(b.name).mesh.vertices_m).cwiseAbs().maxCoeff(),
+            1e-10)
             << b.name;
 }
 
@@ -412,7 +423,7 @@ TEST_F(DefaultModel, HasTheFiveBonesWithSmallValidMeshes) {
         EXPECT_EQ(r.components, 1);
         EXPECT_EQ(r.degenerateTriangles, 0);
         EXPECT_EQ(r.selfIntersections, 0);
-        EXPECT_GT(r.volume_m3, 0);  // outward orientation
+        EXPECT_GT(r.volume_m3, 0);          // outward orientation
         EXPECT_LT(r.maxDihedral_rad, 2.4);  // no folded-over faces
     }
 }
@@ -479,8 +490,8 @@ TEST_F(DefaultModel, JointCentresCoincideInTheRestPosture) {
     EXPECT_EQ(model().acromioclavicular.parent, bone::kClavicle);
     EXPECT_EQ(model().acromioclavicular.child, bone::kScapula);
     // the joint centres are the landmarks SC (clavicle) and AC (clavicle and scapula)
-    EXPECT_LT((inThorax(bone::kClavicle, "SC") - pose(bone::kThorax) *
-                                                   model().sternoclavicular.p_ParentCentre_m)
+    EXPECT_LT((inThorax(bone::kClavicle, "SC") -
+               pose(bone::kThorax) * model().sternoclavicular.p_ParentCentre_m)
                   .norm(),
               1e-9);
     EXPECT_LT((inThorax(bone::kClavicle, "AC") - inThorax(bone::kScapula, "AC")).norm(), 1e-9);
@@ -497,7 +508,8 @@ TEST_F(DefaultModel, JointCentresCoincideInTheRestPosture) {
 
 TEST_F(DefaultModel, DimensionsAreWithinAdultMaleRanges) {
     // clavicle SC-AC 140-160 mm (about 150 mm in adult males)
-    const double clavicle = (inThorax(bone::kClavicle, "SC") - inThorax(bone::kClavicle, "AC")).norm();
+    const double clavicle =
+        (inThorax(bone::kClavicle, "SC") - inThorax(bone::kClavicle, "AC")).norm();
     EXPECT_NEAR(clavicle, 0.150, 0.010);
     // scapula: TS-AA about 100-125 mm, TS-AI 105-130 mm, height AS-AI 150-180 mm
     const Vec3 AA = inThorax(bone::kScapula, "AA"), TS = inThorax(bone::kScapula, "TS"),
@@ -573,8 +585,9 @@ TEST_F(DefaultModel, SurfaceLandmarksLieOnTheirBones) {
         }
     }
     // AC is on both bones of its joint
-    EXPECT_LT(distanceToMesh(bone(bone::kScapula).landmarks_B_m.at("AC"), bone(bone::kScapula).mesh),
-              0.004);
+    EXPECT_LT(
+        distanceToMesh(bone(bone::kScapula).landmarks_B_m.at("AC"), bone(bone::kScapula).mesh),
+        0.004);
 }
 
 TEST_F(DefaultModel, ScapulothoracicContactPointsTouchTheThorax) {
@@ -595,8 +608,8 @@ TEST_F(DefaultModel, GlenoidFacesLateralAnteriorAndFitsTheHead) {
     const BoneDescription& scapula = bone(bone::kScapula);
     const GlenoidDescription& g = model().glenoid;
     const Vec3 n_T = scapula.X_TB.linear() * g.n_ScNormal;
-    EXPECT_GT(n_T.z(), 0.7);   // lateral
-    EXPECT_GT(n_T.x(), 0.2);   // anterior
+    EXPECT_GT(n_T.z(), 0.7);  // lateral
+    EXPECT_GT(n_T.x(), 0.2);  // anterior
     EXPECT_LT(n_T.x(), 0.7);
     EXPECT_GT((scapula.X_TB.linear() * g.e_ScSuperior).y(), 0.9);
     EXPECT_NEAR(g.n_ScNormal.dot(g.e_ScSuperior), 0, 1e-12);
@@ -619,8 +632,8 @@ TEST_F(DefaultModel, GlenoidFacesLateralAnteriorAndFitsTheHead) {
         const double h = q.dot(g.n_ScNormal);
         const Vec3 inPlane = q - h * g.n_ScNormal;
         const double u = inPlane.dot(g.e_ScSuperior) / g.rimRadiusSuperiorInferior_m;
-        const double v = inPlane.dot(g.n_ScNormal.cross(g.e_ScSuperior)) /
-                         g.rimRadiusAnteriorPosterior_m;
+        const double v =
+            inPlane.dot(g.n_ScNormal.cross(g.e_ScSuperior)) / g.rimRadiusAnteriorPosterior_m;
         if (u * u + v * v < 0.5 && h > -0.002 && gap < 0.01) {
             ++nearFace;
             EXPECT_LT(gap, 0.004);
@@ -669,8 +682,8 @@ TEST_F(DefaultModel, BonesDoNotInterpenetrateAwayFromTheirJoints) {
                              std::to_string(distanceToMesh(p_B, B.mesh)) + ";";
             }
         }
-        EXPECT_EQ(inside, 0) << pr.a << " vertices inside " << pr.b << ", e.g. at (in "
-                             << pr.a << ", m)" << where;
+        EXPECT_EQ(inside, 0) << pr.a << " vertices inside " << pr.b << ", e.g. at (in " << pr.a
+                             << ", m)" << where;
     }
 }
 
@@ -688,7 +701,8 @@ TEST_F(DefaultModel, SegmentInertiasFollowDeLeva) {
         SCOPED_TRACE(b.name);
         EXPECT_GT(b.mass_kg, 0);
         EXPECT_LT((b.I_BCom_kgm2 - b.I_BCom_kgm2.transpose()).norm(), 1e-15);
-        const Eigen::Vector3d e = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(b.I_BCom_kgm2).eigenvalues();
+        const Eigen::Vector3d e =
+            Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(b.I_BCom_kgm2).eigenvalues();
         EXPECT_GT(e.minCoeff(), 0);
         EXPECT_LE(e[2], e[0] + e[1] + 1e-15);  // triangle inequality of principal moments
     }
