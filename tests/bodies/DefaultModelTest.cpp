@@ -4,7 +4,10 @@
 #include <shellmuscle/Error.h>
 #include <shellmuscle/bodies/DefaultModelGenerator.h>
 #include <shellmuscle/bodies/DefaultShoulderModel.h>
+#include <shellmuscle/bodies/MeshContactSurfaces.h>
 #include <shellmuscle/bodies/ModelJson.h>
+#include <shellmuscle/bodies/ShoulderModel.h>
+#include <shellmuscle/bodies/StaticEquilibriumSolver.h>
 
 #include <gtest/gtest.h>
 
@@ -752,6 +755,45 @@ TEST_F(DefaultModel, ElbowAndHand) {
         Eigen::AngleAxisd(0.5 * kPi, bone(bone::kHumerus).X_TB.linear() * e.axis_H) *
         (hand_T - elbow_T);
     EXPECT_GT(flexed.x(), 0.3);
+}
+
+TEST_F(DefaultModel, BuildsASimbodyShoulderModelThatHangsStatically) {
+    const ShoulderModel::ContactSurfaceMap surfaces = makeMeshContactSurfaces(model());
+    EXPECT_EQ(surfaces.size(), 5u);  // every bone has a closed mesh
+    ShoulderModelOptions options;
+    options.handLoad_kg = 2.0;
+    ShoulderModel shoulder(model(), surfaces, options);
+    SimTK::State state = shoulder.initializeState();
+    EXPECT_EQ(shoulder.getMatterSubsystem().getNumBodies(), 6);  // ground + 5 bones
+    // the rest posture: every landmark where the description puts it
+    for (const BoneDescription& b : model().bones)
+        for (const auto& [name, p_B] : b.landmarks_B_m)
+            EXPECT_LT(
+                (shoulder.findLandmarkLocationInGround(state, b.name, name) - b.X_TB * p_B).norm(),
+                1e-12)
+                << b.name << " " << name;
+    EXPECT_EQ(shoulder.calcMaxScapulothoracicPenetration_m(state), 0.0);
+    StaticEquilibriumSolver::Options solverOptions;
+    solverOptions.settleTime_s = 0.3;
+    StaticEquilibriumSolver(shoulder.getSystem(), solverOptions).solve(state);
+    shoulder.getSystem().realize(state, SimTK::Stage::Velocity);
+    const Vec3 weight = shoulder.getMassBelowGlenohumeral_kg() * shoulder.getGravity_G_mps2();
+    EXPECT_LT((shoulder.calcGlenohumeralForce(state).f_G_N + weight).norm(), 1e-8 * weight.norm());
+    // the scapula rests on the thorax without sinking into it
+    EXPECT_GT(shoulder.findScapulothoracicContact()->calcNumPointsInContact(state), 0);
+    EXPECT_LT(shoulder.calcMaxScapulothoracicPenetration_m(state), 1e-3);
+}
+
+TEST(MeshContactSurfaces, NamesTheBoneOfAnOpenMesh) {
+    ShoulderModelDescription d = loadDefaultShoulderModel();
+    TriangleMesh& mesh = d.updBone(bone::kScapula).mesh;
+    mesh.triangles.conservativeResize(3, mesh.triangles.cols() - 1);  // a hole
+    try {
+        makeMeshContactSurfaces(d);
+        ADD_FAILURE() << "no error";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("scapula"), std::string::npos) << e.what();
+    }
 }
 
 // ---- the model file reader

@@ -1,0 +1,91 @@
+// The least-squares ellipsoid: exact on points of an ellipsoid, robust to noise, clear errors.
+
+#include <shellmuscle/Error.h>
+#include <shellmuscle/bodies/EllipsoidFit.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+using namespace shellmuscle;
+
+namespace {
+
+constexpr double kExact = 1e-9;
+
+// Points on an axis-aligned ellipsoid, spread by a Fibonacci lattice over its parameter sphere.
+Eigen::Matrix3Xd sampleEllipsoid(const Eigen::Vector3d& centre, const Eigen::Vector3d& radii,
+                                 int n) {
+    Eigen::Matrix3Xd p(3, n);
+    const double golden = M_PI * (3 - std::sqrt(5.0));
+    for (int i = 0; i < n; ++i) {
+        const double y = 1 - 2 * (i + 0.5) / n, r = std::sqrt(1 - y * y);
+        const Eigen::Vector3d u(r * std::cos(golden * i), y, r * std::sin(golden * i));
+        p.col(i) = centre + radii.cwiseProduct(u);
+    }
+    return p;
+}
+
+}  // namespace
+
+TEST(EllipsoidFit, RecoversAnExactEllipsoid) {
+    const Eigen::Vector3d c(-0.07, -0.14, 0.01), r(0.09, 0.22, 0.15);
+    const EllipsoidFit fit = EllipsoidFit::calcAxisAligned(sampleEllipsoid(c, r, 200), "exact");
+    EXPECT_LT((fit.centre_m - c).norm(), kExact);
+    EXPECT_LT((fit.radii_m - r).norm(), kExact);
+    EXPECT_LT(fit.rmsDistance_m, kExact);
+    EXPECT_LT(fit.maxDistance_m, kExact);
+    EXPECT_EQ(fit.numPoints, 200);
+}
+
+TEST(EllipsoidFit, NoisyPointsGiveAnRmsOfTheNoise) {
+    const Eigen::Vector3d c(0.02, -0.1, 0), r(0.10, 0.20, 0.13);
+    Eigen::Matrix3Xd p = sampleEllipsoid(c, r, 2000);
+    std::mt19937 rng(7);
+    std::normal_distribution<double> noise(0, 0.002);
+    for (int i = 0; i < p.cols(); ++i)
+        p.col(i) += noise(rng) * (p.col(i) - c).cwiseQuotient(r.cwiseProduct(r)).normalized();
+    const EllipsoidFit fit = EllipsoidFit::calcAxisAligned(p, "noisy");
+    EXPECT_LT((fit.centre_m - c).norm(), 1e-3);
+    EXPECT_LT((fit.radii_m - r).cwiseAbs().maxCoeff(), 1e-3);
+    EXPECT_NEAR(fit.rmsDistance_m, 0.002, 0.0003);
+}
+
+TEST(EllipsoidFit, EllipsoidalRadiusAndScaling) {
+    EllipsoidFit fit;
+    fit.centre_m = Eigen::Vector3d(1, 2, 3);
+    fit.radii_m = Eigen::Vector3d(0.1, 0.2, 0.4);
+    EXPECT_NEAR(fit.calcEllipsoidalRadius(Eigen::Vector3d(1, 2.4, 3)), 2.0, 1e-12);
+    EXPECT_NEAR(fit.calcEllipsoidalRadius(Eigen::Vector3d(1.05, 2, 3)), 0.5, 1e-12);
+    const EllipsoidFit scaled = fit.calcScaled(2.0);
+    EXPECT_NEAR(scaled.calcEllipsoidalRadius(Eigen::Vector3d(1, 2.4, 3)), 1.0, 1e-12);
+    EXPECT_EQ(scaled.centre_m, fit.centre_m);
+    EXPECT_THROW(fit.calcScaled(0.0), Error);
+    EXPECT_THROW(fit.calcScaled(NAN), Error);
+}
+
+TEST(EllipsoidFit, ReportsBadClouds) {
+    try {
+        EllipsoidFit::calcAxisAligned(Eigen::Matrix3Xd::Random(3, 5), "five points");
+        ADD_FAILURE() << "no error";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("five points"), std::string::npos) << e.what();
+    }
+    Eigen::Matrix3Xd p = sampleEllipsoid(Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones(), 50);
+    p(1, 3) = NAN;
+    EXPECT_THROW(EllipsoidFit::calcAxisAligned(p, "nan"), Error);
+    // a hyperboloid of one sheet x^2 + y^2 - z^2 = 1 is no ellipsoid
+    Eigen::Matrix3Xd h(3, 60);
+    for (int i = 0; i < 60; ++i) {
+        const double t = 0.3 * i, z = -1 + 2.0 * (i % 7) / 6;
+        const double rho = std::sqrt(1 + z * z);
+        h.col(i) = Eigen::Vector3d(rho * std::cos(t), rho * std::sin(t), z);
+    }
+    try {
+        EllipsoidFit::calcAxisAligned(h, "hyperboloid");
+        ADD_FAILURE() << "no error";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("not an ellipsoid"), std::string::npos) << e.what();
+    }
+}
