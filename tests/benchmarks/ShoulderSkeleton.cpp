@@ -1,9 +1,13 @@
 // Integration of 1 s of the passive hanging arm (muscles off, no hand load), released from the
-// rest posture of the primitive shoulder so that the girdle and arm sag onto the passive
-// stabilisers and swing. Counters: integrator steps, realizations, wall time per simulated second
-// and the real-time factor (simulated s per wall s; also per CPU s), for RK-Merson and CPodes
-// (BDF, Newton) at accuracies 1e-3 and 1e-5. Run: build/bin/bench_ShoulderSkeleton
+// rest posture so that the girdle and arm sag onto the passive stabilisers and swing: the
+// embedded default model (thorax contact on the exact signed distance of its mesh, BVH) and the
+// primitive shoulder (analytic ellipsoid thorax). Counters: integrator steps, realizations, wall
+// time per simulated second and the real-time factor (simulated s per wall s; also per CPU s), for
+// RK-Merson and CPodes (BDF, Newton) at accuracies 1e-3 and 1e-5. Run:
+// build/bin/bench_ShoulderSkeleton
 
+#include <shellmuscle/bodies/DefaultShoulderModel.h>
+#include <shellmuscle/bodies/MeshContactSurfaces.h>
 #include <shellmuscle/bodies/PrimitiveShoulderDescription.h>
 #include <shellmuscle/bodies/ShoulderModel.h>
 
@@ -18,6 +22,15 @@ namespace {
 using shellmuscle::ShoulderModel;
 
 enum class Method { RungeKuttaMerson, CPodes };
+enum class Model { Default, Primitive };
+
+std::unique_ptr<ShoulderModel> makeModel(Model which) {
+    if (which == Model::Primitive)
+        return std::make_unique<ShoulderModel>(shellmuscle::makePrimitiveShoulderDescription(),
+                                               shellmuscle::makePrimitiveShoulderContactSurfaces());
+    const shellmuscle::ShoulderModelDescription d = shellmuscle::loadDefaultShoulderModel();
+    return std::make_unique<ShoulderModel>(d, shellmuscle::makeMeshContactSurfaces(d));
+}
 
 std::unique_ptr<SimTK::Integrator> makeIntegrator(Method method, const SimTK::System& system) {
     if (method == Method::CPodes)
@@ -26,10 +39,10 @@ std::unique_ptr<SimTK::Integrator> makeIntegrator(Method method, const SimTK::Sy
     return std::make_unique<SimTK::RungeKuttaMersonIntegrator>(system);
 }
 
-void passiveHangingArm(benchmark::State& st, Method method) {
+void passiveHangingArm(benchmark::State& st, Model which, Method method) {
     const double accuracy = 1.0 / static_cast<double>(st.range(0));
-    ShoulderModel model(shellmuscle::makePrimitiveShoulderDescription(),
-                        shellmuscle::makePrimitiveShoulderContactSurfaces());
+    const std::unique_ptr<ShoulderModel> owner = makeModel(which);
+    ShoulderModel& model = *owner;
     const SimTK::State initial = model.initializeState();
     constexpr double kDuration_s = 1.0;
     double steps = 0, realizations = 0, wall_s = 0, cpu_s = 0;
@@ -61,12 +74,24 @@ void passiveHangingArm(benchmark::State& st, Method method) {
 }  // namespace
 
 // the argument is 1 / accuracy
-BENCHMARK_CAPTURE(passiveHangingArm, RungeKuttaMerson, Method::RungeKuttaMerson)
+BENCHMARK_CAPTURE(passiveHangingArm, DefaultModel_RungeKuttaMerson, Model::Default,
+                  Method::RungeKuttaMerson)
     ->Arg(1000)
     ->Arg(100000)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(3);
-BENCHMARK_CAPTURE(passiveHangingArm, CPodes, Method::CPodes)
+BENCHMARK_CAPTURE(passiveHangingArm, DefaultModel_CPodes, Model::Default, Method::CPodes)
+    ->Arg(1000)
+    ->Arg(100000)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
+BENCHMARK_CAPTURE(passiveHangingArm, Primitive_RungeKuttaMerson, Model::Primitive,
+                  Method::RungeKuttaMerson)
+    ->Arg(1000)
+    ->Arg(100000)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
+BENCHMARK_CAPTURE(passiveHangingArm, Primitive_CPodes, Model::Primitive, Method::CPodes)
     ->Arg(1000)
     ->Arg(100000)
     ->Unit(benchmark::kMillisecond)

@@ -1,5 +1,5 @@
 // Signed-distance queries per second: exact BVH query vs precomputed grid, on a sphere mesh and
-// on the default model's scapula and humerus (when assets/default_model has them), for points
+// on the default model's scapula, humerus and thorax (assets/default_model), for points
 // within 3 mm of the surface (the contact band), and for far points (6-40 mm) the exact query
 // against the grid's cheap bound. Prints the BVH/grid CPU-time ratio and the grid's accuracy at
 // the end. Run: build/bin/bench_SignedDistance [--benchmark_filter=...]
@@ -79,7 +79,7 @@ Case& getCase(const std::string& name) {
         } else {
             const std::string path = findAsset(name);
             if (path.empty()) {
-                c.skipReason = "no " + name + " mesh under assets/default_model (not on main yet)";
+                c.skipReason = "no " + name + " mesh under assets/default_model";
                 return c;
             }
             mesh = MeshLoader::load(path);
@@ -203,8 +203,8 @@ public:
 }  // namespace
 
 int main(int argc, char** argv) {
-    const std::vector<std::string> meshes = {"sphere", "scapula", "humerus", "das3-scapula",
-                                             "das3-humerus"};
+    const std::vector<std::string> meshes = {"sphere", "scapula",      "humerus",
+                                             "thorax", "das3-scapula", "das3-humerus"};
     for (const auto& m : meshes) {
         benchmark::RegisterBenchmark(("Bvh/" + m).c_str(), BM_Bvh, m);
         benchmark::RegisterBenchmark(("BvhWarm/" + m).c_str(), BM_BvhWarm, m);
