@@ -3,9 +3,10 @@
 // - meshes: MeshCheck counts (boundary, non-manifold and inconsistent edges, inward components,
 //   self-intersections) are 0 for every bone, and the signed volume is positive;
 // - anatomy: dimensions measured on the model (landmark distances, mesh extents, a humeral head
-//   radius fitted to the mesh) against the published values the generator cites
-//   (DefaultModelGenerator.cpp, assets/default_model/README.md), tolerance = the reported
-//   spread of adult males relative to the mean;
+//   radius fitted to the mesh) against published adult male values (DefaultModelGenerator.cpp,
+//   assets/default_model/README.md), tolerance about the reported spread relative to the mean;
+//   rows marked "design value" or "plausibility value" compare with a number of the generator
+//   that has no source of its own (they check the meshes keep it, not the anatomy);
 // - landmarks: IJ, PX, C7, T8, SC, AC, AA, TS, AI, PC, EM, EL lie on their bone's surface
 //   (|signed distance to the mesh| <= 4 mm, the bound of tests/bodies/DefaultModelTest.cpp: the
 //   generator places landmarks on the separate implicit shapes before they are blended with
@@ -128,12 +129,12 @@ std::vector<Row> checkAnatomy(const Options&) {
     const BoneDescription& h = m.getBone(bone::kHumerus);
     rows.push_back(match(p + "humerus maximum length (mesh extent along Yh) (m)", 0.335,
                          calcExtent(bone::kHumerus, h.X_TB.linear().col(1)), 0.05));
-    rows.push_back(match(p + "humerus GH to epicondyle midpoint (m)", 0.290,
-                         (inThorax(bone::kHumerus, "GH") -
-                          0.5 * (inThorax(bone::kHumerus, "EM") + inThorax(bone::kHumerus, "EL")))
-                             .norm(),
+    // upper arm: shoulder to elbow joint centre 281.7 mm (de Leva 1996, males), spread about 7 %
+    rows.push_back(match(p + "upper arm GH to elbow centre vs de Leva 1996 (m)", 0.2817,
+                         (h.X_TB * m.elbow.p_HCentre_m - inThorax(bone::kHumerus, "GH")).norm(),
                          0.07));
-    rows.push_back(match(p + "humerus epicondylar width EM-EL (m)", 0.064,
+    // epicondylar width: a design value of the generator (no source of its own)
+    rows.push_back(match(p + "humerus epicondylar width EM-EL (design value) (m)", 0.064,
                          (inThorax(bone::kHumerus, "EM") - inThorax(bone::kHumerus, "EL")).norm(),
                          0.10));
     // humeral head radius 24 mm, about 22-26 mm (Iannotti et al. 1992)
@@ -152,33 +153,34 @@ std::vector<Row> checkAnatomy(const Options&) {
     rows.push_back(
         match(p + "glenoid width (articular face on the mesh) (m)", 0.0278, face[1], 0.15));
     // scapula: height superior to inferior angle about 165 mm, TS-AA about 120 mm, TS-AI about
-    // 117 mm (design values of the generator within the adult male range, see the README)
-    rows.push_back(match(p + "scapula height AS-AI (m)", 0.165,
+    // 117 mm (design values of the generator, see the README)
+    rows.push_back(match(p + "scapula height AS-AI (design value) (m)", 0.165,
                          (inThorax(bone::kScapula, "AS") - inThorax(bone::kScapula, "AI")).norm(),
                          0.10));
     const BoneDescription& s = m.getBone(bone::kScapula);
-    rows.push_back(match(p + "scapula mesh extent along Ys (m)", 0.165,
+    rows.push_back(match(p + "scapula mesh extent along Ys (design value) (m)", 0.165,
                          calcExtent(bone::kScapula, s.X_TB.linear().col(1)), 0.10));
-    rows.push_back(match(p + "scapula width TS-AA (m)", 0.120,
+    rows.push_back(match(p + "scapula width TS-AA (design value) (m)", 0.120,
                          (inThorax(bone::kScapula, "TS") - inThorax(bone::kScapula, "AA")).norm(),
                          0.10));
-    rows.push_back(match(p + "scapula medial border TS-AI (m)", 0.117,
+    rows.push_back(match(p + "scapula medial border TS-AI (design value) (m)", 0.117,
                          (inThorax(bone::kScapula, "TS") - inThorax(bone::kScapula, "AI")).norm(),
                          0.10));
     // thorax: IJ-PX 187 mm, IJ-C7 152 mm (generator design values); ribcage width and depth
-    // about 280 and 190 mm (plausibility range of adult male bony thoraces, see the README)
-    rows.push_back(match(p + "sternum IJ-PX (m)", 0.187,
+    // about 280 and 200 mm (plausibility values without a source of their own, see the README)
+    rows.push_back(match(p + "sternum IJ-PX (design value) (m)", 0.187,
                          (inThorax(bone::kThorax, "IJ") - inThorax(bone::kThorax, "PX")).norm(),
                          0.10));
-    rows.push_back(match(p + "IJ-C7 (m)", 0.152,
+    rows.push_back(match(p + "IJ-C7 (design value) (m)", 0.152,
                          (inThorax(bone::kThorax, "IJ") - inThorax(bone::kThorax, "C7")).norm(),
                          0.10));
-    rows.push_back(match(p + "thorax width (mesh extent along Zt) (m)", 0.280,
+    rows.push_back(match(p + "thorax width, mesh extent along Zt (plausibility value) (m)", 0.280,
                          calcExtent(bone::kThorax, Vec3::UnitZ()), 0.12));
-    rows.push_back(match(p + "thorax depth (mesh extent along Xt, spine included) (m)", 0.200,
-                         calcExtent(bone::kThorax, Vec3::UnitX()), 0.15));
-    // forearm and hand: elbow centre to wrist 266 mm (de Leva 1996 segment length for males)
-    rows.push_back(match(p + "elbow centre to wrist mid-styloid (m)", 0.266,
+    rows.push_back(
+        match(p + "thorax depth, mesh extent along Xt with spine (plausibility value) (m)", 0.200,
+              calcExtent(bone::kThorax, Vec3::UnitX()), 0.15));
+    // forearm: elbow to wrist joint centre 268.9 mm (de Leva 1996, males)
+    rows.push_back(match(p + "forearm elbow centre to mid-styloid vs de Leva 1996 (m)", 0.2689,
                          (m.getBone(bone::kHumerus).X_TB * m.elbow.p_HCentre_m -
                           0.5 * (inThorax(bone::kForearm, "US") + inThorax(bone::kForearm, "RS")))
                              .norm(),
