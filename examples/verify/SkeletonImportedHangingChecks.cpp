@@ -1,24 +1,23 @@
-// Suite "skeleton": imported OpenSim models (thoracoscapular subject model of Seth et al. 2019,
-// DAS3) built as a ShoulderModel Simbody system, holding the hanging arm (rows of
+// Suite "skeleton": imported OpenSim models (thoracoscapular subject and generic models of Seth
+// et al. 2019, DAS3) built as a ShoulderModel Simbody system, holding the hanging arm (rows of
 // SkeletonDynamicsChecks.cpp: GH force vs weight below GH, penetration, contact, drift).
 //
 // The thorax meshes of these models are open, non-manifold and self-intersecting, so they give
 // no signed distance. The stand-in contact surface is an ellipsoid with axes along the ISB thorax
-// axes: the least-squares fit (EllipsoidFit::calcAxisAligned) to the thorax mesh vertices, then
-// scaled about its centre so that the closest scapulothoracic contact point just touches it in
-// the rest posture (scale = smallest ellipsoidal radius of the contact points). The ribcage fit
-// alone leaves the medial border 2-4 cm outside (the mesh includes spine and sternum, and the
-// models' scapula sits on the ribs' outer surface, not on a mean surface through them). Rows:
-// the fit's RMS distance (<= 3 cm: the mesh is ribcage-shaped) and the scale (within 0.8-1.5:
-// the stand-in is still that ribcage, not an arbitrary surface), then the hanging-arm rows.
-// Rows are produced only when the shared data folder is present.
+// axes (ThoraxEllipsoidStandIn): the least-squares fit (EllipsoidFit::calcAxisAligned) to the
+// thorax mesh vertices, then scaled about its centre so that the closest scapulothoracic contact
+// point just touches it in the rest posture (scale = smallest ellipsoidal radius of the points).
+// The ribcage fit alone leaves the medial border 2-4 cm outside (the mesh includes spine and
+// sternum, and the models' scapula sits on the ribs' outer surface, not on a mean surface through
+// them). Rows: the fit's RMS distance (<= 3 cm: the mesh is ribcage-shaped) and the scale (within
+// 0.8-1.5: the stand-in is still that ribcage, not an arbitrary surface), then the hanging-arm
+// rows. Rows are produced only when the shared data folder is present.
 
 #include "SkeletonHangingArm.h"
 #include "VerifyRegistry.h"
 
-#include <shellmuscle/bodies/EllipsoidContactSurface.h>
-#include <shellmuscle/bodies/EllipsoidFit.h>
 #include <shellmuscle/bodies/OpenSimShoulderImporter.h>
+#include <shellmuscle/bodies/ThoraxEllipsoidStandIn.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -32,39 +31,21 @@ namespace fs = std::filesystem;
 const fs::path kData(SHELLMUSCLE_SHARED_DATA_DIR);
 constexpr double kMaxFitRms_m = 0.03;
 
-struct ImportedModel {
-    ShoulderModelDescription description;
-    ShoulderModel::ContactSurfaceMap surfaces;
-    EllipsoidFit fit;  // to the thorax mesh vertices
-    double scale = 1;  // applied to the fit's radii for the stand-in
-};
-
-ImportedModel importWithStandIn(const fs::path& path) {
-    ImportedModel m;
-    m.description = OpenSimShoulderImporter().importFile(path.string());
-    const BoneDescription& thorax = m.description.getBone(bone::kThorax);
-    const BoneDescription& scapula = m.description.getBone(bone::kScapula);
-    m.fit = EllipsoidFit::calcAxisAligned(thorax.mesh.vertices_m, path.string() + " thorax mesh");
-    m.scale = 1e300;
-    for (const Eigen::Vector3d& p_Sc : m.description.scapulothoracic.p_ScPoints_m)
-        m.scale = std::min(m.scale, m.fit.calcEllipsoidalRadius(scapula.X_TB * p_Sc));
-    const EllipsoidFit standIn = m.fit.calcScaled(m.scale);
-    Eigen::Isometry3d X_TE = Eigen::Isometry3d::Identity();
-    X_TE.translation() = standIn.centre_m;
-    m.surfaces[bone::kThorax] = std::make_shared<EllipsoidContactSurface>(standIn.radii_m, X_TE);
-    return m;
-}
-
-std::vector<Row> runCase(const std::string& label, const std::string& file,
-                         const Options& options) {
+std::vector<Row> runCase(const std::string& label, const std::string& file, const Options& options,
+                         const std::string& meshFolder = "") {
     const fs::path path = kData / file;
     if (!fs::exists(path)) {
         std::cerr << "shellmuscle-verify: note: " << path.string()
                   << " absent: the imported hanging-arm rows of '" << label << "' are skipped\n";
         return {};
     }
-    const ImportedModel m = importWithStandIn(path);
-    const Eigen::Vector3d r = m.fit.calcScaled(m.scale).radii_m;
+    OpenSimShoulderImportOptions importOptions;
+    if (!meshFolder.empty())
+        importOptions.readOptions.geometrySearchPaths.push_back((kData / meshFolder).string());
+    const ShoulderModelDescription description =
+        OpenSimShoulderImporter(importOptions).importFile(path.string());
+    const ThoraxEllipsoidStandIn m = ThoraxEllipsoidStandIn::calcFromDescription(description);
+    const Eigen::Vector3d r = m.surface->getRadii_m();
     std::cerr << "shellmuscle-verify: " << label << " thorax stand-in: fit to " << m.fit.numPoints
               << " vertices, centre (" << m.fit.centre_m.transpose() << ") m, radii ("
               << m.fit.radii_m.transpose() << ") m, RMS " << m.fit.rmsDistance_m << " m, max "
@@ -77,7 +58,7 @@ std::vector<Row> runCase(const std::string& label, const std::string& file,
                          m.scale, 0.35 / 1.15));
     for (double load_kg : {0.0, 2.0})
         for (const Row& row :
-             calcHangingArmRows(label, m.description, m.surfaces, load_kg, options))
+             calcHangingArmRows(label, description, {{bone::kThorax, m.surface}}, load_kg, options))
             rows.push_back(row);
     return rows;
 }
@@ -87,6 +68,13 @@ SHELLMUSCLE_VERIFY_CHECK("skeleton", "imported thoracoscapular subject model: ha
                              return runCase("thoracoscapular subject (ellipsoid thorax)",
                                             "thoracoscapular-seth2019/TSM_subject_noWeight.osim",
                                             o);
+                         });
+SHELLMUSCLE_VERIFY_CHECK("skeleton", "imported thoracoscapular generic model: hanging arm",
+                         [](const Options& o) {
+                             return runCase(
+                                 "thoracoscapular generic (ellipsoid thorax)",
+                                 "opensim-core-thoracoscapular/ThoracoscapularShoulderModel.osim",
+                                 o, "thoracoscapular-seth2019");
                          });
 SHELLMUSCLE_VERIFY_CHECK("skeleton", "imported DAS3 model: hanging arm", [](const Options& o) {
     return runCase("DAS3 (ellipsoid thorax)", "das3-arm-model/das4_v4.osim", o);

@@ -1,10 +1,14 @@
-// The least-squares ellipsoid: exact on points of an ellipsoid, robust to noise, clear errors.
+// The least-squares ellipsoid: exact on points of an ellipsoid, robust to noise, clear errors;
+// the thorax stand-in built from it.
 
 #include <shellmuscle/Error.h>
 #include <shellmuscle/bodies/EllipsoidFit.h>
+#include <shellmuscle/bodies/PrimitiveShoulderDescription.h>
+#include <shellmuscle/bodies/ThoraxEllipsoidStandIn.h>
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -87,5 +91,38 @@ TEST(EllipsoidFit, ReportsBadClouds) {
         ADD_FAILURE() << "no error";
     } catch (const Error& e) {
         EXPECT_NE(std::string(e.what()).find("not an ellipsoid"), std::string::npos) << e.what();
+    }
+}
+
+TEST(ThoraxEllipsoidStandIn, FitsThePrimitiveThoraxAndTouchesTheScapula) {
+    // the primitive thorax mesh is an icosphere mapped onto the ellipsoid centre
+    // (-0.08, -0.15, 0), radii (0.10, 0.20, 0.13); its contact points lie 0.2 mm outside
+    const ShoulderModelDescription d = makePrimitiveShoulderDescription();
+    const ThoraxEllipsoidStandIn s = ThoraxEllipsoidStandIn::calcFromDescription(d);
+    EXPECT_LT((s.fit.centre_m - Eigen::Vector3d(-0.08, -0.15, 0)).norm(), 1e-9);
+    EXPECT_LT((s.fit.radii_m - Eigen::Vector3d(0.10, 0.20, 0.13)).norm(), 1e-9);
+    EXPECT_GT(s.scale, 1.0);
+    EXPECT_LT(s.scale, 1.003);
+    double closest = 1e9;
+    for (const Eigen::Vector3d& p_Sc : d.scapulothoracic.p_ScPoints_m) {
+        const double distance =
+            s.surface->findSignedDistance(d.getBone(bone::kScapula).X_TB * p_Sc).distance_m;
+        EXPECT_GT(distance, -1e-12);
+        closest = std::min(closest, distance);
+    }
+    EXPECT_NEAR(closest, 0.0, 1e-12);
+}
+
+TEST(ThoraxEllipsoidStandIn, ReportsWhatIsMissing) {
+    ShoulderModelDescription d = makePrimitiveShoulderDescription();
+    d.scapulothoracic.p_ScPoints_m.clear();
+    EXPECT_THROW(ThoraxEllipsoidStandIn::calcFromDescription(d), Error);
+    d = makePrimitiveShoulderDescription();
+    d.updBone(bone::kThorax).mesh = TriangleMesh();
+    try {
+        ThoraxEllipsoidStandIn::calcFromDescription(d);
+        ADD_FAILURE() << "no error";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("no mesh"), std::string::npos) << e.what();
     }
 }

@@ -10,6 +10,7 @@
 #include <shellmuscle/bodies/PrimitiveShoulderDescription.h>
 #include <shellmuscle/bodies/ShoulderModel.h>
 #include <shellmuscle/bodies/StaticEquilibriumSolver.h>
+#include <shellmuscle/bodies/ThoraxEllipsoidStandIn.h>
 
 #include <gtest/gtest.h>
 
@@ -392,11 +393,8 @@ TEST(ShoulderModel, BuildsAndSettlesImportedOpenSimModels) {
     const fs::path data(SHELLMUSCLE_SHARED_DATA_DIR);
     if (!fs::exists(data))
         GTEST_SKIP() << "shared data folder " << data << " absent: skipping the imported models";
-    // The bone meshes of these models are open surfaces, so they give no signed distance; a
-    // small ellipsoid deep inside the thorax stands in, and the scapula hangs on its joints.
-    const ShoulderModel::ContactSurfaceMap surfaces{
-        {bone::kThorax,
-         std::make_shared<EllipsoidContactSurface>(Eigen::Vector3d::Constant(0.01))}};
+    // The bone meshes of these models are open surfaces, so they give no signed distance; the
+    // scapula rests on an ellipsoid fitted to the thorax mesh (ThoraxEllipsoidStandIn).
     for (const char* file :
          {"das3-arm-model/das4_v4.osim", "thoracoscapular-seth2019/TSM_subject_noWeight.osim",
           "opensim-core-thoracoscapular/ThoracoscapularShoulderModel.osim"}) {
@@ -405,15 +403,28 @@ TEST(ShoulderModel, BuildsAndSettlesImportedOpenSimModels) {
             ADD_FAILURE() << path << " missing from the shared data";
             continue;
         }
-        const ShoulderModelDescription d = OpenSimShoulderImporter().importFile(path.string());
-        ShoulderModel model(d, surfaces);
+        // the generic thoracoscapular model shares the subject model's meshes
+        OpenSimShoulderImportOptions importOptions;
+        importOptions.readOptions.geometrySearchPaths.push_back(
+            (data / "thoracoscapular-seth2019").string());
+        const ShoulderModelDescription d =
+            OpenSimShoulderImporter(importOptions).importFile(path.string());
+        const ThoraxEllipsoidStandIn standIn = ThoraxEllipsoidStandIn::calcFromDescription(d);
+        ShoulderModel model(d, {{bone::kThorax, standIn.surface}});
         SimTK::State state = model.initializeState();
-        StaticEquilibriumSolver(model.getSystem()).solve(state);
+        // the closest contact point touches the stand-in at rest, none is inside
+        EXPECT_LT(model.calcMaxScapulothoracicPenetration_m(state), 1e-12) << file;
+        StaticEquilibriumSolver::Options options;
+        options.settleTime_s = 0.3;
+        StaticEquilibriumSolver(model.getSystem(), options).solve(state);
         model.getSystem().realize(state, SimTK::Stage::Velocity);
         const Eigen::Vector3d expected = -model.getMassBelowGlenohumeral_kg() * d.gravity_T_mps2;
         EXPECT_NEAR((model.calcGlenohumeralForce(state).f_G_N - expected).norm(), 0,
                     1e-9 * expected.norm())
             << file;
+        // the scapula rests on the thorax
+        EXPECT_GT(model.findScapulothoracicContact()->calcNumPointsInContact(state), 0) << file;
+        EXPECT_LT(model.calcMaxScapulothoracicPenetration_m(state), 1e-3) << file;
         // the passive joints hold the hanging arm within 20 degrees of the rest posture
         for (const auto* capsule : model.getJointCapsules())
             EXPECT_LT(capsule->calcRotationAngle_rad(state), 20 * M_PI / 180)
