@@ -227,3 +227,42 @@ TEST(InverseController, BadSetupIsAnError) {
 
 }  // namespace
 }  // namespace shellmuscle
+
+namespace shellmuscle {
+namespace {
+
+// sum over steps and muscles of |a_k - a_(k-1)|
+double activationVariation(const TrackingLog& log) {
+    double v = 0;
+    for (size_t k = 1; k < log.getSteps().size(); ++k) {
+        v += (log.getSteps()[k].activations - log.getSteps()[k - 1].activations).lpNorm<1>();
+    }
+    return v;
+}
+
+TEST(InverseController, SmoothnessWeightReducesActivationChanges) {
+    double variation[2], rmse[2];
+    const double weights[2] = {0.0, 100.0};
+    for (int run = 0; run < 2; ++run) {
+        PlanarArmModel arm;
+        SimTK::State state = arm.makeState();
+        LandmarkTarget target{arm.getHandLandmark(), circle(kCentre_m, kRadius_m), 1.0};
+        Eigen::Vector3d p, v, a;
+        target.target->calcTarget(0, p, v, a);
+        arm.setHandState(state, p, v);
+        InverseController::Options options;
+        options.smoothness = weights[run];
+        InverseController controller(arm.getSystem(), arm.getActuators(), {target}, options);
+        controller.initializeActivations(state);
+        const ControlRunResult result = controller.run(state, 1.0);
+        variation[run] = activationVariation(result.log);
+        rmse[run] = result.log.calcRmsError_m(0);
+    }
+    std::printf("activation variation %.4f (s = 0) vs %.4f (s = 100); RMSE %.4f vs %.4f mm\n",
+                variation[0], variation[1], 1e3 * rmse[0], 1e3 * rmse[1]);
+    EXPECT_LT(variation[1], variation[0]);
+    EXPECT_LE(rmse[1], kMaxRmse_m);
+}
+
+}  // namespace
+}  // namespace shellmuscle
