@@ -91,8 +91,11 @@ TEST(InverseController, OutOfReachTargetSaturatesWarnsAndCompletes) {
         closest = std::min(closest, result.log.calcError_m(k, 0));
     }
     EXPECT_LT(closest, 0.42);
-    std::printf("out of reach: %d saturated steps of %d, wall %.3f s (Ipopt %.3f s)\n",
-                result.saturatedSteps, result.steps, result.wallTime_s, result.solveWallTime_s);
+    std::printf(
+        "out of reach: %d saturated steps of %d, activations [%g, %g], closest %.4f m, "
+        "wall %.3f s (Ipopt %.3f s)\n",
+        result.saturatedSteps, result.steps, result.minActivation, result.maxActivation, closest,
+        result.wallTime_s, result.solveWallTime_s);
 }
 
 TEST(InverseController, TooFastCircleSaturatesActivations) {
