@@ -165,6 +165,8 @@ std::vector<Row> armChecks(const Options&) {
         for (size_t k = 0; k < r.log.getSteps().size(); ++k) {
             closest = std::min(closest, r.log.calcError_m(k, 0));
         }
+        rows.push_back(match("out-of-reach target: largest activation (saturated at 1)", 1.0,
+                             r.maxActivation, 1e-3));
         rows.push_back(
             bound("out-of-reach target: closest approach (m; reach limit 0.4 m)", 0.42, closest));
     }
