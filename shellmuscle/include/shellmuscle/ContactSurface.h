@@ -27,6 +27,15 @@ public:
     /// Queries farther than this from the surface (m) may return a distance that is only a lower
     /// bound, with an approximate normal: contact code uses it as a broad phase.
     virtual double getExactBand_m() const { return 1e300; }
+    /// Hessian d2 d / dp_B^2 of the signed distance at p_BQ (1/m, symmetric, in B), the
+    /// derivative of the normal: the curvature part of a contact tangent. `query` is
+    /// findSignedDistance(p_BQ). Analytic surfaces override it exactly; the default differentiates
+    /// the normal by central differences with step getHessianStep_m() (6 queries) and
+    /// symmetrises, which on an interpolated field approximates the Hessian of that field.
+    virtual Eigen::Matrix3d calcDistanceHessian(const Eigen::Vector3d& p_BQ,
+                                                const ContactQuery& query) const;
+    /// Step (m) of the default calcDistanceHessian(); 1e-6 m unless overridden.
+    virtual double getHessianStep_m() const { return 1e-6; }
 };
 
 }  // namespace shellmuscle

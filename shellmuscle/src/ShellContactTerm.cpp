@@ -1,0 +1,396 @@
+#include <shellmuscle/Error.h>
+#include <shellmuscle/ShellContactTerm.h>
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+
+namespace shellmuscle {
+
+namespace {
+
+void checkOptions(const ShellContactOptions& o) {
+    if (!(o.stiffness_Pa_per_m > 0) || !std::isfinite(o.stiffness_Pa_per_m))
+        throw Error("ShellContactTerm: stiffness " + std::to_string(o.stiffness_Pa_per_m) +
+                    " Pa/m must be positive and finite");
+    if (!(o.smoothingWidth_m > 0) || !std::isfinite(o.smoothingWidth_m))
+        throw Error("ShellContactTerm: smoothing width " + std::to_string(o.smoothingWidth_m) +
+                    " m must be positive and finite");
+}
+
+void checkOffset(double offset_m, const std::string& body) {
+    if (!(offset_m >= 0) || !std::isfinite(offset_m))
+        throw Error("ShellContactTerm: offset " + std::to_string(offset_m) + " m of body '" + body +
+                    "' must be non-negative and finite");
+}
+
+// Distance from a point to an axis-aligned box (0 inside).
+double distanceToBox(const Eigen::Vector3d& p, const Eigen::Vector3d& lo,
+                     const Eigen::Vector3d& hi) {
+    const Eigen::Vector3d below = (lo - p).cwiseMax(0.0);
+    const Eigen::Vector3d above = (p - hi).cwiseMax(0.0);
+    return (below + above).norm();
+}
+
+}  // namespace
+
+ShellContactTerm::ShellContactTerm(const ShellContactOptions& options) : m_options(options) {
+    checkOptions(options);
+}
+
+void ShellContactTerm::setOptions(const ShellContactOptions& options) {
+    checkOptions(options);
+    m_options = options;
+}
+
+int ShellContactTerm::addBody(const ContactSurface* surface, double offset_m,
+                              const std::string& name) {
+    const std::string label = name.empty() ? "#" + std::to_string(m_bodies.size()) : name;
+    if (!surface)
+        throw Error("ShellContactTerm::addBody: body '" + label + "' has no surface");
+    checkOffset(offset_m, label);
+    Body body;
+    body.surface = surface;
+    body.name = label;
+    body.offset_m = offset_m;
+    m_bodies.push_back(body);
+    m_results.emplace_back();
+    // Multipliers are per body: a new body starts without them.
+    if (!m_shift_m.empty())
+        m_shift_m.resize(m_bodies.size() * static_cast<size_t>(m_numShiftPoints), 0.0);
+    return static_cast<int>(m_bodies.size()) - 1;
+}
+
+void ShellContactTerm::checkBody(int i, const char* where) const {
+    if (i < 0 || i >= getNumBodies())
+        throw Error(std::string("ShellContactTerm::") + where + ": body " + std::to_string(i) +
+                    " does not exist (" + std::to_string(getNumBodies()) + " bodies)");
+}
+
+void ShellContactTerm::setBodyPose(int i, const Eigen::Matrix3d& R_GB,
+                                   const Eigen::Vector3d& p_GB) {
+    checkBody(i, "setBodyPose");
+    if (!R_GB.allFinite() || !p_GB.allFinite() ||
+        !(R_GB.transpose() * R_GB).isApprox(Eigen::Matrix3d::Identity(), 1e-9) ||
+        !(R_GB.determinant() > 0))
+        throw Error("ShellContactTerm::setBodyPose: the pose of body '" + m_bodies[i].name +
+                    "' is not finite or R_GB is not a rotation");
+    m_bodies[i].R_GB = R_GB;
+    m_bodies[i].p_GB = p_GB;
+}
+
+const Eigen::Matrix3d& ShellContactTerm::getBodyRotation(int i) const {
+    checkBody(i, "getBodyRotation");
+    return m_bodies[i].R_GB;
+}
+
+const Eigen::Vector3d& ShellContactTerm::getBodyOrigin(int i) const {
+    checkBody(i, "getBodyOrigin");
+    return m_bodies[i].p_GB;
+}
+
+void ShellContactTerm::setBodyOffset(int i, double offset_m) {
+    checkBody(i, "setBodyOffset");
+    checkOffset(offset_m, m_bodies[i].name);
+    m_bodies[i].offset_m = offset_m;
+}
+
+double ShellContactTerm::getBodyOffset(int i) const {
+    checkBody(i, "getBodyOffset");
+    return m_bodies[i].offset_m;
+}
+
+void ShellContactTerm::setBodyEnabled(int i, bool enabled) {
+    checkBody(i, "setBodyEnabled");
+    m_bodies[i].enabled = enabled;
+}
+
+bool ShellContactTerm::isBodyEnabled(int i) const {
+    checkBody(i, "isBodyEnabled");
+    return m_bodies[i].enabled;
+}
+
+void ShellContactTerm::setBodyBoundingBox(int i, const Eigen::Vector3d& lo_B,
+                                          const Eigen::Vector3d& hi_B) {
+    checkBody(i, "setBodyBoundingBox");
+    if (!lo_B.allFinite() || !hi_B.allFinite() || (lo_B.array() > hi_B.array()).any())
+        throw Error("ShellContactTerm::setBodyBoundingBox: the box of body '" + m_bodies[i].name +
+                    "' is not finite or has lo > hi");
+    m_bodies[i].hasBox = true;
+    m_bodies[i].lo_B = lo_B;
+    m_bodies[i].hi_B = hi_B;
+}
+
+const ContactSurface& ShellContactTerm::getBodySurface(int i) const {
+    checkBody(i, "getBodySurface");
+    return *m_bodies[i].surface;
+}
+
+const std::string& ShellContactTerm::getBodyName(int i) const {
+    checkBody(i, "getBodyName");
+    return m_bodies[i].name;
+}
+
+// -- Penalty law ------------------------------------------------------------------------------
+
+double ShellContactTerm::calcEnergyDensity(double gap_m, double k, double w) {
+    const double delta = -gap_m;
+    if (delta <= 0)
+        return 0;
+    if (delta < w)
+        return k * delta * delta * delta / (6 * w);
+    return k * (0.5 * delta * delta - 0.5 * w * delta + w * w / 6);
+}
+
+double ShellContactTerm::calcPressure(double gap_m, double k, double w) {
+    const double delta = -gap_m;
+    if (delta <= 0)
+        return 0;
+    if (delta < w)
+        return k * delta * delta / (2 * w);
+    return k * (delta - 0.5 * w);
+}
+
+double ShellContactTerm::calcPressureSlope(double gap_m, double k, double w) {
+    const double delta = -gap_m;
+    if (delta <= 0)
+        return 0;
+    if (delta < w)
+        return k * delta / w;
+    return k;
+}
+
+// -- Broad phase ------------------------------------------------------------------------------
+
+void ShellContactTerm::computeElementSpheres(const ShellModel& model,
+                                             const Eigen::Matrix3Xd& x_G) const {
+    const int numElements = model.getNumElements();
+    const int nE = model.getNumElementControlPoints();
+    if (static_cast<int>(m_spheres.size()) != numElements)
+        m_spheres.resize(numElements);
+    Eigen::Vector3d shellLo = Eigen::Vector3d::Constant(1e300);
+    Eigen::Vector3d shellHi = Eigen::Vector3d::Constant(-1e300);
+    for (int e = 0; e < numElements; ++e) {
+        const int* cps = model.getElementControlPoints(e);
+        Eigen::Vector3d lo = x_G.col(cps[0]), hi = lo;
+        for (int i = 1; i < nE; ++i) {
+            lo = lo.cwiseMin(x_G.col(cps[i]));
+            hi = hi.cwiseMax(x_G.col(cps[i]));
+        }
+        const Eigen::Vector3d centre = 0.5 * (lo + hi);
+        double radius2 = 0;
+        for (int i = 0; i < nE; ++i)
+            radius2 = std::max(radius2, (x_G.col(cps[i]) - centre).squaredNorm());
+        m_spheres[e] << centre, std::sqrt(radius2);
+        shellLo = shellLo.cwiseMin(lo);
+        shellHi = shellHi.cwiseMax(hi);
+    }
+    m_shellCentre_G = 0.5 * (shellLo + shellHi);
+    m_shellRadius_m = 0.5 * (shellHi - shellLo).norm();
+}
+
+bool ShellContactTerm::isBodyReachable(const Body& body) const {
+    if (!body.enabled)
+        return false;
+    if (!body.hasBox)
+        return true;
+    const Eigen::Vector3d c_B = body.R_GB.transpose() * (m_shellCentre_G - body.p_GB);
+    return distanceToBox(c_B, body.lo_B, body.hi_B) <=
+           m_shellRadius_m + body.offset_m + body.maxShift_m;
+}
+
+bool ShellContactTerm::isElementNear(const Body& body, int e) const {
+    const Eigen::Vector3d c_B = body.R_GB.transpose() * (m_spheres[e].head<3>() - body.p_GB);
+    // The distance is 1-Lipschitz, and far queries are lower bounds: no point of the element can
+    // be in contact if the centre is farther than radius + offset.
+    const double d = body.surface->findSignedDistance(c_B).distance_m;
+    return !(d > m_spheres[e][3] + body.offset_m + body.maxShift_m);
+}
+
+// -- Energy, gradient, tangent ------------------------------------------------------------------
+
+void ShellContactTerm::addContribution(const ShellTermInput& in, ShellTermOutput& out) const {
+    if (m_bodies.empty())
+        return;
+    const ShellModel& model = in.model;
+    const int nE = model.getNumElementControlPoints();
+    const int perElement = model.getNumQuadraturePointsPerElement();
+    const double k = m_options.stiffness_Pa_per_m, w = m_options.smoothingWidth_m;
+    const bool tangent = in.wantTangent;
+    const bool curvature = tangent && m_options.curvatureTangent;
+    checkShiftSize(model);
+    computeElementSpheres(model, in.x_G);
+    double energy = 0;
+    for (int b = 0; b < getNumBodies(); ++b) {
+        const Body& body = m_bodies[b];
+        if (!isBodyReachable(body))
+            continue;
+        for (int e = 0; e < model.getNumElements(); ++e) {
+            if (!isElementNear(body, e))
+                continue;
+            const int* cps = model.getElementControlPoints(e);
+            const int first = model.getElementFirstQuadraturePoint(e);
+            for (int q = first; q < first + perElement; ++q) {
+                const auto basis = model.getBasis(q);
+                Eigen::Vector3d x = Eigen::Vector3d::Zero();
+                for (int i = 0; i < nE; ++i)
+                    x += basis(0, i) * in.x_G.col(cps[i]);
+                const Eigen::Vector3d p_BQ = body.R_GB.transpose() * (x - body.p_GB);
+                const ContactQuery query = body.surface->findSignedDistance(p_BQ);
+                if (!std::isfinite(query.distance_m) || !query.n_B.allFinite()) {
+                    out.markInvalid();
+                    return;
+                }
+                const double gap = query.distance_m - body.offset_m - getShift(b, q);
+                if (gap >= 0)
+                    continue;
+                const double area = model.getQuadraturePoint(q).area_m2;
+                const double pressure = calcPressure(gap, k, w);
+                energy += area * calcEnergyDensity(gap, k, w);
+                const Eigen::Vector3d n_G = body.R_GB * query.n_B;
+                const Eigen::Vector3d g = (-area * pressure) * n_G;
+                for (int i = 0; i < nE; ++i)
+                    out.addGradient(cps[i], basis(0, i) * g);
+                if (!tangent)
+                    continue;
+                Eigen::Matrix3d K = (area * calcPressureSlope(gap, k, w)) * n_G * n_G.transpose();
+                if (curvature) {
+                    const Eigen::Matrix3d H_B = body.surface->calcDistanceHessian(p_BQ, query);
+                    K -= (area * pressure) * (body.R_GB * H_B * body.R_GB.transpose());
+                }
+                for (int j = 0; j < nE; ++j) {
+                    if (basis(0, j) == 0.0)
+                        continue;
+                    for (int i = 0; i < nE; ++i)
+                        if (basis(0, i) != 0.0)
+                            out.addElementTangent(e, i, j, (basis(0, i) * basis(0, j)) * K, nE);
+                }
+            }
+        }
+    }
+    out.addEnergy(energy);
+}
+
+// -- Results ----------------------------------------------------------------------------------
+
+void ShellContactTerm::calcResults(const ShellModel& model, const Eigen::Matrix3Xd& x_G) {
+    const int nE = model.getNumElementControlPoints();
+    const int perElement = model.getNumQuadraturePointsPerElement();
+    const double k = m_options.stiffness_Pa_per_m, w = m_options.smoothingWidth_m;
+    if (static_cast<int>(m_pressures_Pa.size()) != model.getNumQuadraturePoints())
+        m_pressures_Pa.resize(model.getNumQuadraturePoints());
+    std::fill(m_pressures_Pa.begin(), m_pressures_Pa.end(), 0.0);
+    m_results.resize(m_bodies.size());
+    checkShiftSize(model);
+    computeElementSpheres(model, x_G);
+    for (int b = 0; b < getNumBodies(); ++b) {
+        const Body& body = m_bodies[b];
+        ShellContactBodyResult& result = m_results[b];
+        result = ShellContactBodyResult();
+        if (!isBodyReachable(body))
+            continue;
+        for (int e = 0; e < model.getNumElements(); ++e) {
+            if (!isElementNear(body, e))
+                continue;
+            const int* cps = model.getElementControlPoints(e);
+            const int first = model.getElementFirstQuadraturePoint(e);
+            for (int q = first; q < first + perElement; ++q) {
+                const auto basis = model.getBasis(q);
+                Eigen::Vector3d x = Eigen::Vector3d::Zero();
+                for (int i = 0; i < nE; ++i)
+                    x += basis(0, i) * x_G.col(cps[i]);
+                const Eigen::Vector3d p_BQ = body.R_GB.transpose() * (x - body.p_GB);
+                const ContactQuery query = body.surface->findSignedDistance(p_BQ);
+                result.maxPenetration_m =
+                    std::max(result.maxPenetration_m, body.offset_m - query.distance_m);
+                const double gap = query.distance_m - body.offset_m - getShift(b, q);
+                if (gap >= 0)
+                    continue;
+                const double area = model.getQuadraturePoint(q).area_m2;
+                const double pressure = calcPressure(gap, k, w);
+                const Eigen::Vector3d f_G = (-area * pressure) * (body.R_GB * query.n_B);
+                result.force_G_N += f_G;
+                result.moment_G_Nm += (x - body.p_GB).cross(f_G);
+                result.energy_J += area * calcEnergyDensity(gap, k, w);
+                result.numActivePoints += pressure > 0 ? 1 : 0;
+                m_pressures_Pa[q] += pressure;
+            }
+        }
+    }
+}
+
+const ShellContactBodyResult& ShellContactTerm::getBodyResult(int i) const {
+    checkBody(i, "getBodyResult");
+    return m_results[i];
+}
+
+double ShellContactTerm::getEnergy_J() const {
+    double energy = 0;
+    for (const auto& r : m_results)
+        energy += r.energy_J;
+    return energy;
+}
+
+double ShellContactTerm::getMaxPenetration_m() const {
+    double penetration = 0;
+    for (const auto& r : m_results)
+        penetration = std::max(penetration, r.maxPenetration_m);
+    return penetration;
+}
+
+int ShellContactTerm::getNumActivePoints() const {
+    int count = 0;
+    for (const auto& r : m_results)
+        count += r.numActivePoints;
+    return count;
+}
+
+// -- Augmented Lagrangian -----------------------------------------------------------------------
+
+void ShellContactTerm::checkShiftSize(const ShellModel& model) const {
+    if (!m_shift_m.empty() && m_numShiftPoints != model.getNumQuadraturePoints())
+        throw Error("ShellContactTerm: the multipliers were computed for a shell of " +
+                    std::to_string(m_numShiftPoints) + " quadrature points, this one has " +
+                    std::to_string(model.getNumQuadraturePoints()) + "; call clearMultipliers()");
+}
+
+void ShellContactTerm::updateMultipliers(const ShellModel& model, const Eigen::Matrix3Xd& x_G) {
+    const int numPoints = model.getNumQuadraturePoints();
+    const int nE = model.getNumElementControlPoints();
+    const double k = m_options.stiffness_Pa_per_m, w = m_options.smoothingWidth_m;
+    if (m_shift_m.empty()) {
+        m_numShiftPoints = numPoints;
+        m_shift_m.assign(m_bodies.size() * static_cast<size_t>(numPoints), 0.0);
+    }
+    checkShiftSize(model);
+    // Every point is updated (not only near elements): a point that left the contact loses its
+    // multiplier.
+    for (int b = 0; b < getNumBodies(); ++b) {
+        Body& body = m_bodies[b];
+        double maxShift = 0;
+        for (int q = 0; q < numPoints; ++q) {
+            const int* cps = model.getElementControlPoints(model.getQuadraturePoint(q).element);
+            const auto basis = model.getBasis(q);
+            Eigen::Vector3d x = Eigen::Vector3d::Zero();
+            for (int i = 0; i < nE; ++i)
+                x += basis(0, i) * x_G.col(cps[i]);
+            const ContactQuery query =
+                body.surface->findSignedDistance(body.R_GB.transpose() * (x - body.p_GB));
+            double& shift = m_shift_m[static_cast<size_t>(b) * numPoints + q];
+            const double gap = query.distance_m - body.offset_m - shift;
+            shift = calcPressure(gap, k, w) / k;
+            maxShift = std::max(maxShift, shift);
+        }
+        body.maxShift_m = maxShift;
+    }
+}
+
+void ShellContactTerm::clearMultipliers() {
+    m_shift_m.clear();
+    m_numShiftPoints = 0;
+    for (auto& body : m_bodies)
+        body.maxShift_m = 0;
+}
+
+}  // namespace shellmuscle
