@@ -1,6 +1,8 @@
 #include <shellmuscle/CylinderContactSurface.h>
 #include <shellmuscle/Error.h>
 
+#include <Eigen/Geometry>
+
 #include <cmath>
 
 namespace shellmuscle {
