@@ -1,0 +1,90 @@
+// Shell-bone contact in equilibrium: a belt over a pulley and a strip over a sphere (the
+// scenarios of shellmuscle-verify's "wrapping" suite, on coarser sweeps).
+
+#include "../../examples/verify/WrappingScenarios.h"
+
+#include <shellmuscle/CylinderContactSurface.h>
+#include <shellmuscle/SphereContactSurface.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+namespace shellmuscle {
+namespace {
+
+using wrapping::StripSetup;
+using wrapping::WrappedStrip;
+
+TEST(ShellContactWrapping, BeltOverPulleyHasMomentArmRPlusHalfThickness) {
+    StripSetup setup;
+    if (const char* w = std::getenv("W"))
+        setup.smoothingWidth_m = std::atof(w);
+    if (const char* k = std::getenv("K"))
+        setup.stiffness_Pa_per_m = std::atof(k);
+    WrappedStrip belt(setup, std::make_shared<CylinderContactSurface>(setup.bodyRadius_m));
+    const double R = setup.bodyRadius_m;
+    for (int deg = 0; deg <= 90; deg += 5) {
+        SCOPED_TRACE(deg);
+        const ShellNewtonReport report = belt.solve(deg * M_PI / 180);
+        ASSERT_TRUE(report.converged);
+        const ShellContactTerm& contact = belt.getContact();
+        const Eigen::Vector3d onBody = contact.getBodyResult(0).force_G_N;
+        const Eigen::Vector3d onEnds = belt.calcEndForce(false) + belt.calcEndForce(true);
+        double straightness = 0;
+        const double arm = belt.calcSpanLineDistance(&straightness);
+        std::printf(
+            "theta %3d deg: iterations %2d, penetration %.3e m, |F| %.6e N, momentum "
+            "%.2e, arm %.6f m (R + t/2 = %.6f), end arm %.6f\n",
+            deg, report.iterations, contact.getMaxPenetration_m(), onBody.norm(),
+            (onBody + onEnds).norm() / std::max(onBody.norm(), 1e-300), arm,
+            belt.getEffectiveRadius_m(),
+            std::abs(belt.calcEndMomentZ(true)) / belt.calcEndForce(true).norm());
+        EXPECT_LE(contact.getMaxPenetration_m(), 0.01 * R);
+        EXPECT_NEAR(arm, belt.getEffectiveRadius_m(), 0.02 * belt.getEffectiveRadius_m());
+        if (deg > 0) {
+            EXPECT_GT(contact.getNumActivePoints(), 0);
+            EXPECT_LE((onBody + onEnds).norm(), 1e-9 * onBody.norm());
+        }
+    }
+}
+
+}  // namespace
+}  // namespace shellmuscle
+
+namespace shellmuscle {
+namespace {
+
+TEST(ShellContactWrapping, StripOverSphereStaysOnItsSide) {
+    StripSetup setup;
+    setup.bodyRadius_m = 0.03;
+    setup.length_m = 0.2;
+    setup.lateralOffset_m = 0.0;
+    WrappedStrip strip(setup, std::make_shared<SphereContactSurface>(setup.bodyRadius_m));
+    const double R = setup.bodyRadius_m;
+    for (int deg = 0; deg <= 120; deg += 5) {
+        SCOPED_TRACE(deg);
+        const ShellNewtonReport report = strip.solve(deg * M_PI / 180);
+        ASSERT_TRUE(report.converged);
+        const ShellContactTerm& contact = strip.getContact();
+        const Eigen::Vector3d mid =
+            strip.getSolver()
+                .getModel()
+                .getReferenceSurface()
+                .evaluateDerivatives(0.5, 0.5, strip.getSolver().getPositions())
+                .x;
+        std::printf(
+            "theta %3d deg: iterations %2d, penetration %.3e m, active %d, middle (%.5f, "
+            "%.5f, %.5f) |.| %.5f\n",
+            deg, report.iterations, contact.getMaxPenetration_m(), contact.getNumActivePoints(),
+            mid.x(), mid.y(), mid.z(), mid.norm());
+        EXPECT_LE(contact.getMaxPenetration_m(), 0.01 * R);
+        EXPECT_GT(mid.y(), 0.0);
+        EXPECT_NEAR(mid.norm(), strip.getEffectiveRadius_m(), 0.01 * R);
+    }
+}
+
+}  // namespace
+}  // namespace shellmuscle
