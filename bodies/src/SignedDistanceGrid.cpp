@@ -392,6 +392,7 @@ ContactQuery SignedDistanceGrid::findSignedDistance(const Eigen::Vector3d& p_BQ)
     ContactQuery result;
     result.distance_m = value;
     result.n_B = gradient / norm;
+    result.gradientNorm = norm;
     result.p_BClosest = p_BQ - value * result.n_B;
     return result;
 }

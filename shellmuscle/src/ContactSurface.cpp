@@ -10,7 +10,8 @@ Eigen::Matrix3d ContactSurface::calcDistanceHessian(const Eigen::Vector3d& p_BQ,
         Eigen::Vector3d plus = p_BQ, minus = p_BQ;
         plus[j] += h;
         minus[j] -= h;
-        H.col(j) = (findSignedDistance(plus).n_B - findSignedDistance(minus).n_B) / (2 * h);
+        const ContactQuery a = findSignedDistance(plus), b = findSignedDistance(minus);
+        H.col(j) = (a.gradientNorm * a.n_B - b.gradientNorm * b.n_B) / (2 * h);
     }
     return 0.5 * (H + H.transpose());
 }

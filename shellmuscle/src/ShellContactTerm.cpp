@@ -238,7 +238,8 @@ void ShellContactTerm::addContribution(const ShellTermInput& in, ShellTermOutput
                     x += basis(0, i) * in.x_G.col(cps[i]);
                 const Eigen::Vector3d p_BQ = body.R_GB.transpose() * (x - body.p_GB);
                 const ContactQuery query = body.surface->findSignedDistance(p_BQ);
-                if (!std::isfinite(query.distance_m) || !query.n_B.allFinite()) {
+                if (!std::isfinite(query.distance_m) || !query.n_B.allFinite() ||
+                    !std::isfinite(query.gradientNorm)) {
                     out.markInvalid();
                     return;
                 }
@@ -248,7 +249,8 @@ void ShellContactTerm::addContribution(const ShellTermInput& in, ShellTermOutput
                 const double area = model.getQuadraturePoint(q).area_m2;
                 const double pressure = calcPressure(gap, k, w);
                 energy += area * calcEnergyDensity(gap, k, w);
-                const Eigen::Vector3d n_G = body.R_GB * query.n_B;
+                // grad d (= n unless the field is interpolated, see ContactQuery::gradientNorm).
+                const Eigen::Vector3d n_G = query.gradientNorm * (body.R_GB * query.n_B);
                 const Eigen::Vector3d g = (-area * pressure) * n_G;
                 for (int i = 0; i < nE; ++i)
                     out.addGradient(cps[i], basis(0, i) * g);
@@ -309,7 +311,8 @@ void ShellContactTerm::calcResults(const ShellModel& model, const Eigen::Matrix3
                     continue;
                 const double area = model.getQuadraturePoint(q).area_m2;
                 const double pressure = calcPressure(gap, k, w);
-                const Eigen::Vector3d f_G = (-area * pressure) * (body.R_GB * query.n_B);
+                const Eigen::Vector3d f_G =
+                    (-area * pressure * query.gradientNorm) * (body.R_GB * query.n_B);
                 result.force_G_N += f_G;
                 result.moment_G_Nm += (x - body.p_GB).cross(f_G);
                 result.energy_J += area * calcEnergyDensity(gap, k, w);

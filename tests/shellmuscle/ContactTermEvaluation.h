@@ -45,6 +45,9 @@ struct FiniteDifferenceErrors {
     double gradientError = 0, gradientScale = 0;  // max |analytic - FD|, max |analytic|
     double tangentError = 0, tangentScale = 0;
     double asymmetry = 0;  // max |K - K^T|
+    // Against the symmetric part of the finite-difference tangent, and that tangent's skew part
+    // max |K_fd - K_fd^T| / 2 (non-zero when the residual is not exactly a gradient field).
+    double symmetricTangentError = 0, fdSkew = 0;
 };
 
 // Central differences of the energy (-> gradient) and of the gradient (-> tangent) at x_G, over
@@ -59,6 +62,7 @@ inline FiniteDifferenceErrors checkTermByFiniteDifferences(const ShellEnergyTerm
     e.tangentScale = at.tangent.cwiseAbs().maxCoeff();
     e.asymmetry = (at.tangent - at.tangent.transpose()).cwiseAbs().maxCoeff();
     const int n = static_cast<int>(x_G.cols());
+    Eigen::MatrixXd fd(3 * n, 3 * n);
     for (int k = 0; k < n; ++k)
         for (int c = 0; c < 3; ++c) {
             Eigen::Matrix3Xd plus = x_G, minus = x_G;
@@ -70,11 +74,15 @@ inline FiniteDifferenceErrors checkTermByFiniteDifferences(const ShellEnergyTerm
             e.gradientError = std::max(e.gradientError, std::abs(fdGradient - at.gradient(c, k)));
             const Eigen::Matrix3Xd fdColumn = (p.gradient - m.gradient) / (2 * step_m);
             for (int l = 0; l < n; ++l)
-                for (int d = 0; d < 3; ++d)
+                for (int d = 0; d < 3; ++d) {
+                    fd(3 * l + d, 3 * k + c) = fdColumn(d, l);
                     e.tangentError =
                         std::max(e.tangentError,
                                  std::abs(fdColumn(d, l) - at.tangent(3 * l + d, 3 * k + c)));
+                }
         }
+    e.symmetricTangentError = (0.5 * (fd + fd.transpose()) - at.tangent).cwiseAbs().maxCoeff();
+    e.fdSkew = 0.5 * (fd - fd.transpose()).cwiseAbs().maxCoeff();
     return e;
 }
 

@@ -13,6 +13,10 @@ struct ContactQuery {
     double distance_m = 0;
     /// Unit outward normal at the closest point (the gradient of the distance at Q).
     Eigen::Vector3d n_B = Eigen::Vector3d::UnitZ();
+    /// |grad d| at Q (dimensionless): 1 for an exact distance field. An interpolated field
+    /// (SignedDistanceGrid) reports the norm of its gradient here, so that grad d = gradientNorm
+    /// n_B and contact forces built from it are the exact gradient of the contact energy.
+    double gradientNorm = 1.0;
     /// Closest point on the surface, measured from B's origin (m).
     Eigen::Vector3d p_BClosest = Eigen::Vector3d::Zero();
 };
@@ -30,8 +34,11 @@ public:
     /// Hessian d2 d / dp_B^2 of the signed distance at p_BQ (1/m, symmetric, in B), the
     /// derivative of the normal: the curvature part of a contact tangent. `query` is
     /// findSignedDistance(p_BQ). Analytic surfaces override it exactly; the default differentiates
-    /// the normal by central differences with step getHessianStep_m() (6 queries) and
-    /// symmetrises, which on an interpolated field approximates the Hessian of that field.
+    /// grad d = gradientNorm n_B by central differences with step getHessianStep_m() (6 queries)
+    /// and symmetrises: on an interpolated field (C1 grid) this is the Hessian of the interpolant
+    /// up to O(step^2) inside a cell (it jumps across cell faces); on an exact mesh distance it is
+    /// exact within each face / edge / vertex region (0 over a face, the curvature of the distance
+    /// to a line or a point elsewhere) and smeared over one step across region boundaries.
     virtual Eigen::Matrix3d calcDistanceHessian(const Eigen::Vector3d& p_BQ,
                                                 const ContactQuery& query) const;
     /// Step (m) of the default calcDistanceHessian(); 1e-6 m unless overridden.

@@ -64,7 +64,9 @@ struct ShellContactBodyResult {
 /// quadrature point q (ShellQuadraturePoint::area_m2) and x_q = sum_k R_k(u_q, v_q) x_k its
 /// current position. Gradient and tangent are exact: dE/dx_k = sum_q A_q phi' R_k n_G and
 /// d2E/dx_k dx_l = sum_q A_q R_k R_l (phi'' n_G n_G^T + phi' R_GB H_B R_GB^T), H_B the distance
-/// Hessian (curvature part). Contact does not scale with the load factor.
+/// Hessian (curvature part, ContactSurface::calcDistanceHessian: exact on the analytic surfaces,
+/// central differences of the gradient on grids and meshes) and n_G = R_GB grad d (the unit
+/// normal times ContactQuery::gradientNorm). Contact does not scale with the load factor.
 ///
 /// Broad phase: per element and body one query at the centre of the bounding sphere of the
 /// element's control points (a B-spline element lies in their convex hull); elements whose sphere
