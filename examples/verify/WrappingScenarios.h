@@ -32,6 +32,7 @@ struct StripSetup {
     double preStretch = 0.05;         ///< strain of the strip's total length, at every wrap angle
     double stiffness_Pa_per_m = 1e9;  ///< penalty stiffness
     double smoothingWidth_m = 1e-6;
+    double residualTolerance = 1e-12;  ///< ShellNewtonOptions::residualTolerance
 };
 
 /// A strip along x, first tangent to the top (y = R + t/2) of a body at the origin, whose two
@@ -67,7 +68,7 @@ public:
                     (edge == ShellEdge::UMin ? m_leftEnd : m_rightEnd).push_back(k);
                 }
         ShellNewtonOptions newton;
-        newton.residualTolerance = 1e-12;
+        newton.residualTolerance = setup.residualTolerance;
         m_solver = std::make_unique<ShellNewtonSolver>(std::move(model), std::move(dofs), newton);
         ShellContactOptions contact;
         contact.stiffness_Pa_per_m = setup.stiffness_Pa_per_m;

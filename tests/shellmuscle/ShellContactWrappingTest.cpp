@@ -10,7 +10,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 
 namespace shellmuscle {
 namespace {
@@ -20,10 +19,6 @@ using wrapping::WrappedStrip;
 
 TEST(ShellContactWrapping, BeltOverPulleyHasMomentArmRPlusHalfThickness) {
     StripSetup setup;
-    if (const char* w = std::getenv("W"))
-        setup.smoothingWidth_m = std::atof(w);
-    if (const char* k = std::getenv("K"))
-        setup.stiffness_Pa_per_m = std::atof(k);
     WrappedStrip belt(setup, std::make_shared<CylinderContactSurface>(setup.bodyRadius_m));
     const double R = setup.bodyRadius_m;
     for (int deg = 0; deg <= 90; deg += 5) {
@@ -61,7 +56,6 @@ TEST(ShellContactWrapping, StripOverSphereStaysOnItsSide) {
     StripSetup setup;
     setup.bodyRadius_m = 0.03;
     setup.length_m = 0.2;
-    setup.lateralOffset_m = 0.0;
     WrappedStrip strip(setup, std::make_shared<SphereContactSurface>(setup.bodyRadius_m));
     const double R = setup.bodyRadius_m;
     for (int deg = 0; deg <= 120; deg += 5) {
