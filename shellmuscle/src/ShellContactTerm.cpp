@@ -349,6 +349,17 @@ int ShellContactTerm::getNumActivePoints() const {
     return count;
 }
 
+void ShellContactTerm::checkpoint() {
+    // Assignment reuses the saved vectors' storage once they have the size.
+    m_savedResults = m_results;
+    m_savedPressures_Pa = m_pressures_Pa;
+}
+
+void ShellContactTerm::rollback() {
+    m_results = m_savedResults;
+    m_pressures_Pa = m_savedPressures_Pa;
+}
+
 // -- Augmented Lagrangian -----------------------------------------------------------------------
 
 void ShellContactTerm::checkShiftSize(const ShellModel& model) const {

@@ -4,6 +4,7 @@
 #include "../../examples/verify/WrappingScenarios.h"
 
 #include <shellmuscle/CylinderContactSurface.h>
+#include <shellmuscle/Error.h>
 #include <shellmuscle/SphereContactSurface.h>
 
 #include <gtest/gtest.h>
@@ -78,6 +79,44 @@ TEST(ShellContactWrapping, StripOverSphereStaysOnItsSide) {
         EXPECT_GT(mid.y(), 0.0);
         EXPECT_NEAR(mid.norm(), strip.getEffectiveRadius_m(), 0.01 * R);
     }
+}
+
+}  // namespace
+}  // namespace shellmuscle
+
+namespace shellmuscle {
+namespace {
+
+// A bone moving into the muscle: the body pose changes between solves, the warm re-solve with
+// an energy line search converges in a few iterations and the results follow the new state; a
+// solve that fails leaves the results of the state it started from.
+TEST(ShellContactWrapping, WarmResolveAfterBodyMotion) {
+    StripSetup setup;
+    setup.smoothingWidth_m = 1e-5;
+    setup.residualTolerance = 1e-8;
+    WrappedStrip belt(setup, std::make_shared<CylinderContactSurface>(setup.bodyRadius_m));
+    belt.getSolver().updOptions().lineSearch = ShellLineSearch::Backtracking;
+    for (int deg = 10; deg <= 30; deg += 10)
+        belt.solve(deg * M_PI / 180);
+    const Eigen::Vector3d before = belt.getContact().getBodyResult(0).force_G_N;
+    belt.getContact().setBodyPose(0, Eigen::Matrix3d::Identity(), Eigen::Vector3d(0, 1e-4, 0));
+    const ShellNewtonReport report = belt.getSolver().solve(1.0);
+    std::printf("warm re-solve after 0.1 mm body motion: %d iterations\n", report.iterations);
+    EXPECT_LE(report.iterations, 8);
+    const Eigen::Vector3d after = belt.getContact().getBodyResult(0).force_G_N;
+    // Pushing the pulley into the belt raises the tension and so the contact force.
+    EXPECT_GT(after.norm(), before.norm());
+    EXPECT_LE(belt.getContact().getMaxPenetration_m(), 0.01 * setup.bodyRadius_m);
+
+    // A solve that cannot converge (one iteration allowed after a 5 mm jump) throws and keeps
+    // positions and results.
+    const Eigen::Matrix3Xd x = belt.getSolver().getPositions();
+    belt.getSolver().updOptions().maxIterations = 1;
+    belt.getSolver().updOptions().maxStepHalvings = 0;
+    belt.getContact().setBodyPose(0, Eigen::Matrix3d::Identity(), Eigen::Vector3d(0, 5e-3, 0));
+    EXPECT_THROW(belt.getSolver().solve(1.0), ConvergenceError);
+    EXPECT_EQ((belt.getSolver().getPositions() - x).cwiseAbs().maxCoeff(), 0.0);
+    EXPECT_EQ(belt.getContact().getBodyResult(0).force_G_N, after);
 }
 
 }  // namespace

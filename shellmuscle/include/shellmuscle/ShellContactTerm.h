@@ -145,6 +145,10 @@ public:
     // ---------------------------------------------------------------------------
     void addContribution(const ShellTermInput& in, ShellTermOutput& out) const override;
     void commit(const ShellTermInput& in) override { calcResults(in.model, in.x_G); }
+    /// Keeps the results of the state a solve starts from, so that a failed solve (rollback())
+    /// leaves the results of that state, as the solver leaves its positions.
+    void checkpoint() override;
+    void rollback() override;
     std::string getName() const override { return "contact"; }
 
 private:
@@ -174,6 +178,8 @@ private:
     std::vector<Body> m_bodies;
     std::vector<ShellContactBodyResult> m_results;
     std::vector<double> m_pressures_Pa;
+    std::vector<ShellContactBodyResult> m_savedResults;
+    std::vector<double> m_savedPressures_Pa;
     // Augmented Lagrangian gap shifts lambda / k (m), body-major, empty when off.
     std::vector<double> m_shift_m;
     int m_numShiftPoints = 0;
