@@ -69,6 +69,8 @@ public:
                 }
         ShellNewtonOptions newton;
         newton.residualTolerance = setup.residualTolerance;
+        // Energy line search: steps that overshoot into the penalty are cut back.
+        newton.lineSearch = ShellLineSearch::Backtracking;
         m_solver = std::make_unique<ShellNewtonSolver>(std::move(model), std::move(dofs), newton);
         ShellContactOptions contact;
         contact.stiffness_Pa_per_m = setup.stiffness_Pa_per_m;

@@ -37,7 +37,8 @@ std::shared_ptr<const ContactSurface> makeBody(bool grid, double radius_m) {
 }
 
 // Arguments: elements along u, along v, body (0 = cylinder, 1 = grid of a sphere mesh), body
-// motion (um), modified Newton (1 = tangent reused across solves).
+// motion (um), modified Newton (1 = tangent reused across solves; with the grid it diverged in the
+// warm-up sweep at 25 degrees, so only the cylinder runs it), penalty stiffness (MPa/m).
 void BM_ContactWarmResolve(benchmark::State& state) {
     StripSetup setup;
     setup.elementsU = static_cast<int>(state.range(0));
@@ -53,6 +54,7 @@ void BM_ContactWarmResolve(benchmark::State& state) {
         setup.length_m = 0.2;
     }
     const double motion_m = 1e-6 * static_cast<double>(state.range(3));
+    setup.stiffness_Pa_per_m = 1e6 * static_cast<double>(state.range(5));
     WrappedStrip strip(setup, makeBody(grid, setup.bodyRadius_m));
     strip.getSolver().updOptions().reuseTangent = state.range(4) != 0;
     // A body that moves into the strip starts Newton from a penetrated state with large penalty
@@ -88,6 +90,7 @@ void BM_ContactWarmResolve(benchmark::State& state) {
     state.counters["control_points"] = strip.getSolver().getModel().getNumControlPoints();
     state.counters["qpoints"] = strip.getSolver().getModel().getNumQuadraturePoints();
     state.counters["active_points"] = strip.getContact().getNumActivePoints();
+    state.counters["penetration_um"] = 1e6 * strip.getContact().getMaxPenetration_m();
 }
 
 // One assembly (residual and tangent) of the wrapped strip with and without its contact term:
@@ -123,14 +126,15 @@ BENCHMARK(BM_ContactAssembly)
     ->Args({14, 6, 1, 1})
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ContactWarmResolve)
-    ->Args({14, 6, 0, 100, 0})
-    ->Args({14, 6, 0, 10, 0})
-    ->Args({14, 6, 0, 10, 1})
-    ->Args({14, 6, 1, 100, 0})
-    ->Args({14, 6, 1, 10, 0})
-    ->Args({14, 6, 1, 10, 1})
-    ->Args({16, 8, 0, 10, 0})
-    ->Args({16, 8, 1, 10, 0})
+    ->Args({14, 6, 0, 100, 0, 1000})
+    ->Args({14, 6, 0, 10, 0, 1000})
+    ->Args({14, 6, 0, 10, 1, 1000})
+    ->Args({14, 6, 0, 10, 0, 100})
+    ->Args({14, 6, 1, 100, 0, 1000})
+    ->Args({14, 6, 1, 10, 0, 1000})
+    ->Args({14, 6, 1, 10, 0, 100})
+    ->Args({16, 8, 0, 10, 0, 1000})
+    ->Args({16, 8, 1, 10, 0, 1000})
     ->Unit(benchmark::kMicrosecond);
 
 BENCHMARK_MAIN();
