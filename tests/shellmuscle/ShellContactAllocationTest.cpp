@@ -1,0 +1,86 @@
+// The per-iteration path of ShellContactTerm (addContribution with tangent, calcResults) does
+// not allocate once its caches are sized: counted by replacing the global operator new in this
+// test executable.
+
+#include <shellmuscle/BSplinePrimitives.h>
+#include <shellmuscle/CylinderContactSurface.h>
+#include <shellmuscle/NeoHookeanShellMaterial.h>
+#include <shellmuscle/ShellContactTerm.h>
+#include <shellmuscle/SphereContactSurface.h>
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+namespace {
+std::atomic<long> g_allocations{0};
+}
+
+void* operator new(std::size_t size) {
+    ++g_allocations;
+    if (void* p = std::malloc(size ? size : 1))
+        return p;
+    throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept {
+    std::free(p);
+}
+void operator delete(void* p, std::size_t) noexcept {
+    std::free(p);
+}
+
+namespace shellmuscle {
+namespace {
+
+TEST(ShellContactAllocation, EvaluationDoesNotAllocateAfterTheFirstCall) {
+    ShellMaterialParameters parameters;
+    parameters.thickness_m = 2e-3;
+    ShellModelOptions options;
+    options.bending = false;
+    const ShellModel model(makeRectangle(0.1, 0.1, 2, 2).refine(4, 4),
+                           std::make_shared<NeoHookeanShellMaterial>(1e5), parameters, options);
+    Eigen::Matrix3Xd x = model.getReferenceControlPoints();
+    const SphereContactSurface sphere(0.2);
+    const CylinderContactSurface cylinder(0.05);
+    ShellContactOptions contact;
+    contact.stiffness_Pa_per_m = 1e6;
+    contact.smoothingWidth_m = 1e-3;
+    ShellContactTerm term(contact);
+    term.addBody(&sphere, 1e-3, "sphere");
+    term.addBody(&cylinder, 1e-3, "cylinder");
+    term.setBodyPose(0, Eigen::Matrix3d::Identity(), Eigen::Vector3d(0.05, 0.05, -0.1985));
+    term.setBodyPose(1, Eigen::Matrix3d::Identity(), Eigen::Vector3d(0.02, 0.05, -0.049));
+
+    const ShellCouplingGraph graph(model, {});
+    double energy = 0;
+    bool valid = true;
+    Eigen::Matrix3Xd gradient = Eigen::Matrix3Xd::Zero(3, x.cols());
+    std::vector<Eigen::Matrix3d> blocks(graph.getNumPairs(), Eigen::Matrix3d::Zero());
+    ShellTermOutput out(graph, energy, gradient, blocks, valid);
+    const ShellTermInput in{model, x, 1.0, true};
+    term.addContribution(in, out);  // sizes the caches
+    term.calcResults(model, x);
+    term.checkpoint();
+    ASSERT_GT(term.getNumActivePoints(), 0);
+
+    // The counter counts (an explicit call cannot be elided).
+    const long start = g_allocations.load();
+    ::operator delete(::operator new(16));
+    ASSERT_EQ(g_allocations.load() - start, 1);
+
+    const long before = g_allocations.load();
+    for (int i = 0; i < 5; ++i) {
+        x(2, 7) += 1e-5;
+        term.addContribution(in, out);
+        term.commit(in);
+        term.checkpoint();
+        term.rollback();
+    }
+    EXPECT_EQ(g_allocations.load() - before, 0);
+    EXPECT_TRUE(valid);
+}
+
+}  // namespace
+}  // namespace shellmuscle
