@@ -3,11 +3,15 @@
 // Lagrangian) and a strip draped over a sphere through a 120 degree wrap (no snap-through).
 // The scenarios are in WrappingScenarios.h; the penalty law in shellmuscle/ShellContactTerm.h.
 
+#include "../../tests/shellmuscle/ContactTermEvaluation.h"
 #include "VerifyRegistry.h"
 #include "WrappingScenarios.h"
 
 #include <shellmuscle/CylinderContactSurface.h>
+#include <shellmuscle/PlaneContactSurface.h>
 #include <shellmuscle/SphereContactSurface.h>
+#include <shellmuscle/bodies/MeshPrimitives.h>
+#include <shellmuscle/bodies/SignedDistanceGrid.h>
 
 #include <algorithm>
 #include <cmath>
@@ -156,7 +160,73 @@ std::vector<Row> checkStripOverSphere(const Options& options) {
     return rows;
 }
 
+// Central differences (step 0.1 um) of the contact energy and gradient of a wrinkled 0.1 m
+// quadratic membrane plate (4 x 4 elements, offset 1 mm, k = 1e6 Pa/m, w = 1 mm) pressed up to
+// 2.5 mm into each body, over all 225 control-point coordinates; errors relative to the largest
+// entry. The grid is a 1 mm SignedDistanceGrid of a 50 mm icosphere (5120 triangles).
+std::vector<Row> checkDerivatives(const Options&) {
+    ShellMaterialParameters parameters;
+    parameters.thickness_m = 2e-3;
+    ShellModelOptions modelOptions;
+    modelOptions.bending = false;
+    const ShellModel model(makeRectangle(0.1, 0.1, 2, 2).refine(4, 4),
+                           std::make_shared<NeoHookeanShellMaterial>(1e5), parameters,
+                           modelOptions);
+    Eigen::Matrix3Xd x = model.getReferenceControlPoints();
+    for (int k = 0; k < x.cols(); ++k)
+        x(2, k) += 5e-4 * std::sin(1.3 * k + 0.4);
+    SignedDistanceGridOptions gridOptions;
+    gridOptions.spacing_m = 1e-3;
+    gridOptions.bandWidth_m = 6e-3;
+    struct Case {
+        const char* name;
+        std::shared_ptr<const ContactSurface> surface;
+        Eigen::Matrix3d R_GB;
+        Eigen::Vector3d p_GB;
+    };
+    const Eigen::Matrix3d turn =
+        Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).matrix();
+    const std::vector<Case> cases = {
+        {"sphere R 0.2 m", std::make_shared<SphereContactSurface>(0.2), turn,
+         Eigen::Vector3d(0.05, 0.05, -0.2 + 0.0015)},
+        {"cylinder R 0.05 m", std::make_shared<CylinderContactSurface>(0.05),
+         (Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitY()) *
+          Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitX()))
+             .matrix(),
+         Eigen::Vector3d(0.05, 0.05, -0.05 + 0.002)},
+        {"plane", std::make_shared<PlaneContactSurface>(),
+         Eigen::AngleAxisd(0.02, Eigen::Vector3d::UnitX()).matrix(),
+         Eigen::Vector3d(0.05, 0.05, 0.0005)},
+        {"capped cylinder rim",
+         std::make_shared<CylinderContactSurface>(0.03, Eigen::Vector3d::Zero(),
+                                                  Eigen::Vector3d::UnitZ(), 0.03),
+         Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).matrix(),
+         Eigen::Vector3d(0.0, 0.05, -0.03 + 0.0015)},
+        {"grid of a sphere mesh",
+         std::make_shared<SignedDistanceGrid>(MeshPrimitives::makeIcosphere(0.05, 4), gridOptions),
+         turn, Eigen::Vector3d(0.05, 0.05, -0.05 + 0.0015)},
+    };
+    std::vector<Row> rows;
+    for (const Case& c : cases) {
+        ShellContactOptions options;
+        options.stiffness_Pa_per_m = 1e6;
+        options.smoothingWidth_m = 1e-3;
+        ShellContactTerm term(options);
+        term.addBody(c.surface.get(), 1e-3, c.name);
+        term.setBodyPose(0, c.R_GB, c.p_GB);
+        const test::FiniteDifferenceErrors e =
+            test::checkTermByFiniteDifferences(term, model, x, 1e-7);
+        const std::string name = c.name;
+        rows.push_back(bound("contact FD: gradient error / max |gradient|, " + name, 1e-6,
+                             e.gradientError / e.gradientScale));
+        rows.push_back(bound("contact FD: tangent error / max |tangent|, " + name, 1e-5,
+                             e.tangentError / e.tangentScale));
+    }
+    return rows;
+}
+
 }  // namespace
 
+SHELLMUSCLE_VERIFY_CHECK("wrapping", "contact derivatives", checkDerivatives);
 SHELLMUSCLE_VERIFY_CHECK("wrapping", "belt over pulley", checkBeltOverPulley);
 SHELLMUSCLE_VERIFY_CHECK("wrapping", "strip over sphere", checkStripOverSphere);
