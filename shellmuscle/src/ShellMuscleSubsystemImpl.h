@@ -1,0 +1,103 @@
+#pragma once
+// Internals of ShellMuscleSubsystem: the Simbody Guts with the per-muscle solvers.
+
+#include <shellmuscle/ShellMuscleSubsystem.h>
+#include <shellmuscle/ShellNewtonSolver.h>
+
+#include <simbody/internal/ForceSubsystemGuts.h>
+
+#include <memory>
+#include <vector>
+
+namespace shellmuscle {
+
+/// The accepted solution a solve starts from, with the bone poses it was solved at.
+struct ShellMuscleWarmStart {
+    Eigen::Matrix3Xd x_G;
+    /// Pose of each attachment's body, then of each contact body.
+    std::vector<SimTK::Transform> X_GB;
+    /// False for contact poses that are unknown (the reference warm start): continuation then
+    /// uses the target pose of those bodies throughout.
+    bool haveContactPoses = false;
+    /// True for the unstressed reference shell: a flat membrane without stress has no stiffness
+    /// across its plane, so solves from it first run at the minimum activation (which tenses
+    /// the fibres) and then go to the requested activation.
+    bool isReference = false;
+};
+
+class ShellMuscleSubsystem::Impl : public SimTK::ForceSubsystem::Guts {
+public:
+    Impl();
+    Impl(const Impl& other);
+    Impl* cloneImpl() const override { return new Impl(*this); }
+
+    int addMuscle(const ShellMuscle& muscle);
+    int getNumMuscles() const { return static_cast<int>(m_muscles.size()); }
+    const ShellMuscle& getMuscle(int m) const;
+    int getMuscleIndex(const std::string& name) const;
+
+    int realizeSubsystemTopologyImpl(SimTK::State& state) const override;
+    int realizeSubsystemDynamicsImpl(const SimTK::State& state) const override;
+    SimTK::Real calcPotentialEnergy(const SimTK::State& state) const override;
+
+    void setExcitation(SimTK::State& state, int m, double e) const;
+    double getExcitation(const SimTK::State& state, int m) const;
+    double getActivation(const SimTK::State& state, int m) const;
+    void setActivation(SimTK::State& state, int m, double a) const;
+    double getActivationRate(const SimTK::State& state, int m) const;
+    void resetWarmStart(SimTK::State& state, int m) const;
+    void acceptSolution(SimTK::State& state) const;
+
+    const ShellMuscleSolution& getSolution(const SimTK::State& state, int m) const;
+    /// Energies (internal, contact) at the solution; re-assembles.
+    std::pair<double, double> calcEnergies(const SimTK::State& state, int m) const;
+    std::vector<double> calcFibreStretches(const SimTK::State& state, int m) const;
+    std::vector<double> calcFibreStresses(const SimTK::State& state, int m) const;
+    double calcLineLength(const Eigen::Matrix3Xd& x_G, int m) const;
+    SimTK::Vector calcGeneralizedForces(const SimTK::State& state, int m) const;
+    /// The muscle's generalized forces at a copy of `state` with activation a (solved from
+    /// state's solution).
+    SimTK::Vector calcGeneralizedForcesAt(const SimTK::State& state, int m, double a) const;
+    const ShellModel& getShellModel(int m) const;
+    long long getNumSolves() const { return m_numSolves; }
+    long long getNumNewtonIterations() const { return m_numIterations; }
+
+private:
+    struct Runtime {
+        std::unique_ptr<ShellNewtonSolver> solver;
+        std::vector<double> scratch;
+    };
+    void checkIndex(int m, const char* where) const;
+    void buildRuntime() const;
+    ShellMuscleWarmStart makeReferenceWarmStart(int m) const;
+
+public:
+    /// Solves muscle m at the bone poses of `state` (Position stage) and activation a, from
+    /// `warm`; does not touch the state's cache.
+    void solve(const SimTK::State& state, int m, const ShellMuscleWarmStart& warm, double a,
+               ShellMuscleSolution& solution) const;
+    double calcLineLengthAfterSolve(const SimTK::State& state, int m,
+                                    const ShellMuscleWarmStart& warm, double a) const {
+        ShellMuscleSolution s;
+        solve(state, m, warm, a, s);
+        return calcLineLength(s.x_G, m);
+    }
+
+private:
+    SimTK::Vector_<SimTK::SpatialVec> makeBodyForces(const SimTK::State& state,
+                                                     const ShellMuscleSolution& s) const;
+
+    std::vector<ShellMuscle> m_muscles;
+
+    // Topology-stage indices (written in realizeTopology, hence mutable).
+    mutable SimTK::ZIndex m_z0;
+    mutable SimTK::DiscreteVariableIndex m_excitationIndex;
+    mutable std::vector<SimTK::DiscreteVariableIndex> m_warmIndex;
+    mutable std::vector<SimTK::CacheEntryIndex> m_solutionIndex;
+    mutable SimTK::CacheEntryIndex m_rateIndex;
+    // Solvers are scratch: every solve starts from the state's warm start.
+    mutable std::vector<Runtime> m_runtime;
+    mutable long long m_numSolves = 0, m_numIterations = 0;
+};
+
+}  // namespace shellmuscle
