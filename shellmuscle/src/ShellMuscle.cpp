@@ -28,6 +28,23 @@ ShellMuscle::ShellMuscle(std::string name, BSplineSurface reference,
     // Sample the fields once so that bad textures are reported here, not at the first solve.
     ShellModel probe(m_reference, m_material, ShellMaterialParameters{}, m_shellOptions);
     m_fields.applyTo(probe);
+    const KnotVector& ku = m_reference.getKnotsU();
+    const KnotVector& kv = m_reference.getKnotsV();
+    m_contactOffset_m =
+        0.5 * m_fields
+                  .calcParameters(m_reference, 0.5 * (ku.getDomainStart() + ku.getDomainEnd()),
+                                  0.5 * (kv.getDomainStart() + kv.getDomainEnd()))
+                  .thickness_m;
+}
+
+ShellMuscle& ShellMuscle::setContactOptions(const ShellContactOptions& options, double offset_m) {
+    if (!(offset_m >= 0) || !std::isfinite(offset_m))
+        throw Error(where(m_name) + "the contact offset must be >= 0, got " +
+                    std::to_string(offset_m) + " m");
+    ShellContactTerm check(options);  // validates the options
+    m_contactOptions = options;
+    m_contactOffset_m = offset_m;
+    return *this;
 }
 
 ShellModelOptions ShellMuscle::makeDefaultShellOptions() {

@@ -103,9 +103,6 @@ void ShellMuscleSubsystem::Impl::buildRuntime() const {
             checkBody(a.body, "attachment");
         for (const ShellMuscleContactBody& c : muscle.getContactBodies())
             checkBody(c.body, "contact '" + c.name + "'");
-        if (!muscle.getContactBodies().empty())
-            throw Error("ShellMuscleSubsystem: muscle '" + muscle.getName() +
-                        "': contact bodies are not supported yet (ShellContactTerm missing)");
         ShellModel model(muscle.getReferenceSurface(), muscle.getMaterial(),
                          ShellMaterialParameters{}, muscle.getShellOptions());
         muscle.getFields().applyTo(model);
@@ -115,6 +112,14 @@ void ShellMuscleSubsystem::Impl::buildRuntime() const {
                 dofs.fix(k);
         m_runtime[m].solver = std::make_unique<ShellNewtonSolver>(std::move(model), std::move(dofs),
                                                                   muscle.getNewtonOptions());
+        if (!muscle.getContactBodies().empty()) {
+            // the surfaces are kept alive by the muscle description held here
+            auto term = std::make_shared<ShellContactTerm>(muscle.getContactOptions());
+            for (const ShellMuscleContactBody& c : muscle.getContactBodies())
+                term->addBody(c.surface.get(), muscle.getContactOffset_m(), c.name);
+            m_runtime[m].solver->addTerm(term);
+            m_runtime[m].contact = term;
+        }
     }
 }
 
@@ -186,6 +191,17 @@ void ShellMuscleSubsystem::Impl::solve(const State& state, int m, const ShellMus
             maxMove_m = std::max(maxMove_m, (target - warm.x_G.col(att.controlPoints[j])).norm());
         }
     }
+    const size_t numContacts = muscle.getContactBodies().size();
+    if (warm.haveContactPoses) {
+        for (size_t c = 0; c < numContacts; ++c) {
+            const Transform X01 =
+                solution.X_GB[numAttachments + c] * ~warm.X_GB[numAttachments + c];
+            for (int k = 0; k < warm.x_G.cols(); ++k) {
+                const Eigen::Vector3d x = warm.x_G.col(k);
+                maxMove_m = std::max(maxMove_m, (toEigen(X01 * toVec3(x)) - x).norm());
+            }
+        }
+    }
     const int steps = std::min(
         kMaxContinuationSteps,
         std::max(1, static_cast<int>(std::ceil(maxMove_m / muscle.getMaxContinuationStep_m()))));
@@ -206,6 +222,13 @@ void ShellMuscleSubsystem::Impl::solve(const State& state, int m, const ShellMus
             const Transform X = interpolate(warm.X_GB[i], solution.X_GB[i], s);
             for (size_t j = 0; j < att.controlPoints.size(); ++j)
                 dofs.setPrescribedPosition(att.controlPoints[j], toEigen(X * att.stations_B[j]));
+        }
+        for (size_t c = 0; c < numContacts; ++c) {
+            const Transform& target = solution.X_GB[numAttachments + c];
+            const Transform X = warm.haveContactPoses
+                                    ? interpolate(warm.X_GB[numAttachments + c], target, s)
+                                    : target;
+            setContactPose(m, static_cast<int>(c), X);
         }
         try {
             const ShellNewtonReport report = solver.solve(1.0);
@@ -241,7 +264,29 @@ void ShellMuscleSubsystem::Impl::solve(const State& state, int m, const ShellMus
         }
         solution.attachmentLoads[i] = {att.body, toVec3(f), toVec3(moment)};
     }
-    solution.contactLoads.clear();
+    solution.contactLoads.resize(numContacts);
+    solution.maxPenetration_m = 0;
+    solution.contactPressure_Pa.clear();
+    if (numContacts > 0) {
+        ShellContactTerm& contact = *m_runtime[m].contact;
+        contact.calcResults(solver.getModel(), solution.x_G);
+        for (size_t c = 0; c < numContacts; ++c) {
+            const ShellContactBodyResult& r = contact.getBodyResult(static_cast<int>(c));
+            solution.contactLoads[c] = {muscle.getContactBodies()[c].body, toVec3(r.force_G_N),
+                                        toVec3(r.moment_G_Nm)};
+        }
+        solution.maxPenetration_m = contact.getMaxPenetration_m();
+        solution.contactPressure_Pa = contact.getPressures_Pa();
+    }
+}
+
+void ShellMuscleSubsystem::Impl::setContactPose(int m, int c, const Transform& X_GB) const {
+    const SimTK::Mat33& R = X_GB.R().asMat33();
+    Eigen::Matrix3d R_GB;
+    for (int r = 0; r < 3; ++r)
+        for (int q = 0; q < 3; ++q)
+            R_GB(r, q) = R(r, q);
+    m_runtime[m].contact->setBodyPose(c, R_GB, toEigen(X_GB.p()));
 }
 
 SimTK::Vector_<SpatialVec> ShellMuscleSubsystem::Impl::makeBodyForces(
@@ -357,6 +402,9 @@ std::pair<double, double> ShellMuscleSubsystem::Impl::calcEnergies(const State& 
     MuscleFields::setModelActivation(solver.updModel(), s.activation);
     solver.setPositions(s.x_G);
     solver.setLoadFactor(1.0);
+    const size_t numAttachments = m_muscles[m].getAttachments().size();
+    for (size_t c = 0; c < m_muscles[m].getContactBodies().size(); ++c)
+        setContactPose(m, static_cast<int>(c), s.X_GB[numAttachments + c]);
     const ShellAssemblyResult result = solver.assemble(false);
     return {result.internalEnergy, result.energy - result.internalEnergy};
 }

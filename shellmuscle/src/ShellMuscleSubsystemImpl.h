@@ -1,6 +1,7 @@
 #pragma once
 // Internals of ShellMuscleSubsystem: the Simbody Guts with the per-muscle solvers.
 
+#include <shellmuscle/ShellContactTerm.h>
 #include <shellmuscle/ShellMuscleSubsystem.h>
 #include <shellmuscle/ShellNewtonSolver.h>
 
@@ -65,9 +66,11 @@ public:
 private:
     struct Runtime {
         std::unique_ptr<ShellNewtonSolver> solver;
+        std::shared_ptr<ShellContactTerm> contact;  // null without contact bodies
         std::vector<double> scratch;
     };
     void checkIndex(int m, const char* where) const;
+    void setContactPose(int m, int c, const SimTK::Transform& X_GB) const;
     void buildRuntime() const;
     ShellMuscleWarmStart makeReferenceWarmStart(int m) const;
 

@@ -1,4 +1,4 @@
-#include "ShellMuscleRig.h"
+#include "../../examples/verify/MuscleSubsystemRigs.h"
 
 #include <shellmuscle/Error.h>
 
@@ -7,11 +7,13 @@
 #include <cmath>
 #include <iostream>
 #include <utility>
+#include <vector>
 
 namespace shellmuscle {
 namespace {
 
-using test::PinStripRig;
+using rigs::PinStripRig;
+using rigs::WrapRig;
 
 constexpr double kMomentumTolerance = 1e-9;
 
@@ -173,6 +175,39 @@ TEST(ShellMuscleSubsystem, RejectsBadInput) {
     const ShellMuscle& m = rig.muscles.getMuscle(0);
     EXPECT_THROW(rig.muscles.addMuscle(m), Error);  // name taken
     EXPECT_THROW(ActivationDynamics({-1.0, 0.04, 0.01}), Error);
+}
+
+// Sweeps the arm from 0 to `end` (rad) in `steps` accepted steps at activation a; prints the moment
+// arm (virtual work) and penetration, returns them.
+struct Sweep {
+    std::vector<double> q, arm, penetration;
+};
+Sweep sweep(WrapRig& rig, double end, int steps, double a) {
+    Sweep out;
+    SimTK::State state = rig.system.realizeTopology();
+    rig.muscles.setActivation(state, 0, a);
+    for (int i = 0; i <= steps; ++i) {
+        const double q = end * i / steps;
+        rig.matter.getMobilizedBody(rig.arm).setOneQ(state, 0, q);
+        rig.muscles.acceptSolution(state);
+        out.q.push_back(q);
+        out.arm.push_back(rig.muscles.calcMomentArms(state, 0)[0]);
+        out.penetration.push_back(rig.muscles.getSolution(state, 0).maxPenetration_m);
+        std::cout << "q = " << q << " arm " << out.arm.back() << " penetration "
+                  << out.penetration.back() << " iterations "
+                  << rig.muscles.getSolution(state, 0).iterations << "\n";
+    }
+    return out;
+}
+
+TEST(ShellMuscleSubsystem, StripOverCylinderHasMomentArmOfTheWrap) {
+    WrapRig rig(false, 0.02, 0.01, 32, 2);
+    const Sweep s = sweep(rig, -M_PI / 2, 18, 0.5);
+    const double expected = rig.getEffectiveRadius_m();
+    for (size_t i = 1; i < s.q.size(); ++i) {
+        EXPECT_NEAR(std::abs(s.arm[i]), expected, 0.02 * expected) << "q = " << s.q[i];
+        EXPECT_LE(s.penetration[i], 0.01 * rig.radius_m);
+    }
 }
 
 }  // namespace

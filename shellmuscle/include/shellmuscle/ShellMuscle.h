@@ -9,6 +9,7 @@
 #include <shellmuscle/ContactSurface.h>
 #include <shellmuscle/MuscleFields.h>
 #include <shellmuscle/MuscleShellMaterial.h>
+#include <shellmuscle/ShellContactTerm.h>
 #include <shellmuscle/ShellModel.h>
 #include <shellmuscle/ShellNewtonSolver.h>
 
@@ -79,6 +80,11 @@ public:
     /// @throws shellmuscle::Error for a null surface or invalid body
     ShellMuscle& addContactBody(SimTK::MobilizedBodyIndex body,
                                 std::shared_ptr<const ContactSurface> surface, std::string name);
+    /// Penalty law of the contact (ShellContactTerm) and the offset of the mid-surface from the
+    /// bones (m, >= 0). Default: ShellContactOptions defaults and half the thickness at the
+    /// centre (u, v) of the reference surface, so that the shell's face touches the bone.
+    /// @throws shellmuscle::Error on a negative or non-finite offset
+    ShellMuscle& setContactOptions(const ShellContactOptions& options, double offset_m);
 
     /// @throws shellmuscle::Error on invalid parameters (see ActivationDynamics)
     ShellMuscle& setActivationDynamics(const ActivationDynamicsParameters& parameters);
@@ -102,6 +108,8 @@ public:
     const ActivationDynamics& getActivationDynamics() const { return m_activation; }
     double getMaxContinuationStep_m() const { return m_maxContinuationStep_m; }
     double getDefaultActivation() const;
+    const ShellContactOptions& getContactOptions() const { return m_contactOptions; }
+    double getContactOffset_m() const { return m_contactOffset_m; }
 
 private:
     std::string m_name;
@@ -115,6 +123,8 @@ private:
     ActivationDynamics m_activation;
     double m_maxContinuationStep_m = 5e-3;
     double m_defaultActivation = -1;  // < 0: the minimum activation
+    ShellContactOptions m_contactOptions;
+    double m_contactOffset_m = 0;
 };
 
 }  // namespace shellmuscle

@@ -38,6 +38,10 @@ struct ShellMuscleSolution {
     int iterations = 0;
     int continuationSteps = 0;
     double residualNorm_N = 0;
+    /// Contact pressure at every quadrature point (Pa, summed over bodies; empty without contact)
+    /// and the largest penetration of the mid-surface offset into a body (m).
+    std::vector<double> contactPressure_Pa;
+    double maxPenetration_m = 0;
     /// Poses of the attachment bodies, then of the contact bodies, the shell was solved at.
     std::vector<SimTK::Transform> X_GB;
 };
