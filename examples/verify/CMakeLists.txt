@@ -10,7 +10,7 @@ install(TARGETS shellmuscle-verify RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 if(SHELLMUSCLE_BUILD_TESTS)
     # Suites with registered checks; add a suite here when its first *Checks.cpp lands.
-    set(SHELLMUSCLE_VERIFY_SUITES shells fibres skeleton)
+    set(SHELLMUSCLE_VERIFY_SUITES shells fibres skeleton wrapping)
     foreach(suite ${SHELLMUSCLE_VERIFY_SUITES})
         add_test(NAME verify.${suite} COMMAND shellmuscle-verify ${suite})
         set_tests_properties(verify.${suite} PROPERTIES TIMEOUT 900)

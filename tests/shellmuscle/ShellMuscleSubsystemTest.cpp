@@ -210,5 +210,14 @@ TEST(ShellMuscleSubsystem, StripOverCylinderHasMomentArmOfTheWrap) {
     }
 }
 
+TEST(ShellMuscleSubsystem, StripOverSphereStaysOnTop) {
+    WrapRig rig(true, 0.02, 0.006, 32, 2);
+    const Sweep s = sweep(rig, -2 * M_PI / 3, 24, 0.5);
+    for (size_t i = 1; i < s.q.size(); ++i) {
+        EXPECT_GT(s.arm[i] * s.arm[1], 0) << "q = " << s.q[i];  // no snap to the other side
+        EXPECT_LE(s.penetration[i], 0.01 * rig.radius_m);
+    }
+}
+
 }  // namespace
 }  // namespace shellmuscle
