@@ -1,0 +1,174 @@
+// surface_arm: a 1-DOF elbow-like arm moved by four surface muscles under prescribed excitation
+// (see README.md). Writes a CSV of the motion and muscle outputs and a .vtp series (+ .pvd) of
+// the muscle surfaces and bones.
+
+#include "SurfaceArm.h"
+
+#include <shellmuscle/Error.h>
+#include <shellmuscle/bodies/MeshPrimitives.h>
+#include <shellmuscle/bodies/MuscleSceneVtpWriter.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <string>
+
+using namespace shellmuscle;
+using namespace shellmuscle::surface_arm;
+
+namespace {
+
+struct Settings {
+    std::string outDir = "surface_arm_output";
+    double duration_s = 1.0;
+    double frameInterval_s = 0.02;
+    std::string integrator = "rk-merson";
+    double accuracy = 1e-4;
+    int elementsU = 16, elementsV = 2;
+    bool writeVtp = true;
+};
+
+void printUsage(std::ostream& out) {
+    const Settings d;
+    out << "usage: surface_arm [options]\n"
+        << "  --out DIR              output folder (default " << d.outDir << ")\n"
+        << "  --duration T           simulated time in s (default " << d.duration_s << ")\n"
+        << "  --frame-interval DT    output interval in s (default " << d.frameInterval_s << ")\n"
+        << "  --integrator NAME      rk-merson or cpodes (default " << d.integrator << ")\n"
+        << "  --accuracy A           integrator accuracy (default " << d.accuracy << ")\n"
+        << "  --elements-u N         elements along each muscle (default " << d.elementsU << ")\n"
+        << "  --elements-v N         elements across (default " << d.elementsV << ")\n"
+        << "  --no-vtp               write the CSV only\n";
+}
+
+Settings parseArguments(int argc, char** argv) {
+    Settings s;
+    for (int i = 1; i < argc; ++i) {
+        const std::string arg = argv[i];
+        auto value = [&]() -> std::string {
+            if (i + 1 >= argc)
+                throw Error("surface_arm: " + arg + " needs a value");
+            return argv[++i];
+        };
+        auto number = [&](double lo) {
+            const std::string text = value();
+            char* end = nullptr;
+            const double x = std::strtod(text.c_str(), &end);
+            if (*end != '\0' || !(x > lo))
+                throw Error("surface_arm: " + arg + " needs a number > " + std::to_string(lo) +
+                            ", got '" + text + "'");
+            return x;
+        };
+        if (arg == "--help" || arg == "-h") {
+            printUsage(std::cout);
+            std::exit(0);
+        } else if (arg == "--out") {
+            s.outDir = value();
+        } else if (arg == "--duration") {
+            s.duration_s = number(0);
+        } else if (arg == "--frame-interval") {
+            s.frameInterval_s = number(0);
+        } else if (arg == "--integrator") {
+            s.integrator = value();
+            if (s.integrator != "rk-merson" && s.integrator != "cpodes")
+                throw Error("surface_arm: --integrator must be rk-merson or cpodes, got '" +
+                            s.integrator + "'");
+        } else if (arg == "--accuracy") {
+            s.accuracy = number(0);
+        } else if (arg == "--elements-u") {
+            s.elementsU = static_cast<int>(number(1));
+        } else if (arg == "--elements-v") {
+            s.elementsV = static_cast<int>(number(0));
+        } else if (arg == "--no-vtp") {
+            s.writeVtp = false;
+        } else {
+            printUsage(std::cerr);
+            throw Error("surface_arm: unknown option " + arg);
+        }
+    }
+    return s;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    try {
+        const Settings settings = parseArguments(argc, argv);
+        std::filesystem::create_directories(settings.outDir);
+        ArmSettings armSettings;
+        armSettings.elementsU = settings.elementsU;
+        armSettings.elementsV = settings.elementsV;
+        SurfaceArm arm(armSettings);
+        const ShellMuscleSubsystem& muscles = arm.getMuscles();
+
+        SimTK::State state = arm.updSystem().realizeTopology();
+        applyExcitations(arm, state);
+        std::unique_ptr<SimTK::Integrator> integrator;
+        if (settings.integrator == "cpodes")
+            integrator = std::make_unique<SimTK::CPodesIntegrator>(arm.getSystem());
+        else
+            integrator = std::make_unique<SimTK::RungeKuttaMersonIntegrator>(arm.getSystem());
+        integrator->setAccuracy(settings.accuracy);
+        SimTK::TimeStepper stepper(arm.getSystem(), *integrator);
+        stepper.initialize(state);
+
+        MuscleSceneVtpWriter vtp(muscles, settings.outDir, "surface_arm", 33, 5);
+        vtp.addBone("forearm", arm.getForearm(),
+                    MeshPrimitives::makeBox(Eigen::Vector3d(0.12, 0.008, 0.008)));
+        TriangleMesh olecranon = MeshPrimitives::makeIcosphere(armSettings.olecranonRadius_m, 2);
+        vtp.addBone("olecranon", SimTK::GroundIndex, olecranon);
+
+        std::ofstream csv(settings.outDir + "/surface_arm.csv");
+        if (!csv)
+            throw Error("surface_arm: cannot write " + settings.outDir + "/surface_arm.csv");
+        csv << "time_s,elbow_angle_rad,elbow_speed_rad_per_s";
+        for (int m = 0; m < muscles.getNumMuscles(); ++m) {
+            const std::string n = muscles.getMuscle(m).getName();
+            csv << "," << n << "_excitation," << n << "_activation," << n << "_insertion_force_N,"
+                << n << "_moment_arm_m," << n << "_line_length_m," << n << "_contact_force_N";
+        }
+        csv << "\n";
+        auto record = [&](const SimTK::State& s) {
+            arm.getSystem().realize(s, SimTK::Stage::Dynamics);
+            csv << s.getTime() << "," << arm.getElbowAngle(s) << ","
+                << arm.getMatter().getMobilizedBody(arm.getForearm()).getOneU(s, 0);
+            for (int m = 0; m < muscles.getNumMuscles(); ++m) {
+                double contact = 0;
+                for (const ShellMuscleBodyLoad& l : muscles.getSolution(s, m).contactLoads)
+                    contact += l.force_G_N.norm();
+                csv << "," << muscles.getExcitation(s, m) << "," << muscles.getActivation(s, m)
+                    << "," << muscles.getInsertionLoad(s, m).force_G_N.norm() << ","
+                    << muscles.calcMomentArms(s, m)[0] << "," << muscles.calcLineLength(s, m) << ","
+                    << contact;
+            }
+            csv << "\n";
+            if (settings.writeVtp)
+                vtp.writeFrame(s);
+        };
+
+        const auto start = std::chrono::steady_clock::now();
+        record(integrator->getState());
+        const int frames =
+            static_cast<int>(std::round(settings.duration_s / settings.frameInterval_s));
+        for (int i = 1; i <= frames; ++i) {
+            stepper.stepTo(i * settings.frameInterval_s);
+            record(integrator->getState());
+        }
+        const double wall_s =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        std::cout << "surface_arm: " << settings.duration_s << " s simulated with "
+                  << settings.integrator << " in " << wall_s << " s wall ("
+                  << integrator->getNumStepsTaken() << " steps, " << muscles.getNumSolves()
+                  << " muscle solves, " << muscles.getNumNewtonIterations()
+                  << " Newton iterations); final elbow angle "
+                  << arm.getElbowAngle(integrator->getState()) << " rad\n"
+                  << "wrote " << settings.outDir << "/surface_arm.csv"
+                  << (settings.writeVtp ? " and " + vtp.getIndexPath() : std::string()) << "\n";
+        return 0;
+    } catch (const std::exception& e) {
+        std::cerr << e.what() << "\n";
+        return 1;
+    }
+}
