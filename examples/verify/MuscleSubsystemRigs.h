@@ -27,7 +27,8 @@ struct PinStripRig {
     double offset_m;
 
     /// offset_m: distance of the strip from the pin axis (along y).
-    PinStripRig(int elementsU, int elementsV, double offset = 0.02, int rows = 1)
+    PinStripRig(int elementsU, int elementsV, double offset = 0.02, int rows = 1,
+                const ShellNewtonOptions& newton = ShellMuscle::makeDefaultNewtonOptions())
         : offset_m(offset) {
         SimTK::Body::Rigid body(SimTK::MassProperties(1.0, SimTK::Vec3(0.1, 0, 0),
                                                       SimTK::UnitInertia(0.01, 0.02, 0.02)));
@@ -49,6 +50,7 @@ struct PinStripRig {
         ShellMuscle muscle("strip", strip, std::make_shared<MuscleShellMaterial>(), fields);
         muscle.attachEdge(ShellEdge::UMin, rows, SimTK::GroundIndex, SimTK::Transform());
         muscle.attachEdge(ShellEdge::UMax, rows, arm, SimTK::Transform());
+        muscle.setNewtonOptions(newton);
         muscles.addMuscle(muscle);
     }
 
@@ -80,7 +82,8 @@ struct WrapRig {
     double radius_m;
 
     WrapRig(bool sphere, double radius, double width, int elementsU, int elementsV,
-            double stiffness_Pa_per_m = 1e9)
+            double stiffness_Pa_per_m = 1e9,
+            const ShellNewtonOptions& newton = ShellMuscle::makeDefaultNewtonOptions())
         : radius_m(radius) {
         SimTK::Body::Rigid body(SimTK::MassProperties(1.0, SimTK::Vec3(0.1, 0, 0),
                                                       SimTK::UnitInertia(0.01, 0.02, 0.02)));
@@ -108,6 +111,7 @@ struct WrapRig {
         ShellContactOptions contact;
         contact.stiffness_Pa_per_m = stiffness_Pa_per_m;
         muscle.setContactOptions(contact, 0.5 * kThickness_m);
+        muscle.setNewtonOptions(newton);
         muscles.addMuscle(muscle);
     }
 

@@ -166,6 +166,28 @@ TEST(ShellMuscleSubsystem, OutputsHaveTheRightSizeAndSense) {
     EXPECT_GT(rig.muscles.calcStrainEnergy(stretched, 0), 0.0);
 }
 
+TEST(ShellMuscleSubsystem, ReportsAFailedSolveAndAppliesNoForce) {
+    // a solver allowed one Newton iteration and no step halving cannot reach the tolerance
+    ShellNewtonOptions newton = ShellMuscle::makeDefaultNewtonOptions();
+    newton.maxIterations = 1;
+    newton.maxStepHalvings = 0;
+    PinStripRig rig(8, 2, 0.02, 1, newton);
+    SimTK::State state = rig.system.realizeTopology();
+    rig.matter.getMobilizedBody(rig.arm).setOneQ(state, 0, -0.3);
+    rig.muscles.setActivation(state, 0, 0.5);
+    state.updTime() = 0.25;
+    try {
+        rig.system.realize(state, SimTK::Stage::Dynamics);
+        FAIL() << "the slack strip was solved";
+    } catch (const ConvergenceError& e) {
+        const std::string message = e.what();
+        EXPECT_NE(message.find("'strip'"), std::string::npos) << message;
+        EXPECT_NE(message.find("t = 0.25 s"), std::string::npos) << message;
+        EXPECT_NE(message.find("residual"), std::string::npos) << message;
+    }
+    EXPECT_LT(state.getSystemStage(), SimTK::Stage::Dynamics);
+}
+
 TEST(ShellMuscleSubsystem, RejectsBadInput) {
     PinStripRig rig(4, 1);
     SimTK::State state = rig.makeState(0.0, 0.5);
