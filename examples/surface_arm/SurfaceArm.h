@@ -103,6 +103,7 @@ private:
             muscle.addContactBody(SimTK::GroundIndex, m_olecranon, "olecranon");
             ShellContactOptions contact;
             contact.stiffness_Pa_per_m = 1e9;
+            contact.smoothingWidth_m = 2e-5;  // 0.1 % of R; smoother onset of contact for Newton
             muscle.setContactOptions(contact, 0.5 * s.thickness_m);
         }
         m_muscles.addMuscle(muscle);

@@ -110,6 +110,7 @@ struct WrapRig {
         muscle.addContactBody(SimTK::GroundIndex, surface, sphere ? "sphere" : "cylinder");
         ShellContactOptions contact;
         contact.stiffness_Pa_per_m = stiffness_Pa_per_m;
+        contact.smoothingWidth_m = 2e-5;  // 0.1 % of R: a smoother onset of contact for Newton
         muscle.setContactOptions(contact, 0.5 * kThickness_m);
         muscle.setNewtonOptions(newton);
         muscles.addMuscle(muscle);
