@@ -127,7 +127,8 @@ int main(int argc, char** argv) {
         for (int m = 0; m < muscles.getNumMuscles(); ++m) {
             const std::string n = muscles.getMuscle(m).getName();
             csv << "," << n << "_excitation," << n << "_activation," << n << "_insertion_force_N,"
-                << n << "_moment_arm_m," << n << "_line_length_m," << n << "_contact_force_N";
+                << n << "_moment_arm_m," << n << "_line_length_m," << n << "_contact_force_N," << n
+                << "_newton_iterations," << n << "_continuation_steps";
         }
         csv << "\n";
         auto record = [&](const SimTK::State& s) {
@@ -141,7 +142,8 @@ int main(int argc, char** argv) {
                 csv << "," << muscles.getExcitation(s, m) << "," << muscles.getActivation(s, m)
                     << "," << muscles.getInsertionLoad(s, m).force_G_N.norm() << ","
                     << muscles.calcMomentArms(s, m)[0] << "," << muscles.calcLineLength(s, m) << ","
-                    << contact;
+                    << contact << "," << muscles.getSolution(s, m).iterations << ","
+                    << muscles.getSolution(s, m).continuationSteps;
             }
             csv << "\n";
             if (settings.writeVtp)
