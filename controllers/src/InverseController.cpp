@@ -174,7 +174,7 @@ TrackingStep InverseController::solveStep(SimTK::State& state, bool initial, dou
     // bounds: what the activation dynamics can reach in one step, within [0, 1]
     for (int i = 0; i < n; ++i) {
         double lo, hi;
-        const ActivationDynamics& dynamics = c.actuators.getActivationDynamics(i);
+        const ControlActivationDynamics& dynamics = c.actuators.getActivationDynamics(i);
         if (initial) {
             lo = dynamics.getParameters().minActivation;
             hi = 1.0;
@@ -209,7 +209,7 @@ TrackingStep InverseController::solveStep(SimTK::State& state, bool initial, dou
     step.accelerationResidual_mps2 = std::sqrt(residual2 / L);
     c.eNext.resize(n);
     for (int i = 0; i < n; ++i) {
-        const ActivationDynamics& dynamics = c.actuators.getActivationDynamics(i);
+        const ControlActivationDynamics& dynamics = c.actuators.getActivationDynamics(i);
         const double a = r.activations[i];
         const double aMin = dynamics.getParameters().minActivation;
         c.eNext[i] = initial ? (a - aMin) / (1.0 - aMin)

@@ -212,7 +212,7 @@ void LineMuscleActuatorModel::calcGeneralizedForcesPerUnitActivation(
     }
 }
 
-const ActivationDynamics& LineMuscleActuatorModel::getActivationDynamics(int i) const {
+const ControlActivationDynamics& LineMuscleActuatorModel::getActivationDynamics(int i) const {
     return m_impl->muscles.at(i).dynamics;
 }
 

@@ -201,7 +201,7 @@ std::vector<Row> armChecks(const Options&) {
                                      ExcitationTable({"shoulder_flexor"}, t, e), {}, 100, 1e-9);
         const ControlRunResult r = controller.run(state, 0.3);
         all.add(r);
-        const ActivationDynamics& dynamics = arm.getActuators().getActivationDynamics(0);
+        const ControlActivationDynamics& dynamics = arm.getActuators().getActivationDynamics(0);
         double exact = dynamics.getParameters().minActivation, worst = 0;
         for (const TrackingStep& s : r.log.getSteps()) {
             worst = std::max(worst, std::abs(s.activations[0] - exact));

@@ -5,7 +5,7 @@
 /// for tests and examples) and surface muscles (a ShellMuscleSubsystem adapter) are
 /// interchangeable.
 
-#include <shellmuscle/controllers/ActivationDynamics.h>
+#include <shellmuscle/controllers/ControlActivationDynamics.h>
 
 #include <Simbody.h>
 #include <Eigen/Dense>
@@ -27,7 +27,8 @@ namespace shellmuscle {
 ///
 /// A ShellMuscleSubsystem adapter implements it by forwarding to the subsystem's
 /// calcGeneralizedForcePerUnitActivation(state, muscle) (one column per muscle), its excitation and
-/// activation accessors, and an ActivationDynamics built from the subsystem's time constants.
+/// activation accessors, and an ControlActivationDynamics built from the subsystem's time
+/// constants.
 class ActuatorModel {
 public:
     virtual ~ActuatorModel() = default;
@@ -56,7 +57,7 @@ public:
                                               Eigen::VectorXd& tauPassive) const;
 
     /// The activation dynamics of actuator i.
-    virtual const ActivationDynamics& getActivationDynamics(int i) const = 0;
+    virtual const ControlActivationDynamics& getActivationDynamics(int i) const = 0;
 };
 
 }  // namespace shellmuscle

@@ -11,7 +11,12 @@ namespace shellmuscle {
 /// the law has a closed-form solution). For an excitation held constant over a step, u - a keeps
 /// its sign, tau is constant and a(t + h) = u + (a(t) - u) exp(-h / tau) exactly; the controller
 /// inverts this formula to choose excitations (calcExcitationForActivation()).
-class ActivationDynamics {
+///
+/// Not the core's shellmuscle::ActivationDynamics (<shellmuscle/ActivationDynamics.h>, the law
+/// the ShellMuscleSubsystem integrates): that one maps u = clamp(e, aMin, 1) and has no inverse.
+/// The two classes had the same name, which broke linking of any program using both;
+/// ShellMuscleActuatorModel reconciles their excitation maps.
+class ControlActivationDynamics {
 public:
     struct Parameters {
         double tauActivation_s = 0.010;    ///< activation time constant (s), > 0; default 10 ms
@@ -20,8 +25,8 @@ public:
     };
 
     /// @throws shellmuscle::Error for non-positive time constants or minActivation outside [0, 1).
-    ActivationDynamics() : ActivationDynamics(Parameters()) {}
-    explicit ActivationDynamics(const Parameters& parameters);
+    ControlActivationDynamics() : ControlActivationDynamics(Parameters()) {}
+    explicit ControlActivationDynamics(const Parameters& parameters);
 
     const Parameters& getParameters() const { return m_parameters; }
 
