@@ -3,7 +3,9 @@
 // (the rig of examples/surface_arm without its prescribed-excitation handler, lighter forearm).
 // The InverseController drives the ShellMuscleSubsystem through ShellMuscleActuatorModel so that
 // the forearm tip (0.2 m from the axis) follows a minimum-jerk swing 0 -> 60 deg in 1 s.
-// Rows: tip RMSE <= 2 mm, activations within [0, 1], no Ipopt failure; timing to stderr.
+// Rows: tip RMSE <= 2 mm, activations within [0, 1], no Ipopt failure, and the subsystem's
+// activation over one control step equals the controller's exact step (the adapter's excitation
+// map); timing to stderr.
 
 #include "VerifyRegistry.h"
 
@@ -109,6 +111,7 @@ std::vector<Row> surfaceArmChecks(const Options& opt) {
     SimTK::State state = arm.system.realizeTopology();
     arm.system.realize(state, SimTK::Stage::Dynamics);
     const long long solves0 = arm.muscles.getNumSolves();
+    const long long newton0 = arm.muscles.getNumNewtonIterations();
     InverseController controller(arm.system, actuators, {LandmarkTarget{tip, target, 1.0}},
                                  options);
     ControlRunResult r;
@@ -133,6 +136,8 @@ std::vector<Row> surfaceArmChecks(const Options& opt) {
             row.status = "ERROR: " + error;
     }
     const double derivative = actuators.getDerivativeWallTime_s();
+    const long long solves = arm.muscles.getNumSolves() - solves0;
+    const long long newton = arm.muscles.getNumNewtonIterations() - newton0;
     std::cerr << "[tracking] surface arm: steps " << r.steps << ", saturated " << r.saturatedSteps
               << ", final angle "
               << arm.matter.getMobilizedBody(arm.forearm).getOneQ(state, 0) * 180 / M_PI
@@ -140,7 +145,40 @@ std::vector<Row> surfaceArmChecks(const Options& opt) {
               << r.wallTime_s << " s: Ipopt " << r.solveWallTime_s
               << " s, muscle re-solves for dtau/da " << derivative << " s, rest (integrator "
               << "incl. its muscle solves) " << r.wallTime_s - r.solveWallTime_s - derivative
-              << " s; muscle solves " << arm.muscles.getNumSolves() - solves0 << "\n";
+              << " s; muscle solves " << solves << " (Newton iterations " << newton
+              << "), of which for dtau/da " << 4 * actuators.getNumDerivativeCalls() << "\n";
+
+    // The controller's excitation inverse is exact only if the subsystem integrates the
+    // controller's law: hold excitations for one control interval from the final state and
+    // compare the subsystem's activations with ControlActivationDynamics' exact step. One
+    // excitation is below aMin, where the subsystem's raw map and the controller's differ most.
+    double lawError = NAN;
+    try {
+        SimTK::State s = state;
+        const Eigen::Vector2d e(0.004, 0.7);
+        Eigen::VectorXd a0, a1;
+        actuators.getActivations(s, a0);
+        actuators.setExcitations(s, e);
+        SimTK::RungeKuttaMersonIntegrator integrator(arm.system);
+        integrator.setAccuracy(1e-9);
+        SimTK::TimeStepper stepper(arm.system, integrator);
+        stepper.initialize(s);
+        const double h = 1.0 / options.rate_Hz;
+        stepper.stepTo(s.getTime() + h);
+        actuators.getActivations(integrator.getState(), a1);
+        lawError = 0;
+        for (int i = 0; i < 2; ++i) {
+            const double exact =
+                actuators.getActivationDynamics(i).calcActivationAfter(a0[i], e[i], h);
+            lawError = std::max(lawError, std::abs(a1[i] - exact));
+        }
+    } catch (const std::exception& ex) {
+        std::cerr << "[tracking] surface arm, activation law check: " << ex.what() << "\n";
+    }
+    rows.push_back(
+        bound("surface arm: subsystem activation after one control step vs the "
+              "controller's exact step (max abs.)",
+              1e-6, lawError));
     return rows;
 }
 
