@@ -129,6 +129,8 @@ void ShellMuscleActuatorModel::getActivations(const SimTK::State& state,
 void ShellMuscleActuatorModel::calcGeneralizedForcesPerUnitActivation(
     const SimTK::State& state, Eigen::MatrixXd& tauPerActivation) const {
     const auto start = std::chrono::steady_clock::now();
+    const long long solves0 = m_muscles.getNumSolves();
+    const long long newton0 = m_muscles.getNumNewtonIterations();
     const int n = getNumActuators();
     const int nu = state.getNU();
     tauPerActivation.resize(nu, n);
@@ -142,6 +144,8 @@ void ShellMuscleActuatorModel::calcGeneralizedForcesPerUnitActivation(
     m_derivativeWallTime_s +=
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     ++m_derivativeCalls;
+    m_derivativeSolves += m_muscles.getNumSolves() - solves0;
+    m_derivativeNewtonIterations += m_muscles.getNumNewtonIterations() - newton0;
 }
 
 void ShellMuscleActuatorModel::calcPassiveGeneralizedForces(const SimTK::State& state,

@@ -146,7 +146,8 @@ std::vector<Row> surfaceArmChecks(const Options& opt) {
               << " s, muscle re-solves for dtau/da " << derivative << " s, rest (integrator "
               << "incl. its muscle solves) " << r.wallTime_s - r.solveWallTime_s - derivative
               << " s; muscle solves " << solves << " (Newton iterations " << newton
-              << "), of which for dtau/da " << 4 * actuators.getNumDerivativeCalls() << "\n";
+              << "), of which for dtau/da " << actuators.getNumDerivativeSolves() << " ("
+              << actuators.getNumDerivativeNewtonIterations() << ")\n";
 
     // The controller's excitation inverse is exact only if the subsystem integrates the
     // controller's law: hold excitations for one control interval from the final state and

@@ -66,6 +66,9 @@ public:
     /// muscle re-solves of the controller's linearisation), and the number of calls.
     double getDerivativeWallTime_s() const { return m_derivativeWallTime_s; }
     long long getNumDerivativeCalls() const { return m_derivativeCalls; }
+    /// Muscle solves and Newton iterations of those calls (from the subsystem's counters).
+    long long getNumDerivativeSolves() const { return m_derivativeSolves; }
+    long long getNumDerivativeNewtonIterations() const { return m_derivativeNewtonIterations; }
 
     int getNumActuators() const override;
     const std::string& getActuatorName(int i) const override;
@@ -91,6 +94,8 @@ private:
     std::string m_note;
     mutable double m_derivativeWallTime_s = 0;
     mutable long long m_derivativeCalls = 0;
+    mutable long long m_derivativeSolves = 0;
+    mutable long long m_derivativeNewtonIterations = 0;
 };
 
 }  // namespace shellmuscle
