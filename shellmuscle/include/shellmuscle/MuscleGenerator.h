@@ -1,0 +1,194 @@
+#pragma once
+/// @file
+/// Automatic generation of a surface muscle from its origin and insertion curves on the bones:
+/// resampled attachment curves, a bone-avoiding initial path, a least-squares B-spline surface,
+/// inflation off the bones by a follower pressure with contact on, and settling onto the bones by
+/// contact once the pressure is removed. The settled surface is the muscle's rest state.
+
+#include <shellmuscle/BSplineSurface.h>
+#include <shellmuscle/ContactSurface.h>
+#include <shellmuscle/LaplaceFibreField.h>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace shellmuscle {
+
+/// Shape category of a muscle segment by the kind of its origin and insertion; it sets the
+/// resampling and the number of control points across and along (getMuscleResolution()).
+enum class MuscleShape {
+    BroadToBroad,    ///< broad line to broad line (subscapularis, trapezius, serratus anterior)
+    BroadToNarrow,   ///< fan (deltoid parts, pectoralis major, infraspinatus, supraspinatus)
+    NarrowToNarrow,  ///< strap (teres minor, teres major, coracobrachialis)
+};
+
+/// Parses "broadToBroad", "broadToNarrow" or "narrowToNarrow".
+/// @throws shellmuscle::Error naming the text otherwise
+MuscleShape parseMuscleShape(const std::string& text);
+const char* getMuscleShapeName(MuscleShape shape);
+
+/// Discretisation of a generated surface. u runs along the muscle (origin at u = 0, insertion at
+/// u = 1), v across it.
+struct MuscleResolution {
+    int numControlAlong = 8;    ///< control points along (u), >= degree + 1
+    int numControlAcross = 6;   ///< control points across (v), >= degree + 1
+    int numSamplesAlong = 24;   ///< points of the initial path along each fibre
+    int numSamplesAcross = 15;  ///< points each attachment curve is resampled to
+};
+
+/// The resolution a category implies: fans and broad sheets get more control points across than
+/// straps; every category has enough points along to wrap a humeral head.
+MuscleResolution getMuscleResolution(MuscleShape shape);
+
+/// A bone the generator knows: its signed-distance query (may be null for a bone that carries an
+/// attachment but is never touched) and its pose in the generation frame G.
+struct MuscleGeneratorBone {
+    std::string name;
+    std::shared_ptr<const ContactSurface> surface;
+    Eigen::Isometry3d X_GB = Eigen::Isometry3d::Identity();
+};
+
+/// An attachment curve: an ordered polyline (or point set in curve order) in the frame of its
+/// bone (m). A single point marks a narrow attachment; it is spread into a short segment (see
+/// MuscleGeneratorOptions::narrowWidth_m).
+struct MuscleAttachmentCurve {
+    std::string bone;
+    Eigen::Matrix3Xd p_B_m;
+};
+
+/// One muscle segment to generate.
+struct MuscleSegmentDefinition {
+    std::string name;
+    MuscleAttachmentCurve origin, insertion;
+    /// Bones the surface may touch (contact during generation); empty = every bone with a surface.
+    std::vector<std::string> contactBones;
+    MuscleShape shape = MuscleShape::BroadToNarrow;
+    /// Muscle thickness (m), > 0 (kept for the muscle's material; the generation solve uses
+    /// MuscleGeneratorOptions::sheetThickness_m).
+    double thickness_m = 5e-3;
+};
+
+/// Settings of the generation. Defaults suit shoulder muscles on the default bones.
+struct MuscleGeneratorOptions {
+    /// Degree of the surface in both directions (>= 2, C1 for bending).
+    int degree = 2;
+    /// Gap the initial path keeps from the bones (m).
+    double pathClearance_m = 1e-3;
+    /// Iterations of push-out and smoothing of the initial path.
+    int pathIterations = 300;
+    /// Laplacian smoothing factor per iteration (0..1): the share of the way to the neighbours'
+    /// mean a path point moves.
+    double pathSmoothing = 0.5;
+    /// Width (m) a single-point attachment is spread to, perpendicular to the line of action and
+    /// tangent to the bone.
+    double narrowWidth_m = 6e-3;
+    /// Run the mechanical steps (inflation, settling). False stops after the fit.
+    bool runMechanics = true;
+    /// The sheet of the generation solve: a neo-Hookean shell of this shear modulus (Pa) and
+    /// thickness (m). Only its membrane stiffness mu t against the pressure and contact matters;
+    /// it is thinner than a muscle so that its bending stiffness stays small and tight wraps
+    /// keep valid shifted metrics through the thickness.
+    double sheetShearModulus_Pa = 2.5e5;
+    double sheetThickness_m = 2e-4;
+    /// Tautness (0..1]: the stress-free state of the generation sheet lies this fraction of the
+    /// way from the initial path to the straight lines between the attachments (1 = straight),
+    /// so that the released sheet is stretched over the bones and settles onto them.
+    double tautness = 0.3;
+    /// Inflation pressure as a multiple of mu t / L (dimensionless), L the muscle length.
+    double inflationPressureScale = 2.0;
+    /// Contact: penalty stiffness (Pa/m, pressure per penetration) and the gap at which it
+    /// engages (m; the mid-surface rests about this far from the bone).
+    double contactStiffness_Pa_per_m = 2e8;
+    double contactGap_m = 0.6e-3;
+    /// Load steps of the inflation and of the release.
+    int numLoadSteps = 4;
+};
+
+/// A generated muscle: its rest state and what the generation did.
+struct GeneratedMuscle {
+    std::string name;
+    MuscleShape shape = MuscleShape::BroadToNarrow;
+    /// Rest (reference) surface in G: u along (origin at u = 0), v across.
+    std::shared_ptr<const BSplineSurface> restSurface;
+    /// The least-squares fit before the mechanical steps.
+    std::shared_ptr<const BSplineSurface> fittedSurface;
+    /// Fibre field on the rest surface (Laplace problem from UMin to UMax).
+    std::shared_ptr<const LaplaceFibreField> fibreField;
+    /// Bones of the attachments and the control points fixed to them (rows u = 0 and u = 1).
+    std::string originBone, insertionBone;
+    std::vector<int> originControlPoints, insertionControlPoints;
+    /// Attachment curves as used (spread, projected, resampled densely), in G (m).
+    Eigen::Matrix3Xd originCurve_G, insertionCurve_G;
+    /// Initial bone-avoiding path grid (numSamplesAlong x numSamplesAcross, column a + nA b).
+    Eigen::Matrix3Xd initialPath_G;
+    int numPathAlong = 0, numPathAcross = 0;
+    /// Rest fibre length (m) along u at each of numPathAcross equally spaced v.
+    std::vector<double> restFibreLength_m;
+    /// Bones contact was enforced against.
+    std::vector<std::string> contactBones;
+    /// Newton iterations of the inflation and of the release, and the wall time (s) per stage.
+    int inflationIterations = 0, releaseIterations = 0;
+    double pathTime_s = 0, fitTime_s = 0, mechanicsTime_s = 0, totalTime_s = 0;
+};
+
+/// Generates surface muscles against a fixed set of bones (a rest posture).
+///
+/// Steps (all deterministic: no randomness, no threads, fixed iteration counts):
+///  1. attachment curves are mapped to G, projected onto their bone's surface, a single point
+///     is spread to a segment, and both curves are resampled by arc length to
+///     numSamplesAcross points; the insertion is reversed if that untwists the sheet;
+///  2. each pair of matching points is joined by a straight line of numSamplesAlong points,
+///     then interior points are alternately smoothed (Laplacian along and across) and pushed
+///     out of every contact bone along the distance gradient to pathClearance_m;
+///  3. a B-spline surface (degree, control counts of the category) is fitted to that grid by
+///     least squares; its two attachment rows are refitted to the dense attachment curves so
+///     that the edges follow them; v is ordered so that the normal points away from the bones;
+///  4. with the attachment rows fixed and contact (a penalty on the quadrature points against
+///     every contact bone) on, a follower pressure pushes the sheet off the bones;
+///  5. the pressure is removed in load steps and the sheet settles onto the bones by contact;
+///  6. the settled control points are the rest state; the Laplace fibre field and the rest fibre
+///     lengths are computed on it.
+class MuscleGenerator {
+public:
+    /// @throws shellmuscle::Error on a bone name used twice or bad options
+    explicit MuscleGenerator(std::vector<MuscleGeneratorBone> bones,
+                             const MuscleGeneratorOptions& options = {});
+
+    const std::vector<MuscleGeneratorBone>& getBones() const { return m_bones; }
+    const MuscleGeneratorOptions& getOptions() const { return m_options; }
+    /// @throws shellmuscle::Error if absent
+    const MuscleGeneratorBone& getBone(const std::string& name) const;
+
+    /// Generates one segment with the resolution of its shape category.
+    /// @throws shellmuscle::Error naming the muscle on an unknown bone, an empty curve, a
+    ///         degenerate fit, or a failed mechanical solve
+    GeneratedMuscle generate(const MuscleSegmentDefinition& definition) const;
+    /// As generate() with an explicit resolution.
+    GeneratedMuscle generate(const MuscleSegmentDefinition& definition,
+                             const MuscleResolution& resolution) const;
+
+    /// Points at equal arc length along a polyline (first and last kept); a single point is
+    /// repeated. @throws shellmuscle::Error if the polyline is empty or count < 1
+    static Eigen::Matrix3Xd resamplePolyline(const Eigen::Matrix3Xd& polyline, int count);
+    /// Distance (m) from p to a polyline (a point set of one point: the distance to it).
+    static double calcDistanceToPolyline(const Eigen::Vector3d& p, const Eigen::Matrix3Xd& line);
+
+    /// The smallest signed distance (m) of p_G to the named bones (all bones with a surface if
+    /// the list is empty), and the outward normal in G there.
+    double findSignedDistance(const Eigen::Vector3d& p_G, const std::vector<std::string>& bones,
+                              Eigen::Vector3d* n_G = nullptr) const;
+
+private:
+    Eigen::Matrix3Xd prepareAttachment(const MuscleSegmentDefinition& def,
+                                       const MuscleAttachmentCurve& curve,
+                                       const Eigen::Vector3d& towards_G) const;
+
+    std::vector<MuscleGeneratorBone> m_bones;
+    MuscleGeneratorOptions m_options;
+};
+
+}  // namespace shellmuscle

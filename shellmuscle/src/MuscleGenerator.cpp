@@ -1,0 +1,496 @@
+#include <shellmuscle/Error.h>
+#include <shellmuscle/MuscleGenerator.h>
+#include <shellmuscle/NeoHookeanShellMaterial.h>
+#include <shellmuscle/ShellDofMap.h>
+#include <shellmuscle/ShellModel.h>
+#include <shellmuscle/ShellNewtonSolver.h>
+#include <shellmuscle/ShellPressureLoad.h>
+
+#include "GenerationContactPenalty.h"
+
+#include <Eigen/QR>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <set>
+
+namespace shellmuscle {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double secondsSince(Clock::time_point start) {
+    return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// Least-squares fit of a curve with basis `basis` to points at parameters `params`.
+Eigen::Matrix3Xd fitCurve(const BSplineBasis& basis, const Eigen::Matrix3Xd& points,
+                          const std::vector<double>& params) {
+    const int n = basis.getNumBasis();
+    const int m = static_cast<int>(params.size());
+    Eigen::MatrixXd N = Eigen::MatrixXd::Zero(m, n);
+    for (int r = 0; r < m; ++r) {
+        const std::vector<double> values = basis.evaluateAll(params[r], 0);
+        for (int c = 0; c < n; ++c)
+            N(r, c) = values[c];
+    }
+    const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(N);
+    if (qr.rank() < n)
+        throw Error("MuscleGenerator: attachment curve fit is singular");
+    const Eigen::MatrixXd P = qr.solve(points.transpose());
+    return P.transpose();
+}
+
+}  // namespace
+
+MuscleShape parseMuscleShape(const std::string& text) {
+    if (text == "broadToBroad")
+        return MuscleShape::BroadToBroad;
+    if (text == "broadToNarrow")
+        return MuscleShape::BroadToNarrow;
+    if (text == "narrowToNarrow")
+        return MuscleShape::NarrowToNarrow;
+    throw Error("unknown muscle shape '" + text +
+                "' (expected broadToBroad, broadToNarrow or narrowToNarrow)");
+}
+
+const char* getMuscleShapeName(MuscleShape shape) {
+    switch (shape) {
+        case MuscleShape::BroadToBroad:
+            return "broadToBroad";
+        case MuscleShape::BroadToNarrow:
+            return "broadToNarrow";
+        case MuscleShape::NarrowToNarrow:
+            return "narrowToNarrow";
+    }
+    return "?";
+}
+
+MuscleResolution getMuscleResolution(MuscleShape shape) {
+    MuscleResolution r;
+    switch (shape) {
+        case MuscleShape::BroadToBroad:
+            r.numControlAlong = 9;
+            r.numControlAcross = 7;
+            r.numSamplesAlong = 27;
+            r.numSamplesAcross = 21;
+            break;
+        case MuscleShape::BroadToNarrow:
+            r.numControlAlong = 10;
+            r.numControlAcross = 6;
+            r.numSamplesAlong = 30;
+            r.numSamplesAcross = 18;
+            break;
+        case MuscleShape::NarrowToNarrow:
+            r.numControlAlong = 9;
+            r.numControlAcross = 4;
+            r.numSamplesAlong = 27;
+            r.numSamplesAcross = 12;
+            break;
+    }
+    return r;
+}
+
+MuscleGenerator::MuscleGenerator(std::vector<MuscleGeneratorBone> bones,
+                                 const MuscleGeneratorOptions& options)
+    : m_bones(std::move(bones)), m_options(options) {
+    std::set<std::string> names;
+    for (const auto& b : m_bones)
+        if (!names.insert(b.name).second)
+            throw Error("MuscleGenerator: bone '" + b.name + "' given twice");
+    if (options.degree < 2)
+        throw Error("MuscleGenerator: degree must be >= 2");
+    if (!(options.sheetShearModulus_Pa > 0) || !(options.sheetThickness_m > 0) ||
+        !(options.contactStiffness_Pa_per_m > 0) || !(options.contactGap_m >= 0) ||
+        !(options.narrowWidth_m > 0) || options.numLoadSteps < 1 || options.pathIterations < 0)
+        throw Error("MuscleGenerator: invalid options (moduli, widths and steps must be positive)");
+}
+
+const MuscleGeneratorBone& MuscleGenerator::getBone(const std::string& name) const {
+    for (const auto& b : m_bones)
+        if (b.name == name)
+            return b;
+    throw Error("MuscleGenerator: no bone '" + name + "'");
+}
+
+Eigen::Matrix3Xd MuscleGenerator::resamplePolyline(const Eigen::Matrix3Xd& polyline, int count) {
+    if (polyline.cols() == 0)
+        throw Error("MuscleGenerator::resamplePolyline: empty polyline");
+    if (count < 1)
+        throw Error("MuscleGenerator::resamplePolyline: count must be >= 1");
+    const int n = static_cast<int>(polyline.cols());
+    std::vector<double> s(n, 0.0);
+    for (int i = 1; i < n; ++i)
+        s[i] = s[i - 1] + (polyline.col(i) - polyline.col(i - 1)).norm();
+    Eigen::Matrix3Xd out(3, count);
+    if (n == 1 || s.back() <= 0) {
+        for (int k = 0; k < count; ++k)
+            out.col(k) = polyline.col(0);
+        return out;
+    }
+    int seg = 0;
+    for (int k = 0; k < count; ++k) {
+        const double target = count == 1 ? 0.0 : s.back() * k / (count - 1);
+        while (seg < n - 2 && s[seg + 1] < target)
+            ++seg;
+        const double len = s[seg + 1] - s[seg];
+        const double t = len > 0 ? std::clamp((target - s[seg]) / len, 0.0, 1.0) : 0.0;
+        out.col(k) = (1 - t) * polyline.col(seg) + t * polyline.col(seg + 1);
+    }
+    out.col(0) = polyline.col(0);
+    out.col(count - 1) = polyline.col(n - 1);
+    return out;
+}
+
+double MuscleGenerator::calcDistanceToPolyline(const Eigen::Vector3d& p,
+                                               const Eigen::Matrix3Xd& line) {
+    if (line.cols() == 0)
+        return 1e300;
+    double best = (p - line.col(0)).norm();
+    for (int i = 0; i + 1 < line.cols(); ++i) {
+        const Eigen::Vector3d a = line.col(i), ab = line.col(i + 1) - a;
+        const double l2 = ab.squaredNorm();
+        const double t = l2 > 0 ? std::clamp((p - a).dot(ab) / l2, 0.0, 1.0) : 0.0;
+        best = std::min(best, (p - a - t * ab).norm());
+    }
+    return best;
+}
+
+double MuscleGenerator::findSignedDistance(const Eigen::Vector3d& p_G,
+                                           const std::vector<std::string>& bones,
+                                           Eigen::Vector3d* n_G) const {
+    double best = 1e300;
+    for (const auto& b : m_bones) {
+        if (!b.surface)
+            continue;
+        if (!bones.empty() && std::find(bones.begin(), bones.end(), b.name) == bones.end())
+            continue;
+        const ContactQuery q = b.surface->findSignedDistance(b.X_GB.inverse() * p_G);
+        if (q.distance_m < best) {
+            best = q.distance_m;
+            if (n_G)
+                *n_G = b.X_GB.linear() * q.n_B;
+        }
+    }
+    return best;
+}
+
+Eigen::Matrix3Xd MuscleGenerator::prepareAttachment(const MuscleSegmentDefinition& def,
+                                                    const MuscleAttachmentCurve& curve,
+                                                    const Eigen::Vector3d& towards_G) const {
+    const std::string where = "MuscleGenerator: muscle '" + def.name + "': ";
+    if (curve.p_B_m.cols() == 0)
+        throw Error(where + "empty attachment curve on " + curve.bone);
+    if (!curve.p_B_m.allFinite())
+        throw Error(where + "non-finite attachment point on " + curve.bone);
+    const MuscleGeneratorBone* bone = nullptr;
+    for (const auto& b : m_bones)
+        if (b.name == curve.bone)
+            bone = &b;
+    if (!bone)
+        throw Error(where + "attachment on unknown bone '" + curve.bone + "'");
+    Eigen::Matrix3Xd p_G = bone->X_GB * curve.p_B_m;
+    // projection onto the bone (a few closest-point steps: exact for a point near the surface)
+    auto project = [&](Eigen::Vector3d p) {
+        if (!bone->surface)
+            return p;
+        for (int it = 0; it < 4; ++it) {
+            const ContactQuery q = bone->surface->findSignedDistance(bone->X_GB.inverse() * p);
+            p = bone->X_GB * q.p_BClosest;
+        }
+        return p;
+    };
+    if (p_G.cols() == 1) {
+        // a narrow attachment: a segment across the line of action, tangent to the bone
+        const Eigen::Vector3d c = project(p_G.col(0));
+        Eigen::Vector3d n = Eigen::Vector3d::UnitZ();
+        if (bone->surface)
+            n = bone->X_GB.linear() *
+                bone->surface->findSignedDistance(bone->X_GB.inverse() * c).n_B;
+        Eigen::Vector3d e = towards_G - c;
+        Eigen::Vector3d w = e.cross(n);
+        if (w.norm() < 1e-12 * std::max(1.0, e.norm()))
+            w = n.unitOrthogonal();
+        w.normalize();
+        const int numPoints = 9;
+        p_G.resize(3, numPoints);
+        for (int k = 0; k < numPoints; ++k) {
+            const double s = m_options.narrowWidth_m * (double(k) / (numPoints - 1) - 0.5);
+            p_G.col(k) = c + s * w;
+        }
+    }
+    for (int k = 0; k < p_G.cols(); ++k)
+        p_G.col(k) = project(p_G.col(k));
+    // dense resampling by arc length, projected again so the curve stays on the bone
+    Eigen::Matrix3Xd dense = resamplePolyline(p_G, 121);
+    for (int k = 0; k < dense.cols(); ++k)
+        dense.col(k) = project(dense.col(k));
+    return dense;
+}
+
+GeneratedMuscle MuscleGenerator::generate(const MuscleSegmentDefinition& definition) const {
+    return generate(definition, getMuscleResolution(definition.shape));
+}
+
+GeneratedMuscle MuscleGenerator::generate(const MuscleSegmentDefinition& def,
+                                          const MuscleResolution& res) const {
+    const auto start = Clock::now();
+    const std::string where = "MuscleGenerator: muscle '" + def.name + "': ";
+    const int p = m_options.degree;
+    if (res.numControlAlong < p + 1 || res.numControlAcross < p + 1 ||
+        res.numSamplesAlong < res.numControlAlong || res.numSamplesAcross < res.numControlAcross)
+        throw Error(where + "resolution too small for the degree");
+    if (!(def.thickness_m > 0))
+        throw Error(where + "thickness must be positive");
+
+    GeneratedMuscle out;
+    out.name = def.name;
+    out.shape = def.shape;
+    out.originBone = def.origin.bone;
+    out.insertionBone = def.insertion.bone;
+    for (const auto& b : m_bones)
+        if (b.surface &&
+            (def.contactBones.empty() || std::find(def.contactBones.begin(), def.contactBones.end(),
+                                                   b.name) != def.contactBones.end()))
+            out.contactBones.push_back(b.name);
+    for (const auto& name : def.contactBones)
+        getBone(name);
+
+    // 1. attachment curves in G
+    auto centroid = [&](const MuscleAttachmentCurve& c) {
+        const Eigen::Vector3d mean_B = c.p_B_m.rowwise().mean();
+        return Eigen::Vector3d(getBone(c.bone).X_GB * mean_B);
+    };
+    if (def.origin.p_B_m.cols() == 0 || def.insertion.p_B_m.cols() == 0)
+        throw Error(where + "empty attachment curve");
+    const Eigen::Vector3d originCentre = centroid(def.origin);
+    const Eigen::Vector3d insertionCentre = centroid(def.insertion);
+    out.originCurve_G = prepareAttachment(def, def.origin, insertionCentre);
+    out.insertionCurve_G = prepareAttachment(def, def.insertion, originCentre);
+    {
+        // untwist: the insertion runs in the same sense as the origin
+        const Eigen::Vector3d o0 = out.originCurve_G.leftCols<1>(),
+                              o1 = out.originCurve_G.rightCols<1>();
+        const Eigen::Vector3d i0 = out.insertionCurve_G.leftCols<1>(),
+                              i1 = out.insertionCurve_G.rightCols<1>();
+        if ((o0 - i0).norm() + (o1 - i1).norm() > (o0 - i1).norm() + (o1 - i0).norm())
+            out.insertionCurve_G = out.insertionCurve_G.rowwise().reverse().eval();
+    }
+
+    // 2. initial path grid, point (a, b) = column a + nA b, a along, b across
+    const auto pathStart = Clock::now();
+    const int nA = res.numSamplesAlong, nB = res.numSamplesAcross;
+    const Eigen::Matrix3Xd O = resamplePolyline(out.originCurve_G, nB);
+    const Eigen::Matrix3Xd I = resamplePolyline(out.insertionCurve_G, nB);
+    Eigen::Matrix3Xd grid(3, nA * nB);
+    for (int b = 0; b < nB; ++b)
+        for (int a = 0; a < nA; ++a) {
+            const double t = double(a) / (nA - 1);
+            grid.col(a + nA * b) = (1 - t) * O.col(b) + t * I.col(b);
+        }
+    Eigen::Matrix3Xd smoothed = grid;
+    const double c = m_options.pathClearance_m;
+    for (int it = 0; it < m_options.pathIterations; ++it) {
+        // Laplacian smoothing (Jacobi, so the result does not depend on the visiting order)
+        for (int b = 0; b < nB; ++b)
+            for (int a = 1; a + 1 < nA; ++a) {
+                Eigen::Vector3d mean = grid.col(a - 1 + nA * b) + grid.col(a + 1 + nA * b);
+                int count = 2;
+                if (b > 0) {
+                    mean += grid.col(a + nA * (b - 1));
+                    ++count;
+                }
+                if (b + 1 < nB) {
+                    mean += grid.col(a + nA * (b + 1));
+                    ++count;
+                }
+                mean /= count;
+                smoothed.col(a + nA * b) =
+                    grid.col(a + nA * b) + m_options.pathSmoothing * (mean - grid.col(a + nA * b));
+            }
+        grid = smoothed;
+        // push out of every contact bone along the distance gradient
+        for (int b = 0; b < nB; ++b)
+            for (int a = 1; a + 1 < nA; ++a) {
+                Eigen::Vector3d x = grid.col(a + nA * b);
+                for (const auto& name : out.contactBones) {
+                    const MuscleGeneratorBone& bone = getBone(name);
+                    const ContactQuery q =
+                        bone.surface->findSignedDistance(bone.X_GB.inverse() * x);
+                    if (q.distance_m < c)
+                        x += (c - q.distance_m) * (bone.X_GB.linear() * q.n_B);
+                }
+                grid.col(a + nA * b) = x;
+            }
+        smoothed = grid;
+    }
+    out.initialPath_G = grid;
+    out.numPathAlong = nA;
+    out.numPathAcross = nB;
+    out.pathTime_s = secondsSince(pathStart);
+
+    // 3. least-squares fit
+    const auto fitStart = Clock::now();
+    std::vector<double> paramsU(nA, 0.0), paramsV(nB);
+    for (int b = 0; b < nB; ++b) {
+        std::vector<double> s(nA, 0.0);
+        for (int a = 1; a < nA; ++a)
+            s[a] = s[a - 1] + (grid.col(a + nA * b) - grid.col(a - 1 + nA * b)).norm();
+        if (!(s.back() > 0))
+            throw Error(where + "origin and insertion coincide");
+        for (int a = 0; a < nA; ++a)
+            paramsU[a] += s[a] / s.back() / nB;
+    }
+    paramsU.front() = 0.0;
+    paramsU.back() = 1.0;
+    for (int b = 0; b < nB; ++b)
+        paramsV[b] = double(b) / (nB - 1);
+    const KnotVector knotsU = KnotVector::openUniform(p, res.numControlAlong - p);
+    const KnotVector knotsV = KnotVector::openUniform(p, res.numControlAcross - p);
+    BSplineSurface fitted = BSplineSurface::fitLeastSquares(grid, paramsU, paramsV, knotsU, knotsV);
+    // attachment rows follow the dense curves
+    {
+        const int m = static_cast<int>(out.originCurve_G.cols());
+        std::vector<double> t(m);
+        for (int k = 0; k < m; ++k)
+            t[k] = double(k) / (m - 1);
+        const Eigen::Matrix3Xd rowO = fitCurve(fitted.getBasisV(), out.originCurve_G, t);
+        const Eigen::Matrix3Xd rowI = fitCurve(fitted.getBasisV(), out.insertionCurve_G, t);
+        Eigen::Matrix3Xd P = fitted.getControlPoints();
+        const int nU = fitted.getNumU();
+        for (int j = 0; j < fitted.getNumV(); ++j) {
+            P.col(fitted.index(0, j)) = rowO.col(j);
+            P.col(fitted.index(nU - 1, j)) = rowI.col(j);
+        }
+        fitted.setControlPoints(P);
+    }
+    // orientation: the normal a3 = a1 x a2 points away from the bones on average
+    bool flipped = false;
+    {
+        double sum = 0;
+        for (int b = 0; b < nB; ++b)
+            for (int a = 1; a + 1 < nA; ++a) {
+                const SurfaceDerivatives d = fitted.evaluateDerivatives(paramsU[a], paramsV[b]);
+                Eigen::Vector3d n;
+                if (findSignedDistance(d.x, out.contactBones, &n) < 1e299)
+                    sum += d.xu.cross(d.xv).normalized().dot(n);
+            }
+        if (sum < 0) {
+            flipped = true;
+            Eigen::Matrix3Xd P = fitted.getControlPoints();
+            const int nU = fitted.getNumU(), nV = fitted.getNumV();
+            for (int j = 0; j < nV; ++j)
+                for (int i = 0; i < nU; ++i)
+                    P.col(fitted.index(i, j)) =
+                        fitted.getControlPoints().col(fitted.index(i, nV - 1 - j));
+            fitted.setControlPoints(P);
+            out.originCurve_G = out.originCurve_G.rowwise().reverse().eval();
+            out.insertionCurve_G = out.insertionCurve_G.rowwise().reverse().eval();
+        }
+    }
+    out.fittedSurface = std::make_shared<const BSplineSurface>(fitted);
+    out.fitTime_s = secondsSince(fitStart);
+    for (int j = 0; j < fitted.getNumV(); ++j) {
+        out.originControlPoints.push_back(fitted.index(0, j));
+        out.insertionControlPoints.push_back(fitted.index(fitted.getNumU() - 1, j));
+    }
+
+    // 4.-5. inflation and release with contact
+    BSplineSurface rest = fitted;
+    if (m_options.runMechanics) {
+        const auto mechStart = Clock::now();
+        ShellMaterialParameters params;
+        params.thickness_m = m_options.sheetThickness_m;
+        ShellModelOptions modelOptions;
+        modelOptions.bending = true;
+        modelOptions.numGaussU = p + 2;
+        modelOptions.numGaussV = p + 2;
+        // The sheet's stress-free state is pulled towards the straight lines between the
+        // attachments, so that the sheet is taut: released from the pressure it wraps tightly
+        // onto the bones instead of springing back to the initial path.
+        Eigen::Matrix3Xd straight(3, nA * nB);
+        for (int b = 0; b < nB; ++b)
+            for (int a = 0; a < nA; ++a)
+                straight.col(a + nA * b) = (1 - paramsU[a]) * O.col(b) + paramsU[a] * I.col(b);
+        const double beta = m_options.tautness;
+        const Eigen::Matrix3Xd blended = (1 - beta) * grid + beta * straight;
+        BSplineSurface reference =
+            BSplineSurface::fitLeastSquares(blended, paramsU, paramsV, knotsU, knotsV);
+        {
+            Eigen::Matrix3Xd P = reference.getControlPoints();
+            for (int k : out.originControlPoints)
+                P.col(k) = fitted.getControlPoints().col(k);
+            for (int k : out.insertionControlPoints)
+                P.col(k) = fitted.getControlPoints().col(k);
+            if (flipped) {
+                // the fit of the initial path was mirrored in v; mirror the reference alike
+                const Eigen::Matrix3Xd Q = P;
+                const int nU = reference.getNumU(), nV = reference.getNumV();
+                for (int j = 0; j < nV; ++j)
+                    for (int i = 1; i + 1 < nU; ++i)
+                        P.col(reference.index(i, j)) = Q.col(reference.index(i, nV - 1 - j));
+            }
+            reference.setControlPoints(P);
+        }
+        ShellModel model(
+            reference, std::make_shared<NeoHookeanShellMaterial>(m_options.sheetShearModulus_Pa, 2),
+            params, modelOptions);
+        ShellDofMap dofs(model);
+        for (int k : out.originControlPoints)
+            dofs.fix(k);
+        for (int k : out.insertionControlPoints)
+            dofs.fix(k);
+        ShellNewtonOptions newton;
+        newton.numLoadSteps = m_options.numLoadSteps;
+        newton.maxIterations = 40;
+        newton.maxStepHalvings = 10;
+        newton.residualTolerance = 1e-7;
+        newton.incrementTolerance = 1e-7;
+        ShellNewtonSolver solver(std::move(model), std::move(dofs), newton);
+        solver.setPositions(fitted.getControlPoints());
+        std::vector<GenerationContactPenalty::Obstacle> obstacles;
+        for (const auto& name : out.contactBones) {
+            const MuscleGeneratorBone& bone = getBone(name);
+            obstacles.push_back({bone.surface, bone.X_GB});
+        }
+        solver.addTerm(std::make_shared<GenerationContactPenalty>(
+            obstacles, m_options.contactStiffness_Pa_per_m, m_options.contactGap_m));
+        const double length =
+            0.5 * ((O.col(0) - I.col(0)).norm() + (O.col(nB - 1) - I.col(nB - 1)).norm()) + 1e-3;
+        const double pressure = m_options.inflationPressureScale * m_options.sheetShearModulus_Pa *
+                                m_options.sheetThickness_m / length;
+        solver.addTerm(std::make_shared<ShellPressureLoad>(pressure));
+        try {
+            const ShellNewtonReport inflate = solver.solve(1.0);
+            out.inflationIterations = inflate.iterations;
+            const ShellNewtonReport release = solver.solve(0.0);
+            out.releaseIterations = release.iterations;
+        } catch (const ConvergenceError& e) {
+            throw Error(where + "generation solve failed: " + e.what());
+        }
+        rest.setControlPoints(solver.getPositions());
+        out.mechanicsTime_s = secondsSince(mechStart);
+    }
+    out.restSurface = std::make_shared<const BSplineSurface>(rest);
+
+    // 6. fibre field and rest fibre lengths
+    out.fibreField =
+        std::make_shared<const LaplaceFibreField>(rest, ShellEdge::UMin, ShellEdge::UMax);
+    const int numLength = 64;
+    for (int b = 0; b < nB; ++b) {
+        const double v = double(b) / (nB - 1);
+        double length = 0;
+        Eigen::Vector3d prev = rest.evaluate(0.0, v);
+        for (int k = 1; k <= numLength; ++k) {
+            const Eigen::Vector3d x = rest.evaluate(double(k) / numLength, v);
+            length += (x - prev).norm();
+            prev = x;
+        }
+        out.restFibreLength_m.push_back(length);
+    }
+    out.totalTime_s = secondsSince(start);
+    return out;
+}
+
+}  // namespace shellmuscle
