@@ -14,6 +14,8 @@
 #include <chrono>
 #include <cmath>
 #include <set>
+#include <cstdio>
+#include <cstdlib>
 
 namespace shellmuscle {
 
@@ -297,13 +299,11 @@ GeneratedMuscle MuscleGenerator::generate(const MuscleSegmentDefinition& def,
             for (int a = 1; a + 1 < nA; ++a) {
                 Eigen::Vector3d mean = grid.col(a - 1 + nA * b) + grid.col(a + 1 + nA * b);
                 int count = 2;
-                if (b > 0) {
-                    mean += grid.col(a + nA * (b - 1));
-                    ++count;
-                }
-                if (b + 1 < nB) {
-                    mean += grid.col(a + nA * (b + 1));
-                    ++count;
+                // across only between the two side paths: smoothing a side path towards its
+                // one inner neighbour would narrow the sheet at every iteration
+                if (b > 0 && b + 1 < nB) {
+                    mean += grid.col(a + nA * (b - 1)) + grid.col(a + nA * (b + 1));
+                    count += 2;
                 }
                 mean /= count;
                 smoothed.col(a + nA * b) =
@@ -491,6 +491,120 @@ GeneratedMuscle MuscleGenerator::generate(const MuscleSegmentDefinition& def,
     }
     out.totalTime_s = secondsSince(start);
     return out;
+}
+
+}  // namespace shellmuscle
+
+namespace shellmuscle {
+
+namespace {
+int calcNumSamples(const BSplineSurface& s) {
+    const int elements = std::max(s.getKnotsU().getNumElements(), s.getKnotsV().getNumElements());
+    return std::max(40, 8 * elements);
+}
+}  // namespace
+
+MuscleGenerationMetrics MuscleGenerator::calcMetrics(const GeneratedMuscle& muscle) const {
+    if (!muscle.restSurface) throw Error("MuscleGenerator::calcMetrics: muscle without surface");
+    const BSplineSurface& s = *muscle.restSurface;
+    MuscleGenerationMetrics m;
+    const int n = calcNumSamples(s);
+    m.numSamples = n;
+    // attachments
+    for (int j = 0; j <= n; ++j) {
+        const double v = double(j) / n;
+        m.maxAttachmentError_m =
+            std::max({m.maxAttachmentError_m,
+                      calcDistanceToPolyline(s.evaluate(0.0, v), muscle.originCurve_G),
+                      calcDistanceToPolyline(s.evaluate(1.0, v), muscle.insertionCurve_G)});
+    }
+    // samples: penetration, Jacobian, curvature, folds
+    std::vector<Eigen::Vector3d> normals((n + 1) * (n + 1));
+    std::vector<double> jac((n + 1) * (n + 1));
+    double sumJ = 0;
+    double maxCurv = 0;
+    for (int j = 0; j <= n; ++j)
+        for (int i = 0; i <= n; ++i) {
+            const SurfaceDerivatives d = s.evaluateDerivatives(double(i) / n, double(j) / n);
+            const Eigen::Vector3d c = d.xu.cross(d.xv);
+            const double J = c.norm();
+            jac[i + (n + 1) * j] = J;
+            sumJ += J;
+            const Eigen::Vector3d nn = J > 0 ? Eigen::Vector3d(c / J) : Eigen::Vector3d::Zero();
+            normals[i + (n + 1) * j] = nn;
+            // principal curvatures: eigenvalues of I^-1 II
+            const double E = d.xu.dot(d.xu), F = d.xu.dot(d.xv), G = d.xv.dot(d.xv);
+            const double L = d.xuu.dot(nn), M = d.xuv.dot(nn), N = d.xvv.dot(nn);
+            const double det = E * G - F * F;
+            if (det > 0) {
+                const double K = (L * N - M * M) / det;
+                const double H = 0.5 * (E * N - 2 * F * M + G * L) / det;
+                const double root = std::sqrt(std::max(0.0, H * H - K));
+                if (std::getenv("GEN_DEBUG") && std::abs(H) + root > maxCurv)
+                    std::fprintf(stderr, "  kmax %.1f at u=%.3f v=%.3f J=%.3g\n", std::abs(H) + root,
+                                 double(i) / n, double(j) / n, J);
+                maxCurv = std::max(maxCurv, std::abs(H) + root);
+            } else {
+                maxCurv = 1e300;
+            }
+            for (const auto& b : m_bones) {
+                if (!b.surface) continue;
+                const double dist = b.surface->findSignedDistance(b.X_GB.inverse() * d.x).distance_m;
+                if (-dist > m.maxPenetration_m) {
+                    m.maxPenetration_m = -dist;
+                    m.deepestBone = b.name;
+                }
+            }
+        }
+    const double meanJ = sumJ / ((n + 1) * (n + 1));
+    m.minJacobianRatio = *std::min_element(jac.begin(), jac.end()) / meanJ;
+    m.minNeighbourNormalCosine = 1.0;
+    for (int j = 0; j <= n; ++j)
+        for (int i = 0; i <= n; ++i) {
+            const Eigen::Vector3d& a = normals[i + (n + 1) * j];
+            if (i < n)
+                m.minNeighbourNormalCosine =
+                    std::min(m.minNeighbourNormalCosine, a.dot(normals[i + 1 + (n + 1) * j]));
+            if (j < n)
+                m.minNeighbourNormalCosine =
+                    std::min(m.minNeighbourNormalCosine, a.dot(normals[i + (n + 1) * (j + 1)]));
+        }
+    m.maxCurvature_per_m = maxCurv;
+    // straight lines between matching attachment points
+    const int nB = 15, nL = 60;
+    const Eigen::Matrix3Xd O = resamplePolyline(muscle.originCurve_G, nB);
+    const Eigen::Matrix3Xd I = resamplePolyline(muscle.insertionCurve_G, nB);
+    int through = 0;
+    for (int b = 0; b < nB; ++b) {
+        double depth = -1e300;
+        for (int k = 1; k < nL; ++k) {
+            const double t = 0.02 + 0.96 * double(k) / nL;
+            const Eigen::Vector3d x = (1 - t) * O.col(b) + t * I.col(b);
+            depth = std::max(depth, -findSignedDistance(x, {}));
+        }
+        if (depth > 0) ++through;
+        m.straightLineMaxDepth_m = std::max(m.straightLineMaxDepth_m, depth);
+        if (b == nB / 2) m.straightLineMidDepth_m = depth;
+    }
+    m.straightLineFractionThroughBone = double(through) / nB;
+    return m;
+}
+
+double MuscleGenerator::calcMinDistanceNear(const GeneratedMuscle& muscle, const std::string& bone,
+                                            const Eigen::Vector3d& centre_G,
+                                            double radius_m) const {
+    const MuscleGeneratorBone& b = getBone(bone);
+    if (!b.surface) throw Error("MuscleGenerator: bone '" + bone + "' has no surface");
+    const BSplineSurface& s = *muscle.restSurface;
+    const int n = calcNumSamples(s);
+    double best = 1e300;
+    for (int j = 0; j <= n; ++j)
+        for (int i = 0; i <= n; ++i) {
+            const Eigen::Vector3d x = s.evaluate(double(i) / n, double(j) / n);
+            if ((x - centre_G).norm() > radius_m) continue;
+            best = std::min(best, b.surface->findSignedDistance(b.X_GB.inverse() * x).distance_m);
+        }
+    return best;
 }
 
 }  // namespace shellmuscle

@@ -135,6 +135,29 @@ struct GeneratedMuscle {
     double pathTime_s = 0, fitTime_s = 0, mechanicsTime_s = 0, totalTime_s = 0;
 };
 
+/// Quality measures of a generated muscle (see MuscleGenerator::calcMetrics).
+struct MuscleGenerationMetrics {
+    /// Largest distance (m) of the surface's attachment edges (u = 0, u = 1) from their curves.
+    double maxAttachmentError_m = 0;
+    /// Largest penetration (m, >= 0) of the rest surface into any bone, and that bone.
+    double maxPenetration_m = 0;
+    std::string deepestBone;
+    /// Smallest |a1 x a2| over the samples relative to its mean (> 0: no degenerate point), and
+    /// the smallest cosine between the normals of neighbouring samples (> 0: no fold).
+    double minJacobianRatio = 0;
+    double minNeighbourNormalCosine = 0;
+    /// Largest absolute principal curvature (1/m).
+    double maxCurvature_per_m = 0;
+    /// Straight lines between matching attachment points: the deepest point (m, > 0 inside a
+    /// bone) of any line, of the line between the curves' midpoints, and the fraction of lines
+    /// that pass through bone.
+    double straightLineMaxDepth_m = 0;
+    double straightLineMidDepth_m = 0;
+    double straightLineFractionThroughBone = 0;
+    /// Number of surface samples used (per direction).
+    int numSamples = 0;
+};
+
 /// Generates surface muscles against a fixed set of bones (a rest posture).
 ///
 /// Steps (all deterministic: no randomness, no threads, fixed iteration counts):
@@ -170,6 +193,14 @@ public:
     /// As generate() with an explicit resolution.
     GeneratedMuscle generate(const MuscleSegmentDefinition& definition,
                              const MuscleResolution& resolution) const;
+
+    /// Measures a generated muscle on an n x n grid of parameter samples (n = 8 per element in
+    /// the longer direction, at least 40), against every bone with a surface.
+    MuscleGenerationMetrics calcMetrics(const GeneratedMuscle& muscle) const;
+    /// Smallest signed distance (m) to bone `bone` of the rest-surface samples that lie within
+    /// `radius_m` of centre_G (1e300 if none does), e.g. contact with the humeral head.
+    double calcMinDistanceNear(const GeneratedMuscle& muscle, const std::string& bone,
+                               const Eigen::Vector3d& centre_G, double radius_m) const;
 
     /// Points at equal arc length along a polyline (first and last kept); a single point is
     /// repeated. @throws shellmuscle::Error if the polyline is empty or count < 1

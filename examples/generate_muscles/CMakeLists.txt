@@ -1,0 +1,11 @@
+# shellmuscle-generate-muscles: generates the default model's surface muscles and writes .vtp files.
+add_executable(shellmuscle-generate-muscles main.cpp)
+target_link_libraries(shellmuscle-generate-muscles PRIVATE ShellMuscle::bodies)
+install(TARGETS shellmuscle-generate-muscles RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+if(SHELLMUSCLE_BUILD_TESTS)
+    add_test(NAME example.generate_muscles
+             COMMAND shellmuscle-generate-muscles --out ${CMAKE_CURRENT_BINARY_DIR}/smoke_muscles)
+    set_tests_properties(example.generate_muscles PROPERTIES TIMEOUT 300
+        ENVIRONMENT "SHELLMUSCLE_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/cache")
+endif()

@@ -1,0 +1,147 @@
+// Generates the default model's surface muscles from their attachment curves and writes them with
+// the bones as .vtp files, plus the straight lines between the same attachments, coloured by how
+// deep they cut through bone. See README.md.
+
+#include <shellmuscle/Error.h>
+#include <shellmuscle/MuscleGenerator.h>
+#include <shellmuscle/SurfaceVtpWriter.h>
+#include <shellmuscle/bodies/DefaultMuscles.h>
+#include <shellmuscle/bodies/DefaultShoulderModel.h>
+#include <shellmuscle/bodies/MuscleDefinitionFile.h>
+#include <shellmuscle/bodies/VtpWriter.h>
+
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace {
+
+using namespace shellmuscle;
+
+void printUsage() {
+    std::printf(
+        "usage: shellmuscle-generate-muscles [--out DIR] [--no-cache] [--no-files] [--fit-only]\n"
+        "  Generates the default model's muscles (assets/default_model/muscles.json) and writes\n"
+        "  DIR/<muscle>.vtp, DIR/bone_<bone>.vtp and DIR/straight_lines.vtp (default DIR:\n"
+        "  generated_muscles). --no-cache regenerates instead of reading the cache;\n"
+        "  --fit-only stops after the least-squares fit (no inflation and settling).\n");
+}
+
+// Straight lines between matching attachment points as VTK line cells, with the signed distance
+// to the nearest bone at every point (negative = inside bone).
+void writeStraightLines(const std::string& path, const MuscleGenerator& generator,
+                        const std::vector<GeneratedMuscle>& muscles) {
+    const int nB = 7, nL = 40;
+    std::vector<Eigen::Vector3d> points;
+    std::vector<double> distance;
+    std::vector<double> muscleIndex;
+    for (size_t m = 0; m < muscles.size(); ++m) {
+        const Eigen::Matrix3Xd O = MuscleGenerator::resamplePolyline(muscles[m].originCurve_G, nB);
+        const Eigen::Matrix3Xd I =
+            MuscleGenerator::resamplePolyline(muscles[m].insertionCurve_G, nB);
+        for (int b = 0; b < nB; ++b)
+            for (int k = 0; k <= nL; ++k) {
+                const double t = double(k) / nL;
+                const Eigen::Vector3d x = (1 - t) * O.col(b) + t * I.col(b);
+                points.push_back(x);
+                distance.push_back(generator.findSignedDistance(x, {}));
+                muscleIndex.push_back(double(m));
+            }
+    }
+    const int numLines = static_cast<int>(points.size()) / (nL + 1);
+    std::ofstream f(path);
+    if (!f) throw Error("cannot write '" + path + "'");
+    f << "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\">\n<PolyData>\n"
+      << "<Piece NumberOfPoints=\"" << points.size() << "\" NumberOfLines=\"" << numLines
+      << "\">\n<Points><DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
+    f.precision(9);
+    for (const auto& p : points)
+        f << p.x() << ' ' << p.y() << ' ' << p.z() << '\n';
+    f << "</DataArray></Points>\n<PointData Scalars=\"signedDistance_m\">\n"
+      << "<DataArray type=\"Float64\" Name=\"signedDistance_m\" format=\"ascii\">\n";
+    for (double d : distance)
+        f << d << '\n';
+    f << "</DataArray>\n<DataArray type=\"Float64\" Name=\"muscle\" format=\"ascii\">\n";
+    for (double m : muscleIndex)
+        f << m << '\n';
+    f << "</DataArray>\n</PointData>\n<Lines>\n"
+      << "<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
+    for (int l = 0; l < numLines; ++l) {
+        for (int k = 0; k <= nL; ++k)
+            f << l * (nL + 1) + k << ' ';
+        f << '\n';
+    }
+    f << "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
+    for (int l = 0; l < numLines; ++l)
+        f << (l + 1) * (nL + 1) << '\n';
+    f << "</DataArray>\n</Lines>\n</Piece>\n</PolyData>\n</VTKFile>\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    std::string out = "generated_muscles";
+    bool useCache = true, writeFiles = true, fitOnly = false;
+    for (int i = 1; i < argc; ++i) {
+        if (!std::strcmp(argv[i], "-h") || !std::strcmp(argv[i], "--help")) {
+            printUsage();
+            return 0;
+        } else if (!std::strcmp(argv[i], "--out") && i + 1 < argc) {
+            out = argv[++i];
+        } else if (!std::strcmp(argv[i], "--no-cache")) {
+            useCache = false;
+        } else if (!std::strcmp(argv[i], "--fit-only")) {
+            fitOnly = true;
+        } else if (!std::strcmp(argv[i], "--no-files")) {
+            writeFiles = false;
+        } else {
+            std::fprintf(stderr, "unknown option '%s'\n", argv[i]);
+            printUsage();
+            return 2;
+        }
+    }
+    try {
+        const ShoulderModelDescription model = loadDefaultShoulderModel();
+        DefaultMuscleOptions options;
+        options.useCache = useCache;
+        options.generator.runMechanics = !fitOnly;
+        const std::vector<GeneratedMuscle> muscles = loadDefaultMuscles(model, options);
+        const MuscleGenerator generator(makeMuscleGeneratorBones(model), options.generator);
+        std::printf("%-18s %5s %8s %9s %9s %8s %9s %9s %7s\n", "muscle", "ctrl", "attach_mm",
+                    "penetr_mm", "minJratio", "kmax_1pm", "line_mm", "fibre_mm", "time_s");
+        for (const auto& m : muscles) {
+            const MuscleGenerationMetrics q = generator.calcMetrics(m);
+            std::printf("%-18s %2dx%-2d %8.4f %9.4f %9.3f %8.1f %9.2f %9.1f %7.2f\n",
+                        m.name.c_str(), m.restSurface->getNumU(), m.restSurface->getNumV(),
+                        1e3 * q.maxAttachmentError_m, 1e3 * q.maxPenetration_m,
+                        q.minJacobianRatio, q.maxCurvature_per_m, 1e3 * q.straightLineMaxDepth_m,
+                        1e3 * m.restFibreLength_m[m.restFibreLength_m.size() / 2],
+                        m.totalTime_s);
+        }
+        if (!writeFiles) return 0;
+        std::filesystem::create_directories(out);
+        for (const auto& m : muscles) {
+            SurfaceVtpWriter writer(*m.restSurface, 41, 21);
+            auto field = m.fibreField;
+            writer.addVectorField("fibreDirection",
+                                  [field](double u, double v) { return field->calcDirection_G(u, v); });
+            writer.write((std::filesystem::path(out) / (m.name + ".vtp")).string());
+        }
+        for (const auto& b : model.bones) {
+            if (b.mesh.getNumTriangles() == 0) continue;
+            TriangleMesh mesh = b.mesh;
+            mesh.vertices_m = (b.X_TB.linear() * mesh.vertices_m).colwise() + b.X_TB.translation();
+            VtpWriter(mesh).write((std::filesystem::path(out) / ("bone_" + b.name + ".vtp")).string());
+        }
+        writeStraightLines((std::filesystem::path(out) / "straight_lines.vtp").string(), generator,
+                           muscles);
+        std::printf("wrote %zu muscles, the bones and straight_lines.vtp to %s\n", muscles.size(),
+                    std::filesystem::absolute(out).string().c_str());
+    } catch (const shellmuscle::Error& e) {
+        std::fprintf(stderr, "error: %s\n", e.what());
+        return 1;
+    }
+    return 0;
+}
