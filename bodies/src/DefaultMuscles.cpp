@@ -87,6 +87,9 @@ json muscleToJson(const GeneratedMuscle& m) {
             {"contactBones", m.contactBones},
             {"inflationIterations", m.inflationIterations},
             {"releaseIterations", m.releaseIterations},
+            {"releasedLoadFactor", m.releasedLoadFactor},
+            {"mechanicsConverged", m.mechanicsConverged},
+            {"mechanicsMessage", m.mechanicsMessage},
             {"totalTime_s", m.totalTime_s}};
 }
 
@@ -108,6 +111,9 @@ GeneratedMuscle muscleFromJson(const json& j) {
     m.contactBones = j["contactBones"].get<std::vector<std::string>>();
     m.inflationIterations = j["inflationIterations"].get<int>();
     m.releaseIterations = j["releaseIterations"].get<int>();
+    m.releasedLoadFactor = j["releasedLoadFactor"].get<double>();
+    m.mechanicsConverged = j["mechanicsConverged"].get<bool>();
+    m.mechanicsMessage = j["mechanicsMessage"].get<std::string>();
     m.totalTime_s = j["totalTime_s"].get<double>();
     m.fibreField =
         std::make_shared<const LaplaceFibreField>(*surface, ShellEdge::UMin, ShellEdge::UMax);

@@ -11,6 +11,7 @@
 #include <shellmuscle/bodies/VtpWriter.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -84,6 +85,7 @@ void writeStraightLines(const std::string& path, const MuscleGenerator& generato
 int main(int argc, char** argv) {
     std::string out = "generated_muscles";
     bool useCache = true, writeFiles = true, fitOnly = false;
+    double tautness = -1, pressure = -1;
     for (int i = 1; i < argc; ++i) {
         if (!std::strcmp(argv[i], "-h") || !std::strcmp(argv[i], "--help")) {
             printUsage();
@@ -92,6 +94,10 @@ int main(int argc, char** argv) {
             out = argv[++i];
         } else if (!std::strcmp(argv[i], "--no-cache")) {
             useCache = false;
+        } else if (!std::strcmp(argv[i], "--tautness") && i + 1 < argc) {
+            tautness = std::atof(argv[++i]);
+        } else if (!std::strcmp(argv[i], "--pressure") && i + 1 < argc) {
+            pressure = std::atof(argv[++i]);
         } else if (!std::strcmp(argv[i], "--fit-only")) {
             fitOnly = true;
         } else if (!std::strcmp(argv[i], "--no-files")) {
@@ -107,18 +113,22 @@ int main(int argc, char** argv) {
         DefaultMuscleOptions options;
         options.useCache = useCache;
         options.generator.runMechanics = !fitOnly;
+        if (tautness >= 0) options.generator.tautness = tautness;
+        if (pressure >= 0) options.generator.inflationPressureScale = pressure;
         const std::vector<GeneratedMuscle> muscles = loadDefaultMuscles(model, options);
         const MuscleGenerator generator(makeMuscleGeneratorBones(model), options.generator);
-        std::printf("%-18s %5s %8s %9s %9s %8s %9s %9s %7s\n", "muscle", "ctrl", "attach_mm",
-                    "penetr_mm", "minJratio", "kmax_1pm", "line_mm", "fibre_mm", "time_s");
+        std::printf("%-18s %5s %8s %9s %9s %8s %9s %9s %7s %6s\n", "muscle", "ctrl", "attach_mm",
+                    "penetr_mm", "minJratio", "kmax_1pm", "line_mm", "fibre_mm", "time_s", "p_left");
         for (const auto& m : muscles) {
             const MuscleGenerationMetrics q = generator.calcMetrics(m);
-            std::printf("%-18s %2dx%-2d %8.4f %9.4f %9.3f %8.1f %9.2f %9.1f %7.2f\n",
+            std::printf("%-18s %2dx%-2d %8.4f %9.4f %9.3f %8.1f %9.2f %9.1f %7.2f %6.2f\n",
                         m.name.c_str(), m.restSurface->getNumU(), m.restSurface->getNumV(),
                         1e3 * q.maxAttachmentError_m, 1e3 * q.maxPenetration_m,
                         q.minJacobianRatio, q.maxCurvature_per_m, 1e3 * q.straightLineMaxDepth_m,
                         1e3 * m.restFibreLength_m[m.restFibreLength_m.size() / 2],
-                        m.totalTime_s);
+                        m.totalTime_s, m.releasedLoadFactor);
+            if (!m.mechanicsConverged && !m.mechanicsMessage.empty())
+                std::printf("  %s\n", m.mechanicsMessage.c_str());
         }
         if (!writeFiles) return 0;
         std::filesystem::create_directories(out);

@@ -15,4 +15,9 @@ if(SHELLMUSCLE_BUILD_TESTS)
         add_test(NAME verify.${suite} COMMAND shellmuscle-verify ${suite})
         set_tests_properties(verify.${suite} PROPERTIES TIMEOUT 900)
     endforeach()
+    # Generation is slow (minutes for all muscles): ctest runs it with --quick, which reads the
+    # muscles from a cache in the build tree (generated on the first run only).
+    add_test(NAME verify.generation COMMAND shellmuscle-verify --quick generation)
+    set_tests_properties(verify.generation PROPERTIES TIMEOUT 900
+        ENVIRONMENT "SHELLMUSCLE_CACHE_DIR=${CMAKE_BINARY_DIR}/muscle_cache")
 endif()

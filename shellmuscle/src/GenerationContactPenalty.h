@@ -28,6 +28,9 @@ public:
     GenerationContactPenalty(std::vector<Obstacle> obstacles, double stiffness_Pa_per_m,
                              double gap_m);
 
+    double getStiffness_Pa_per_m() const { return m_stiffness; }
+    void setStiffness_Pa_per_m(double stiffness) { m_stiffness = stiffness; }
+
     void addContribution(const ShellTermInput& in, ShellTermOutput& out) const override;
     std::string getName() const override { return "generation contact penalty"; }
 

@@ -444,9 +444,11 @@ GeneratedMuscle MuscleGenerator::generate(const MuscleSegmentDefinition& def,
         ShellNewtonOptions newton;
         newton.numLoadSteps = m_options.numLoadSteps;
         newton.maxIterations = 40;
-        newton.maxStepHalvings = 10;
-        newton.residualTolerance = 1e-7;
-        newton.incrementTolerance = 1e-7;
+        newton.maxStepHalvings = 6;
+        // the exact mesh distance has normals that jump across mesh edges, which stalls Newton
+        // short of round-off; 1e-5 of the force scale still fixes the geometry to micrometres
+        newton.residualTolerance = 1e-5;
+        newton.incrementTolerance = 1e-6;
         ShellNewtonSolver solver(std::move(model), std::move(dofs), newton);
         solver.setPositions(fitted.getControlPoints());
         std::vector<GenerationContactPenalty::Obstacle> obstacles;
@@ -454,22 +456,43 @@ GeneratedMuscle MuscleGenerator::generate(const MuscleSegmentDefinition& def,
             const MuscleGeneratorBone& bone = getBone(name);
             obstacles.push_back({bone.surface, bone.X_GB});
         }
-        solver.addTerm(std::make_shared<GenerationContactPenalty>(
-            obstacles, m_options.contactStiffness_Pa_per_m, m_options.contactGap_m));
+        auto contact = std::make_shared<GenerationContactPenalty>(
+            obstacles, m_options.contactStiffness_Pa_per_m, m_options.contactGap_m);
+        solver.addTerm(contact);
         const double length =
             0.5 * ((O.col(0) - I.col(0)).norm() + (O.col(nB - 1) - I.col(nB - 1)).norm()) + 1e-3;
         const double pressure = m_options.inflationPressureScale * m_options.sheetShearModulus_Pa *
                                 m_options.sheetThickness_m / length;
         solver.addTerm(std::make_shared<ShellPressureLoad>(pressure));
         try {
-            const ShellNewtonReport inflate = solver.solve(1.0);
-            out.inflationIterations = inflate.iterations;
-            const ShellNewtonReport release = solver.solve(0.0);
-            out.releaseIterations = release.iterations;
+            // the fit may cut into bone by millimetres: contact stiffens in stages (continuation)
+            // so that the first solves need not resolve a large penetration against a stiff
+            // penalty at once
+            for (const double stage : {1e-3, 1e-2, 1e-1, 1.0}) {
+                contact->setStiffness_Pa_per_m(stage * m_options.contactStiffness_Pa_per_m);
+                const ShellNewtonReport inflate = solver.solve(1.0);
+                out.inflationIterations += inflate.iterations;
+            }
+            // release in steps; a sheet that has lost all tension somewhere can become unstable
+            // before the pressure is fully gone: then the last converged state is kept and the
+            // pressure left on it is reported (releasedLoadFactor)
+            for (const double factor : {0.5, 0.25, 0.1, 0.05, 0.02, 0.01, 0.0}) {
+                try {
+                    const ShellNewtonReport release = solver.solve(factor);
+                    out.releaseIterations += release.iterations;
+                    out.releasedLoadFactor = factor;
+                } catch (const ConvergenceError&) {
+                    if (factor == 0.5) throw;
+                    break;
+                }
+            }
+            rest.setControlPoints(solver.getPositions());
+            out.mechanicsConverged = true;
         } catch (const ConvergenceError& e) {
-            throw Error(where + "generation solve failed: " + e.what());
+            // the fitted surface stays the rest state; the failure is reported, not hidden
+            out.mechanicsConverged = false;
+            out.mechanicsMessage = where + "generation solve failed: " + e.what();
         }
-        rest.setControlPoints(solver.getPositions());
         out.mechanicsTime_s = secondsSince(mechStart);
     }
     out.restSurface = std::make_shared<const BSplineSurface>(rest);

@@ -97,7 +97,7 @@ struct MuscleGeneratorOptions {
     /// Tautness (0..1]: the stress-free state of the generation sheet lies this fraction of the
     /// way from the initial path to the straight lines between the attachments (1 = straight),
     /// so that the released sheet is stretched over the bones and settles onto them.
-    double tautness = 0.3;
+    double tautness = 0.1;
     /// Inflation pressure as a multiple of mu t / L (dimensionless), L the muscle length.
     double inflationPressureScale = 2.0;
     /// Contact: penalty stiffness (Pa/m, pressure per penetration) and the gap at which it
@@ -132,6 +132,13 @@ struct GeneratedMuscle {
     std::vector<std::string> contactBones;
     /// Newton iterations of the inflation and of the release, and the wall time (s) per stage.
     int inflationIterations = 0, releaseIterations = 0;
+    /// Fraction of the inflation pressure still acting on the rest state: 0 when the release
+    /// converged all the way, else the last load factor it converged at.
+    double releasedLoadFactor = 1.0;
+    /// Whether inflation and release converged. If not, the rest state is the fitted surface
+    /// and mechanicsMessage says why.
+    bool mechanicsConverged = false;
+    std::string mechanicsMessage;
     double pathTime_s = 0, fitTime_s = 0, mechanicsTime_s = 0, totalTime_s = 0;
 };
 
@@ -187,8 +194,8 @@ public:
     const MuscleGeneratorBone& getBone(const std::string& name) const;
 
     /// Generates one segment with the resolution of its shape category.
-    /// @throws shellmuscle::Error naming the muscle on an unknown bone, an empty curve, a
-    ///         degenerate fit, or a failed mechanical solve
+    /// @throws shellmuscle::Error naming the muscle on an unknown bone, an empty curve or a
+    ///         degenerate fit (a failed mechanical solve is reported in the result instead)
     GeneratedMuscle generate(const MuscleSegmentDefinition& definition) const;
     /// As generate() with an explicit resolution.
     GeneratedMuscle generate(const MuscleSegmentDefinition& definition,

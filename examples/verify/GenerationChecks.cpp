@@ -1,0 +1,98 @@
+// Verification of automatic muscle generation (suite "generation"): every muscle of the default
+// model (assets/default_model/muscles.json) generated on the default bones, measured against the
+// requirements of issue 7. Rows per muscle:
+//   attachment_error_m     edges of the surface on their attachment curves (<= 0.1 mm)
+//   penetration_m          deepest point of the rest surface inside any bone (<= 0.5 mm)
+//   min_jacobian_ratio     smallest |a1 x a2| / mean over the samples (> 0)
+//   min_normal_cosine      smallest cosine between neighbouring sample normals (> 0: no fold)
+//   max_curvature_per_m    largest principal curvature (<= 1000 1/m, radius >= 1 mm)
+//   mechanics_converged    inflation and release converged (1)
+//   released_load_factor   pressure left on the rest state (0)
+//   humeral_head_gap_m     (cuff except teres minor, deltoid) smallest gap to the humerus among
+//                          points within 1.3 head radii of the head centre (<= 1 mm)
+//   straight_line_depth_m  depth inside bone of the straight line between the curves' midpoints
+//                          (> 0: the line-segment model would cut through bone)
+//   time_s                 generation time (reported; bound 120 s)
+// plus the determinism row (same input, same control points to 1e-12 m).
+// With --quick the muscles come from the cache (generated once per cache folder) and the
+// determinism row regenerates one muscle without the mechanical steps.
+
+#include "VerifyRegistry.h"
+
+#include <shellmuscle/MuscleGenerator.h>
+#include <shellmuscle/bodies/DefaultMuscles.h>
+#include <shellmuscle/bodies/DefaultShoulderModel.h>
+#include <shellmuscle/bodies/MuscleDefinitionFile.h>
+
+#include <algorithm>
+#include <set>
+
+namespace shellmuscle::verify {
+namespace {
+
+Row lowerBound(const std::string& check, double bound, double computed) {
+    Row row;
+    row.check = check;
+    row.reference = bound;
+    row.computed = computed;
+    row.tolerance = 0;
+    row.relError = computed > bound ? 0.0 : bound - computed;
+    row.passed = std::isfinite(computed) && computed > bound;
+    row.status = row.passed ? "pass" : "FAIL";
+    return row;
+}
+
+std::vector<Row> checkDefaultMuscles(const Options& options) {
+    std::vector<Row> rows;
+    const ShoulderModelDescription model = loadDefaultShoulderModel();
+    DefaultMuscleOptions muscleOptions;
+    muscleOptions.useCache = options.quick;
+    const std::vector<GeneratedMuscle> muscles = loadDefaultMuscles(model, muscleOptions);
+    const MuscleGenerator generator(makeMuscleGeneratorBones(model), muscleOptions.generator);
+    const Eigen::Isometry3d& X_TH = model.getBone(bone::kHumerus).X_TB;
+    const Eigen::Vector3d head_G = X_TH * model.humeralHead.p_HCentre_m;
+    const double headRadius = model.humeralHead.radius_m;
+    const std::set<std::string> touchHead = {"supraspinatus", "infraspinatus", "subscapularis",
+                                             "deltoid_anterior", "deltoid_middle",
+                                             "deltoid_posterior"};
+    for (const auto& m : muscles) {
+        const std::string p = "default." + m.name + ".";
+        const MuscleGenerationMetrics q = generator.calcMetrics(m);
+        rows.push_back(bound(p + "attachment_error_m", 1e-4, q.maxAttachmentError_m));
+        rows.push_back(bound(p + "penetration_m", 5e-4, q.maxPenetration_m));
+        rows.push_back(lowerBound(p + "min_jacobian_ratio", 0.0, q.minJacobianRatio));
+        rows.push_back(lowerBound(p + "min_normal_cosine", 0.0, q.minNeighbourNormalCosine));
+        rows.push_back(bound(p + "max_curvature_per_m", 1000.0, q.maxCurvature_per_m));
+        rows.push_back(match(p + "mechanics_converged", 1.0, m.mechanicsConverged ? 1.0 : 0.0, 0.0));
+        rows.push_back(match(p + "released_load_factor", 0.0, m.releasedLoadFactor, 0.0, 1.0));
+        if (touchHead.count(m.name)) {
+            const double gap =
+                generator.calcMinDistanceNear(m, bone::kHumerus, head_G, 1.3 * headRadius);
+            rows.push_back(bound(p + "humeral_head_gap_m", 1e-3, std::max(0.0, gap)));
+            rows.push_back(lowerBound(p + "straight_line_depth_m", 0.0, q.straightLineMidDepth_m));
+        }
+        rows.push_back(bound(p + "time_s", 120.0, m.totalTime_s));
+    }
+    // determinism: the same definition generated twice
+    const std::vector<MuscleSegmentDefinition> defs =
+        MuscleDefinitionFile::read(findDefaultMuscleDefinitionFile(), model);
+    MuscleGeneratorOptions detOptions = muscleOptions.generator;
+    if (options.quick) detOptions.runMechanics = false;
+    const MuscleGenerator detGenerator(makeMuscleGeneratorBones(model), detOptions);
+    const auto it = std::find_if(defs.begin(), defs.end(),
+                                 [](const auto& d) { return d.name == "infraspinatus"; });
+    const MuscleSegmentDefinition& def = it != defs.end() ? *it : defs.front();
+    const GeneratedMuscle a = detGenerator.generate(def);
+    const GeneratedMuscle b = detGenerator.generate(def);
+    rows.push_back(bound("default." + def.name + ".determinism_m", 1e-12,
+                         (a.restSurface->getControlPoints() - b.restSurface->getControlPoints())
+                             .cwiseAbs()
+                             .maxCoeff()));
+    return rows;
+}
+
+}  // namespace
+
+SHELLMUSCLE_VERIFY_CHECK("generation", "default_muscles", checkDefaultMuscles);
+
+}  // namespace shellmuscle::verify
