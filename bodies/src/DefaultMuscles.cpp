@@ -23,7 +23,8 @@ constexpr const char* kCacheFormat = "shellmuscle-muscle-cache-1";
 
 std::string readText(const std::string& path) {
     std::ifstream in(path);
-    if (!in) throw Error("cannot read '" + path + "'");
+    if (!in)
+        throw Error("cannot read '" + path + "'");
     std::stringstream s;
     s << in.rdbuf();
     return s.str();
@@ -40,12 +41,11 @@ std::uint64_t fnv1a(const std::string& text) {
 
 std::string describeOptions(const MuscleGeneratorOptions& o) {
     char buffer[512];
-    std::snprintf(buffer, sizeof(buffer),
-                  "%d %.17g %d %.17g %.17g %d %.17g %.17g %.17g %.17g %.17g %.17g %d", o.degree,
-                  o.pathClearance_m, o.pathIterations, o.pathSmoothing, o.narrowWidth_m,
-                  o.runMechanics ? 1 : 0, o.sheetShearModulus_Pa, o.sheetThickness_m, o.tautness,
-                  o.inflationPressureScale, o.contactStiffness_Pa_per_m, o.contactGap_m,
-                  o.numLoadSteps);
+    std::snprintf(
+        buffer, sizeof(buffer), "%d %.17g %d %.17g %.17g %d %.17g %.17g %.17g %.17g %.17g %.17g %d",
+        o.degree, o.pathClearance_m, o.pathIterations, o.pathSmoothing, o.narrowWidth_m,
+        o.runMechanics ? 1 : 0, o.sheetShearModulus_Pa, o.sheetThickness_m, o.tautness,
+        o.inflationPressureScale, o.contactStiffness_Pa_per_m, o.contactGap_m, o.numLoadSteps);
     return buffer;
 }
 
@@ -64,7 +64,9 @@ Eigen::Matrix3Xd matrixFromJson(const json& a) {
     return p;
 }
 
-json knotsToJson(const KnotVector& k) { return {{"degree", k.getDegree()}, {"knots", k.getKnots()}}; }
+json knotsToJson(const KnotVector& k) {
+    return {{"degree", k.getDegree()}, {"knots", k.getKnots()}};
+}
 
 KnotVector knotsFromJson(const json& j) {
     return KnotVector(j["degree"].get<int>(), j["knots"].get<std::vector<double>>());
@@ -97,9 +99,9 @@ GeneratedMuscle muscleFromJson(const json& j) {
     GeneratedMuscle m;
     m.name = j["name"].get<std::string>();
     m.shape = parseMuscleShape(j["shape"].get<std::string>());
-    auto surface = std::make_shared<const BSplineSurface>(
-        knotsFromJson(j["knotsU"]), knotsFromJson(j["knotsV"]),
-        matrixFromJson(j["controlPoints_G_m"]));
+    auto surface = std::make_shared<const BSplineSurface>(knotsFromJson(j["knotsU"]),
+                                                          knotsFromJson(j["knotsV"]),
+                                                          matrixFromJson(j["controlPoints_G_m"]));
     m.restSurface = surface;
     m.originBone = j["originBone"].get<std::string>();
     m.insertionBone = j["insertionBone"].get<std::string>();
@@ -123,7 +125,8 @@ GeneratedMuscle muscleFromJson(const json& j) {
 }  // namespace
 
 std::string findMuscleCacheDirectory() {
-    if (const char* env = std::getenv("SHELLMUSCLE_CACHE_DIR"); env && *env) return env;
+    if (const char* env = std::getenv("SHELLMUSCLE_CACHE_DIR"); env && *env)
+        return env;
     if (const char* env = std::getenv("XDG_CACHE_HOME"); env && *env)
         return (fs::path(env) / "shellmuscle").string();
     if (const char* env = std::getenv("HOME"); env && *env)
@@ -146,9 +149,8 @@ std::vector<GeneratedMuscle> loadDefaultMuscles(const ShoulderModelDescription& 
     char name[64];
     std::snprintf(name, sizeof(name), "default_muscles-%016llx.json",
                   static_cast<unsigned long long>(key));
-    const fs::path cacheDir =
-        options.cacheDirectory.empty() ? fs::path(findMuscleCacheDirectory())
-                                       : fs::path(options.cacheDirectory);
+    const fs::path cacheDir = options.cacheDirectory.empty() ? fs::path(findMuscleCacheDirectory())
+                                                             : fs::path(options.cacheDirectory);
     const fs::path cacheFile = cacheDir / name;
     if (options.useCache && fs::exists(cacheFile)) {
         try {

@@ -26,10 +26,13 @@ struct Context {
     }
     const MeshSignedDistance& getDistance(const std::string& bone, const std::string& path) {
         auto it = distances.find(bone);
-        if (it != distances.end()) return *it->second;
-        if (!model.hasBone(bone)) fail(path, "unknown bone '" + bone + "'");
+        if (it != distances.end())
+            return *it->second;
+        if (!model.hasBone(bone))
+            fail(path, "unknown bone '" + bone + "'");
         const BoneDescription& b = model.getBone(bone);
-        if (b.mesh.getNumTriangles() == 0) fail(path, "bone '" + bone + "' has no mesh");
+        if (b.mesh.getNumTriangles() == 0)
+            fail(path, "bone '" + bone + "' has no mesh");
         auto d = std::make_shared<const MeshSignedDistance>(b.mesh);
         distances[bone] = d;
         return *d;
@@ -37,10 +40,12 @@ struct Context {
 };
 
 Eigen::Vector3d readVector(const json& j, const std::string& path, const Context& ctx) {
-    if (!j.is_array() || j.size() != 3) ctx.fail(path, "expected an array of 3 numbers");
+    if (!j.is_array() || j.size() != 3)
+        ctx.fail(path, "expected an array of 3 numbers");
     Eigen::Vector3d v;
     for (int i = 0; i < 3; ++i) {
-        if (!j[i].is_number()) ctx.fail(path, "expected an array of 3 numbers");
+        if (!j[i].is_number())
+            ctx.fail(path, "expected an array of 3 numbers");
         v[i] = j[i].get<double>();
     }
     return v;
@@ -72,14 +77,17 @@ MuscleAttachmentCurve readCurve(const json& j, const std::string& path, Context&
         for (auto it = q["landmarks"].begin(); it != q["landmarks"].end(); ++it) {
             const auto lm = bone.landmarks_B_m.find(it.key());
             if (lm == bone.landmarks_B_m.end())
-                ctx.fail(qp + "/landmarks", "bone '" + curve.bone + "' has no landmark '" +
-                                                it.key() + "'");
-            if (!it.value().is_number()) ctx.fail(qp + "/landmarks/" + it.key(), "expected a number");
+                ctx.fail(qp + "/landmarks",
+                         "bone '" + curve.bone + "' has no landmark '" + it.key() + "'");
+            if (!it.value().is_number())
+                ctx.fail(qp + "/landmarks/" + it.key(), "expected a number");
             p += it.value().get<double>() * lm->second;
             sum += it.value().get<double>();
         }
-        if (std::abs(sum - 1.0) > 1e-9) ctx.fail(qp + "/landmarks", "weights must sum to 1");
-        if (q.contains("offset_m")) p += readVector(q["offset_m"], qp + "/offset_m", ctx);
+        if (std::abs(sum - 1.0) > 1e-9)
+            ctx.fail(qp + "/landmarks", "weights must sum to 1");
+        if (q.contains("offset_m"))
+            p += readVector(q["offset_m"], qp + "/offset_m", ctx);
         if (q.contains("offset_headRadii"))
             p += ctx.model.humeralHead.radius_m *
                  readVector(q["offset_headRadii"], qp + "/offset_headRadii", ctx);
@@ -91,7 +99,8 @@ MuscleAttachmentCurve readCurve(const json& j, const std::string& path, Context&
                 em == h.landmarks_B_m.end())
                 ctx.fail(qp, "offset_humerusLengths needs the humerus landmarks GH, EL and EM");
             const double length = (gh->second - 0.5 * (el->second + em->second)).norm();
-            p += length * readVector(q["offset_humerusLengths"], qp + "/offset_humerusLengths", ctx);
+            p +=
+                length * readVector(q["offset_humerusLengths"], qp + "/offset_humerusLengths", ctx);
         }
         points.push_back(project(distance, p));
     }
@@ -124,7 +133,8 @@ MuscleAttachmentCurve readCurve(const json& j, const std::string& path, Context&
 std::vector<MuscleSegmentDefinition> MuscleDefinitionFile::read(
     const std::string& path, const ShoulderModelDescription& model) {
     std::ifstream in(path);
-    if (!in) throw Error("cannot read muscle definitions '" + path + "'");
+    if (!in)
+        throw Error("cannot read muscle definitions '" + path + "'");
     std::stringstream text;
     text << in.rdbuf();
     return parse(text.str(), path, model);
@@ -141,7 +151,8 @@ std::vector<MuscleSegmentDefinition> MuscleDefinitionFile::parse(
     }
     if (!root.is_object() || root.value("format", "") != "shellmuscle-muscle-definitions")
         ctx.fail("/format", "expected \"shellmuscle-muscle-definitions\"");
-    if (root.value("formatVersion", 0) != 1) ctx.fail("/formatVersion", "expected 1");
+    if (root.value("formatVersion", 0) != 1)
+        ctx.fail("/formatVersion", "expected 1");
     if (!root.contains("muscles") || !root["muscles"].is_array())
         ctx.fail("/muscles", "expected an array");
     std::vector<MuscleSegmentDefinition> out;
@@ -165,15 +176,18 @@ std::vector<MuscleSegmentDefinition> MuscleDefinitionFile::parse(
             def.thickness_m = j["thickness_m"].get<double>();
         }
         if (j.contains("contactBones")) {
-            if (!j["contactBones"].is_array()) ctx.fail(path + "/contactBones", "expected an array");
+            if (!j["contactBones"].is_array())
+                ctx.fail(path + "/contactBones", "expected an array");
             for (const auto& b : j["contactBones"]) {
                 if (!b.is_string() || !model.hasBone(b.get<std::string>()))
                     ctx.fail(path + "/contactBones", "unknown bone " + b.dump());
                 def.contactBones.push_back(b.get<std::string>());
             }
         }
-        if (!j.contains("origin")) ctx.fail(path + "/origin", "missing");
-        if (!j.contains("insertion")) ctx.fail(path + "/insertion", "missing");
+        if (!j.contains("origin"))
+            ctx.fail(path + "/origin", "missing");
+        if (!j.contains("insertion"))
+            ctx.fail(path + "/insertion", "missing");
         def.origin = readCurve(j["origin"], path + "/origin", ctx);
         def.insertion = readCurve(j["insertion"], path + "/insertion", ctx);
         out.push_back(std::move(def));
@@ -184,7 +198,8 @@ std::vector<MuscleSegmentDefinition> MuscleDefinitionFile::parse(
 std::vector<MuscleGeneratorBone> makeMuscleGeneratorBones(const ShoulderModelDescription& model) {
     std::vector<MuscleGeneratorBone> bones;
     for (const auto& b : model.bones) {
-        if (b.mesh.getNumTriangles() == 0) continue;
+        if (b.mesh.getNumTriangles() == 0)
+            continue;
         bones.push_back({b.name, std::make_shared<const MeshSignedDistance>(b.mesh), b.X_TB});
     }
     return bones;

@@ -7,5 +7,5 @@ if(SHELLMUSCLE_BUILD_TESTS)
     add_test(NAME example.generate_muscles
              COMMAND shellmuscle-generate-muscles --out ${CMAKE_CURRENT_BINARY_DIR}/smoke_muscles)
     set_tests_properties(example.generate_muscles PROPERTIES TIMEOUT 300
-        ENVIRONMENT "SHELLMUSCLE_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/cache")
+        ENVIRONMENT "SHELLMUSCLE_CACHE_DIR=${CMAKE_BINARY_DIR}/muscle_cache")
 endif()

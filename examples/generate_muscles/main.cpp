@@ -53,7 +53,8 @@ void writeStraightLines(const std::string& path, const MuscleGenerator& generato
     }
     const int numLines = static_cast<int>(points.size()) / (nL + 1);
     std::ofstream f(path);
-    if (!f) throw Error("cannot write '" + path + "'");
+    if (!f)
+        throw Error("cannot write '" + path + "'");
     f << "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\">\n<PolyData>\n"
       << "<Piece NumberOfPoints=\"" << points.size() << "\" NumberOfLines=\"" << numLines
       << "\">\n<Points><DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
@@ -113,37 +114,44 @@ int main(int argc, char** argv) {
         DefaultMuscleOptions options;
         options.useCache = useCache;
         options.generator.runMechanics = !fitOnly;
-        if (tautness >= 0) options.generator.tautness = tautness;
-        if (pressure >= 0) options.generator.inflationPressureScale = pressure;
+        if (tautness >= 0)
+            options.generator.tautness = tautness;
+        if (pressure >= 0)
+            options.generator.inflationPressureScale = pressure;
         const std::vector<GeneratedMuscle> muscles = loadDefaultMuscles(model, options);
         const MuscleGenerator generator(makeMuscleGeneratorBones(model), options.generator);
         std::printf("%-18s %5s %8s %9s %9s %8s %9s %9s %7s %6s\n", "muscle", "ctrl", "attach_mm",
-                    "penetr_mm", "minJratio", "kmax_1pm", "line_mm", "fibre_mm", "time_s", "p_left");
+                    "penetr_mm", "minJratio", "kmax_1pm", "line_mm", "fibre_mm", "time_s",
+                    "p_left");
         for (const auto& m : muscles) {
             const MuscleGenerationMetrics q = generator.calcMetrics(m);
             std::printf("%-18s %2dx%-2d %8.4f %9.4f %9.3f %8.1f %9.2f %9.1f %7.2f %6.2f\n",
                         m.name.c_str(), m.restSurface->getNumU(), m.restSurface->getNumV(),
-                        1e3 * q.maxAttachmentError_m, 1e3 * q.maxPenetration_m,
-                        q.minJacobianRatio, q.maxCurvature_per_m, 1e3 * q.straightLineMaxDepth_m,
-                        1e3 * m.restFibreLength_m[m.restFibreLength_m.size() / 2],
-                        m.totalTime_s, m.releasedLoadFactor);
+                        1e3 * q.maxAttachmentError_m, 1e3 * q.maxPenetration_m, q.minJacobianRatio,
+                        q.maxCurvature_per_m, 1e3 * q.straightLineMaxDepth_m,
+                        1e3 * m.restFibreLength_m[m.restFibreLength_m.size() / 2], m.totalTime_s,
+                        m.releasedLoadFactor);
             if (!m.mechanicsConverged && !m.mechanicsMessage.empty())
                 std::printf("  %s\n", m.mechanicsMessage.c_str());
         }
-        if (!writeFiles) return 0;
+        if (!writeFiles)
+            return 0;
         std::filesystem::create_directories(out);
         for (const auto& m : muscles) {
             SurfaceVtpWriter writer(*m.restSurface, 41, 21);
             auto field = m.fibreField;
-            writer.addVectorField("fibreDirection",
-                                  [field](double u, double v) { return field->calcDirection_G(u, v); });
+            writer.addVectorField("fibreDirection", [field](double u, double v) {
+                return field->calcDirection_G(u, v);
+            });
             writer.write((std::filesystem::path(out) / (m.name + ".vtp")).string());
         }
         for (const auto& b : model.bones) {
-            if (b.mesh.getNumTriangles() == 0) continue;
+            if (b.mesh.getNumTriangles() == 0)
+                continue;
             TriangleMesh mesh = b.mesh;
             mesh.vertices_m = (b.X_TB.linear() * mesh.vertices_m).colwise() + b.X_TB.translation();
-            VtpWriter(mesh).write((std::filesystem::path(out) / ("bone_" + b.name + ".vtp")).string());
+            VtpWriter(mesh).write(
+                (std::filesystem::path(out) / ("bone_" + b.name + ".vtp")).string());
         }
         writeStraightLines((std::filesystem::path(out) / "straight_lines.vtp").string(), generator,
                            muscles);

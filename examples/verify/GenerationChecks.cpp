@@ -52,9 +52,9 @@ std::vector<Row> checkDefaultMuscles(const Options& options) {
     const Eigen::Isometry3d& X_TH = model.getBone(bone::kHumerus).X_TB;
     const Eigen::Vector3d head_G = X_TH * model.humeralHead.p_HCentre_m;
     const double headRadius = model.humeralHead.radius_m;
-    const std::set<std::string> touchHead = {"supraspinatus", "infraspinatus", "subscapularis",
-                                             "deltoid_anterior", "deltoid_middle",
-                                             "deltoid_posterior"};
+    const std::set<std::string> touchHead = {"supraspinatus",  "infraspinatus",
+                                             "subscapularis",  "deltoid_anterior",
+                                             "deltoid_middle", "deltoid_posterior"};
     for (const auto& m : muscles) {
         const std::string p = "default." + m.name + ".";
         const MuscleGenerationMetrics q = generator.calcMetrics(m);
@@ -63,7 +63,8 @@ std::vector<Row> checkDefaultMuscles(const Options& options) {
         rows.push_back(lowerBound(p + "min_jacobian_ratio", 0.0, q.minJacobianRatio));
         rows.push_back(lowerBound(p + "min_normal_cosine", 0.0, q.minNeighbourNormalCosine));
         rows.push_back(bound(p + "max_curvature_per_m", 1000.0, q.maxCurvature_per_m));
-        rows.push_back(match(p + "mechanics_converged", 1.0, m.mechanicsConverged ? 1.0 : 0.0, 0.0));
+        rows.push_back(
+            match(p + "mechanics_converged", 1.0, m.mechanicsConverged ? 1.0 : 0.0, 0.0));
         rows.push_back(match(p + "released_load_factor", 0.0, m.releasedLoadFactor, 0.0, 1.0));
         if (touchHead.count(m.name)) {
             const double gap =
@@ -77,7 +78,8 @@ std::vector<Row> checkDefaultMuscles(const Options& options) {
     const std::vector<MuscleSegmentDefinition> defs =
         MuscleDefinitionFile::read(findDefaultMuscleDefinitionFile(), model);
     MuscleGeneratorOptions detOptions = muscleOptions.generator;
-    if (options.quick) detOptions.runMechanics = false;
+    if (options.quick)
+        detOptions.runMechanics = false;
     const MuscleGenerator detGenerator(makeMuscleGeneratorBones(model), detOptions);
     const auto it = std::find_if(defs.begin(), defs.end(),
                                  [](const auto& d) { return d.name == "infraspinatus"; });

@@ -14,8 +14,6 @@
 #include <chrono>
 #include <cmath>
 #include <set>
-#include <cstdio>
-#include <cstdlib>
 
 namespace shellmuscle {
 
@@ -482,7 +480,8 @@ GeneratedMuscle MuscleGenerator::generate(const MuscleSegmentDefinition& def,
                     out.releaseIterations += release.iterations;
                     out.releasedLoadFactor = factor;
                 } catch (const ConvergenceError&) {
-                    if (factor == 0.5) throw;
+                    if (factor == 0.5)
+                        throw;
                     break;
                 }
             }
@@ -528,7 +527,8 @@ int calcNumSamples(const BSplineSurface& s) {
 }  // namespace
 
 MuscleGenerationMetrics MuscleGenerator::calcMetrics(const GeneratedMuscle& muscle) const {
-    if (!muscle.restSurface) throw Error("MuscleGenerator::calcMetrics: muscle without surface");
+    if (!muscle.restSurface)
+        throw Error("MuscleGenerator::calcMetrics: muscle without surface");
     const BSplineSurface& s = *muscle.restSurface;
     MuscleGenerationMetrics m;
     const int n = calcNumSamples(s);
@@ -563,16 +563,15 @@ MuscleGenerationMetrics MuscleGenerator::calcMetrics(const GeneratedMuscle& musc
                 const double K = (L * N - M * M) / det;
                 const double H = 0.5 * (E * N - 2 * F * M + G * L) / det;
                 const double root = std::sqrt(std::max(0.0, H * H - K));
-                if (std::getenv("GEN_DEBUG") && std::abs(H) + root > maxCurv)
-                    std::fprintf(stderr, "  kmax %.1f at u=%.3f v=%.3f J=%.3g\n", std::abs(H) + root,
-                                 double(i) / n, double(j) / n, J);
                 maxCurv = std::max(maxCurv, std::abs(H) + root);
             } else {
                 maxCurv = 1e300;
             }
             for (const auto& b : m_bones) {
-                if (!b.surface) continue;
-                const double dist = b.surface->findSignedDistance(b.X_GB.inverse() * d.x).distance_m;
+                if (!b.surface)
+                    continue;
+                const double dist =
+                    b.surface->findSignedDistance(b.X_GB.inverse() * d.x).distance_m;
                 if (-dist > m.maxPenetration_m) {
                     m.maxPenetration_m = -dist;
                     m.deepestBone = b.name;
@@ -605,9 +604,11 @@ MuscleGenerationMetrics MuscleGenerator::calcMetrics(const GeneratedMuscle& musc
             const Eigen::Vector3d x = (1 - t) * O.col(b) + t * I.col(b);
             depth = std::max(depth, -findSignedDistance(x, {}));
         }
-        if (depth > 0) ++through;
+        if (depth > 0)
+            ++through;
         m.straightLineMaxDepth_m = std::max(m.straightLineMaxDepth_m, depth);
-        if (b == nB / 2) m.straightLineMidDepth_m = depth;
+        if (b == nB / 2)
+            m.straightLineMidDepth_m = depth;
     }
     m.straightLineFractionThroughBone = double(through) / nB;
     return m;
@@ -617,14 +618,16 @@ double MuscleGenerator::calcMinDistanceNear(const GeneratedMuscle& muscle, const
                                             const Eigen::Vector3d& centre_G,
                                             double radius_m) const {
     const MuscleGeneratorBone& b = getBone(bone);
-    if (!b.surface) throw Error("MuscleGenerator: bone '" + bone + "' has no surface");
+    if (!b.surface)
+        throw Error("MuscleGenerator: bone '" + bone + "' has no surface");
     const BSplineSurface& s = *muscle.restSurface;
     const int n = calcNumSamples(s);
     double best = 1e300;
     for (int j = 0; j <= n; ++j)
         for (int i = 0; i <= n; ++i) {
             const Eigen::Vector3d x = s.evaluate(double(i) / n, double(j) / n);
-            if ((x - centre_G).norm() > radius_m) continue;
+            if ((x - centre_G).norm() > radius_m)
+                continue;
             best = std::min(best, b.surface->findSignedDistance(b.X_GB.inverse() * x).distance_m);
         }
     return best;
