@@ -86,7 +86,8 @@ void writeStraightLines(const std::string& path, const MuscleGenerator& generato
 int main(int argc, char** argv) {
     std::string out = "generated_muscles";
     bool useCache = true, writeFiles = true, fitOnly = false;
-    double tautness = -1, pressure = -1;
+    double tautness = -1, pressure = -1, sheetThickness = -1;
+    bool lineSearch = false;
     for (int i = 1; i < argc; ++i) {
         if (!std::strcmp(argv[i], "-h") || !std::strcmp(argv[i], "--help")) {
             printUsage();
@@ -99,6 +100,10 @@ int main(int argc, char** argv) {
             tautness = std::atof(argv[++i]);
         } else if (!std::strcmp(argv[i], "--pressure") && i + 1 < argc) {
             pressure = std::atof(argv[++i]);
+        } else if (!std::strcmp(argv[i], "--sheet-thickness") && i + 1 < argc) {
+            sheetThickness = std::atof(argv[++i]);
+        } else if (!std::strcmp(argv[i], "--line-search")) {
+            lineSearch = true;
         } else if (!std::strcmp(argv[i], "--fit-only")) {
             fitOnly = true;
         } else if (!std::strcmp(argv[i], "--no-files")) {

@@ -1,12 +1,11 @@
 #include <shellmuscle/Error.h>
 #include <shellmuscle/MuscleGenerator.h>
 #include <shellmuscle/NeoHookeanShellMaterial.h>
+#include <shellmuscle/ShellContactTerm.h>
 #include <shellmuscle/ShellDofMap.h>
 #include <shellmuscle/ShellModel.h>
 #include <shellmuscle/ShellNewtonSolver.h>
 #include <shellmuscle/ShellPressureLoad.h>
-
-#include "GenerationContactPenalty.h"
 
 #include <Eigen/QR>
 
@@ -443,19 +442,26 @@ GeneratedMuscle MuscleGenerator::generate(const MuscleSegmentDefinition& def,
         newton.numLoadSteps = m_options.numLoadSteps;
         newton.maxIterations = 40;
         newton.maxStepHalvings = 6;
+        if (m_options.backtracking)
+            newton.lineSearch = ShellLineSearch::Backtracking;
         // the exact mesh distance has normals that jump across mesh edges, which stalls Newton
         // short of round-off; 1e-5 of the force scale still fixes the geometry to micrometres
         newton.residualTolerance = 1e-5;
         newton.incrementTolerance = 1e-6;
         ShellNewtonSolver solver(std::move(model), std::move(dofs), newton);
         solver.setPositions(fitted.getControlPoints());
-        std::vector<GenerationContactPenalty::Obstacle> obstacles;
+        ShellContactOptions contactOptions;
+        contactOptions.stiffness_Pa_per_m = m_options.contactStiffness_Pa_per_m;
+        contactOptions.smoothingWidth_m = m_options.contactSmoothingWidth_m;
+        // mesh distances have a gradient that jumps across mesh edges: a finite-difference
+        // curvature tangent there is noise, so only the n n^T part is kept
+        contactOptions.curvatureTangent = m_options.contactCurvatureTangent;
+        auto contact = std::make_shared<ShellContactTerm>(contactOptions);
         for (const auto& name : out.contactBones) {
             const MuscleGeneratorBone& bone = getBone(name);
-            obstacles.push_back({bone.surface, bone.X_GB});
+            const int i = contact->addBody(bone.surface.get(), m_options.contactGap_m, name);
+            contact->setBodyPose(i, bone.X_GB.linear(), bone.X_GB.translation());
         }
-        auto contact = std::make_shared<GenerationContactPenalty>(
-            obstacles, m_options.contactStiffness_Pa_per_m, m_options.contactGap_m);
         solver.addTerm(contact);
         const double length =
             0.5 * ((O.col(0) - I.col(0)).norm() + (O.col(nB - 1) - I.col(nB - 1)).norm()) + 1e-3;
@@ -467,7 +473,8 @@ GeneratedMuscle MuscleGenerator::generate(const MuscleSegmentDefinition& def,
             // so that the first solves need not resolve a large penetration against a stiff
             // penalty at once
             for (const double stage : {1e-3, 1e-2, 1e-1, 1.0}) {
-                contact->setStiffness_Pa_per_m(stage * m_options.contactStiffness_Pa_per_m);
+                contactOptions.stiffness_Pa_per_m = stage * m_options.contactStiffness_Pa_per_m;
+                contact->setOptions(contactOptions);
                 const ShellNewtonReport inflate = solver.solve(1.0);
                 out.inflationIterations += inflate.iterations;
             }

@@ -104,6 +104,12 @@ struct MuscleGeneratorOptions {
     /// engages (m; the mid-surface rests about this far from the bone).
     double contactStiffness_Pa_per_m = 2e8;
     double contactGap_m = 0.6e-3;
+    /// Smoothing width of the contact law (m, see ShellContactOptions).
+    double contactSmoothingWidth_m = 1e-4;
+    /// Include the curvature part of the contact tangent (see ShellContactOptions).
+    bool contactCurvatureTangent = false;
+    /// Backtracking line search in the generation solves (else the safeguard line search).
+    bool backtracking = false;
     /// Load steps of the inflation and of the release.
     int numLoadSteps = 4;
 };
@@ -177,8 +183,9 @@ struct MuscleGenerationMetrics {
 ///  3. a B-spline surface (degree, control counts of the category) is fitted to that grid by
 ///     least squares; its two attachment rows are refitted to the dense attachment curves so
 ///     that the edges follow them; v is ordered so that the normal points away from the bones;
-///  4. with the attachment rows fixed and contact (a penalty on the quadrature points against
-///     every contact bone) on, a follower pressure pushes the sheet off the bones;
+///  4. with the attachment rows fixed and contact (ShellContactTerm: a smooth penalty on the
+///     quadrature points against every contact bone, stiffened in stages) on, a follower pressure
+///     pushes the sheet off the bones;
 ///  5. the pressure is removed in load steps and the sheet settles onto the bones by contact;
 ///  6. the settled control points are the rest state; the Laplace fibre field and the rest fibre
 ///     lengths are computed on it.
