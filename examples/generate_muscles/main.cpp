@@ -123,6 +123,14 @@ int main(int argc, char** argv) {
             options.generator.tautness = tautness;
         if (pressure >= 0)
             options.generator.inflationPressureScale = pressure;
+        if (sheetThickness > 0) {
+            // the same membrane stiffness mu t, more bending stiffness
+            options.generator.sheetShearModulus_Pa *=
+                options.generator.sheetThickness_m / sheetThickness;
+            options.generator.sheetThickness_m = sheetThickness;
+        }
+        if (lineSearch)
+            options.generator.backtracking = true;
         const std::vector<GeneratedMuscle> muscles = loadDefaultMuscles(model, options);
         const MuscleGenerator generator(makeMuscleGeneratorBones(model), options.generator);
         std::printf("%-18s %5s %8s %9s %9s %8s %9s %9s %7s %6s\n", "muscle", "ctrl", "attach_mm",

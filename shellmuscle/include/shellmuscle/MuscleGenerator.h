@@ -92,8 +92,8 @@ struct MuscleGeneratorOptions {
     /// thickness (m). Only its membrane stiffness mu t against the pressure and contact matters;
     /// it is thinner than a muscle so that its bending stiffness stays small and tight wraps
     /// keep valid shifted metrics through the thickness.
-    double sheetShearModulus_Pa = 2.5e5;
-    double sheetThickness_m = 2e-4;
+    double sheetShearModulus_Pa = 1e5;
+    double sheetThickness_m = 5e-4;
     /// Tautness (0..1]: the stress-free state of the generation sheet lies this fraction of the
     /// way from the initial path to the straight lines between the attachments (1 = straight),
     /// so that the released sheet is stretched over the bones and settles onto them.
@@ -109,7 +109,7 @@ struct MuscleGeneratorOptions {
     /// Include the curvature part of the contact tangent (see ShellContactOptions).
     bool contactCurvatureTangent = false;
     /// Backtracking line search in the generation solves (else the safeguard line search).
-    bool backtracking = false;
+    bool backtracking = true;
     /// Load steps of the inflation and of the release.
     int numLoadSteps = 4;
 };
