@@ -19,7 +19,7 @@ using nlohmann::json;
 
 namespace {
 
-constexpr const char* kCacheFormat = "shellmuscle-muscle-cache-1";
+constexpr const char* kCacheFormat = "shellmuscle-muscle-cache-2";
 
 std::string readText(const std::string& path) {
     std::ifstream in(path);

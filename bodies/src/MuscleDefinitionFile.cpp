@@ -1,6 +1,7 @@
 #include <shellmuscle/Error.h>
 #include <shellmuscle/bodies/MeshSignedDistance.h>
 #include <shellmuscle/bodies/MuscleDefinitionFile.h>
+#include <shellmuscle/bodies/SignedDistanceGrid.h>
 
 #include <nlohmann/json.hpp>
 
@@ -200,7 +201,18 @@ std::vector<MuscleGeneratorBone> makeMuscleGeneratorBones(const ShoulderModelDes
     for (const auto& b : model.bones) {
         if (b.mesh.getNumTriangles() == 0)
             continue;
-        bones.push_back({b.name, std::make_shared<const MeshSignedDistance>(b.mesh), b.X_TB});
+        // The generation solves use a C1 interpolated distance: the exact mesh distance has a
+        // normal that jumps across the bisector planes of mesh edges, which stalls Newton. The
+        // metrics are measured against the exact mesh (MuscleGeneratorBone::exactSurface).
+        auto exact = std::make_shared<const MeshSignedDistance>(b.mesh);
+        SignedDistanceGridOptions gridOptions;
+        gridOptions.spacing_m = 1e-3;
+        gridOptions.bandWidth_m = 3e-3;
+        // every cell of the band interpolated: cells answered exactly would bring the jumps back
+        gridOptions.cellTolerance_h = 0;
+        gridOptions.numThreads = 1;  // deterministic and polite on shared machines
+        bones.push_back({b.name, std::make_shared<const SignedDistanceGrid>(exact, gridOptions),
+                         b.X_TB, exact});
     }
     return bones;
 }

@@ -41,6 +41,42 @@ Eigen::Matrix3Xd fitCurve(const BSplineBasis& basis, const Eigen::Matrix3Xd& poi
     return P.transpose();
 }
 
+// A C1 curve through the points of a polyline (centripetal Catmull-Rom, end tangents by
+// reflection), sampled at `perSegment` points per segment. The attachment points are corners of
+// the polyline; a B-spline edge with a few control points cannot follow a corner, so the curve
+// through them is made smooth before it is projected onto the bone.
+Eigen::Matrix3Xd smoothThrough(const Eigen::Matrix3Xd& p, int perSegment) {
+    const int n = static_cast<int>(p.cols());
+    if (n < 3)
+        return p;
+    auto point = [&](int i) -> Eigen::Vector3d {
+        if (i < 0)
+            return 2 * p.col(0) - p.col(1);
+        if (i >= n)
+            return 2 * p.col(n - 1) - p.col(n - 2);
+        return p.col(i);
+    };
+    Eigen::Matrix3Xd out(3, (n - 1) * perSegment + 1);
+    int k = 0;
+    for (int i = 0; i + 1 < n; ++i) {
+        const Eigen::Vector3d P0 = point(i - 1), P1 = point(i), P2 = point(i + 1),
+                              P3 = point(i + 2);
+        const double t0 = 0, t1 = t0 + std::sqrt((P1 - P0).norm()),
+                     t2 = t1 + std::sqrt((P2 - P1).norm()), t3 = t2 + std::sqrt((P3 - P2).norm());
+        for (int j = 0; j < perSegment; ++j) {
+            const double t = t1 + (t2 - t1) * double(j) / perSegment;
+            const Eigen::Vector3d A1 = ((t1 - t) * P0 + (t - t0) * P1) / (t1 - t0);
+            const Eigen::Vector3d A2 = ((t2 - t) * P1 + (t - t1) * P2) / (t2 - t1);
+            const Eigen::Vector3d A3 = ((t3 - t) * P2 + (t - t2) * P3) / (t3 - t2);
+            const Eigen::Vector3d B1 = ((t2 - t) * A1 + (t - t0) * A2) / (t2 - t0);
+            const Eigen::Vector3d B2 = ((t3 - t) * A2 + (t - t1) * A3) / (t3 - t1);
+            out.col(k++) = ((t2 - t) * B1 + (t - t1) * B2) / (t2 - t1);
+        }
+    }
+    out.col(k) = p.col(n - 1);
+    return out;
+}
+
 }  // namespace
 
 MuscleShape parseMuscleShape(const std::string& text) {
@@ -221,8 +257,9 @@ Eigen::Matrix3Xd MuscleGenerator::prepareAttachment(const MuscleSegmentDefinitio
     }
     for (int k = 0; k < p_G.cols(); ++k)
         p_G.col(k) = project(p_G.col(k));
-    // dense resampling by arc length, projected again so the curve stays on the bone
-    Eigen::Matrix3Xd dense = resamplePolyline(p_G, 121);
+    // a smooth curve through the points, resampled densely by arc length and projected again
+    // so that it stays on the bone
+    Eigen::Matrix3Xd dense = resamplePolyline(smoothThrough(p_G, 40), 121);
     for (int k = 0; k < dense.cols(); ++k)
         dense.col(k) = project(dense.col(k));
     return dense;
@@ -354,11 +391,42 @@ GeneratedMuscle MuscleGenerator::generate(const MuscleSegmentDefinition& def,
             t[k] = double(k) / (m - 1);
         const Eigen::Matrix3Xd rowO = fitCurve(fitted.getBasisV(), out.originCurve_G, t);
         const Eigen::Matrix3Xd rowI = fitCurve(fitted.getBasisV(), out.insertionCurve_G, t);
+        // Interior rows refitted with the two edge rows fixed: replacing the edges of a free
+        // fit kinks the surface next to them, and where the path bends around a bone close
+        // to an attachment that kink folds it. The tensor-product least-squares problem with
+        // fixed rows separates: P_int = Nu_int^+ R (Nv^+)^T per coordinate.
         Eigen::Matrix3Xd P = fitted.getControlPoints();
-        const int nU = fitted.getNumU();
-        for (int j = 0; j < fitted.getNumV(); ++j) {
-            P.col(fitted.index(0, j)) = rowO.col(j);
-            P.col(fitted.index(nU - 1, j)) = rowI.col(j);
+        const int nU = fitted.getNumU(), nV = fitted.getNumV();
+        Eigen::MatrixXd Nu(nA, nU), Nv(nB, nV);
+        for (int a = 0; a < nA; ++a) {
+            const std::vector<double> values = fitted.getBasisU().evaluateAll(paramsU[a], 0);
+            for (int i = 0; i < nU; ++i)
+                Nu(a, i) = values[i];
+        }
+        for (int b = 0; b < nB; ++b) {
+            const std::vector<double> values = fitted.getBasisV().evaluateAll(paramsV[b], 0);
+            for (int j = 0; j < nV; ++j)
+                Nv(b, j) = values[j];
+        }
+        const Eigen::MatrixXd NuInt = Nu.middleCols(1, nU - 2);
+        const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qrU(NuInt), qrV(Nv);
+        if (qrU.rank() < nU - 2 || qrV.rank() < nV)
+            throw Error(where + "surface fit is singular");
+        for (int c = 0; c < 3; ++c) {
+            Eigen::MatrixXd R(nA, nB);
+            for (int b = 0; b < nB; ++b)
+                for (int a = 0; a < nA; ++a)
+                    R(a, b) = grid(c, a + nA * b);
+            const Eigen::VectorXd edgeO = rowO.row(c).transpose(), edgeI = rowI.row(c).transpose();
+            R -= Nu.col(0) * (Nv * edgeO).transpose() + Nu.col(nU - 1) * (Nv * edgeI).transpose();
+            const Eigen::MatrixXd Y = qrU.solve(R);                               // (nU-2) x nB
+            const Eigen::MatrixXd Z = qrV.solve(Eigen::MatrixXd(Y.transpose()));  // nV x (nU-2)
+            for (int j = 0; j < nV; ++j) {
+                P(c, fitted.index(0, j)) = edgeO(j);
+                P(c, fitted.index(nU - 1, j)) = edgeI(j);
+                for (int i = 1; i + 1 < nU; ++i)
+                    P(c, fitted.index(i, j)) = Z(j, i - 1);
+            }
         }
         fitted.setControlPoints(P);
     }
@@ -578,7 +646,7 @@ MuscleGenerationMetrics MuscleGenerator::calcMetrics(const GeneratedMuscle& musc
                 if (!b.surface)
                     continue;
                 const double dist =
-                    b.surface->findSignedDistance(b.X_GB.inverse() * d.x).distance_m;
+                    b.getMeasureSurface()->findSignedDistance(b.X_GB.inverse() * d.x).distance_m;
                 if (-dist > m.maxPenetration_m) {
                     m.maxPenetration_m = -dist;
                     m.deepestBone = b.name;
@@ -635,7 +703,8 @@ double MuscleGenerator::calcMinDistanceNear(const GeneratedMuscle& muscle, const
             const Eigen::Vector3d x = s.evaluate(double(i) / n, double(j) / n);
             if ((x - centre_G).norm() > radius_m)
                 continue;
-            best = std::min(best, b.surface->findSignedDistance(b.X_GB.inverse() * x).distance_m);
+            best = std::min(
+                best, b.getMeasureSurface()->findSignedDistance(b.X_GB.inverse() * x).distance_m);
         }
     return best;
 }

@@ -50,6 +50,13 @@ struct MuscleGeneratorBone {
     std::string name;
     std::shared_ptr<const ContactSurface> surface;
     Eigen::Isometry3d X_GB = Eigen::Isometry3d::Identity();
+    /// Optional exact query of the same bone, used by the metrics (calcMetrics,
+    /// calcMinDistanceNear) when `surface` is an approximation such as an interpolated grid;
+    /// null = measure against `surface`.
+    std::shared_ptr<const ContactSurface> exactSurface;
+    const ContactSurface* getMeasureSurface() const {
+        return exactSurface ? exactSurface.get() : surface.get();
+    }
 };
 
 /// An attachment curve: an ordered polyline (or point set in curve order) in the frame of its

@@ -36,8 +36,9 @@ public:
                                                       const ShoulderModelDescription& model);
 };
 
-/// The bones of a model with a mesh, as MuscleGenerator bones: exact mesh signed distance
-/// (MeshSignedDistance), pose in the thorax frame of the rest posture (G = T).
+/// The bones of a model with a mesh, as MuscleGenerator bones: a 1 mm SignedDistanceGrid (C1)
+/// for generation, the exact mesh signed distance (MeshSignedDistance) for the metrics, pose in
+/// the thorax frame of the rest posture (G = T).
 /// @throws shellmuscle::Error as MeshSignedDistance for a mesh that is not closed
 std::vector<MuscleGeneratorBone> makeMuscleGeneratorBones(const ShoulderModelDescription& model);
 
