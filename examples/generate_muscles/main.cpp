@@ -24,6 +24,7 @@ using namespace shellmuscle;
 void printUsage() {
     std::printf(
         "usage: shellmuscle-generate-muscles [--out DIR] [--no-cache] [--no-files] [--fit-only]\n"
+        "       [--contact-smoothing WIDTH_M] [--curvature-tangent]\n"
         "  Generates the default model's muscles (assets/default_model/muscles.json) and writes\n"
         "  DIR/<muscle>.vtp, DIR/bone_<bone>.vtp and DIR/straight_lines.vtp (default DIR:\n"
         "  generated_muscles). --no-cache regenerates instead of reading the cache;\n"
@@ -86,8 +87,8 @@ void writeStraightLines(const std::string& path, const MuscleGenerator& generato
 int main(int argc, char** argv) {
     std::string out = "generated_muscles";
     bool useCache = true, writeFiles = true, fitOnly = false;
-    double tautness = -1, pressure = -1, sheetThickness = -1;
-    bool lineSearch = false;
+    double tautness = -1, pressure = -1, sheetThickness = -1, contactSmoothing = -1;
+    bool lineSearch = false, curvatureTangent = false;
     for (int i = 1; i < argc; ++i) {
         if (!std::strcmp(argv[i], "-h") || !std::strcmp(argv[i], "--help")) {
             printUsage();
@@ -104,6 +105,10 @@ int main(int argc, char** argv) {
             sheetThickness = std::atof(argv[++i]);
         } else if (!std::strcmp(argv[i], "--line-search")) {
             lineSearch = true;
+        } else if (!std::strcmp(argv[i], "--contact-smoothing") && i + 1 < argc) {
+            contactSmoothing = std::atof(argv[++i]);
+        } else if (!std::strcmp(argv[i], "--curvature-tangent")) {
+            curvatureTangent = true;
         } else if (!std::strcmp(argv[i], "--fit-only")) {
             fitOnly = true;
         } else if (!std::strcmp(argv[i], "--no-files")) {
@@ -129,6 +134,10 @@ int main(int argc, char** argv) {
                 options.generator.sheetThickness_m / sheetThickness;
             options.generator.sheetThickness_m = sheetThickness;
         }
+        if (contactSmoothing > 0)
+            options.generator.contactSmoothingWidth_m = contactSmoothing;
+        if (curvatureTangent)
+            options.generator.contactCurvatureTangent = true;
         if (lineSearch)
             options.generator.backtracking = true;
         const std::vector<GeneratedMuscle> muscles = loadDefaultMuscles(model, options);

@@ -19,6 +19,9 @@ namespace shellmuscle {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// Smoothing passes of the dense attachment curves (see prepareAttachment).
+constexpr int kAttachmentSmoothingIterations = 30;
 double secondsSince(Clock::time_point start) {
     return std::chrono::duration<double>(Clock::now() - start).count();
 }
@@ -262,6 +265,17 @@ Eigen::Matrix3Xd MuscleGenerator::prepareAttachment(const MuscleSegmentDefinitio
     Eigen::Matrix3Xd dense = resamplePolyline(smoothThrough(p_G, 40), 121);
     for (int k = 0; k < dense.cols(); ++k)
         dense.col(k) = project(dense.col(k));
+    // smoothing on the surface: Laplacian steps (ends fixed) each followed by the projection,
+    // so that kinks of the closest-point map are evened out while the curve stays on the bone
+    for (int it = 0; it < kAttachmentSmoothingIterations; ++it) {
+        const Eigen::Matrix3Xd previous = dense;
+        for (int k = 1; k + 1 < dense.cols(); ++k)
+            dense.col(k) =
+                project(0.5 * previous.col(k) + 0.25 * (previous.col(k - 1) + previous.col(k + 1)));
+        dense = resamplePolyline(dense, static_cast<int>(dense.cols()));
+        for (int k = 1; k + 1 < dense.cols(); ++k)
+            dense.col(k) = project(dense.col(k));
+    }
     return dense;
 }
 
