@@ -182,14 +182,16 @@ struct MuscleGenerationMetrics {
 ///
 /// Steps (all deterministic: no randomness, no threads, fixed iteration counts):
 ///  1. attachment curves are mapped to G, projected onto their bone's surface, a single point
-///     is spread to a segment, and both curves are resampled by arc length to
+///     is spread to a segment, a C1 curve (centripetal Catmull-Rom) is laid through the points,
+///     resampled densely, projected and smoothed on the bone, and resampled by arc length to
 ///     numSamplesAcross points; the insertion is reversed if that untwists the sheet;
 ///  2. each pair of matching points is joined by a straight line of numSamplesAlong points,
 ///     then interior points are alternately smoothed (Laplacian along and across) and pushed
 ///     out of every contact bone along the distance gradient to pathClearance_m;
-///  3. a B-spline surface (degree, control counts of the category) is fitted to that grid by
-///     least squares; its two attachment rows are refitted to the dense attachment curves so
-///     that the edges follow them; v is ordered so that the normal points away from the bones;
+///  3. the two attachment rows of control points are fitted to the dense attachment curves by
+///     least squares, then the interior rows (degree, control counts of the category) to the
+///     path grid with those edge rows fixed; v is ordered so that the normal points away from
+///     the bones;
 ///  4. with the attachment rows fixed and contact (ShellContactTerm: a smooth penalty on the
 ///     quadrature points against every contact bone, stiffened in stages) on, a follower pressure
 ///     pushes the sheet off the bones;
