@@ -1,0 +1,726 @@
+#include <shellmuscle/Error.h>
+#include <shellmuscle/MuscleGenerator.h>
+#include <shellmuscle/NeoHookeanShellMaterial.h>
+#include <shellmuscle/ShellContactTerm.h>
+#include <shellmuscle/ShellDofMap.h>
+#include <shellmuscle/ShellModel.h>
+#include <shellmuscle/ShellNewtonSolver.h>
+#include <shellmuscle/ShellPressureLoad.h>
+
+#include <Eigen/QR>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <set>
+
+namespace shellmuscle {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Smoothing passes of the dense attachment curves (see prepareAttachment).
+constexpr int kAttachmentSmoothingIterations = 30;
+double secondsSince(Clock::time_point start) {
+    return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// Least-squares fit of a curve with basis `basis` to points at parameters `params`.
+Eigen::Matrix3Xd fitCurve(const BSplineBasis& basis, const Eigen::Matrix3Xd& points,
+                          const std::vector<double>& params) {
+    const int n = basis.getNumBasis();
+    const int m = static_cast<int>(params.size());
+    Eigen::MatrixXd N = Eigen::MatrixXd::Zero(m, n);
+    for (int r = 0; r < m; ++r) {
+        const std::vector<double> values = basis.evaluateAll(params[r], 0);
+        for (int c = 0; c < n; ++c)
+            N(r, c) = values[c];
+    }
+    const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(N);
+    if (qr.rank() < n)
+        throw Error("MuscleGenerator: attachment curve fit is singular");
+    const Eigen::MatrixXd P = qr.solve(points.transpose());
+    return P.transpose();
+}
+
+// A C1 curve through the points of a polyline (centripetal Catmull-Rom, end tangents by
+// reflection), sampled at `perSegment` points per segment. The attachment points are corners of
+// the polyline; a B-spline edge with a few control points cannot follow a corner, so the curve
+// through them is made smooth before it is projected onto the bone.
+Eigen::Matrix3Xd smoothThrough(const Eigen::Matrix3Xd& p, int perSegment) {
+    const int n = static_cast<int>(p.cols());
+    if (n < 3)
+        return p;
+    auto point = [&](int i) -> Eigen::Vector3d {
+        if (i < 0)
+            return 2 * p.col(0) - p.col(1);
+        if (i >= n)
+            return 2 * p.col(n - 1) - p.col(n - 2);
+        return p.col(i);
+    };
+    Eigen::Matrix3Xd out(3, (n - 1) * perSegment + 1);
+    int k = 0;
+    for (int i = 0; i + 1 < n; ++i) {
+        const Eigen::Vector3d P0 = point(i - 1), P1 = point(i), P2 = point(i + 1),
+                              P3 = point(i + 2);
+        const double t0 = 0, t1 = t0 + std::sqrt((P1 - P0).norm()),
+                     t2 = t1 + std::sqrt((P2 - P1).norm()), t3 = t2 + std::sqrt((P3 - P2).norm());
+        for (int j = 0; j < perSegment; ++j) {
+            const double t = t1 + (t2 - t1) * double(j) / perSegment;
+            const Eigen::Vector3d A1 = ((t1 - t) * P0 + (t - t0) * P1) / (t1 - t0);
+            const Eigen::Vector3d A2 = ((t2 - t) * P1 + (t - t1) * P2) / (t2 - t1);
+            const Eigen::Vector3d A3 = ((t3 - t) * P2 + (t - t2) * P3) / (t3 - t2);
+            const Eigen::Vector3d B1 = ((t2 - t) * A1 + (t - t0) * A2) / (t2 - t0);
+            const Eigen::Vector3d B2 = ((t3 - t) * A2 + (t - t1) * A3) / (t3 - t1);
+            out.col(k++) = ((t2 - t) * B1 + (t - t1) * B2) / (t2 - t1);
+        }
+    }
+    out.col(k) = p.col(n - 1);
+    return out;
+}
+
+}  // namespace
+
+MuscleShape parseMuscleShape(const std::string& text) {
+    if (text == "broadToBroad")
+        return MuscleShape::BroadToBroad;
+    if (text == "broadToNarrow")
+        return MuscleShape::BroadToNarrow;
+    if (text == "narrowToNarrow")
+        return MuscleShape::NarrowToNarrow;
+    throw Error("unknown muscle shape '" + text +
+                "' (expected broadToBroad, broadToNarrow or narrowToNarrow)");
+}
+
+const char* getMuscleShapeName(MuscleShape shape) {
+    switch (shape) {
+        case MuscleShape::BroadToBroad:
+            return "broadToBroad";
+        case MuscleShape::BroadToNarrow:
+            return "broadToNarrow";
+        case MuscleShape::NarrowToNarrow:
+            return "narrowToNarrow";
+    }
+    return "?";
+}
+
+MuscleResolution getMuscleResolution(MuscleShape shape) {
+    MuscleResolution r;
+    switch (shape) {
+        case MuscleShape::BroadToBroad:
+            r.numControlAlong = 9;
+            r.numControlAcross = 7;
+            r.numSamplesAlong = 27;
+            r.numSamplesAcross = 21;
+            break;
+        case MuscleShape::BroadToNarrow:
+            r.numControlAlong = 10;
+            r.numControlAcross = 6;
+            r.numSamplesAlong = 30;
+            r.numSamplesAcross = 18;
+            break;
+        case MuscleShape::NarrowToNarrow:
+            r.numControlAlong = 9;
+            r.numControlAcross = 4;
+            r.numSamplesAlong = 27;
+            r.numSamplesAcross = 12;
+            break;
+    }
+    return r;
+}
+
+MuscleGenerator::MuscleGenerator(std::vector<MuscleGeneratorBone> bones,
+                                 const MuscleGeneratorOptions& options)
+    : m_bones(std::move(bones)), m_options(options) {
+    std::set<std::string> names;
+    for (const auto& b : m_bones)
+        if (!names.insert(b.name).second)
+            throw Error("MuscleGenerator: bone '" + b.name + "' given twice");
+    if (options.degree < 2)
+        throw Error("MuscleGenerator: degree must be >= 2");
+    if (!(options.sheetShearModulus_Pa > 0) || !(options.sheetThickness_m > 0) ||
+        !(options.contactStiffness_Pa_per_m > 0) || !(options.contactGap_m >= 0) ||
+        !(options.narrowWidth_m > 0) || options.numLoadSteps < 1 || options.pathIterations < 0)
+        throw Error("MuscleGenerator: invalid options (moduli, widths and steps must be positive)");
+}
+
+const MuscleGeneratorBone& MuscleGenerator::getBone(const std::string& name) const {
+    for (const auto& b : m_bones)
+        if (b.name == name)
+            return b;
+    throw Error("MuscleGenerator: no bone '" + name + "'");
+}
+
+Eigen::Matrix3Xd MuscleGenerator::resamplePolyline(const Eigen::Matrix3Xd& polyline, int count) {
+    if (polyline.cols() == 0)
+        throw Error("MuscleGenerator::resamplePolyline: empty polyline");
+    if (count < 1)
+        throw Error("MuscleGenerator::resamplePolyline: count must be >= 1");
+    const int n = static_cast<int>(polyline.cols());
+    std::vector<double> s(n, 0.0);
+    for (int i = 1; i < n; ++i)
+        s[i] = s[i - 1] + (polyline.col(i) - polyline.col(i - 1)).norm();
+    Eigen::Matrix3Xd out(3, count);
+    if (n == 1 || s.back() <= 0) {
+        for (int k = 0; k < count; ++k)
+            out.col(k) = polyline.col(0);
+        return out;
+    }
+    int seg = 0;
+    for (int k = 0; k < count; ++k) {
+        const double target = count == 1 ? 0.0 : s.back() * k / (count - 1);
+        while (seg < n - 2 && s[seg + 1] < target)
+            ++seg;
+        const double len = s[seg + 1] - s[seg];
+        const double t = len > 0 ? std::clamp((target - s[seg]) / len, 0.0, 1.0) : 0.0;
+        out.col(k) = (1 - t) * polyline.col(seg) + t * polyline.col(seg + 1);
+    }
+    out.col(0) = polyline.col(0);
+    out.col(count - 1) = polyline.col(n - 1);
+    return out;
+}
+
+double MuscleGenerator::calcDistanceToPolyline(const Eigen::Vector3d& p,
+                                               const Eigen::Matrix3Xd& line) {
+    if (line.cols() == 0)
+        return 1e300;
+    double best = (p - line.col(0)).norm();
+    for (int i = 0; i + 1 < line.cols(); ++i) {
+        const Eigen::Vector3d a = line.col(i), ab = line.col(i + 1) - a;
+        const double l2 = ab.squaredNorm();
+        const double t = l2 > 0 ? std::clamp((p - a).dot(ab) / l2, 0.0, 1.0) : 0.0;
+        best = std::min(best, (p - a - t * ab).norm());
+    }
+    return best;
+}
+
+double MuscleGenerator::findSignedDistance(const Eigen::Vector3d& p_G,
+                                           const std::vector<std::string>& bones,
+                                           Eigen::Vector3d* n_G) const {
+    double best = 1e300;
+    for (const auto& b : m_bones) {
+        if (!b.surface)
+            continue;
+        if (!bones.empty() && std::find(bones.begin(), bones.end(), b.name) == bones.end())
+            continue;
+        const ContactQuery q = b.surface->findSignedDistance(b.X_GB.inverse() * p_G);
+        if (q.distance_m < best) {
+            best = q.distance_m;
+            if (n_G)
+                *n_G = b.X_GB.linear() * q.n_B;
+        }
+    }
+    return best;
+}
+
+Eigen::Matrix3Xd MuscleGenerator::prepareAttachment(const MuscleSegmentDefinition& def,
+                                                    const MuscleAttachmentCurve& curve,
+                                                    const Eigen::Vector3d& towards_G) const {
+    const std::string where = "MuscleGenerator: muscle '" + def.name + "': ";
+    if (curve.p_B_m.cols() == 0)
+        throw Error(where + "empty attachment curve on " + curve.bone);
+    if (!curve.p_B_m.allFinite())
+        throw Error(where + "non-finite attachment point on " + curve.bone);
+    const MuscleGeneratorBone* bone = nullptr;
+    for (const auto& b : m_bones)
+        if (b.name == curve.bone)
+            bone = &b;
+    if (!bone)
+        throw Error(where + "attachment on unknown bone '" + curve.bone + "'");
+    Eigen::Matrix3Xd p_G = bone->X_GB * curve.p_B_m;
+    // projection onto the bone (a few closest-point steps: exact for a point near the surface)
+    auto project = [&](Eigen::Vector3d p) {
+        if (!bone->surface)
+            return p;
+        for (int it = 0; it < 4; ++it) {
+            const ContactQuery q = bone->surface->findSignedDistance(bone->X_GB.inverse() * p);
+            p = bone->X_GB * q.p_BClosest;
+        }
+        return p;
+    };
+    if (p_G.cols() == 1) {
+        // a narrow attachment: a segment across the line of action, tangent to the bone
+        const Eigen::Vector3d c = project(p_G.col(0));
+        Eigen::Vector3d n = Eigen::Vector3d::UnitZ();
+        if (bone->surface)
+            n = bone->X_GB.linear() *
+                bone->surface->findSignedDistance(bone->X_GB.inverse() * c).n_B;
+        Eigen::Vector3d e = towards_G - c;
+        Eigen::Vector3d w = e.cross(n);
+        if (w.norm() < 1e-12 * std::max(1.0, e.norm()))
+            w = n.unitOrthogonal();
+        w.normalize();
+        const int numPoints = 9;
+        p_G.resize(3, numPoints);
+        for (int k = 0; k < numPoints; ++k) {
+            const double s = m_options.narrowWidth_m * (double(k) / (numPoints - 1) - 0.5);
+            p_G.col(k) = c + s * w;
+        }
+    }
+    for (int k = 0; k < p_G.cols(); ++k)
+        p_G.col(k) = project(p_G.col(k));
+    // a smooth curve through the points, resampled densely by arc length and projected again
+    // so that it stays on the bone
+    Eigen::Matrix3Xd dense = resamplePolyline(smoothThrough(p_G, 40), 121);
+    for (int k = 0; k < dense.cols(); ++k)
+        dense.col(k) = project(dense.col(k));
+    // smoothing on the surface: Laplacian steps (ends fixed) each followed by the projection,
+    // so that kinks of the closest-point map are evened out while the curve stays on the bone
+    for (int it = 0; it < kAttachmentSmoothingIterations; ++it) {
+        const Eigen::Matrix3Xd previous = dense;
+        for (int k = 1; k + 1 < dense.cols(); ++k)
+            dense.col(k) =
+                project(0.5 * previous.col(k) + 0.25 * (previous.col(k - 1) + previous.col(k + 1)));
+        dense = resamplePolyline(dense, static_cast<int>(dense.cols()));
+        for (int k = 1; k + 1 < dense.cols(); ++k)
+            dense.col(k) = project(dense.col(k));
+    }
+    return dense;
+}
+
+GeneratedMuscle MuscleGenerator::generate(const MuscleSegmentDefinition& definition) const {
+    return generate(definition, getMuscleResolution(definition.shape));
+}
+
+GeneratedMuscle MuscleGenerator::generate(const MuscleSegmentDefinition& def,
+                                          const MuscleResolution& res) const {
+    const auto start = Clock::now();
+    const std::string where = "MuscleGenerator: muscle '" + def.name + "': ";
+    const int p = m_options.degree;
+    if (res.numControlAlong < p + 1 || res.numControlAcross < p + 1 ||
+        res.numSamplesAlong < res.numControlAlong || res.numSamplesAcross < res.numControlAcross)
+        throw Error(where + "resolution too small for the degree");
+    if (!(def.thickness_m > 0))
+        throw Error(where + "thickness must be positive");
+
+    GeneratedMuscle out;
+    out.name = def.name;
+    out.shape = def.shape;
+    out.originBone = def.origin.bone;
+    out.insertionBone = def.insertion.bone;
+    for (const auto& b : m_bones)
+        if (b.surface &&
+            (def.contactBones.empty() || std::find(def.contactBones.begin(), def.contactBones.end(),
+                                                   b.name) != def.contactBones.end()))
+            out.contactBones.push_back(b.name);
+    for (const auto& name : def.contactBones)
+        getBone(name);
+
+    // 1. attachment curves in G
+    auto centroid = [&](const MuscleAttachmentCurve& c) {
+        const Eigen::Vector3d mean_B = c.p_B_m.rowwise().mean();
+        return Eigen::Vector3d(getBone(c.bone).X_GB * mean_B);
+    };
+    if (def.origin.p_B_m.cols() == 0 || def.insertion.p_B_m.cols() == 0)
+        throw Error(where + "empty attachment curve");
+    const Eigen::Vector3d originCentre = centroid(def.origin);
+    const Eigen::Vector3d insertionCentre = centroid(def.insertion);
+    out.originCurve_G = prepareAttachment(def, def.origin, insertionCentre);
+    out.insertionCurve_G = prepareAttachment(def, def.insertion, originCentre);
+    {
+        // untwist: the insertion runs in the same sense as the origin
+        const Eigen::Vector3d o0 = out.originCurve_G.leftCols<1>(),
+                              o1 = out.originCurve_G.rightCols<1>();
+        const Eigen::Vector3d i0 = out.insertionCurve_G.leftCols<1>(),
+                              i1 = out.insertionCurve_G.rightCols<1>();
+        if ((o0 - i0).norm() + (o1 - i1).norm() > (o0 - i1).norm() + (o1 - i0).norm())
+            out.insertionCurve_G = out.insertionCurve_G.rowwise().reverse().eval();
+    }
+
+    // 2. initial path grid, point (a, b) = column a + nA b, a along, b across
+    const auto pathStart = Clock::now();
+    const int nA = res.numSamplesAlong, nB = res.numSamplesAcross;
+    const Eigen::Matrix3Xd O = resamplePolyline(out.originCurve_G, nB);
+    const Eigen::Matrix3Xd I = resamplePolyline(out.insertionCurve_G, nB);
+    Eigen::Matrix3Xd grid(3, nA * nB);
+    for (int b = 0; b < nB; ++b)
+        for (int a = 0; a < nA; ++a) {
+            const double t = double(a) / (nA - 1);
+            grid.col(a + nA * b) = (1 - t) * O.col(b) + t * I.col(b);
+        }
+    Eigen::Matrix3Xd smoothed = grid;
+    const double c = m_options.pathClearance_m;
+    for (int it = 0; it < m_options.pathIterations; ++it) {
+        // Laplacian smoothing (Jacobi, so the result does not depend on the visiting order)
+        for (int b = 0; b < nB; ++b)
+            for (int a = 1; a + 1 < nA; ++a) {
+                Eigen::Vector3d mean = grid.col(a - 1 + nA * b) + grid.col(a + 1 + nA * b);
+                int count = 2;
+                // across only between the two side paths: smoothing a side path towards its
+                // one inner neighbour would narrow the sheet at every iteration
+                if (b > 0 && b + 1 < nB) {
+                    mean += grid.col(a + nA * (b - 1)) + grid.col(a + nA * (b + 1));
+                    count += 2;
+                }
+                mean /= count;
+                smoothed.col(a + nA * b) =
+                    grid.col(a + nA * b) + m_options.pathSmoothing * (mean - grid.col(a + nA * b));
+            }
+        grid = smoothed;
+        // push out of every contact bone along the distance gradient
+        for (int b = 0; b < nB; ++b)
+            for (int a = 1; a + 1 < nA; ++a) {
+                Eigen::Vector3d x = grid.col(a + nA * b);
+                for (const auto& name : out.contactBones) {
+                    const MuscleGeneratorBone& bone = getBone(name);
+                    const ContactQuery q =
+                        bone.surface->findSignedDistance(bone.X_GB.inverse() * x);
+                    if (q.distance_m < c)
+                        x += (c - q.distance_m) * (bone.X_GB.linear() * q.n_B);
+                }
+                grid.col(a + nA * b) = x;
+            }
+        smoothed = grid;
+    }
+    out.initialPath_G = grid;
+    out.numPathAlong = nA;
+    out.numPathAcross = nB;
+    out.pathTime_s = secondsSince(pathStart);
+
+    // 3. least-squares fit
+    const auto fitStart = Clock::now();
+    std::vector<double> paramsU(nA, 0.0), paramsV(nB);
+    for (int b = 0; b < nB; ++b) {
+        std::vector<double> s(nA, 0.0);
+        for (int a = 1; a < nA; ++a)
+            s[a] = s[a - 1] + (grid.col(a + nA * b) - grid.col(a - 1 + nA * b)).norm();
+        if (!(s.back() > 0))
+            throw Error(where + "origin and insertion coincide");
+        for (int a = 0; a < nA; ++a)
+            paramsU[a] += s[a] / s.back() / nB;
+    }
+    paramsU.front() = 0.0;
+    paramsU.back() = 1.0;
+    for (int b = 0; b < nB; ++b)
+        paramsV[b] = double(b) / (nB - 1);
+    const KnotVector knotsU = KnotVector::openUniform(p, res.numControlAlong - p);
+    const KnotVector knotsV = KnotVector::openUniform(p, res.numControlAcross - p);
+    BSplineSurface fitted = BSplineSurface::fitLeastSquares(grid, paramsU, paramsV, knotsU, knotsV);
+    // attachment rows follow the dense curves
+    {
+        const int m = static_cast<int>(out.originCurve_G.cols());
+        std::vector<double> t(m);
+        for (int k = 0; k < m; ++k)
+            t[k] = double(k) / (m - 1);
+        const Eigen::Matrix3Xd rowO = fitCurve(fitted.getBasisV(), out.originCurve_G, t);
+        const Eigen::Matrix3Xd rowI = fitCurve(fitted.getBasisV(), out.insertionCurve_G, t);
+        // Interior rows refitted with the two edge rows fixed: replacing the edges of a free
+        // fit kinks the surface next to them, and where the path bends around a bone close
+        // to an attachment that kink folds it. The tensor-product least-squares problem with
+        // fixed rows separates: P_int = Nu_int^+ R (Nv^+)^T per coordinate.
+        Eigen::Matrix3Xd P = fitted.getControlPoints();
+        const int nU = fitted.getNumU(), nV = fitted.getNumV();
+        Eigen::MatrixXd Nu(nA, nU), Nv(nB, nV);
+        for (int a = 0; a < nA; ++a) {
+            const std::vector<double> values = fitted.getBasisU().evaluateAll(paramsU[a], 0);
+            for (int i = 0; i < nU; ++i)
+                Nu(a, i) = values[i];
+        }
+        for (int b = 0; b < nB; ++b) {
+            const std::vector<double> values = fitted.getBasisV().evaluateAll(paramsV[b], 0);
+            for (int j = 0; j < nV; ++j)
+                Nv(b, j) = values[j];
+        }
+        const Eigen::MatrixXd NuInt = Nu.middleCols(1, nU - 2);
+        const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qrU(NuInt), qrV(Nv);
+        if (qrU.rank() < nU - 2 || qrV.rank() < nV)
+            throw Error(where + "surface fit is singular");
+        for (int c = 0; c < 3; ++c) {
+            Eigen::MatrixXd R(nA, nB);
+            for (int b = 0; b < nB; ++b)
+                for (int a = 0; a < nA; ++a)
+                    R(a, b) = grid(c, a + nA * b);
+            const Eigen::VectorXd edgeO = rowO.row(c).transpose(), edgeI = rowI.row(c).transpose();
+            R -= Nu.col(0) * (Nv * edgeO).transpose() + Nu.col(nU - 1) * (Nv * edgeI).transpose();
+            const Eigen::MatrixXd Y = qrU.solve(R);                               // (nU-2) x nB
+            const Eigen::MatrixXd Z = qrV.solve(Eigen::MatrixXd(Y.transpose()));  // nV x (nU-2)
+            for (int j = 0; j < nV; ++j) {
+                P(c, fitted.index(0, j)) = edgeO(j);
+                P(c, fitted.index(nU - 1, j)) = edgeI(j);
+                for (int i = 1; i + 1 < nU; ++i)
+                    P(c, fitted.index(i, j)) = Z(j, i - 1);
+            }
+        }
+        fitted.setControlPoints(P);
+    }
+    // orientation: the normal a3 = a1 x a2 points away from the bones on average
+    bool flipped = false;
+    {
+        double sum = 0;
+        for (int b = 0; b < nB; ++b)
+            for (int a = 1; a + 1 < nA; ++a) {
+                const SurfaceDerivatives d = fitted.evaluateDerivatives(paramsU[a], paramsV[b]);
+                Eigen::Vector3d n;
+                if (findSignedDistance(d.x, out.contactBones, &n) < 1e299)
+                    sum += d.xu.cross(d.xv).normalized().dot(n);
+            }
+        if (sum < 0) {
+            flipped = true;
+            Eigen::Matrix3Xd P = fitted.getControlPoints();
+            const int nU = fitted.getNumU(), nV = fitted.getNumV();
+            for (int j = 0; j < nV; ++j)
+                for (int i = 0; i < nU; ++i)
+                    P.col(fitted.index(i, j)) =
+                        fitted.getControlPoints().col(fitted.index(i, nV - 1 - j));
+            fitted.setControlPoints(P);
+            out.originCurve_G = out.originCurve_G.rowwise().reverse().eval();
+            out.insertionCurve_G = out.insertionCurve_G.rowwise().reverse().eval();
+        }
+    }
+    out.fittedSurface = std::make_shared<const BSplineSurface>(fitted);
+    out.fitTime_s = secondsSince(fitStart);
+    for (int j = 0; j < fitted.getNumV(); ++j) {
+        out.originControlPoints.push_back(fitted.index(0, j));
+        out.insertionControlPoints.push_back(fitted.index(fitted.getNumU() - 1, j));
+    }
+
+    // 4.-5. inflation and release with contact
+    BSplineSurface rest = fitted;
+    if (m_options.runMechanics) {
+        const auto mechStart = Clock::now();
+        ShellMaterialParameters params;
+        params.thickness_m = m_options.sheetThickness_m;
+        ShellModelOptions modelOptions;
+        modelOptions.bending = true;
+        modelOptions.numGaussU = p + 2;
+        modelOptions.numGaussV = p + 2;
+        // The sheet's stress-free state is pulled towards the straight lines between the
+        // attachments, so that the sheet is taut: released from the pressure it wraps tightly
+        // onto the bones instead of springing back to the initial path.
+        Eigen::Matrix3Xd straight(3, nA * nB);
+        for (int b = 0; b < nB; ++b)
+            for (int a = 0; a < nA; ++a)
+                straight.col(a + nA * b) = (1 - paramsU[a]) * O.col(b) + paramsU[a] * I.col(b);
+        const double beta = m_options.tautness;
+        const Eigen::Matrix3Xd blended = (1 - beta) * grid + beta * straight;
+        BSplineSurface reference =
+            BSplineSurface::fitLeastSquares(blended, paramsU, paramsV, knotsU, knotsV);
+        {
+            Eigen::Matrix3Xd P = reference.getControlPoints();
+            for (int k : out.originControlPoints)
+                P.col(k) = fitted.getControlPoints().col(k);
+            for (int k : out.insertionControlPoints)
+                P.col(k) = fitted.getControlPoints().col(k);
+            if (flipped) {
+                // the fit of the initial path was mirrored in v; mirror the reference alike
+                const Eigen::Matrix3Xd Q = P;
+                const int nU = reference.getNumU(), nV = reference.getNumV();
+                for (int j = 0; j < nV; ++j)
+                    for (int i = 1; i + 1 < nU; ++i)
+                        P.col(reference.index(i, j)) = Q.col(reference.index(i, nV - 1 - j));
+            }
+            reference.setControlPoints(P);
+        }
+        ShellModel model(
+            reference, std::make_shared<NeoHookeanShellMaterial>(m_options.sheetShearModulus_Pa, 2),
+            params, modelOptions);
+        ShellDofMap dofs(model);
+        for (int k : out.originControlPoints)
+            dofs.fix(k);
+        for (int k : out.insertionControlPoints)
+            dofs.fix(k);
+        ShellNewtonOptions newton;
+        newton.numLoadSteps = m_options.numLoadSteps;
+        newton.maxIterations = 40;
+        newton.maxStepHalvings = 6;
+        if (m_options.backtracking)
+            newton.lineSearch = ShellLineSearch::Backtracking;
+        // the exact mesh distance has normals that jump across mesh edges, which stalls Newton
+        // short of round-off; 1e-5 of the force scale still fixes the geometry to micrometres
+        newton.residualTolerance = 1e-5;
+        newton.incrementTolerance = 1e-6;
+        ShellNewtonSolver solver(std::move(model), std::move(dofs), newton);
+        solver.setPositions(fitted.getControlPoints());
+        ShellContactOptions contactOptions;
+        contactOptions.stiffness_Pa_per_m = m_options.contactStiffness_Pa_per_m;
+        contactOptions.smoothingWidth_m = m_options.contactSmoothingWidth_m;
+        // mesh distances have a gradient that jumps across mesh edges: a finite-difference
+        // curvature tangent there is noise, so only the n n^T part is kept
+        contactOptions.curvatureTangent = m_options.contactCurvatureTangent;
+        auto contact = std::make_shared<ShellContactTerm>(contactOptions);
+        for (const auto& name : out.contactBones) {
+            const MuscleGeneratorBone& bone = getBone(name);
+            const int i = contact->addBody(bone.surface.get(), m_options.contactGap_m, name);
+            contact->setBodyPose(i, bone.X_GB.linear(), bone.X_GB.translation());
+        }
+        solver.addTerm(contact);
+        const double length =
+            0.5 * ((O.col(0) - I.col(0)).norm() + (O.col(nB - 1) - I.col(nB - 1)).norm()) + 1e-3;
+        const double pressure = m_options.inflationPressureScale * m_options.sheetShearModulus_Pa *
+                                m_options.sheetThickness_m / length;
+        solver.addTerm(std::make_shared<ShellPressureLoad>(pressure));
+        try {
+            // the fit may cut into bone by millimetres: contact stiffens in stages (continuation)
+            // so that the first solves need not resolve a large penetration against a stiff
+            // penalty at once
+            for (const double stage : {1e-3, 1e-2, 1e-1, 1.0}) {
+                contactOptions.stiffness_Pa_per_m = stage * m_options.contactStiffness_Pa_per_m;
+                contact->setOptions(contactOptions);
+                const ShellNewtonReport inflate = solver.solve(1.0);
+                out.inflationIterations += inflate.iterations;
+            }
+            // release in steps; a sheet that has lost all tension somewhere can become unstable
+            // before the pressure is fully gone: then the last converged state is kept and the
+            // pressure left on it is reported (releasedLoadFactor)
+            for (const double factor : {0.5, 0.25, 0.1, 0.05, 0.02, 0.01, 0.0}) {
+                try {
+                    const ShellNewtonReport release = solver.solve(factor);
+                    out.releaseIterations += release.iterations;
+                    out.releasedLoadFactor = factor;
+                } catch (const ConvergenceError&) {
+                    if (factor == 0.5)
+                        throw;
+                    break;
+                }
+            }
+            rest.setControlPoints(solver.getPositions());
+            out.mechanicsConverged = true;
+        } catch (const ConvergenceError& e) {
+            // the fitted surface stays the rest state; the failure is reported, not hidden
+            out.mechanicsConverged = false;
+            out.mechanicsMessage = where + "generation solve failed: " + e.what();
+        }
+        out.mechanicsTime_s = secondsSince(mechStart);
+    }
+    out.restSurface = std::make_shared<const BSplineSurface>(rest);
+
+    // 6. fibre field and rest fibre lengths
+    out.fibreField =
+        std::make_shared<const LaplaceFibreField>(rest, ShellEdge::UMin, ShellEdge::UMax);
+    const int numLength = 64;
+    for (int b = 0; b < nB; ++b) {
+        const double v = double(b) / (nB - 1);
+        double length = 0;
+        Eigen::Vector3d prev = rest.evaluate(0.0, v);
+        for (int k = 1; k <= numLength; ++k) {
+            const Eigen::Vector3d x = rest.evaluate(double(k) / numLength, v);
+            length += (x - prev).norm();
+            prev = x;
+        }
+        out.restFibreLength_m.push_back(length);
+    }
+    out.totalTime_s = secondsSince(start);
+    return out;
+}
+
+}  // namespace shellmuscle
+
+namespace shellmuscle {
+
+namespace {
+int calcNumSamples(const BSplineSurface& s) {
+    const int elements = std::max(s.getKnotsU().getNumElements(), s.getKnotsV().getNumElements());
+    return std::max(40, 8 * elements);
+}
+}  // namespace
+
+MuscleGenerationMetrics MuscleGenerator::calcMetrics(const GeneratedMuscle& muscle) const {
+    if (!muscle.restSurface)
+        throw Error("MuscleGenerator::calcMetrics: muscle without surface");
+    const BSplineSurface& s = *muscle.restSurface;
+    MuscleGenerationMetrics m;
+    const int n = calcNumSamples(s);
+    m.numSamples = n;
+    // attachments
+    for (int j = 0; j <= n; ++j) {
+        const double v = double(j) / n;
+        m.maxAttachmentError_m =
+            std::max({m.maxAttachmentError_m,
+                      calcDistanceToPolyline(s.evaluate(0.0, v), muscle.originCurve_G),
+                      calcDistanceToPolyline(s.evaluate(1.0, v), muscle.insertionCurve_G)});
+    }
+    // samples: penetration, Jacobian, curvature, folds
+    std::vector<Eigen::Vector3d> normals((n + 1) * (n + 1));
+    std::vector<double> jac((n + 1) * (n + 1));
+    double sumJ = 0;
+    double maxCurv = 0;
+    for (int j = 0; j <= n; ++j)
+        for (int i = 0; i <= n; ++i) {
+            const SurfaceDerivatives d = s.evaluateDerivatives(double(i) / n, double(j) / n);
+            const Eigen::Vector3d c = d.xu.cross(d.xv);
+            const double J = c.norm();
+            jac[i + (n + 1) * j] = J;
+            sumJ += J;
+            const Eigen::Vector3d nn = J > 0 ? Eigen::Vector3d(c / J) : Eigen::Vector3d::Zero();
+            normals[i + (n + 1) * j] = nn;
+            // principal curvatures: eigenvalues of I^-1 II
+            const double E = d.xu.dot(d.xu), F = d.xu.dot(d.xv), G = d.xv.dot(d.xv);
+            const double L = d.xuu.dot(nn), M = d.xuv.dot(nn), N = d.xvv.dot(nn);
+            const double det = E * G - F * F;
+            if (det > 0) {
+                const double K = (L * N - M * M) / det;
+                const double H = 0.5 * (E * N - 2 * F * M + G * L) / det;
+                const double root = std::sqrt(std::max(0.0, H * H - K));
+                maxCurv = std::max(maxCurv, std::abs(H) + root);
+            } else {
+                maxCurv = 1e300;
+            }
+            for (const auto& b : m_bones) {
+                if (!b.surface)
+                    continue;
+                const double dist =
+                    b.getMeasureSurface()->findSignedDistance(b.X_GB.inverse() * d.x).distance_m;
+                if (-dist > m.maxPenetration_m) {
+                    m.maxPenetration_m = -dist;
+                    m.deepestBone = b.name;
+                }
+            }
+        }
+    const double meanJ = sumJ / ((n + 1) * (n + 1));
+    m.minJacobianRatio = *std::min_element(jac.begin(), jac.end()) / meanJ;
+    m.minNeighbourNormalCosine = 1.0;
+    for (int j = 0; j <= n; ++j)
+        for (int i = 0; i <= n; ++i) {
+            const Eigen::Vector3d& a = normals[i + (n + 1) * j];
+            if (i < n)
+                m.minNeighbourNormalCosine =
+                    std::min(m.minNeighbourNormalCosine, a.dot(normals[i + 1 + (n + 1) * j]));
+            if (j < n)
+                m.minNeighbourNormalCosine =
+                    std::min(m.minNeighbourNormalCosine, a.dot(normals[i + (n + 1) * (j + 1)]));
+        }
+    m.maxCurvature_per_m = maxCurv;
+    // straight lines between matching attachment points
+    const int nB = 15, nL = 60;
+    const Eigen::Matrix3Xd O = resamplePolyline(muscle.originCurve_G, nB);
+    const Eigen::Matrix3Xd I = resamplePolyline(muscle.insertionCurve_G, nB);
+    int through = 0;
+    for (int b = 0; b < nB; ++b) {
+        double depth = -1e300;
+        for (int k = 1; k < nL; ++k) {
+            const double t = 0.02 + 0.96 * double(k) / nL;
+            const Eigen::Vector3d x = (1 - t) * O.col(b) + t * I.col(b);
+            depth = std::max(depth, -findSignedDistance(x, {}));
+        }
+        if (depth > 0)
+            ++through;
+        m.straightLineMaxDepth_m = std::max(m.straightLineMaxDepth_m, depth);
+        if (b == nB / 2)
+            m.straightLineMidDepth_m = depth;
+    }
+    m.straightLineFractionThroughBone = double(through) / nB;
+    return m;
+}
+
+double MuscleGenerator::calcMinDistanceNear(const GeneratedMuscle& muscle, const std::string& bone,
+                                            const Eigen::Vector3d& centre_G,
+                                            double radius_m) const {
+    const MuscleGeneratorBone& b = getBone(bone);
+    if (!b.surface)
+        throw Error("MuscleGenerator: bone '" + bone + "' has no surface");
+    const BSplineSurface& s = *muscle.restSurface;
+    const int n = calcNumSamples(s);
+    double best = 1e300;
+    for (int j = 0; j <= n; ++j)
+        for (int i = 0; i <= n; ++i) {
+            const Eigen::Vector3d x = s.evaluate(double(i) / n, double(j) / n);
+            if ((x - centre_G).norm() > radius_m)
+                continue;
+            best = std::min(
+                best, b.getMeasureSurface()->findSignedDistance(b.X_GB.inverse() * x).distance_m);
+        }
+    return best;
+}
+
+}  // namespace shellmuscle
