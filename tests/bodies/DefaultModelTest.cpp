@@ -378,12 +378,15 @@ void compareDescriptions(const ShoulderModelDescription& a, const ShoulderModelD
     EXPECT_EQ(a.warnings, b.warnings);
 }
 
+// The generated files of a model directory; muscles.json (the hand-written muscle attachment
+// definitions, read by MuscleDefinitionFile) sits beside them but is not the generator's output.
 std::set<std::string> modelFiles(const fs::path& dir) {
     std::set<std::string> files;
     for (const auto& e : fs::directory_iterator(dir)) {
         const std::string ext = e.path().extension().string();
-        if (ext == ".obj" || ext == ".json")
-            files.insert(e.path().filename().string());
+        const std::string name = e.path().filename().string();
+        if ((ext == ".obj" || ext == ".json") && name != "muscles.json")
+            files.insert(name);
     }
     return files;
 }
