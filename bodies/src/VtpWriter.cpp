@@ -1,4 +1,5 @@
 #include <shellmuscle/Error.h>
+#include <shellmuscle/XmlEscape.h>
 #include <shellmuscle/bodies/VtpWriter.h>
 
 #include <cmath>
@@ -10,29 +11,6 @@
 namespace shellmuscle {
 
 namespace {
-
-std::string xmlEscape(const std::string& text) {
-    std::string out;
-    for (char c : text) {
-        switch (c) {
-            case '&':
-                out += "&amp;";
-                break;
-            case '<':
-                out += "&lt;";
-                break;
-            case '>':
-                out += "&gt;";
-                break;
-            case '"':
-                out += "&quot;";
-                break;
-            default:
-                out += c;
-        }
-    }
-    return out;
-}
 
 void writeFile(const std::string& path, const std::string& text) {
     std::ofstream out(path, std::ios::binary);
@@ -104,26 +82,26 @@ std::string VtpWriter::toString() const {
     out << std::setprecision(std::numeric_limits<double>::max_digits10);
     const int nv = m_mesh.getNumVertices(), nt = m_mesh.getNumTriangles();
     // "--" may not appear inside an XML comment.
-    std::string comment = xmlEscape(m_mesh.source);
+    std::string comment = escapeXml(m_mesh.source);
     for (size_t i = comment.find("--"); i != std::string::npos; i = comment.find("--"))
         comment.replace(i, 2, "- -");
     auto writeFields = [&out](const char* tag, const std::vector<Field>& fields) {
         out << "      <" << tag;
         for (const auto& f : fields) {
             if (f.components == 1) {
-                out << " Scalars=\"" << xmlEscape(f.name) << "\"";
+                out << " Scalars=\"" << escapeXml(f.name) << "\"";
                 break;
             }
         }
         for (const auto& f : fields) {
             if (f.components == 3) {
-                out << " Vectors=\"" << xmlEscape(f.name) << "\"";
+                out << " Vectors=\"" << escapeXml(f.name) << "\"";
                 break;
             }
         }
         out << ">\n";
         for (const auto& f : fields) {
-            out << "        <DataArray type=\"Float64\" Name=\"" << xmlEscape(f.name)
+            out << "        <DataArray type=\"Float64\" Name=\"" << escapeXml(f.name)
                 << "\" NumberOfComponents=\"" << f.components << "\" format=\"ascii\">\n";
             for (size_t i = 0; i < f.values.size(); ++i)
                 out << (i % (3 * f.components) == 0 ? "          " : " ") << f.values[i]
@@ -183,7 +161,7 @@ void VtpWriter::writeCollection(const std::string& pvdPath,
             throw Error("VtpWriter::writeCollection '" + pvdPath + "': time of '" + file +
                         "' is not finite");
         out << "    <DataSet timestep=\"" << time << "\" group=\"\" part=\"0\" file=\""
-            << xmlEscape(file) << "\"/>\n";
+            << escapeXml(file) << "\"/>\n";
     }
     out << "  </Collection>\n"
         << "</VTKFile>\n";

@@ -1,38 +1,12 @@
 #include <shellmuscle/Error.h>
 #include <shellmuscle/SurfaceVtpWriter.h>
+#include <shellmuscle/XmlEscape.h>
 
 #include <fstream>
 #include <iomanip>
 #include <sstream>
 
 namespace shellmuscle {
-
-namespace {
-
-std::string escapeXml(const std::string& text) {
-    std::string out;
-    for (char c : text) {
-        switch (c) {
-            case '&':
-                out += "&amp;";
-                break;
-            case '<':
-                out += "&lt;";
-                break;
-            case '>':
-                out += "&gt;";
-                break;
-            case '"':
-                out += "&quot;";
-                break;
-            default:
-                out += c;
-        }
-    }
-    return out;
-}
-
-}  // namespace
 
 SurfaceVtpWriter::SurfaceVtpWriter(BSplineSurface surface, int numPointsU, int numPointsV)
     : m_surface(std::move(surface)), m_numU(numPointsU), m_numV(numPointsV) {

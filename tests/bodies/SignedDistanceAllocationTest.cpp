@@ -6,28 +6,9 @@
 #include <shellmuscle/bodies/SignedDistanceGrid.h>
 
 #include <gtest/gtest.h>
+#include <support/CountingOperatorNew.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
 #include <random>
-
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-    ++g_allocations;
-    if (void* p = std::malloc(size ? size : 1))
-        return p;
-    throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept {
-    std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-    std::free(p);
-}
 
 namespace shellmuscle {
 namespace {
@@ -46,7 +27,7 @@ TEST(SignedDistanceAllocation, QueriesDoNotAllocate) {
     for (int i = 0; i < 2000; ++i)
         points.emplace_back(u(rng), u(rng), u(rng));
 
-    const long before = g_allocations.load();
+    const long before = test::getNumAllocations();
     double sum = 0;
     int hint = -1;
     for (const auto& p : points) {
@@ -58,12 +39,12 @@ TEST(SignedDistanceAllocation, QueriesDoNotAllocate) {
         sum += grid.findSignedDistance(p).distance_m;
         sum += bounded.findSignedDistance(p).distance_m;
     }
-    const long after = g_allocations.load();
+    const long after = test::getNumAllocations();
     EXPECT_EQ(after - before, 0);
     EXPECT_TRUE(std::isfinite(sum));
     // The counter works: an allocation is seen.
     auto* probe = new std::vector<int>(10);
-    EXPECT_GT(g_allocations.load(), after);
+    EXPECT_GT(test::getNumAllocations(), after);
     delete probe;
 }
 

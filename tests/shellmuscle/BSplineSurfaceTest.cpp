@@ -2,32 +2,12 @@
 #include <shellmuscle/Error.h>
 
 #include <gtest/gtest.h>
+#include <support/CountingOperatorNew.h>
 
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
-#include <new>
 #include <random>
 #include <string>
-
-// Counts heap allocations while g_countAllocations is set, to check that evaluation is
-// allocation-free.
-static bool g_countAllocations = false;
-static int g_numAllocations = 0;
-
-void* operator new(std::size_t size) {
-    if (g_countAllocations)
-        ++g_numAllocations;
-    if (void* p = std::malloc(size ? size : 1))
-        return p;
-    throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept {
-    std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-    std::free(p);
-}
 
 namespace shellmuscle {
 namespace {
@@ -418,21 +398,18 @@ TEST(BSplineSurface, EvaluationDoesNotAllocate) {
     const Eigen::Matrix3Xd moved = 1.5 * s.getControlPoints();
     SurfaceBasisValues b;
     double sum = 0.0;
-    g_numAllocations = 0;
-    g_countAllocations = true;
+    const long before = test::getNumAllocations();
     for (int i = 0; i < 50; ++i) {
         s.evaluateBasis(0.02 * i, -1.0 + 0.06 * i, b);
         sum += b.values(4, 0) + s.evaluate(0.3, 0.02 * i).x() +
                s.evaluateDerivatives(0.01 * i, 0.5, moved).xuv.z();
     }
-    g_countAllocations = false;
-    EXPECT_EQ(g_numAllocations, 0);
+    EXPECT_EQ(test::getNumAllocations() - before, 0);
     EXPECT_TRUE(std::isfinite(sum));
     // The counter does see allocations (evaluateAll returns a std::vector).
-    g_countAllocations = true;
+    const long beforeAll = test::getNumAllocations();
     const std::vector<double> all = s.getBasisU().evaluateAll(0.3, 1);
-    g_countAllocations = false;
-    EXPECT_GT(g_numAllocations, 0);
+    EXPECT_GT(test::getNumAllocations() - beforeAll, 0);
     EXPECT_EQ(static_cast<int>(all.size()), s.getNumU());
 }
 

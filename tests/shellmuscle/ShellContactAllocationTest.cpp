@@ -9,27 +9,7 @@
 #include <shellmuscle/SphereContactSurface.h>
 
 #include <gtest/gtest.h>
-
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
-namespace {
-std::atomic<long> g_allocations{0};
-}
-
-void* operator new(std::size_t size) {
-    ++g_allocations;
-    if (void* p = std::malloc(size ? size : 1))
-        return p;
-    throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept {
-    std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-    std::free(p);
-}
+#include <support/CountingOperatorNew.h>
 
 namespace shellmuscle {
 namespace {
@@ -66,11 +46,11 @@ TEST(ShellContactAllocation, EvaluationDoesNotAllocateAfterTheFirstCall) {
     ASSERT_GT(term.getNumActivePoints(), 0);
 
     // The counter counts (an explicit call cannot be elided).
-    const long start = g_allocations.load();
+    const long start = test::getNumAllocations();
     ::operator delete(::operator new(16));
-    ASSERT_EQ(g_allocations.load() - start, 1);
+    ASSERT_EQ(test::getNumAllocations() - start, 1);
 
-    const long before = g_allocations.load();
+    const long before = test::getNumAllocations();
     for (int i = 0; i < 5; ++i) {
         x(2, 7) += 1e-5;
         term.addContribution(in, out);
@@ -78,7 +58,7 @@ TEST(ShellContactAllocation, EvaluationDoesNotAllocateAfterTheFirstCall) {
         term.checkpoint();
         term.rollback();
     }
-    EXPECT_EQ(g_allocations.load() - before, 0);
+    EXPECT_EQ(test::getNumAllocations() - before, 0);
     EXPECT_TRUE(valid);
 }
 
