@@ -146,14 +146,24 @@ std::vector<GeneratedMuscle> loadDefaultMuscles(const ShoulderModelDescription& 
     const std::string definitionPath = (fs::path(folder) / "muscles.json").string();
     const std::string definitions = readText(definitionPath);
     const std::string modelText = readText((fs::path(folder) / "model.json").string());
-    const std::uint64_t key = fnv1a(std::string(kCacheFormat) + "\n" + modelText + "\n" +
-                                    definitions + "\n" + describeOptions(options.generator));
+    return generateMusclesCached(
+        "default_muscles", modelText + "\n" + definitions,
+        [&] { return MuscleDefinitionFile::parse(definitions, definitionPath, model); },
+        [&] { return makeMuscleGeneratorBones(model); }, options);
+}
+
+std::vector<GeneratedMuscle> generateMusclesCached(
+    const std::string& cacheStem, const std::string& keyText,
+    const std::function<std::vector<MuscleSegmentDefinition>()>& makeDefinitions,
+    const std::function<std::vector<MuscleGeneratorBone>()>& makeBones,
+    const DefaultMuscleOptions& options) {
+    const std::uint64_t key = fnv1a(std::string(kCacheFormat) + "\n" + keyText + "\n" +
+                                    describeOptions(options.generator));
     char name[64];
-    std::snprintf(name, sizeof(name), "default_muscles-%016llx.json",
-                  static_cast<unsigned long long>(key));
+    std::snprintf(name, sizeof(name), "-%016llx.json", static_cast<unsigned long long>(key));
     const fs::path cacheDir = options.cacheDirectory.empty() ? fs::path(findMuscleCacheDirectory())
                                                              : fs::path(options.cacheDirectory);
-    const fs::path cacheFile = cacheDir / name;
+    const fs::path cacheFile = cacheDir / (cacheStem + name);
     if (options.useCache && fs::exists(cacheFile)) {
         try {
             const json root = json::parse(readText(cacheFile.string()));
@@ -167,9 +177,8 @@ std::vector<GeneratedMuscle> loadDefaultMuscles(const ShoulderModelDescription& 
             // an unreadable cache is regenerated below
         }
     }
-    const std::vector<MuscleSegmentDefinition> defs =
-        MuscleDefinitionFile::parse(definitions, definitionPath, model);
-    const MuscleGenerator generator(makeMuscleGeneratorBones(model), options.generator);
+    const std::vector<MuscleSegmentDefinition> defs = makeDefinitions();
+    const MuscleGenerator generator(makeBones(), options.generator);
     std::vector<GeneratedMuscle> out;
     for (const auto& d : defs)
         out.push_back(generator.generate(d));

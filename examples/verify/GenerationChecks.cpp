@@ -17,6 +17,7 @@
 // With --quick the muscles come from the cache (generated once per cache folder) and the
 // determinism row regenerates one muscle without the mechanical steps.
 
+#include "GenerationRows.h"
 #include "VerifyRegistry.h"
 
 #include <shellmuscle/MuscleGenerator.h>
@@ -29,18 +30,6 @@
 
 namespace shellmuscle::verify {
 namespace {
-
-Row lowerBound(const std::string& check, double bound, double computed) {
-    Row row;
-    row.check = check;
-    row.reference = bound;
-    row.computed = computed;
-    row.tolerance = 0;
-    row.relError = computed > bound ? 0.0 : bound - computed;
-    row.passed = std::isfinite(computed) && computed > bound;
-    row.status = row.passed ? "pass" : "FAIL";
-    return row;
-}
 
 std::vector<Row> checkDefaultMuscles(const Options& options) {
     std::vector<Row> rows;
@@ -55,25 +44,10 @@ std::vector<Row> checkDefaultMuscles(const Options& options) {
     const std::set<std::string> touchHead = {"supraspinatus",  "infraspinatus",
                                              "subscapularis",  "deltoid_anterior",
                                              "deltoid_middle", "deltoid_posterior"};
-    for (const auto& m : muscles) {
-        const std::string p = "default." + m.name + ".";
-        const MuscleGenerationMetrics q = generator.calcMetrics(m);
-        rows.push_back(bound(p + "attachment_error_m", 1e-4, q.maxAttachmentError_m));
-        rows.push_back(bound(p + "penetration_m", 5e-4, q.maxPenetration_m));
-        rows.push_back(lowerBound(p + "min_jacobian_ratio", 0.0, q.minJacobianRatio));
-        rows.push_back(lowerBound(p + "min_normal_cosine", 0.0, q.minNeighbourNormalCosine));
-        rows.push_back(bound(p + "max_curvature_per_m", 1000.0, q.maxCurvature_per_m));
-        rows.push_back(
-            match(p + "mechanics_converged", 1.0, m.mechanicsConverged ? 1.0 : 0.0, 0.0));
-        rows.push_back(match(p + "released_load_factor", 0.0, m.releasedLoadFactor, 0.0, 1.0));
-        if (touchHead.count(m.name)) {
-            const double gap =
-                generator.calcMinDistanceNear(m, bone::kHumerus, head_G, 1.3 * headRadius);
-            rows.push_back(bound(p + "humeral_head_gap_m", 1e-3, std::max(0.0, gap)));
-            rows.push_back(lowerBound(p + "straight_line_depth_m", 0.0, q.straightLineMidDepth_m));
-        }
-        rows.push_back(bound(p + "time_s", 120.0, m.totalTime_s));
-    }
+    const HumeralHeadCheck head{bone::kHumerus, head_G, headRadius};
+    for (const auto& m : muscles)
+        appendGeneratedMuscleRows("default." + m.name + ".", generator, m, generator.calcMetrics(m),
+                                  touchHead.count(m.name) ? &head : nullptr, rows);
     // determinism: the same definition generated twice
     const std::vector<MuscleSegmentDefinition> defs =
         MuscleDefinitionFile::read(findDefaultMuscleDefinitionFile(), model);

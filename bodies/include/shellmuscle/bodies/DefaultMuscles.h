@@ -6,6 +6,7 @@
 #include <shellmuscle/MuscleGenerator.h>
 #include <shellmuscle/bodies/ShoulderModelDescription.h>
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,19 @@ struct DefaultMuscleOptions {
 /// @throws shellmuscle::Error as ModelJson, MuscleDefinitionFile and MuscleGenerator do
 std::vector<GeneratedMuscle> loadDefaultMuscles(const ShoulderModelDescription& model,
                                                 const DefaultMuscleOptions& options = {});
+
+/// Generates the muscles of `makeDefinitions()` against `makeBones()`, or reads them from the cache
+/// file `<cacheStem>-<key>.json` (see loadDefaultMuscles for the folder and what is kept), key =
+/// FNV-1a hash of `keyText`, the generator options and the cache format. keyText must describe
+/// every input of the generation (bones, their poses, the definitions): loadDefaultMuscles uses
+/// the text of model.json and muscles.json. makeDefinitions and makeBones are only called on a
+/// cache miss.
+/// @throws shellmuscle::Error as makeDefinitions and MuscleGenerator do
+std::vector<GeneratedMuscle> generateMusclesCached(
+    const std::string& cacheStem, const std::string& keyText,
+    const std::function<std::vector<MuscleSegmentDefinition>()>& makeDefinitions,
+    const std::function<std::vector<MuscleGeneratorBone>()>& makeBones,
+    const DefaultMuscleOptions& options = {});
 
 /// Path of the default model's muscles.json.
 std::string findDefaultMuscleDefinitionFile();

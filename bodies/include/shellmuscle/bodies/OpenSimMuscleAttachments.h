@@ -1,0 +1,150 @@
+#pragma once
+/// @file
+/// The rule that turns an imported line muscle (an OpenSim path actuator, kept by
+/// OpenSimShoulderImporter as a MusclePathDescription) into the origin and insertion curves of a
+/// surface muscle on the bone meshes, ready for MuscleGenerator.
+
+#include <shellmuscle/MuscleGenerator.h>
+#include <shellmuscle/bodies/MeshOffsetSurface.h>
+#include <shellmuscle/bodies/ShoulderModelDescription.h>
+
+#include <Eigen/Core>
+
+#include <map>
+#include <memory>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace shellmuscle {
+
+/// Settings of the spreading rule (see OpenSimMuscleAttachmentRule).
+struct OpenSimAttachmentOptions {
+    /// Specific tension (Pa) that turns max isometric force into a physiological cross-section
+    /// area, PCSA = F_max / sigma. 0.35 MPa: the common value (models use 0.3-1.0 MPa, see
+    /// /work/shared/REFERENCES.md, "Muscle constants").
+    double specificTension_Pa = 0.35e6;
+    /// Width over thickness of the muscle's cross-section; the origin width is
+    /// sqrt(aspect * PCSA) (1 = a square cross-section). An assumption, not a measured value.
+    double crossSectionAspect = 1.0;
+    /// Bounds of the origin width (m): a path point cannot tell how far its bone's attachment
+    /// area extends, and a curve much wider than the bone feature runs around its edges.
+    double minWidth_m = 6e-3;
+    double maxWidth_m = 0.05;
+    /// Insertion width = this fraction of the origin width (tendinous insertions are narrower
+    /// than fleshy origins; an assumption), at least minWidth_m.
+    double insertionWidthRatio = 0.4;
+    /// An end at least this wide counts as broad for the shape category (m).
+    double broadWidth_m = 0.015;
+    /// Points of each attachment curve (odd, >= 3); the middle one is the projected path point.
+    int numCurvePoints = 9;
+    /// A path point farther than this (m) from its bone's mesh is an error: it is not an
+    /// attachment on that bone.
+    double maxProjectionDistance_m = 0.02;
+    /// Bones whose mesh comes within this distance (m) of the straight path (the polyline
+    /// through the path points at rest) join the contact bones.
+    double contactMargin_m = 0.01;
+    /// Muscle thickness given to the definitions (m; MuscleSegmentDefinition::thickness_m).
+    double thickness_m = 5e-3;
+};
+
+/// The surface-muscle definition made from one muscle path, and what the rule did.
+struct OpenSimMuscleAttachments {
+    MuscleSegmentDefinition definition;
+    double pcsa_m2 = 0;           ///< F_max / specificTension_Pa
+    double originWidth_m = 0;     ///< width the origin curve was spread to (after the bounds)
+    double insertionWidth_m = 0;  ///< width of the insertion curve
+    bool widthClamped = false;    ///< the PCSA width fell outside [minWidth_m, maxWidth_m]
+    /// Distance (m) from each path point (origin, insertion) to its bone's mesh.
+    double originProjection_m = 0, insertionProjection_m = 0;
+    /// Unit line of action at each end in the generation frame G: towards the next path point
+    /// from the origin, towards the previous one from the insertion.
+    Eigen::Vector3d originDirection_G = Eigen::Vector3d::Zero();
+    Eigen::Vector3d insertionDirection_G = Eigen::Vector3d::Zero();
+};
+
+/// The documented rule that spreads an imported muscle path into attachment curves.
+///
+/// The importer has already resolved the path at the rest pose: conditional points are kept
+/// only while active, moving points sit at their location for the rest coordinates, points on
+/// bodies that are not bones are dropped (OpenSimShoulderImporter, step 9). On that path:
+///  1. Origin = the first path point on its bone, insertion = the last path point on its bone;
+///     via points between them (also on other bones) only set the line of action and the
+///     contact bones.
+///  2. Contact bones = the bones of all path points plus every bone with a surface that comes
+///     within contactMargin_m of the straight path (the polyline through the points, posed by
+///     the bones' X_GB).
+///  3. Each end point is projected onto its bone's surface (closest point of the bone's
+///     measuring surface, MuscleGeneratorBone::getMeasureSurface(): the exact mesh distance for
+///     bones from makeMuscleGeneratorBones); farther than maxProjectionDistance_m is an error.
+///  4. Widths: PCSA = F_max / specificTension_Pa, origin width sqrt(crossSectionAspect PCSA)
+///     bounded to [minWidth_m, maxWidth_m], insertion width insertionWidthRatio times that (at
+///     least minWidth_m). Shape: BroadToBroad if both ends are at least broadWidth_m wide,
+///     BroadToNarrow if only the origin is, NarrowToNarrow otherwise.
+///  5. Spreading: the line of action d at an end is the unit vector towards the next path point
+///     (origin) or the previous one (insertion) that lies more than 1 mm away. From the
+///     projected point the curve is marched along the bone in both directions a = n x d (n the
+///     mesh normal at the current point, so a is tangent to the bone and perpendicular to the
+///     line of action), in numCurvePoints - 1 steps of width / (numCurvePoints - 1), each step
+///     projected back onto the mesh: a polyline on the bone of arc length about the width,
+///     centred on the path point. Where d is along the normal (n x d vanishes) the tangent
+///     perpendicular to the direction to the other end of the muscle is used, else the one
+///     perpendicular to the bone's x axis.
+/// Multi-element muscles of a model (e.g. the thoracoscapular model's three deltoid parts) stay
+/// separate surface muscles, one per path actuator: each keeps its own line of action and
+/// force, and neighbouring sheets need not be fused for contact with the bones.
+class OpenSimMuscleAttachmentRule {
+public:
+    /// The rule for the muscle paths of `model` (copied; the model need not outlive the rule)
+    /// on `bones`, the generator's bones (e.g. makeImportedMuscleGeneratorBones(model)): their
+    /// surfaces and poses X_GB in the generation frame G. A bone of the model absent from
+    /// `bones` or without a surface cannot carry an attachment.
+    /// @throws shellmuscle::Error on bad options (non-positive widths or tension,
+    ///         numCurvePoints even or < 3)
+    OpenSimMuscleAttachmentRule(const ShoulderModelDescription& model,
+                                std::vector<MuscleGeneratorBone> bones,
+                                const OpenSimAttachmentOptions& options = {});
+
+    const OpenSimAttachmentOptions& getOptions() const { return m_options; }
+
+    /// Applies the rule to one path.
+    /// @throws shellmuscle::Error naming the muscle for a path with fewer than 2 points, a point
+    ///         on an unknown bone or on a bone without surface, an end point farther than
+    ///         maxProjectionDistance_m from its bone, or coincident origin and insertion
+    OpenSimMuscleAttachments spread(const MusclePathDescription& path) const;
+
+    /// Applies the rule to the model's paths with the given names (all paths if empty).
+    /// @throws shellmuscle::Error as spread(), or naming a requested path that is absent
+    std::vector<OpenSimMuscleAttachments> spreadPaths(
+        const std::vector<std::string>& names = {}) const;
+
+private:
+    /// The bone of that name (null if the model has it but `bones` do not).
+    const MuscleGeneratorBone* findBone(const std::string& muscle, const std::string& name) const;
+    Eigen::Matrix3Xd spreadEnd(const std::string& muscle, const std::string& boneName,
+                               const Eigen::Vector3d& p_B, const Eigen::Vector3d& d_G,
+                               const Eigen::Vector3d& other_G, double width_m,
+                               double* projection_m) const;
+
+    std::string m_source;  ///< the model's source, for messages
+    std::vector<MusclePathDescription> m_paths;
+    OpenSimAttachmentOptions m_options;
+    std::set<std::string> m_modelBones;
+    std::vector<MuscleGeneratorBone> m_bones;  ///< in the given order (contact bone order)
+};
+
+/// The bones of an imported model for MuscleGenerator and OpenSimMuscleAttachmentRule, G = T,
+/// as makeMuscleGeneratorBones makes them from closed meshes. A mesh that is not a closed
+/// outward surface (the OpenSim shoulder models' meshes have holes, non-manifold edges and
+/// self-intersections) is replaced by makeClosedOffsetSurface(mesh, offsetOptions), the surface
+/// `offsetOptions.offset_m` outside it (so muscles are generated and measured against a bone
+/// that much larger); except the thorax, whose mesh (ribs, spine, sternum) is too large for
+/// that: it gets the ThoraxEllipsoidStandIn ellipsoid as both its generation and its measuring
+/// surface. A bone whose offset surface fails is left out. Each replacement or omission is
+/// appended to `notes` if given.
+/// @throws shellmuscle::Error as ThoraxEllipsoidStandIn::calcFromDescription
+std::vector<MuscleGeneratorBone> makeImportedMuscleGeneratorBones(
+    const ShoulderModelDescription& model, std::vector<std::string>* notes = nullptr,
+    const MeshOffsetOptions& offsetOptions = {});
+
+}  // namespace shellmuscle

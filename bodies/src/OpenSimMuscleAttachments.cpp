@@ -1,0 +1,265 @@
+#include <shellmuscle/Error.h>
+#include <shellmuscle/bodies/MeshCheck.h>
+#include <shellmuscle/bodies/MeshOffsetSurface.h>
+#include <shellmuscle/bodies/MuscleDefinitionFile.h>
+#include <shellmuscle/bodies/OpenSimMuscleAttachments.h>
+#include <shellmuscle/bodies/ThoraxEllipsoidStandIn.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <set>
+
+namespace shellmuscle {
+
+namespace {
+
+// Path points closer than this (m) do not define a line of action.
+constexpr double kMinDirectionLength_m = 1e-3;
+// Spacing (m) of the samples of the straight path tested against the bones for contact.
+constexpr double kPathSampleSpacing_m = 2e-3;
+
+std::string formatMillimetres(double value_m) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof(buffer), "%.1f mm", value_m * 1e3);
+    return buffer;
+}
+
+}  // namespace
+
+OpenSimMuscleAttachmentRule::OpenSimMuscleAttachmentRule(const ShoulderModelDescription& model,
+                                                         std::vector<MuscleGeneratorBone> bones,
+                                                         const OpenSimAttachmentOptions& options)
+    : m_source(model.source.empty() ? model.name : model.source),
+      m_paths(model.musclePaths),
+      m_options(options),
+      m_bones(std::move(bones)) {
+    const auto& o = m_options;
+    if (!(o.specificTension_Pa > 0) || !(o.crossSectionAspect > 0) || !(o.minWidth_m > 0) ||
+        !(o.maxWidth_m >= o.minWidth_m) || !(o.insertionWidthRatio > 0) ||
+        !(o.maxProjectionDistance_m > 0) || !(o.contactMargin_m >= 0) || !(o.thickness_m > 0))
+        throw Error(
+            "OpenSimMuscleAttachmentRule: tension, aspect, widths, ratio, projection "
+            "distance and thickness must be positive (maxWidth_m >= minWidth_m)");
+    if (o.numCurvePoints < 3 || o.numCurvePoints % 2 == 0)
+        throw Error("OpenSimMuscleAttachmentRule: numCurvePoints must be odd and >= 3, got " +
+                    std::to_string(o.numCurvePoints));
+    for (const auto& b : model.bones)
+        m_modelBones.insert(b.name);
+    for (const auto& b : m_bones)
+        m_modelBones.insert(b.name);
+}
+
+const MuscleGeneratorBone* OpenSimMuscleAttachmentRule::findBone(const std::string& muscle,
+                                                                 const std::string& name) const {
+    for (const auto& b : m_bones)
+        if (b.name == name)
+            return &b;
+    if (!m_modelBones.count(name))
+        throw Error(m_source + ": muscle path '" + muscle + "' has a point on unknown bone '" +
+                    name + "'");
+    return nullptr;
+}
+
+Eigen::Matrix3Xd OpenSimMuscleAttachmentRule::spreadEnd(
+    const std::string& muscle, const std::string& boneName, const Eigen::Vector3d& p_B,
+    const Eigen::Vector3d& d_G, const Eigen::Vector3d& other_G, double width_m,
+    double* projection_m) const {
+    const MuscleGeneratorBone* bone = findBone(muscle, boneName);
+    if (!bone || !bone->getMeasureSurface())
+        throw Error(m_source + ": muscle path '" + muscle + "' ends on bone '" + boneName +
+                    "', which has no surface to spread the attachment on");
+    const ContactSurface& surface = *bone->getMeasureSurface();
+    const ContactQuery q = surface.findSignedDistance(p_B);
+    *projection_m = std::abs(q.distance_m);
+    if (*projection_m > m_options.maxProjectionDistance_m)
+        throw Error(m_source + ": muscle path '" + muscle + "': the attachment point on '" +
+                    boneName + "' lies " + formatMillimetres(*projection_m) +
+                    " from the bone surface (limit " +
+                    formatMillimetres(m_options.maxProjectionDistance_m) + ")");
+    const Eigen::Matrix3d R_BG = bone->X_GB.linear().transpose();
+    const Eigen::Vector3d d_B = R_BG * d_G, o_B = R_BG * other_G;
+    // Tangent across the line of action at a surface point of normal n, continuing `previous`.
+    const auto across = [&](const Eigen::Vector3d& n, const Eigen::Vector3d& previous) {
+        Eigen::Vector3d a = n.cross(d_B);
+        if (a.norm() < 1e-3)
+            a = n.cross(o_B);
+        if (a.norm() < 1e-3)
+            a = n.cross(Eigen::Vector3d::UnitX());
+        if (a.norm() < 1e-3)
+            a = n.cross(Eigen::Vector3d::UnitY());
+        a.normalize();
+        if (previous.squaredNorm() > 0 && a.dot(previous) < 0)
+            a = -a;
+        return a;
+    };
+    const int n = m_options.numCurvePoints, half = (n - 1) / 2;
+    const double step = width_m / (n - 1);
+    Eigen::Matrix3Xd curve(3, n);
+    const Eigen::Vector3d centre = q.p_BClosest;
+    curve.col(half) = centre;
+    const Eigen::Vector3d a0 =
+        across(surface.findSignedDistance(centre).n_B, Eigen::Vector3d::Zero());
+    for (const int side : {1, -1}) {
+        Eigen::Vector3d p = centre, a = side * a0;
+        for (int k = 1; k <= half; ++k) {
+            p = surface.findSignedDistance(Eigen::Vector3d(p + step * a)).p_BClosest;
+            a = across(surface.findSignedDistance(p).n_B, a);
+            curve.col(half + side * k) = p;
+        }
+    }
+    return curve;
+}
+
+OpenSimMuscleAttachments OpenSimMuscleAttachmentRule::spread(
+    const MusclePathDescription& path) const {
+    const std::string& name = path.name;
+    const auto& points = path.pathPoints;
+    if (points.size() < 2)
+        throw Error(m_source + ": muscle path '" + name + "' has " + std::to_string(points.size()) +
+                    " point(s); at least 2 are needed");
+    std::vector<Eigen::Vector3d> p_G;
+    std::set<std::string> contact;
+    for (const auto& point : points) {
+        const MuscleGeneratorBone* bone = findBone(name, point.bone);
+        if (!bone)
+            throw Error(m_source + ": muscle path '" + name + "' has a point on bone '" +
+                        point.bone + "', which has no surface (not among the generator's bones)");
+        p_G.push_back(bone->X_GB * point.p_B_m);
+        if (bone->surface)
+            contact.insert(bone->name);
+    }
+    const int last = static_cast<int>(points.size()) - 1;
+    // line of action: to the first point more than 1 mm away along the path
+    const auto direction = [&](int from, int stepSign) {
+        for (int k = from + stepSign; k >= 0 && k <= last; k += stepSign) {
+            const Eigen::Vector3d d = p_G[k] - p_G[from];
+            if (d.norm() > kMinDirectionLength_m)
+                return Eigen::Vector3d(d.normalized());
+        }
+        throw Error(m_source + ": muscle path '" + name +
+                    "': origin and insertion coincide (all points within 1 mm)");
+    };
+    OpenSimMuscleAttachments out;
+    out.originDirection_G = direction(0, 1);
+    out.insertionDirection_G = direction(last, -1);
+    const Eigen::Vector3d span_G = (p_G[last] - p_G[0]).normalized();
+
+    // contact bones: the bones near the straight path
+    for (const auto& bone : m_bones) {
+        if (!bone.surface || !bone.getMeasureSurface() || contact.count(bone.name))
+            continue;
+        const Eigen::Isometry3d X_BG = bone.X_GB.inverse();
+        bool near = false;
+        for (int k = 0; k < last && !near; ++k) {
+            const double length = (p_G[k + 1] - p_G[k]).norm();
+            const int samples =
+                std::max(1, static_cast<int>(std::ceil(length / kPathSampleSpacing_m)));
+            for (int s = 0; s <= samples && !near; ++s) {
+                const Eigen::Vector3d p =
+                    p_G[k] + (p_G[k + 1] - p_G[k]) * (static_cast<double>(s) / samples);
+                near = bone.getMeasureSurface()->findSignedDistance(X_BG * p).distance_m <=
+                       m_options.contactMargin_m;
+            }
+        }
+        if (near)
+            contact.insert(bone.name);
+    }
+
+    const auto& o = m_options;
+    out.pcsa_m2 = path.maxIsometricForce_N / o.specificTension_Pa;
+    const double rawWidth = std::sqrt(std::max(0.0, o.crossSectionAspect * out.pcsa_m2));
+    out.originWidth_m = std::clamp(rawWidth, o.minWidth_m, o.maxWidth_m);
+    out.widthClamped = out.originWidth_m != rawWidth;
+    out.insertionWidth_m = std::max(o.minWidth_m, o.insertionWidthRatio * out.originWidth_m);
+
+    MuscleSegmentDefinition& def = out.definition;
+    def.name = name;
+    def.thickness_m = o.thickness_m;
+    def.origin.bone = points.front().bone;
+    def.origin.p_B_m = spreadEnd(name, def.origin.bone, points.front().p_B_m, out.originDirection_G,
+                                 span_G, out.originWidth_m, &out.originProjection_m);
+    def.insertion.bone = points.back().bone;
+    def.insertion.p_B_m =
+        spreadEnd(name, def.insertion.bone, points.back().p_B_m, out.insertionDirection_G, -span_G,
+                  out.insertionWidth_m, &out.insertionProjection_m);
+    for (const auto& bone : m_bones)
+        if (contact.count(bone.name))
+            def.contactBones.push_back(bone.name);
+    const bool broadOrigin = out.originWidth_m >= o.broadWidth_m;
+    const bool broadInsertion = out.insertionWidth_m >= o.broadWidth_m;
+    def.shape = broadOrigin && broadInsertion ? MuscleShape::BroadToBroad
+                : broadOrigin                 ? MuscleShape::BroadToNarrow
+                                              : MuscleShape::NarrowToNarrow;
+    return out;
+}
+
+std::vector<OpenSimMuscleAttachments> OpenSimMuscleAttachmentRule::spreadPaths(
+    const std::vector<std::string>& names) const {
+    std::vector<OpenSimMuscleAttachments> out;
+    if (names.empty()) {
+        for (const auto& path : m_paths)
+            out.push_back(spread(path));
+        return out;
+    }
+    for (const auto& wanted : names) {
+        const auto it = std::find_if(m_paths.begin(), m_paths.end(),
+                                     [&](const auto& p) { return p.name == wanted; });
+        if (it == m_paths.end())
+            throw Error(m_source + ": no muscle path '" + wanted + "'");
+        out.push_back(spread(*it));
+    }
+    return out;
+}
+
+std::vector<MuscleGeneratorBone> makeImportedMuscleGeneratorBones(
+    const ShoulderModelDescription& model, std::vector<std::string>* notes,
+    const MeshOffsetOptions& offsetOptions) {
+    // a copy with closed meshes, for makeMuscleGeneratorBones
+    ShoulderModelDescription usable = model;
+    bool thoraxStandIn = false;
+    for (auto& b : usable.bones) {
+        if (b.mesh.getNumTriangles() == 0 || MeshCheck::calc(b.mesh).isClosedOutwardSurface())
+            continue;
+        if (b.name == bone::kThorax) {
+            b.mesh = TriangleMesh();
+            thoraxStandIn = true;
+            continue;
+        }
+        try {
+            int dropped = 0;
+            b.mesh = makeClosedOffsetSurface(b.mesh, offsetOptions, &dropped);
+            if (notes)
+                notes->push_back("bone '" + b.name + "': mesh not closed, replaced by its " +
+                                 formatMillimetres(offsetOptions.offset_m) +
+                                 " closed offset surface (" +
+                                 std::to_string(b.mesh.getNumTriangles()) + " triangles, " +
+                                 std::to_string(dropped) + " separate piece(s) dropped)");
+        } catch (const Error& e) {
+            b.mesh = TriangleMesh();
+            if (notes)
+                notes->push_back("bone '" + b.name +
+                                 "' left out of the muscle generation: its mesh is not closed "
+                                 "and its offset surface failed: " +
+                                 e.what());
+        }
+    }
+    std::vector<MuscleGeneratorBone> bones = makeMuscleGeneratorBones(usable);
+    if (thoraxStandIn) {
+        const ThoraxEllipsoidStandIn standIn = ThoraxEllipsoidStandIn::calcFromDescription(model);
+        MuscleGeneratorBone thorax;
+        thorax.name = bone::kThorax;
+        thorax.surface = standIn.surface;
+        thorax.exactSurface = standIn.surface;
+        thorax.X_GB = model.getBone(bone::kThorax).X_TB;
+        bones.insert(bones.begin(), thorax);
+        if (notes)
+            notes->push_back(
+                "thorax mesh not closed: the muscles touch and are measured against "
+                "the ThoraxEllipsoidStandIn ellipsoid (scale " +
+                std::to_string(standIn.scale) + ")");
+    }
+    return bones;
+}
+
+}  // namespace shellmuscle

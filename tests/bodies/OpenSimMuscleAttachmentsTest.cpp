@@ -1,0 +1,307 @@
+// The spreading rule of imported muscle paths (OpenSimMuscleAttachments.h) on a synthetic model:
+// a flat box "scapula", a sphere "humerus", a small box "clavicle" beside the straight path, a
+// far "thorax" and a "forearm" without mesh.
+
+#include <shellmuscle/Error.h>
+#include <shellmuscle/bodies/MeshPrimitives.h>
+#include <shellmuscle/bodies/MeshSignedDistance.h>
+#include <shellmuscle/bodies/OpenSimMuscleAttachments.h>
+#include <shellmuscle/bodies/OpenSimShoulderImporter.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <set>
+#include <string>
+
+namespace shellmuscle {
+namespace {
+
+constexpr double kTension = 0.35e6;  // the rule's default specific tension (Pa)
+
+BoneDescription makeBone(const std::string& name, TriangleMesh mesh, const Eigen::Vector3d& p_T) {
+    BoneDescription b;
+    b.name = name;
+    b.mesh = std::move(mesh);
+    b.X_TB = Eigen::Isometry3d::Identity();
+    b.X_TB.translation() = p_T;
+    return b;
+}
+
+// Scapula: box of half extents 50 x 30 x 10 mm at the origin (top face z = 10 mm). Humerus:
+// sphere of radius 20 mm centred at (80, 0, 30) mm, rotated so that its frame differs from T.
+// Clavicle: 8 mm cube centred at (20, 0, 28) mm, 4 mm above the straight origin-insertion line.
+ShoulderModelDescription makeModel() {
+    ShoulderModelDescription model;
+    model.name = "synthetic";
+    model.bones.push_back(
+        makeBone("thorax", MeshPrimitives::makeBox({0.05, 0.05, 0.05}), {0, 0, -0.3}));
+    model.bones.push_back(
+        makeBone("clavicle", MeshPrimitives::makeBox({0.004, 0.004, 0.004}), {0.02, 0, 0.028}));
+    model.bones.push_back(makeBone("scapula", MeshPrimitives::makeBox({0.05, 0.03, 0.01}, 4),
+                                   Eigen::Vector3d::Zero()));
+    BoneDescription humerus =
+        makeBone("humerus", MeshPrimitives::makeIcosphere(0.02, 4), {0.08, 0, 0.03});
+    humerus.X_TB.linear() = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).matrix();
+    model.bones.push_back(humerus);
+    model.bones.push_back(makeBone("forearm", TriangleMesh(), {0.2, 0, 0}));
+    return model;
+}
+
+// The generator bones of the model with the exact mesh distance as both surfaces (no grids:
+// the rule only measures); the forearm has no mesh and is left out.
+std::vector<MuscleGeneratorBone> makeBones(const ShoulderModelDescription& model) {
+    std::vector<MuscleGeneratorBone> bones;
+    for (const auto& b : model.bones) {
+        if (b.mesh.getNumTriangles() == 0)
+            continue;
+        auto exact = std::make_shared<const MeshSignedDistance>(b.mesh);
+        bones.push_back({b.name, exact, b.X_TB, exact});
+    }
+    return bones;
+}
+
+OpenSimMuscleAttachmentRule makeRule(const ShoulderModelDescription& model,
+                                     const OpenSimAttachmentOptions& options = {}) {
+    return OpenSimMuscleAttachmentRule(model, makeBones(model), options);
+}
+
+const BoneDescription& boneOf(const ShoulderModelDescription& m, const std::string& name) {
+    return m.getBone(name);
+}
+
+// A path from the scapula's top face at (-20, 0, 10) mm to the humeral point facing it.
+MusclePathDescription makePath(const ShoulderModelDescription& model, double force_N) {
+    MusclePathDescription path;
+    path.name = "synthetic_muscle";
+    path.maxIsometricForce_N = force_N;
+    const Eigen::Vector3d insertion_T(0.06, 0, 0.03);
+    path.pathPoints.push_back({"scapula", Eigen::Vector3d(-0.02, 0, 0.01)});
+    path.pathPoints.push_back({"humerus", boneOf(model, "humerus").X_TB.inverse() * insertion_T});
+    return path;
+}
+
+double polylineLength(const Eigen::Matrix3Xd& p) {
+    double length = 0;
+    for (int k = 0; k + 1 < p.cols(); ++k)
+        length += (p.col(k + 1) - p.col(k)).norm();
+    return length;
+}
+
+TEST(OpenSimMuscleAttachments, OriginCurveLiesOnTheFlatBoneWithThePcsaWidthAcrossTheLine) {
+    const ShoulderModelDescription model = makeModel();
+    const OpenSimMuscleAttachmentRule rule = makeRule(model);
+    const double width = 0.03;  // sqrt(PCSA) with PCSA = 9 cm^2
+    const OpenSimMuscleAttachments a = rule.spread(makePath(model, width * width * kTension));
+    EXPECT_NEAR(a.pcsa_m2, width * width, 1e-15);
+    EXPECT_NEAR(a.originWidth_m, width, 1e-12);
+    EXPECT_FALSE(a.widthClamped);
+    const Eigen::Matrix3Xd& c = a.definition.origin.p_B_m;
+    ASSERT_EQ(c.cols(), 9);
+    EXPECT_EQ(a.definition.origin.bone, "scapula");
+    for (int k = 0; k < c.cols(); ++k)
+        EXPECT_NEAR(c(2, k), 0.01, 1e-12) << "point " << k << " off the top face";
+    // centred on the path point, straight across the line of action, as wide as the rule says
+    EXPECT_LT((c.col(4) - Eigen::Vector3d(-0.02, 0, 0.01)).norm(), 1e-12);
+    EXPECT_NEAR(polylineLength(c), width, 1e-9);
+    EXPECT_NEAR((c.col(8) - c.col(0)).norm(), width, 1e-9);
+    const Eigen::Vector3d across = (c.col(8) - c.col(0)).normalized();
+    EXPECT_LT(std::abs(across.dot(a.originDirection_G)), 1e-9);
+    EXPECT_LT(std::abs(across.z()), 1e-9);  // tangent to the face
+    const Eigen::Vector3d line = Eigen::Vector3d(0.08, 0, 0.02).normalized();
+    EXPECT_LT((a.originDirection_G - line).norm(), 1e-12);
+    EXPECT_LT((a.insertionDirection_G + line).norm(), 1e-12);
+    EXPECT_NEAR(a.originProjection_m, 0.0, 1e-12);
+}
+
+TEST(OpenSimMuscleAttachments, InsertionCurveFollowsTheCurvedBone) {
+    const ShoulderModelDescription model = makeModel();
+    const OpenSimMuscleAttachmentRule rule = makeRule(model);
+    const double width = 0.03;
+    const OpenSimMuscleAttachments a = rule.spread(makePath(model, width * width * kTension));
+    EXPECT_NEAR(a.insertionWidth_m, 0.4 * width, 1e-12);
+    const BoneDescription& humerus = boneOf(model, "humerus");
+    const MeshSignedDistance surface(humerus.mesh);
+    const Eigen::Matrix3Xd& c = a.definition.insertion.p_B_m;
+    EXPECT_EQ(a.definition.insertion.bone, "humerus");
+    for (int k = 0; k < c.cols(); ++k)
+        EXPECT_LT(std::abs(surface.findSignedDistance(c.col(k)).distance_m), 1e-9) << k;
+    // arc length within 2 % of the width (steps are projected chords on a faceted sphere)
+    EXPECT_NEAR(polylineLength(c), a.insertionWidth_m, 0.02 * a.insertionWidth_m);
+    // across the line of action, in T
+    const Eigen::Vector3d across_T = humerus.X_TB.linear() * (c.col(8) - c.col(0)).normalized();
+    EXPECT_LT(std::abs(across_T.dot(a.insertionDirection_G)), 0.02);
+    // centred on the path point, which lies on the sphere up to its faceting
+    const Eigen::Vector3d p_B = humerus.X_TB.inverse() * Eigen::Vector3d(0.06, 0, 0.03);
+    EXPECT_LT((c.col(4) - p_B).norm(), a.insertionProjection_m + 1e-12);
+    EXPECT_LT(a.insertionProjection_m, 2e-4);
+    EXPECT_EQ(a.definition.shape, MuscleShape::BroadToNarrow);
+}
+
+TEST(OpenSimMuscleAttachments, ContactBonesAreThePathBonesAndTheBonesNearTheStraightPath) {
+    const ShoulderModelDescription model = makeModel();
+    const OpenSimMuscleAttachments a = makeRule(model).spread(makePath(model, 300));
+    const std::vector<std::string> expected{"clavicle", "scapula", "humerus"};
+    EXPECT_EQ(a.definition.contactBones, expected);
+    OpenSimAttachmentOptions tight;
+    tight.contactMargin_m = 2e-3;  // the clavicle is 4 mm from the line
+    const OpenSimMuscleAttachments b = makeRule(model, tight).spread(makePath(model, 300));
+    EXPECT_EQ(b.definition.contactBones, (std::vector<std::string>{"scapula", "humerus"}));
+}
+
+TEST(OpenSimMuscleAttachments, ViaPointSetsTheLineOfAction) {
+    const ShoulderModelDescription model = makeModel();
+    MusclePathDescription path = makePath(model, 300);
+    // a via point straight above the origin: the origin's line of action is +z, so the curve
+    // runs across it on the face, perpendicular to the direction to the insertion (x-z plane)
+    path.pathPoints.insert(path.pathPoints.begin() + 1,
+                           {"scapula", Eigen::Vector3d(-0.02, 0, 0.04)});
+    const OpenSimMuscleAttachments a = makeRule(model).spread(path);
+    EXPECT_LT((a.originDirection_G - Eigen::Vector3d::UnitZ()).norm(), 1e-12);
+    const Eigen::Matrix3Xd& c = a.definition.origin.p_B_m;
+    const Eigen::Vector3d across = (c.col(8) - c.col(0)).normalized();
+    EXPECT_NEAR(std::abs(across.y()), 1.0, 1e-9);
+    // the insertion's line of action points back to the via point
+    const Eigen::Vector3d back = (Eigen::Vector3d(-0.02, 0, 0.04) - Eigen::Vector3d(0.06, 0, 0.03));
+    EXPECT_LT((a.insertionDirection_G - back.normalized()).norm(), 1e-12);
+}
+
+TEST(OpenSimMuscleAttachments, WidthsAreBoundedAndTheShapeFollowsThem) {
+    const ShoulderModelDescription model = makeModel();
+    const OpenSimMuscleAttachmentRule rule = makeRule(model);
+    const OpenSimMuscleAttachments wide = rule.spread(makePath(model, 1e5));
+    EXPECT_TRUE(wide.widthClamped);
+    EXPECT_DOUBLE_EQ(wide.originWidth_m, rule.getOptions().maxWidth_m);
+    EXPECT_NEAR(polylineLength(wide.definition.origin.p_B_m), rule.getOptions().maxWidth_m, 1e-9);
+    EXPECT_EQ(wide.definition.shape, MuscleShape::BroadToBroad);  // 50 and 20 mm
+    const OpenSimMuscleAttachments thin = rule.spread(makePath(model, 1.0));
+    EXPECT_TRUE(thin.widthClamped);
+    EXPECT_DOUBLE_EQ(thin.originWidth_m, rule.getOptions().minWidth_m);
+    EXPECT_DOUBLE_EQ(thin.insertionWidth_m, rule.getOptions().minWidth_m);
+    EXPECT_EQ(thin.definition.shape, MuscleShape::NarrowToNarrow);
+}
+
+TEST(OpenSimMuscleAttachments, SpreadingIsDeterministic) {
+    const ShoulderModelDescription model = makeModel();
+    const OpenSimMuscleAttachments a = makeRule(model).spread(makePath(model, 500));
+    const OpenSimMuscleAttachments b = makeRule(model).spread(makePath(model, 500));
+    EXPECT_EQ(a.definition.origin.p_B_m, b.definition.origin.p_B_m);
+    EXPECT_EQ(a.definition.insertion.p_B_m, b.definition.insertion.p_B_m);
+}
+
+void expectError(const OpenSimMuscleAttachmentRule& rule, const MusclePathDescription& path,
+                 const std::string& fragment) {
+    try {
+        rule.spread(path);
+        ADD_FAILURE() << "no error, expected one containing '" << fragment << "'";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find(path.name), std::string::npos) << e.what();
+    }
+}
+
+TEST(OpenSimMuscleAttachments, BadPathsGiveClearErrors) {
+    const ShoulderModelDescription model = makeModel();
+    const OpenSimMuscleAttachmentRule rule = makeRule(model);
+    MusclePathDescription unknown = makePath(model, 300);
+    unknown.pathPoints[1].bone = "femur";
+    expectError(rule, unknown, "unknown bone 'femur'");
+    MusclePathDescription single = makePath(model, 300);
+    single.pathPoints.pop_back();
+    expectError(rule, single, "has 1 point(s)");
+    MusclePathDescription far = makePath(model, 300);
+    far.pathPoints[0].p_B_m = Eigen::Vector3d(-0.02, 0, 0.05);  // 40 mm above the face
+    expectError(rule, far, "40.0 mm from the bone surface");
+    MusclePathDescription noMesh = makePath(model, 300);
+    noMesh.pathPoints[1] = {"forearm", Eigen::Vector3d::Zero()};
+    expectError(rule, noMesh, "'forearm', which has no surface");
+    MusclePathDescription coincident = makePath(model, 300);
+    coincident.pathPoints[1] = {"scapula", Eigen::Vector3d(-0.0205, 0, 0.01)};
+    expectError(rule, coincident, "coincide");
+    EXPECT_THROW(rule.spreadPaths({"absent"}), Error);
+    OpenSimAttachmentOptions even;
+    even.numCurvePoints = 8;
+    EXPECT_THROW(makeRule(model, even), Error);
+    OpenSimAttachmentOptions noTension;
+    noTension.specificTension_Pa = 0;
+    EXPECT_THROW(makeRule(model, noTension), Error);
+}
+
+TEST(OpenSimMuscleAttachments, SpreadPathsUsesTheModelsPathsByName) {
+    ShoulderModelDescription model = makeModel();
+    model.musclePaths.push_back(makePath(model, 300));
+    const OpenSimMuscleAttachmentRule rule = makeRule(model);
+    const auto all = rule.spreadPaths();
+    ASSERT_EQ(all.size(), 1u);
+    EXPECT_EQ(all[0].definition.name, "synthetic_muscle");
+    EXPECT_EQ(rule.spreadPaths({"synthetic_muscle"}).size(), 1u);
+}
+
+// The thoracoscapular subject model (shared data, skipped when absent): its meshes are all open,
+// so the bones are closed offset surfaces (thorax: the ellipsoid stand-in); the cuff and deltoid
+// paths spread into curves on them.
+TEST(OpenSimMuscleAttachments, ThoracoscapularPathsToTheHumerusSpreadOntoTheBones) {
+    const std::filesystem::path file = std::filesystem::path(SHELLMUSCLE_SHARED_DATA_DIR) /
+                                       "thoracoscapular-seth2019" / "TSM_subject_noWeight.osim";
+    if (!std::filesystem::exists(file))
+        GTEST_SKIP() << file << " absent: skipping";
+    const ShoulderModelDescription model = OpenSimShoulderImporter().importFile(file.string());
+    std::vector<std::string> notes;
+    const std::vector<MuscleGeneratorBone> bones = makeImportedMuscleGeneratorBones(model, &notes);
+    for (const auto& n : notes)
+        std::printf("note: %s\n", n.c_str());
+    // every mesh is open: offset surfaces for clavicle, scapula and humerus (the forearm's two
+    // bones give two components and are left out), the ellipsoid for the thorax
+    for (const char* name : {"clavicle", "scapula", "humerus"})
+        EXPECT_TRUE(std::any_of(bones.begin(), bones.end(), [&](const auto& b) {
+            return b.name == name;
+        })) << name;
+    EXPECT_TRUE(std::any_of(notes.begin(), notes.end(), [](const std::string& n) {
+        return n.find("ThoraxEllipsoidStandIn") != std::string::npos;
+    }));
+    const OpenSimMuscleAttachmentRule rule(model, bones);
+    const auto surfaceOf = [&](const std::string& name) {
+        for (const auto& b : bones)
+            if (b.name == name)
+                return b.getMeasureSurface();
+        return static_cast<const ContactSurface*>(nullptr);
+    };
+    // the rotator cuff and deltoid elements (the generation suite's set)
+    const std::set<std::string> names = {
+        "Supraspinatus_A",      "Supraspinatus_P",     "Infraspinatus_S",    "Infraspinatus_I",
+        "TeresMinor",           "Subscapularis_S",     "Subscapularis_M",    "Subscapularis_I",
+        "DeltoideusClavicle_A", "DeltoideusScapula_M", "DeltoideusScapula_P"};
+    int count = 0;
+    for (const auto& path : model.musclePaths) {
+        if (!names.count(path.name))
+            continue;
+        ++count;
+        EXPECT_EQ(path.pathPoints.back().bone, "humerus") << path.name;
+        const OpenSimMuscleAttachments a = rule.spread(path);
+        for (const auto* curve : {&a.definition.origin, &a.definition.insertion}) {
+            const ContactSurface* surface = surfaceOf(curve->bone);
+            ASSERT_NE(surface, nullptr) << curve->bone;
+            for (int k = 0; k < curve->p_B_m.cols(); ++k)
+                EXPECT_LT(std::abs(surface->findSignedDistance(curve->p_B_m.col(k)).distance_m),
+                          1e-9)
+                    << path.name << " " << curve->bone << " point " << k;
+        }
+        EXPECT_GE(a.definition.contactBones.size(), 2u) << path.name;
+        std::string contact;
+        for (const auto& b : a.definition.contactBones)
+            contact += " " + b;
+        std::printf(
+            "%-26s F %7.1f N  widths %4.1f / %4.1f mm  projection %4.1f / %4.1f mm  %s"
+            "  contact%s\n",
+            path.name.c_str(), path.maxIsometricForce_N, a.originWidth_m * 1e3,
+            a.insertionWidth_m * 1e3, a.originProjection_m * 1e3, a.insertionProjection_m * 1e3,
+            getMuscleShapeName(a.definition.shape), contact.c_str());
+    }
+    EXPECT_EQ(count, 11);  // cuff (8 elements) and deltoid (3)
+}
+
+}  // namespace
+}  // namespace shellmuscle
