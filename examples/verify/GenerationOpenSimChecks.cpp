@@ -1,16 +1,18 @@
 // Verification of automatic muscle generation on an imported OpenSim model (suite
 // "generation"): the thoracoscapular subject model (Seth et al. 2019, ../shared/data), its
 // muscle paths that cross the glenohumeral joint spread into attachment curves by the documented
-// rule (OpenSimMuscleAttachments.h) and generated on its bones. The rows per muscle are those of
+// rule (OpenSimMuscleAttachments.h) and generated on its bones at 0 degrees of humeral elevation
+// (shoulder_elv = 0, other coordinates at the file's defaults). The rows per muscle are those of
 // the default muscles (GenerationRows.h, named "tsm.<path>.<check>"): attachment error,
 // penetration, Jacobian, normal cosine, curvature, mechanics, humeral-head gap and straight-line
 // depth (cuff except teres minor, deltoid parts), time; plus the determinism row. A path the rule
 // rejects gives one ERROR row. A per-muscle table (widths, contact bones, control points,
 // times) goes to stderr. Without the data folder the rows are skipped with a note, as in the
-// skeleton suite. With --quick the muscles come from the cache (keyed by a hash of the spread
-// definitions, the bone meshes and poses and the generator options). The thorax mesh of the
-// model is open, so the thorax is the ThoraxEllipsoidStandIn (makeImportedMuscleGeneratorBones)
-// for contact and for the penetration measure.
+// skeleton suite. With --quick the muscles come from the cache (one file per muscle,
+// thoracoscapular_<muscle>-<key>.json, keyed by a hash of its spread definition, the bone meshes
+// and poses and the generator options). The model's meshes are open: the bones are their closed
+// 1 mm offset surfaces and the thorax the ThoraxEllipsoidStandIn
+// (makeImportedMuscleGeneratorBones), for contact and for the penetration measure.
 
 #include "GenerationRows.h"
 #include "VerifyRegistry.h"
@@ -95,8 +97,12 @@ std::vector<Row> checkThoracoscapularMuscles(const Options& options) {
                   << " absent: the generation rows of the thoracoscapular model are skipped\n";
         return {};
     }
+    // the rest pose of the requirement: 0 degrees of elevation (the file's default is 18
+    // degrees); the other coordinates keep their defaults
+    OpenSimShoulderImportOptions importOptions;
+    importOptions.coordinateOverrides["shoulder_elv"] = 0.0;
     const ShoulderModelDescription model =
-        OpenSimShoulderImporter().importFile(kModelFile.string());
+        OpenSimShoulderImporter(importOptions).importFile(kModelFile.string());
     std::vector<std::string> notes;
     const std::vector<MuscleGeneratorBone> bones = makeImportedMuscleGeneratorBones(model, &notes);
     for (const auto& n : notes)
@@ -124,9 +130,21 @@ std::vector<Row> checkThoracoscapularMuscles(const Options& options) {
 
     DefaultMuscleOptions muscleOptions;
     muscleOptions.useCache = options.quick;
-    const std::vector<GeneratedMuscle> muscles = generateMusclesCached(
-        "thoracoscapular_muscles", describeInputs(model, defs), [&] { return defs; },
-        [&] { return bones; }, muscleOptions);
+    // one cache file per muscle, so that a muscle that fails costs only its own row
+    std::vector<GeneratedMuscle> muscles;
+    std::vector<OpenSimMuscleAttachments> generated;
+    for (size_t k = 0; k < defs.size(); ++k) {
+        try {
+            muscles.push_back(
+                generateMusclesCached(
+                    "thoracoscapular_" + defs[k].name, describeInputs(model, {defs[k]}),
+                    [&] { return std::vector{defs[k]}; }, [&] { return bones; }, muscleOptions)
+                    .front());
+            generated.push_back(spread[k]);
+        } catch (const std::exception& e) {
+            rows.push_back(errorRow("tsm." + defs[k].name + ".generate", e.what()));
+        }
+    }
     const MuscleGenerator generator(bones, muscleOptions.generator);
     const HumeralHeadCheck head{bone::kHumerus,
                                 model.getBone(bone::kHumerus).X_TB * model.humeralHead.p_HCentre_m,
@@ -139,7 +157,7 @@ std::vector<Row> checkThoracoscapularMuscles(const Options& options) {
                  "minJac", "mech", "load", "ctrlPts", "time_s", "contact bones");
     for (size_t k = 0; k < muscles.size(); ++k) {
         const GeneratedMuscle& m = muscles[k];
-        const OpenSimMuscleAttachments& a = spread[k];
+        const OpenSimMuscleAttachments& a = generated[k];
         const MuscleGenerationMetrics q = generator.calcMetrics(m);
         appendGeneratedMuscleRows("tsm." + m.name + ".", generator, m, q,
                                   touchHead.count(m.name) ? &head : nullptr, rows);
