@@ -39,13 +39,22 @@ namespace fs = std::filesystem;
 const fs::path kModelFile = fs::path(SHELLMUSCLE_SHARED_DATA_DIR) / "thoracoscapular-seth2019" /
                             "TSM_subject_noWeight.osim";
 
-// The thoracoscapular paths generated: every path from the shoulder girdle to the humerus of the
-// rotator cuff and the deltoid.
+// The thoracoscapular paths generated: the rotator cuff and deltoid elements (humeral-head rows)
+// and the other paths that end on the humerus.
 const std::vector<std::string> kCuff = {"Supraspinatus_A", "Supraspinatus_P", "Infraspinatus_S",
                                         "Infraspinatus_I", "TeresMinor",      "Subscapularis_S",
                                         "Subscapularis_M", "Subscapularis_I"};
 const std::vector<std::string> kDeltoid = {"DeltoideusClavicle_A", "DeltoideusScapula_M",
                                            "DeltoideusScapula_P"};
+// the other paths from the girdle or the thorax to the humerus (no humeral-head rows)
+const std::vector<std::string> kOthers = {"TeresMajor",
+                                          "Coracobrachialis",
+                                          "PectoralisMajorClavicle_S",
+                                          "PectoralisMajorThorax_I",
+                                          "PectoralisMajorThorax_M",
+                                          "LatissimusDorsi_S",
+                                          "LatissimusDorsi_M",
+                                          "LatissimusDorsi_I"};
 
 void hashBytes(std::uint64_t& h, const void* data, size_t size) {
     const auto* bytes = static_cast<const unsigned char*>(data);
@@ -110,6 +119,7 @@ std::vector<Row> checkThoracoscapularMuscles(const Options& options) {
     const OpenSimMuscleAttachmentRule rule(model, bones);
     std::vector<std::string> names = kCuff;
     names.insert(names.end(), kDeltoid.begin(), kDeltoid.end());
+    names.insert(names.end(), kOthers.begin(), kOthers.end());
     const std::set<std::string> touchHead = {
         "Supraspinatus_A",     "Supraspinatus_P",    "Infraspinatus_S", "Infraspinatus_I",
         "Subscapularis_S",     "Subscapularis_M",    "Subscapularis_I", "DeltoideusClavicle_A",
