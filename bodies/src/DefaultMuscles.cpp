@@ -19,7 +19,7 @@ using nlohmann::json;
 
 namespace {
 
-constexpr const char* kCacheFormat = "shellmuscle-muscle-cache-2";
+constexpr const char* kCacheFormat = "shellmuscle-muscle-cache-3";
 
 std::string readText(const std::string& path) {
     std::ifstream in(path);
@@ -92,6 +92,7 @@ json muscleToJson(const GeneratedMuscle& m) {
             {"inflationIterations", m.inflationIterations},
             {"releaseIterations", m.releaseIterations},
             {"releasedLoadFactor", m.releasedLoadFactor},
+            {"inflatedLoadFactor", m.inflatedLoadFactor},
             {"mechanicsConverged", m.mechanicsConverged},
             {"mechanicsMessage", m.mechanicsMessage},
             {"totalTime_s", m.totalTime_s}};
@@ -116,6 +117,7 @@ GeneratedMuscle muscleFromJson(const json& j) {
     m.inflationIterations = j["inflationIterations"].get<int>();
     m.releaseIterations = j["releaseIterations"].get<int>();
     m.releasedLoadFactor = j["releasedLoadFactor"].get<double>();
+    m.inflatedLoadFactor = j.value("inflatedLoadFactor", 1.0);
     m.mechanicsConverged = j["mechanicsConverged"].get<bool>();
     m.mechanicsMessage = j["mechanicsMessage"].get<std::string>();
     m.totalTime_s = j["totalTime_s"].get<double>();

@@ -80,6 +80,30 @@ Eigen::Matrix3Xd smoothThrough(const Eigen::Matrix3Xd& p, int perSegment) {
     return out;
 }
 
+// Inflation of the generation sheet to `loadFactor` (in/out). A narrow strap under a follower
+// pressure can reach a limit point (it curls, Newton stalls) before the full pressure; the sheet
+// is then inflated as far as it goes instead: the target is halved (at most kInflationHalvings
+// times) until a solve converges, and `loadFactor` is lowered to it so that later stages and the
+// release start from there. The pressure only lifts the sheet off the bones before it settles,
+// so a lower one changes the path the release takes, not what is asked of the rest state.
+// Returns the Newton iterations; rethrows when even the smallest target fails.
+constexpr int kInflationHalvings = 3;
+int inflatePartially(ShellNewtonSolver& solver, double& loadFactor) {
+    int iterations = 0;
+    for (int halving = 0;; ++halving) {
+        try {
+            iterations += solver.solve(loadFactor).iterations;
+            return iterations;
+        } catch (const ConvergenceError& e) {
+            iterations += e.getIterations();
+            const double start = solver.getLoadFactor();  // the state the solve returned to
+            if (halving == kInflationHalvings || !(loadFactor > start))
+                throw;
+            loadFactor = start + 0.5 * (loadFactor - start);
+        }
+    }
+}
+
 }  // namespace
 
 MuscleShape parseMuscleShape(const std::string& text) {
@@ -557,20 +581,22 @@ GeneratedMuscle MuscleGenerator::generate(const MuscleSegmentDefinition& def,
             for (const double stage : {1e-3, 1e-2, 1e-1, 1.0}) {
                 contactOptions.stiffness_Pa_per_m = stage * m_options.contactStiffness_Pa_per_m;
                 contact->setOptions(contactOptions);
-                const ShellNewtonReport inflate = solver.solve(1.0);
-                out.inflationIterations += inflate.iterations;
+                out.inflationIterations += inflatePartially(solver, out.inflatedLoadFactor);
             }
             // release in steps; a sheet that has lost all tension somewhere can become unstable
             // before the pressure is fully gone: then the last converged state is kept and the
             // pressure left on it is reported (releasedLoadFactor)
+            out.releasedLoadFactor = out.inflatedLoadFactor;
             for (const double factor : {0.5, 0.25, 0.1, 0.05, 0.02, 0.01, 0.0}) {
+                if (factor >= out.inflatedLoadFactor)
+                    continue;  // a partial inflation starts the release lower
                 try {
                     const ShellNewtonReport release = solver.solve(factor);
                     out.releaseIterations += release.iterations;
                     out.releasedLoadFactor = factor;
                 } catch (const ConvergenceError&) {
-                    if (factor == 0.5)
-                        throw;
+                    if (out.releasedLoadFactor == out.inflatedLoadFactor)
+                        throw;  // not even the first release step: the mechanics failed
                     break;
                 }
             }

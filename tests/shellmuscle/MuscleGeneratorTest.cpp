@@ -127,6 +127,9 @@ TEST(MuscleGenerator, WrapsASphereWithoutPenetration) {
     EXPECT_GT(fibre, chord);
     EXPECT_GT(m.inflationIterations, 0);
     EXPECT_GT(m.releaseIterations, 0);
+    // a stable sheet takes the full inflation pressure and releases all of it
+    EXPECT_EQ(m.inflatedLoadFactor, 1.0);
+    EXPECT_EQ(m.releasedLoadFactor, 0.0);
     std::printf(
         "wrap: fibre %.2f mm (chord %.2f, arc %.2f), min distance %.3f mm, edge error %.2e m,"
         " iterations %d + %d, %.3f s\n",

@@ -148,6 +148,9 @@ struct GeneratedMuscle {
     /// Fraction of the inflation pressure still acting on the rest state: 0 when the release
     /// converged all the way, else the last load factor it converged at.
     double releasedLoadFactor = 1.0;
+    /// Fraction of the inflation pressure the sheet was inflated to: 1 normally, less when the
+    /// full pressure made it unstable (see MuscleGenerator::generate, step 4).
+    double inflatedLoadFactor = 1.0;
     /// Whether inflation and release converged. If not, the rest state is the fitted surface
     /// and mechanicsMessage says why.
     bool mechanicsConverged = false;
@@ -194,7 +197,8 @@ struct MuscleGenerationMetrics {
 ///     the bones;
 ///  4. with the attachment rows fixed and contact (ShellContactTerm: a smooth penalty on the
 ///     quadrature points against every contact bone, stiffened in stages) on, a follower pressure
-///     pushes the sheet off the bones;
+///     pushes the sheet off the bones; if the full pressure makes the sheet unstable, it is
+///     inflated as far as a converging solve goes (halving the target, inflatedLoadFactor);
 ///  5. the pressure is removed in load steps and the sheet settles onto the bones by contact;
 ///  6. the settled control points are the rest state; the Laplace fibre field and the rest fibre
 ///     lengths are computed on it.

@@ -1,0 +1,50 @@
+// Generation of single default muscles (assets/default_model/muscles.json) on the default bones:
+// the cases that once needed a change of the generator, kept so that they stay fixed.
+
+#include <shellmuscle/Error.h>
+#include <shellmuscle/MuscleGenerator.h>
+#include <shellmuscle/bodies/DefaultMuscles.h>
+#include <shellmuscle/bodies/DefaultShoulderModel.h>
+#include <shellmuscle/bodies/MuscleDefinitionFile.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+
+using namespace shellmuscle;
+
+namespace {
+
+MuscleSegmentDefinition findDefinition(const ShoulderModelDescription& model,
+                                       const std::string& name) {
+    const auto defs = MuscleDefinitionFile::read(findDefaultMuscleDefinitionFile(), model);
+    const auto it =
+        std::find_if(defs.begin(), defs.end(), [&](const auto& d) { return d.name == name; });
+    if (it == defs.end())
+        throw Error("no default muscle '" + name + "'");
+    return *it;
+}
+
+}  // namespace
+
+// The teres minor, a narrow strap, becomes unstable under the full inflation pressure (Newton
+// stalls at about 0.43 of it). The generator then inflates it as far as a solve converges and
+// releases from there: the mechanics must converge all the way down to no pressure and leave
+// the sheet on the bones.
+TEST(DefaultMuscleGeneration, TeresMinorSettlesAfterAPartialInflation) {
+    const ShoulderModelDescription model = loadDefaultShoulderModel();
+    const MuscleGenerator generator(makeMuscleGeneratorBones(model));
+    const GeneratedMuscle m = generator.generate(findDefinition(model, "teres_minor"));
+    EXPECT_TRUE(m.mechanicsConverged) << m.mechanicsMessage;
+    EXPECT_EQ(m.releasedLoadFactor, 0.0);
+    EXPECT_GT(m.inflatedLoadFactor, 0.0);
+    EXPECT_LE(m.inflatedLoadFactor, 1.0);
+    const MuscleGenerationMetrics q = generator.calcMetrics(m);
+    EXPECT_LT(q.maxPenetration_m, 5e-4) << q.deepestBone;
+    EXPECT_LT(q.maxCurvature_per_m, 1000.0);
+    EXPECT_GT(q.minJacobianRatio, 0.0);
+    std::printf("teres minor: inflated to %.3f, penetration %.3f mm, curvature %.0f 1/m, %.1f s\n",
+                m.inflatedLoadFactor, 1e3 * q.maxPenetration_m, q.maxCurvature_per_m,
+                m.totalTime_s);
+}
