@@ -605,6 +605,7 @@ GeneratedMuscle MuscleGenerator::generate(const MuscleSegmentDefinition& def,
         } catch (const ConvergenceError& e) {
             // the fitted surface stays the rest state; the failure is reported, not hidden
             out.mechanicsConverged = false;
+            out.releasedLoadFactor = 1.0;  // nothing was released onto the rest state
             out.mechanicsMessage = where + "generation solve failed: " + e.what();
         }
         out.mechanicsTime_s = secondsSince(mechStart);
