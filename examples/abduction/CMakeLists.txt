@@ -1,0 +1,15 @@
+# abduction: the inverse controller moving the reduced default shoulder (seven generated surface
+# muscles) through a scapular-plane abduction and the ABD01 trial; see README.md.
+add_executable(abduction main.cpp)
+target_link_libraries(abduction PRIVATE ShellMuscle::controllers ShellMuscle::bodies)
+target_compile_definitions(abduction PRIVATE
+    SHELLMUSCLE_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+
+if(SHELLMUSCLE_BUILD_TESTS)
+    # Headless smoke run: the first 0.1 s of the abduction, muscles from the build's cache.
+    add_test(NAME example.abduction
+             COMMAND abduction --out ${CMAKE_CURRENT_BINARY_DIR}/smoke_output --end 0.1
+                     --vtp-frames 1 --no-trc)
+    set_tests_properties(example.abduction PROPERTIES TIMEOUT 600
+        ENVIRONMENT SHELLMUSCLE_CACHE_DIR=${CMAKE_BINARY_DIR}/muscle_cache)
+endif()

@@ -1,0 +1,230 @@
+// abduction: the inverse controller drives the default model's seven generated surface muscles on
+// a reduced shoulder (girdle fixed, humerus on a ball) so that the epicondyles EM and EL follow a
+// scapular-plane abduction 0 -> 90 deg in 3 s, then (when the data is present) the ABD01 trial of
+// the thoracoscapular data set. Writes CSV / .sto logs and .vtp frames. See README.md.
+
+#include <shellmuscle/Error.h>
+#include <shellmuscle/bodies/MuscleSceneVtpWriter.h>
+#include <shellmuscle/controllers/InverseController.h>
+#include <shellmuscle/controllers/ShellMuscleActuatorModel.h>
+#include <shellmuscle/controllers/ShoulderAbduction.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <string>
+
+namespace {
+
+using namespace shellmuscle;
+
+struct Arguments {
+    std::string out = "abduction_output";
+    double duration_s = 3.0;  // of the 0 -> angle rotation
+    double angle_deg = 90.0;
+    double end_s = -1;  // simulated time (default: duration)
+    int vtpFrames = 4;  // .vtp frames after t = 0 (evenly spaced)
+    std::string trc = SHELLMUSCLE_SHARED_DATA_DIR "/thoracoscapular-seth2019/markers/ABD01.trc";
+    bool runTrc = true;
+    double trcStart_s = 3.0, trcEnd_s = 4.6;
+    bool trcRaw = false;
+};
+
+Arguments parse(int argc, char** argv) {
+    Arguments a;
+    for (int i = 1; i < argc; ++i) {
+        const std::string flag = argv[i];
+        if (flag == "--no-trc") {
+            a.runTrc = false;
+            continue;
+        }
+        if (flag == "--trc-raw") {
+            a.trcRaw = true;
+            continue;
+        }
+        if (flag == "--help" || flag == "-h") {
+            std::cout << "usage: abduction [--out DIR] [--duration S] [--angle DEG] [--end S]\n"
+                         "       [--vtp-frames N] [--trc FILE | --no-trc] [--trc-start S]\n"
+                         "       [--trc-end S] [--trc-raw]\n";
+            std::exit(0);
+        }
+        if (i + 1 >= argc)
+            throw Error("abduction: " + flag + " needs a value");
+        const std::string value = argv[++i];
+        if (flag == "--out")
+            a.out = value;
+        else if (flag == "--duration")
+            a.duration_s = std::stod(value);
+        else if (flag == "--angle")
+            a.angle_deg = std::stod(value);
+        else if (flag == "--end")
+            a.end_s = std::stod(value);
+        else if (flag == "--vtp-frames")
+            a.vtpFrames = std::stoi(value);
+        else if (flag == "--trc")
+            a.trc = value;
+        else if (flag == "--trc-start")
+            a.trcStart_s = std::stod(value);
+        else if (flag == "--trc-end")
+            a.trcEnd_s = std::stod(value);
+        else
+            throw Error("abduction: unknown flag " + flag);
+    }
+    if (!(a.duration_s > 0) || a.vtpFrames < 0)
+        throw Error("abduction: --duration must be > 0 and --vtp-frames >= 0");
+    return a;
+}
+
+// Runs the controller to endTime_s in vtp.getNumFrames() pieces, writing a .vtp frame at the
+// start and after each piece; returns the concatenated result.
+ControlRunResult runWithFrames(InverseController& controller, const ReducedShoulderModel& model,
+                               SimTK::State& state, double endTime_s, int frames,
+                               MuscleSceneVtpWriter& vtp) {
+    model.getSystem().realize(state, SimTK::Stage::Dynamics);
+    vtp.writeFrame(state);
+    ControlRunResult all;
+    const double t0 = state.getTime();
+    const int pieces = std::max(1, frames);
+    for (int p = 1; p <= pieces; ++p) {
+        const double t1 = t0 + (endTime_s - t0) * p / pieces;
+        ControlRunResult r = controller.run(state, t1);
+        if (p == 1) {
+            all = r;
+        } else {
+            for (const TrackingStep& s : r.log.getSteps())
+                all.log.append(s);
+            all.steps += r.steps;
+            all.saturatedSteps += r.saturatedSteps;
+            all.solverFailedSteps += r.solverFailedSteps;
+            all.events.insert(all.events.end(), r.events.begin(), r.events.end());
+            all.minActivation = std::min(all.minActivation, r.minActivation);
+            all.maxActivation = std::max(all.maxActivation, r.maxActivation);
+            all.wallTime_s += r.wallTime_s;
+            all.solveWallTime_s += r.solveWallTime_s;
+            all.completed = r.completed;
+        }
+        if (frames > 0) {
+            model.getSystem().realize(state, SimTK::Stage::Dynamics);
+            vtp.writeFrame(state);
+        }
+    }
+    return all;
+}
+
+void report(const std::string& name, const ControlRunResult& r,
+            const ShellMuscleActuatorModel& actuators, const ShellMuscleSubsystem& muscles,
+            double derivative0_s, long long derivativeSolves0, long long solves0, long long newton0,
+            long long derivativeNewton0, double simulated_s) {
+    double maxError = 0;
+    for (size_t k = 0; k < r.log.getSteps().size(); ++k)
+        for (int l = 0; l < 2; ++l)
+            maxError = std::max(maxError, r.log.calcError_m(k, l));
+    const double derivative = actuators.getDerivativeWallTime_s() - derivative0_s;
+    const long long dSolves = actuators.getNumDerivativeSolves() - derivativeSolves0;
+    const long long dNewton = actuators.getNumDerivativeNewtonIterations() - derivativeNewton0;
+    const long long solves = muscles.getNumSolves() - solves0 - dSolves;
+    const long long newton = muscles.getNumNewtonIterations() - newton0 - dNewton;
+    const double rest = r.wallTime_s - r.solveWallTime_s - derivative;
+    // muscle solves inside the integrator, at the dtau/da cost per Newton iteration
+    const double perNewton = dNewton > 0 ? derivative / dNewton : 0;
+    std::cout << name << ": EM RMSE " << 1e3 * r.log.calcRmsError_m(0) << " mm, EL RMSE "
+              << 1e3 * r.log.calcRmsError_m(1) << " mm, max error " << 1e3 * maxError
+              << " mm; steps " << r.steps << ", saturated " << r.saturatedSteps
+              << ", Ipopt failures " << r.solverFailedSteps << ", activations [" << r.minActivation
+              << ", " << r.maxActivation << "]\n"
+              << "  wall " << r.wallTime_s << " s for " << simulated_s
+              << " s simulated (real-time factor " << simulated_s / r.wallTime_s << "): Ipopt "
+              << r.solveWallTime_s << " s, dtau/da muscle re-solves " << derivative << " s ("
+              << dSolves << " solves, " << dNewton << " Newton iterations), integrator " << rest
+              << " s (" << solves << " muscle solves, " << newton << " Newton iterations, about "
+              << perNewton * newton << " s of them at the re-solve cost per iteration)\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    try {
+        const Arguments args = parse(argc, argv);
+        std::filesystem::create_directories(args.out);
+        const auto build0 = std::chrono::steady_clock::now();
+        auto model = ReducedShoulderModel::makeDefault();
+        SimTK::State state = model->initializeState();
+        const ShellMuscleSubsystem& muscles = model->getMuscles();
+        std::cout
+            << "reduced shoulder with " << muscles.getNumMuscles() << " muscles built in "
+            << std::chrono::duration<double>(std::chrono::steady_clock::now() - build0).count()
+            << " s\n";
+        ShellMuscleActuatorModel actuators(muscles);
+        InverseController::Options options;
+        options.warn = [](const std::string& m) { std::cerr << "abduction: " << m << "\n"; };
+
+        // 1. scapular-plane abduction
+        const ScapularPlaneAbduction task =
+            makeScapularPlaneAbduction(*model, args.angle_deg * M_PI / 180, args.duration_s);
+        std::cout << "scapular plane " << task.planeAngleFromFrontal_deg
+                  << " deg anterior of the frontal plane, axis (" << task.axis_G.transpose()
+                  << ")\n";
+        {
+            MuscleSceneVtpWriter vtp(muscles, args.out, "abduction", 21, 9);
+            for (const std::string& b : {"thorax", "clavicle", "scapula", "humerus", "forearm"})
+                vtp.addBone(b, model->getBodyIndex(b), model->getDescription().getBone(b).mesh);
+            InverseController controller(model->getSystem(), actuators, task.targets, options);
+            const double d0 = actuators.getDerivativeWallTime_s();
+            const long long ds0 = actuators.getNumDerivativeSolves(),
+                            dn0 = actuators.getNumDerivativeNewtonIterations(),
+                            s0 = muscles.getNumSolves(), n0 = muscles.getNumNewtonIterations();
+            controller.initializeActivations(state);
+            const double end = args.end_s > 0 ? args.end_s : args.duration_s;
+            const ControlRunResult r =
+                runWithFrames(controller, *model, state, end, args.vtpFrames, vtp);
+            r.log.writeCsv(args.out + "/abduction.csv");
+            r.log.writeSto(args.out + "/abduction.sto", "abduction");
+            report("scapular-plane abduction", r, actuators, muscles, d0, ds0, s0, n0, dn0, end);
+            std::cout << "  wrote " << args.out << "/abduction.csv, abduction.sto, "
+                      << vtp.getIndexPath() << "\n";
+        }
+
+        // 2. the ABD01 trial
+        if (args.runTrc) {
+            if (!std::filesystem::exists(args.trc)) {
+                std::cout << "trial: " << args.trc << " not found, skipped\n";
+                return 0;
+            }
+            MarkerAbductionOptions mo;
+            mo.start_s = args.trcStart_s;
+            mo.end_s = args.trcEnd_s;
+            mo.relativeToGlenohumeral = !args.trcRaw;
+            mo.scaleToModel = !args.trcRaw;
+            const MarkerAbduction trial = makeMarkerAbduction(*model, args.trc, mo);
+            std::cout << "trial " << args.trc << " [" << args.trcStart_s << ", " << args.trcEnd_s
+                      << "] s: thorax registration RMS " << 1e3 * trial.registration.rmsResidual_m
+                      << " mm, scale " << trial.scale << ", elevation " << trial.startElevation_deg
+                      << " -> max " << trial.maxElevation_deg << " deg, initial pose fit "
+                      << 1e3 * trial.initialFitResidual_m << " mm\n";
+            SimTK::State s = model->initializeState();
+            setHumerusRotation(*model, s, trial.R_initial);
+            model->getSystem().realize(s, SimTK::Stage::Position);
+            MuscleSceneVtpWriter vtp(muscles, args.out, "trial", 21, 9);
+            for (const std::string& b : {"thorax", "clavicle", "scapula", "humerus", "forearm"})
+                vtp.addBone(b, model->getBodyIndex(b), model->getDescription().getBone(b).mesh);
+            InverseController controller(model->getSystem(), actuators, trial.targets, options);
+            const double d0 = actuators.getDerivativeWallTime_s();
+            const long long ds0 = actuators.getNumDerivativeSolves(),
+                            dn0 = actuators.getNumDerivativeNewtonIterations(),
+                            s0 = muscles.getNumSolves(), n0 = muscles.getNumNewtonIterations();
+            controller.initializeActivations(s);
+            const ControlRunResult r =
+                runWithFrames(controller, *model, s, trial.duration_s, args.vtpFrames, vtp);
+            r.log.writeCsv(args.out + "/trial.csv");
+            r.log.writeSto(args.out + "/trial.sto", "trial");
+            report("trial", r, actuators, muscles, d0, ds0, s0, n0, dn0, trial.duration_s);
+            std::cout << "  wrote " << args.out << "/trial.csv, trial.sto, " << vtp.getIndexPath()
+                      << "\n";
+        }
+        return 0;
+    } catch (const std::exception& e) {
+        std::cerr << "abduction: " << e.what() << "\n";
+        return 1;
+    }
+}

@@ -1,0 +1,75 @@
+// End-to-end abduction: the reduced default shoulder with its seven generated surface muscles
+// (ReducedShoulderModel; muscles from the cache, set SHELLMUSCLE_CACHE_DIR) tracking EM and EL
+// through a scapular-plane abduction 0 -> 90 deg in 3 s at 100 Hz (InverseController,
+// ShellMuscleActuatorModel). Reports wall time and real-time factor of the whole run and its split:
+// Ipopt, the dtau/da muscle re-solves of the controller, and the integrator (RK-Merson with its own
+// muscle solves); the integrator's muscle-solve share is estimated from its Newton iterations at
+// the re-solves' cost per iteration. One iteration (a run takes minutes).
+// Run: SHELLMUSCLE_CACHE_DIR=build/muscle_cache build/bin/bench_Abduction
+
+#include <shellmuscle/controllers/InverseController.h>
+#include <shellmuscle/controllers/ShellMuscleActuatorModel.h>
+#include <shellmuscle/controllers/ShoulderAbduction.h>
+
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <ctime>
+
+namespace {
+
+using namespace shellmuscle;
+
+void BM_Abduction(benchmark::State& bench) {
+    const double duration_s = static_cast<double>(bench.range(0)) / 10;
+    auto model = ReducedShoulderModel::makeDefault();
+    const ShellMuscleSubsystem& muscles = model->getMuscles();
+    double wall = 0, ipopt = 0, derivative = 0, cpu = 0, rmse = 0, solves = 0, newton = 0,
+           dNewton = 0, saturated = 0;
+    for (auto _ : bench) {
+        SimTK::State state = model->initializeState();
+        ShellMuscleActuatorModel actuators(muscles);
+        const ScapularPlaneAbduction task = makeScapularPlaneAbduction(*model, M_PI / 2, 3.0);
+        InverseController::Options options;
+        options.warn = [](const std::string&) {};
+        InverseController controller(model->getSystem(), actuators, task.targets, options);
+        controller.initializeActivations(state);
+        const long long s0 = muscles.getNumSolves(), n0 = muscles.getNumNewtonIterations();
+        const double d0 = actuators.getDerivativeWallTime_s();
+        const long long dn0 = actuators.getNumDerivativeNewtonIterations(),
+                        ds0 = actuators.getNumDerivativeSolves();
+        const std::clock_t c0 = std::clock();
+        const ControlRunResult r = controller.run(state, duration_s);
+        cpu += static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
+        wall += r.wallTime_s;
+        ipopt += r.solveWallTime_s;
+        derivative += actuators.getDerivativeWallTime_s() - d0;
+        dNewton += actuators.getNumDerivativeNewtonIterations() - dn0;
+        solves += muscles.getNumSolves() - s0 - (actuators.getNumDerivativeSolves() - ds0);
+        newton += muscles.getNumNewtonIterations() - n0 -
+                  (actuators.getNumDerivativeNewtonIterations() - dn0);
+        saturated += r.saturatedSteps;
+        rmse = std::max(r.log.calcRmsError_m(0), r.log.calcRmsError_m(1));
+    }
+    const double n = static_cast<double>(bench.iterations());
+    const double integrator = (wall - ipopt - derivative) / n;
+    bench.counters["simulated_s"] = duration_s;
+    bench.counters["wall_s"] = wall / n;
+    bench.counters["cpu_s"] = cpu / n;
+    bench.counters["real_time_factor"] = duration_s * n / wall;
+    bench.counters["ipopt_s"] = ipopt / n;
+    bench.counters["dtau_da_resolves_s"] = derivative / n;
+    bench.counters["integrator_s"] = integrator;
+    bench.counters["integrator_muscle_solves"] = solves / n;
+    bench.counters["integrator_newton_iterations"] = newton / n;
+    bench.counters["integrator_muscle_solves_s_est"] =
+        dNewton > 0 ? derivative / dNewton * newton / n : 0;
+    bench.counters["saturated_steps"] = saturated / n;
+    bench.counters["rmse_mm"] = 1e3 * rmse;
+}
+// argument: simulated time in tenths of a second (30 = the whole 3 s abduction)
+BENCHMARK(BM_Abduction)->Arg(30)->Iterations(1)->Unit(benchmark::kSecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
