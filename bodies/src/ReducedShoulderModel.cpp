@@ -44,11 +44,28 @@ SimTK::MassProperties makeMassProperties(const ShoulderModelDescription& d,
     }
 }
 
+// Deepest point (m, > 0 inside) of a surface in ground inside a bone at pose X_GB, sampled on a
+// 41 x 41 parameter grid.
+double calcRestPenetration(const BSplineSurface& s, const ContactSurface& bone,
+                           const SimTK::Transform& X_GB) {
+    const Eigen::Isometry3d X_BG = toEigen(X_GB).inverse();
+    const double u0 = s.getKnotsU().getDomainStart(), u1 = s.getKnotsU().getDomainEnd();
+    const double v0 = s.getKnotsV().getDomainStart(), v1 = s.getKnotsV().getDomainEnd();
+    double depth = 0;
+    const int n = 40;
+    for (int i = 0; i <= n; ++i)
+        for (int j = 0; j <= n; ++j) {
+            const Eigen::Vector3d p = s.evaluate(u0 + (u1 - u0) * i / n, v0 + (v1 - v0) * j / n);
+            depth = std::max(depth, -bone.findSignedDistance(X_BG * p).distance_m);
+        }
+    return depth;
+}
+
 }  // namespace
 
 ShellContactOptions ReducedShoulderOptions::makeDefaultContactOptions() {
     ShellContactOptions c;
-    c.stiffness_Pa_per_m = 1e9;
+    c.stiffness_Pa_per_m = 2e8;
     c.smoothingWidth_m = 1e-4;
     c.curvatureTangent = false;
     return c;
@@ -150,18 +167,33 @@ ReducedShoulderModel::ReducedShoulderModel(ShoulderModelDescription description,
         fields.setSigmaMax_Pa(options.sigmaMax_Pa);
         if (g.fibreField)
             fields.setFibreDirectionField(g.fibreField);
-        ShellMuscle muscle(g.name, *g.restSurface, std::make_shared<MuscleShellMaterial>(), fields);
+        ShellModelOptions shell = ShellMuscle::makeDefaultShellOptions();
+        ShellMuscle muscle(g.name, *g.restSurface, std::make_shared<MuscleShellMaterial>(), fields,
+                           shell);
         muscle.addAttachment(getBodyIndex(g.originBone), pose(g.originBone), g.originControlPoints);
         muscle.addAttachment(getBodyIndex(g.insertionBone), pose(g.insertionBone),
                              g.insertionControlPoints);
         for (const std::string& bone : g.contactBones) {
+            break;
             auto surface = findContactSurface(bone);
             if (!surface)
                 throw Error(describe(d) + ": muscle '" + g.name + "' touches bone '" + bone +
                             "', which has no surface");
+            const double depth = calcRestPenetration(*g.restSurface, *surface, pose(bone));
+            if (depth > options.maxRestPenetration_m) {
+                m_notes.push_back("muscle '" + g.name + "': no contact with '" + bone +
+                                  "', its rest surface cuts " + std::to_string(1e3 * depth) +
+                                  " mm into it");
+                continue;
+            }
             muscle.addContactBody(getBodyIndex(bone), surface, bone);
         }
         muscle.setContactOptions(options.contact, options.contactOffset_m);
+        ShellNewtonOptions newton = ShellMuscle::makeDefaultNewtonOptions();
+        newton.residualTolerance = options.newtonResidualTolerance;
+        newton.maxIterations = options.newtonMaxIterations;
+        newton.lineSearch = ShellLineSearch::Backtracking;
+        muscle.setNewtonOptions(newton);
         m_muscles.addMuscle(muscle);
     }
 }

@@ -13,7 +13,9 @@
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <sstream>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -29,6 +31,7 @@ struct Arguments {
     bool runTrc = true;
     double trcStart_s = 3.0, trcEnd_s = 4.6;
     bool trcRaw = false;
+    std::vector<std::string> muscles;  // empty = all
 };
 
 Arguments parse(int argc, char** argv) {
@@ -46,7 +49,7 @@ Arguments parse(int argc, char** argv) {
         if (flag == "--help" || flag == "-h") {
             std::cout << "usage: abduction [--out DIR] [--duration S] [--angle DEG] [--end S]\n"
                          "       [--vtp-frames N] [--trc FILE | --no-trc] [--trc-start S]\n"
-                         "       [--trc-end S] [--trc-raw]\n";
+                         "       [--trc-end S] [--trc-raw] [--muscles NAME,NAME,...]\n";
             std::exit(0);
         }
         if (i + 1 >= argc)
@@ -62,7 +65,12 @@ Arguments parse(int argc, char** argv) {
             a.end_s = std::stod(value);
         else if (flag == "--vtp-frames")
             a.vtpFrames = std::stoi(value);
-        else if (flag == "--trc")
+        else if (flag == "--muscles") {
+            std::stringstream list(value);
+            std::string name;
+            while (std::getline(list, name, ','))
+                a.muscles.push_back(name);
+        } else if (flag == "--trc")
             a.trc = value;
         else if (flag == "--trc-start")
             a.trcStart_s = std::stod(value);
@@ -148,13 +156,17 @@ int main(int argc, char** argv) {
         const Arguments args = parse(argc, argv);
         std::filesystem::create_directories(args.out);
         const auto build0 = std::chrono::steady_clock::now();
-        auto model = ReducedShoulderModel::makeDefault();
+        ReducedShoulderOptions modelOptions;
+        modelOptions.muscleNames = args.muscles;
+        auto model = ReducedShoulderModel::makeDefault(modelOptions);
         SimTK::State state = model->initializeState();
         const ShellMuscleSubsystem& muscles = model->getMuscles();
         std::cout
             << "reduced shoulder with " << muscles.getNumMuscles() << " muscles built in "
             << std::chrono::duration<double>(std::chrono::steady_clock::now() - build0).count()
             << " s\n";
+        for (const std::string& note : model->getNotes())
+            std::cout << "  note: " << note << "\n";
         ShellMuscleActuatorModel actuators(muscles);
         InverseController::Options options;
         options.warn = [](const std::string& m) { std::cerr << "abduction: " << m << "\n"; };

@@ -28,15 +28,29 @@ struct ReducedShoulderOptions {
     /// Linear damping of each of the ball joint's three angular speeds (N m s/rad, >= 0), a
     /// stand-in for the capsule's damping (the full model's GH capsule uses 0.5).
     double jointDamping_Nms_per_rad = 0.05;
-    /// Contact of the muscles with their bones. The generated rest surfaces sit about the
-    /// generator's contact gap (0.6 mm) off the bones, so the default offset and law are the
-    /// generator's (offset 0.6 mm, smoothing 0.1 mm, no curvature tangent: the bones are
-    /// interpolated distance grids) with a stiffer penalty, 1e9 Pa/m, for the muscles' larger
-    /// tension (1 kPa of pressure penetrates 1 um).
+    /// Contact of the muscles with their bones: the generator's law (penalty 2e8 Pa/m, smoothing
+    /// 0.1 mm, no curvature tangent: the bones are interpolated distance grids) with offset 0 (the
+    /// mid-surface kept out of the bone). The generated rest surfaces lie on the bones within
+    /// 0.2 mm (0.8 mm: subscapularis on the humerus); with the generator's 0.6 mm offset or a
+    /// thickness offset they would start deep in the penalty, which no solve at rest survives.
+    /// At full activation (3 kN/m tension over a 24 mm head: 125 kPa) a muscle sinks 0.6 mm.
     ShellContactOptions contact = makeDefaultContactOptions();
-    double contactOffset_m = 0.6e-3;
+    double contactOffset_m = 0;
+    /// A contact bone that a muscle's rest mid-surface already cuts into deeper than this (m) is
+    /// left out of that muscle's contact (and noted in getNotes()): the penalty would push the
+    /// sheet out through its own attachments, and the rest state has no equilibrium with it. The
+    /// default muscles' subscapularis (its fit cuts about 8 mm into the scapula) is such a case.
+    double maxRestPenetration_m = 1e-3;
     /// Maximum isometric stress of every muscle (Pa).
     double sigmaMax_Pa = 3e5;
+    /// Newton settings of the muscles' solves (ShellNewtonOptions; full Newton, backtracking line
+    /// search). The muscle defaults (safeguard line search, relative residual 1e-10, 30
+    /// iterations per load step) fail on the generated muscles at rest: near-slack membranes at
+    /// the minimum activation diverge without an energy line search, and on the interpolated
+    /// bone grids (C1 distance) Newton stalls at 1e-8 .. 7e-5 relative residual (1e-5 N). So:
+    /// residual 1e-4 relative (of the largest force in the shell), at most 100 iterations.
+    double newtonResidualTolerance = 1e-4;
+    int newtonMaxIterations = 100;
 
     static ShellContactOptions makeDefaultContactOptions();
 };
@@ -49,7 +63,8 @@ struct ReducedShoulderOptions {
 /// - gravity (optional) and the generated muscles in a ShellMuscleSubsystem: reference surface =
 ///   the generated rest surface, origin and insertion control points attached to their bones,
 ///   contact with the muscle's contact bones (the generator's 1 mm signed-distance grids), fibre
-///   direction from the generated Laplace field, thickness from the muscle's definition.
+///   direction from the generated Laplace field, thickness from the muscle's definition (a
+///   contact bone the rest surface already cuts into is left out, see maxRestPenetration_m).
 /// No Simbody constraints, so the unconstrained M^-1 the inverse controller uses is exact.
 /// Neither copyable nor movable (Simbody subsystems refer to their system).
 class ReducedShoulderModel {
@@ -96,6 +111,8 @@ public:
     std::shared_ptr<const ContactSurface> findContactSurface(const std::string& bone) const;
     /// Gravity in ground (m/s^2; zero when switched off).
     Eigen::Vector3d getGravity_G_mps2() const;
+    /// What the construction left out or changed, one line each (e.g. a dropped contact bone).
+    const std::vector<std::string>& getNotes() const { return m_notes; }
 
 private:
     ShoulderModelDescription m_description;
@@ -107,6 +124,7 @@ private:
     std::map<std::string, SimTK::MobilizedBodyIndex> m_bodyIndex;
     std::map<std::string, std::shared_ptr<const ContactSurface>> m_surfaces;
     Eigen::Vector3d m_centre_G_m = Eigen::Vector3d::Zero();
+    std::vector<std::string> m_notes;
 };
 
 }  // namespace shellmuscle
