@@ -192,6 +192,7 @@ ReducedShoulderModel::ReducedShoulderModel(ShoulderModelDescription description,
         ShellNewtonOptions newton = ShellMuscle::makeDefaultNewtonOptions();
         newton.residualTolerance = options.newtonResidualTolerance;
         newton.maxIterations = options.newtonMaxIterations;
+        newton.incrementTolerance = options.newtonIncrementTolerance;
         newton.lineSearch = ShellLineSearch::Backtracking;
         muscle.setNewtonOptions(newton);
         m_muscles.addMuscle(muscle);

@@ -32,6 +32,9 @@ struct Arguments {
     double trcStart_s = 3.0, trcEnd_s = 4.6;
     bool trcRaw = false;
     std::vector<std::string> muscles;  // empty = all
+    bool gravity = true;
+    bool strength = false;
+    double sigmaMax_Pa = 1e6;
 };
 
 Arguments parse(int argc, char** argv) {
@@ -42,6 +45,14 @@ Arguments parse(int argc, char** argv) {
             a.runTrc = false;
             continue;
         }
+        if (flag == "--strength") {
+            a.strength = true;
+            continue;
+        }
+        if (flag == "--no-gravity") {
+            a.gravity = false;
+            continue;
+        }
         if (flag == "--trc-raw") {
             a.trcRaw = true;
             continue;
@@ -49,7 +60,8 @@ Arguments parse(int argc, char** argv) {
         if (flag == "--help" || flag == "-h") {
             std::cout << "usage: abduction [--out DIR] [--duration S] [--angle DEG] [--end S]\n"
                          "       [--vtp-frames N] [--trc FILE | --no-trc] [--trc-start S]\n"
-                         "       [--trc-end S] [--trc-raw] [--muscles NAME,NAME,...]\n";
+                         "       [--trc-end S] [--trc-raw] [--muscles NAME,NAME,...]\n"
+                         "       [--no-gravity] [--strength] [--sigma-max PA]\n";
             std::exit(0);
         }
         if (i + 1 >= argc)
@@ -70,7 +82,9 @@ Arguments parse(int argc, char** argv) {
             std::string name;
             while (std::getline(list, name, ','))
                 a.muscles.push_back(name);
-        } else if (flag == "--trc")
+        } else if (flag == "--sigma-max")
+            a.sigmaMax_Pa = std::stod(value);
+        else if (flag == "--trc")
             a.trc = value;
         else if (flag == "--trc-start")
             a.trcStart_s = std::stod(value);
@@ -96,7 +110,16 @@ ControlRunResult runWithFrames(InverseController& controller, const ReducedShoul
     const int pieces = std::max(1, frames);
     for (int p = 1; p <= pieces; ++p) {
         const double t1 = t0 + (endTime_s - t0) * p / pieces;
-        ControlRunResult r = controller.run(state, t1);
+        ControlRunResult r;
+        try {
+            r = controller.run(state, t1);
+        } catch (const std::exception& e) {
+            // keep what ran: the pieces before this one
+            std::cout << "  run stopped in (" << state.getTime() << ", " << t1
+                      << "] s: " << e.what() << "\n";
+            all.completed = false;
+            return all;
+        }
         if (p == 1) {
             all = r;
         } else {
@@ -136,6 +159,17 @@ void report(const std::string& name, const ControlRunResult& r,
     const double rest = r.wallTime_s - r.solveWallTime_s - derivative;
     // muscle solves inside the integrator, at the dtau/da cost per Newton iteration
     const double perNewton = dNewton > 0 ? derivative / dNewton : 0;
+    const std::vector<std::string>& names = r.log.getActuatorNames();
+    std::cout << "  activation range per muscle:";
+    for (size_t i = 0; i < names.size(); ++i) {
+        double lo = 1e300, hi = -1e300;
+        for (const TrackingStep& s : r.log.getSteps()) {
+            lo = std::min(lo, s.activations[i]);
+            hi = std::max(hi, s.activations[i]);
+        }
+        std::cout << " " << names[i] << " [" << lo << ", " << hi << "]";
+    }
+    std::cout << "\n";
     std::cout << name << ": EM RMSE " << 1e3 * r.log.calcRmsError_m(0) << " mm, EL RMSE "
               << 1e3 * r.log.calcRmsError_m(1) << " mm, max error " << 1e3 * maxError
               << " mm; steps " << r.steps << ", saturated " << r.saturatedSteps
@@ -158,6 +192,8 @@ int main(int argc, char** argv) {
         const auto build0 = std::chrono::steady_clock::now();
         ReducedShoulderOptions modelOptions;
         modelOptions.muscleNames = args.muscles;
+        modelOptions.gravity = args.gravity;
+        modelOptions.sigmaMax_Pa = args.sigmaMax_Pa;
         auto model = ReducedShoulderModel::makeDefault(modelOptions);
         SimTK::State state = model->initializeState();
         const ShellMuscleSubsystem& muscles = model->getMuscles();
@@ -167,7 +203,25 @@ int main(int argc, char** argv) {
             << " s\n";
         for (const std::string& note : model->getNotes())
             std::cout << "  note: " << note << "\n";
-        ShellMuscleActuatorModel actuators(muscles);
+        if (args.strength) {
+            // each muscle's pull at full activation in the rest posture (the others at minimum)
+            std::cout << "insertion force at activation 1, rest posture:";
+            for (int m = 0; m < muscles.getNumMuscles(); ++m) {
+                SimTK::State s = state;
+                muscles.setActivation(s, m, 1.0);
+                try {
+                    model->getSystem().realize(s, SimTK::Stage::Dynamics);
+                    std::cout << " " << muscles.getMuscle(m).getName() << " "
+                              << muscles.getInsertionLoad(s, m).force_G_N.norm() << " N";
+                } catch (const std::exception&) {
+                    std::cout << " " << muscles.getMuscle(m).getName() << " (no solve)";
+                }
+            }
+            std::cout << "\n";
+        }
+        ShellMuscleActuatorModel::Options actuatorOptions;
+        actuatorOptions.activationStep = 2e-3;  // the muscles solve to 5e-4 relative
+        ShellMuscleActuatorModel actuators(muscles, actuatorOptions);
         InverseController::Options options;
         options.warn = [](const std::string& m) { std::cerr << "abduction: " << m << "\n"; };
 
@@ -192,7 +246,8 @@ int main(int argc, char** argv) {
                 runWithFrames(controller, *model, state, end, args.vtpFrames, vtp);
             r.log.writeCsv(args.out + "/abduction.csv");
             r.log.writeSto(args.out + "/abduction.sto", "abduction");
-            report("scapular-plane abduction", r, actuators, muscles, d0, ds0, s0, n0, dn0, end);
+            report("scapular-plane abduction", r, actuators, muscles, d0, ds0, s0, n0, dn0,
+                   state.getTime());
             std::cout << "  wrote " << args.out << "/abduction.csv, abduction.sto, "
                       << vtp.getIndexPath() << "\n";
         }
@@ -230,7 +285,7 @@ int main(int argc, char** argv) {
                 runWithFrames(controller, *model, s, trial.duration_s, args.vtpFrames, vtp);
             r.log.writeCsv(args.out + "/trial.csv");
             r.log.writeSto(args.out + "/trial.sto", "trial");
-            report("trial", r, actuators, muscles, d0, ds0, s0, n0, dn0, trial.duration_s);
+            report("trial", r, actuators, muscles, d0, ds0, s0, n0, dn0, s.getTime());
             std::cout << "  wrote " << args.out << "/trial.csv, trial.sto, " << vtp.getIndexPath()
                       << "\n";
         }

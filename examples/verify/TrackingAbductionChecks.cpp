@@ -1,10 +1,12 @@
 // Suite "tracking", end to end: the reduced default shoulder (girdle welded at rest, humerus +
-// forearm on a ball about the GH centre, gravity) with the seven generated surface muscles of the
-// default model (ReducedShoulderModel, muscles from the cache) tracks EM and EL through a
-// scapular-plane abduction 0 -> 90 deg in 3 s (minimum jerk) with the InverseController.
+// forearm on a ball about the GH centre) with the seven generated surface muscles of the default
+// model (ReducedShoulderModel, muscles from the cache) tracks EM and EL through a scapular-plane
+// abduction 0 -> 90 deg in 3 s (minimum jerk) with the InverseController.
+// Gravity on; muscles at ReducedShoulderOptions' sigma_max of 1 MPa (at MuscleFields' 0.3 MPa the
+// muscles saturate near 10 deg: docs/controllers.md).
 // Rows: RMSE of EM and EL <= 2 mm (issue 6), activations and excitations within [0, 1] at every
-// step, no Ipopt failure. The full 3 s run is the default; --quick runs the first 1 s of the same
-// motion on the same muscles (the arm rises to 31 deg). Timing to stderr.
+// step, no Ipopt failure. The full 3 s run is the default (and the ctest); --quick runs the first
+// 1 s of the same motion on the same muscles (the arm rises to 19 deg). Timing to stderr.
 
 #include "VerifyRegistry.h"
 
@@ -31,7 +33,9 @@ std::vector<Row> abductionChecks(const Options& opt) {
     try {
         auto model = ReducedShoulderModel::makeDefault();
         SimTK::State state = model->initializeState();
-        ShellMuscleActuatorModel actuators(model->getMuscles());
+        ShellMuscleActuatorModel::Options actuatorOptions;
+        actuatorOptions.activationStep = 2e-3;  // the muscles solve to 5e-4 relative
+        ShellMuscleActuatorModel actuators(model->getMuscles(), actuatorOptions);
         const ScapularPlaneAbduction task =
             makeScapularPlaneAbduction(*model, M_PI / 2, kDuration_s);
         InverseController::Options options;
@@ -65,7 +69,7 @@ std::vector<Row> abductionChecks(const Options& opt) {
     const bool ok = r.completed;
     const double rmse = ok ? std::max(r.log.calcRmsError_m(0), r.log.calcRmsError_m(1)) : NAN;
     rows.push_back(bound("end to end abduction (" + what +
-                             "0->90 deg in 3 s, 7 generated surface muscles): EM/EL RMSE, "
+                             "0->90 deg in 3 s, 7 generated surface muscles, gravity): EM/EL RMSE, "
                              "larger of the two (m)",
                          kMaxRmse_m, rmse));
     rows.push_back(bound("end to end abduction: activations above 0 at every step (-min)", 0.0,

@@ -1,11 +1,11 @@
 // End-to-end abduction: the reduced default shoulder with its seven generated surface muscles
 // (ReducedShoulderModel; muscles from the cache, set SHELLMUSCLE_CACHE_DIR) tracking EM and EL
-// through a scapular-plane abduction 0 -> 90 deg in 3 s at 100 Hz (InverseController,
-// ShellMuscleActuatorModel). Reports wall time and real-time factor of the whole run and its split:
-// Ipopt, the dtau/da muscle re-solves of the controller, and the integrator (RK-Merson with its own
-// muscle solves); the integrator's muscle-solve share is estimated from its Newton iterations at
-// the re-solves' cost per iteration. One iteration (a run takes minutes).
-// Run: SHELLMUSCLE_CACHE_DIR=build/muscle_cache build/bin/bench_Abduction
+// through a scapular-plane abduction 0 -> 90 deg in 3 s at 100 Hz, without gravity
+// (InverseController, ShellMuscleActuatorModel). Reports wall time and real-time factor of the
+// whole run and its split: Ipopt, the dtau/da muscle re-solves of the controller, and the
+// integrator (RK-Merson with its own muscle solves); the integrator's muscle-solve share is
+// estimated from its Newton iterations at the re-solves' cost per iteration. One iteration (a run
+// takes minutes). Run: SHELLMUSCLE_CACHE_DIR=build/muscle_cache build/bin/bench_Abduction
 
 #include <shellmuscle/controllers/InverseController.h>
 #include <shellmuscle/controllers/ShellMuscleActuatorModel.h>
@@ -28,7 +28,9 @@ void BM_Abduction(benchmark::State& bench) {
            dNewton = 0, saturated = 0;
     for (auto _ : bench) {
         SimTK::State state = model->initializeState();
-        ShellMuscleActuatorModel actuators(muscles);
+        ShellMuscleActuatorModel::Options actuatorOptions;
+        actuatorOptions.activationStep = 2e-3;  // the muscles solve to 5e-4 relative
+        ShellMuscleActuatorModel actuators(muscles, actuatorOptions);
         const ScapularPlaneAbduction task = makeScapularPlaneAbduction(*model, M_PI / 2, 3.0);
         InverseController::Options options;
         options.warn = [](const std::string&) {};

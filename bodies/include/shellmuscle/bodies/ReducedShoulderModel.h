@@ -41,15 +41,26 @@ struct ReducedShoulderOptions {
     /// sheet out through its own attachments, and the rest state has no equilibrium with it. The
     /// default muscles' subscapularis (its fit cuts about 8 mm into the scapula) is such a case.
     double maxRestPenetration_m = 1e-3;
-    /// Maximum isometric stress of every muscle (Pa).
-    double sigmaMax_Pa = 3e5;
+    /// Maximum isometric stress of every muscle (Pa). 1 MPa, the top of the 0.3-1.0 MPa that
+    /// musculoskeletal models use: the generated sheets have a uniform thickness, so a muscle's
+    /// force is sigma_max t w with w its narrow insertion width (6 mm for a point attachment),
+    /// far below its PCSA. At MuscleFields' 0.3 MPa (Blemker et al. 2005) the rest-posture
+    /// insertion forces at activation 1 are 16 N (teres minor) to 199 N (subscapularis),
+    /// middle deltoid 92 N, and an abduction with gravity saturates near 10 deg.
+    double sigmaMax_Pa = 1e6;
     /// Newton settings of the muscles' solves (ShellNewtonOptions; full Newton, backtracking line
     /// search). The muscle defaults (safeguard line search, relative residual 1e-10, 30
     /// iterations per load step) fail on the generated muscles at rest: near-slack membranes at
     /// the minimum activation diverge without an energy line search, and on the interpolated
-    /// bone grids (C1 distance) Newton stalls at 1e-8 .. 7e-5 relative residual (1e-5 N). So:
-    /// residual 1e-4 relative (of the largest force in the shell), at most 100 iterations.
-    double newtonResidualTolerance = 1e-4;
+    /// bone grids (C1 distance) Newton stalls between 1e-8 and 2e-4 relative residual (up to
+    /// 2e-4 N) as the arm moves. So: residual 5e-4 relative (of the largest force in the
+    /// shell), at most 100 iterations per load step. A controller taking dtau/da by a central
+    /// difference then needs an activation step of about 2e-3 (error ~ tolerance / step); 1e-2
+    /// reaches activation 0 from the minimum 0.01, where the membrane is slack and fails.
+    double newtonResidualTolerance = 5e-4;
+    /// Estimated displacement error allowed, relative to the reference bounding box (the muscle
+    /// default 1e-6 fails where Newton converges linearly on the grids: 1e-4, about 10 um).
+    double newtonIncrementTolerance = 1e-4;
     int newtonMaxIterations = 100;
 
     static ShellContactOptions makeDefaultContactOptions();
