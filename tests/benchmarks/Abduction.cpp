@@ -1,6 +1,6 @@
 // End-to-end abduction: the reduced default shoulder with its seven generated surface muscles
 // (ReducedShoulderModel; muscles from the cache, set SHELLMUSCLE_CACHE_DIR) tracking EM and EL
-// through a scapular-plane abduction 0 -> 90 deg in 3 s at 100 Hz, without gravity
+// through a scapular-plane abduction 0 -> 90 deg in 3 s at 100 Hz, with gravity
 // (InverseController, ShellMuscleActuatorModel). Reports wall time and real-time factor of the
 // whole run and its split: Ipopt, the dtau/da muscle re-solves of the controller, and the
 // integrator (RK-Merson with its own muscle solves); the integrator's muscle-solve share is
