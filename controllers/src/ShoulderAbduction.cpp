@@ -167,6 +167,12 @@ MarkerAbduction makeMarkerAbduction(const ReducedShoulderModel& model, const std
         const Eigen::Vector3d origin = options.relativeToGlenohumeral ? gu.col(k) : c;
         em.col(i) = c + out.scale * (pem - origin);
         el.col(i) = c + out.scale * (pel - origin);
+        if (options.modelLandmarks) {
+            const Eigen::Matrix3d R =
+                fitRotation({em0 - c, el0 - c}, {em.col(i) - c, el.col(i) - c});
+            em.col(i) = c + R * (em0 - c);
+            el.col(i) = c + R * (el0 - c);
+        }
         const double e = elevation_deg(0.5 * (em.col(i) + el.col(i)) - c, up);
         if (i == 0)
             out.startElevation_deg = e;

@@ -31,6 +31,7 @@ struct Arguments {
     bool runTrc = true;
     double trcStart_s = 3.0, trcEnd_s = 4.6;
     bool trcRaw = false;
+    bool trcModelLandmarks = false;
     std::vector<std::string> muscles;  // empty = all
     bool gravity = true;
     bool strength = false;
@@ -53,6 +54,10 @@ Arguments parse(int argc, char** argv) {
             a.gravity = false;
             continue;
         }
+        if (flag == "--trc-model-landmarks") {
+            a.trcModelLandmarks = true;
+            continue;
+        }
         if (flag == "--trc-raw") {
             a.trcRaw = true;
             continue;
@@ -60,7 +65,8 @@ Arguments parse(int argc, char** argv) {
         if (flag == "--help" || flag == "-h") {
             std::cout << "usage: abduction [--out DIR] [--duration S] [--angle DEG] [--end S]\n"
                          "       [--vtp-frames N] [--trc FILE | --no-trc] [--trc-start S]\n"
-                         "       [--trc-end S] [--trc-raw] [--muscles NAME,NAME,...]\n"
+                         "       [--trc-end S] [--trc-raw] [--trc-model-landmarks] [--muscles "
+                         "NAME,NAME,...]\n"
                          "       [--no-gravity] [--strength] [--sigma-max PA]\n";
             std::exit(0);
         }
@@ -263,6 +269,7 @@ int main(int argc, char** argv) {
             mo.end_s = args.trcEnd_s;
             mo.relativeToGlenohumeral = !args.trcRaw;
             mo.scaleToModel = !args.trcRaw;
+            mo.modelLandmarks = args.trcModelLandmarks;
             const MarkerAbduction trial = makeMarkerAbduction(*model, args.trc, mo);
             std::cout << "trial " << args.trc << " [" << args.trcStart_s << ", " << args.trcEnd_s
                       << "] s: thorax registration RMS " << 1e3 * trial.registration.rmsResidual_m

@@ -82,6 +82,11 @@ struct MarkerAbductionOptions {
     /// s: the model's humerus length over the subject's (GH to epicondyle midpoint, mean of the
     /// registration frames); false: s = 1.
     bool scaleToModel = true;
+    /// True: per frame, the rotation that best maps the model's rest EM - c, EL - c onto the
+    /// measured EM - gu, EL - gu (Kabsch) is applied to the model's own EM and EL, so the targets
+    /// follow the subject's humerus orientation on the model's geometry (reachable by a rigid
+    /// humerus). False: the markers themselves (mapped as above).
+    bool modelLandmarks = false;
     /// Time window of the trial to track (s); the targets are shifted to start at 0.
     double start_s = 0, end_s = 1e300;
 };
