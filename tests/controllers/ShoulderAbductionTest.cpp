@@ -130,6 +130,12 @@ TEST(ShoulderAbduction, MarkerTrialTargets) {
     Eigen::Vector3d p, v, a;
     trial.targets[0].target->calcTarget(0.5, p, v, a);
     EXPECT_TRUE(p.allFinite() && v.allFinite() && a.allFinite());
+    // on the model's own landmarks the first targets are reachable exactly
+    MarkerAbductionOptions onModel = options;
+    onModel.modelLandmarks = true;
+    const MarkerAbduction fitted = makeMarkerAbduction(*model, path, onModel);
+    EXPECT_LT(fitted.initialFitResidual_m, 1e-9);
+    EXPECT_NEAR(fitted.maxElevation_deg, trial.maxElevation_deg, 2.0);
     options.end_s = 2.0;  // window before the start
     EXPECT_THROW(makeMarkerAbduction(*model, path, options), Error);
     EXPECT_THROW(makeMarkerAbduction(*model, "/no/such/file.trc", {}), Error);
