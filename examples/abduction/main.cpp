@@ -36,6 +36,7 @@ struct Arguments {
     bool gravity = true;
     bool strength = false;
     double sigmaMax_Pa = 1e6;
+    double accuracy = 1e-6;
 };
 
 Arguments parse(int argc, char** argv) {
@@ -67,7 +68,8 @@ Arguments parse(int argc, char** argv) {
                          "       [--vtp-frames N] [--trc FILE | --no-trc] [--trc-start S]\n"
                          "       [--trc-end S] [--trc-raw] [--trc-model-landmarks] [--muscles "
                          "NAME,NAME,...]\n"
-                         "       [--no-gravity] [--strength] [--sigma-max PA]\n";
+                         "       [--no-gravity] [--strength] [--sigma-max PA]\n"
+                         "       [--accuracy A]\n";
             std::exit(0);
         }
         if (i + 1 >= argc)
@@ -88,7 +90,9 @@ Arguments parse(int argc, char** argv) {
             std::string name;
             while (std::getline(list, name, ','))
                 a.muscles.push_back(name);
-        } else if (flag == "--sigma-max")
+        } else if (flag == "--accuracy")
+            a.accuracy = std::stod(value);
+        else if (flag == "--sigma-max")
             a.sigmaMax_Pa = std::stod(value);
         else if (flag == "--trc")
             a.trc = value;
@@ -229,6 +233,7 @@ int main(int argc, char** argv) {
         actuatorOptions.activationStep = 2e-3;  // the muscles solve to 5e-4 relative
         ShellMuscleActuatorModel actuators(muscles, actuatorOptions);
         InverseController::Options options;
+        options.integratorAccuracy = args.accuracy;
         options.warn = [](const std::string& m) { std::cerr << "abduction: " << m << "\n"; };
 
         // 1. scapular-plane abduction
