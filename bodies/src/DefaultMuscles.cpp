@@ -12,6 +12,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <unistd.h>
+
 namespace shellmuscle {
 
 namespace fs = std::filesystem;
@@ -190,8 +192,9 @@ std::vector<GeneratedMuscle> generateMusclesCached(
             root["muscles"].push_back(muscleToJson(m));
         std::error_code ec;
         fs::create_directories(cacheDir, ec);
-        // written to a temporary name first, so a concurrent reader never sees half a file
-        const fs::path tmp = cacheFile.string() + ".tmp";
+        // written to a per-process temporary name first, so a concurrent reader never sees half
+        // a file and two processes filling the same cache do not write into one temporary
+        const fs::path tmp = cacheFile.string() + "." + std::to_string(::getpid()) + ".tmp";
         std::ofstream f(tmp);
         if (f) {
             f << root.dump(1);

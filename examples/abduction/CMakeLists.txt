@@ -11,5 +11,6 @@ if(SHELLMUSCLE_BUILD_TESTS)
              COMMAND abduction --out ${CMAKE_CURRENT_BINARY_DIR}/smoke_output --end 0.1
                      --vtp-frames 1 --no-trc)
     set_tests_properties(example.abduction PROPERTIES TIMEOUT 600
-        ENVIRONMENT SHELLMUSCLE_CACHE_DIR=${CMAKE_BINARY_DIR}/muscle_cache)
+        ENVIRONMENT SHELLMUSCLE_CACHE_DIR=${CMAKE_BINARY_DIR}/muscle_cache
+        FIXTURES_REQUIRED default_muscle_cache)
 endif()

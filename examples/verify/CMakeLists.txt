@@ -18,7 +18,8 @@ if(SHELLMUSCLE_BUILD_TESTS)
     # The tracking suite's end-to-end abduction uses the default muscles: generated once into the
     # build's cache (minutes), read from it afterwards.
     set_tests_properties(verify.tracking PROPERTIES
-        ENVIRONMENT SHELLMUSCLE_CACHE_DIR=${CMAKE_BINARY_DIR}/muscle_cache)
+        ENVIRONMENT SHELLMUSCLE_CACHE_DIR=${CMAKE_BINARY_DIR}/muscle_cache
+        FIXTURES_REQUIRED default_muscle_cache)
     # The generation suite is not a ctest yet: 14 of its 69 rows fail on the default muscles
     # (attachment error, subscapularis and teres minor settling, curvature; see issue 7 and
     # docs/verification.md). Run it by hand with `shellmuscle-verify --quick generation`; register
