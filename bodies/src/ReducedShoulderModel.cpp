@@ -174,7 +174,6 @@ ReducedShoulderModel::ReducedShoulderModel(ShoulderModelDescription description,
         muscle.addAttachment(getBodyIndex(g.insertionBone), pose(g.insertionBone),
                              g.insertionControlPoints);
         for (const std::string& bone : g.contactBones) {
-            break;
             auto surface = findContactSurface(bone);
             if (!surface)
                 throw Error(describe(d) + ": muscle '" + g.name + "' touches bone '" + bone +
