@@ -2,6 +2,8 @@
 // model (assets/default_model/muscles.json) generated on the default bones, measured against the
 // requirements of issue 7. Rows per muscle:
 //   attachment_error_m     edges of the surface on their attachment curves (<= 0.1 mm)
+//   attachment_curve_on_bone_m  the attachment curves' points on their bone meshes (<= 0.1 mm;
+//                          the curves are smoothed along the bone normal within 0.08 mm)
 //   penetration_m          deepest point of the rest surface inside any bone (<= 0.5 mm)
 //   min_jacobian_ratio     smallest |a1 x a2| / mean over the samples (> 0)
 //   min_normal_cosine      smallest cosine between neighbouring sample normals (> 0: no fold)
@@ -59,6 +61,8 @@ std::vector<Row> checkDefaultMuscles(const Options& options) {
         const std::string p = "default." + m.name + ".";
         const MuscleGenerationMetrics q = generator.calcMetrics(m);
         rows.push_back(bound(p + "attachment_error_m", 1e-4, q.maxAttachmentError_m));
+        rows.push_back(
+            bound(p + "attachment_curve_on_bone_m", 1e-4, q.maxAttachmentCurveDistance_m));
         rows.push_back(bound(p + "penetration_m", 5e-4, q.maxPenetration_m));
         rows.push_back(lowerBound(p + "min_jacobian_ratio", 0.0, q.minJacobianRatio));
         rows.push_back(lowerBound(p + "min_normal_cosine", 0.0, q.minNeighbourNormalCosine));

@@ -44,6 +44,33 @@ Eigen::Matrix3Xd fitCurve(const BSplineBasis& basis, const Eigen::Matrix3Xd& poi
     return P.transpose();
 }
 
+// Uniform arc-length parameters of the m points of a densely resampled curve.
+std::vector<double> uniformParameters(int m) {
+    std::vector<double> t(m);
+    for (int k = 0; k < m; ++k)
+        t[k] = m > 1 ? double(k) / (m - 1) : 0.0;
+    return t;
+}
+
+// Largest distance of the least-squares fit of `curve` (uniform parameters) from the curve in
+// each knot span (16 samples per span).
+std::vector<double> calcCurveFitErrors(const BSplineBasis& basis, const Eigen::Matrix3Xd& curve) {
+    const Eigen::Matrix3Xd row =
+        fitCurve(basis, curve, uniformParameters(static_cast<int>(curve.cols())));
+    const std::vector<double> breaks = basis.getKnots().getBreakpoints();
+    std::vector<double> errors(breaks.size() - 1, 0.0);
+    for (size_t e = 0; e + 1 < breaks.size(); ++e)
+        for (int k = 0; k <= 16; ++k) {
+            const double v = breaks[e] + (breaks[e + 1] - breaks[e]) * k / 16.0;
+            const std::vector<double> values = basis.evaluateAll(v, 0);
+            Eigen::Vector3d x = Eigen::Vector3d::Zero();
+            for (int j = 0; j < basis.getNumBasis(); ++j)
+                x += values[j] * row.col(j);
+            errors[e] = std::max(errors[e], MuscleGenerator::calcDistanceToPolyline(x, curve));
+        }
+    return errors;
+}
+
 // A C1 curve through the points of a polyline (centripetal Catmull-Rom, end tangents by
 // reflection), sampled at `perSegment` points per segment. The attachment points are corners of
 // the polyline; a B-spline edge with a few control points cannot follow a corner, so the curve
@@ -141,7 +168,9 @@ MuscleGenerator::MuscleGenerator(std::vector<MuscleGeneratorBone> bones,
         throw Error("MuscleGenerator: degree must be >= 2");
     if (!(options.sheetShearModulus_Pa > 0) || !(options.sheetThickness_m > 0) ||
         !(options.contactStiffness_Pa_per_m > 0) || !(options.contactGap_m >= 0) ||
-        !(options.narrowWidth_m > 0) || options.numLoadSteps < 1 || options.pathIterations < 0)
+        !(options.narrowWidth_m > 0) || options.numLoadSteps < 1 || options.pathIterations < 0 ||
+        !(options.attachmentBand_m >= 0) || options.attachmentBandIterations < 0 ||
+        !(options.attachmentFitTolerance_m > 0))
         throw Error("MuscleGenerator: invalid options (moduli, widths and steps must be positive)");
 }
 
@@ -193,6 +222,50 @@ double MuscleGenerator::calcDistanceToPolyline(const Eigen::Vector3d& p,
         best = std::min(best, (p - a - t * ab).norm());
     }
     return best;
+}
+
+KnotVector MuscleGenerator::refineKnotsForCurves(const std::vector<Eigen::Matrix3Xd>& curves,
+                                                 const KnotVector& initial, double tolerance_m,
+                                                 int maxNumBasis) {
+    if (!(tolerance_m > 0))
+        throw Error("MuscleGenerator::refineKnotsForCurves: tolerance must be positive");
+    for (const auto& c : curves)
+        if (c.cols() < 2 || !c.allFinite())
+            throw Error(
+                "MuscleGenerator::refineKnotsForCurves: each curve needs >= 2 finite points");
+    // a span is not split below four point spacings of the coarsest curve, so that every span
+    // keeps points to fit
+    int minPoints = 1 << 30;
+    for (const auto& c : curves)
+        minPoints = std::min(minPoints, static_cast<int>(c.cols()));
+    const double minSpan = curves.empty() ? 1.0 : 8.0 / (minPoints - 1);
+    KnotVector knots = initial;
+    while (knots.getNumBasis() < maxNumBasis) {
+        const BSplineBasis basis(knots);
+        const std::vector<double> breaks = knots.getBreakpoints();
+        std::vector<double> worst(breaks.size() - 1, 0.0);
+        for (const auto& c : curves) {
+            if (c.cols() < 2 * basis.getNumBasis())
+                return knots;  // too few points to fit a finer basis
+            const std::vector<double> e = calcCurveFitErrors(basis, c);
+            for (size_t i = 0; i < worst.size(); ++i)
+                worst[i] = std::max(worst[i], e[i]);
+        }
+        // halve the worst span that may still be split: refinement only where an edge cannot
+        // follow its curve
+        int split = -1;
+        for (size_t i = 0; i < worst.size(); ++i)
+            if (worst[i] > tolerance_m && breaks[i + 1] - breaks[i] >= minSpan &&
+                (split < 0 || worst[i] > worst[split]))
+                split = static_cast<int>(i);
+        if (split < 0)
+            break;
+        const double middle = 0.5 * (breaks[split] + breaks[split + 1]);
+        std::vector<double> k = knots.getKnots();
+        k.insert(std::upper_bound(k.begin(), k.end(), middle), middle);
+        knots = KnotVector(knots.getDegree(), k);
+    }
+    return knots;
 }
 
 double MuscleGenerator::findSignedDistance(const Eigen::Vector3d& p_G,
@@ -276,7 +349,55 @@ Eigen::Matrix3Xd MuscleGenerator::prepareAttachment(const MuscleSegmentDefinitio
         for (int k = 1; k + 1 < dense.cols(); ++k)
             dense.col(k) = project(dense.col(k));
     }
+    if (bone->surface && m_options.attachmentBand_m > 0)
+        dense = smoothWithinBand(dense, *bone->getMeasureSurface(), bone->X_GB,
+                                 m_options.attachmentBand_m, m_options.attachmentBandIterations);
     return dense;
+}
+
+Eigen::Matrix3Xd MuscleGenerator::smoothWithinBand(const Eigen::Matrix3Xd& curve_G,
+                                                   const ContactSurface& surface,
+                                                   const Eigen::Isometry3d& X_GB, double band_m,
+                                                   int iterations) {
+    if (!(band_m >= 0) || iterations < 0)
+        throw Error("MuscleGenerator::smoothWithinBand: band and iterations must be >= 0");
+    if (!curve_G.allFinite())
+        throw Error("MuscleGenerator::smoothWithinBand: non-finite curve point");
+    const int n = static_cast<int>(curve_G.cols());
+    if (n < 3)
+        return curve_G;
+    const Eigen::Isometry3d X_BG = X_GB.inverse();
+    // moves x along the distance gradient to the nearest point of the band |d| <= band_m
+    auto clamp = [&](const Eigen::Vector3d& x) -> Eigen::Vector3d {
+        const ContactQuery q = surface.findSignedDistance(X_BG * x);
+        if (std::abs(q.distance_m) <= band_m)
+            return x;
+        const double side = q.distance_m > 0 ? 1.0 : -1.0;
+        return X_GB * Eigen::Vector3d(q.p_BClosest + side * band_m * q.n_B);
+    };
+    Eigen::Matrix3Xd x = curve_G;
+    for (int k = 0; k < n; ++k)
+        x.col(k) = clamp(x.col(k));
+    for (int it = 0; it < iterations; ++it) {
+        const Eigen::Matrix3Xd previous = x;
+        for (int k = 0; k < n; ++k) {
+            // the ends move towards the straight continuation of their neighbours, so that they
+            // are smoothed like the interior without the curve shrinking at its ends
+            Eigen::Vector3d target;
+            if (k == 0)
+                target = 2 * previous.col(1) - previous.col(2);
+            else if (k == n - 1)
+                target = 2 * previous.col(n - 2) - previous.col(n - 3);
+            else
+                target = 0.5 * (previous.col(k - 1) + previous.col(k + 1));
+            const Eigen::Vector3d normal =
+                X_GB.linear() * surface.findSignedDistance(X_BG * previous.col(k)).n_B;
+            // only the part along the bone normal: the course of the curve on the bone is kept
+            const Eigen::Vector3d step = 0.5 * normal.dot(target - previous.col(k)) * normal;
+            x.col(k) = clamp(previous.col(k) + step);
+        }
+    }
+    return x;
 }
 
 GeneratedMuscle MuscleGenerator::generate(const MuscleSegmentDefinition& definition) const {
@@ -328,9 +449,25 @@ GeneratedMuscle MuscleGenerator::generate(const MuscleSegmentDefinition& def,
             out.insertionCurve_G = out.insertionCurve_G.rowwise().reverse().eval();
     }
 
+    // knots across: those of the category, refined where an attachment edge cannot follow its
+    // curve; enough samples across that every knot span holds at least three
+    const KnotVector knotsV = refineKnotsForCurves(
+        {out.originCurve_G, out.insertionCurve_G},
+        KnotVector::openUniform(p, res.numControlAcross - p), m_options.attachmentFitTolerance_m,
+        std::max(res.numControlAcross, m_options.maxControlAcross));
+    int numSamplesAcross = res.numSamplesAcross;
+    {
+        const std::vector<double> breaks = knotsV.getBreakpoints();
+        double minSpan = 1.0;
+        for (size_t e = 0; e + 1 < breaks.size(); ++e)
+            minSpan = std::min(minSpan, breaks[e + 1] - breaks[e]);
+        numSamplesAcross =
+            std::max(numSamplesAcross, static_cast<int>(std::ceil(3.0 / minSpan)) + 1);
+    }
+
     // 2. initial path grid, point (a, b) = column a + nA b, a along, b across
     const auto pathStart = Clock::now();
-    const int nA = res.numSamplesAlong, nB = res.numSamplesAcross;
+    const int nA = res.numSamplesAlong, nB = numSamplesAcross;
     const Eigen::Matrix3Xd O = resamplePolyline(out.originCurve_G, nB);
     const Eigen::Matrix3Xd I = resamplePolyline(out.insertionCurve_G, nB);
     Eigen::Matrix3Xd grid(3, nA * nB);
@@ -395,16 +532,15 @@ GeneratedMuscle MuscleGenerator::generate(const MuscleSegmentDefinition& def,
     for (int b = 0; b < nB; ++b)
         paramsV[b] = double(b) / (nB - 1);
     const KnotVector knotsU = KnotVector::openUniform(p, res.numControlAlong - p);
-    const KnotVector knotsV = KnotVector::openUniform(p, res.numControlAcross - p);
     BSplineSurface fitted = BSplineSurface::fitLeastSquares(grid, paramsU, paramsV, knotsU, knotsV);
     // attachment rows follow the dense curves
     {
-        const int m = static_cast<int>(out.originCurve_G.cols());
-        std::vector<double> t(m);
-        for (int k = 0; k < m; ++k)
-            t[k] = double(k) / (m - 1);
-        const Eigen::Matrix3Xd rowO = fitCurve(fitted.getBasisV(), out.originCurve_G, t);
-        const Eigen::Matrix3Xd rowI = fitCurve(fitted.getBasisV(), out.insertionCurve_G, t);
+        const Eigen::Matrix3Xd rowO =
+            fitCurve(fitted.getBasisV(), out.originCurve_G,
+                     uniformParameters(static_cast<int>(out.originCurve_G.cols())));
+        const Eigen::Matrix3Xd rowI =
+            fitCurve(fitted.getBasisV(), out.insertionCurve_G,
+                     uniformParameters(static_cast<int>(out.insertionCurve_G.cols())));
         // Interior rows refitted with the two edge rows fixed: replacing the edges of a free
         // fit kinks the surface next to them, and where the path bends around a bone close
         // to an attachment that kink folds it. The tensor-product least-squares problem with
@@ -463,7 +599,12 @@ GeneratedMuscle MuscleGenerator::generate(const MuscleSegmentDefinition& def,
                 for (int i = 0; i < nU; ++i)
                     P.col(fitted.index(i, j)) =
                         fitted.getControlPoints().col(fitted.index(i, nV - 1 - j));
-            fitted.setControlPoints(P);
+            // v -> 1 - v: the knots are mirrored too (refined knots need not be symmetric)
+            std::vector<double> mirrored = knotsV.getKnots();
+            std::reverse(mirrored.begin(), mirrored.end());
+            for (double& k : mirrored)
+                k = 1.0 - k;
+            fitted = BSplineSurface(knotsU, KnotVector(knotsV.getDegree(), mirrored), P);
             out.originCurve_G = out.originCurve_G.rowwise().reverse().eval();
             out.insertionCurve_G = out.insertionCurve_G.rowwise().reverse().eval();
         }
@@ -510,7 +651,7 @@ GeneratedMuscle MuscleGenerator::generate(const MuscleSegmentDefinition& def,
                     for (int i = 1; i + 1 < nU; ++i)
                         P.col(reference.index(i, j)) = Q.col(reference.index(i, nV - 1 - j));
             }
-            reference.setControlPoints(P);
+            reference = BSplineSurface(knotsU, fitted.getKnotsV(), P);
         }
         ShellModel model(
             reference, std::make_shared<NeoHookeanShellMaterial>(m_options.sheetShearModulus_Pa, 2),
@@ -629,6 +770,20 @@ MuscleGenerationMetrics MuscleGenerator::calcMetrics(const GeneratedMuscle& musc
             std::max({m.maxAttachmentError_m,
                       calcDistanceToPolyline(s.evaluate(0.0, v), muscle.originCurve_G),
                       calcDistanceToPolyline(s.evaluate(1.0, v), muscle.insertionCurve_G)});
+    }
+    for (int e = 0; e < 2; ++e) {
+        const MuscleGeneratorBone& bone =
+            getBone(e == 0 ? muscle.originBone : muscle.insertionBone);
+        if (!bone.getMeasureSurface())
+            continue;
+        const Eigen::Matrix3Xd& curve = e == 0 ? muscle.originCurve_G : muscle.insertionCurve_G;
+        for (int k = 0; k < curve.cols(); ++k)
+            m.maxAttachmentCurveDistance_m =
+                std::max(m.maxAttachmentCurveDistance_m,
+                         std::abs(bone.getMeasureSurface()
+                                      ->findSignedDistance(bone.X_GB.inverse() *
+                                                           Eigen::Vector3d(curve.col(k)))
+                                      .distance_m));
     }
     // samples: penetration, Jacobian, curvature, folds
     std::vector<Eigen::Vector3d> normals((n + 1) * (n + 1));

@@ -93,6 +93,19 @@ struct MuscleGeneratorOptions {
     /// Width (m) a single-point attachment is spread to, perpendicular to the line of action and
     /// tangent to the bone.
     double narrowWidth_m = 6e-3;
+    /// Attachment curves on a faceted bone mesh pick up bumps from the facets (sag of the order of
+    /// h^2 / 8R for edges h and bone radius R: 0.1-0.4 mm on the default meshes) that no edge of
+    /// a few control points can follow. They are smoothed along the bone normal within this band
+    /// (m) of the bone's measured surface (MuscleGeneratorBone::getMeasureSurface()), so the
+    /// stored curve stays on the bone to band_m (see smoothWithinBand()). 0 = off.
+    double attachmentBand_m = 0.08e-3;
+    /// Smoothing steps of that band smoothing.
+    int attachmentBandIterations = 300;
+    /// The knots across are refined (refineKnotsForCurves()) until both attachment edges lie
+    /// within this distance (m) of their curves, up to maxControlAcross control points across;
+    /// the samples across grow with them (at least 3 per knot span).
+    double attachmentFitTolerance_m = 0.08e-3;
+    int maxControlAcross = 16;
     /// Run the mechanical steps (inflation, settling). False stops after the fit.
     bool runMechanics = true;
     /// The sheet of the generation solve: a neo-Hookean shell of this shear modulus (Pa) and
@@ -159,6 +172,9 @@ struct GeneratedMuscle {
 struct MuscleGenerationMetrics {
     /// Largest distance (m) of the surface's attachment edges (u = 0, u = 1) from their curves.
     double maxAttachmentError_m = 0;
+    /// Largest distance (m) of the attachment curves' points from their bones' measured surface
+    /// (the curves are smoothed within MuscleGeneratorOptions::attachmentBand_m of it).
+    double maxAttachmentCurveDistance_m = 0;
     /// Largest penetration (m, >= 0) of the rest surface into any bone, and that bone.
     double maxPenetration_m = 0;
     std::string deepestBone;
@@ -228,6 +244,27 @@ public:
     /// Points at equal arc length along a polyline (first and last kept); a single point is
     /// repeated. @throws shellmuscle::Error if the polyline is empty or count < 1
     static Eigen::Matrix3Xd resamplePolyline(const Eigen::Matrix3Xd& polyline, int count);
+    /// A curve near a bone made smooth along the bone's normal while it stays on the bone:
+    /// `iterations` Jacobi steps move each point half-way, along the surface normal only, towards
+    /// the mean of its neighbours (the ends towards the straight continuation of their two
+    /// neighbours), and every point is then moved back along the distance gradient into the band
+    /// |signed distance| <= band_m. The course of the curve along the bone is unchanged; bumps of
+    /// a faceted surface shorter than the smoothing length are flattened down to the band.
+    /// curve_G in G (m), surface in its frame B with pose X_GB.
+    /// @throws shellmuscle::Error on a negative band or iteration count or a non-finite point
+    static Eigen::Matrix3Xd smoothWithinBand(const Eigen::Matrix3Xd& curve_G,
+                                             const ContactSurface& surface,
+                                             const Eigen::Isometry3d& X_GB, double band_m,
+                                             int iterations);
+    /// Knots across for edges that follow their attachment curves: starting from `initial`, the
+    /// knot span holding the largest distance of any curve's least-squares fit (uniform
+    /// parameters, as the attachment rows are fitted) from that curve is halved, until every
+    /// fit is within tolerance_m or the basis has maxNumBasis functions. Knots are added only
+    /// where an edge cannot follow its curve.
+    /// @throws shellmuscle::Error on a non-positive tolerance or a curve of fewer than 2 points
+    static KnotVector refineKnotsForCurves(const std::vector<Eigen::Matrix3Xd>& curves,
+                                           const KnotVector& initial, double tolerance_m,
+                                           int maxNumBasis);
     /// Distance (m) from p to a polyline (a point set of one point: the distance to it).
     static double calcDistanceToPolyline(const Eigen::Vector3d& p, const Eigen::Matrix3Xd& line);
 
