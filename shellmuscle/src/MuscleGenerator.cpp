@@ -22,6 +22,8 @@ using Clock = std::chrono::steady_clock;
 
 // Smoothing passes of the dense attachment curves (see prepareAttachment).
 constexpr int kAttachmentSmoothingIterations = 30;
+// Step of the bi-Laplacian band smoothing (stable below 1/8).
+constexpr double kBandSmoothingStep = 1.0 / 16;
 double secondsSince(Clock::time_point start) {
     return std::chrono::duration<double>(Clock::now() - start).count();
 }
@@ -170,7 +172,7 @@ MuscleGenerator::MuscleGenerator(std::vector<MuscleGeneratorBone> bones,
         !(options.contactStiffness_Pa_per_m > 0) || !(options.contactGap_m >= 0) ||
         !(options.narrowWidth_m > 0) || options.numLoadSteps < 1 || options.pathIterations < 0 ||
         !(options.attachmentBand_m >= 0) || options.attachmentBandIterations < 0 ||
-        !(options.attachmentFitTolerance_m > 0))
+        !(options.attachmentFitTolerance_m > 0) || !(options.fitFairing >= 0))
         throw Error("MuscleGenerator: invalid options (moduli, widths and steps must be positive)");
 }
 
@@ -378,23 +380,24 @@ Eigen::Matrix3Xd MuscleGenerator::smoothWithinBand(const Eigen::Matrix3Xd& curve
     Eigen::Matrix3Xd x = curve_G;
     for (int k = 0; k < n; ++k)
         x.col(k) = clamp(x.col(k));
+    // Jacobi steps of the fourth difference (bi-Laplacian): it flattens bumps of a few point
+    // spacings fast but leaves a curve of constant curvature (an arc over a round bone) in
+    // place, where a Laplacian would pull it towards its chord. Two ghost points at each end
+    // continue the curve quadratically, so that the ends are smoothed too.
+    Eigen::Matrix3Xd ext(3, n + 4);
     for (int it = 0; it < iterations; ++it) {
-        const Eigen::Matrix3Xd previous = x;
+        ext.middleCols(2, n) = x;
+        ext.col(1) = 3 * x.col(0) - 3 * x.col(1) + x.col(2);
+        ext.col(0) = 3 * ext.col(1) - 3 * x.col(0) + x.col(1);
+        ext.col(n + 2) = 3 * x.col(n - 1) - 3 * x.col(n - 2) + x.col(n - 3);
+        ext.col(n + 3) = 3 * ext.col(n + 2) - 3 * x.col(n - 1) + x.col(n - 2);
         for (int k = 0; k < n; ++k) {
-            // the ends move towards the straight continuation of their neighbours, so that they
-            // are smoothed like the interior without the curve shrinking at its ends
-            Eigen::Vector3d target;
-            if (k == 0)
-                target = 2 * previous.col(1) - previous.col(2);
-            else if (k == n - 1)
-                target = 2 * previous.col(n - 2) - previous.col(n - 3);
-            else
-                target = 0.5 * (previous.col(k - 1) + previous.col(k + 1));
+            const Eigen::Vector3d d4 = ext.col(k) - 4 * ext.col(k + 1) + 6 * ext.col(k + 2) -
+                                       4 * ext.col(k + 3) + ext.col(k + 4);
             const Eigen::Vector3d normal =
-                X_GB.linear() * surface.findSignedDistance(X_BG * previous.col(k)).n_B;
+                X_GB.linear() * surface.findSignedDistance(X_BG * ext.col(k + 2)).n_B;
             // only the part along the bone normal: the course of the curve on the bone is kept
-            const Eigen::Vector3d step = 0.5 * normal.dot(target - previous.col(k)) * normal;
-            x.col(k) = clamp(previous.col(k) + step);
+            x.col(k) = clamp(ext.col(k + 2) - kBandSmoothingStep * normal.dot(d4) * normal);
         }
     }
     return x;
@@ -534,20 +537,22 @@ GeneratedMuscle MuscleGenerator::generate(const MuscleSegmentDefinition& def,
     const KnotVector knotsU = KnotVector::openUniform(p, res.numControlAlong - p);
     BSplineSurface fitted = BSplineSurface::fitLeastSquares(grid, paramsU, paramsV, knotsU, knotsV);
     // attachment rows follow the dense curves
-    {
-        const Eigen::Matrix3Xd rowO =
-            fitCurve(fitted.getBasisV(), out.originCurve_G,
-                     uniformParameters(static_cast<int>(out.originCurve_G.cols())));
-        const Eigen::Matrix3Xd rowI =
-            fitCurve(fitted.getBasisV(), out.insertionCurve_G,
-                     uniformParameters(static_cast<int>(out.insertionCurve_G.cols())));
-        // Interior rows refitted with the two edge rows fixed: replacing the edges of a free
-        // fit kinks the surface next to them, and where the path bends around a bone close
-        // to an attachment that kink folds it. The tensor-product least-squares problem with
-        // fixed rows separates: P_int = Nu_int^+ R (Nv^+)^T per coordinate.
+    const Eigen::Matrix3Xd rowO =
+        fitCurve(fitted.getBasisV(), out.originCurve_G,
+                 uniformParameters(static_cast<int>(out.originCurve_G.cols())));
+    const Eigen::Matrix3Xd rowI =
+        fitCurve(fitted.getBasisV(), out.insertionCurve_G,
+                 uniformParameters(static_cast<int>(out.insertionCurve_G.cols())));
+    // Interior rows fitted with the two edge rows fixed: replacing the edges of a free fit kinks
+    // the surface next to them, and where the path bends around a bone close to an attachment
+    // that kink folds it. The tensor-product least-squares problem with fixed rows separates:
+    // P_int = Nu_int^+ R (Nv^+)^T per coordinate. Nv is augmented by a fairing term on the
+    // second differences of the control points across, so that a crease of the path grid (paths
+    // pushed to either side of a bone edge) is not fitted into a curl of the sheet's side.
+    const auto fitWithEdges = [&](const Eigen::Matrix3Xd& points) {
         Eigen::Matrix3Xd P = fitted.getControlPoints();
         const int nU = fitted.getNumU(), nV = fitted.getNumV();
-        Eigen::MatrixXd Nu(nA, nU), Nv(nB, nV);
+        Eigen::MatrixXd Nu(nA, nU), Nv = Eigen::MatrixXd::Zero(nB + nV - 2, nV);
         for (int a = 0; a < nA; ++a) {
             const std::vector<double> values = fitted.getBasisU().evaluateAll(paramsU[a], 0);
             for (int i = 0; i < nU; ++i)
@@ -558,6 +563,13 @@ GeneratedMuscle MuscleGenerator::generate(const MuscleSegmentDefinition& def,
             for (int j = 0; j < nV; ++j)
                 Nv(b, j) = values[j];
         }
+        // weight relative to the nB / nV samples each control point carries
+        const double w = std::sqrt(m_options.fitFairing * nB / nV);
+        for (int j = 0; j + 2 < nV; ++j) {
+            Nv(nB + j, j) = w;
+            Nv(nB + j, j + 1) = -2 * w;
+            Nv(nB + j, j + 2) = w;
+        }
         const Eigen::MatrixXd NuInt = Nu.middleCols(1, nU - 2);
         const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qrU(NuInt), qrV(Nv);
         if (qrU.rank() < nU - 2 || qrV.rank() < nV)
@@ -566,11 +578,16 @@ GeneratedMuscle MuscleGenerator::generate(const MuscleSegmentDefinition& def,
             Eigen::MatrixXd R(nA, nB);
             for (int b = 0; b < nB; ++b)
                 for (int a = 0; a < nA; ++a)
-                    R(a, b) = grid(c, a + nA * b);
+                    R(a, b) = points(c, a + nA * b);
             const Eigen::VectorXd edgeO = rowO.row(c).transpose(), edgeI = rowI.row(c).transpose();
-            R -= Nu.col(0) * (Nv * edgeO).transpose() + Nu.col(nU - 1) * (Nv * edgeI).transpose();
-            const Eigen::MatrixXd Y = qrU.solve(R);                               // (nU-2) x nB
-            const Eigen::MatrixXd Z = qrV.solve(Eigen::MatrixXd(Y.transpose()));  // nV x (nU-2)
+            const Eigen::MatrixXd NvSamples = Nv.topRows(nB);
+            R -= Nu.col(0) * (NvSamples * edgeO).transpose() +
+                 Nu.col(nU - 1) * (NvSamples * edgeI).transpose();
+            const Eigen::MatrixXd Y = qrU.solve(R);  // (nU-2) x nB
+            Eigen::MatrixXd Yt = Eigen::MatrixXd::Zero(nB + nV - 2, nU - 2);
+            Yt.topRows(nB) = Y.transpose();
+            // fairing rows (zero right-hand side) smooth each interior row i of control points
+            const Eigen::MatrixXd Z = qrV.solve(Yt);  // nV x (nU-2)
             for (int j = 0; j < nV; ++j) {
                 P(c, fitted.index(0, j)) = edgeO(j);
                 P(c, fitted.index(nU - 1, j)) = edgeI(j);
@@ -578,8 +595,9 @@ GeneratedMuscle MuscleGenerator::generate(const MuscleSegmentDefinition& def,
                     P(c, fitted.index(i, j)) = Z(j, i - 1);
             }
         }
-        fitted.setControlPoints(P);
-    }
+        return P;
+    };
+    fitted.setControlPoints(fitWithEdges(grid));
     // orientation: the normal a3 = a1 x a2 points away from the bones on average
     bool flipped = false;
     {
@@ -635,24 +653,17 @@ GeneratedMuscle MuscleGenerator::generate(const MuscleSegmentDefinition& def,
                 straight.col(a + nA * b) = (1 - paramsU[a]) * O.col(b) + paramsU[a] * I.col(b);
         const double beta = m_options.tautness;
         const Eigen::Matrix3Xd blended = (1 - beta) * grid + beta * straight;
-        BSplineSurface reference =
-            BSplineSurface::fitLeastSquares(blended, paramsU, paramsV, knotsU, knotsV);
-        {
-            Eigen::Matrix3Xd P = reference.getControlPoints();
-            for (int k : out.originControlPoints)
-                P.col(k) = fitted.getControlPoints().col(k);
-            for (int k : out.insertionControlPoints)
-                P.col(k) = fitted.getControlPoints().col(k);
-            if (flipped) {
-                // the fit of the initial path was mirrored in v; mirror the reference alike
-                const Eigen::Matrix3Xd Q = P;
-                const int nU = reference.getNumU(), nV = reference.getNumV();
-                for (int j = 0; j < nV; ++j)
-                    for (int i = 1; i + 1 < nU; ++i)
-                        P.col(reference.index(i, j)) = Q.col(reference.index(i, nV - 1 - j));
-            }
-            reference = BSplineSurface(knotsU, fitted.getKnotsV(), P);
+        // the stress-free state: the same fit (edges fixed, fairing) of the blended grid
+        Eigen::Matrix3Xd P = fitWithEdges(blended);
+        if (flipped) {
+            // the fit of the initial path was mirrored in v; mirror the reference alike
+            const Eigen::Matrix3Xd Q = P;
+            const int nU = fitted.getNumU(), nV = fitted.getNumV();
+            for (int j = 0; j < nV; ++j)
+                for (int i = 0; i < nU; ++i)
+                    P.col(fitted.index(i, j)) = Q.col(fitted.index(i, nV - 1 - j));
         }
+        const BSplineSurface reference(knotsU, fitted.getKnotsV(), P);
         ShellModel model(
             reference, std::make_shared<NeoHookeanShellMaterial>(m_options.sheetShearModulus_Pa, 2),
             params, modelOptions);

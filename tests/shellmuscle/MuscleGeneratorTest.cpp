@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/QR>
+
+#include <algorithm>
 #include <cmath>
 
 using namespace shellmuscle;
@@ -155,4 +158,172 @@ TEST(MuscleGenerator, SpreadsASinglePointAttachment) {
     EXPECT_NEAR(width, generator.getOptions().narrowWidth_m, 2e-4);
     for (int k = 0; k < m.insertionCurve_G.cols(); ++k)
         EXPECT_NEAR(m.insertionCurve_G.col(k).norm(), kRadius, 1e-9);
+}
+
+namespace {
+
+// An infinite prism along z with a regular n-gon cross-section of circumradius r: a faceted
+// bone whose facets sag r (1 - cos(pi / n)) below the circumscribed cylinder.
+class PrismSurface : public ContactSurface {
+public:
+    PrismSurface(int numSides, double radius) : m_n(numSides), m_r(radius) {}
+    ContactQuery findSignedDistance(const Eigen::Vector3d& p) const override {
+        const Eigen::Vector2d q(p.x(), p.y());
+        double inside = -1e300, outside = 1e300;
+        Eigen::Vector2d inNormal = Eigen::Vector2d::UnitX(), outClosest = q;
+        for (int i = 0; i < m_n; ++i) {
+            const Eigen::Vector2d a = vertex(i), b = vertex(i + 1);
+            const Eigen::Vector2d e = b - a;
+            const Eigen::Vector2d n = Eigen::Vector2d(e.y(), -e.x()).normalized();
+            const double line = n.dot(q - a);
+            if (line > inside) {
+                inside = line;
+                inNormal = n;
+            }
+            const double t = std::clamp((q - a).dot(e) / e.squaredNorm(), 0.0, 1.0);
+            const Eigen::Vector2d c = a + t * e;
+            if ((q - c).norm() < outside) {
+                outside = (q - c).norm();
+                outClosest = c;
+            }
+        }
+        ContactQuery r;
+        Eigen::Vector2d n2 = inNormal;
+        if (inside > 0) {
+            r.distance_m = outside;
+            if (outside > 0)
+                n2 = (q - outClosest) / outside;
+        } else {
+            r.distance_m = inside;
+        }
+        r.n_B = Eigen::Vector3d(n2.x(), n2.y(), 0);
+        r.p_BClosest = p - r.distance_m * r.n_B;
+        return r;
+    }
+
+private:
+    Eigen::Vector2d vertex(int i) const {
+        const double a = 2 * M_PI * i / m_n;
+        return m_r * Eigen::Vector2d(std::cos(a), std::sin(a));
+    }
+    int m_n;
+    double m_r;
+};
+
+// Largest distance (m) of a least-squares fit with these knots (uniform parameters) from the
+// curve, sampled densely.
+double calcFitError(const KnotVector& knots, const Eigen::Matrix3Xd& curve) {
+    const BSplineBasis basis(knots);
+    const int m = static_cast<int>(curve.cols()), n = basis.getNumBasis();
+    Eigen::MatrixXd N(m, n);
+    for (int r = 0; r < m; ++r) {
+        const std::vector<double> values = basis.evaluateAll(double(r) / (m - 1), 0);
+        for (int c = 0; c < n; ++c)
+            N(r, c) = values[c];
+    }
+    const Eigen::MatrixXd P = N.colPivHouseholderQr().solve(Eigen::MatrixXd(curve.transpose()));
+    double worst = 0;
+    for (int k = 0; k <= 1000; ++k) {
+        const std::vector<double> values = basis.evaluateAll(k / 1000.0, 0);
+        Eigen::Vector3d x = Eigen::Vector3d::Zero();
+        for (int c = 0; c < n; ++c)
+            x += values[c] * P.row(c).transpose();
+        worst = std::max(worst, MuscleGenerator::calcDistanceToPolyline(x, curve));
+    }
+    return worst;
+}
+
+}  // namespace
+
+TEST(MuscleGenerator, SmoothsAFacetedCurveWithinTheBand) {
+    // a curve around a 24-gon prism of radius 24 mm, rising in z, on the facets: its distance
+    // from the axis zig-zags by the facet sag (0.2 mm)
+    const int numSides = 24;
+    const PrismSurface prism(numSides, kRadius);
+    const double sag = kRadius * (1 - std::cos(M_PI / numSides));
+    const int count = 121;
+    Eigen::Matrix3Xd curve(3, count);
+    for (int k = 0; k < count; ++k) {
+        // where the ray at angle a meets the facets
+        const double a = 0.1 + 1.5 * M_PI * k / (count - 1);
+        const double facet = 2 * M_PI / numSides;
+        const double mid = (std::floor(a / facet) + 0.5) * facet;
+        const double r = kRadius * std::cos(M_PI / numSides) / std::cos(a - mid);
+        curve.col(k) = Eigen::Vector3d(r * std::cos(a), r * std::sin(a), 0.01 * a);
+    }
+    auto radialSpread = [](const Eigen::Matrix3Xd& c) {
+        double lo = 1e300, hi = -1e300;
+        for (int k = 0; k < c.cols(); ++k) {
+            const double r = c.col(k).head<2>().norm();
+            lo = std::min(lo, r);
+            hi = std::max(hi, r);
+        }
+        return hi - lo;
+    };
+    EXPECT_NEAR(radialSpread(curve), sag, 0.1 * sag);
+    const double band = 0.25 * sag;
+    const Eigen::Isometry3d X_GB = Eigen::Isometry3d::Identity();
+    const Eigen::Matrix3Xd smooth =
+        MuscleGenerator::smoothWithinBand(curve, prism, X_GB, band, 300);
+    ASSERT_EQ(smooth.cols(), count);
+    for (int k = 0; k < count; ++k) {
+        // on the bone to the band, moved along the (horizontal) normals only
+        EXPECT_LE(std::abs(prism.findSignedDistance(smooth.col(k)).distance_m), band + 1e-12);
+        EXPECT_NEAR(smooth(2, k), curve(2, k), 1e-15);
+    }
+    // the zig-zag is flattened by at least one band width (a smooth curve inside the band
+    // would need sag <= 2 band; here sag = 4 band, so sag - 2 band is the limit)
+    EXPECT_LT(radialSpread(smooth), sag - band);
+    EXPECT_GT(radialSpread(smooth), sag - 2 * band - 1e-9);
+    // with the band closed the curve stays on the facets
+    const Eigen::Matrix3Xd none = MuscleGenerator::smoothWithinBand(curve, prism, X_GB, 0.0, 50);
+    for (int k = 0; k < count; ++k)
+        EXPECT_LT(std::abs(prism.findSignedDistance(none.col(k)).distance_m), 1e-12);
+    EXPECT_THROW(MuscleGenerator::smoothWithinBand(curve, prism, X_GB, -1e-4, 10), Error);
+    Eigen::Matrix3Xd bad = curve;
+    bad(0, 3) = std::nan("");
+    EXPECT_THROW(MuscleGenerator::smoothWithinBand(bad, prism, X_GB, band, 10), Error);
+}
+
+TEST(MuscleGenerator, RefinesKnotsOnlyWhereAnEdgeCannotFollow) {
+    // a 50 mm straight curve with a 0.5 mm bump of 3 mm width at 70 % of its length, and an arc
+    const int count = 201;
+    Eigen::Matrix3Xd bump(3, count), arc(3, count);
+    for (int k = 0; k < count; ++k) {
+        const double s = double(k) / (count - 1);
+        bump.col(k) = Eigen::Vector3d(0.05 * s, 5e-4 * std::exp(-std::pow((s - 0.7) / 0.05, 2)), 0);
+        arc.col(k) = kRadius * Eigen::Vector3d(std::cos(s), std::sin(s), 0);
+    }
+    const KnotVector initial = KnotVector::openUniform(2, 4);
+    const double tolerance = 2e-5;
+    EXPECT_GT(calcFitError(initial, bump), 5 * tolerance);
+    const KnotVector refined =
+        MuscleGenerator::refineKnotsForCurves({arc, bump}, initial, tolerance, 30);
+    EXPECT_GT(refined.getNumBasis(), initial.getNumBasis());
+    // (the refinement checks 16 points per span; this check samples 1000 along the curve)
+    EXPECT_LE(calcFitError(refined, bump), 1.05 * tolerance);
+    // every added knot lies in the spans around the bump
+    for (double k : refined.getKnots())
+        if (std::find(initial.getKnots().begin(), initial.getKnots().end(), k) ==
+            initial.getKnots().end()) {
+            EXPECT_GT(k, 0.5);
+            EXPECT_LT(k, 0.9);
+        }
+    // a curve the initial basis already follows gets no knot
+    EXPECT_LE(calcFitError(initial, arc), tolerance);
+    EXPECT_EQ(MuscleGenerator::refineKnotsForCurves({arc}, initial, tolerance, 30).getKnots(),
+              initial.getKnots());
+    // the cap on the number of basis functions holds
+    EXPECT_EQ(MuscleGenerator::refineKnotsForCurves({bump}, initial, 1e-9, 8).getNumBasis(), 8);
+    EXPECT_THROW(MuscleGenerator::refineKnotsForCurves({bump}, initial, 0.0, 8), Error);
+}
+
+TEST(MuscleGenerator, AttachmentCurvesStayOnTheBone) {
+    MuscleGeneratorOptions fitOnly;
+    fitOnly.runMechanics = false;
+    const MuscleGenerator fast = makeGenerator(fitOnly);
+    const GeneratedMuscle m = fast.generate(makeWrap());
+    const MuscleGenerationMetrics q = fast.calcMetrics(m);
+    EXPECT_LE(q.maxAttachmentCurveDistance_m, fitOnly.attachmentBand_m + 1e-12);
+    EXPECT_LT(q.maxAttachmentError_m, kAttachmentTolerance_m);
 }

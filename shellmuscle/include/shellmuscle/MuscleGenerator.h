@@ -106,6 +106,11 @@ struct MuscleGeneratorOptions {
     /// the samples across grow with them (at least 3 per knot span).
     double attachmentFitTolerance_m = 0.08e-3;
     int maxControlAcross = 16;
+    /// Fairing of the surface fit (>= 0): weight of the second differences of the control
+    /// points across relative to the samples (0 = plain least squares). It keeps a crease of the
+    /// initial path (neighbouring paths pushed to either side of a bone edge) from curling the
+    /// sheet's free sides.
+    double fitFairing = 0.03;
     /// Run the mechanical steps (inflation, settling). False stops after the fit.
     bool runMechanics = true;
     /// The sheet of the generation solve: a neo-Hookean shell of this shear modulus (Pa) and
@@ -245,12 +250,14 @@ public:
     /// repeated. @throws shellmuscle::Error if the polyline is empty or count < 1
     static Eigen::Matrix3Xd resamplePolyline(const Eigen::Matrix3Xd& polyline, int count);
     /// A curve near a bone made smooth along the bone's normal while it stays on the bone:
-    /// `iterations` Jacobi steps move each point half-way, along the surface normal only, towards
-    /// the mean of its neighbours (the ends towards the straight continuation of their two
-    /// neighbours), and every point is then moved back along the distance gradient into the band
-    /// |signed distance| <= band_m. The course of the curve along the bone is unchanged; bumps of
-    /// a faceted surface shorter than the smoothing length are flattened down to the band.
-    /// curve_G in G (m), surface in its frame B with pose X_GB.
+    /// `iterations` Jacobi steps move each point, along the surface normal only, against the
+    /// fourth difference of the curve (two ghost points at each end continue it quadratically;
+    /// curves of fewer than 3 points are returned as they are), and
+    /// every point is then moved back along the distance gradient into the band
+    /// |signed distance| <= band_m. The course of the curve along the bone is unchanged, an arc
+    /// of constant curvature stays where it is, and bumps of a faceted surface a few point
+    /// spacings long are flattened down to the band. curve_G in G (m), surface in its frame B
+    /// with pose X_GB.
     /// @throws shellmuscle::Error on a negative band or iteration count or a non-finite point
     static Eigen::Matrix3Xd smoothWithinBand(const Eigen::Matrix3Xd& curve_G,
                                              const ContactSurface& surface,
