@@ -104,7 +104,7 @@ struct MuscleGeneratorOptions {
     /// The knots across are refined (refineKnotsForCurves()) until both attachment edges lie
     /// within this distance (m) of their curves, up to maxControlAcross control points across;
     /// the samples across grow with them (at least 3 per knot span).
-    double attachmentFitTolerance_m = 0.08e-3;
+    double attachmentFitTolerance_m = 0.09e-3;
     int maxControlAcross = 16;
     /// Fairing of the surface fit (>= 0): weight of the second differences of the control
     /// points across relative to the samples (0 = plain least squares). It keeps a crease of the
