@@ -366,7 +366,7 @@ Eigen::Matrix3Xd MuscleGenerator::smoothWithinBand(const Eigen::Matrix3Xd& curve
     if (!curve_G.allFinite())
         throw Error("MuscleGenerator::smoothWithinBand: non-finite curve point");
     const int n = static_cast<int>(curve_G.cols());
-    if (n < 3)
+    if (n < 4)
         return curve_G;
     const Eigen::Isometry3d X_BG = X_GB.inverse();
     // moves x along the distance gradient to the nearest point of the band |d| <= band_m
@@ -383,14 +383,15 @@ Eigen::Matrix3Xd MuscleGenerator::smoothWithinBand(const Eigen::Matrix3Xd& curve
     // Jacobi steps of the fourth difference (bi-Laplacian): it flattens bumps of a few point
     // spacings fast but leaves a curve of constant curvature (an arc over a round bone) in
     // place, where a Laplacian would pull it towards its chord. Two ghost points at each end
-    // continue the curve quadratically, so that the ends are smoothed too.
+    // continue the curve cubically (an arc's ghosts are then off by O(h^4), not O(h^3)); the
+    // end points move only through the clamp.
     Eigen::Matrix3Xd ext(3, n + 4);
     for (int it = 0; it < iterations; ++it) {
         ext.middleCols(2, n) = x;
-        ext.col(1) = 3 * x.col(0) - 3 * x.col(1) + x.col(2);
-        ext.col(0) = 3 * ext.col(1) - 3 * x.col(0) + x.col(1);
-        ext.col(n + 2) = 3 * x.col(n - 1) - 3 * x.col(n - 2) + x.col(n - 3);
-        ext.col(n + 3) = 3 * ext.col(n + 2) - 3 * x.col(n - 1) + x.col(n - 2);
+        ext.col(1) = 4 * x.col(0) - 6 * x.col(1) + 4 * x.col(2) - x.col(3);
+        ext.col(0) = 4 * ext.col(1) - 6 * x.col(0) + 4 * x.col(1) - x.col(2);
+        ext.col(n + 2) = 4 * x.col(n - 1) - 6 * x.col(n - 2) + 4 * x.col(n - 3) - x.col(n - 4);
+        ext.col(n + 3) = 4 * ext.col(n + 2) - 6 * x.col(n - 1) + 4 * x.col(n - 2) - x.col(n - 3);
         for (int k = 0; k < n; ++k) {
             const Eigen::Vector3d d4 = ext.col(k) - 4 * ext.col(k + 1) + 6 * ext.col(k + 2) -
                                        4 * ext.col(k + 3) + ext.col(k + 4);

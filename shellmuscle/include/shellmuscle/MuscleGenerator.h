@@ -251,8 +251,8 @@ public:
     static Eigen::Matrix3Xd resamplePolyline(const Eigen::Matrix3Xd& polyline, int count);
     /// A curve near a bone made smooth along the bone's normal while it stays on the bone:
     /// `iterations` Jacobi steps move each point, along the surface normal only, against the
-    /// fourth difference of the curve (two ghost points at each end continue it quadratically;
-    /// curves of fewer than 3 points are returned as they are), and
+    /// fourth difference of the curve (two ghost points at each end continue it cubically;
+    /// curves of fewer than 4 points are returned as they are), and
     /// every point is then moved back along the distance gradient into the band
     /// |signed distance| <= band_m. The course of the curve along the bone is unchanged, an arc
     /// of constant curvature stays where it is, and bumps of a faceted surface a few point
