@@ -43,6 +43,8 @@ inline void appendGeneratedMuscleRows(const std::string& prefix, const MuscleGen
                                       const GeneratedMuscle& m, const MuscleGenerationMetrics& q,
                                       const HumeralHeadCheck* head, std::vector<Row>& rows) {
     rows.push_back(bound(prefix + "attachment_error_m", 1e-4, q.maxAttachmentError_m));
+    rows.push_back(
+        bound(prefix + "attachment_curve_on_bone_m", 1e-4, q.maxAttachmentCurveDistance_m));
     rows.push_back(bound(prefix + "penetration_m", 5e-4, q.maxPenetration_m));
     rows.push_back(lowerBound(prefix + "min_jacobian_ratio", 0.0, q.minJacobianRatio));
     rows.push_back(lowerBound(prefix + "min_normal_cosine", 0.0, q.minNeighbourNormalCosine));
