@@ -20,8 +20,8 @@ if(SHELLMUSCLE_BUILD_TESTS)
     set_tests_properties(verify.tracking PROPERTIES
         ENVIRONMENT SHELLMUSCLE_CACHE_DIR=${CMAKE_BINARY_DIR}/muscle_cache
         FIXTURES_REQUIRED default_muscle_cache)
-    # The generation suite is not a ctest yet: 14 of its 69 rows fail on the default muscles
-    # (attachment error, subscapularis and teres minor settling, curvature; see issue 7 and
-    # docs/verification.md). Run it by hand with `shellmuscle-verify --quick generation`; register
+    # The generation suite is not a ctest yet: 5 of its 76 rows fail on the default muscles
+    # (subscapularis penetration and settling, infraspinatus and anterior deltoid curvature; see
+    # issue 7 and docs/generation.md), more on the imported thoracoscapular muscles. Run it by hand with `shellmuscle-verify --quick generation`; register
     # it here (with SHELLMUSCLE_CACHE_DIR=${CMAKE_BINARY_DIR}/muscle_cache) once every row passes.
 endif()
