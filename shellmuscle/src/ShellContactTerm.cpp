@@ -1,6 +1,7 @@
 #include <shellmuscle/Error.h>
 #include <shellmuscle/ShellContactTerm.h>
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -258,7 +259,13 @@ void ShellContactTerm::addContribution(const ShellTermInput& in, ShellTermOutput
                     continue;
                 Eigen::Matrix3d K = (area * calcPressureSlope(gap, k, w)) * n_G * n_G.transpose();
                 if (curvature) {
-                    const Eigen::Matrix3d H_B = body.surface->calcDistanceHessian(p_BQ, query);
+                    Eigen::Matrix3d H_B = body.surface->calcDistanceHessian(p_BQ, query);
+                    if (m_options.concaveCurvatureOnly) {
+                        const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(H_B);
+                        H_B = eigen.eigenvectors() *
+                              eigen.eigenvalues().cwiseMin(0.0).asDiagonal() *
+                              eigen.eigenvectors().transpose();
+                    }
                     K -= (area * pressure) * (body.R_GB * H_B * body.R_GB.transpose());
                 }
                 for (int j = 0; j < nE; ++j) {

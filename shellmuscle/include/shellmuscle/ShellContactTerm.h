@@ -37,6 +37,13 @@ struct ShellContactOptions {
     /// see ContactSurface::calcDistanceHessian). False keeps only phi'' n n^T (cheaper, Newton
     /// then converges linearly on curved bodies).
     bool curvatureTangent = true;
+    /// With curvatureTangent: keep only the stiffening part of the curvature term, i.e. the
+    /// concave directions of the body (negative eigenvalues of d2d/dx2), so the contact tangent
+    /// stays positive semidefinite. For interpolated bodies (C1 distance grids), where the full
+    /// term on convex regions makes Newton erratic and phi'' n n^T alone is too soft where a
+    /// sheet lies in a concave fossa (a Newton step overshoots, the line search cuts it to 1/8
+    /// and the residual falls by ~3 % per iteration). Only the tangent changes, not the forces.
+    bool concaveCurvatureOnly = false;
 };
 
 /// What the contact does to one body, evaluated at a shell state (see
