@@ -209,6 +209,63 @@ TEST(ShellContactTerm, GradientAndTangentMatchFiniteDifferences) {
     }
 }
 
+// The hollow inside of a sphere of radius R about the origin of B (a bowl, concave everywhere):
+// d = R - |p|, the solid outside.
+class BowlContactSurface : public ContactSurface {
+public:
+    explicit BowlContactSurface(double radius_m) : m_radius_m(radius_m) {}
+    ContactQuery findSignedDistance(const Eigen::Vector3d& p_BQ) const override {
+        ContactQuery q;
+        const double r = p_BQ.norm();
+        q.distance_m = m_radius_m - r;
+        q.n_B = -p_BQ / r;
+        q.p_BClosest = m_radius_m * p_BQ / r;
+        return q;
+    }
+
+private:
+    double m_radius_m;
+};
+
+TEST(ShellContactTerm, ConcaveCurvatureOnlyKeepsTheStiffeningPart) {
+    const ShellModel model = makePlate();
+    const Eigen::Matrix3Xd x = wrinkled(model);
+    ShellContactOptions concave = testOptions();
+    concave.concaveCurvatureOnly = true;
+    ShellContactOptions plain = testOptions();
+    plain.curvatureTangent = false;
+
+    // In a bowl the whole curvature part stiffens: the tangent stays consistent.
+    const BowlContactSurface bowl(1.0);
+    ShellContactTerm inBowl(concave);
+    inBowl.addBody(&bowl, kOffset, "bowl");
+    inBowl.setBodyPose(0, Eigen::Matrix3d::Identity(), Eigen::Vector3d(0.05, 0.05, 1.0015));
+    inBowl.calcResults(model, x);
+    ASSERT_GT(inBowl.getNumActivePoints(), 10);
+    const test::FiniteDifferenceErrors e =
+        test::checkTermByFiniteDifferences(inBowl, model, x, 1e-7);
+    EXPECT_LT(e.gradientError, kFdTolerance * e.gradientScale);
+    EXPECT_LT(e.tangentError, kFdTolerance * e.tangentScale);
+    inBowl.setOptions(plain);
+    const test::FiniteDifferenceErrors p =
+        test::checkTermByFiniteDifferences(inBowl, model, x, 1e-7);
+    EXPECT_GT(p.tangentError, 1e-4 * p.tangentScale);
+
+    // On a sphere (convex) nothing of the curvature part is kept: the tangent is phi'' n n^T.
+    const BodyCase c = makeCases()[0];
+    ShellContactTerm onSphere(concave);
+    onSphere.addBody(c.surface.get(), kOffset, c.name);
+    onSphere.setBodyPose(0, c.R_GB, c.p_GB);
+    const test::FiniteDifferenceErrors s =
+        test::checkTermByFiniteDifferences(onSphere, model, x, 1e-7);
+    onSphere.setOptions(plain);
+    const test::FiniteDifferenceErrors g =
+        test::checkTermByFiniteDifferences(onSphere, model, x, 1e-7);
+    EXPECT_GT(g.tangentError, 1e-4 * g.tangentScale);
+    EXPECT_NEAR(s.tangentError, g.tangentError, 1e-9 * g.tangentScale);
+    EXPECT_NEAR(s.gradientError, g.gradientError, 1e-12 * g.gradientScale + 1e-300);
+}
+
 TEST(ShellContactTerm, AugmentedLagrangianShiftKeepsDerivativesConsistent) {
     const ShellModel model = makePlate();
     const Eigen::Matrix3Xd x = wrinkled(model);
