@@ -29,7 +29,9 @@ struct ReducedShoulderOptions {
     /// stand-in for the capsule's damping (the full model's GH capsule uses 0.5).
     double jointDamping_Nms_per_rad = 0.05;
     /// Contact of the muscles with their bones: the generator's law (penalty 2e8 Pa/m, smoothing
-    /// 0.1 mm, no curvature tangent: the bones are interpolated distance grids) with offset 0 (the
+    /// 0.1 mm; of the curvature tangent only the concave part, concaveCurvatureOnly: without it
+    /// Newton stalls where a sheet lies in a fossa, with all of it Newton is erratic on the
+    /// interpolated distance grids) with offset 0 (the
     /// mid-surface kept out of the bone). The generated rest surfaces lie on the bones within
     /// 0.2 mm (0.8 mm: subscapularis on the humerus); with the generator's 0.6 mm offset or a
     /// thickness offset they would start deep in the penalty, which no solve at rest survives.
