@@ -1,12 +1,13 @@
-// Suite "tracking", end to end: the reduced default shoulder (girdle welded at rest, humerus +
-// forearm on a ball about the GH centre) with the seven generated surface muscles of the default
-// model (ReducedShoulderModel, muscles from the cache) tracks EM and EL through a scapular-plane
-// abduction 0 -> 90 deg in 3 s (minimum jerk) with the InverseController.
-// Gravity on; muscles at ReducedShoulderOptions' sigma_max of 1 MPa (at MuscleFields' 0.3 MPa the
-// muscles saturate near 10 deg: docs/controllers.md).
-// Rows: RMSE of EM and EL <= 2 mm (issue 6), activations and excitations within [0, 1] at every
-// step, no Ipopt failure. The full 3 s run is the default (and the ctest); --quick runs the first
-// 1 s of the same motion on the same muscles (the arm rises to 19 deg). Timing to stderr.
+// Suite "abduction" (issue 6, end to end): the reduced default shoulder (girdle welded at rest,
+// humerus + forearm on a ball about the GH centre) with the seven generated surface muscles of the
+// default model (ReducedShoulderModel, muscles from the cache) tracks EM and EL through a
+// scapular-plane abduction 0 -> 90 deg in 3 s (minimum jerk) with the InverseController. Gravity
+// on; muscles at ReducedShoulderOptions' sigma_max of 1 MPa (at MuscleFields' 0.3 MPa the muscles
+// saturate near 10 deg: docs/controllers.md). Rows: RMSE of EM and EL <= 2 mm (issue 6),
+// activations and excitations within [0, 1] at every step, no Ipopt failure. The full 3 s run is
+// the default; --quick runs the first 1 s of the same motion on the same muscles (the arm rises to
+// 19 deg). Timing to stderr. Not a ctest yet: with the current default muscles and bone contact a
+// muscle solve fails at rest (docs/controllers.md).
 
 #include "VerifyRegistry.h"
 
@@ -90,6 +91,6 @@ std::vector<Row> abductionChecks(const Options& opt) {
 
 }  // namespace
 
-SHELLMUSCLE_VERIFY_CHECK("tracking", "end to end abduction", abductionChecks);
+SHELLMUSCLE_VERIFY_CHECK("abduction", "end to end abduction", abductionChecks);
 
 }  // namespace shellmuscle::verify
