@@ -20,6 +20,7 @@ if(SHELLMUSCLE_BUILD_TESTS)
     # (docs/controllers.md). Run it by hand: `shellmuscle-verify [--quick] abduction`.
     # The generation suite is not a ctest yet: 5 of its 76 rows fail on the default muscles
     # (subscapularis penetration and settling, infraspinatus and anterior deltoid curvature; see
-    # issue 7 and docs/generation.md), more on the imported thoracoscapular muscles. Run it by hand with `shellmuscle-verify --quick generation`; register
-    # it here (with SHELLMUSCLE_CACHE_DIR=${CMAKE_BINARY_DIR}/muscle_cache) once every row passes.
+    # issue 7 and docs/generation.md), more on the imported thoracoscapular muscles. Run it by hand
+    # with `shellmuscle-verify --quick generation`; register it here (with
+    # SHELLMUSCLE_CACHE_DIR=${CMAKE_BINARY_DIR}/muscle_cache) once every row passes.
 endif()
