@@ -53,19 +53,11 @@ std::vector<Row> checkDefaultMuscles(const Options& options) {
     // determinism: the same definition generated twice
     const std::vector<MuscleSegmentDefinition> defs =
         MuscleDefinitionFile::read(findDefaultMuscleDefinitionFile(), model);
-    MuscleGeneratorOptions detOptions = muscleOptions.generator;
-    if (options.quick)
-        detOptions.runMechanics = false;
-    const MuscleGenerator detGenerator(makeMuscleGeneratorBones(model), detOptions);
     const auto it = std::find_if(defs.begin(), defs.end(),
                                  [](const auto& d) { return d.name == "infraspinatus"; });
-    const MuscleSegmentDefinition& def = it != defs.end() ? *it : defs.front();
-    const GeneratedMuscle a = detGenerator.generate(def);
-    const GeneratedMuscle b = detGenerator.generate(def);
-    rows.push_back(bound("default." + def.name + ".determinism_m", 1e-12,
-                         (a.restSurface->getControlPoints() - b.restSurface->getControlPoints())
-                             .cwiseAbs()
-                             .maxCoeff()));
+    rows.push_back(determinismRow("default.", makeMuscleGeneratorBones(model),
+                                  muscleOptions.generator, it != defs.end() ? *it : defs.front(),
+                                  options.quick));
     return rows;
 }
 

@@ -187,18 +187,9 @@ std::vector<Row> checkThoracoscapularMuscles(const Options& options) {
     }
 
     // determinism: the first definition generated twice (without the mechanics in --quick)
-    if (!defs.empty()) {
-        MuscleGeneratorOptions detOptions = muscleOptions.generator;
-        if (options.quick)
-            detOptions.runMechanics = false;
-        const MuscleGenerator detGenerator(bones, detOptions);
-        const GeneratedMuscle x = detGenerator.generate(defs.front());
-        const GeneratedMuscle y = detGenerator.generate(defs.front());
-        rows.push_back(bound("tsm." + defs.front().name + ".determinism_m", 1e-12,
-                             (x.restSurface->getControlPoints() - y.restSurface->getControlPoints())
-                                 .cwiseAbs()
-                                 .maxCoeff()));
-    }
+    if (!defs.empty())
+        rows.push_back(
+            determinismRow("tsm.", bones, muscleOptions.generator, defs.front(), options.quick));
     return rows;
 }
 

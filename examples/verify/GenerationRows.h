@@ -61,4 +61,20 @@ inline void appendGeneratedMuscleRows(const std::string& prefix, const MuscleGen
     rows.push_back(bound(prefix + "time_s", 120.0, m.totalTime_s));
 }
 
+/// Determinism row: `definition` generated twice by `bones` and `generatorOptions` (without the
+/// mechanical steps when `quick`); the largest control-point difference (m) must be <= 1e-12.
+inline Row determinismRow(const std::string& prefix, const std::vector<MuscleGeneratorBone>& bones,
+                          MuscleGeneratorOptions generatorOptions,
+                          const MuscleSegmentDefinition& definition, bool quick) {
+    if (quick)
+        generatorOptions.runMechanics = false;
+    const MuscleGenerator generator(bones, generatorOptions);
+    const GeneratedMuscle a = generator.generate(definition);
+    const GeneratedMuscle b = generator.generate(definition);
+    return bound(prefix + definition.name + ".determinism_m", 1e-12,
+                 (a.restSurface->getControlPoints() - b.restSurface->getControlPoints())
+                     .cwiseAbs()
+                     .maxCoeff());
+}
+
 }  // namespace shellmuscle::verify
