@@ -172,6 +172,7 @@ ReducedShoulderModel::ReducedShoulderModel(ShoulderModelDescription description,
         if (g.fibreField)
             fields.setFibreDirectionField(g.fibreField);
         ShellModelOptions shell = ShellMuscle::makeDefaultShellOptions();
+        shell.bending = options.bending;
         ShellMuscle muscle(g.name, *g.restSurface, std::make_shared<MuscleShellMaterial>(), fields,
                            shell);
         muscle.addAttachment(getBodyIndex(g.originBone), pose(g.originBone), g.originControlPoints);
@@ -197,6 +198,7 @@ ReducedShoulderModel::ReducedShoulderModel(ShoulderModelDescription description,
         newton.maxIterations = options.newtonMaxIterations;
         newton.incrementTolerance = options.newtonIncrementTolerance;
         newton.lineSearch = ShellLineSearch::Backtracking;
+        newton.modifyIndefiniteTangent = options.modifyIndefiniteTangent;
         muscle.setNewtonOptions(newton);
         m_muscles.addMuscle(muscle);
     }

@@ -37,6 +37,7 @@ struct Arguments {
     bool strength = false;
     double sigmaMax_Pa = 1e6;
     double accuracy = 1e-6;
+    bool bending = false;
 };
 
 Arguments parse(int argc, char** argv) {
@@ -59,6 +60,10 @@ Arguments parse(int argc, char** argv) {
             a.trcModelLandmarks = true;
             continue;
         }
+        if (flag == "--bending") {
+            a.bending = true;
+            continue;
+        }
         if (flag == "--trc-raw") {
             a.trcRaw = true;
             continue;
@@ -69,7 +74,7 @@ Arguments parse(int argc, char** argv) {
                          "       [--trc-end S] [--trc-raw] [--trc-model-landmarks] [--muscles "
                          "NAME,NAME,...]\n"
                          "       [--no-gravity] [--strength] [--sigma-max PA]\n"
-                         "       [--accuracy A]\n";
+                         "       [--accuracy A] [--bending]\n";
             std::exit(0);
         }
         if (i + 1 >= argc)
@@ -204,6 +209,7 @@ int main(int argc, char** argv) {
         modelOptions.muscleNames = args.muscles;
         modelOptions.gravity = args.gravity;
         modelOptions.sigmaMax_Pa = args.sigmaMax_Pa;
+        modelOptions.bending = args.bending;
         auto model = ReducedShoulderModel::makeDefault(modelOptions);
         SimTK::State state = model->initializeState();
         const ShellMuscleSubsystem& muscles = model->getMuscles();

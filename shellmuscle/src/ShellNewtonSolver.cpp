@@ -80,9 +80,15 @@ bool ShellNewtonSolver::factorize() {
             m_ldlt.analyzePattern(K);
             m_analyzed = true;
         }
+        m_ldlt.setShift(0.0, 1.0);
         m_ldlt.factorize(K);
+        const bool positive =
+            m_ldlt.info() == Eigen::Success && (m_ldlt.vectorD().array() > 0).all();
+        if (m_options.modifyIndefiniteTangent && !positive)
+            return factorizeShifted(K);
         if (m_ldlt.info() != Eigen::Success)
             return false;
+        m_lastShift = 0;
     } else {
         if (!m_analyzed) {
             m_lu.analyzePattern(K);
@@ -94,6 +100,26 @@ bool ShellNewtonSolver::factorize() {
     }
     m_haveFactorization = true;
     return true;
+}
+
+bool ShellNewtonSolver::factorizeShifted(const Eigen::SparseMatrix<double>& K) {
+    const double maxDiagonal = K.diagonal().cwiseAbs().maxCoeff();
+    if (!(maxDiagonal > 0) || !std::isfinite(maxDiagonal))
+        return false;
+    // Start a decade below the last shift that worked: consecutive iterations need similar ones.
+    double tau = std::max(m_options.indefiniteShift * maxDiagonal, 0.1 * m_lastShift);
+    for (int attempt = 0; attempt < 40; ++attempt, tau *= 10.0) {
+        m_ldlt.setShift(tau, 1.0);
+        m_ldlt.factorize(K);
+        if (m_ldlt.info() == Eigen::Success && (m_ldlt.vectorD().array() > 0).all()) {
+            m_ldlt.setShift(0.0, 1.0);
+            m_lastShift = tau;
+            m_haveFactorization = true;
+            return true;
+        }
+    }
+    m_ldlt.setShift(0.0, 1.0);
+    return false;
 }
 
 bool ShellNewtonSolver::solveFactorized(const Eigen::VectorXd& rhs, Eigen::VectorXd& solution) {
@@ -179,6 +205,8 @@ bool ShellNewtonSolver::runNewton(double loadFactor, ShellNewtonReport& report) 
                 return false;
             }
             ++report.factorizations;
+            if (m_lastShift > 0)
+                ++report.shiftedFactorizations;
             refresh = !opt.reuseTangent;
         }
         if (!solveFactorized(m_rhs, m_dq))

@@ -7,10 +7,12 @@
 #include <shellmuscle/StVenantKirchhoffShellMaterial.h>
 
 #include <gtest/gtest.h>
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
 #include <cmath>
 #include <memory>
+#include <vector>
 
 namespace shellmuscle {
 namespace {
@@ -346,6 +348,89 @@ TEST(ShellNewtonSolver, FollowerPressureUsesLU) {
     // The pole moved up and stays on the z axis.
     EXPECT_GT(solver.getPositions()(2, 0), 1.0);
     EXPECT_NEAR(solver.getPositions()(0, 0), 0.0, 1e-14);
+}
+
+// ---- Indefinite tangents ---------------------------------------------------------------------
+
+// A double well c (z^2 - h^2)^2 on the out-of-plane coordinate of every free control point: at
+// z = 0 the energy has a maximum along z, at |z| = h its minima.
+class DoubleWellTerm : public ShellEnergyTerm {
+public:
+    DoubleWellTerm(std::vector<int> points, double c, double h)
+        : m_points(std::move(points)), m_c(c), m_h(h) {}
+    std::string getName() const override { return "double well"; }
+    void addContribution(const ShellTermInput& in, ShellTermOutput& out) const override {
+        for (int k : m_points) {
+            const double z = in.x_G(2, k), s = z * z - m_h * m_h;
+            out.addEnergy(m_c * s * s);
+            out.addGradient(k, Eigen::Vector3d(0, 0, 4 * m_c * z * s));
+            if (in.wantTangent) {
+                Eigen::Matrix3d K = Eigen::Matrix3d::Zero();
+                K(2, 2) = 4 * m_c * (3 * z * z - m_h * m_h);
+                out.addTangent(k, k, K);
+            }
+        }
+    }
+
+private:
+    std::vector<int> m_points;
+    double m_c, m_h;
+};
+
+// From a state just off the energy maximum, plain Newton converges to that stationary point (its
+// tangent has negative pivots); with modifyIndefiniteTangent the shifted steps descend into the
+// wells, and the last steps are pure Newton steps on a positive definite tangent.
+TEST(ShellNewtonSolver, ModifiedIndefiniteTangentDescendsToAMinimum) {
+    const double h = 1e-3;
+    double energy[2], minEigenvalue[2];
+    int shifted[2];
+    for (int modify = 0; modify < 2; ++modify) {
+        ShellModelOptions options;
+        options.bending = false;
+        ShellModel model(makeRectangle(0.1, 0.04, 2, 2).refine(4, 2),
+                         std::make_shared<NeoHookeanShellMaterial>(1e4), thickness(1e-3), options);
+        ShellDofMap dofs(model);
+        dofs.fixEdge(model, ShellEdge::UMin, {true, true, true});
+        dofs.fixEdge(model, ShellEdge::UMax, {true, true, true});
+        std::vector<int> free;
+        for (int k = 0; k < model.getNumControlPoints(); ++k)
+            if (!dofs.isFixed(k, 2))
+                free.push_back(k);
+        ASSERT_FALSE(free.empty());
+        Eigen::Matrix3Xd x = model.getReferenceControlPoints();
+        ShellNewtonOptions newton;
+        newton.lineSearch = ShellLineSearch::Backtracking;
+        newton.modifyIndefiniteTangent = modify != 0;
+        newton.residualTolerance = 1e-10;
+        newton.maxIterations = 60;
+        ShellNewtonSolver solver(std::move(model), std::move(dofs), newton);
+        solver.addTerm(std::make_shared<DoubleWellTerm>(free, 1e6, h));
+        for (size_t i = 0; i < free.size(); ++i)
+            x(2, free[i]) = 1e-3 * h * (i % 2 ? 1.0 : -0.5);
+        solver.setPositions(x);
+        const ShellNewtonReport report = solver.solve(1.0);
+        ASSERT_TRUE(report.converged);
+        shifted[modify] = report.shiftedFactorizations;
+        energy[modify] = solver.assemble(true).energy;
+        minEigenvalue[modify] =
+            Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(solver.calcDenseTangent())
+                .eigenvalues()
+                .minCoeff();
+        if (modify) {
+            // in the wells (the membrane's stretch pulls them in by a few micrometres)
+            for (int k : free) {
+                EXPECT_GT(std::abs(solver.getPositions()(2, k)), 0.99 * h);
+                EXPECT_LT(std::abs(solver.getPositions()(2, k)), h);
+            }
+            // the final iterations were unshifted Newton steps
+            EXPECT_LT(report.shiftedFactorizations, report.factorizations);
+        }
+    }
+    EXPECT_EQ(shifted[0], 0);
+    EXPECT_GT(shifted[1], 0);
+    EXPECT_LT(minEigenvalue[0], 0.0);  // plain Newton: the maximum
+    EXPECT_GT(minEigenvalue[1], 0.0);  // modified: a minimum
+    EXPECT_LT(energy[1], energy[0] - 0.5 * 1e6 * h * h * h * h);
 }
 
 }  // namespace

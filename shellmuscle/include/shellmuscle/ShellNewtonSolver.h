@@ -60,6 +60,16 @@ struct ShellNewtonOptions {
     /// steps (within a solve). Helps smooth membrane problems; hurts large rotations, where
     /// extrapolated displacements stretch the shell.
     bool extrapolate = false;
+    /// Symmetric tangents only: when the factorisation finds a non-positive pivot (an indefinite
+    /// tangent: compressed, wrinkling membranes; a sheet sliding over a convex bone), factorise
+    /// K + tau I instead, tau growing tenfold from indefiniteShift * max diag(K) until every pivot
+    /// is positive (Hessian modification, Nocedal & Wright 2006, Sec. 3.4). The step is then a
+    /// descent direction of the energy, so the backtracking line search always makes progress;
+    /// Newton's pure steps (and its quadratic rate) return where the tangent is positive
+    /// definite. Only the step changes, not the equilibrium. Off by default: some benchmarks
+    /// follow equilibria through indefinite tangents on purpose.
+    bool modifyIndefiniteTangent = false;
+    double indefiniteShift = 1e-6;
 };
 
 /// What a solve did.
@@ -74,6 +84,8 @@ struct ShellNewtonReport {
     int stepHalvings = 0;
     /// Line-search step reductions over the solve.
     int lineSearchCuts = 0;
+    /// Factorisations of an indefinite tangent that were shifted (modifyIndefiniteTangent).
+    int shiftedFactorizations = 0;
     /// |r| (N) at every iteration of every load step, in order.
     std::vector<double> residualHistory;
     /// Final |r| (N) and the force scale F it was compared with.
@@ -154,6 +166,8 @@ public:
 private:
     void ensureInitialized();
     bool factorize();
+    // Factorises K + tau I with the smallest tau of the sequence that makes every pivot positive.
+    bool factorizeShifted(const Eigen::SparseMatrix<double>& K);
     bool solveFactorized(const Eigen::VectorXd& rhs, Eigen::VectorXd& solution);
     bool factorizeAndSolve(const Eigen::VectorXd& rhs, Eigen::VectorXd& solution);
     bool runNewton(double loadFactor, ShellNewtonReport& report);
@@ -180,6 +194,7 @@ private:
     Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> m_lu;
     double m_lengthScale = 1.0;
     double m_maxDiagonal = 0.0;  // of the last assembled tangent (N/m)
+    double m_lastShift = 0.0;    // tau of the last shifted factorisation (N/m), 0 if none
 
     Eigen::Matrix3Xd m_x;
     double m_loadFactor = 0.0;

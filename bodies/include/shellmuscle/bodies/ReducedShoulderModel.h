@@ -60,10 +60,16 @@ struct ReducedShoulderOptions {
     /// difference then needs an activation step of about 2e-3 (error ~ tolerance / step); 1e-2
     /// reaches activation 0 from the minimum 0.01, where the membrane is slack and fails.
     double newtonResidualTolerance = 5e-4;
+    /// Kirchhoff-Love bending of the muscle sheets (their thickness from the definitions) in
+    /// addition to the membrane.
+    bool bending = false;
     /// Estimated displacement error allowed, relative to the reference bounding box (the muscle
     /// default 1e-6 fails where Newton converges linearly on the grids: 1e-4, about 10 um).
     double newtonIncrementTolerance = 1e-4;
     int newtonMaxIterations = 100;
+    /// Shift indefinite tangents to positive definite ones in the muscles' Newton steps
+    /// (ShellNewtonOptions::modifyIndefiniteTangent).
+    bool modifyIndefiniteTangent = true;
 
     static ShellContactOptions makeDefaultContactOptions();
 };
