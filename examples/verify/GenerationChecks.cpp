@@ -28,6 +28,7 @@
 #include <shellmuscle/bodies/MuscleDefinitionFile.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <set>
 
 namespace shellmuscle::verify {
@@ -35,6 +36,9 @@ namespace {
 
 std::vector<Row> checkDefaultMuscles(const Options& options) {
     std::vector<Row> rows;
+    // a run filtered to some thoracoscapular paths (GenerationOpenSimChecks.cpp) skips these
+    if (const char* only = std::getenv("SHELLMUSCLE_TSM_MUSCLES"); only && *only)
+        return rows;
     const ShoulderModelDescription model = loadDefaultShoulderModel();
     DefaultMuscleOptions muscleOptions;
     muscleOptions.useCache = options.quick;

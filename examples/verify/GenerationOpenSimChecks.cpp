@@ -24,7 +24,9 @@
 #include <shellmuscle/bodies/OpenSimMuscleAttachments.h>
 #include <shellmuscle/bodies/OpenSimShoulderImporter.h>
 
+#include <algorithm>
 #include <cstdint>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -120,6 +122,19 @@ std::vector<Row> checkThoracoscapularMuscles(const Options& options) {
     std::vector<std::string> names = kCuff;
     names.insert(names.end(), kDeltoid.begin(), kDeltoid.end());
     names.insert(names.end(), kOthers.begin(), kOthers.end());
+    // SHELLMUSCLE_TSM_MUSCLES=A,B,... generates only those paths (to iterate on a few; the rows
+    // of the others are then absent, so a filtered run is no full verification)
+    if (const char* only = std::getenv("SHELLMUSCLE_TSM_MUSCLES"); only && *only) {
+        std::set<std::string> wanted;
+        std::stringstream list(only);
+        for (std::string item; std::getline(list, item, ',');)
+            wanted.insert(item);
+        names.erase(std::remove_if(names.begin(), names.end(),
+                                   [&](const std::string& n) { return !wanted.count(n); }),
+                    names.end());
+        std::cerr << "shellmuscle-verify: note: SHELLMUSCLE_TSM_MUSCLES: only " << names.size()
+                  << " thoracoscapular paths\n";
+    }
     const std::set<std::string> touchHead = {
         "Supraspinatus_A",     "Supraspinatus_P",    "Infraspinatus_S", "Infraspinatus_I",
         "Subscapularis_S",     "Subscapularis_M",    "Subscapularis_I", "DeltoideusClavicle_A",

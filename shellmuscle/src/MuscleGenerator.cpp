@@ -2,6 +2,7 @@
 #include <shellmuscle/MuscleGenerator.h>
 #include <shellmuscle/NeoHookeanShellMaterial.h>
 #include <shellmuscle/ShellContactTerm.h>
+#include <shellmuscle/ShellDeadLoad.h>
 #include <shellmuscle/ShellDofMap.h>
 #include <shellmuscle/ShellModel.h>
 #include <shellmuscle/ShellNewtonSolver.h>
@@ -12,6 +13,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
 #include <set>
 
 namespace shellmuscle {
@@ -676,27 +680,6 @@ GeneratedMuscle MuscleGenerator::generate(const MuscleSegmentDefinition& def,
         for (int b = 0; b < nB; ++b)
             for (int a = 0; a < nA; ++a)
                 straight.col(a + nA * b) = (1 - paramsU[a]) * O.col(b) + paramsU[a] * I.col(b);
-        const double beta = m_options.tautness;
-        const Eigen::Matrix3Xd blended = (1 - beta) * grid + beta * straight;
-        // the stress-free state: the same fit (edges fixed, fairing) of the blended grid
-        Eigen::Matrix3Xd P = fitWithEdges(blended);
-        if (flipped) {
-            // the fit of the initial path was mirrored in v; mirror the reference alike
-            const Eigen::Matrix3Xd Q = P;
-            const int nU = fitted.getNumU(), nV = fitted.getNumV();
-            for (int j = 0; j < nV; ++j)
-                for (int i = 0; i < nU; ++i)
-                    P.col(fitted.index(i, j)) = Q.col(fitted.index(i, nV - 1 - j));
-        }
-        const BSplineSurface reference(knotsU, fitted.getKnotsV(), P);
-        ShellModel model(
-            reference, std::make_shared<NeoHookeanShellMaterial>(m_options.sheetShearModulus_Pa, 2),
-            params, modelOptions);
-        ShellDofMap dofs(model);
-        for (int k : out.originControlPoints)
-            dofs.fix(k);
-        for (int k : out.insertionControlPoints)
-            dofs.fix(k);
         ShellNewtonOptions newton;
         newton.numLoadSteps = m_options.numLoadSteps;
         newton.maxIterations = 40;
@@ -707,8 +690,6 @@ GeneratedMuscle MuscleGenerator::generate(const MuscleSegmentDefinition& def,
         // short of round-off; 1e-5 of the force scale still fixes the geometry to micrometres
         newton.residualTolerance = 1e-5;
         newton.incrementTolerance = 1e-6;
-        ShellNewtonSolver solver(std::move(model), std::move(dofs), newton);
-        solver.setPositions(fitted.getControlPoints());
         ShellContactOptions contactOptions;
         contactOptions.stiffness_Pa_per_m = m_options.contactStiffness_Pa_per_m;
         contactOptions.smoothingWidth_m = m_options.contactSmoothingWidth_m;
@@ -721,12 +702,88 @@ GeneratedMuscle MuscleGenerator::generate(const MuscleSegmentDefinition& def,
             const int i = contact->addBody(bone.surface.get(), m_options.contactGap_m, name);
             contact->setBodyPose(i, bone.X_GB.linear(), bone.X_GB.translation());
         }
-        solver.addTerm(contact);
         const double length =
             0.5 * ((O.col(0) - I.col(0)).norm() + (O.col(nB - 1) - I.col(nB - 1)).norm()) + 1e-3;
         const double pressure = m_options.inflationPressureScale * m_options.sheetShearModulus_Pa *
                                 m_options.sheetThickness_m / length;
-        solver.addTerm(std::make_shared<ShellPressureLoad>(pressure));
+        const auto pressureLoad = std::make_shared<ShellPressureLoad>(pressure);
+        // The generation sheet for a stress-free state a fraction beta of the way to the straight
+        // lines, started from the fitted surface.
+        auto makeSolver = [&](double beta) {
+            const Eigen::Matrix3Xd blended = (1 - beta) * grid + beta * straight;
+            // the stress-free state: the same fit (edges fixed, fairing) of the blended grid
+            Eigen::Matrix3Xd P = fitWithEdges(blended);
+            if (flipped) {
+                // the fit of the initial path was mirrored in v; mirror the reference alike
+                const Eigen::Matrix3Xd Q = P;
+                const int nU = fitted.getNumU(), nV = fitted.getNumV();
+                for (int j = 0; j < nV; ++j)
+                    for (int i = 0; i < nU; ++i)
+                        P.col(fitted.index(i, j)) = Q.col(fitted.index(i, nV - 1 - j));
+            }
+            const BSplineSurface reference(knotsU, fitted.getKnotsV(), P);
+            ShellModel model(reference,
+                             std::make_shared<NeoHookeanShellMaterial>(
+                                 m_options.sheetShearModulus_Pa, 2),
+                             params, modelOptions);
+            ShellDofMap dofs(model);
+            for (int k : out.originControlPoints)
+                dofs.fix(k);
+            for (int k : out.insertionControlPoints)
+                dofs.fix(k);
+            auto made = std::make_unique<ShellNewtonSolver>(std::move(model), std::move(dofs),
+                                                            newton);
+            made->addTerm(contact);
+            made->addTerm(pressureLoad);
+            return made;
+        };
+        // A fit with a cusp or a curl tighter than half the sheet thickness is outside the
+        // domain of the shell model (a layer through the thickness with a non-positive metric):
+        // no solve can start there (Newton fails before its first iteration). The sheet then
+        // starts from its stress-free state and that is pulled further towards the straight
+        // lines (beta doubled, up to 1) until it is a valid shell: the straight lines between
+        // the attachments are as smooth as the attachment curves.
+        std::unique_ptr<ShellNewtonSolver> made;
+        double beta = m_options.tautness;
+        for (;; beta = std::min(1.0, std::max(2 * beta, 0.05))) {
+            made = makeSolver(beta);
+            made->setPositions(fitted.getControlPoints());
+            if (made->assemble(false).valid)
+                break;
+            if (m_options.validStart) {
+                made->resetToReference();
+                if (made->assemble(false).valid)
+                    break;
+            }
+            if (!m_options.validStart || beta >= 1.0) {
+                made->setPositions(fitted.getControlPoints());
+                break;  // the solve fails below and reports it
+            }
+        }
+        out.generationTautness = beta;
+        ShellNewtonSolver& solver = *made;
+        // SHELLMUSCLE_GENERATOR_TRACE=1 prints every generation solve (diagnosis)
+        const bool tracing = std::getenv("SHELLMUSCLE_GENERATOR_TRACE") != nullptr;
+        if (tracing)
+            std::fprintf(stderr, "[generator] %s: tautness %g, start %s\n", def.name.c_str(), beta,
+                         (solver.getPositions() - fitted.getControlPoints()).norm() == 0
+                             ? "fitted"
+                             : "stress-free");
+        auto trace = [&](const std::string& what, const ShellNewtonReport& r) {
+            if (!tracing)
+                return;
+            std::fprintf(stderr,
+                         "[generator] %s %s: %d it, %d load steps, %d halvings, %d line-search "
+                         "cuts, %d shifted of %d factorisations, |r| %.3g / F %.3g\n",
+                         def.name.c_str(), what.c_str(), r.iterations, r.loadSteps,
+                         r.stepHalvings, r.lineSearchCuts, r.shiftedFactorizations,
+                         r.factorizations, r.residualNorm, r.forceScale);
+        };
+        auto traceFailure = [&](const std::string& what, const ConvergenceError& e) {
+            if (tracing)
+                std::fprintf(stderr, "[generator] %s %s FAILED: %s\n", def.name.c_str(),
+                             what.c_str(), e.what());
+        };
         try {
             // the fit may cut into bone by millimetres: contact stiffens in stages (continuation)
             // so that the first solves need not resolve a large penetration against a stiff
@@ -734,26 +791,59 @@ GeneratedMuscle MuscleGenerator::generate(const MuscleSegmentDefinition& def,
             for (const double stage : {1e-3, 1e-2, 1e-1, 1.0}) {
                 contactOptions.stiffness_Pa_per_m = stage * m_options.contactStiffness_Pa_per_m;
                 contact->setOptions(contactOptions);
-                out.inflationIterations += inflatePartially(solver, out.inflatedLoadFactor);
+                try {
+                    out.inflationIterations += inflatePartially(solver, out.inflatedLoadFactor);
+                } catch (const ConvergenceError& e) {
+                    traceFailure("inflation at contact stage " + std::to_string(stage), e);
+                    throw;
+                }
+                if (tracing)
+                    std::fprintf(stderr, "[generator] %s inflated to %g at contact stage %g\n",
+                                 def.name.c_str(), out.inflatedLoadFactor, stage);
             }
             // release in steps; a sheet that has lost all tension somewhere can become unstable
             // before the pressure is fully gone: then the last converged state is kept and the
             // pressure left on it is reported (releasedLoadFactor)
             out.releasedLoadFactor = out.inflatedLoadFactor;
-            for (const double factor : {0.5, 0.25, 0.1, 0.05, 0.02, 0.01, 0.0}) {
-                if (factor >= out.inflatedLoadFactor)
-                    continue;  // a partial inflation starts the release lower
-                try {
-                    const ShellNewtonReport release = solver.solve(factor);
-                    out.releaseIterations += release.iterations;
-                    out.releasedLoadFactor = factor;
-                } catch (const ConvergenceError&) {
-                    if (out.releasedLoadFactor == out.inflatedLoadFactor)
-                        throw;  // not even the first release step: the mechanics failed
-                    break;
+            auto release = [&](ShellNewtonSolver& releaseSolver) {
+                for (const double factor : {0.5, 0.25, 0.1, 0.05, 0.02, 0.01, 0.0}) {
+                    if (factor >= out.inflatedLoadFactor)
+                        continue;  // a partial inflation starts the release lower
+                    try {
+                        const ShellNewtonReport report = releaseSolver.solve(factor);
+                        out.releaseIterations += report.iterations;
+                        out.releasedLoadFactor = factor;
+                        trace("release to " + std::to_string(factor), report);
+                    } catch (const ConvergenceError& e) {
+                        traceFailure("release to " + std::to_string(factor), e);
+                        if (out.releasedLoadFactor == out.inflatedLoadFactor)
+                            throw;  // not even the first release step: the mechanics failed
+                        break;
+                    }
                 }
+                rest.setControlPoints(releaseSolver.getPositions());
+            };
+            if (m_options.conservativeRelease) {
+                // the follower pressure frozen at the inflated state: the same forces there, so
+                // the release starts in equilibrium, but with a potential (see the option)
+                const Eigen::Matrix3Xd forces =
+                    pressureLoad->calcControlPointForces(solver.getModel(), solver.getPositions());
+                auto dead = std::make_shared<ShellDeadLoad>();
+                for (int k = 0; k < forces.cols(); ++k)
+                    dead->addControlPointForce(k, forces.col(k));
+                ShellNewtonOptions releaseOptions = newton;
+                releaseOptions.lineSearch = ShellLineSearch::Backtracking;
+                releaseOptions.modifyIndefiniteTangent = true;
+                ShellNewtonSolver releaseSolver(solver.getModel(), solver.getDofMap(),
+                                                releaseOptions);
+                releaseSolver.addTerm(contact);
+                releaseSolver.addTerm(dead);
+                releaseSolver.setPositions(solver.getPositions());
+                releaseSolver.setLoadFactor(solver.getLoadFactor());
+                release(releaseSolver);
+            } else {
+                release(solver);
             }
-            rest.setControlPoints(solver.getPositions());
             out.mechanicsConverged = true;
         } catch (const ConvergenceError& e) {
             // the fitted surface stays the rest state; the failure is reported, not hidden

@@ -1,3 +1,4 @@
+#include <shellmuscle/Error.h>
 #include <shellmuscle/ShellPressureLoad.h>
 
 #include <Eigen/Geometry>
@@ -11,6 +12,36 @@ Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
     return S;
 }
 }  // namespace
+
+Eigen::Matrix3Xd ShellPressureLoad::calcControlPointForces(const ShellModel& model,
+                                                          const Eigen::Matrix3Xd& x_G) const {
+    if (x_G.cols() != model.getNumControlPoints() || !x_G.allFinite())
+        throw Error("ShellPressureLoad::calcControlPointForces: expected " +
+                    std::to_string(model.getNumControlPoints()) + " finite control points, got " +
+                    std::to_string(x_G.cols()));
+    const int nE = model.getNumElementControlPoints();
+    if (m_kinematics.getNumControlPoints() != nE) {
+        m_kinematics.resize(nE);
+        m_elementX.resize(3, nE);
+    }
+    Eigen::Matrix3Xd forces = Eigen::Matrix3Xd::Zero(3, x_G.cols());
+    for (int e = 0; e < model.getNumElements(); ++e) {
+        const int* cps = model.getElementControlPoints(e);
+        for (int i = 0; i < nE; ++i)
+            m_elementX.col(i) = x_G.col(cps[i]);
+        const int first = model.getElementFirstQuadraturePoint(e);
+        for (int q = first; q < first + model.getNumQuadraturePointsPerElement(); ++q) {
+            const auto basis = model.getBasis(q);
+            const double w = model.getQuadraturePoint(q).weight;
+            m_kinematics.compute(basis, m_elementX, false);
+            const ShellPointGeometry& g = m_kinematics.getGeometry();
+            const Eigen::Vector3d t = g.a1.cross(g.a2);
+            for (int k = 0; k < nE; ++k)
+                forces.col(cps[k]) += (m_pressure_Pa * w * basis(0, k)) * t;
+        }
+    }
+    return forces;
+}
 
 void ShellPressureLoad::addContribution(const ShellTermInput& in, ShellTermOutput& out) const {
     const ShellModel& model = in.model;

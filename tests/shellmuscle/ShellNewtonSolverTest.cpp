@@ -350,6 +350,34 @@ TEST(ShellNewtonSolver, FollowerPressureUsesLU) {
     EXPECT_NEAR(solver.getPositions()(0, 0), 0.0, 1e-14);
 }
 
+// The frozen pressure forces are what the follower pressure applies at load factor 1: minus its
+// gradient at a stress-free (so internal-force-free) curved state, and p A n on a flat sheet.
+TEST(ShellPressureLoad, ControlPointForcesEqualTheAppliedLoad) {
+    ShellModelOptions options;
+    options.bending = false;
+    ShellModel model(makeSpherePatch(1.0, 0.2, 1.1, 0.3, 1.4).refine(2, 2),
+                     std::make_shared<NeoHookeanShellMaterial>(1e3), thickness(0.01), options);
+    const auto load = std::make_shared<ShellPressureLoad>(7.0);
+    const Eigen::Matrix3Xd forces =
+        load->calcControlPointForces(model, model.getReferenceControlPoints());
+    ShellNewtonSolver solver(ShellModel(model), ShellDofMap(model));
+    solver.addTerm(load);
+    solver.setLoadFactor(1.0);
+    solver.assemble(false);
+    ASSERT_GT(forces.norm(), 0.0);
+    EXPECT_LT((solver.getFullGradient() + forces).norm(), 1e-12 * forces.norm());
+
+    ShellModel flat(makeRectangle(0.3, 0.2, 2, 2).refine(1, 2),
+                    std::make_shared<NeoHookeanShellMaterial>(1e3), thickness(0.01), options);
+    const Eigen::Matrix3Xd f =
+        ShellPressureLoad(5.0).calcControlPointForces(flat, flat.getReferenceControlPoints());
+    const Eigen::Vector3d total = f.rowwise().sum();
+    EXPECT_NEAR(std::abs(total.z()), 5.0 * 0.3 * 0.2, 1e-12);
+    EXPECT_NEAR(total.head<2>().norm(), 0.0, 1e-12);
+    EXPECT_THROW(ShellPressureLoad(5.0).calcControlPointForces(flat, Eigen::Matrix3Xd(3, 2)),
+                 Error);
+}
+
 // ---- Indefinite tangents ---------------------------------------------------------------------
 
 // A double well c (z^2 - h^2)^2 on the out-of-plane coordinate of every free control point: at

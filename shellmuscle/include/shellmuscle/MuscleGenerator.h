@@ -137,6 +137,21 @@ struct MuscleGeneratorOptions {
     bool backtracking = true;
     /// Load steps of the inflation and of the release.
     int numLoadSteps = 4;
+    /// Release with a conservative load: the follower pressure's forces at the inflated state
+    /// are frozen into a dead load that the release scales down, and the release solves modify
+    /// an indefinite tangent (ShellNewtonOptions::modifyIndefiniteTangent) with the energy
+    /// backtracking line search. The follower pressure's tangent is not symmetric, so a
+    /// compressed, wrinkling sheet (an indefinite tangent) cannot be helped there; with the dead
+    /// load every term has a potential and each release step descends in energy. The equilibrium
+    /// at zero load (the rest state asked for) is the same, only the path to it changes. False:
+    /// release the follower pressure itself.
+    bool conservativeRelease = true;
+    /// When the fitted surface is outside the shell model's domain (a cusp or a curl tighter
+    /// than half the sheet thickness: Newton cannot start), start the mechanics from the sheet's
+    /// stress-free state instead, and pull that further towards the straight lines (tautness
+    /// doubled up to 1) until it is a valid shell (GeneratedMuscle::generationTautness).
+    /// False: such a muscle keeps its fitted surface and reports the failed mechanics.
+    bool validStart = true;
 };
 
 /// A generated muscle: its rest state and what the generation did.
@@ -169,6 +184,9 @@ struct GeneratedMuscle {
     /// Fraction of the inflation pressure the sheet was inflated to: 1 normally, less when the
     /// full pressure made it unstable (see MuscleGenerator::generate, step 4).
     double inflatedLoadFactor = 1.0;
+    /// Tautness of the generation sheet used: MuscleGeneratorOptions::tautness, more when the
+    /// fitted surface was no valid shell (MuscleGeneratorOptions::validStart). Not cached.
+    double generationTautness = 0;
     /// Whether inflation and release converged. If not, the rest state is the fitted surface
     /// and mechanicsMessage says why.
     bool mechanicsConverged = false;

@@ -21,6 +21,13 @@ public:
     double getPressure_Pa() const { return m_pressure_Pa; }
     void setPressure_Pa(double pressure_Pa) { m_pressure_Pa = pressure_Pa; }
 
+    /// The consistent control-point forces of the full pressure on the configuration x_G
+    /// (3 x N, N): f_k = p int R_k (a1 x a2) du dv, what addContribution() applies at load factor
+    /// 1. Frozen into a ShellDeadLoad they give a conservative load (symmetric tangent) equal to
+    /// the follower pressure at x_G.
+    Eigen::Matrix3Xd calcControlPointForces(const ShellModel& model,
+                                            const Eigen::Matrix3Xd& x_G) const;
+
     void addContribution(const ShellTermInput& in, ShellTermOutput& out) const override;
     bool isSymmetric() const override { return false; }
     bool isConservative() const override { return false; }
