@@ -788,18 +788,26 @@ GeneratedMuscle MuscleGenerator::generate(const MuscleSegmentDefinition& def,
             // the fit may cut into bone by millimetres: contact stiffens in stages (continuation)
             // so that the first solves need not resolve a large penetration against a stiff
             // penalty at once
-            for (const double stage : {1e-3, 1e-2, 1e-1, 1.0}) {
-                contactOptions.stiffness_Pa_per_m = stage * m_options.contactStiffness_Pa_per_m;
+            const std::vector<double> stages = {1e-3, 1e-2, 1e-1, 1.0};
+            // contact stages left when the inflation fails (settled without the pressure below)
+            std::vector<double> stagesLeft;
+            for (size_t st = 0; st < stages.size(); ++st) {
+                contactOptions.stiffness_Pa_per_m =
+                    stages[st] * m_options.contactStiffness_Pa_per_m;
                 contact->setOptions(contactOptions);
                 try {
                     out.inflationIterations += inflatePartially(solver, out.inflatedLoadFactor);
                 } catch (const ConvergenceError& e) {
-                    traceFailure("inflation at contact stage " + std::to_string(stage), e);
-                    throw;
+                    traceFailure("inflation at contact stage " + std::to_string(stages[st]), e);
+                    if (!m_options.conservativeRelease)
+                        throw;
+                    stagesLeft.assign(stages.begin() + st, stages.end());
+                    out.inflatedLoadFactor = solver.getLoadFactor();
+                    break;
                 }
                 if (tracing)
                     std::fprintf(stderr, "[generator] %s inflated to %g at contact stage %g\n",
-                                 def.name.c_str(), out.inflatedLoadFactor, stage);
+                                 def.name.c_str(), out.inflatedLoadFactor, stages[st]);
             }
             // release in steps; a sheet that has lost all tension somewhere can become unstable
             // before the pressure is fully gone: then the last converged state is kept and the
@@ -840,6 +848,27 @@ GeneratedMuscle MuscleGenerator::generate(const MuscleSegmentDefinition& def,
                 releaseSolver.addTerm(dead);
                 releaseSolver.setPositions(solver.getPositions());
                 releaseSolver.setLoadFactor(solver.getLoadFactor());
+                // An inflation that failed (a sheet started far inside a bone, a curl that the
+                // follower pressure makes unstable) leaves the remaining contact stages to the
+                // conservative solver, at the pressure reached (often none): the sheet is then
+                // settled from its start without being lifted off first.
+                for (const double stage : stagesLeft) {
+                    contactOptions.stiffness_Pa_per_m = stage * m_options.contactStiffness_Pa_per_m;
+                    contact->setOptions(contactOptions);
+                    try {
+                        const ShellNewtonReport report =
+                            releaseSolver.solve(releaseSolver.getLoadFactor());
+                        out.inflationIterations += report.iterations;
+                        trace("settling at contact stage " + std::to_string(stage), report);
+                    } catch (const ConvergenceError& e) {
+                        traceFailure("settling at contact stage " + std::to_string(stage), e);
+                        throw;
+                    }
+                }
+                if (!stagesLeft.empty())
+                    out.mechanicsMessage = where +
+                                           "the inflation failed; settled from the load factor " +
+                                           std::to_string(out.inflatedLoadFactor) + " reached";
                 release(releaseSolver);
             } else {
                 release(solver);

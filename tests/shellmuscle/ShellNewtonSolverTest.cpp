@@ -360,7 +360,8 @@ TEST(ShellPressureLoad, ControlPointForcesEqualTheAppliedLoad) {
     const auto load = std::make_shared<ShellPressureLoad>(7.0);
     const Eigen::Matrix3Xd forces =
         load->calcControlPointForces(model, model.getReferenceControlPoints());
-    ShellNewtonSolver solver(ShellModel(model), ShellDofMap(model));
+    ShellDofMap dofs(model);
+    ShellNewtonSolver solver(ShellModel(model), std::move(dofs));
     solver.addTerm(load);
     solver.setLoadFactor(1.0);
     solver.assemble(false);
