@@ -1,5 +1,7 @@
 #include <shellmuscle/Error.h>
 #include <shellmuscle/MuscleGenerator.h>
+#include <shellmuscle/PlaneContactSurface.h>
+#include <shellmuscle/SphereContactSurface.h>
 
 #include <gtest/gtest.h>
 
@@ -329,4 +331,64 @@ TEST(MuscleGenerator, AttachmentCurvesStayOnTheBone) {
     const MuscleGenerationMetrics q = fast.calcMetrics(m);
     EXPECT_LE(q.maxAttachmentCurveDistance_m, fitOnly.attachmentBand_m + 1e-12);
     EXPECT_LT(q.maxAttachmentError_m, kAttachmentTolerance_m);
+}
+
+// The release with the pressure frozen into a dead load (conservative, modified indefinite
+// tangent) and the release of the follower pressure itself both settle the wrap onto the sphere
+// and end at nearly the same rest state: only the path to the unloaded equilibrium differs.
+TEST(MuscleGenerator, ConservativeReleaseSettlesLikeTheFollowerRelease) {
+    MuscleGeneratorOptions follower;
+    follower.conservativeRelease = false;
+    const GeneratedMuscle a = makeGenerator().generate(makeWrap());
+    const GeneratedMuscle b = makeGenerator(follower).generate(makeWrap());
+    ASSERT_TRUE(a.mechanicsConverged) << a.mechanicsMessage;
+    ASSERT_TRUE(b.mechanicsConverged) << b.mechanicsMessage;
+    EXPECT_EQ(a.releasedLoadFactor, 0.0);
+    EXPECT_EQ(b.releasedLoadFactor, 0.0);
+    const SphereSurface sphere(Eigen::Vector3d::Zero(), kRadius);
+    double maxDifference = 0, minDistance = 1e300;
+    for (int i = 0; i <= 40; ++i)
+        for (int j = 0; j <= 40; ++j) {
+            const Eigen::Vector3d x = a.restSurface->evaluate(i / 40.0, j / 40.0);
+            maxDifference =
+                std::max(maxDifference, (x - b.restSurface->evaluate(i / 40.0, j / 40.0)).norm());
+            minDistance = std::min(minDistance, sphere.findSignedDistance(x).distance_m);
+        }
+    EXPECT_GT(minDistance, -kPenetrationTolerance_m);
+    EXPECT_LT(maxDifference, 0.05e-3);
+    std::printf("conservative vs follower release: max difference %.4f mm, iterations %d / %d\n",
+                1e3 * maxDifference, a.releaseIterations, b.releaseIterations);
+}
+
+// A sheet too thick for the bend of its fitted path (half the thickness above the bend radius
+// over an obstacle) is no valid shell there: without validStart no solve can start; with it the
+// generation starts from a stress-free state pulled towards the flat straight lines.
+TEST(MuscleGenerator, StartsFromAValidStateWhenTheFitIsNoShell) {
+    const double bump = 8e-3;
+    MuscleGeneratorBone plate{"plate", std::make_shared<PlaneContactSurface>(),
+                              Eigen::Isometry3d::Identity()};
+    MuscleGeneratorBone knob{"knob", std::make_shared<SphereContactSurface>(bump),
+                             Eigen::Isometry3d::Identity()};
+    MuscleSegmentDefinition def;
+    def.name = "over the knob";
+    Eigen::Matrix3Xd origin(3, 2), insertion(3, 2);
+    origin << -0.03, -0.03, -0.01, 0.01, 0, 0;
+    insertion << 0.03, 0.03, -0.01, 0.01, 0, 0;
+    def.origin = {"plate", origin};
+    def.insertion = {"plate", insertion};
+    def.shape = MuscleShape::NarrowToNarrow;
+    MuscleGeneratorOptions options;
+    options.sheetThickness_m = 2.5 * bump;
+    options.validStart = false;
+    const GeneratedMuscle stuck = MuscleGenerator({plate, knob}, options).generate(def);
+    EXPECT_FALSE(stuck.mechanicsConverged);
+    EXPECT_EQ(stuck.inflationIterations, 0) << "the fitted surface should be no valid shell";
+    options.validStart = true;
+    const GeneratedMuscle started = MuscleGenerator({plate, knob}, options).generate(def);
+    EXPECT_GT(started.generationTautness, options.tautness);
+    EXPECT_GT(started.inflationIterations, 0);
+    std::printf("valid start: tautness %.2f, converged %d, iterations %d + %d (%s)\n",
+                started.generationTautness, started.mechanicsConverged ? 1 : 0,
+                started.inflationIterations, started.releaseIterations,
+                started.mechanicsMessage.c_str());
 }
