@@ -852,6 +852,11 @@ GeneratedMuscle MuscleGenerator::generate(const MuscleSegmentDefinition& def,
                 // follower pressure makes unstable) leaves the remaining contact stages to the
                 // conservative solver, at the pressure reached (often none): the sheet is then
                 // settled from its start without being lifted off first.
+                // at a fixed load a halved step repeats the same Newton iterations from the
+                // same state, so the settling gets one longer attempt instead
+                releaseSolver.updOptions().numLoadSteps = 1;
+                releaseSolver.updOptions().maxStepHalvings = 0;
+                releaseSolver.updOptions().maxIterations = 2 * newton.maxIterations;
                 for (const double stage : stagesLeft) {
                     contactOptions.stiffness_Pa_per_m = stage * m_options.contactStiffness_Pa_per_m;
                     contact->setOptions(contactOptions);
@@ -865,6 +870,7 @@ GeneratedMuscle MuscleGenerator::generate(const MuscleSegmentDefinition& def,
                         throw;
                     }
                 }
+                releaseSolver.updOptions() = releaseOptions;
                 if (!stagesLeft.empty())
                     out.mechanicsMessage = where +
                                            "the inflation failed; settled from the load factor " +
