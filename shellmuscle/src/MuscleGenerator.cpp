@@ -722,17 +722,17 @@ GeneratedMuscle MuscleGenerator::generate(const MuscleSegmentDefinition& def,
                         P.col(fitted.index(i, j)) = Q.col(fitted.index(i, nV - 1 - j));
             }
             const BSplineSurface reference(knotsU, fitted.getKnotsV(), P);
-            ShellModel model(reference,
-                             std::make_shared<NeoHookeanShellMaterial>(
-                                 m_options.sheetShearModulus_Pa, 2),
-                             params, modelOptions);
+            ShellModel model(
+                reference,
+                std::make_shared<NeoHookeanShellMaterial>(m_options.sheetShearModulus_Pa, 2),
+                params, modelOptions);
             ShellDofMap dofs(model);
             for (int k : out.originControlPoints)
                 dofs.fix(k);
             for (int k : out.insertionControlPoints)
                 dofs.fix(k);
-            auto made = std::make_unique<ShellNewtonSolver>(std::move(model), std::move(dofs),
-                                                            newton);
+            auto made =
+                std::make_unique<ShellNewtonSolver>(std::move(model), std::move(dofs), newton);
             made->addTerm(contact);
             made->addTerm(pressureLoad);
             return made;
@@ -775,9 +775,9 @@ GeneratedMuscle MuscleGenerator::generate(const MuscleSegmentDefinition& def,
             std::fprintf(stderr,
                          "[generator] %s %s: %d it, %d load steps, %d halvings, %d line-search "
                          "cuts, %d shifted of %d factorisations, |r| %.3g / F %.3g\n",
-                         def.name.c_str(), what.c_str(), r.iterations, r.loadSteps,
-                         r.stepHalvings, r.lineSearchCuts, r.shiftedFactorizations,
-                         r.factorizations, r.residualNorm, r.forceScale);
+                         def.name.c_str(), what.c_str(), r.iterations, r.loadSteps, r.stepHalvings,
+                         r.lineSearchCuts, r.shiftedFactorizations, r.factorizations,
+                         r.residualNorm, r.forceScale);
         };
         auto traceFailure = [&](const std::string& what, const ConvergenceError& e) {
             if (tracing)

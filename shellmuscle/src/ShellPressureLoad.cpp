@@ -14,7 +14,7 @@ Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
 }  // namespace
 
 Eigen::Matrix3Xd ShellPressureLoad::calcControlPointForces(const ShellModel& model,
-                                                          const Eigen::Matrix3Xd& x_G) const {
+                                                           const Eigen::Matrix3Xd& x_G) const {
     if (x_G.cols() != model.getNumControlPoints() || !x_G.allFinite())
         throw Error("ShellPressureLoad::calcControlPointForces: expected " +
                     std::to_string(model.getNumControlPoints()) + " finite control points, got " +
