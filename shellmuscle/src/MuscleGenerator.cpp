@@ -766,7 +766,8 @@ GeneratedMuscle MuscleGenerator::generate(const MuscleSegmentDefinition& def,
         const bool tracing = std::getenv("SHELLMUSCLE_GENERATOR_TRACE") != nullptr;
         if (tracing)
             std::fprintf(stderr, "[generator] %s: tautness %g, start %s\n", def.name.c_str(), beta,
-                         (solver.getPositions() - fitted.getControlPoints()).norm() == 0
+                         (solver.getPositions() - fitted.getControlPoints()).norm() <=
+                                 1e-9 * fitted.getControlPoints().norm()
                              ? "fitted"
                              : "stress-free");
         auto trace = [&](const std::string& what, const ShellNewtonReport& r) {
