@@ -5,8 +5,13 @@ target_link_libraries(abduction PRIVATE ShellMuscle::controllers ShellMuscle::bo
 target_compile_definitions(abduction PRIVATE
     SHELLMUSCLE_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 
-# No ctest smoke run yet: with the current default muscles and bone contact the posterior
-# deltoid's first solve at rest fails and the program stops with that error (docs/controllers.md,
-# "End to end"). Register `abduction --end 0.1 --vtp-frames 1 --no-trc` (with
-# SHELLMUSCLE_CACHE_DIR=${CMAKE_BINARY_DIR}/muscle_cache, FIXTURES_REQUIRED default_muscle_cache)
-# once it runs.
+if(SHELLMUSCLE_BUILD_TESTS)
+    # Smoke run: 0.1 s of the abduction headless, writing CSV, .sto and .vtp (the rows are in
+    # verify.abduction).
+    add_test(NAME example.abduction
+             COMMAND abduction --end 0.1 --vtp-frames 1 --no-trc
+                     --out ${CMAKE_CURRENT_BINARY_DIR}/smoke_abduction)
+    set_tests_properties(example.abduction PROPERTIES TIMEOUT 300
+        ENVIRONMENT "SHELLMUSCLE_CACHE_DIR=${CMAKE_BINARY_DIR}/muscle_cache"
+        FIXTURES_REQUIRED default_muscle_cache)
+endif()

@@ -36,7 +36,7 @@ struct Arguments {
     bool gravity = true;
     bool strength = false;
     double sigmaMax_Pa = 1e6;
-    double accuracy = 1e-6;
+    double accuracy = 1e-4;  // RK-Merson; the controller's 1e-6 costs 8.5x the solves
     bool bending = false;
 };
 
@@ -158,6 +158,16 @@ ControlRunResult runWithFrames(InverseController& controller, const ReducedShoul
     return all;
 }
 
+// Writes <name>.csv/.sto, or <name>_partial.csv/.sto when the run stopped before its end, so
+// that a partial log is never mistaken for a complete one.
+void writeLog(const ControlRunResult& r, const std::string& out, const std::string& name) {
+    const std::string base = out + "/" + name + (r.completed ? "" : "_partial");
+    r.log.writeCsv(base + ".csv");
+    r.log.writeSto(base + ".sto", name);
+    std::cout << "  wrote " << base << ".csv, .sto" << (r.completed ? "" : " (INCOMPLETE run)")
+              << "\n";
+}
+
 void report(const std::string& name, const ControlRunResult& r,
             const ShellMuscleActuatorModel& actuators, const ShellMuscleSubsystem& muscles,
             double derivative0_s, long long derivativeSolves0, long long solves0, long long newton0,
@@ -242,6 +252,8 @@ int main(int argc, char** argv) {
         options.integratorAccuracy = args.accuracy;
         options.warn = [](const std::string& m) { std::cerr << "abduction: " << m << "\n"; };
 
+        bool incomplete = false;  // a run that stopped early makes the exit status 2
+
         // 1. scapular-plane abduction
         const ScapularPlaneAbduction task =
             makeScapularPlaneAbduction(*model, args.angle_deg * M_PI / 180, args.duration_s);
@@ -261,19 +273,18 @@ int main(int argc, char** argv) {
             const double end = args.end_s > 0 ? args.end_s : args.duration_s;
             const ControlRunResult r =
                 runWithFrames(controller, *model, state, end, args.vtpFrames, vtp);
-            r.log.writeCsv(args.out + "/abduction.csv");
-            r.log.writeSto(args.out + "/abduction.sto", "abduction");
+            writeLog(r, args.out, "abduction");
+            std::cout << "  wrote " << vtp.getIndexPath() << "\n";
             report("scapular-plane abduction", r, actuators, muscles, d0, ds0, s0, n0, dn0,
                    state.getTime());
-            std::cout << "  wrote " << args.out << "/abduction.csv, abduction.sto, "
-                      << vtp.getIndexPath() << "\n";
+            incomplete = incomplete || !r.completed;
         }
 
         // 2. the ABD01 trial
         if (args.runTrc) {
             if (!std::filesystem::exists(args.trc)) {
                 std::cout << "trial: " << args.trc << " not found, skipped\n";
-                return 0;
+                return incomplete ? 2 : 0;
             }
             MarkerAbductionOptions mo;
             mo.start_s = args.trcStart_s;
@@ -301,13 +312,12 @@ int main(int argc, char** argv) {
             controller.initializeActivations(s);
             const ControlRunResult r =
                 runWithFrames(controller, *model, s, trial.duration_s, args.vtpFrames, vtp);
-            r.log.writeCsv(args.out + "/trial.csv");
-            r.log.writeSto(args.out + "/trial.sto", "trial");
+            writeLog(r, args.out, "trial");
+            std::cout << "  wrote " << vtp.getIndexPath() << "\n";
             report("trial", r, actuators, muscles, d0, ds0, s0, n0, dn0, s.getTime());
-            std::cout << "  wrote " << args.out << "/trial.csv, trial.sto, " << vtp.getIndexPath()
-                      << "\n";
+            incomplete = incomplete || !r.completed;
         }
-        return 0;
+        return incomplete ? 2 : 0;
     } catch (const std::exception& e) {
         std::cerr << "abduction: " << e.what() << "\n";
         return 1;

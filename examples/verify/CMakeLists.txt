@@ -15,9 +15,12 @@ if(SHELLMUSCLE_BUILD_TESTS)
         add_test(NAME verify.${suite} COMMAND shellmuscle-verify ${suite})
         set_tests_properties(verify.${suite} PROPERTIES TIMEOUT 900)
     endforeach()
-    # The end-to-end abduction of issue 6 is its own suite, "abduction", not a ctest yet: with the
-    # current default muscles and bone contact the posterior deltoid's first solve at rest fails
-    # (docs/controllers.md). Run it by hand: `shellmuscle-verify [--quick] abduction`.
+    # The end-to-end abduction of issue 6 (3 s, about 2 min): it reads the default muscles from the
+    # build's cache, filled once by the example.generate_muscles fixture.
+    add_test(NAME verify.abduction COMMAND shellmuscle-verify abduction)
+    set_tests_properties(verify.abduction PROPERTIES TIMEOUT 900
+        ENVIRONMENT "SHELLMUSCLE_CACHE_DIR=${CMAKE_BINARY_DIR}/muscle_cache"
+        FIXTURES_REQUIRED default_muscle_cache)
     # The generation suite is not a ctest yet: 5 of its 76 rows fail on the default muscles
     # (subscapularis penetration and settling, infraspinatus and anterior deltoid curvature; see
     # issue 7 and docs/generation.md), more on the imported thoracoscapular muscles. Run it by hand

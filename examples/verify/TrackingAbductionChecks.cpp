@@ -23,6 +23,7 @@ namespace {
 
 constexpr double kMaxRmse_m = 2e-3;  // issue 6
 constexpr double kDuration_s = 3.0;
+constexpr double kIntegratorAccuracy = 1e-4;
 
 std::vector<Row> abductionChecks(const Options& opt) {
     const double end_s = opt.quick ? 1.0 : kDuration_s;
@@ -40,6 +41,9 @@ std::vector<Row> abductionChecks(const Options& opt) {
         const ScapularPlaneAbduction task =
             makeScapularPlaneAbduction(*model, M_PI / 2, kDuration_s);
         InverseController::Options options;
+        // RK-Merson at 1e-4 instead of the controller's 1e-6: the same RMSE (0.069 mm) with 8.5x
+        // fewer muscle solves (docs/controllers.md)
+        options.integratorAccuracy = kIntegratorAccuracy;
         int warnings = 0;
         options.warn = [&warnings](const std::string& m) {
             if (++warnings <= 5)

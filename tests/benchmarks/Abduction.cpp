@@ -5,7 +5,8 @@
 // whole run and its split: Ipopt, the dtau/da muscle re-solves of the controller, and the
 // integrator (RK-Merson with its own muscle solves); the integrator's muscle-solve share is
 // estimated from its Newton iterations at the re-solves' cost per iteration. One iteration (a run
-// takes minutes). Run: SHELLMUSCLE_CACHE_DIR=build/muscle_cache build/bin/bench_Abduction
+// takes minutes; both integrator accuracies). Run: SHELLMUSCLE_CACHE_DIR=build/muscle_cache
+// build/bin/bench_Abduction
 
 #include <shellmuscle/controllers/InverseController.h>
 #include <shellmuscle/controllers/ShellMuscleActuatorModel.h>
@@ -22,6 +23,7 @@ using namespace shellmuscle;
 
 void BM_Abduction(benchmark::State& bench) {
     const double duration_s = static_cast<double>(bench.range(0)) / 10;
+    const double accuracy = std::pow(10.0, -static_cast<double>(bench.range(1)));
     auto model = ReducedShoulderModel::makeDefault();
     const ShellMuscleSubsystem& muscles = model->getMuscles();
     double wall = 0, ipopt = 0, derivative = 0, cpu = 0, rmse = 0, solves = 0, newton = 0,
@@ -34,6 +36,7 @@ void BM_Abduction(benchmark::State& bench) {
         const ScapularPlaneAbduction task = makeScapularPlaneAbduction(*model, M_PI / 2, 3.0);
         InverseController::Options options;
         options.warn = [](const std::string&) {};
+        options.integratorAccuracy = accuracy;
         InverseController controller(model->getSystem(), actuators, task.targets, options);
         controller.initializeActivations(state);
         const long long s0 = muscles.getNumSolves(), n0 = muscles.getNumNewtonIterations();
@@ -56,6 +59,7 @@ void BM_Abduction(benchmark::State& bench) {
     const double n = static_cast<double>(bench.iterations());
     const double integrator = (wall - ipopt - derivative) / n;
     bench.counters["simulated_s"] = duration_s;
+    bench.counters["integrator_accuracy"] = accuracy;
     bench.counters["wall_s"] = wall / n;
     bench.counters["cpu_s"] = cpu / n;
     bench.counters["real_time_factor"] = duration_s * n / wall;
@@ -69,8 +73,10 @@ void BM_Abduction(benchmark::State& bench) {
     bench.counters["saturated_steps"] = saturated / n;
     bench.counters["rmse_mm"] = 1e3 * rmse;
 }
-// argument: simulated time in tenths of a second (30 = the whole 3 s abduction)
-BENCHMARK(BM_Abduction)->Arg(30)->Iterations(1)->Unit(benchmark::kSecond);
+// arguments: simulated time in tenths of a second (30 = the whole 3 s abduction) and the
+// RK-Merson accuracy 10^-k: the controller's default 1e-6 and the 1e-4 the abduction example and
+// verify.abduction use, in the same process (compare wall_s and integrator_muscle_solves)
+BENCHMARK(BM_Abduction)->Args({30, 4})->Args({30, 6})->Iterations(1)->Unit(benchmark::kSecond);
 
 }  // namespace
 
