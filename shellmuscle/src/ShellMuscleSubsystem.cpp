@@ -43,6 +43,8 @@ Transform interpolate(const Transform& X0, const Transform& X1, double s) {
 }
 
 const int kMaxContinuationSteps = 256;
+// Largest activation change of one continuation step of a solve from the reference.
+const double kMaxActivationStep = 0.1;
 
 }  // namespace
 
@@ -166,10 +168,11 @@ void ShellMuscleSubsystem::Impl::solve(const State& state, int m, const ShellMus
         throw Error("ShellMuscleSubsystem: muscle '" + muscle.getName() +
                     "': activation is not finite at t = " + std::to_string(state.getTime()) + " s");
     const double a = std::clamp(activation, 0.0, 1.0);
+    // From the stress-free reference the bones move first at the minimum activation (a taut sheet
+    // is easier to move than a slack or a strongly contracting one), then the activation goes to
+    // its value in steps of at most kMaxActivationStep.
     const double startActivation =
-        warm.isReference
-            ? std::max(a, muscle.getActivationDynamics().getParameters().minimumActivation)
-            : a;
+        warm.isReference ? muscle.getActivationDynamics().getParameters().minimumActivation : a;
     MuscleFields::setModelActivation(solver.updModel(), startActivation);
 
     const auto& attachments = muscle.getAttachments();
@@ -212,11 +215,17 @@ void ShellMuscleSubsystem::Impl::solve(const State& state, int m, const ShellMus
     solution.iterations = 0;
     solution.continuationSteps = steps;
     solution.activation = a;
-    const int activationSteps = startActivation != a ? 1 : 0;
+    const int activationSteps =
+        startActivation != a
+            ? std::max(1, static_cast<int>(std::ceil(std::abs(a - startActivation) /
+                                                     kMaxActivationStep)))
+            : 0;
     for (int step = 1; step <= steps + activationSteps; ++step) {
         const double s = std::min(1.0, static_cast<double>(step) / steps);
         if (step > steps)
-            MuscleFields::setModelActivation(solver.updModel(), a);
+            MuscleFields::setModelActivation(
+                solver.updModel(),
+                startActivation + (a - startActivation) * (step - steps) / activationSteps);
         for (size_t i = 0; i < numAttachments; ++i) {
             const ShellMuscleAttachment& att = attachments[i];
             const Transform X = interpolate(warm.X_GB[i], solution.X_GB[i], s);

@@ -91,7 +91,9 @@ public:
     /// Activation rate da/dt (1/s); Dynamics stage.
     double getActivationRate(const SimTK::State& state, int muscle) const;
     /// Replaces the warm start of a muscle by the reference shell at the rest poses (e.g. after
-    /// a jump of the state); the next solve uses continuation from there.
+    /// a jump of the state); the next solve uses continuation from there: the bones move to
+    /// their poses at the minimum activation, then the activation goes to its value in steps of
+    /// at most 0.1.
     void resetWarmStart(SimTK::State& state, int muscle) const;
     /// Makes the solution of `state` the warm start (what an integrator does at the start of a
     /// step). For loops that realize states outside an integrator; Dynamics stage.
