@@ -216,10 +216,9 @@ void ShellMuscleSubsystem::Impl::solve(const State& state, int m, const ShellMus
     solution.continuationSteps = steps;
     solution.activation = a;
     const int activationSteps =
-        startActivation != a
-            ? std::max(1, static_cast<int>(std::ceil(std::abs(a - startActivation) /
-                                                     kMaxActivationStep)))
-            : 0;
+        startActivation != a ? std::max(1, static_cast<int>(std::ceil(
+                                               std::abs(a - startActivation) / kMaxActivationStep)))
+                             : 0;
     for (int step = 1; step <= steps + activationSteps; ++step) {
         const double s = std::min(1.0, static_cast<double>(step) / steps);
         if (step > steps)
