@@ -1,7 +1,5 @@
 #include "ControlLoop.h"
 
-#include <shellmuscle/Error.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -36,6 +34,7 @@ ControlRunResult ControlLoop::run(
 
     SimTK::RungeKuttaMersonIntegrator integrator(m_system);
     integrator.setAccuracy(m_accuracy);
+    const std::string failureBefore = m_actuators.getLastFailure();
     for (int k = 0; k < steps; ++k) {
         const double tNext = std::min(t0 + (k + 1) * h, endTime_s);
         TrackingStep record = step(state, tNext - state.getTime());
@@ -64,29 +63,38 @@ ControlRunResult ControlLoop::run(
         result.log.append(std::move(record));
         // excitations are discrete state: a fresh start of the integrator at every control time
         // is the simplest exact treatment of the discontinuity
-        integrator.initialize(state);
-        SimTK::Integrator::SuccessfulStepStatus status;
-        do {
-            try {
-                status = integrator.stepTo(tNext, tNext);
-            } catch (const std::exception& ex) {
-                std::ostringstream msg;
-                msg << "controller: the integrator failed at t = " << integrator.getTime()
-                    << " s: " << ex.what();
-                throw Error(msg.str());
-            }
-            if (integrator.isSimulationOver() &&
-                integrator.getTerminationReason() != SimTK::Integrator::ReachedFinalTime) {
-                std::ostringstream msg;
-                msg << "controller: the integrator failed at t = " << integrator.getTime() << " s ("
-                    << SimTK::Integrator::getTerminationReasonString(
-                           integrator.getTerminationReason())
-                    << ")";
-                state = integrator.getState();
-                throw Error(msg.str());
-            }
-        } while (integrator.getTime() < tNext - 1e-12 * std::max(1.0, std::abs(tNext)));
-        (void)status;
+        // The integrator works on its own copy: `state` keeps the last valid state (at t_k) if
+        // this step fails, and the run stops there with the reason instead of throwing away the
+        // steps already logged.
+        std::string failure;
+        try {
+            integrator.initialize(state);
+            do {
+                integrator.stepTo(tNext, tNext);
+                if (integrator.isSimulationOver() &&
+                    integrator.getTerminationReason() != SimTK::Integrator::ReachedFinalTime) {
+                    failure = SimTK::Integrator::getTerminationReasonString(
+                        integrator.getTerminationReason());
+                    break;
+                }
+            } while (integrator.getTime() < tNext - 1e-12 * std::max(1.0, std::abs(tNext)));
+        } catch (const std::exception& ex) {
+            failure = ex.what();
+        }
+        if (!failure.empty()) {
+            std::ostringstream msg;
+            msg << "controller: the integrator failed between t = " << state.getTime() << " s and "
+                << tNext << " s: " << failure << "; the run stops at t = " << state.getTime()
+                << " s";
+            const std::string cause = m_actuators.getLastFailure();
+            if (!cause.empty() && cause != failureBefore)
+                msg << " (last actuator failure: " << cause << ")";
+            result.stopReason = msg.str();
+            noteActivations(state);
+            result.wallTime_s =
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
+            return result;
+        }
         state = integrator.getState();
         ++result.steps;
     }

@@ -242,6 +242,8 @@ ControlRunResult InverseController::run(SimTK::State& state, double endTime_s) {
                 m_options.warn(e.message);
             }
         });
+    if (!result.completed)
+        m_options.warn(result.stopReason);
     if (!result.events.empty()) {
         std::ostringstream msg;
         msg << "inverse control summary: " << result.saturatedSteps << " saturated and "

@@ -84,6 +84,8 @@ Landmark PlanarArmModel::getHandLandmark() const {
 }
 
 SimTK::State PlanarArmModel::makeState() const {
+    if (!m_system.systemTopologyHasBeenRealized())  // forces added through updForces()
+        m_system.realizeTopology();
     SimTK::State state = m_system.getDefaultState();
     return state;
 }

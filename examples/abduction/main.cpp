@@ -149,7 +149,10 @@ ControlRunResult runWithFrames(InverseController& controller, const ReducedShoul
             all.wallTime_s += r.wallTime_s;
             all.solveWallTime_s += r.solveWallTime_s;
             all.completed = r.completed;
+            all.stopReason = r.stopReason;
         }
+        if (!r.completed)
+            return all;
         if (frames > 0) {
             model.getSystem().realize(state, SimTK::Stage::Dynamics);
             vtp.writeFrame(state);

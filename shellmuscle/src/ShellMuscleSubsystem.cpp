@@ -250,6 +250,7 @@ void ShellMuscleSubsystem::Impl::solve(const State& state, int m, const ShellMus
                     << " s (continuation step " << step << " of " << steps + activationSteps
                     << ", activation " << a << "), residual " << e.getResidualNorm() << " N after "
                     << e.getIterations() << " iterations: " << e.what();
+            m_lastFailure = message.str();
             throw ConvergenceError(message.str(), e.getIterations(), e.getResidualNorm());
         }
     }
@@ -635,6 +636,9 @@ long long ShellMuscleSubsystem::getNumSolves() const {
 }
 long long ShellMuscleSubsystem::getNumNewtonIterations() const {
     return getImpl().getNumNewtonIterations();
+}
+std::string ShellMuscleSubsystem::getLastSolveFailure() const {
+    return getImpl().getLastSolveFailure();
 }
 
 }  // namespace shellmuscle

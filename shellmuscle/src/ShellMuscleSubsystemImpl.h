@@ -62,6 +62,7 @@ public:
     const ShellModel& getShellModel(int m) const;
     long long getNumSolves() const { return m_numSolves; }
     long long getNumNewtonIterations() const { return m_numIterations; }
+    const std::string& getLastSolveFailure() const { return m_lastFailure; }
 
 private:
     struct Runtime {
@@ -101,6 +102,7 @@ private:
     // Solvers are scratch: every solve starts from the state's warm start.
     mutable std::vector<Runtime> m_runtime;
     mutable long long m_numSolves = 0, m_numIterations = 0;
+    mutable std::string m_lastFailure;
 };
 
 }  // namespace shellmuscle

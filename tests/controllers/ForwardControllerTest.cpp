@@ -7,7 +7,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
+#include <stdexcept>
 
 namespace shellmuscle {
 namespace {
@@ -77,6 +79,44 @@ TEST(ForwardController, ActivationsFollowSampledExcitations) {
     EXPECT_THROW(ForwardController(arm.getSystem(), arm.getActuators(),
                                    ExcitationTable({"nobody"}, t, v.topRows(1))),
                  Error);
+}
+
+// A force that fails once the time passes failAfter_s, as a muscle solve without equilibrium does.
+class FailingForce : public SimTK::Force::Custom::Implementation {
+public:
+    explicit FailingForce(double failAfter_s) : m_failAfter_s(failAfter_s) {}
+    void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>&,
+                   SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector&) const override {
+        if (state.getTime() > m_failAfter_s)
+            throw std::runtime_error("test force: no equilibrium");
+    }
+    SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
+
+private:
+    double m_failAfter_s;
+};
+
+TEST(ForwardController, IntegratorFailureStopsAtTheLastValidStateWithTheReason) {
+    PlanarArmModel arm;
+    SimTK::Force::Custom(arm.updForces(), new FailingForce(0.055));
+    SimTK::State state = arm.makeState();
+    state.updQ()[1] = 1.0;
+    Eigen::VectorXd t(2);
+    t << 0.0, 0.3;
+    Eigen::MatrixXd v(1, 2);
+    v << 0.2, 0.2;
+    ExcitationTable table({"shoulder_flexor"}, t, v);
+    ForwardController controller(arm.getSystem(), arm.getActuators(), table,
+                                 {arm.getHandLandmark()}, 100, 1e-9);
+    const ControlRunResult result = controller.run(state, 0.3);
+    EXPECT_FALSE(result.completed);
+    EXPECT_EQ(result.steps, 5);  // 0 -> 0.05 s
+    EXPECT_EQ(result.log.getSteps().size(), 6u);
+    EXPECT_NEAR(state.getTime(), 0.05, 1e-12);  // the last valid state, not a failed one
+    for (int i = 0; i < state.getNQ(); ++i)
+        EXPECT_TRUE(std::isfinite(state.getQ()[i]));
+    EXPECT_NE(result.stopReason.find("integrator failed"), std::string::npos) << result.stopReason;
+    EXPECT_NE(result.stopReason.find("t = 0.05"), std::string::npos) << result.stopReason;
 }
 
 }  // namespace

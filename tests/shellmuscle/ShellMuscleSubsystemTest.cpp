@@ -184,6 +184,7 @@ TEST(ShellMuscleSubsystem, ReportsAFailedSolveAndAppliesNoForce) {
         EXPECT_NE(message.find("'strip'"), std::string::npos) << message;
         EXPECT_NE(message.find("t = 0.25 s"), std::string::npos) << message;
         EXPECT_NE(message.find("residual"), std::string::npos) << message;
+        EXPECT_EQ(rig.muscles.getLastSolveFailure(), message);
     }
     EXPECT_LT(state.getSystemStage(), SimTK::Stage::Dynamics);
 }

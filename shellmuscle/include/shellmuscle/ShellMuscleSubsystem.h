@@ -135,6 +135,10 @@ public:
     /// Total Newton iterations and solves since construction (for benchmarks).
     long long getNumSolves() const;
     long long getNumNewtonIterations() const;
+    /// The message of the most recent muscle solve that found no equilibrium (empty if none
+    /// failed). An integrator that catches the failure inside a step reports only that it
+    /// could not advance; this says which muscle failed, when and with what residual.
+    std::string getLastSolveFailure() const;
 
     class Impl;
 

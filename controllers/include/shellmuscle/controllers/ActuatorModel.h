@@ -58,6 +58,10 @@ public:
 
     /// The activation dynamics of actuator i.
     virtual const ControlActivationDynamics& getActivationDynamics(int i) const = 0;
+    /// What the actuators' most recent failed force evaluation said (e.g. a muscle solve without
+    /// equilibrium inside an integrator step, which the integrator reports only as a failed
+    /// step); empty if none failed or the model does not record it.
+    virtual std::string getLastFailure() const { return {}; }
 };
 
 }  // namespace shellmuscle

@@ -31,9 +31,13 @@ struct ControlRunResult {
     int saturatedSteps = 0;     ///< steps with StepStatus::Saturated
     int solverFailedSteps = 0;  ///< steps with StepStatus::SolverFailed
     std::vector<ControlEvent> events;
-    double minActivation = 0;    ///< smallest activation seen at any step (including the end)
-    double maxActivation = 0;    ///< largest activation seen at any step (including the end)
-    bool completed = false;      ///< reached the end time
+    double minActivation = 0;  ///< smallest activation seen at any step (including the end)
+    double maxActivation = 0;  ///< largest activation seen at any step (including the end)
+    /// Reached the end time. False when the integrator failed (e.g. a muscle solve without
+    /// equilibrium): the run then stops at the last control time reached, the state passed to
+    /// run() is left there (its last valid value) and stopReason says what failed, where and when.
+    bool completed = false;
+    std::string stopReason;
     double wallTime_s = 0;       ///< whole run
     double solveWallTime_s = 0;  ///< in Ipopt
 };

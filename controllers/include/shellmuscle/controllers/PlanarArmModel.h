@@ -39,6 +39,8 @@ public:
     PlanarArmModel& operator=(const PlanarArmModel&) = delete;
 
     const SimTK::MultibodySystem& getSystem() const { return m_system; }
+    /// The force subsystem, to add loads or perturbations before makeState().
+    SimTK::GeneralForceSubsystem& updForces() { return m_forces; }
     const LineMuscleActuatorModel& getActuators() const { return *m_actuators; }
     const Options& getOptions() const { return m_options; }
     /// The hand landmark "HAND" at the end of the forearm.

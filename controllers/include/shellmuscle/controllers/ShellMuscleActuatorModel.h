@@ -81,6 +81,8 @@ public:
     void calcPassiveGeneralizedForces(const SimTK::State& state,
                                       Eigen::VectorXd& tauPassive) const override;
     const ControlActivationDynamics& getActivationDynamics(int i) const override;
+    /// ShellMuscleSubsystem::getLastSolveFailure().
+    std::string getLastFailure() const override { return m_muscles.getLastSolveFailure(); }
 
 private:
     void checkSize(const char* what, const Eigen::VectorXd& values) const;
