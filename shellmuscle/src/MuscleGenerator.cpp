@@ -7,6 +7,7 @@
 #include <shellmuscle/ShellNewtonSolver.h>
 #include <shellmuscle/ShellPressureLoad.h>
 
+#include <Eigen/Cholesky>
 #include <Eigen/QR>
 
 #include <algorithm>
@@ -294,6 +295,65 @@ KnotVector MuscleGenerator::refineKnotsForCurves(const std::vector<Eigen::Matrix
     return knots;
 }
 
+Eigen::Matrix3Xd MuscleGenerator::fitCurveWithinTolerance(const BSplineBasis& basis,
+                                                          const Eigen::Matrix3Xd& curve,
+                                                          double tolerance_m) {
+    if (!(tolerance_m > 0))
+        throw Error("MuscleGenerator::fitCurveWithinTolerance: tolerance must be positive");
+    if (curve.cols() < 2 || !curve.allFinite())
+        throw Error("MuscleGenerator::fitCurveWithinTolerance: the curve needs >= 2 finite points");
+    const int n = basis.getNumBasis();
+    const int m = static_cast<int>(curve.cols());
+    const std::vector<double> params = uniformParameters(m);
+    // normal equations of the data term (mean squared distance) ...
+    Eigen::MatrixXd N = Eigen::MatrixXd::Zero(m, n);
+    for (int r = 0; r < m; ++r) {
+        const std::vector<double> values = basis.evaluateAll(params[r], 0);
+        for (int c = 0; c < n; ++c)
+            N(r, c) = values[c];
+    }
+    const Eigen::MatrixXd A = N.transpose() * N / m;
+    const Eigen::MatrixXd b = N.transpose() * curve.transpose() / m;
+    // ... and the Gram matrix of the second derivatives (Gauss-Legendre, exact for degree <= 3)
+    Eigen::MatrixXd B = Eigen::MatrixXd::Zero(n, n);
+    const std::vector<double> breaks = basis.getKnots().getBreakpoints();
+    const double gauss = 0.5 / std::sqrt(3.0);
+    for (size_t e = 0; e + 1 < breaks.size(); ++e) {
+        const double h = breaks[e + 1] - breaks[e];
+        for (const double xi : {0.5 - gauss, 0.5 + gauss}) {
+            const std::vector<double> d2 = basis.evaluateAll(breaks[e] + xi * h, 2);
+            const Eigen::Map<const Eigen::VectorXd> g(d2.data(), n);
+            B += 0.5 * h * g * g.transpose();
+        }
+    }
+    const auto maxError = [&](const Eigen::Matrix3Xd& row) {
+        double worst = 0;
+        for (size_t e = 0; e + 1 < breaks.size(); ++e)
+            for (int k = 0; k <= 16; ++k) {
+                const std::vector<double> values =
+                    basis.evaluateAll(breaks[e] + (breaks[e + 1] - breaks[e]) * k / 16.0, 0);
+                Eigen::Vector3d x = Eigen::Vector3d::Zero();
+                for (int j = 0; j < n; ++j)
+                    x += values[j] * row.col(j);
+                worst = std::max(worst, calcDistanceToPolyline(x, curve));
+            }
+        return worst;
+    };
+    const Eigen::Matrix3Xd plain = fitCurve(basis, curve, params);
+    if (maxError(plain) > tolerance_m)
+        return plain;
+    // the ladder: lambda relative to the scale trace(A) / trace(B) that balances the two terms,
+    // from 1 down by factors of 2 (the error grows monotonically with lambda)
+    const double scale = A.trace() / std::max(B.trace(), 1e-300);
+    for (double lambda = 1.0; lambda > 1e-12; lambda *= 0.5) {
+        const Eigen::LDLT<Eigen::MatrixXd> ldlt(A + lambda * scale * B);
+        const Eigen::Matrix3Xd row = ldlt.solve(b).transpose();
+        if (row.allFinite() && maxError(row) <= tolerance_m)
+            return row;
+    }
+    return plain;
+}
+
 double MuscleGenerator::findSignedDistance(const Eigen::Vector3d& p_G,
                                            const std::vector<std::string>& bones,
                                            Eigen::Vector3d* n_G) const {
@@ -562,12 +622,10 @@ GeneratedMuscle MuscleGenerator::generate(const MuscleSegmentDefinition& def,
     const KnotVector knotsU = KnotVector::openUniform(p, res.numControlAlong - p);
     BSplineSurface fitted = BSplineSurface::fitLeastSquares(grid, paramsU, paramsV, knotsU, knotsV);
     // attachment rows follow the dense curves
-    const Eigen::Matrix3Xd rowO =
-        fitCurve(fitted.getBasisV(), out.originCurve_G,
-                 uniformParameters(static_cast<int>(out.originCurve_G.cols())));
-    const Eigen::Matrix3Xd rowI =
-        fitCurve(fitted.getBasisV(), out.insertionCurve_G,
-                 uniformParameters(static_cast<int>(out.insertionCurve_G.cols())));
+    const Eigen::Matrix3Xd rowO = fitCurveWithinTolerance(fitted.getBasisV(), out.originCurve_G,
+                                                          m_options.attachmentFitTolerance_m);
+    const Eigen::Matrix3Xd rowI = fitCurveWithinTolerance(fitted.getBasisV(), out.insertionCurve_G,
+                                                          m_options.attachmentFitTolerance_m);
     // Interior rows fitted with the two edge rows fixed: replacing the edges of a free fit kinks
     // the surface next to them, and where the path bends around a bone close to an attachment
     // that kink folds it. The tensor-product least-squares problem with fixed rows separates:

@@ -276,6 +276,18 @@ public:
     static KnotVector refineKnotsForCurves(const std::vector<Eigen::Matrix3Xd>& curves,
                                            const KnotVector& initial, double tolerance_m,
                                            int maxNumBasis);
+    /// Control points (3 x basis.getNumBasis()) of the smoothest edge within tolerance_m of a
+    /// curve: the least-squares fit of `curve` (uniform parameters, as the attachment rows are
+    /// fitted) plus lambda times the bending integral of the edge over its parameter,
+    /// int |x''(v)|^2 dv, with lambda the largest of a geometric ladder whose fit stays within
+    /// tolerance_m of the curve (16 samples per knot span). Where knots were refined for another
+    /// curve, a plain fit follows this curve's facet bumps into wiggles between the close
+    /// control points; the fairing removes them as far as the tolerance allows. If even the
+    /// plain fit (lambda = 0) is farther than tolerance_m, the plain fit is returned.
+    /// @throws shellmuscle::Error on a non-positive tolerance or fewer than 2 curve points
+    static Eigen::Matrix3Xd fitCurveWithinTolerance(const BSplineBasis& basis,
+                                                    const Eigen::Matrix3Xd& curve,
+                                                    double tolerance_m);
     /// Distance (m) from p to a polyline (a point set of one point: the distance to it).
     static double calcDistanceToPolyline(const Eigen::Vector3d& p, const Eigen::Matrix3Xd& line);
 
