@@ -21,7 +21,7 @@ using nlohmann::json;
 
 namespace {
 
-constexpr const char* kCacheFormat = "shellmuscle-muscle-cache-4";
+constexpr const char* kCacheFormat = "shellmuscle-muscle-cache-5";
 
 std::string readText(const std::string& path) {
     std::ifstream in(path);

@@ -191,6 +191,8 @@ std::vector<MuscleSegmentDefinition> MuscleDefinitionFile::parse(
             ctx.fail(path + "/insertion", "missing");
         def.origin = readCurve(j["origin"], path + "/origin", ctx);
         def.insertion = readCurve(j["insertion"], path + "/insertion", ctx);
+        if (j.contains("guide"))
+            def.guide = readCurve(j["guide"], path + "/guide", ctx);
         out.push_back(std::move(def));
     }
     return out;

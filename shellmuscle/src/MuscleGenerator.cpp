@@ -208,6 +208,40 @@ const MuscleGeneratorBone& MuscleGenerator::getBone(const std::string& name) con
     throw Error("MuscleGenerator: no bone '" + name + "'");
 }
 
+Eigen::Matrix3Xd MuscleGenerator::makeGuidedLines(const Eigen::Matrix3Xd& origin,
+                                                  const Eigen::Matrix3Xd& guide,
+                                                  const Eigen::Matrix3Xd& insertion, int nA,
+                                                  std::vector<int>* guideIndex) {
+    const int nB = static_cast<int>(origin.cols());
+    if (nA < 3 || insertion.cols() != nB || (guide.cols() != 0 && guide.cols() != nB))
+        throw Error(
+            "MuscleGenerator::makeGuidedLines: origin, guide and insertion need the same "
+            "number of points and nA >= 3");
+    if (guideIndex)
+        guideIndex->clear();
+    Eigen::Matrix3Xd grid(3, nA * nB);
+    for (int b = 0; b < nB; ++b) {
+        const Eigen::Vector3d o = origin.col(b), i = insertion.col(b);
+        if (guide.cols() == 0) {
+            for (int a = 0; a < nA; ++a) {
+                const double t = double(a) / (nA - 1);
+                grid.col(a + nA * b) = (1 - t) * o + t * i;
+            }
+            continue;
+        }
+        const Eigen::Vector3d g = guide.col(b), d = i - o;
+        const double t = d.squaredNorm() > 0 ? (g - o).dot(d) / d.squaredNorm() : 0.5;
+        const int ag = std::clamp(static_cast<int>(std::lround(t * (nA - 1))), 1, nA - 2);
+        if (guideIndex)
+            guideIndex->push_back(ag);
+        for (int a = 0; a <= ag; ++a)
+            grid.col(a + nA * b) = o + (double(a) / ag) * (g - o);
+        for (int a = ag + 1; a < nA; ++a)
+            grid.col(a + nA * b) = g + (double(a - ag) / (nA - 1 - ag)) * (i - g);
+    }
+    return grid;
+}
+
 Eigen::Matrix3Xd MuscleGenerator::resamplePolyline(const Eigen::Matrix3Xd& polyline, int count) {
     if (polyline.cols() == 0)
         throw Error("MuscleGenerator::resamplePolyline: empty polyline");
@@ -558,18 +592,27 @@ GeneratedMuscle MuscleGenerator::generate(const MuscleSegmentDefinition& def,
     const int nA = res.numSamplesAlong, nB = numSamplesAcross;
     const Eigen::Matrix3Xd O = resamplePolyline(out.originCurve_G, nB);
     const Eigen::Matrix3Xd I = resamplePolyline(out.insertionCurve_G, nB);
-    Eigen::Matrix3Xd grid(3, nA * nB);
-    for (int b = 0; b < nB; ++b)
-        for (int a = 0; a < nA; ++a) {
-            const double t = double(a) / (nA - 1);
-            grid.col(a + nA * b) = (1 - t) * O.col(b) + t * I.col(b);
-        }
+    Eigen::Matrix3Xd guide_G;
+    if (def.guide.p_B_m.cols() > 0) {
+        if (!def.guide.p_B_m.allFinite())
+            throw Error(where + "non-finite guide point");
+        const Eigen::Matrix3Xd g_G = getBone(def.guide.bone).X_GB * def.guide.p_B_m;
+        guide_G = resamplePolyline(smoothThrough(g_G, 40), nB);
+        // the guide runs across in the sense of the origin curve as used
+        if ((guide_G.col(0) - O.col(0)).norm() + (guide_G.col(nB - 1) - O.col(nB - 1)).norm() >
+            (guide_G.col(0) - O.col(nB - 1)).norm() + (guide_G.col(nB - 1) - O.col(0)).norm())
+            guide_G = guide_G.rowwise().reverse().eval();
+    }
+    std::vector<int> guideIndex;  // per path b the sample through its guide point, if any
+    Eigen::Matrix3Xd grid = makeGuidedLines(O, guide_G, I, nA, &guideIndex);
     Eigen::Matrix3Xd smoothed = grid;
     const double c = m_options.pathClearance_m;
     for (int it = 0; it < m_options.pathIterations; ++it) {
         // Laplacian smoothing (Jacobi, so the result does not depend on the visiting order)
         for (int b = 0; b < nB; ++b)
             for (int a = 1; a + 1 < nA; ++a) {
+                if (!guideIndex.empty() && a == guideIndex[b])
+                    continue;  // the guide points stay (they are only pushed out of bone)
                 Eigen::Vector3d mean = grid.col(a - 1 + nA * b) + grid.col(a + 1 + nA * b);
                 int count = 2;
                 // across only between the two side paths: smoothing a side path towards its
@@ -730,10 +773,15 @@ GeneratedMuscle MuscleGenerator::generate(const MuscleSegmentDefinition& def,
         // The sheet's stress-free state is pulled towards the straight lines between the
         // attachments, so that the sheet is taut: released from the pressure it wraps tightly
         // onto the bones instead of springing back to the initial path.
+        // With a guide curve the lines run through it: the straight ones cut through the bone
+        // feature the guide leads the path around, and a reference pulled into it makes the
+        // released sheet slide back over that feature.
         Eigen::Matrix3Xd straight(3, nA * nB);
         for (int b = 0; b < nB; ++b)
             for (int a = 0; a < nA; ++a)
                 straight.col(a + nA * b) = (1 - paramsU[a]) * O.col(b) + paramsU[a] * I.col(b);
+        if (guide_G.cols() > 0)
+            straight = makeGuidedLines(O, guide_G, I, nA);
         const double beta = m_options.tautness;
         const Eigen::Matrix3Xd blended = (1 - beta) * grid + beta * straight;
         // the stress-free state: the same fit (edges fixed, fairing) of the blended grid

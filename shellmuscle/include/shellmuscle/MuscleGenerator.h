@@ -73,6 +73,13 @@ struct MuscleSegmentDefinition {
     MuscleAttachmentCurve origin, insertion;
     /// Bones the surface may touch (contact during generation); empty = every bone with a surface.
     std::vector<std::string> contactBones;
+    /// Optional guide curve (empty p_B_m = none): points in the frame of its bone, in the same
+    /// order across as the origin, that the initial path passes through (each straight line
+    /// origin -> insertion becomes origin -> guide point -> insertion before it is smoothed and
+    /// pushed out of the bones). It only chooses on which side of a bone feature the path
+    /// starts (e.g. the subscapularis below the coracoid root); it is not projected onto its
+    /// bone, not a via point of the mechanics and not part of the rest state.
+    MuscleAttachmentCurve guide;
     MuscleShape shape = MuscleShape::BroadToNarrow;
     /// Muscle thickness (m), > 0 (kept for the muscle's material; the generation solve uses
     /// MuscleGeneratorOptions::sheetThickness_m).
@@ -250,6 +257,17 @@ public:
     double calcMinDistanceNear(const GeneratedMuscle& muscle, const std::string& bone,
                                const Eigen::Vector3d& centre_G, double radius_m) const;
 
+    /// Initial path lines through a guide curve: column a + nA b is the point at t = a / (nA - 1)
+    /// of the polyline origin(b) -> guide(b) -> insertion(b), each leg uniform, with guide(b)
+    /// at the sample a_b nearest to the parameter of its projection onto the straight line
+    /// origin(b) -> insertion(b), a_b in [1, nA - 2] (guideIndex[b] = a_b if given; the path
+    /// keeps these points fixed while it is smoothed). origin, guide and insertion have nB
+    /// columns; an empty guide gives the straight lines (guideIndex empty).
+    /// @throws shellmuscle::Error on mismatched sizes or nA < 3
+    static Eigen::Matrix3Xd makeGuidedLines(const Eigen::Matrix3Xd& origin,
+                                            const Eigen::Matrix3Xd& guide,
+                                            const Eigen::Matrix3Xd& insertion, int nA,
+                                            std::vector<int>* guideIndex = nullptr);
     /// Points at equal arc length along a polyline (first and last kept); a single point is
     /// repeated. @throws shellmuscle::Error if the polyline is empty or count < 1
     static Eigen::Matrix3Xd resamplePolyline(const Eigen::Matrix3Xd& polyline, int count);
