@@ -24,7 +24,9 @@ namespace shellmuscle {
 /// EM, so that definitions follow the bones when they are resized. Each point is projected onto
 /// the bone mesh (closest point); the Catmull-Rom curve through the projected points is sampled
 /// (16 points per span) and every sample is projected again, which gives a smooth polyline on
-/// the bone surface.
+/// the bone surface. An optional `guide` in the same format (points in the frame of its bone,
+/// ordered across like the origin) is not projected: the generator's initial path passes
+/// through it (MuscleSegmentDefinition::guide).
 class MuscleDefinitionFile {
 public:
     /// @throws shellmuscle::Error naming the file and JSON path of a malformed field, an unknown
