@@ -48,3 +48,28 @@ TEST(DefaultMuscleGeneration, TeresMinorSettlesAfterAPartialInflation) {
                 m.inflatedLoadFactor, 1e3 * q.maxPenetration_m, q.maxCurvature_per_m,
                 m.totalTime_s);
 }
+
+// The straight lines from the subscapularis' origin in the subscapular fossa to its insertion
+// on the lesser tuberosity run through the coracoid root of the default scapula; pushed out of
+// the bone along the distance gradient, the upper paths end over the root and the lower ones
+// below it, and the fit between them cut 6.7 mm into the bone. Its guide curve (in front of the
+// glenoid neck, below the coracoid) starts every path below the root: the fit (before any
+// mechanics) is then within 1 mm of the bone surface.
+TEST(DefaultMuscleGeneration, SubscapularisGuideLeadsThePathBelowTheCoracoid) {
+    const ShoulderModelDescription model = loadDefaultShoulderModel();
+    MuscleGeneratorOptions fitOnly;
+    fitOnly.runMechanics = false;
+    const MuscleGenerator generator(makeMuscleGeneratorBones(model), fitOnly);
+    MuscleSegmentDefinition def = findDefinition(model, "subscapularis");
+    ASSERT_GE(def.guide.p_B_m.cols(), 2);
+    EXPECT_EQ(def.guide.bone, "scapula");
+    const MuscleGenerationMetrics guided = generator.calcMetrics(generator.generate(def));
+    def.guide = MuscleAttachmentCurve();
+    const MuscleGenerationMetrics unguided = generator.calcMetrics(generator.generate(def));
+    EXPECT_LT(guided.maxPenetration_m, 1e-3) << guided.deepestBone;
+    EXPECT_GT(unguided.maxPenetration_m, 5e-3);
+    EXPECT_GT(guided.minNeighbourNormalCosine, 0.0);
+    EXPECT_LE(guided.maxAttachmentError_m, 1e-4);
+    std::printf("subscapularis fit: penetration %.2f mm with the guide, %.2f mm without\n",
+                1e3 * guided.maxPenetration_m, 1e3 * unguided.maxPenetration_m);
+}
