@@ -73,6 +73,13 @@ struct MuscleSegmentDefinition {
     MuscleAttachmentCurve origin, insertion;
     /// Bones the surface may touch (contact during generation); empty = every bone with a surface.
     std::vector<std::string> contactBones;
+    /// Optional guide curve (empty p_B_m = none): points in the frame of its bone, in the same
+    /// order across as the origin, that the initial path passes through (each straight line
+    /// origin -> insertion becomes origin -> guide point -> insertion before it is smoothed and
+    /// pushed out of the bones). It only chooses on which side of a bone feature the path
+    /// starts (e.g. the subscapularis below the coracoid root); it is not projected onto its
+    /// bone, not a via point of the mechanics and not part of the rest state.
+    MuscleAttachmentCurve guide;
     MuscleShape shape = MuscleShape::BroadToNarrow;
     /// Muscle thickness (m), > 0 (kept for the muscle's material; the generation solve uses
     /// MuscleGeneratorOptions::sheetThickness_m).
@@ -268,6 +275,17 @@ public:
     double calcMinDistanceNear(const GeneratedMuscle& muscle, const std::string& bone,
                                const Eigen::Vector3d& centre_G, double radius_m) const;
 
+    /// Initial path lines through a guide curve: column a + nA b is the point at t = a / (nA - 1)
+    /// of the polyline origin(b) -> guide(b) -> insertion(b), each leg uniform, with guide(b)
+    /// at the sample a_b nearest to the parameter of its projection onto the straight line
+    /// origin(b) -> insertion(b), a_b in [1, nA - 2] (guideIndex[b] = a_b if given; the path
+    /// keeps these points fixed while it is smoothed). origin, guide and insertion have nB
+    /// columns; an empty guide gives the straight lines (guideIndex empty).
+    /// @throws shellmuscle::Error on mismatched sizes or nA < 3
+    static Eigen::Matrix3Xd makeGuidedLines(const Eigen::Matrix3Xd& origin,
+                                            const Eigen::Matrix3Xd& guide,
+                                            const Eigen::Matrix3Xd& insertion, int nA,
+                                            std::vector<int>* guideIndex = nullptr);
     /// Points at equal arc length along a polyline (first and last kept); a single point is
     /// repeated. @throws shellmuscle::Error if the polyline is empty or count < 1
     static Eigen::Matrix3Xd resamplePolyline(const Eigen::Matrix3Xd& polyline, int count);
@@ -294,6 +312,18 @@ public:
     static KnotVector refineKnotsForCurves(const std::vector<Eigen::Matrix3Xd>& curves,
                                            const KnotVector& initial, double tolerance_m,
                                            int maxNumBasis);
+    /// Control points (3 x basis.getNumBasis()) of the smoothest edge within tolerance_m of a
+    /// curve: the least-squares fit of `curve` (uniform parameters, as the attachment rows are
+    /// fitted) plus lambda times the bending integral of the edge over its parameter,
+    /// int |x''(v)|^2 dv, with lambda the largest of a geometric ladder whose fit stays within
+    /// tolerance_m of the curve (16 samples per knot span). Where knots were refined for another
+    /// curve, a plain fit follows this curve's facet bumps into wiggles between the close
+    /// control points; the fairing removes them as far as the tolerance allows. If even the
+    /// plain fit (lambda = 0) is farther than tolerance_m, the plain fit is returned.
+    /// @throws shellmuscle::Error on a non-positive tolerance or fewer than 2 curve points
+    static Eigen::Matrix3Xd fitCurveWithinTolerance(const BSplineBasis& basis,
+                                                    const Eigen::Matrix3Xd& curve,
+                                                    double tolerance_m);
     /// Distance (m) from p to a polyline (a point set of one point: the distance to it).
     static double calcDistanceToPolyline(const Eigen::Vector3d& p, const Eigen::Matrix3Xd& line);
 
