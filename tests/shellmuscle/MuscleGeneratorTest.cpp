@@ -392,101 +392,99 @@ TEST(MuscleGenerator, StartsFromAValidStateWhenTheFitIsNoShell) {
                 started.generationTautness, started.mechanicsConverged ? 1 : 0,
                 started.inflationIterations, started.releaseIterations,
                 started.mechanicsMessage.c_str());
+}
 
-    namespace {
-    // Largest distance of the edge with control points `row` (basis `basis`) from `curve`, and its
-    // bending integral int |x''|^2 dv, both sampled at 2000 points.
-    std::pair<double, double> measureEdge(const BSplineBasis& basis, const Eigen::Matrix3Xd& row,
-                                          const Eigen::Matrix3Xd& curve) {
-        double worst = 0, bending = 0;
-        const int count = 2000;
-        for (int k = 0; k <= count; ++k) {
-            const double v = double(k) / count;
-            const std::vector<double> n0 = basis.evaluateAll(v, 0), n2 = basis.evaluateAll(v, 2);
-            Eigen::Vector3d x = Eigen::Vector3d::Zero(), xvv = Eigen::Vector3d::Zero();
-            for (int j = 0; j < basis.getNumBasis(); ++j) {
-                x += n0[j] * row.col(j);
-                xvv += n2[j] * row.col(j);
-            }
-            worst = std::max(worst, MuscleGenerator::calcDistanceToPolyline(x, curve));
-            bending += xvv.squaredNorm() / count;
+namespace {
+// Largest distance of the edge with control points `row` (basis `basis`) from `curve`, and its
+// bending integral int |x''|^2 dv, both sampled at 2000 points.
+std::pair<double, double> measureEdge(const BSplineBasis& basis, const Eigen::Matrix3Xd& row,
+                                      const Eigen::Matrix3Xd& curve) {
+    double worst = 0, bending = 0;
+    const int count = 2000;
+    for (int k = 0; k <= count; ++k) {
+        const double v = double(k) / count;
+        const std::vector<double> n0 = basis.evaluateAll(v, 0), n2 = basis.evaluateAll(v, 2);
+        Eigen::Vector3d x = Eigen::Vector3d::Zero(), xvv = Eigen::Vector3d::Zero();
+        for (int j = 0; j < basis.getNumBasis(); ++j) {
+            x += n0[j] * row.col(j);
+            xvv += n2[j] * row.col(j);
         }
-        return {worst, bending};
+        worst = std::max(worst, MuscleGenerator::calcDistanceToPolyline(x, curve));
+        bending += xvv.squaredNorm() / count;
     }
-    }  // namespace
+    return {worst, bending};
+}
+}  // namespace
 
-    TEST(MuscleGenerator, FitsTheSmoothestEdgeWithinTolerance) {
-        // a 10 mm straight curve with 0.05 mm ripples of 1 mm wavelength (the facet bumps of a
-        // short insertion) and a basis refined for another, longer curve: the plain fit follows the
-        // ripples
-        const int count = 121;
-        Eigen::Matrix3Xd curve(3, count);
-        for (int k = 0; k < count; ++k) {
-            const double s = double(k) / (count - 1);
-            curve.col(k) = Eigen::Vector3d(0.01 * s, 5e-5 * std::sin(2 * M_PI * 10 * s), 0);
-        }
-        const BSplineBasis basis(KnotVector::openUniform(2, 14));
-        const Eigen::Matrix3Xd plain = MuscleGenerator::fitCurveWithinTolerance(basis, curve, 1e-6);
-        const auto [plainError, plainBending] = measureEdge(basis, plain, curve);
-        EXPECT_GT(plainError, 1e-6);  // the plain fit, returned as the tolerance is out of reach
-        const double tolerance = 9e-5;
-        const Eigen::Matrix3Xd faired =
-            MuscleGenerator::fitCurveWithinTolerance(basis, curve, tolerance);
-        const auto [fairedError, fairedBending] = measureEdge(basis, faired, curve);
-        // within the tolerance (checked at 16 points per span; here at 2000 along the edge) ...
-        EXPECT_LE(fairedError, 1.05 * tolerance);
-        EXPECT_GT(fairedError, plainError);
-        // ... and far smoother: the ripples of amplitude 0.05 mm are mostly gone
-        EXPECT_LT(fairedBending, 0.1 * plainBending);
-        // a straight curve stays straight (the fairing has nothing to remove)
-        Eigen::Matrix3Xd line(3, count);
-        for (int k = 0; k < count; ++k)
-            line.col(k) = Eigen::Vector3d(0.01 * k / (count - 1.0), 0, 0);
-        const Eigen::Matrix3Xd lineRow =
-            MuscleGenerator::fitCurveWithinTolerance(basis, line, 1e-5);
-        EXPECT_LT(measureEdge(basis, lineRow, line).first, 1e-9);
-        EXPECT_THROW(MuscleGenerator::fitCurveWithinTolerance(basis, curve, 0.0), Error);
-        EXPECT_THROW(MuscleGenerator::fitCurveWithinTolerance(basis, curve.leftCols(1), 1e-4),
-                     Error);
+TEST(MuscleGenerator, FitsTheSmoothestEdgeWithinTolerance) {
+    // a 10 mm straight curve with 0.05 mm ripples of 1 mm wavelength (the facet bumps of a
+    // short insertion) and a basis refined for another, longer curve: the plain fit follows the
+    // ripples
+    const int count = 121;
+    Eigen::Matrix3Xd curve(3, count);
+    for (int k = 0; k < count; ++k) {
+        const double s = double(k) / (count - 1);
+        curve.col(k) = Eigen::Vector3d(0.01 * s, 5e-5 * std::sin(2 * M_PI * 10 * s), 0);
     }
+    const BSplineBasis basis(KnotVector::openUniform(2, 14));
+    const Eigen::Matrix3Xd plain = MuscleGenerator::fitCurveWithinTolerance(basis, curve, 1e-6);
+    const auto [plainError, plainBending] = measureEdge(basis, plain, curve);
+    EXPECT_GT(plainError, 1e-6);  // the plain fit, returned as the tolerance is out of reach
+    const double tolerance = 9e-5;
+    const Eigen::Matrix3Xd faired =
+        MuscleGenerator::fitCurveWithinTolerance(basis, curve, tolerance);
+    const auto [fairedError, fairedBending] = measureEdge(basis, faired, curve);
+    // within the tolerance (checked at 16 points per span; here at 2000 along the edge) ...
+    EXPECT_LE(fairedError, 1.05 * tolerance);
+    EXPECT_GT(fairedError, plainError);
+    // ... and far smoother: the ripples of amplitude 0.05 mm are mostly gone
+    EXPECT_LT(fairedBending, 0.1 * plainBending);
+    // a straight curve stays straight (the fairing has nothing to remove)
+    Eigen::Matrix3Xd line(3, count);
+    for (int k = 0; k < count; ++k)
+        line.col(k) = Eigen::Vector3d(0.01 * k / (count - 1.0), 0, 0);
+    const Eigen::Matrix3Xd lineRow = MuscleGenerator::fitCurveWithinTolerance(basis, line, 1e-5);
+    EXPECT_LT(measureEdge(basis, lineRow, line).first, 1e-9);
+    EXPECT_THROW(MuscleGenerator::fitCurveWithinTolerance(basis, curve, 0.0), Error);
+    EXPECT_THROW(MuscleGenerator::fitCurveWithinTolerance(basis, curve.leftCols(1), 1e-4), Error);
+}
 
-    TEST(MuscleGenerator, GuidedLinesPassThroughTheGuide) {
-        const int nB = 3, nA = 11;
-        Eigen::Matrix3Xd origin(3, nB), insertion(3, nB), guide(3, nB);
-        for (int b = 0; b < nB; ++b) {
-            origin.col(b) = Eigen::Vector3d(0, 0.01 * b, 0);
-            insertion.col(b) = Eigen::Vector3d(0.1, 0.01 * b, 0);
-            guide.col(b) = Eigen::Vector3d(0.03 + 0.02 * b, 0.01 * b, -0.02);  // below the lines
-        }
-        // no guide: straight lines
-        const Eigen::Matrix3Xd straight =
-            MuscleGenerator::makeGuidedLines(origin, Eigen::Matrix3Xd(3, 0), insertion, nA);
-        EXPECT_NEAR((straight.col(5 + nA) - Eigen::Vector3d(0.05, 0.01, 0)).norm(), 0, 1e-15);
-        std::vector<int> index;
-        const Eigen::Matrix3Xd grid =
-            MuscleGenerator::makeGuidedLines(origin, guide, insertion, nA, &index);
-        ASSERT_EQ(index.size(), size_t(nB));
-        for (int b = 0; b < nB; ++b) {
-            // the guide at the sample nearest its projection onto the straight line (t = 0.3, 0.5,
-            // 0.7)
-            EXPECT_EQ(index[b], 3 + 2 * b);
-            EXPECT_NEAR((grid.col(index[b] + nA * b) - guide.col(b)).norm(), 0, 1e-15);
-            EXPECT_NEAR((grid.col(nA * b) - origin.col(b)).norm(), 0, 1e-15);
-            EXPECT_NEAR((grid.col(nA - 1 + nA * b) - insertion.col(b)).norm(), 0, 1e-15);
-            // both legs straight and uniform
-            for (int a = 1; a + 1 < nA; ++a)
-                if (a != index[b])
-                    EXPECT_NEAR((grid.col(a - 1 + nA * b) + grid.col(a + 1 + nA * b) -
-                                 2 * grid.col(a + nA * b))
-                                    .norm(),
-                                0, 1e-15);
-        }
-        // a guide beyond the insertion is clamped to the last interior sample
-        Eigen::Matrix3Xd far = guide;
-        far.row(0).setConstant(0.5);
-        MuscleGenerator::makeGuidedLines(origin, far, insertion, nA, &index);
-        EXPECT_EQ(index[0], nA - 2);
-        EXPECT_THROW(MuscleGenerator::makeGuidedLines(origin, guide.leftCols(2), insertion, nA),
-                     Error);
-        EXPECT_THROW(MuscleGenerator::makeGuidedLines(origin, guide, insertion, 2), Error);
+TEST(MuscleGenerator, GuidedLinesPassThroughTheGuide) {
+    const int nB = 3, nA = 11;
+    Eigen::Matrix3Xd origin(3, nB), insertion(3, nB), guide(3, nB);
+    for (int b = 0; b < nB; ++b) {
+        origin.col(b) = Eigen::Vector3d(0, 0.01 * b, 0);
+        insertion.col(b) = Eigen::Vector3d(0.1, 0.01 * b, 0);
+        guide.col(b) = Eigen::Vector3d(0.03 + 0.02 * b, 0.01 * b, -0.02);  // below the lines
     }
+    // no guide: straight lines
+    const Eigen::Matrix3Xd straight =
+        MuscleGenerator::makeGuidedLines(origin, Eigen::Matrix3Xd(3, 0), insertion, nA);
+    EXPECT_NEAR((straight.col(5 + nA) - Eigen::Vector3d(0.05, 0.01, 0)).norm(), 0, 1e-15);
+    std::vector<int> index;
+    const Eigen::Matrix3Xd grid =
+        MuscleGenerator::makeGuidedLines(origin, guide, insertion, nA, &index);
+    ASSERT_EQ(index.size(), size_t(nB));
+    for (int b = 0; b < nB; ++b) {
+        // the guide at the sample nearest its projection onto the straight line (t = 0.3, 0.5,
+        // 0.7)
+        EXPECT_EQ(index[b], 3 + 2 * b);
+        EXPECT_NEAR((grid.col(index[b] + nA * b) - guide.col(b)).norm(), 0, 1e-15);
+        EXPECT_NEAR((grid.col(nA * b) - origin.col(b)).norm(), 0, 1e-15);
+        EXPECT_NEAR((grid.col(nA - 1 + nA * b) - insertion.col(b)).norm(), 0, 1e-15);
+        // both legs straight and uniform
+        for (int a = 1; a + 1 < nA; ++a)
+            if (a != index[b])
+                EXPECT_NEAR(
+                    (grid.col(a - 1 + nA * b) + grid.col(a + 1 + nA * b) - 2 * grid.col(a + nA * b))
+                        .norm(),
+                    0, 1e-15);
+    }
+    // a guide beyond the insertion is clamped to the last interior sample
+    Eigen::Matrix3Xd far = guide;
+    far.row(0).setConstant(0.5);
+    MuscleGenerator::makeGuidedLines(origin, far, insertion, nA, &index);
+    EXPECT_EQ(index[0], nA - 2);
+    EXPECT_THROW(MuscleGenerator::makeGuidedLines(origin, guide.leftCols(2), insertion, nA), Error);
+    EXPECT_THROW(MuscleGenerator::makeGuidedLines(origin, guide, insertion, 2), Error);
+}
