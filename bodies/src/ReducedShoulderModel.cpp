@@ -61,6 +61,21 @@ double calcRestPenetration(const BSplineSurface& s, const ContactSurface& bone,
     return depth;
 }
 
+// Length of the insertion edge u = u1 of a rest surface (m), at least the 6 mm of a point
+// attachment: with the thickness and sigma_max it gives the muscle's capacity sigma_max t w.
+double calcInsertionWidth_m(const BSplineSurface& s) {
+    const double u1 = s.getKnotsU().getDomainEnd();
+    const double v0 = s.getKnotsV().getDomainStart(), v1 = s.getKnotsV().getDomainEnd();
+    double width = 0;
+    Eigen::Vector3d previous = s.evaluate(u1, v0);
+    for (int j = 1; j <= 32; ++j) {
+        const Eigen::Vector3d p = s.evaluate(u1, v0 + (v1 - v0) * j / 32);
+        width += (p - previous).norm();
+        previous = p;
+    }
+    return std::max(width, 6e-3);
+}
+
 }  // namespace
 
 ShellContactOptions ReducedShoulderOptions::makeDefaultContactOptions() {
@@ -195,6 +210,8 @@ ReducedShoulderModel::ReducedShoulderModel(ShoulderModelDescription description,
         muscle.setContactOptions(options.contact, options.contactOffset_m);
         ShellNewtonOptions newton = ShellMuscle::makeDefaultNewtonOptions();
         newton.residualTolerance = options.newtonResidualTolerance;
+        newton.minForceScale_N =
+            options.sigmaMax_Pa * thickness_m * calcInsertionWidth_m(*g.restSurface);
         newton.maxIterations = options.newtonMaxIterations;
         newton.incrementTolerance = options.newtonIncrementTolerance;
         newton.lineSearch = ShellLineSearch::Backtracking;

@@ -37,7 +37,20 @@ ControlRunResult ControlLoop::run(
     const std::string failureBefore = m_actuators.getLastFailure();
     for (int k = 0; k < steps; ++k) {
         const double tNext = std::min(t0 + (k + 1) * h, endTime_s);
-        TrackingStep record = step(state, tNext - state.getTime());
+        TrackingStep record;
+        try {
+            record = step(state, tNext - state.getTime());
+        } catch (const std::exception& ex) {
+            // e.g. a muscle solve of the controller's dtau/da without equilibrium
+            std::ostringstream msg;
+            msg << "controller: the control step at t = " << state.getTime()
+                << " s failed: " << ex.what() << "; the run stops there";
+            result.stopReason = msg.str();
+            noteActivations(state);
+            result.wallTime_s =
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
+            return result;
+        }
         noteActivations(state);
         if (record.status == StepStatus::Saturated || record.status == StepStatus::SolverFailed) {
             ControlEvent e;

@@ -1,5 +1,6 @@
 // shellmuscle-verify: runs the verification suites and prints one CSV row per check.
-// Usage: shellmuscle-verify [--quick] [--convergence] [--list] [suite ...|all]
+// Usage: shellmuscle-verify [--quick] [--convergence] [--list] [--check NAME] [suite ...|all]
+// (--check NAME: only the checks of that name in the chosen suites, see --list)
 // Exit status: 0 if every row passed, 1 if any failed, 2 on bad usage.
 
 #include "VerifyRegistry.h"
@@ -29,7 +30,8 @@ void printUsage(std::ostream& out) {
     std::set<std::string> suites;
     for (const auto& check : registry())
         suites.insert(check.suite);
-    out << "usage: shellmuscle-verify [--quick] [--convergence] [--list] [suite ...|all]\n"
+    out << "usage: shellmuscle-verify [--quick] [--convergence] [--list] [--check NAME] "
+           "[suite ...|all]\n"
         << "suites:";
     for (const auto& s : suites)
         out << " " << s;
@@ -42,9 +44,16 @@ int main(int argc, char** argv) {
     Options options;
     std::set<std::string> wanted;
     bool list = false;
+    std::set<std::string> checks;  // empty = every check of the suites
     for (int i = 1; i < argc; ++i) {
         const std::string arg = argv[i];
-        if (arg == "--quick") {
+        if (arg == "--check") {
+            if (i + 1 >= argc) {
+                std::cerr << "shellmuscle-verify: --check needs a check name\n";
+                return 2;
+            }
+            checks.insert(argv[++i]);
+        } else if (arg == "--quick") {
             options.quick = true;
         } else if (arg == "--convergence") {
             options.convergence = true;
@@ -72,9 +81,22 @@ int main(int argc, char** argv) {
         }
     }
     const bool all = wanted.empty() || wanted.count("all");
+    auto chosen = [&](const shellmuscle::verify::Check& check) {
+        return (all || wanted.count(check.suite)) && (checks.empty() || checks.count(check.name));
+    };
+    for (const auto& name : checks) {
+        bool found = false;
+        for (const auto& check : registry())
+            found = found || ((all || wanted.count(check.suite)) && check.name == name);
+        if (!found) {
+            std::cerr << "shellmuscle-verify: no check '" << name
+                      << "' in the chosen suites (see --list)\n";
+            return 2;
+        }
+    }
     if (list) {
         for (const auto& check : registry())
-            if (all || wanted.count(check.suite))
+            if (chosen(check))
                 std::cout << check.suite << "," << check.name << "\n";
         return 0;
     }
@@ -82,7 +104,7 @@ int main(int argc, char** argv) {
     std::cout << "suite,check,reference,computed,rel_error,tolerance,status\n" << std::flush;
     int failed = 0, total = 0;
     for (const auto& check : registry()) {
-        if (!all && !wanted.count(check.suite))
+        if (!chosen(check))
             continue;
         std::vector<Row> rows;
         try {

@@ -161,7 +161,8 @@ bool ShellNewtonSolver::runNewton(double loadFactor, ShellNewtonReport& report) 
         if (!current.valid)
             return false;
         const double residual = m_assembler.getResidual().norm();
-        const double forceScale = std::max(current.internalForceNorm, current.termForceNorm);
+        const double forceScale =
+            std::max({current.internalForceNorm, current.termForceNorm, opt.minForceScale_N});
         report.residualHistory.push_back(residual);
         report.residualNorm = residual;
         report.forceScale = forceScale;

@@ -309,6 +309,30 @@ TEST(ShellNewtonSolver, PrescribedMotionPredictorMovesFreePoints) {
                   1e-12);
 }
 
+TEST(ShellNewtonSolver, MinimumForceScaleSetsTheResidualTolerance) {
+    // the loaded strip at its reference: |r| = the load. A force-scale floor far above the
+    // strip's own forces accepts that state as converged, the plain relative criterion does not
+    for (int floor = 0; floor < 2; ++floor) {
+        Strip strip = makeStrip(0.5);
+        ShellNewtonSolver& solver = *strip.solver;
+        solver.setLoadFactor(1.0);
+        solver.assemble(false);
+        const double r0 = solver.getResidual().norm();
+        ASSERT_GT(r0, 0.0);
+        if (floor)
+            solver.updOptions().minForceScale_N = 2 * r0 / solver.getOptions().residualTolerance;
+        const ShellNewtonReport report = solver.solve(1.0);
+        ASSERT_TRUE(report.converged);
+        if (floor) {
+            EXPECT_EQ(report.iterations, 0);
+            EXPECT_NEAR(report.forceScale, 2 * r0 / solver.getOptions().residualTolerance,
+                        1e-9 * report.forceScale);
+        } else {
+            EXPECT_GT(report.iterations, 0);
+        }
+    }
+}
+
 TEST(ShellNewtonSolver, NonConvergenceThrowsAndKeepsState) {
     Strip strip = makeStrip(5.0);
     ShellNewtonSolver& solver = *strip.solver;

@@ -38,6 +38,11 @@ struct ShellNewtonOptions {
     /// sqrt(n) (k_max the largest tangent diagonal entry) being what rounding leaves when the true
     /// forces vanish (e.g. a rigid motion without loads) ...
     double residualTolerance = 1e-8;
+    /// Lower bound of the force scale F above (N, >= 0). For a sheet that carries far less than
+    /// it can, e.g. a muscle at its minimum activation, F from its own small forces asks for a
+    /// residual of millinewtons that Newton on interpolated bone grids does not reach; a muscle's
+    /// capacity (sigma_max t w) is the scale its forces are used on.
+    double minForceScale_N = 0;
     /// ... and the estimated displacement error max|dq| rho / (1 - rho) (dq the last correction,
     /// rho its residual contraction; max|dq| if rho >= 1/2) <= incrementTolerance * (size of the
     /// reference bounding box) (dimensionless).

@@ -59,6 +59,11 @@ struct ReducedShoulderOptions {
     /// shell), at most 100 iterations per load step. A controller taking dtau/da by a central
     /// difference then needs an activation step of about 2e-3 (error ~ tolerance / step); 1e-2
     /// reaches activation 0 from the minimum 0.01, where the membrane is slack and fails.
+    /// The force scale is at least the muscle's capacity sigma_max t w (w the length of its
+    /// insertion edge, >= 6 mm; ShellNewtonOptions::minForceScale_N): near the minimum activation
+    /// a sheet's own forces are a few newtons and Newton on the grids stalls at a few hundredths
+    /// of a newton (the supraspinatus and middle deltoid at 0.3 s), far below what matters for
+    /// forces of 50-700 N.
     double newtonResidualTolerance = 5e-4;
     /// Kirchhoff-Love bending of the muscle sheets (their thickness from the definitions) in
     /// addition to the membrane.
