@@ -15,10 +15,10 @@ if(SHELLMUSCLE_BUILD_TESTS)
         add_test(NAME verify.${suite} COMMAND shellmuscle-verify ${suite})
         set_tests_properties(verify.${suite} PROPERTIES TIMEOUT 900)
     endforeach()
-    # The end-to-end abduction of issue 6 is its own suite, "abduction", not a ctest: on the muscles
-    # generated now a muscle solve fails inside the run (the supraspinatus at 0.68 s; it passed on
-    # the muscles generated before the issue-7 changes of 2026-12-17, docs/controllers.md). Run it
-    # by hand: `SHELLMUSCLE_CACHE_DIR=build/muscle_cache shellmuscle-verify abduction`.
+    # The end-to-end abduction of issue 6 is its own suite, "abduction", not a ctest: it passes on
+    # the current muscles but takes about 22 minutes on 2 cores (hard muscle solves take thousands
+    # of Newton iterations; docs/controllers.md). Run it by hand:
+    # `SHELLMUSCLE_CACHE_DIR=build/muscle_cache shellmuscle-verify abduction`.
     # The default model's generation rows (76) on the muscles the fixture generated into the
     # build's cache. The whole suite also generates the imported thoracoscapular muscles and is
     # not a ctest: 52 of their 184 rows fail (issue 7, docs/generation.md). Run it by hand with

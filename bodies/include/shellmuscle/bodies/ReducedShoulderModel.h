@@ -71,7 +71,10 @@ struct ReducedShoulderOptions {
     /// Estimated displacement error allowed, relative to the reference bounding box (the muscle
     /// default 1e-6 fails where Newton converges linearly on the grids: 1e-4, about 10 um).
     double newtonIncrementTolerance = 1e-4;
-    int newtonMaxIterations = 100;
+    /// Newton iterations per load step. 400: with 100 the regenerated supraspinatus stalls at
+    /// 0.68 s of the abduction (a sheet slipping over the humeral head descends slowly); only the
+    /// hard solves use them.
+    int newtonMaxIterations = 400;
     /// Shift indefinite tangents to positive definite ones in the muscles' Newton steps
     /// (ShellNewtonOptions::modifyIndefiniteTangent).
     bool modifyIndefiniteTangent = true;
