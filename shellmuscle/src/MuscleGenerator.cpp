@@ -114,6 +114,76 @@ Eigen::Matrix3Xd smoothThrough(const Eigen::Matrix3Xd& p, int perSegment) {
     return out;
 }
 
+// Samples per direction of the quality measures: 8 per element of the finer direction, at
+// least 40.
+int calcNumSamples(const BSplineSurface& s) {
+    const int elements = std::max(s.getKnotsU().getNumElements(), s.getKnotsV().getNumElements());
+    return std::max(40, 8 * elements);
+}
+
+// Shape of a surface on (n + 1)^2 samples: the smallest |a1 x a2| relative to its mean, the
+// smallest cosine between the normals of neighbouring samples and the largest absolute
+// principal curvature (1/m; 1e300 where the metric is degenerate).
+struct SurfaceShape {
+    double minJacobianRatio = 0;
+    double minNeighbourNormalCosine = 1;
+    double maxCurvature_per_m = 0;
+};
+
+SurfaceShape calcSurfaceShape(const BSplineSurface& s, int n) {
+    SurfaceShape out;
+    std::vector<Eigen::Vector3d> normals((n + 1) * (n + 1));
+    std::vector<double> jac((n + 1) * (n + 1));
+    double sumJ = 0;
+    for (int j = 0; j <= n; ++j)
+        for (int i = 0; i <= n; ++i) {
+            const SurfaceDerivatives d = s.evaluateDerivatives(double(i) / n, double(j) / n);
+            const Eigen::Vector3d c = d.xu.cross(d.xv);
+            const double J = c.norm();
+            jac[i + (n + 1) * j] = J;
+            sumJ += J;
+            const Eigen::Vector3d nn = J > 0 ? Eigen::Vector3d(c / J) : Eigen::Vector3d::Zero();
+            normals[i + (n + 1) * j] = nn;
+            // principal curvatures: eigenvalues of I^-1 II
+            const double E = d.xu.dot(d.xu), F = d.xu.dot(d.xv), G = d.xv.dot(d.xv);
+            const double L = d.xuu.dot(nn), M = d.xuv.dot(nn), N = d.xvv.dot(nn);
+            const double det = E * G - F * F;
+            if (det > 0) {
+                const double K = (L * N - M * M) / det;
+                const double H = 0.5 * (E * N - 2 * F * M + G * L) / det;
+                const double root = std::sqrt(std::max(0.0, H * H - K));
+                const double k = std::abs(H) + root;
+                // a nearly degenerate metric can give NaN: no bounded curvature either
+                out.maxCurvature_per_m =
+                    std::max(out.maxCurvature_per_m, std::isfinite(k) ? k : 1e300);
+            } else {
+                out.maxCurvature_per_m = 1e300;
+            }
+        }
+    const double meanJ = sumJ / ((n + 1) * (n + 1));
+    out.minJacobianRatio = *std::min_element(jac.begin(), jac.end()) / meanJ;
+    for (int j = 0; j <= n; ++j)
+        for (int i = 0; i <= n; ++i) {
+            const Eigen::Vector3d& a = normals[i + (n + 1) * j];
+            if (i < n)
+                out.minNeighbourNormalCosine =
+                    std::min(out.minNeighbourNormalCosine, a.dot(normals[i + 1 + (n + 1) * j]));
+            if (j < n)
+                out.minNeighbourNormalCosine =
+                    std::min(out.minNeighbourNormalCosine, a.dot(normals[i + (n + 1) * (j + 1)]));
+        }
+    return out;
+}
+
+// How far a fitted surface is from a regular sheet: its largest curvature (1/m), or 1e300 if
+// a normal is degenerate or flips between neighbouring samples (a fold).
+double calcIrregularity(const BSplineSurface& s) {
+    const SurfaceShape shape = calcSurfaceShape(s, calcNumSamples(s));
+    if (!(shape.minJacobianRatio > 0) || !(shape.minNeighbourNormalCosine > 0))
+        return 1e300;
+    return shape.maxCurvature_per_m;
+}
+
 // Inflation of the generation sheet to `loadFactor` (in/out). A narrow strap under a follower
 // pressure can reach a limit point (it curls, Newton stalls) before the full pressure; the sheet
 // is then inflated as far as it goes instead: the target is halved (at most kInflationHalvings
@@ -526,12 +596,156 @@ Eigen::Matrix3Xd MuscleGenerator::smoothWithinBand(const Eigen::Matrix3Xd& curve
     return x;
 }
 
+Eigen::Matrix3Xd MuscleGenerator::pushAlongGradient(const Eigen::Matrix3Xd& start, int nA, int nB,
+                                                    const std::vector<int>& guideIndex,
+                                                    const std::vector<std::string>& contactBones,
+                                                    int iterations) const {
+    Eigen::Matrix3Xd grid = start;
+    Eigen::Matrix3Xd smoothed = grid;
+    const double c = m_options.pathClearance_m;
+    for (int it = 0; it < iterations; ++it) {
+        // Laplacian smoothing (Jacobi, so the result does not depend on the visiting order)
+        for (int b = 0; b < nB; ++b)
+            for (int a = 1; a + 1 < nA; ++a) {
+                if (!guideIndex.empty() && a == guideIndex[b])
+                    continue;  // the guide points stay (they are only pushed out of bone)
+                Eigen::Vector3d mean = grid.col(a - 1 + nA * b) + grid.col(a + 1 + nA * b);
+                int count = 2;
+                // across only between the two side paths: smoothing a side path towards its
+                // one inner neighbour would narrow the sheet at every iteration
+                if (b > 0 && b + 1 < nB) {
+                    mean += grid.col(a + nA * (b - 1)) + grid.col(a + nA * (b + 1));
+                    count += 2;
+                }
+                mean /= count;
+                smoothed.col(a + nA * b) =
+                    grid.col(a + nA * b) + m_options.pathSmoothing * (mean - grid.col(a + nA * b));
+            }
+        grid = smoothed;
+        // push out of every contact bone along the distance gradient
+        for (int b = 0; b < nB; ++b)
+            for (int a = 1; a + 1 < nA; ++a) {
+                Eigen::Vector3d x = grid.col(a + nA * b);
+                for (const auto& name : contactBones) {
+                    const MuscleGeneratorBone& bone = getBone(name);
+                    const ContactQuery q =
+                        bone.surface->findSignedDistance(bone.X_GB.inverse() * x);
+                    if (q.distance_m < c)
+                        x += (c - q.distance_m) * (bone.X_GB.linear() * q.n_B);
+                }
+                grid.col(a + nA * b) = x;
+            }
+        smoothed = grid;
+    }
+    return grid;
+}
+
+Eigen::Matrix3Xd MuscleGenerator::lowerOntoBones(
+    const Eigen::Matrix3Xd& lines, int nA, int nB, const std::vector<int>& guideIndex,
+    const std::vector<std::string>& contactBones) const {
+    const int n = nA * nB;
+    // unit normal of the ruled sheet through the lines (central differences, one-sided at the
+    // sides and the ends)
+    Eigen::Matrix3Xd normal(3, n);
+    for (int b = 0; b < nB; ++b)
+        for (int a = 0; a < nA; ++a) {
+            const int a0 = std::clamp(a - 1, 0, nA - 2), b0 = std::max(0, b - 1),
+                      b1 = std::min(nB - 1, b + 1);
+            const Eigen::Vector3d along = lines.col(a0 + 1 + nA * b) - lines.col(a0 + nA * b);
+            const Eigen::Vector3d across = lines.col(a + nA * b1) - lines.col(a + nA * b0);
+            const Eigen::Vector3d nrm = along.cross(across);
+            if (!(nrm.norm() > 1e-12 * along.squaredNorm()))
+                throw Error(
+                    "MuscleGenerator: the straight lines between the attachments are "
+                    "degenerate (the attachment curves run along the line of action)");
+            normal.col(a + nA * b) = nrm.normalized();
+        }
+    const double c = m_options.pathClearance_m;
+    // the side of the sheet the bones are left on: where most of the depth inside them points
+    double vote = 0;
+    for (int b = 0; b < nB; ++b)
+        for (int a = 1; a + 1 < nA; ++a) {
+            const int i = a + nA * b;
+            for (const auto& name : contactBones) {
+                const MuscleGeneratorBone& bone = getBone(name);
+                const ContactQuery q = bone.surface->findSignedDistance(
+                    bone.X_GB.inverse() * Eigen::Vector3d(lines.col(i)));
+                if (q.distance_m < c)
+                    vote += (c - q.distance_m) * (bone.X_GB.linear() * q.n_B).dot(normal.col(i));
+            }
+        }
+    const double side = vote < 0 ? -1.0 : 1.0;
+    // lift profile sin(pi t) along each line (0 at the attachments)
+    Eigen::VectorXd profile(n);
+    for (int b = 0; b < nB; ++b)
+        for (int a = 0; a < nA; ++a)
+            profile(a + nA * b) = std::sin(M_PI * a / (nA - 1));
+    const auto lifted = [&](double height_m) {
+        Eigen::Matrix3Xd x = lines;
+        for (int i = 0; i < n; ++i)
+            x.col(i) += side * height_m * profile(i) * normal.col(i);
+        return x;
+    };
+    const auto clearsBones = [&](const Eigen::Matrix3Xd& x) {
+        for (int b = 0; b < nB; ++b)
+            for (int a = 1; a + 1 < nA; ++a)
+                if (findSignedDistance(x.col(a + nA * b), contactBones) < c)
+                    return false;
+        return true;
+    };
+    // the lowest arc of 5, 10, 20, 40 or 80 mm that clears every bone
+    double height_m = 5e-3;
+    while (height_m < 0.08 && !clearsBones(lifted(height_m)))
+        height_m *= 2;
+    // lowered in steps of at most half the clearance; each step pushes the points it brought
+    // into a bone back out along the distance gradient, which near the surface of a bone
+    // approached from outside points back to that side
+    const int steps = static_cast<int>(std::ceil(height_m / (0.5 * c)));
+    Eigen::Matrix3Xd x = lifted(height_m);
+    for (int k = 0; k < steps; ++k) {
+        for (int b = 0; b < nB; ++b)
+            for (int a = 1; a + 1 < nA; ++a) {
+                const int i = a + nA * b;
+                x.col(i) -= side * (height_m / steps) * profile(i) * normal.col(i);
+            }
+        // one iteration of smoothing and push-out
+        x = pushAlongGradient(x, nA, nB, guideIndex, contactBones, 1);
+    }
+    return pushAlongGradient(x, nA, nB, guideIndex, contactBones, m_options.pathIterations);
+}
+
 GeneratedMuscle MuscleGenerator::generate(const MuscleSegmentDefinition& definition) const {
     return generate(definition, getMuscleResolution(definition.shape));
 }
 
 GeneratedMuscle MuscleGenerator::generate(const MuscleSegmentDefinition& def,
                                           const MuscleResolution& res) const {
+    if (m_options.pathPush == MusclePathPush::GradientThenLowered) {
+        // the gradient path first; where its fit has a fold or a cusp, the lowered path is
+        // generated too and the better settled sheet is kept (see MusclePathPush)
+        MuscleGeneratorOptions options = m_options;
+        options.pathPush = MusclePathPush::Gradient;
+        GeneratedMuscle gradient = MuscleGenerator(m_bones, options).generate(def, res);
+        if (def.guide.p_B_m.cols() > 0 ||
+            calcIrregularity(*gradient.fittedSurface) <= 1.0 / m_options.pathClearance_m)
+            return gradient;
+        options.pathPush = MusclePathPush::LoweredFromOutside;
+        GeneratedMuscle lowered = MuscleGenerator(m_bones, options).generate(def, res);
+        // settled and released first, then the smaller of penetration per contact gap and
+        // curvature per 1 / clearance
+        const auto badness = [&](const GeneratedMuscle& m) {
+            const MuscleGenerationMetrics q = calcMetrics(m);
+            const double shape = q.minNeighbourNormalCosine > 0
+                                     ? q.maxCurvature_per_m * m_options.pathClearance_m
+                                     : 1e300;
+            return std::make_pair(m.mechanicsConverged && m.releasedLoadFactor == 0 ? 0 : 1,
+                                  std::max(q.maxPenetration_m / m_options.contactGap_m, shape));
+        };
+        const double both = gradient.totalTime_s + lowered.totalTime_s;
+        GeneratedMuscle& kept = badness(lowered) < badness(gradient) ? lowered : gradient;
+        kept.totalTime_s = both;  // the time to generate it includes the other candidate
+        return std::move(kept);
+    }
     const auto start = Clock::now();
     const std::string where = "MuscleGenerator: muscle '" + def.name + "': ";
     const int p = m_options.degree;
@@ -608,43 +822,14 @@ GeneratedMuscle MuscleGenerator::generate(const MuscleSegmentDefinition& def,
             guide_G = guide_G.rowwise().reverse().eval();
     }
     std::vector<int> guideIndex;  // per path b the sample through its guide point, if any
-    Eigen::Matrix3Xd grid = makeGuidedLines(O, guide_G, I, nA, &guideIndex);
-    Eigen::Matrix3Xd smoothed = grid;
-    const double c = m_options.pathClearance_m;
-    for (int it = 0; it < m_options.pathIterations; ++it) {
-        // Laplacian smoothing (Jacobi, so the result does not depend on the visiting order)
-        for (int b = 0; b < nB; ++b)
-            for (int a = 1; a + 1 < nA; ++a) {
-                if (!guideIndex.empty() && a == guideIndex[b])
-                    continue;  // the guide points stay (they are only pushed out of bone)
-                Eigen::Vector3d mean = grid.col(a - 1 + nA * b) + grid.col(a + 1 + nA * b);
-                int count = 2;
-                // across only between the two side paths: smoothing a side path towards its
-                // one inner neighbour would narrow the sheet at every iteration
-                if (b > 0 && b + 1 < nB) {
-                    mean += grid.col(a + nA * (b - 1)) + grid.col(a + nA * (b + 1));
-                    count += 2;
-                }
-                mean /= count;
-                smoothed.col(a + nA * b) =
-                    grid.col(a + nA * b) + m_options.pathSmoothing * (mean - grid.col(a + nA * b));
-            }
-        grid = smoothed;
-        // push out of every contact bone along the distance gradient
-        for (int b = 0; b < nB; ++b)
-            for (int a = 1; a + 1 < nA; ++a) {
-                Eigen::Vector3d x = grid.col(a + nA * b);
-                for (const auto& name : out.contactBones) {
-                    const MuscleGeneratorBone& bone = getBone(name);
-                    const ContactQuery q =
-                        bone.surface->findSignedDistance(bone.X_GB.inverse() * x);
-                    if (q.distance_m < c)
-                        x += (c - q.distance_m) * (bone.X_GB.linear() * q.n_B);
-                }
-                grid.col(a + nA * b) = x;
-            }
-        smoothed = grid;
-    }
+    const Eigen::Matrix3Xd lines = makeGuidedLines(O, guide_G, I, nA, &guideIndex);
+    Eigen::Matrix3Xd grid = m_options.pathPush == MusclePathPush::LoweredFromOutside
+                                ? lowerOntoBones(lines, nA, nB, guideIndex, out.contactBones)
+                                : pushAlongGradient(lines, nA, nB, guideIndex, out.contactBones,
+                                                    m_options.pathIterations);
+    out.pathPush = m_options.pathPush == MusclePathPush::LoweredFromOutside
+                       ? MusclePathPush::LoweredFromOutside
+                       : MusclePathPush::Gradient;
     out.initialPath_G = grid;
     out.numPathAlong = nA;
     out.numPathAcross = nB;
@@ -652,18 +837,23 @@ GeneratedMuscle MuscleGenerator::generate(const MuscleSegmentDefinition& def,
 
     // 3. least-squares fit
     const auto fitStart = Clock::now();
-    std::vector<double> paramsU(nA, 0.0), paramsV(nB);
-    for (int b = 0; b < nB; ++b) {
-        std::vector<double> s(nA, 0.0);
-        for (int a = 1; a < nA; ++a)
-            s[a] = s[a - 1] + (grid.col(a + nA * b) - grid.col(a - 1 + nA * b)).norm();
-        if (!(s.back() > 0))
-            throw Error(where + "origin and insertion coincide");
-        for (int a = 0; a < nA; ++a)
-            paramsU[a] += s[a] / s.back() / nB;
-    }
-    paramsU.front() = 0.0;
-    paramsU.back() = 1.0;
+    // parameters along: the mean normalised arc length of the paths
+    const auto calcParamsU = [&](const Eigen::Matrix3Xd& path) {
+        std::vector<double> params(nA, 0.0);
+        for (int b = 0; b < nB; ++b) {
+            std::vector<double> s(nA, 0.0);
+            for (int a = 1; a < nA; ++a)
+                s[a] = s[a - 1] + (path.col(a + nA * b) - path.col(a - 1 + nA * b)).norm();
+            if (!(s.back() > 0))
+                throw Error(where + "origin and insertion coincide");
+            for (int a = 0; a < nA; ++a)
+                params[a] += s[a] / s.back() / nB;
+        }
+        params.front() = 0.0;
+        params.back() = 1.0;
+        return params;
+    };
+    std::vector<double> paramsU = calcParamsU(grid), paramsV(nB);
     for (int b = 0; b < nB; ++b)
         paramsV[b] = double(b) / (nB - 1);
     const KnotVector knotsU = KnotVector::openUniform(p, res.numControlAlong - p);
@@ -960,10 +1150,12 @@ GeneratedMuscle MuscleGenerator::generate(const MuscleSegmentDefinition& def,
                 // conservative solver, at the pressure reached (often none): the sheet is then
                 // settled from its start without being lifted off first.
                 // at a fixed load a halved step repeats the same Newton iterations from the
-                // same state, so the settling gets one longer attempt instead
+                // same state, so the settling gets one longer attempt instead (it converges
+                // linearly under line-search cuts: 80 iterations left four thoracoscapular
+                // sheets 2-300 times above the tolerance, 400 settled them)
                 releaseSolver.updOptions().numLoadSteps = 1;
                 releaseSolver.updOptions().maxStepHalvings = 0;
-                releaseSolver.updOptions().maxIterations = 2 * newton.maxIterations;
+                releaseSolver.updOptions().maxIterations = 10 * newton.maxIterations;
                 for (const double stage : stagesLeft) {
                     contactOptions.stiffness_Pa_per_m = stage * m_options.contactStiffness_Pa_per_m;
                     contact->setOptions(contactOptions);
@@ -1016,17 +1208,6 @@ GeneratedMuscle MuscleGenerator::generate(const MuscleSegmentDefinition& def,
     return out;
 }
 
-}  // namespace shellmuscle
-
-namespace shellmuscle {
-
-namespace {
-int calcNumSamples(const BSplineSurface& s) {
-    const int elements = std::max(s.getKnotsU().getNumElements(), s.getKnotsV().getNumElements());
-    return std::max(40, 8 * elements);
-}
-}  // namespace
-
 MuscleGenerationMetrics MuscleGenerator::calcMetrics(const GeneratedMuscle& muscle) const {
     if (!muscle.restSurface)
         throw Error("MuscleGenerator::calcMetrics: muscle without surface");
@@ -1057,56 +1238,24 @@ MuscleGenerationMetrics MuscleGenerator::calcMetrics(const GeneratedMuscle& musc
                                       .distance_m));
     }
     // samples: penetration, Jacobian, curvature, folds
-    std::vector<Eigen::Vector3d> normals((n + 1) * (n + 1));
-    std::vector<double> jac((n + 1) * (n + 1));
-    double sumJ = 0;
-    double maxCurv = 0;
+    const SurfaceShape shape = calcSurfaceShape(s, n);
+    m.minJacobianRatio = shape.minJacobianRatio;
+    m.minNeighbourNormalCosine = shape.minNeighbourNormalCosine;
+    m.maxCurvature_per_m = shape.maxCurvature_per_m;
     for (int j = 0; j <= n; ++j)
         for (int i = 0; i <= n; ++i) {
-            const SurfaceDerivatives d = s.evaluateDerivatives(double(i) / n, double(j) / n);
-            const Eigen::Vector3d c = d.xu.cross(d.xv);
-            const double J = c.norm();
-            jac[i + (n + 1) * j] = J;
-            sumJ += J;
-            const Eigen::Vector3d nn = J > 0 ? Eigen::Vector3d(c / J) : Eigen::Vector3d::Zero();
-            normals[i + (n + 1) * j] = nn;
-            // principal curvatures: eigenvalues of I^-1 II
-            const double E = d.xu.dot(d.xu), F = d.xu.dot(d.xv), G = d.xv.dot(d.xv);
-            const double L = d.xuu.dot(nn), M = d.xuv.dot(nn), N = d.xvv.dot(nn);
-            const double det = E * G - F * F;
-            if (det > 0) {
-                const double K = (L * N - M * M) / det;
-                const double H = 0.5 * (E * N - 2 * F * M + G * L) / det;
-                const double root = std::sqrt(std::max(0.0, H * H - K));
-                maxCurv = std::max(maxCurv, std::abs(H) + root);
-            } else {
-                maxCurv = 1e300;
-            }
+            const Eigen::Vector3d x = s.evaluate(double(i) / n, double(j) / n);
             for (const auto& b : m_bones) {
                 if (!b.surface)
                     continue;
                 const double dist =
-                    b.getMeasureSurface()->findSignedDistance(b.X_GB.inverse() * d.x).distance_m;
+                    b.getMeasureSurface()->findSignedDistance(b.X_GB.inverse() * x).distance_m;
                 if (-dist > m.maxPenetration_m) {
                     m.maxPenetration_m = -dist;
                     m.deepestBone = b.name;
                 }
             }
         }
-    const double meanJ = sumJ / ((n + 1) * (n + 1));
-    m.minJacobianRatio = *std::min_element(jac.begin(), jac.end()) / meanJ;
-    m.minNeighbourNormalCosine = 1.0;
-    for (int j = 0; j <= n; ++j)
-        for (int i = 0; i <= n; ++i) {
-            const Eigen::Vector3d& a = normals[i + (n + 1) * j];
-            if (i < n)
-                m.minNeighbourNormalCosine =
-                    std::min(m.minNeighbourNormalCosine, a.dot(normals[i + 1 + (n + 1) * j]));
-            if (j < n)
-                m.minNeighbourNormalCosine =
-                    std::min(m.minNeighbourNormalCosine, a.dot(normals[i + (n + 1) * (j + 1)]));
-        }
-    m.maxCurvature_per_m = maxCurv;
     // straight lines between matching attachment points
     const int nB = 15, nL = 60;
     const Eigen::Matrix3Xd O = resamplePolyline(muscle.originCurve_G, nB);

@@ -143,6 +143,69 @@ TEST(MuscleGenerator, WrapsASphereWithoutPenetration) {
         maxEdgeError, m.inflationIterations, m.releaseIterations, m.totalTime_s);
 }
 
+// Attachments on opposite sides of the sphere (y < 0 and y > 0, at the equator, across x):
+// the straight lines between them pass either side of the centre (x < 0 and x > 0).
+MuscleSegmentDefinition makeSplitAroundCentre() {
+    MuscleSegmentDefinition def;
+    def.name = "split";
+    Eigen::Matrix3Xd origin(3, 5), insertion(3, 5);
+    for (int k = 0; k < 5; ++k) {
+        const double a = -0.4 + 0.2 * k;
+        origin.col(k) = kRadius * Eigen::Vector3d(std::sin(a), -std::cos(a), 0);
+        insertion.col(k) = kRadius * Eigen::Vector3d(std::sin(a), std::cos(a), 0);
+    }
+    def.origin = {"head", origin};
+    def.insertion = {"head", insertion};
+    def.shape = MuscleShape::BroadToBroad;
+    return def;
+}
+
+TEST(MuscleGenerator, LowersAPathThatWouldSplitAroundABone) {
+    MuscleGeneratorOptions options;
+    options.runMechanics = false;
+    const MuscleSegmentDefinition def = makeSplitAroundCentre();
+    const SphereSurface sphere(Eigen::Vector3d::Zero(), kRadius);
+
+    // pushed along the distance gradient the paths leave the sphere on both sides of the
+    // centre: the fit through them folds
+    options.pathPush = MusclePathPush::Gradient;
+    const MuscleGenerator gradientGenerator = makeGenerator(options);
+    const GeneratedMuscle split = gradientGenerator.generate(def);
+    const MuscleGenerationMetrics splitMetrics = gradientGenerator.calcMetrics(split);
+    ASSERT_TRUE(split.fittedSurface->getControlPoints().allFinite());
+    EXPECT_LE(splitMetrics.minNeighbourNormalCosine, 0.0);
+
+    // lowered from outside, the paths go round the sphere together (the band slides off the
+    // top to one side as the strings tighten, twisted near the attachments): no fold, and the
+    // path clears the sphere
+    options.pathPush = MusclePathPush::LoweredFromOutside;
+    const MuscleGenerator loweredGenerator = makeGenerator(options);
+    const GeneratedMuscle lowered = loweredGenerator.generate(def);
+    const MuscleGenerationMetrics q = loweredGenerator.calcMetrics(lowered);
+    EXPECT_GT(q.minNeighbourNormalCosine, 0.0);
+    double minPathDistance = 1e300;
+    for (int b = 0; b < lowered.numPathAcross; ++b)
+        for (int a = 1; a + 1 < lowered.numPathAlong; ++a)
+            minPathDistance = std::min(
+                minPathDistance,
+                sphere.findSignedDistance(lowered.initialPath_G.col(a + lowered.numPathAlong * b))
+                    .distance_m);
+    EXPECT_GT(minPathDistance, 0.9 * options.pathClearance_m);
+    EXPECT_EQ(lowered.pathPush, MusclePathPush::LoweredFromOutside);
+
+    // the default tries the gradient first and keeps the lowered path here
+    options.pathPush = MusclePathPush::GradientThenLowered;
+    const MuscleGenerator autoGenerator = makeGenerator(options);
+    const GeneratedMuscle chosen = autoGenerator.generate(def);
+    EXPECT_EQ(chosen.pathPush, MusclePathPush::LoweredFromOutside);
+    EXPECT_EQ((chosen.initialPath_G - lowered.initialPath_G).cwiseAbs().maxCoeff(), 0.0);
+    std::printf(
+        "split: gradient curvature %.0f 1/m, normal cosine %.3f; lowered %.0f 1/m, %.3f, "
+        "path clearance %.3f mm\n",
+        splitMetrics.maxCurvature_per_m, splitMetrics.minNeighbourNormalCosine,
+        q.maxCurvature_per_m, q.minNeighbourNormalCosine, 1e3 * minPathDistance);
+}
+
 TEST(MuscleGenerator, IsDeterministic) {
     const MuscleGenerator generator = makeGenerator();
     const GeneratedMuscle a = generator.generate(makeWrap());

@@ -86,6 +86,28 @@ struct MuscleSegmentDefinition {
     double thickness_m = 5e-3;
 };
 
+/// How the initial path between the attachments is pushed out of bone (step 2).
+enum class MusclePathPush {
+    /// Every path point moves along the distance gradient of the bone it is in: the nearest way
+    /// out. Neighbouring points deep inside a bone (a straight line through the middle of the
+    /// humeral head) or inside a thin feature can leave it on opposite sides, and the sheet
+    /// fitted through them folds.
+    Gradient,
+    /// The straight lines are lifted off to one side of their ruled sheet (the side most of the
+    /// depth inside the bones points to) on an arc sin(pi t) high enough to clear every bone,
+    /// then lowered onto the bones in steps of half the clearance, each point brought into a
+    /// bone pushed back out along the gradient (near the surface, to the side it came from);
+    /// then smoothed and pushed as Gradient. Every path wraps the bones on the same side.
+    LoweredFromOutside,
+    /// Gradient; where its fit has a fold or a cusp (a degenerate or flipped normal, or a
+    /// curvature beyond 1 / pathClearance_m), the muscle is generated with LoweredFromOutside
+    /// too and the better result kept (GeneratedMuscle::pathPush says which): mechanics
+    /// converged and released first, then the smaller of max penetration / contactGap_m and
+    /// max curvature x pathClearance_m (a fold counts as unbounded). totalTime_s counts both.
+    /// Not with a guide curve (the guide decides the side).
+    GradientThenLowered,
+};
+
 /// Settings of the generation. Defaults suit shoulder muscles on the default bones.
 struct MuscleGeneratorOptions {
     /// Degree of the surface in both directions (>= 2, C1 for bending).
@@ -97,6 +119,8 @@ struct MuscleGeneratorOptions {
     /// Laplacian smoothing factor per iteration (0..1): the share of the way to the neighbours'
     /// mean a path point moves.
     double pathSmoothing = 0.5;
+    /// How the initial path is pushed out of bone (MusclePathPush).
+    MusclePathPush pathPush = MusclePathPush::GradientThenLowered;
     /// Width (m) a single-point attachment is spread to, perpendicular to the line of action and
     /// tangent to the bone.
     double narrowWidth_m = 6e-3;
@@ -178,6 +202,8 @@ struct GeneratedMuscle {
     Eigen::Matrix3Xd originCurve_G, insertionCurve_G;
     /// Initial bone-avoiding path grid (numSamplesAlong x numSamplesAcross, column a + nA b).
     Eigen::Matrix3Xd initialPath_G;
+    /// How that path was pushed out of bone (Gradient or LoweredFromOutside). Not cached.
+    MusclePathPush pathPush = MusclePathPush::Gradient;
     int numPathAlong = 0, numPathAcross = 0;
     /// Rest fibre length (m) along u at each of numPathAcross equally spaced v.
     std::vector<double> restFibreLength_m;
@@ -333,6 +359,17 @@ public:
                               Eigen::Vector3d* n_G = nullptr) const;
 
 private:
+    /// `iterations` of smoothing and push-out along the distance gradient of the path grid
+    /// (column a + nA b) from `start` (MusclePathPush::Gradient).
+    Eigen::Matrix3Xd pushAlongGradient(const Eigen::Matrix3Xd& start, int nA, int nB,
+                                       const std::vector<int>& guideIndex,
+                                       const std::vector<std::string>& contactBones,
+                                       int iterations) const;
+    /// The path grid lowered onto the bones from outside (MusclePathPush::LoweredFromOutside),
+    /// from the straight lines `lines` (same layout).
+    Eigen::Matrix3Xd lowerOntoBones(const Eigen::Matrix3Xd& lines, int nA, int nB,
+                                    const std::vector<int>& guideIndex,
+                                    const std::vector<std::string>& contactBones) const;
     Eigen::Matrix3Xd prepareAttachment(const MuscleSegmentDefinition& def,
                                        const MuscleAttachmentCurve& curve,
                                        const Eigen::Vector3d& towards_G) const;
