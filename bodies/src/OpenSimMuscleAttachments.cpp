@@ -249,15 +249,18 @@ std::vector<MuscleGeneratorBone> makeImportedMuscleGeneratorBones(
         const ThoraxEllipsoidStandIn standIn = ThoraxEllipsoidStandIn::calcFromDescription(model);
         MuscleGeneratorBone thorax;
         thorax.name = bone::kThorax;
-        thorax.surface = standIn.surface;
-        thorax.exactSurface = standIn.surface;
+        thorax.surface = standIn.muscleSurface;
+        thorax.exactSurface = standIn.muscleSurface;
         thorax.X_GB = model.getBone(bone::kThorax).X_TB;
         bones.insert(bones.begin(), thorax);
         if (notes)
             notes->push_back(
                 "thorax mesh not closed: the muscles touch and are measured against "
-                "the ThoraxEllipsoidStandIn ellipsoid (scale " +
-                std::to_string(standIn.scale) + ")");
+                "the ThoraxEllipsoidStandIn muscle surface (ellipsoid scale " +
+                std::to_string(standIn.scale) + ", intersected with its copy " +
+                formatMillimetres(standIn.muscleShift_m) + " lower; " +
+                std::to_string(standIn.muscleBoneVerticesInside) +
+                " vertices of other bones inside)");
     }
     return bones;
 }

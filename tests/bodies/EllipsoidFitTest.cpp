@@ -126,3 +126,45 @@ TEST(ThoraxEllipsoidStandIn, ReportsWhatIsMissing) {
         EXPECT_NE(std::string(e.what()).find("no mesh"), std::string::npos) << e.what();
     }
 }
+
+// A bone vertex inside the top of the primitive thorax's ellipsoid: the muscle surface lowers
+// its top until the vertex is outside, and keeps the scapulothoracic contact points outside.
+TEST(ThoraxEllipsoidStandIn, MuscleSurfaceLeavesTheOtherBonesOutside) {
+    ShoulderModelDescription d = makePrimitiveShoulderDescription();
+    const ThoraxEllipsoidStandIn plain = ThoraxEllipsoidStandIn::calcFromDescription(d);
+    ASSERT_NE(plain.muscleSurface, nullptr);
+    // a point 10 mm below the top of the scaled ellipsoid, in the clavicle's frame
+    const EllipsoidFit scaled = plain.fit.calcScaled(plain.scale);
+    const Eigen::Vector3d p_T = scaled.centre_m + Eigen::Vector3d(0, scaled.radii_m.y() - 0.01, 0);
+    BoneDescription& clavicle = d.updBone(bone::kClavicle);
+    const Eigen::Vector3d p_C = clavicle.X_TB.inverse() * p_T;
+    Eigen::Matrix3Xd v(3, clavicle.mesh.vertices_m.cols() + 1);
+    v << clavicle.mesh.vertices_m, p_C;
+    clavicle.mesh.vertices_m = v;
+    const ThoraxEllipsoidStandIn s = ThoraxEllipsoidStandIn::calcFromDescription(d);
+    EXPECT_LT(plain.surface->findSignedDistance(p_T).distance_m, -0.009);
+    EXPECT_EQ(s.muscleBoneVerticesInside, 0);
+    // the top 10 mm lower plus the 2 mm clearance: a shift of 12 mm (1 mm steps)
+    EXPECT_EQ(plain.muscleShift_m, 0.0);
+    EXPECT_NEAR(s.muscleShift_m, 0.012, 1e-12);
+    EXPECT_GE(s.muscleSurface->findSignedDistance(p_T).distance_m, 0.002 - 1e-12);
+    for (const BoneDescription& b : d.bones) {
+        if (b.name == bone::kThorax)
+            continue;
+        for (int k = 0; k < b.mesh.vertices_m.cols(); ++k)
+            EXPECT_GE(s.muscleSurface
+                          ->findSignedDistance(b.X_TB * Eigen::Vector3d(b.mesh.vertices_m.col(k)))
+                          .distance_m,
+                      0.002 - 1e-12)
+                << b.name << " vertex " << k;
+    }
+    for (const Eigen::Vector3d& p_Sc : d.scapulothoracic.p_ScPoints_m)
+        EXPECT_GT(
+            s.muscleSurface->findSignedDistance(d.getBone(bone::kScapula).X_TB * p_Sc).distance_m,
+            -1e-12);
+    // below the crease (shift / 2 under the centre) the muscle surface is the ellipsoid itself
+    const Eigen::Vector3d low = scaled.centre_m - Eigen::Vector3d(0, s.muscleShift_m, 0) +
+                                Eigen::Vector3d(scaled.radii_m.x() + 0.005, 0, 0);
+    EXPECT_NEAR(s.muscleSurface->findSignedDistance(low).distance_m,
+                s.surface->findSignedDistance(low).distance_m, 1e-12);
+}

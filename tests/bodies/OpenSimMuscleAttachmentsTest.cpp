@@ -7,6 +7,7 @@
 #include <shellmuscle/bodies/MeshSignedDistance.h>
 #include <shellmuscle/bodies/OpenSimMuscleAttachments.h>
 #include <shellmuscle/bodies/OpenSimShoulderImporter.h>
+#include <shellmuscle/bodies/ThoraxEllipsoidStandIn.h>
 
 #include <gtest/gtest.h>
 
@@ -301,6 +302,81 @@ TEST(OpenSimMuscleAttachments, ThoracoscapularPathsToTheHumerusSpreadOntoTheBone
             getMuscleShapeName(a.definition.shape), contact.c_str());
     }
     EXPECT_EQ(count, 11);  // cuff (8 elements) and deltoid (3)
+}
+
+// The thorax the thoracoscapular muscles touch (shared data, skipped when absent; the rest pose
+// of the generation suite, 0 degrees of elevation): the plain stand-in ellipsoid holds most of
+// the clavicle and lies 20-26 mm in front of the upper sternum; the muscle surface (the
+// ellipsoid cut by its lowered copy) leaves the clavicle and the scapula outside, follows the
+// sternum, and the sternal head of the pectoralis major spreads onto it.
+TEST(OpenSimMuscleAttachments, ThoracoscapularThoraxLeavesTheGirdleOutsideAndFitsTheSternum) {
+    const std::filesystem::path file = std::filesystem::path(SHELLMUSCLE_SHARED_DATA_DIR) /
+                                       "thoracoscapular-seth2019" / "TSM_subject_noWeight.osim";
+    if (!std::filesystem::exists(file))
+        GTEST_SKIP() << file << " absent: skipping";
+    OpenSimShoulderImportOptions importOptions;
+    importOptions.coordinateOverrides["shoulder_elv"] = 0.0;
+    const ShoulderModelDescription model =
+        OpenSimShoulderImporter(importOptions).importFile(file.string());
+    const ThoraxEllipsoidStandIn standIn = ThoraxEllipsoidStandIn::calcFromDescription(model);
+    EXPECT_GT(standIn.muscleShift_m, 0.05);
+    EXPECT_LT(standIn.muscleShift_m, 0.1);
+    // clavicle and scapula: inside the plain ellipsoid, >= 2 mm outside the muscle surface
+    int insideEllipsoid = 0;
+    for (const char* name : {bone::kClavicle, bone::kScapula}) {
+        const BoneDescription& b = model.getBone(name);
+        for (int k = 0; k < b.mesh.vertices_m.cols(); ++k) {
+            const Eigen::Vector3d p = b.X_TB * Eigen::Vector3d(b.mesh.vertices_m.col(k));
+            insideEllipsoid += standIn.surface->findSignedDistance(p).distance_m < 0;
+            EXPECT_GE(standIn.muscleSurface->findSignedDistance(p).distance_m, 2e-3 - 1e-12)
+                << name << " vertex " << k;
+        }
+    }
+    EXPECT_GT(insideEllipsoid, 100);
+    // the front of the sternum (the most anterior thorax vertex within 15 mm of the midline,
+    // every 20 mm from 20 to 180 mm below the thorax origin) within 3 mm of the muscle surface
+    const TriangleMesh& thorax = model.getBone(bone::kThorax).mesh;
+    double worstEllipsoid = 0;
+    for (int level = 1; level <= 9; ++level) {
+        const double y = -0.02 * level;
+        Eigen::Vector3d front(-1, 0, 0);
+        for (int k = 0; k < thorax.vertices_m.cols(); ++k) {
+            const Eigen::Vector3d v = thorax.vertices_m.col(k);
+            if (std::abs(v.y() - y) < 0.01 && std::abs(v.z()) < 0.015 && v.x() > front.x())
+                front = v;
+        }
+        ASSERT_GT(front.x(), -1) << "no sternum vertex at y = " << y;
+        EXPECT_LT(std::abs(standIn.muscleSurface->findSignedDistance(front).distance_m), 3e-3)
+            << "y = " << y;
+        worstEllipsoid = std::max(worstEllipsoid,
+                                  std::abs(standIn.surface->findSignedDistance(front).distance_m));
+    }
+    EXPECT_GT(worstEllipsoid, 0.02);
+    // the generator's thorax is the muscle surface; the sternal head now spreads (its sternum
+    // point was 27 mm inside the ellipsoid, beyond the 20 mm limit) and the clavicular heads'
+    // curves lie outside the thorax
+    const std::vector<MuscleGeneratorBone> bones = makeImportedMuscleGeneratorBones(model);
+    const auto thoraxBone = std::find_if(bones.begin(), bones.end(),
+                                         [](const auto& b) { return b.name == bone::kThorax; });
+    ASSERT_NE(thoraxBone, bones.end());
+    const Eigen::Vector3d probe(0.05, -0.05, 0.02);
+    EXPECT_EQ(thoraxBone->getMeasureSurface()->findSignedDistance(probe).distance_m,
+              standIn.muscleSurface->findSignedDistance(probe).distance_m);
+    const OpenSimMuscleAttachmentRule rule(model, bones);
+    const OpenSimMuscleAttachments sternal = rule.spreadPaths({"PectoralisMajorThorax_M"}).front();
+    EXPECT_LT(sternal.originProjection_m, 0.01);
+    for (const char* name : {"PectoralisMajorClavicle_S", "DeltoideusClavicle_A"}) {
+        const OpenSimMuscleAttachments a = rule.spreadPaths({name}).front();
+        ASSERT_EQ(a.definition.origin.bone, bone::kClavicle) << name;
+        const Eigen::Isometry3d& X_TC = model.getBone(bone::kClavicle).X_TB;
+        for (int k = 0; k < a.definition.origin.p_B_m.cols(); ++k)
+            EXPECT_GT(
+                standIn.muscleSurface
+                    ->findSignedDistance(X_TC * Eigen::Vector3d(a.definition.origin.p_B_m.col(k)))
+                    .distance_m,
+                0)
+                << name << " origin point " << k;
+    }
 }
 
 }  // namespace
