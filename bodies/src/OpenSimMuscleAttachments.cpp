@@ -18,6 +18,8 @@ namespace {
 constexpr double kMinDirectionLength_m = 1e-3;
 // Spacing (m) of the samples of the straight path tested against the bones for contact.
 constexpr double kPathSampleSpacing_m = 2e-3;
+// Step (m) of the march that finds how far an attachment curve may reach (narrowing).
+constexpr double kReachStep_m = 0.5e-3;
 
 std::string formatMillimetres(double value_m) {
     char buffer[32];
@@ -37,10 +39,11 @@ OpenSimMuscleAttachmentRule::OpenSimMuscleAttachmentRule(const ShoulderModelDesc
     const auto& o = m_options;
     if (!(o.specificTension_Pa > 0) || !(o.crossSectionAspect > 0) || !(o.minWidth_m > 0) ||
         !(o.maxWidth_m >= o.minWidth_m) || !(o.insertionWidthRatio > 0) ||
-        !(o.maxProjectionDistance_m > 0) || !(o.contactMargin_m >= 0) || !(o.thickness_m > 0))
+        !(o.maxProjectionDistance_m > 0) || !(o.contactMargin_m >= 0) || !(o.thickness_m > 0) ||
+        !(o.maxNormalTurn_rad > 0))
         throw Error(
             "OpenSimMuscleAttachmentRule: tension, aspect, widths, ratio, projection "
-            "distance and thickness must be positive (maxWidth_m >= minWidth_m)");
+            "distance, thickness and normal turn must be positive (maxWidth_m >= minWidth_m)");
     if (o.numCurvePoints < 3 || o.numCurvePoints % 2 == 0)
         throw Error("OpenSimMuscleAttachmentRule: numCurvePoints must be odd and >= 3, got " +
                     std::to_string(o.numCurvePoints));
@@ -64,7 +67,7 @@ const MuscleGeneratorBone* OpenSimMuscleAttachmentRule::findBone(const std::stri
 Eigen::Matrix3Xd OpenSimMuscleAttachmentRule::spreadEnd(
     const std::string& muscle, const std::string& boneName, const Eigen::Vector3d& p_B,
     const Eigen::Vector3d& d_G, const Eigen::Vector3d& other_G, double width_m,
-    double* projection_m) const {
+    double* projection_m, double* spreadWidth_m) const {
     const MuscleGeneratorBone* bone = findBone(muscle, boneName);
     if (!bone || !bone->getMeasureSurface())
         throw Error(m_source + ": muscle path '" + muscle + "' ends on bone '" + boneName +
@@ -93,13 +96,32 @@ Eigen::Matrix3Xd OpenSimMuscleAttachmentRule::spreadEnd(
             a = -a;
         return a;
     };
-    const int n = m_options.numCurvePoints, half = (n - 1) / 2;
-    const double step = width_m / (n - 1);
-    Eigen::Matrix3Xd curve(3, n);
     const Eigen::Vector3d centre = q.p_BClosest;
+    const Eigen::Vector3d n0 = surface.findSignedDistance(centre).n_B;
+    const Eigen::Vector3d a0 = across(n0, Eigen::Vector3d::Zero());
+    // narrowing: the arc length each side keeps the normal within maxNormalTurn_rad of n0
+    const double minCosine = std::cos(m_options.maxNormalTurn_rad);
+    double half_m = 0.5 * width_m;
+    for (const int side : {1, -1}) {
+        Eigen::Vector3d p = centre, a = side * a0;
+        double reach = 0;
+        while (reach < half_m) {
+            p = surface.findSignedDistance(Eigen::Vector3d(p + kReachStep_m * a)).p_BClosest;
+            const Eigen::Vector3d normal = surface.findSignedDistance(p).n_B;
+            if (normal.dot(n0) < minCosine)
+                break;
+            a = across(normal, a);
+            reach += kReachStep_m;
+        }
+        half_m = std::min(half_m, reach);
+    }
+    half_m = std::max(half_m, 0.5 * std::min(width_m, m_options.minWidth_m));
+    *spreadWidth_m = 2 * half_m;
+
+    const int n = m_options.numCurvePoints, half = (n - 1) / 2;
+    const double step = *spreadWidth_m / (n - 1);
+    Eigen::Matrix3Xd curve(3, n);
     curve.col(half) = centre;
-    const Eigen::Vector3d a0 =
-        across(surface.findSignedDistance(centre).n_B, Eigen::Vector3d::Zero());
     for (const int side : {1, -1}) {
         Eigen::Vector3d p = centre, a = side * a0;
         for (int k = 1; k <= half; ++k) {
@@ -177,12 +199,17 @@ OpenSimMuscleAttachments OpenSimMuscleAttachmentRule::spread(
     def.name = name;
     def.thickness_m = o.thickness_m;
     def.origin.bone = points.front().bone;
+    double spread_m = 0;
     def.origin.p_B_m = spreadEnd(name, def.origin.bone, points.front().p_B_m, out.originDirection_G,
-                                 span_G, out.originWidth_m, &out.originProjection_m);
+                                 span_G, out.originWidth_m, &out.originProjection_m, &spread_m);
+    out.originNarrowed = spread_m < out.originWidth_m;
+    out.originWidth_m = spread_m;
     def.insertion.bone = points.back().bone;
     def.insertion.p_B_m =
         spreadEnd(name, def.insertion.bone, points.back().p_B_m, out.insertionDirection_G, -span_G,
-                  out.insertionWidth_m, &out.insertionProjection_m);
+                  out.insertionWidth_m, &out.insertionProjection_m, &spread_m);
+    out.insertionNarrowed = spread_m < out.insertionWidth_m;
+    out.insertionWidth_m = spread_m;
     for (const auto& bone : m_bones)
         if (contact.count(bone.name))
             def.contactBones.push_back(bone.name);

@@ -185,6 +185,43 @@ TEST(OpenSimMuscleAttachments, WidthsAreBoundedAndTheShapeFollowsThem) {
     EXPECT_EQ(thin.definition.shape, MuscleShape::NarrowToNarrow);
 }
 
+// A 50 mm insertion on top of the 20 mm humeral sphere, its line of action tangent to it (to a
+// via point on the clavicle level with the top): spread across it, the curve would run 72
+// degrees around the sphere each side; it is narrowed to where the normal has turned 60 degrees
+// (arc 2 x 20.9 mm). The flat origin is not; without the limit (180 degrees) the full width is
+// spread.
+TEST(OpenSimMuscleAttachments, CurvesAreNarrowedWhereTheBoneTurnsAway) {
+    const ShoulderModelDescription model = makeModel();
+    OpenSimAttachmentOptions options;
+    options.insertionWidthRatio = 1.0;
+    MusclePathDescription path = makePath(model, 1e5);
+    path.pathPoints.back().p_B_m =
+        boneOf(model, "humerus").X_TB.inverse() * Eigen::Vector3d(0.08, 0, 0.05);
+    path.pathPoints.insert(
+        path.pathPoints.begin() + 1,
+        {"clavicle", boneOf(model, "clavicle").X_TB.inverse() * Eigen::Vector3d(0.0, 0, 0.05)});
+    const OpenSimMuscleAttachments a = makeRule(model, options).spread(path);
+    EXPECT_FALSE(a.originNarrowed);
+    EXPECT_DOUBLE_EQ(a.originWidth_m, options.maxWidth_m);
+    EXPECT_TRUE(a.insertionNarrowed);
+    const double arc = 2 * (M_PI / 3) * 0.02;
+    EXPECT_NEAR(a.insertionWidth_m, arc, 1.5e-3);
+    const MeshSignedDistance surface(boneOf(model, "humerus").mesh);
+    const Eigen::Matrix3Xd& c = a.definition.insertion.p_B_m;
+    const Eigen::Vector3d middle = surface.findSignedDistance(c.col(4)).n_B;
+    for (int k = 0; k < c.cols(); ++k)
+        EXPECT_GT(surface.findSignedDistance(c.col(k)).n_B.dot(middle), std::cos(M_PI / 3) - 0.03)
+            << "point " << k;
+    // chords of 5 mm steps, projected onto the faceted sphere
+    EXPECT_NEAR(polylineLength(c), a.insertionWidth_m, 0.03 * a.insertionWidth_m);
+    options.maxNormalTurn_rad = M_PI;
+    const OpenSimMuscleAttachments full = makeRule(model, options).spread(path);
+    EXPECT_FALSE(full.insertionNarrowed);
+    EXPECT_DOUBLE_EQ(full.insertionWidth_m, options.maxWidth_m);
+    options.maxNormalTurn_rad = 0;
+    EXPECT_THROW(makeRule(model, options), Error);
+}
+
 TEST(OpenSimMuscleAttachments, SpreadingIsDeterministic) {
     const ShoulderModelDescription model = makeModel();
     const OpenSimMuscleAttachments a = makeRule(model).spread(makePath(model, 500));

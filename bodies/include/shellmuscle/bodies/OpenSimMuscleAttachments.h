@@ -10,6 +10,7 @@
 
 #include <Eigen/Core>
 
+#include <cmath>
 #include <map>
 #include <memory>
 #include <set>
@@ -36,6 +37,12 @@ struct OpenSimAttachmentOptions {
     double insertionWidthRatio = 0.4;
     /// An end at least this wide counts as broad for the shape category (m).
     double broadWidth_m = 0.015;
+    /// Largest angle (rad) between the bone's normal along an attachment curve and at its
+    /// middle: the curve is narrowed (equally on both sides, to at least minWidth_m) to where
+    /// the normal has turned this far. A curve wider than the bone feature (the clavicle's
+    /// shaft, the tip of the coracoid) would otherwise run around it, so that part of the
+    /// attachment faces away from the muscle, which must then wrap its own bone and folds.
+    double maxNormalTurn_rad = M_PI / 3;
     /// Points of each attachment curve (odd, >= 3); the middle one is the projected path point.
     int numCurvePoints = 9;
     /// A path point farther than this (m) from its bone's mesh is an error: it is not an
@@ -55,6 +62,9 @@ struct OpenSimMuscleAttachments {
     double originWidth_m = 0;     ///< width the origin curve was spread to (after the bounds)
     double insertionWidth_m = 0;  ///< width of the insertion curve
     bool widthClamped = false;    ///< the PCSA width fell outside [minWidth_m, maxWidth_m]
+    /// The curve was narrowed to originWidth_m / insertionWidth_m by maxNormalTurn_rad (from the
+    /// width of the PCSA rule).
+    bool originNarrowed = false, insertionNarrowed = false;
     /// Distance (m) from each path point (origin, insertion) to its bone's mesh.
     double originProjection_m = 0, insertionProjection_m = 0;
     /// Unit line of action at each end in the generation frame G: towards the next path point
@@ -90,6 +100,10 @@ struct OpenSimMuscleAttachments {
 ///     centred on the path point. Where d is along the normal (n x d vanishes) the tangent
 ///     perpendicular to the direction to the other end of the muscle is used, else the one
 ///     perpendicular to the bone's x axis.
+///  6. Narrowing: each side of a curve is first marched in 0.5 mm steps; where the normal has
+///     turned more than maxNormalTurn_rad from the middle one, that side ends. The curve's width
+///     becomes twice the shorter side's reach (at most the width of step 4, at least
+///     minWidth_m), then it is spread as in step 5. The shape category uses the final widths.
 /// Multi-element muscles of a model (e.g. the thoracoscapular model's three deltoid parts) stay
 /// separate surface muscles, one per path actuator: each keeps its own line of action and
 /// force, and neighbouring sheets need not be fused for contact with the bones.
@@ -123,8 +137,8 @@ private:
     const MuscleGeneratorBone* findBone(const std::string& muscle, const std::string& name) const;
     Eigen::Matrix3Xd spreadEnd(const std::string& muscle, const std::string& boneName,
                                const Eigen::Vector3d& p_B, const Eigen::Vector3d& d_G,
-                               const Eigen::Vector3d& other_G, double width_m,
-                               double* projection_m) const;
+                               const Eigen::Vector3d& other_G, double width_m, double* projection_m,
+                               double* spreadWidth_m) const;
 
     std::string m_source;  ///< the model's source, for messages
     std::vector<MusclePathDescription> m_paths;
