@@ -67,8 +67,10 @@ void hashBytes(std::uint64_t& h, const void* data, size_t size) {
 }
 
 // Text that changes whenever an input of the generation changes: bone meshes and poses (as a
-// hash of their bytes) and every number of the definitions.
+// hash of their bytes), the notes of makeImportedMuscleGeneratorBones (they give the offset
+// surfaces' sizes and the thorax stand-in's scale and shift) and every number of the definitions.
 std::string describeInputs(const ShoulderModelDescription& model,
+                           const std::vector<std::string>& boneNotes,
                            const std::vector<MuscleSegmentDefinition>& defs) {
     std::uint64_t h = 1469598103934665603ull;
     for (const auto& b : model.bones) {
@@ -80,6 +82,8 @@ std::string describeInputs(const ShoulderModelDescription& model,
     std::ostringstream s;
     s.precision(17);
     s << "bones " << h << "\n";
+    for (const auto& n : boneNotes)
+        s << n << "\n";
     for (const auto& d : defs) {
         s << d.name << " " << getMuscleShapeName(d.shape) << " " << d.thickness_m;
         for (const auto* c : {&d.origin, &d.insertion}) {
@@ -162,7 +166,7 @@ std::vector<Row> checkThoracoscapularMuscles(const Options& options) {
         try {
             muscles.push_back(
                 generateMusclesCached(
-                    "thoracoscapular_" + defs[k].name, describeInputs(model, {defs[k]}),
+                    "thoracoscapular_" + defs[k].name, describeInputs(model, notes, {defs[k]}),
                     [&] { return std::vector{defs[k]}; }, [&] { return bones; }, muscleOptions)
                     .front());
             generated.push_back(spread[k]);

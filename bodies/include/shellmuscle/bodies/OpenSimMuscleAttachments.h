@@ -153,9 +153,10 @@ private:
 /// self-intersections) is replaced by makeClosedOffsetSurface(mesh, offsetOptions), the surface
 /// `offsetOptions.offset_m` outside it (so muscles are generated and measured against a bone
 /// that much larger); except the thorax, whose mesh (ribs, spine, sternum) is too large for
-/// that: it gets the ThoraxEllipsoidStandIn ellipsoid as both its generation and its measuring
-/// surface. A bone whose offset surface fails is left out. Each replacement or omission is
-/// appended to `notes` if given.
+/// that: it gets ThoraxEllipsoidStandIn::muscleSurface (the stand-in ellipsoid with its top
+/// lowered off the clavicle and scapula) as both its generation and its measuring surface. A bone
+/// whose offset surface fails is left out. Each replacement or omission is appended to `notes` if
+/// given.
 /// @throws shellmuscle::Error as ThoraxEllipsoidStandIn::calcFromDescription
 std::vector<MuscleGeneratorBone> makeImportedMuscleGeneratorBones(
     const ShoulderModelDescription& model, std::vector<std::string>* notes = nullptr,
