@@ -147,6 +147,18 @@ private:
     std::vector<MuscleGeneratorBone> m_bones;  ///< in the given order (contact bone order)
 };
 
+/// Offset surfaces of imported bones for muscle generation: 1 mm outside the mesh, remeshed at
+/// the 1.5 mm grid step and not coarsened (MeshOffsetOptions' default coarsens edges up to 3 mm,
+/// whose facet kinks the attachment curves and the settled sheets followed: on the
+/// thoracoscapular model 180 of 192 generation rows passed with it, 182 without; e.g. the
+/// curvature of Supraspinatus_A 3013 -> 145 1/m, the penetration of Subscapularis_S 0.84 ->
+/// 0.095 mm; the humerus mesh has 36,710 triangles instead of 9,144).
+inline MeshOffsetOptions makeMuscleBoneOffsetOptions() {
+    MeshOffsetOptions options;
+    options.targetEdgeLength_m = options.spacing_m;
+    return options;
+}
+
 /// The bones of an imported model for MuscleGenerator and OpenSimMuscleAttachmentRule, G = T,
 /// as makeMuscleGeneratorBones makes them from closed meshes. A mesh that is not a closed
 /// outward surface (the OpenSim shoulder models' meshes have holes, non-manifold edges and
@@ -160,6 +172,6 @@ private:
 /// @throws shellmuscle::Error as ThoraxEllipsoidStandIn::calcFromDescription
 std::vector<MuscleGeneratorBone> makeImportedMuscleGeneratorBones(
     const ShoulderModelDescription& model, std::vector<std::string>* notes = nullptr,
-    const MeshOffsetOptions& offsetOptions = {});
+    const MeshOffsetOptions& offsetOptions = makeMuscleBoneOffsetOptions());
 
 }  // namespace shellmuscle
