@@ -34,6 +34,13 @@ public:
     std::string getName() const override { return "follower pressure"; }
 
 private:
+    /// Calls visit(e, cps, basis, w, g, t) at every quadrature point of the configuration x_G:
+    /// element e, its control points cps, the basis values and derivatives there, the weight w,
+    /// the point geometry g and t = a1 x a2. The one element/quadrature loop of both methods.
+    template <class Visit>
+    void forEachQuadraturePoint(const ShellModel& model, const Eigen::Matrix3Xd& x_G,
+                                Visit&& visit) const;
+
     double m_pressure_Pa;
     mutable ShellKinematics m_kinematics;
     mutable Eigen::Matrix3Xd m_elementX;
