@@ -27,6 +27,57 @@ std::string formatMillimetres(double value_m) {
     return buffer;
 }
 
+// Gaussian-weighted means by arc length s (standard deviation sigma_m, window of three
+// deviations) of the points of `curve`. Beyond each end the curve is continued by its point
+// reflection through that end (x(-s) = 2 x(0) - x(s)), so the ends stay where they are and a
+// corner next to an end is smoothed like any other.
+Eigen::Matrix3Xd calcGaussianMeans(const Eigen::Matrix3Xd& curve, const std::vector<double>& s,
+                                   double sigma_m) {
+    const int n = static_cast<int>(curve.cols());
+    const double length = s[n - 1];
+    Eigen::Matrix3Xd means = curve;
+    for (int k = 1; k + 1 < n; ++k) {
+        Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+        double weights = 0;
+        const auto add = [&](double at_m, const Eigen::Vector3d& x) {
+            const double t = (at_m - s[k]) / sigma_m;
+            if (std::abs(t) > 3)
+                return;
+            const double w = std::exp(-0.5 * t * t);
+            sum += w * x;
+            weights += w;
+        };
+        for (int j = 0; j < n; ++j) {
+            add(s[j], curve.col(j));
+            if (j > 0)
+                add(-s[j], 2 * curve.col(0) - curve.col(j));
+            if (j < n - 1)
+                add(2 * length - s[j], 2 * curve.col(n - 1) - curve.col(j));
+        }
+        means.col(k) = sum / weights;
+    }
+    return means;
+}
+
+// Step 7 of the rule. A Gaussian mean alone moves a curve of curvature kappa by about
+// sigma^2 kappa / 2 towards its centre (it shortens an arc); twicing, 2 G(x) - G(G(x)), cancels
+// that term, so arcs stay where the march put them while corners (short wavelengths, where G is
+// small) are still removed. The result is projected onto the surface.
+Eigen::Matrix3Xd smoothOnSurface(const Eigen::Matrix3Xd& curve_B, const ContactSurface& surface,
+                                 double sigma_m) {
+    const int n = static_cast<int>(curve_B.cols());
+    std::vector<double> s(n, 0.0);
+    for (int k = 1; k < n; ++k)
+        s[k] = s[k - 1] + (curve_B.col(k) - curve_B.col(k - 1)).norm();
+    const Eigen::Matrix3Xd once = calcGaussianMeans(curve_B, s, sigma_m);
+    const Eigen::Matrix3Xd twice = calcGaussianMeans(once, s, sigma_m);
+    Eigen::Matrix3Xd smoothed = curve_B;
+    for (int k = 1; k + 1 < n; ++k)
+        smoothed.col(k) =
+            surface.findSignedDistance(Eigen::Vector3d(2 * once.col(k) - twice.col(k))).p_BClosest;
+    return smoothed;
+}
+
 }  // namespace
 
 OpenSimMuscleAttachmentRule::OpenSimMuscleAttachmentRule(const ShoulderModelDescription& model,
@@ -40,10 +91,11 @@ OpenSimMuscleAttachmentRule::OpenSimMuscleAttachmentRule(const ShoulderModelDesc
     if (!(o.specificTension_Pa > 0) || !(o.crossSectionAspect > 0) || !(o.minWidth_m > 0) ||
         !(o.maxWidth_m >= o.minWidth_m) || !(o.insertionWidthRatio > 0) ||
         !(o.maxProjectionDistance_m > 0) || !(o.contactMargin_m >= 0) || !(o.thickness_m > 0) ||
-        !(o.maxNormalTurn_rad > 0))
+        !(o.maxNormalTurn_rad > 0) || !(o.curveSmoothingWidth_m >= 0))
         throw Error(
             "OpenSimMuscleAttachmentRule: tension, aspect, widths, ratio, projection "
-            "distance, thickness and normal turn must be positive (maxWidth_m >= minWidth_m)");
+            "distance, thickness and normal turn must be positive, the curve smoothing width "
+            ">= 0 (maxWidth_m >= minWidth_m)");
     if (o.numCurvePoints < 3 || o.numCurvePoints % 2 == 0)
         throw Error("OpenSimMuscleAttachmentRule: numCurvePoints must be odd and >= 3, got " +
                     std::to_string(o.numCurvePoints));
@@ -130,6 +182,8 @@ Eigen::Matrix3Xd OpenSimMuscleAttachmentRule::spreadEnd(
             curve.col(half + side * k) = p;
         }
     }
+    if (m_options.curveSmoothingWidth_m > 0)
+        return smoothOnSurface(curve, surface, m_options.curveSmoothingWidth_m);
     return curve;
 }
 

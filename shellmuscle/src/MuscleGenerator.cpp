@@ -16,6 +16,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
 #include <memory>
 #include <set>
 
@@ -1107,10 +1108,16 @@ GeneratedMuscle MuscleGenerator::generate(const MuscleSegmentDefinition& def,
                                  def.name.c_str(), out.inflatedLoadFactor, stages[st]);
             }
             // release in steps; a sheet that has lost all tension somewhere can become unstable
-            // before the pressure is fully gone: then the last converged state is kept and the
-            // pressure left on it is reported (releasedLoadFactor)
+            // before the pressure is fully gone (the load path passes a limit point, and no
+            // step past it converges). With the conservative release the rest of the pressure
+            // is then removed at once and the sheet settled in one long solve, as after a failed
+            // inflation: the energy line search descends to a state of equilibrium without the
+            // pressure even where the load path to it does not exist. If that fails too, the
+            // last converged state is kept and the pressure left on it is reported
+            // (releasedLoadFactor).
             out.releasedLoadFactor = out.inflatedLoadFactor;
-            auto release = [&](ShellNewtonSolver& releaseSolver) {
+            std::function<bool(ShellNewtonSolver&)> settleWithoutPressure;
+            auto release = [&](ShellNewtonSolver& releaseSolver, bool settleAtOnce) {
                 for (const double factor : {0.5, 0.25, 0.1, 0.05, 0.02, 0.01, 0.0}) {
                     if (factor >= out.inflatedLoadFactor)
                         continue;  // a partial inflation starts the release lower
@@ -1121,6 +1128,8 @@ GeneratedMuscle MuscleGenerator::generate(const MuscleSegmentDefinition& def,
                         trace("release to " + std::to_string(factor), report);
                     } catch (const ConvergenceError& e) {
                         traceFailure("release to " + std::to_string(factor), e);
+                        if (settleAtOnce && settleWithoutPressure(releaseSolver))
+                            break;
                         if (out.releasedLoadFactor == out.inflatedLoadFactor)
                             throw;  // not even the first release step: the mechanics failed
                         break;
@@ -1170,13 +1179,41 @@ GeneratedMuscle MuscleGenerator::generate(const MuscleSegmentDefinition& def,
                     }
                 }
                 releaseSolver.updOptions() = releaseOptions;
+                // the long solve at zero load of a release that stalls (see above)
+                settleWithoutPressure = [&](ShellNewtonSolver& stalled) {
+                    const ShellNewtonOptions stepped = stalled.getOptions();
+                    stalled.updOptions().numLoadSteps = 1;
+                    stalled.updOptions().maxStepHalvings = 0;
+                    stalled.updOptions().maxIterations = 10 * newton.maxIterations;
+                    bool settled = false;
+                    try {
+                        const double stalledAt = out.releasedLoadFactor;
+                        const ShellNewtonReport report = stalled.solve(0.0);
+                        out.releaseIterations += report.iterations;
+                        out.releasedLoadFactor = 0.0;
+                        out.releaseStalledAt = stalledAt;
+                        trace("settling without the pressure", report);
+                        if (!out.mechanicsMessage.empty())
+                            out.mechanicsMessage += "; ";
+                        else
+                            out.mechanicsMessage = where;
+                        out.mechanicsMessage += "the release stalled below the load factor " +
+                                                std::to_string(stalledAt) +
+                                                "; the rest of the pressure was removed at once";
+                        settled = true;
+                    } catch (const ConvergenceError& e) {
+                        traceFailure("settling without the pressure", e);
+                    }
+                    stalled.updOptions() = stepped;
+                    return settled;
+                };
                 if (!stagesLeft.empty())
                     out.mechanicsMessage = where +
                                            "the inflation failed; settled from the load factor " +
                                            std::to_string(out.inflatedLoadFactor) + " reached";
-                release(releaseSolver);
+                release(releaseSolver, true);
             } else {
-                release(solver);
+                release(solver, false);
             }
             out.mechanicsConverged = true;
         } catch (const ConvergenceError& e) {

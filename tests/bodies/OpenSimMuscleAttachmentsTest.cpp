@@ -101,15 +101,16 @@ TEST(OpenSimMuscleAttachments, OriginCurveLiesOnTheFlatBoneWithThePcsaWidthAcros
     EXPECT_NEAR(a.originWidth_m, width, 1e-12);
     EXPECT_FALSE(a.widthClamped);
     const Eigen::Matrix3Xd& c = a.definition.origin.p_B_m;
-    ASSERT_EQ(c.cols(), 9);
+    ASSERT_EQ(c.cols(), rule.getOptions().numCurvePoints);
+    const int mid = static_cast<int>(c.cols()) / 2, last = static_cast<int>(c.cols()) - 1;
     EXPECT_EQ(a.definition.origin.bone, "scapula");
     for (int k = 0; k < c.cols(); ++k)
         EXPECT_NEAR(c(2, k), 0.01, 1e-12) << "point " << k << " off the top face";
     // centred on the path point, straight across the line of action, as wide as the rule says
-    EXPECT_LT((c.col(4) - Eigen::Vector3d(-0.02, 0, 0.01)).norm(), 1e-12);
+    EXPECT_LT((c.col(mid) - Eigen::Vector3d(-0.02, 0, 0.01)).norm(), 1e-12);
     EXPECT_NEAR(polylineLength(c), width, 1e-9);
-    EXPECT_NEAR((c.col(8) - c.col(0)).norm(), width, 1e-9);
-    const Eigen::Vector3d across = (c.col(8) - c.col(0)).normalized();
+    EXPECT_NEAR((c.col(last) - c.col(0)).norm(), width, 1e-9);
+    const Eigen::Vector3d across = (c.col(last) - c.col(0)).normalized();
     EXPECT_LT(std::abs(across.dot(a.originDirection_G)), 1e-9);
     EXPECT_LT(std::abs(across.z()), 1e-9);  // tangent to the face
     const Eigen::Vector3d line = Eigen::Vector3d(0.08, 0, 0.02).normalized();
@@ -133,11 +134,13 @@ TEST(OpenSimMuscleAttachments, InsertionCurveFollowsTheCurvedBone) {
     // arc length within 2 % of the width (steps are projected chords on a faceted sphere)
     EXPECT_NEAR(polylineLength(c), a.insertionWidth_m, 0.02 * a.insertionWidth_m);
     // across the line of action, in T
-    const Eigen::Vector3d across_T = humerus.X_TB.linear() * (c.col(8) - c.col(0)).normalized();
+    const int mid = static_cast<int>(c.cols()) / 2, last = static_cast<int>(c.cols()) - 1;
+    const Eigen::Vector3d across_T = humerus.X_TB.linear() * (c.col(last) - c.col(0)).normalized();
     EXPECT_LT(std::abs(across_T.dot(a.insertionDirection_G)), 0.02);
-    // centred on the path point, which lies on the sphere up to its faceting
+    // centred on the path point, which lies on the sphere up to its faceting, up to the
+    // smoothing of step 7 (50 um allowed)
     const Eigen::Vector3d p_B = humerus.X_TB.inverse() * Eigen::Vector3d(0.06, 0, 0.03);
-    EXPECT_LT((c.col(4) - p_B).norm(), a.insertionProjection_m + 1e-12);
+    EXPECT_LT((c.col(mid) - p_B).norm(), a.insertionProjection_m + 5e-5);
     EXPECT_LT(a.insertionProjection_m, 2e-4);
     EXPECT_EQ(a.definition.shape, MuscleShape::BroadToNarrow);
 }
@@ -185,6 +188,45 @@ TEST(OpenSimMuscleAttachments, WidthsAreBoundedAndTheShapeFollowsThem) {
     EXPECT_EQ(thin.definition.shape, MuscleShape::NarrowToNarrow);
 }
 
+// Largest angle (rad) between consecutive segments of a polyline.
+double maxTurning(const Eigen::Matrix3Xd& p) {
+    double largest = 0;
+    for (int k = 1; k + 1 < p.cols(); ++k) {
+        const Eigen::Vector3d a = (p.col(k) - p.col(k - 1)).normalized();
+        const Eigen::Vector3d b = (p.col(k + 1) - p.col(k)).normalized();
+        largest = std::max(largest, std::acos(std::clamp(a.dot(b), -1.0, 1.0)));
+    }
+    return largest;
+}
+
+// On a coarse icosphere (facets about 6 mm across) the marched insertion curve turns at every
+// facet edge it crosses; smoothing on the bone (step 7) spreads those corners, and the curve
+// stays on the mesh and keeps its ends.
+TEST(OpenSimMuscleAttachments, CurvesAreSmoothedOnTheBone) {
+    ShoulderModelDescription model = makeModel();
+    for (auto& b : model.bones)
+        if (b.name == "humerus")
+            b.mesh = MeshPrimitives::makeIcosphere(0.02, 2);
+    const MusclePathDescription path = makePath(model, 0.03 * 0.03 * kTension);
+    OpenSimAttachmentOptions rough;
+    rough.curveSmoothingWidth_m = 0;
+    const Eigen::Matrix3Xd marched = makeRule(model, rough).spread(path).definition.insertion.p_B_m;
+    const Eigen::Matrix3Xd smoothed = makeRule(model).spread(path).definition.insertion.p_B_m;
+    ASSERT_EQ(marched.cols(), smoothed.cols());
+    const MeshSignedDistance surface(boneOf(model, "humerus").mesh);
+    for (int k = 0; k < smoothed.cols(); ++k)
+        EXPECT_LT(std::abs(surface.findSignedDistance(smoothed.col(k)).distance_m), 1e-9) << k;
+    EXPECT_EQ((smoothed.col(0) - marched.col(0)).norm(), 0.0);
+    EXPECT_EQ((smoothed.rightCols<1>() - marched.rightCols<1>()).norm(), 0.0);
+    std::printf("largest turning between segments: marched %.4f rad, smoothed %.4f rad\n",
+                maxTurning(marched), maxTurning(smoothed));
+    EXPECT_GT(maxTurning(marched), 0.05);  // the facets are there to be smoothed
+    EXPECT_LT(maxTurning(smoothed), 0.3 * maxTurning(marched));  // measured 0.88 -> 0.17 rad
+    OpenSimAttachmentOptions negative;
+    negative.curveSmoothingWidth_m = -1e-3;
+    EXPECT_THROW(makeRule(model, negative), Error);
+}
+
 // A 50 mm insertion on top of the 20 mm humeral sphere, its line of action tangent to it (to a
 // via point on the clavicle level with the top): spread across it, the curve would run 72
 // degrees around the sphere each side; it is narrowed to where the normal has turned 60 degrees
@@ -208,11 +250,11 @@ TEST(OpenSimMuscleAttachments, CurvesAreNarrowedWhereTheBoneTurnsAway) {
     EXPECT_NEAR(a.insertionWidth_m, arc, 1.5e-3);
     const MeshSignedDistance surface(boneOf(model, "humerus").mesh);
     const Eigen::Matrix3Xd& c = a.definition.insertion.p_B_m;
-    const Eigen::Vector3d middle = surface.findSignedDistance(c.col(4)).n_B;
+    const Eigen::Vector3d middle = surface.findSignedDistance(c.col(c.cols() / 2)).n_B;
     for (int k = 0; k < c.cols(); ++k)
         EXPECT_GT(surface.findSignedDistance(c.col(k)).n_B.dot(middle), std::cos(M_PI / 3) - 0.03)
             << "point " << k;
-    // chords of 5 mm steps, projected onto the faceted sphere
+    // chords of the march steps, projected onto the faceted sphere
     EXPECT_NEAR(polylineLength(c), a.insertionWidth_m, 0.03 * a.insertionWidth_m);
     options.maxNormalTurn_rad = M_PI;
     const OpenSimMuscleAttachments full = makeRule(model, options).spread(path);

@@ -214,6 +214,10 @@ struct GeneratedMuscle {
     /// Fraction of the inflation pressure still acting on the rest state: 0 when the release
     /// converged all the way, else the last load factor it converged at.
     double releasedLoadFactor = 1.0;
+    /// Load factor at which the stepped release stalled and the rest of the pressure was removed
+    /// at once (MuscleGeneratorOptions::conservativeRelease; see MuscleGenerator::generate,
+    /// step 5); -1 when the stepped release went through. Not cached.
+    double releaseStalledAt = -1;
     /// Fraction of the inflation pressure the sheet was inflated to: 1 normally, less when the
     /// full pressure made it unstable (see MuscleGenerator::generate, step 4).
     double inflatedLoadFactor = 1.0;
@@ -272,6 +276,8 @@ struct MuscleGenerationMetrics {
 ///     pushes the sheet off the bones; if the full pressure makes the sheet unstable, it is
 ///     inflated as far as a converging solve goes (halving the target, inflatedLoadFactor);
 ///  5. the pressure is removed in load steps and the sheet settles onto the bones by contact;
+///     where a step stalls (the load path has a limit point), the conservative release removes
+///     the rest of the pressure at once in one long solve (releaseStalledAt);
 ///  6. the settled control points are the rest state; the Laplace fibre field and the rest fibre
 ///     lengths are computed on it.
 class MuscleGenerator {

@@ -43,8 +43,16 @@ struct OpenSimAttachmentOptions {
     /// shaft, the tip of the coracoid) would otherwise run around it, so that part of the
     /// attachment faces away from the muscle, which must then wrap its own bone and folds.
     double maxNormalTurn_rad = M_PI / 3;
-    /// Points of each attachment curve (odd, >= 3); the middle one is the projected path point.
-    int numCurvePoints = 9;
+    /// Points of each attachment curve (odd, >= 3); the middle one is the projected path point
+    /// (before the smoothing below). The generator joins them by straight segments, so a
+    /// curve of few points over a curved bone has corners that its surface edge must follow.
+    int numCurvePoints = 33;
+    /// Width (m, standard deviation of a Gaussian in arc length) over which each attachment
+    /// curve is smoothed on its bone after the march (step 7); 0 = off. The march follows the
+    /// facets of the bone mesh, whose normals jump by several degrees at each edge; those jumps
+    /// turn the curve within the bone's tangent plane, where the generator's band smoothing
+    /// (along the bone normal only) does not act.
+    double curveSmoothingWidth_m = 2e-3;
     /// A path point farther than this (m) from its bone's mesh is an error: it is not an
     /// attachment on that bone.
     double maxProjectionDistance_m = 0.02;
@@ -104,6 +112,12 @@ struct OpenSimMuscleAttachments {
 ///     turned more than maxNormalTurn_rad from the middle one, that side ends. The curve's width
 ///     becomes twice the shorter side's reach (at most the width of step 4, at least
 ///     minWidth_m), then it is spread as in step 5. The shape category uses the final widths.
+///  7. Smoothing: every point but the two ends is moved to 2 G(x) - G(G(x)) and projected back
+///     onto the mesh, G(x) the Gaussian-weighted mean by arc length (standard deviation
+///     curveSmoothingWidth_m, window of three deviations) with the curve continued beyond each
+///     end by its point reflection through the end. The twicing cancels the shrinking of a
+///     plain mean on a curved course (about sigma^2 kappa / 2), so only corners are removed;
+///     the middle point then lies a fraction of a millimetre from the projected path point.
 /// Multi-element muscles of a model (e.g. the thoracoscapular model's three deltoid parts) stay
 /// separate surface muscles, one per path actuator: each keeps its own line of action and
 /// force, and neighbouring sheets need not be fused for contact with the bones.
