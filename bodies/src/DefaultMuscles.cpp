@@ -21,7 +21,10 @@ using nlohmann::json;
 
 namespace {
 
-constexpr const char* kCacheFormat = "shellmuscle-muscle-cache-5";
+// Part of every cache key: bumped when the file layout changes or when MuscleGenerator::generate
+// can give another result for the same definition, bones and options (6: a stalled release is
+// finished by one solve to zero pressure).
+constexpr const char* kCacheFormat = "shellmuscle-muscle-cache-6";
 
 std::string readText(const std::string& path) {
     std::ifstream in(path);
