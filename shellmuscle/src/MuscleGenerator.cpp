@@ -1162,9 +1162,12 @@ GeneratedMuscle MuscleGenerator::generate(const MuscleSegmentDefinition& def,
                 // same state, so the settling gets one longer attempt instead (it converges
                 // linearly under line-search cuts: 80 iterations left four thoracoscapular
                 // sheets 2-300 times above the tolerance, 400 settled them)
-                releaseSolver.updOptions().numLoadSteps = 1;
-                releaseSolver.updOptions().maxStepHalvings = 0;
-                releaseSolver.updOptions().maxIterations = 10 * newton.maxIterations;
+                const auto useOneLongSolve = [&](ShellNewtonSolver& settling) {
+                    settling.updOptions().numLoadSteps = 1;
+                    settling.updOptions().maxStepHalvings = 0;
+                    settling.updOptions().maxIterations = 10 * newton.maxIterations;
+                };
+                useOneLongSolve(releaseSolver);
                 for (const double stage : stagesLeft) {
                     contactOptions.stiffness_Pa_per_m = stage * m_options.contactStiffness_Pa_per_m;
                     contact->setOptions(contactOptions);
@@ -1182,9 +1185,7 @@ GeneratedMuscle MuscleGenerator::generate(const MuscleSegmentDefinition& def,
                 // the long solve at zero load of a release that stalls (see above)
                 settleWithoutPressure = [&](ShellNewtonSolver& stalled) {
                     const ShellNewtonOptions stepped = stalled.getOptions();
-                    stalled.updOptions().numLoadSteps = 1;
-                    stalled.updOptions().maxStepHalvings = 0;
-                    stalled.updOptions().maxIterations = 10 * newton.maxIterations;
+                    useOneLongSolve(stalled);
                     bool settled = false;
                     try {
                         const double stalledAt = out.releasedLoadFactor;
