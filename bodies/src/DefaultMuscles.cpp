@@ -48,15 +48,15 @@ std::string describeOptions(const MuscleGeneratorOptions& o) {
     char buffer[640];
     std::snprintf(buffer, sizeof(buffer),
                   "%d %.17g %d %.17g %.17g %d %.17g %.17g %.17g %.17g %.17g %.17g %.17g %d %d %d "
-                  "%.17g %d %.17g %d %.17g %d %d %d",
+                  "%.17g %d %.17g %d %.17g %d %d %d %d",
                   o.degree, o.pathClearance_m, o.pathIterations, o.pathSmoothing, o.narrowWidth_m,
                   o.runMechanics ? 1 : 0, o.sheetShearModulus_Pa, o.sheetThickness_m, o.tautness,
                   o.inflationPressureScale, o.contactStiffness_Pa_per_m, o.contactGap_m,
                   o.contactSmoothingWidth_m, o.numLoadSteps, o.contactCurvatureTangent ? 1 : 0,
                   o.backtracking ? 1 : 0, o.attachmentBand_m, o.attachmentBandIterations,
                   o.attachmentFitTolerance_m, o.maxControlAcross, o.fitFairing,
-                  o.conservativeRelease ? 1 : 0, o.validStart ? 1 : 0,
-                  static_cast<int>(o.pathPush));
+                  o.conservativeRelease ? 1 : 0, o.validStart ? 1 : 0, static_cast<int>(o.pathPush),
+                  o.contactSidePoints);
     return buffer;
 }
 

@@ -993,6 +993,7 @@ GeneratedMuscle MuscleGenerator::generate(const MuscleSegmentDefinition& def,
         // mesh distances have a gradient that jumps across mesh edges: a finite-difference
         // curvature tangent there is noise, so only the n n^T part is kept
         contactOptions.curvatureTangent = m_options.contactCurvatureTangent;
+        contactOptions.sidePointsPerElement = m_options.contactSidePoints;
         auto contact = std::make_shared<ShellContactTerm>(contactOptions);
         for (const auto& name : out.contactBones) {
             const MuscleGeneratorBone& bone = getBone(name);

@@ -1,4 +1,5 @@
 #include <shellmuscle/Error.h>
+#include <shellmuscle/GaussLegendreRule.h>
 #include <shellmuscle/ShellContactTerm.h>
 
 #include <Eigen/Eigenvalues>
@@ -18,6 +19,11 @@ void checkOptions(const ShellContactOptions& o) {
     if (!(o.smoothingWidth_m > 0) || !std::isfinite(o.smoothingWidth_m))
         throw Error("ShellContactTerm: smoothing width " + std::to_string(o.smoothingWidth_m) +
                     " m must be positive and finite");
+    if (o.sidePointsPerElement < 0 || !(o.sideStripFraction > 0) || !(o.sideStripFraction <= 1))
+        throw Error("ShellContactTerm: sidePointsPerElement (" +
+                    std::to_string(o.sidePointsPerElement) +
+                    ") must be >= 0 and sideStripFraction (" + std::to_string(o.sideStripFraction) +
+                    ") in (0, 1]");
 }
 
 void checkOffset(double offset_m, const std::string& body) {
@@ -209,6 +215,67 @@ bool ShellContactTerm::isElementNear(const Body& body, int e) const {
     return !(d > m_spheres[e][3] + body.offset_m + body.maxShift_m);
 }
 
+// -- Side points --------------------------------------------------------------------------------
+
+void ShellContactTerm::prepareSidePoints(const ShellModel& model) const {
+    const int n = m_options.sidePointsPerElement;
+    const int numElements = model.getNumElements();
+    // the model's address alone could be reused by another model: its first and last
+    // reference quadrature points go into the key too
+    const int numPoints = model.getNumQuadraturePoints();
+    Eigen::Matrix<double, 6, 1> key = Eigen::Matrix<double, 6, 1>::Zero();
+    if (numPoints > 0)
+        key << model.getQuadraturePoint(0).X, model.getQuadraturePoint(numPoints - 1).X;
+    if (m_sideModel == &model && m_sideModelCount == n * numElements && m_sideModelKey == key &&
+        static_cast<int>(m_sideFirst.size()) == numElements + 1)
+        return;
+    const int nE = model.getNumElementControlPoints();
+    const BSplineSurface& surface = model.getReferenceSurface();
+    const std::vector<double> breaksU = surface.getKnotsU().getBreakpoints();
+    const std::vector<double> breaksV = surface.getKnotsV().getBreakpoints();
+    const int numU = model.getNumElementsU(), numV = model.getNumElementsV();
+    m_sideFirst.assign(numElements + 1, 0);
+    m_sideArea_m2.clear();
+    m_sideBasis.clear();
+    SurfaceBasisValues values;
+    for (int e = 0; e < numElements; ++e) {
+        m_sideFirst[e] = static_cast<int>(m_sideArea_m2.size());
+        const int eu = e % numU, ev = e / numU;
+        if (n == 0 || (ev != 0 && ev != numV - 1))
+            continue;
+        const GaussLegendreRule rule(n);
+        const double strip = m_options.sideStripFraction * (breaksV[ev + 1] - breaksV[ev]);
+        std::vector<double> edges;
+        if (ev == 0)
+            edges.push_back(breaksV.front());
+        if (ev == numV - 1)
+            edges.push_back(breaksV.back());
+        const int* cps = model.getElementControlPoints(e);
+        for (const double v : edges) {
+            for (int g = 0; g < n; ++g) {
+                const double u = rule.getNode(g, breaksU[eu], breaksU[eu + 1]);
+                surface.evaluateBasis(u, v, values);
+                Eigen::Vector3d Xu = Eigen::Vector3d::Zero(), Xv = Xu;
+                for (int c = 0; c < nE; ++c) {
+                    if (values.controlPoint[c] != cps[c])
+                        throw Error("ShellContactTerm: side point of element " + std::to_string(e) +
+                                    " outside its knot span");
+                    Xu += values.values(1, c) * surface.getControlPoints().col(cps[c]);
+                    Xv += values.values(2, c) * surface.getControlPoints().col(cps[c]);
+                }
+                m_sideArea_m2.push_back(rule.getWeight(g, breaksU[eu], breaksU[eu + 1]) * strip *
+                                        Xu.cross(Xv).norm());
+                for (int c = 0; c < nE; ++c)
+                    m_sideBasis.push_back(values.values(0, c));
+            }
+        }
+    }
+    m_sideFirst[numElements] = static_cast<int>(m_sideArea_m2.size());
+    m_sideModel = &model;
+    m_sideModelKey = key;
+    m_sideModelCount = n * numElements;
+}
+
 // -- Energy, gradient, tangent ------------------------------------------------------------------
 
 void ShellContactTerm::addContribution(const ShellTermInput& in, ShellTermOutput& out) const {
@@ -222,6 +289,7 @@ void ShellContactTerm::addContribution(const ShellTermInput& in, ShellTermOutput
     const bool curvature = tangent && m_options.curvatureTangent;
     checkShiftSize(model);
     computeElementSpheres(model, in.x_G);
+    prepareSidePoints(model);
     double energy = 0;
     for (int b = 0; b < getNumBodies(); ++b) {
         const Body& body = m_bodies[b];
@@ -231,32 +299,29 @@ void ShellContactTerm::addContribution(const ShellTermInput& in, ShellTermOutput
             if (!isElementNear(body, e))
                 continue;
             const int* cps = model.getElementControlPoints(e);
-            const int first = model.getElementFirstQuadraturePoint(e);
-            for (int q = first; q < first + perElement; ++q) {
-                const auto basis = model.getBasis(q);
+            // one point: basisAt(i) the value of the element's basis function i there; false
+            // when the query is not finite
+            const auto addPoint = [&](const auto& basisAt, double area, double shift) {
                 Eigen::Vector3d x = Eigen::Vector3d::Zero();
                 for (int i = 0; i < nE; ++i)
-                    x += basis(0, i) * in.x_G.col(cps[i]);
+                    x += basisAt(i) * in.x_G.col(cps[i]);
                 const Eigen::Vector3d p_BQ = body.R_GB.transpose() * (x - body.p_GB);
                 const ContactQuery query = body.surface->findSignedDistance(p_BQ);
                 if (!std::isfinite(query.distance_m) || !query.n_B.allFinite() ||
-                    !std::isfinite(query.gradientNorm)) {
-                    out.markInvalid();
-                    return;
-                }
-                const double gap = query.distance_m - body.offset_m - getShift(b, q);
+                    !std::isfinite(query.gradientNorm))
+                    return false;
+                const double gap = query.distance_m - body.offset_m - shift;
                 if (gap >= 0)
-                    continue;
-                const double area = model.getQuadraturePoint(q).area_m2;
+                    return true;
                 const double pressure = calcPressure(gap, k, w);
                 energy += area * calcEnergyDensity(gap, k, w);
                 // grad d (= n unless the field is interpolated, see ContactQuery::gradientNorm).
                 const Eigen::Vector3d n_G = query.gradientNorm * (body.R_GB * query.n_B);
                 const Eigen::Vector3d g = (-area * pressure) * n_G;
                 for (int i = 0; i < nE; ++i)
-                    out.addGradient(cps[i], basis(0, i) * g);
+                    out.addGradient(cps[i], basisAt(i) * g);
                 if (!tangent)
-                    continue;
+                    return true;
                 Eigen::Matrix3d K = (area * calcPressureSlope(gap, k, w)) * n_G * n_G.transpose();
                 if (curvature) {
                     Eigen::Matrix3d H_B = body.surface->calcDistanceHessian(p_BQ, query);
@@ -269,11 +334,28 @@ void ShellContactTerm::addContribution(const ShellTermInput& in, ShellTermOutput
                     K -= (area * pressure) * (body.R_GB * H_B * body.R_GB.transpose());
                 }
                 for (int j = 0; j < nE; ++j) {
-                    if (basis(0, j) == 0.0)
+                    if (basisAt(j) == 0.0)
                         continue;
                     for (int i = 0; i < nE; ++i)
-                        if (basis(0, i) != 0.0)
-                            out.addElementTangent(e, i, j, (basis(0, i) * basis(0, j)) * K, nE);
+                        if (basisAt(i) != 0.0)
+                            out.addElementTangent(e, i, j, (basisAt(i) * basisAt(j)) * K, nE);
+                }
+                return true;
+            };
+            const int first = model.getElementFirstQuadraturePoint(e);
+            for (int q = first; q < first + perElement; ++q) {
+                const auto basis = model.getBasis(q);
+                if (!addPoint([&](int i) { return basis(0, i); },
+                              model.getQuadraturePoint(q).area_m2, getShift(b, q))) {
+                    out.markInvalid();
+                    return;
+                }
+            }
+            for (int s = m_sideFirst[e]; s < m_sideFirst[e + 1]; ++s) {
+                const double* basis = m_sideBasis.data() + static_cast<size_t>(s) * nE;
+                if (!addPoint([&](int i) { return basis[i]; }, m_sideArea_m2[s], 0.0)) {
+                    out.markInvalid();
+                    return;
                 }
             }
         }
@@ -293,6 +375,7 @@ void ShellContactTerm::calcResults(const ShellModel& model, const Eigen::Matrix3
     m_results.resize(m_bodies.size());
     checkShiftSize(model);
     computeElementSpheres(model, x_G);
+    prepareSidePoints(model);
     for (int b = 0; b < getNumBodies(); ++b) {
         const Body& body = m_bodies[b];
         ShellContactBodyResult& result = m_results[b];
@@ -303,20 +386,18 @@ void ShellContactTerm::calcResults(const ShellModel& model, const Eigen::Matrix3
             if (!isElementNear(body, e))
                 continue;
             const int* cps = model.getElementControlPoints(e);
-            const int first = model.getElementFirstQuadraturePoint(e);
-            for (int q = first; q < first + perElement; ++q) {
-                const auto basis = model.getBasis(q);
+            // one point; returns its pressure (Pa)
+            const auto addPoint = [&](const auto& basisAt, double area, double shift) {
                 Eigen::Vector3d x = Eigen::Vector3d::Zero();
                 for (int i = 0; i < nE; ++i)
-                    x += basis(0, i) * x_G.col(cps[i]);
+                    x += basisAt(i) * x_G.col(cps[i]);
                 const Eigen::Vector3d p_BQ = body.R_GB.transpose() * (x - body.p_GB);
                 const ContactQuery query = body.surface->findSignedDistance(p_BQ);
                 result.maxPenetration_m =
                     std::max(result.maxPenetration_m, body.offset_m - query.distance_m);
-                const double gap = query.distance_m - body.offset_m - getShift(b, q);
+                const double gap = query.distance_m - body.offset_m - shift;
                 if (gap >= 0)
-                    continue;
-                const double area = model.getQuadraturePoint(q).area_m2;
+                    return 0.0;
                 const double pressure = calcPressure(gap, k, w);
                 const Eigen::Vector3d f_G =
                     (-area * pressure * query.gradientNorm) * (body.R_GB * query.n_B);
@@ -324,7 +405,17 @@ void ShellContactTerm::calcResults(const ShellModel& model, const Eigen::Matrix3
                 result.moment_G_Nm += (x - body.p_GB).cross(f_G);
                 result.energy_J += area * calcEnergyDensity(gap, k, w);
                 result.numActivePoints += pressure > 0 ? 1 : 0;
-                m_pressures_Pa[q] += pressure;
+                return pressure;
+            };
+            const int first = model.getElementFirstQuadraturePoint(e);
+            for (int q = first; q < first + perElement; ++q) {
+                const auto basis = model.getBasis(q);
+                m_pressures_Pa[q] += addPoint([&](int i) { return basis(0, i); },
+                                              model.getQuadraturePoint(q).area_m2, getShift(b, q));
+            }
+            for (int s = m_sideFirst[e]; s < m_sideFirst[e + 1]; ++s) {
+                const double* basis = m_sideBasis.data() + static_cast<size_t>(s) * nE;
+                addPoint([&](int i) { return basis[i]; }, m_sideArea_m2[s], 0.0);
             }
         }
     }

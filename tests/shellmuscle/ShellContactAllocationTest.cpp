@@ -27,6 +27,7 @@ TEST(ShellContactAllocation, EvaluationDoesNotAllocateAfterTheFirstCall) {
     ShellContactOptions contact;
     contact.stiffness_Pa_per_m = 1e6;
     contact.smoothingWidth_m = 1e-3;
+    contact.sidePointsPerElement = 3;  // built on the first call, reused after it
     ShellContactTerm term(contact);
     term.addBody(&sphere, 1e-3, "sphere");
     term.addBody(&cylinder, 1e-3, "cylinder");

@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
@@ -335,6 +336,66 @@ TEST(ShellContactTerm, ResultsAreTheResultantsOfTheGradient) {
     EXPECT_LE(positive, active);
     // Energy of all bodies = sum of single-body energies (the term is additive).
     EXPECT_NEAR(test::evaluateTerm(term, model, x, false).energy, energy, 1e-12 * energy);
+}
+
+// Side points (ShellContactOptions::sidePointsPerElement): a plane tilted about x so that only
+// a strip along the plate's side v = 0 (y = 0) is within the offset. No interior Gauss point
+// reaches it, the side points do; their energy, gradient and tangent match finite differences,
+// their forces are the resultant of the gradient, and they act only on the side's control rows.
+TEST(ShellContactTerm, SidePointsHoldTheFreeEdgeOutOfABody) {
+    const ShellModel model = makePlate();
+    const Eigen::Matrix3Xd x = model.getReferenceControlPoints();
+    const PlaneContactSurface plane;
+    // plane through (0, 0, -offset + 0.1 mm) falling with slope 0.05 away from y = 0: 0.1 mm
+    // into the offset at the side, 0.04 mm clear of it at the first Gauss row (y = 2.8 mm)
+    const double slope = 0.05;
+    const Eigen::Matrix3d R = Eigen::AngleAxisd(-slope, Eigen::Vector3d::UnitX()).matrix();
+    const Eigen::Vector3d p(0.05, 0.0, -kOffset + 1e-4);
+    ShellContactTerm interior(testOptions());
+    interior.addBody(&plane, kOffset);
+    interior.setBodyPose(0, R, p);
+    interior.calcResults(model, x);
+    EXPECT_EQ(interior.getNumActivePoints(), 0);  // the first Gauss row (y = 2.8 mm) is clear
+    ShellContactOptions o = testOptions();
+    o.sidePointsPerElement = 3;
+    ShellContactTerm side(o);
+    side.addBody(&plane, kOffset);
+    side.setBodyPose(0, R, p);
+    side.calcResults(model, x);
+    EXPECT_EQ(side.getNumActivePoints(), 3 * model.getNumElementsU());  // every point on v = 0
+    EXPECT_NEAR(side.getMaxPenetration_m(), kOffset - std::cos(slope) * (kOffset - 1e-4), 1e-12);
+    const test::TermValues v = test::evaluateTerm(side, model, x, false);
+    Eigen::Vector3d force = Eigen::Vector3d::Zero();
+    for (int k = 0; k < x.cols(); ++k)
+        force += v.gradient.col(k);
+    EXPECT_LT((side.getBodyResult(0).force_G_N - force).norm(), 1e-12 * force.norm());
+    EXPECT_NEAR(side.getEnergy_J(), v.energy, 1e-12 * v.energy);
+    // only the control points of the side row (v = 0) feel it: the basis of a clamped knot
+    // vector is that row alone on the edge
+    const std::vector<int> row = model.getEdgeControlPoints(ShellEdge::VMin);
+    for (int k = 0; k < x.cols(); ++k)
+        if (std::find(row.begin(), row.end(), k) == row.end())
+            EXPECT_EQ(v.gradient.col(k).norm(), 0.0) << k;
+    const test::FiniteDifferenceErrors e = test::checkTermByFiniteDifferences(side, model, x, 1e-7);
+    EXPECT_LT(e.gradientError, kFdTolerance * e.gradientScale);
+    EXPECT_LT(e.tangentError, kFdTolerance * e.tangentScale);
+    // on the curved and mixed cases too, with all four bodies
+    const Eigen::Matrix3Xd w = wrinkled(model);
+    for (const BodyCase& c : makeCases()) {
+        SCOPED_TRACE(c.name);
+        ShellContactTerm term(o);
+        term.addBody(c.surface.get(), kOffset, c.name);
+        term.setBodyPose(0, c.R_GB, c.p_GB);
+        const test::FiniteDifferenceErrors f =
+            test::checkTermByFiniteDifferences(term, model, w, 1e-7);
+        EXPECT_LT(f.gradientError, kFdTolerance * f.gradientScale);
+        EXPECT_LT(f.tangentError, kFdTolerance * f.tangentScale);
+    }
+    o.sidePointsPerElement = -1;
+    EXPECT_THROW(ShellContactTerm bad(o), Error);
+    o.sidePointsPerElement = 2;
+    o.sideStripFraction = 0;
+    EXPECT_THROW(ShellContactTerm bad(o), Error);
 }
 
 TEST(ShellContactTerm, BroadPhaseSkipsFarBodiesWithoutChangingTheResult) {

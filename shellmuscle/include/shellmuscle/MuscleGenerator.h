@@ -164,6 +164,12 @@ struct MuscleGeneratorOptions {
     double contactSmoothingWidth_m = 1e-4;
     /// Include the curvature part of the contact tangent (see ShellContactOptions).
     bool contactCurvatureTangent = false;
+    /// Contact points per element on the sheet's free sides v = 0, 1
+    /// (ShellContactOptions::sidePointsPerElement; 0 = only the interior Gauss points). Off by
+    /// default: on the thoracoscapular model 3 kept one side out of the humerus (penetration
+    /// 0.60 -> 0.10 mm with a 1 mm sheet) but moved other sheets onto worse states
+    /// (docs/generation.md, Status).
+    int contactSidePoints = 0;
     /// Backtracking line search in the generation solves (else the safeguard line search).
     bool backtracking = true;
     /// Load steps of the inflation and of the release.

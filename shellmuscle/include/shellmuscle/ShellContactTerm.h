@@ -44,6 +44,18 @@ struct ShellContactOptions {
     /// sheet lies in a concave fossa (a Newton step overshoots, the line search cuts it to 1/8
     /// and the residual falls by ~3 % per iteration). Only the tangent changes, not the forces.
     bool concaveCurvatureOnly = false;
+    /// Contact points on the side edges v = 0 and v = 1 (in a muscle the free edges between the
+    /// attachment rows u = 0 and u = 1). The interior Gauss points leave a strip along every
+    /// edge unsupported (about a ninth of the element's width for three points), so a sheet's
+    /// side can lie in a bone while all quadrature points are outside. With n > 0 each element
+    /// edge on v = 0 or v = 1 gets n Gauss-Legendre points along u, each standing for the
+    /// reference area of a strip sideStripFraction of the element's v-span wide along its piece
+    /// of the edge (that strip is then counted twice: the interior rule covers it too; it is a
+    /// penalty, not a physical law). They carry no augmented-Lagrangian multiplier and are not
+    /// in getPressures_Pa(); their forces are in the body results. Not on u = 0, 1, where only
+    /// the attachment rows have basis support. 0 = off.
+    int sidePointsPerElement = 0;
+    double sideStripFraction = 0.1;
 };
 
 /// What the contact does to one body, evaluated at a shell state (see
@@ -61,7 +73,8 @@ struct ShellContactBodyResult {
     int numActivePoints = 0;
 };
 
-/// A ShellEnergyTerm keeping the quadrature points of a shell's mid-surface at least `offset` away
+/// A ShellEnergyTerm keeping the quadrature points of a shell's mid-surface (and, optionally,
+/// points on its side edges: ShellContactOptions::sidePointsPerElement) at least `offset` away
 /// from a list of rigid bodies. Each body is a ContactSurface (queried in its frame B, not owned:
 /// it must outlive the term) with a pose X_GB = (R_GB, p_GB) that the caller updates before each
 /// solve, and an offset (m), usually half the shell thickness so that the shell's faces touch the
@@ -176,6 +189,9 @@ private:
     bool isBodyReachable(const Body& body) const;
     bool isElementNear(const Body& body, int e) const;
     void checkShiftSize(const ShellModel& model) const;
+    // Builds the side points (ShellContactOptions::sidePointsPerElement) for `model` unless they
+    // were built for it already.
+    void prepareSidePoints(const ShellModel& model) const;
     double getShift(int body, int q) const {
         return m_shift_m.empty() ? 0.0
                                  : m_shift_m[static_cast<size_t>(body) * m_numShiftPoints + q];
@@ -194,6 +210,13 @@ private:
     mutable std::vector<Eigen::Vector4d> m_spheres;  // per element: centre (G), radius
     mutable Eigen::Vector3d m_shellCentre_G = Eigen::Vector3d::Zero();
     mutable double m_shellRadius_m = 0;
+    // Side points: those of element e are [m_sideFirst[e], m_sideFirst[e + 1]); per point its
+    // reference area and the values of the element's basis functions (nE, basis order).
+    mutable std::vector<int> m_sideFirst;
+    mutable std::vector<double> m_sideArea_m2, m_sideBasis;
+    mutable const ShellModel* m_sideModel = nullptr;
+    mutable Eigen::Matrix<double, 6, 1> m_sideModelKey = Eigen::Matrix<double, 6, 1>::Zero();
+    mutable int m_sideModelCount = -1;
 };
 
 }  // namespace shellmuscle
