@@ -9,6 +9,8 @@
 #include <shellmuscle/bodies/OpenSimShoulderImporter.h>
 #include <shellmuscle/bodies/ThoraxEllipsoidStandIn.h>
 
+#include "ThoracoscapularTestModel.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -324,8 +326,7 @@ TEST(OpenSimMuscleAttachments, SpreadPathsUsesTheModelsPathsByName) {
 // so the bones are closed offset surfaces (thorax: the ellipsoid stand-in); the cuff and deltoid
 // paths spread into curves on them.
 TEST(OpenSimMuscleAttachments, ThoracoscapularPathsToTheHumerusSpreadOntoTheBones) {
-    const std::filesystem::path file = std::filesystem::path(SHELLMUSCLE_SHARED_DATA_DIR) /
-                                       "thoracoscapular-seth2019" / "TSM_subject_noWeight.osim";
+    const std::filesystem::path file = tsmtest::getModelFile();
     if (!std::filesystem::exists(file))
         GTEST_SKIP() << file << " absent: skipping";
     const ShoulderModelDescription model = OpenSimShoulderImporter().importFile(file.string());
@@ -389,14 +390,10 @@ TEST(OpenSimMuscleAttachments, ThoracoscapularPathsToTheHumerusSpreadOntoTheBone
 // ellipsoid cut by its lowered copy) leaves the clavicle and the scapula outside, follows the
 // sternum, and the sternal head of the pectoralis major spreads onto it.
 TEST(OpenSimMuscleAttachments, ThoracoscapularThoraxLeavesTheGirdleOutsideAndFitsTheSternum) {
-    const std::filesystem::path file = std::filesystem::path(SHELLMUSCLE_SHARED_DATA_DIR) /
-                                       "thoracoscapular-seth2019" / "TSM_subject_noWeight.osim";
+    const std::filesystem::path file = tsmtest::getModelFile();
     if (!std::filesystem::exists(file))
         GTEST_SKIP() << file << " absent: skipping";
-    OpenSimShoulderImportOptions importOptions;
-    importOptions.coordinateOverrides["shoulder_elv"] = 0.0;
-    const ShoulderModelDescription model =
-        OpenSimShoulderImporter(importOptions).importFile(file.string());
+    const ShoulderModelDescription model = tsmtest::importAtZeroElevation(file);
     const ThoraxEllipsoidStandIn standIn = ThoraxEllipsoidStandIn::calcFromDescription(model);
     EXPECT_GT(standIn.muscleShift_m, 0.05);
     EXPECT_LT(standIn.muscleShift_m, 0.1);

@@ -7,7 +7,8 @@
 #include <shellmuscle/MuscleGenerator.h>
 #include <shellmuscle/bodies/DefaultMuscles.h>
 #include <shellmuscle/bodies/OpenSimMuscleAttachments.h>
-#include <shellmuscle/bodies/OpenSimShoulderImporter.h>
+
+#include "ThoracoscapularTestModel.h"
 
 #include <gtest/gtest.h>
 
@@ -18,14 +19,10 @@ namespace shellmuscle {
 namespace {
 
 TEST(ThoracoscapularGeneration, AnteriorDeltoidSettlesAfterAStalledRelease) {
-    const std::filesystem::path file = std::filesystem::path(SHELLMUSCLE_SHARED_DATA_DIR) /
-                                       "thoracoscapular-seth2019" / "TSM_subject_noWeight.osim";
+    const std::filesystem::path file = tsmtest::getModelFile();
     if (!std::filesystem::exists(file))
         GTEST_SKIP() << file << " absent: skipping";
-    OpenSimShoulderImportOptions importOptions;
-    importOptions.coordinateOverrides["shoulder_elv"] = 0.0;
-    const ShoulderModelDescription model =
-        OpenSimShoulderImporter(importOptions).importFile(file.string());
+    const ShoulderModelDescription model = tsmtest::importAtZeroElevation(file);
     const std::vector<MuscleGeneratorBone> bones = makeImportedMuscleGeneratorBones(model);
     const OpenSimMuscleAttachmentRule rule(model, bones);
     const MuscleSegmentDefinition def =
