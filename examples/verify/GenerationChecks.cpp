@@ -12,8 +12,9 @@
 //   released_load_factor   pressure left on the rest state (0)
 //   humeral_head_gap_m     (cuff except teres minor, deltoid) smallest gap to the humerus among
 //                          points within 1.3 head radii of the head centre (<= 1 mm)
-//   straight_line_depth_m  depth inside bone of the straight line between the curves' midpoints
-//                          (> 0: the line-segment model would cut through bone)
+//   straight_line_depth_m  deepest point inside bone of the 15 straight lines between matching
+//                          points of the resampled curves (> 0: a line-segment model of the
+//                          muscle, one line per point across, would cut through bone)
 //   time_s                 generation time (reported; bound 120 s)
 // plus the determinism row (same input, same control points to 1e-12 m).
 // With --quick the muscles come from the cache (generated once per cache folder) and the

@@ -56,7 +56,9 @@ inline void appendGeneratedMuscleRows(const std::string& prefix, const MuscleGen
         const double gap =
             generator.calcMinDistanceNear(m, head->bone, head->centre_G, 1.3 * head->radius_m);
         rows.push_back(bound(prefix + "humeral_head_gap_m", 1e-3, std::max(0.0, gap)));
-        rows.push_back(lowerBound(prefix + "straight_line_depth_m", 0.0, q.straightLineMidDepth_m));
+        // the deepest of the straight lines between matching attachment points: a line model
+        // with one line per point across (the mid line alone is in the stderr table)
+        rows.push_back(lowerBound(prefix + "straight_line_depth_m", 0.0, q.straightLineMaxDepth_m));
     }
     rows.push_back(bound(prefix + "time_s", 120.0, m.totalTime_s));
 }

@@ -272,7 +272,9 @@ MuscleGenerator::MuscleGenerator(std::vector<MuscleGeneratorBone> bones,
         !(options.contactStiffness_Pa_per_m > 0) || !(options.contactGap_m >= 0) ||
         !(options.narrowWidth_m > 0) || options.numLoadSteps < 1 || options.pathIterations < 0 ||
         !(options.attachmentBand_m >= 0) || options.attachmentBandIterations < 0 ||
-        !(options.attachmentFitTolerance_m > 0) || !(options.fitFairing >= 0))
+        !(options.attachmentFitTolerance_m > 0) || !(options.fitFairing >= 0) ||
+        !(options.retryCurvature_per_m >= 0) || !(options.retrySheetThickness_m > 0) ||
+        options.retryContactSidePoints < 0 || options.contactSidePoints < 0)
         throw Error("MuscleGenerator: invalid options (moduli, widths and steps must be positive)");
 }
 
@@ -719,8 +721,36 @@ GeneratedMuscle MuscleGenerator::generate(const MuscleSegmentDefinition& definit
     return generate(definition, getMuscleResolution(definition.shape));
 }
 
+std::pair<int, double> MuscleGenerator::calcBadness(const GeneratedMuscle& m) const {
+    // settled and released first, then the smaller of penetration per contact gap and
+    // curvature per 1 / clearance (a fold counts as unbounded)
+    const MuscleGenerationMetrics q = calcMetrics(m);
+    const double shape =
+        q.minNeighbourNormalCosine > 0 ? q.maxCurvature_per_m * m_options.pathClearance_m : 1e300;
+    return {m.mechanicsConverged && m.releasedLoadFactor == 0 ? 0 : 1,
+            std::max(q.maxPenetration_m / m_options.contactGap_m, shape)};
+}
+
 GeneratedMuscle MuscleGenerator::generate(const MuscleSegmentDefinition& def,
                                           const MuscleResolution& res) const {
+    if (m_options.retryCurvature_per_m > 0 && m_options.runMechanics) {
+        // the thin sheet first; where its rest state curls tighter than the bound, the thicker
+        // sheet too, and the better one is kept (see retryCurvature_per_m)
+        MuscleGeneratorOptions options = m_options;
+        options.retryCurvature_per_m = 0;
+        GeneratedMuscle thin = MuscleGenerator(m_bones, options).generate(def, res);
+        const bool same = m_options.retrySheetThickness_m == m_options.sheetThickness_m &&
+                          m_options.retryContactSidePoints == m_options.contactSidePoints;
+        if (same || calcMetrics(thin).maxCurvature_per_m <= m_options.retryCurvature_per_m)
+            return thin;
+        options.sheetThickness_m = m_options.retrySheetThickness_m;
+        options.contactSidePoints = m_options.retryContactSidePoints;
+        GeneratedMuscle thick = MuscleGenerator(m_bones, options).generate(def, res);
+        const double both = thin.totalTime_s + thick.totalTime_s;
+        GeneratedMuscle& kept = calcBadness(thick) < calcBadness(thin) ? thick : thin;
+        kept.totalTime_s = both;  // the time to generate it includes the other candidate
+        return std::move(kept);
+    }
     if (m_options.pathPush == MusclePathPush::GradientThenLowered) {
         // the gradient path first; where its fit has a fold or a cusp, the lowered path is
         // generated too and the better settled sheet is kept (see MusclePathPush)
@@ -732,18 +762,8 @@ GeneratedMuscle MuscleGenerator::generate(const MuscleSegmentDefinition& def,
             return gradient;
         options.pathPush = MusclePathPush::LoweredFromOutside;
         GeneratedMuscle lowered = MuscleGenerator(m_bones, options).generate(def, res);
-        // settled and released first, then the smaller of penetration per contact gap and
-        // curvature per 1 / clearance
-        const auto badness = [&](const GeneratedMuscle& m) {
-            const MuscleGenerationMetrics q = calcMetrics(m);
-            const double shape = q.minNeighbourNormalCosine > 0
-                                     ? q.maxCurvature_per_m * m_options.pathClearance_m
-                                     : 1e300;
-            return std::make_pair(m.mechanicsConverged && m.releasedLoadFactor == 0 ? 0 : 1,
-                                  std::max(q.maxPenetration_m / m_options.contactGap_m, shape));
-        };
         const double both = gradient.totalTime_s + lowered.totalTime_s;
-        GeneratedMuscle& kept = badness(lowered) < badness(gradient) ? lowered : gradient;
+        GeneratedMuscle& kept = calcBadness(lowered) < calcBadness(gradient) ? lowered : gradient;
         kept.totalTime_s = both;  // the time to generate it includes the other candidate
         return std::move(kept);
     }
@@ -758,6 +778,7 @@ GeneratedMuscle MuscleGenerator::generate(const MuscleSegmentDefinition& def,
 
     GeneratedMuscle out;
     out.name = def.name;
+    out.generationSheetThickness_m = m_options.sheetThickness_m;
     out.shape = def.shape;
     out.originBone = def.origin.bone;
     out.insertionBone = def.insertion.bone;

@@ -2,7 +2,9 @@
 // absent) where the stepped release of the inflation pressure stalls: the anterior deltoid
 // (DeltoideusClavicle_A) at 0 degrees of elevation, the setting of `shellmuscle-verify
 // generation`. Before the release settled at once after a stall, this sheet kept a quarter of the
-// pressure (released_load_factor 0.25) and lay 6.6 mm inside the thorax surface.
+// pressure (released_load_factor 0.25) and lay 6.6 mm inside the thorax surface. And the teres
+// major, whose free side curls with the 0.5 mm sheet where no bone holds it (1358 1/m), so that
+// the generator's second try with the 1 mm sheet is kept.
 
 #include <shellmuscle/MuscleGenerator.h>
 #include <shellmuscle/bodies/DefaultMuscles.h>
@@ -41,6 +43,37 @@ TEST(ThoracoscapularGeneration, AnteriorDeltoidSettlesAfterAStalledRelease) {
     EXPECT_NE(m.mechanicsMessage.find("release stalled"), std::string::npos);
     EXPECT_LE(q.maxPenetration_m, 0.5e-3);
     EXPECT_LE(q.maxCurvature_per_m, 1000.0);
+    EXPECT_GT(q.minNeighbourNormalCosine, 0.0);
+    EXPECT_LE(q.maxAttachmentError_m, 0.1e-3);
+}
+
+TEST(ThoracoscapularGeneration, TeresMajorKeepsTheThickerSheetsSecondTry) {
+    const std::filesystem::path file = tsmtest::getModelFile();
+    if (!std::filesystem::exists(file))
+        GTEST_SKIP() << file << " absent: skipping";
+    const ShoulderModelDescription model = tsmtest::importAtZeroElevation(file);
+    const std::vector<MuscleGeneratorBone> bones = makeImportedMuscleGeneratorBones(model);
+    const OpenSimMuscleAttachmentRule rule(model, bones);
+    const MuscleSegmentDefinition def = rule.spreadPaths({"TeresMajor"}).front().definition;
+    const MuscleGeneratorOptions options = DefaultMuscleOptions().generator;
+    MuscleGeneratorOptions firstOnly = options;
+    firstOnly.retryCurvature_per_m = 0;
+    const MuscleGenerator generator(bones, options), firstGenerator(bones, firstOnly);
+    const GeneratedMuscle first = firstGenerator.generate(def);
+    const GeneratedMuscle m = generator.generate(def);
+    const MuscleGenerationMetrics q1 = generator.calcMetrics(first), q = generator.calcMetrics(m);
+    std::printf(
+        "TeresMajor: first try (%.1f mm sheet) curvature %.0f 1/m, penetration %.3f mm; kept "
+        "(%.1f mm) %.0f 1/m, %.3f mm, %.1f s for both\n",
+        1e3 * first.generationSheetThickness_m, q1.maxCurvature_per_m, 1e3 * q1.maxPenetration_m,
+        1e3 * m.generationSheetThickness_m, q.maxCurvature_per_m, 1e3 * q.maxPenetration_m,
+        m.totalTime_s);
+    EXPECT_GT(q1.maxCurvature_per_m, options.retryCurvature_per_m);  // the retry is needed
+    EXPECT_EQ(m.generationSheetThickness_m, options.retrySheetThickness_m);
+    EXPECT_TRUE(m.mechanicsConverged) << m.mechanicsMessage;
+    EXPECT_EQ(m.releasedLoadFactor, 0.0);
+    EXPECT_LE(q.maxCurvature_per_m, 1000.0);
+    EXPECT_LE(q.maxPenetration_m, 0.5e-3);
     EXPECT_GT(q.minNeighbourNormalCosine, 0.0);
     EXPECT_LE(q.maxAttachmentError_m, 0.1e-3);
 }

@@ -424,6 +424,58 @@ TEST(MuscleGenerator, ConservativeReleaseSettlesLikeTheFollowerRelease) {
                 1e3 * maxDifference, a.releaseIterations, b.releaseIterations);
 }
 
+// The second try with a thicker sheet: below the bound the thin sheet's rest state is kept as
+// it is; above it (the bound set below the wrap's curvature 1/R, about 42 1/m) both sheets are
+// generated and the kept one is, to the last bit, the better of the two generated on their own
+// (settled and released first, then max(penetration / gap, curvature x clearance)).
+TEST(MuscleGenerator, RetriesWithTheThickerSheetAndKeepsTheBetter) {
+    MuscleGeneratorOptions thinOnly, thickOnly;
+    thinOnly.retryCurvature_per_m = 0;
+    thickOnly.retryCurvature_per_m = 0;
+    thickOnly.sheetThickness_m = thinOnly.retrySheetThickness_m;
+    thickOnly.contactSidePoints = thinOnly.retryContactSidePoints;
+    const GeneratedMuscle thin = makeGenerator(thinOnly).generate(makeWrap());
+    const GeneratedMuscle thick = makeGenerator(thickOnly).generate(makeWrap());
+    EXPECT_EQ(thin.generationSheetThickness_m, thinOnly.sheetThickness_m);
+    EXPECT_EQ(thick.generationSheetThickness_m, thickOnly.sheetThickness_m);
+    const auto difference = [](const GeneratedMuscle& a, const GeneratedMuscle& b) {
+        return (a.restSurface->getControlPoints() - b.restSurface->getControlPoints())
+            .cwiseAbs()
+            .maxCoeff();
+    };
+    ASSERT_GT(difference(thin, thick), 1e-9) << "the two sheets should settle differently";
+
+    MuscleGeneratorOptions high, low;
+    high.retryCurvature_per_m = 1e6;
+    low.retryCurvature_per_m = 1.0;
+    const MuscleGenerator lowGenerator = makeGenerator(low);
+    const GeneratedMuscle kept = makeGenerator(high).generate(makeWrap());
+    EXPECT_EQ(difference(kept, thin), 0.0);
+
+    const auto rank = [&](const GeneratedMuscle& m) {
+        const MuscleGenerationMetrics q = lowGenerator.calcMetrics(m);
+        const double shape =
+            q.minNeighbourNormalCosine > 0 ? q.maxCurvature_per_m * low.pathClearance_m : 1e300;
+        return std::make_pair(m.mechanicsConverged && m.releasedLoadFactor == 0 ? 0 : 1,
+                              std::max(q.maxPenetration_m / low.contactGap_m, shape));
+    };
+    const bool thickBetter = rank(thick) < rank(thin);
+    const GeneratedMuscle retried = lowGenerator.generate(makeWrap());
+    EXPECT_EQ(difference(retried, thickBetter ? thick : thin), 0.0);
+    EXPECT_EQ(retried.generationSheetThickness_m,
+              thickBetter ? thick.generationSheetThickness_m : thin.generationSheetThickness_m);
+
+    MuscleGeneratorOptions bad;
+    bad.retrySheetThickness_m = 0;
+    EXPECT_THROW(makeGenerator(bad), Error);
+    bad = MuscleGeneratorOptions();
+    bad.retryCurvature_per_m = -1;
+    EXPECT_THROW(makeGenerator(bad), Error);
+    std::printf("retry: thin curvature %.0f 1/m, thick %.0f 1/m, kept the %s sheet\n",
+                lowGenerator.calcMetrics(thin).maxCurvature_per_m,
+                lowGenerator.calcMetrics(thick).maxCurvature_per_m, thickBetter ? "thick" : "thin");
+}
+
 // A sheet too thick for the bend of its fitted path (half the thickness above the bend radius
 // over an obstacle) is no valid shell there: without validStart no solve can start; with it the
 // generation starts from a stress-free state pulled towards the flat straight lines.

@@ -14,6 +14,7 @@
 
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace shellmuscle {
@@ -165,11 +166,23 @@ struct MuscleGeneratorOptions {
     /// Include the curvature part of the contact tangent (see ShellContactOptions).
     bool contactCurvatureTangent = false;
     /// Contact points per element on the sheet's free sides v = 0, 1
-    /// (ShellContactOptions::sidePointsPerElement; 0 = only the interior Gauss points). Off by
-    /// default: on the thoracoscapular model 3 kept one side out of the humerus (penetration
-    /// 0.60 -> 0.10 mm with a 1 mm sheet) but moved other sheets onto worse states
-    /// (docs/generation.md, Status).
+    /// (ShellContactOptions::sidePointsPerElement; 0 = only the interior Gauss points). Off in
+    /// the first try: with the 0.5 mm sheet 3 moved some thoracoscapular sheets onto worse
+    /// states; the second try uses them (retryContactSidePoints: with the 1 mm sheet they kept
+    /// one side out of the humerus, penetration 0.60 -> 0.10 mm; docs/generation.md, Status).
     int contactSidePoints = 0;
+    /// Second try with a thicker sheet: a rest state whose largest principal curvature exceeds
+    /// retryCurvature_per_m (a radius below 1 mm: a free side curled where no bone holds it, a
+    /// crease over a bone's edge) is generated again with a sheet of retrySheetThickness_m and
+    /// retryContactSidePoints contact points per side element, and the better rest state is
+    /// kept (settled and released first, then the smaller of penetration per contact gap and
+    /// curvature times pathClearance_m, as for MusclePathPush::GradientThenLowered). The
+    /// thicker sheet (bending stiffness x 8 at twice the thickness) holds such curls open but
+    /// twists a fan's skewed insertion corner more (the default posterior deltoid: 687 1/m with
+    /// 0.5 mm, 1186 with 1 mm), so it is the second try only. 0 = never retry.
+    double retryCurvature_per_m = 1000;
+    double retrySheetThickness_m = 1e-3;
+    int retryContactSidePoints = 3;
     /// Backtracking line search in the generation solves (else the safeguard line search).
     bool backtracking = true;
     /// Load steps of the inflation and of the release.
@@ -230,6 +243,10 @@ struct GeneratedMuscle {
     /// Tautness of the generation sheet used: MuscleGeneratorOptions::tautness, more when the
     /// fitted surface was no valid shell (MuscleGeneratorOptions::validStart). Not cached.
     double generationTautness = 0;
+    /// Thickness (m) of the generation sheet of the kept rest state: sheetThickness_m, or
+    /// retrySheetThickness_m when the second try was better (see retryCurvature_per_m). Not
+    /// cached.
+    double generationSheetThickness_m = 0;
     /// Whether inflation and release converged. If not, the rest state is the fitted surface
     /// and mechanicsMessage says why.
     bool mechanicsConverged = false;
@@ -285,7 +302,9 @@ struct MuscleGenerationMetrics {
 ///     where a step stalls (the load path has a limit point), the conservative release removes
 ///     the rest of the pressure at once in one long solve (releaseStalledAt);
 ///  6. the settled control points are the rest state; the Laplace fibre field and the rest fibre
-///     lengths are computed on it.
+///     lengths are computed on it;
+///  7. a rest state curled tighter than retryCurvature_per_m is generated again with the thicker
+///     sheet and the better of the two kept (generationSheetThickness_m).
 class MuscleGenerator {
 public:
     /// @throws shellmuscle::Error on a bone name used twice or bad options
@@ -371,6 +390,10 @@ public:
                               Eigen::Vector3d* n_G = nullptr) const;
 
 private:
+    /// Ranking of two candidate rest states (smaller is better): 0 if settled and released all
+    /// the way (else 1), then max(penetration / contactGap_m, curvature x pathClearance_m), a
+    /// fold counting as unbounded.
+    std::pair<int, double> calcBadness(const GeneratedMuscle& muscle) const;
     /// `iterations` of smoothing and push-out along the distance gradient of the path grid
     /// (column a + nA b) from `start` (MusclePathPush::Gradient).
     Eigen::Matrix3Xd pushAlongGradient(const Eigen::Matrix3Xd& start, int nA, int nB,
