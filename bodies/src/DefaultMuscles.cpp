@@ -24,7 +24,7 @@ namespace {
 // Part of every cache key: bumped when the file layout changes or when MuscleGenerator::generate
 // can give another result for the same definition, bones and options (6: a stalled release is
 // finished by one solve to zero pressure).
-constexpr const char* kCacheFormat = "shellmuscle-muscle-cache-7";
+constexpr const char* kCacheFormat = "shellmuscle-muscle-cache-8";
 
 std::string readText(const std::string& path) {
     std::ifstream in(path);
@@ -48,7 +48,7 @@ std::string describeOptions(const MuscleGeneratorOptions& o) {
     char buffer[640];
     std::snprintf(buffer, sizeof(buffer),
                   "%d %.17g %d %.17g %.17g %d %.17g %.17g %.17g %.17g %.17g %.17g %.17g %d %d %d "
-                  "%.17g %d %.17g %d %.17g %d %d %d %d %.17g %.17g %d",
+                  "%.17g %d %.17g %d %.17g %d %d %d %d %.17g %.17g %.17g %d",
                   o.degree, o.pathClearance_m, o.pathIterations, o.pathSmoothing, o.narrowWidth_m,
                   o.runMechanics ? 1 : 0, o.sheetShearModulus_Pa, o.sheetThickness_m, o.tautness,
                   o.inflationPressureScale, o.contactStiffness_Pa_per_m, o.contactGap_m,
@@ -56,8 +56,8 @@ std::string describeOptions(const MuscleGeneratorOptions& o) {
                   o.backtracking ? 1 : 0, o.attachmentBand_m, o.attachmentBandIterations,
                   o.attachmentFitTolerance_m, o.maxControlAcross, o.fitFairing,
                   o.conservativeRelease ? 1 : 0, o.validStart ? 1 : 0, static_cast<int>(o.pathPush),
-                  o.contactSidePoints, o.retryCurvature_per_m, o.retrySheetThickness_m,
-                  o.retryContactSidePoints);
+                  o.contactSidePoints, o.retryCurvature_per_m, o.retryPenetration_m,
+                  o.retrySheetThickness_m, o.retryContactSidePoints);
     return buffer;
 }
 
@@ -105,6 +105,7 @@ json muscleToJson(const GeneratedMuscle& m) {
             {"inflatedLoadFactor", m.inflatedLoadFactor},
             {"mechanicsConverged", m.mechanicsConverged},
             {"mechanicsMessage", m.mechanicsMessage},
+            {"generationSheetThickness_m", m.generationSheetThickness_m},
             {"totalTime_s", m.totalTime_s}};
 }
 
@@ -130,6 +131,7 @@ GeneratedMuscle muscleFromJson(const json& j) {
     m.inflatedLoadFactor = j.value("inflatedLoadFactor", 1.0);
     m.mechanicsConverged = j["mechanicsConverged"].get<bool>();
     m.mechanicsMessage = j["mechanicsMessage"].get<std::string>();
+    m.generationSheetThickness_m = j["generationSheetThickness_m"].get<double>();
     m.totalTime_s = j["totalTime_s"].get<double>();
     m.fibreField =
         std::make_shared<const LaplaceFibreField>(*surface, ShellEdge::UMin, ShellEdge::UMax);

@@ -21,7 +21,7 @@ if(SHELLMUSCLE_BUILD_TESTS)
     # `SHELLMUSCLE_CACHE_DIR=build/muscle_cache shellmuscle-verify abduction`.
     # The default model's generation rows (76) on the muscles the fixture generated into the
     # build's cache. The whole suite also generates the imported thoracoscapular muscles and is
-    # not a ctest: 2 of their 192 rows fail (issue 7, docs/generation.md). Run it by hand with
+    # not a ctest: 1 of their 192 rows fails (issue 7, docs/generation.md). Run it by hand with
     # `shellmuscle-verify [--quick] generation`.
     add_test(NAME verify.generation_default
              COMMAND shellmuscle-verify --quick --check default_muscles generation)

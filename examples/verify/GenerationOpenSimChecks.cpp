@@ -181,9 +181,10 @@ std::vector<Row> checkThoracoscapularMuscles(const Options& options) {
 
     std::fprintf(stderr,
                  "thoracoscapular muscles (rule: OpenSimMuscleAttachments.h)\n"
-                 "%-22s %-14s %6s %6s %8s %9s %9s %9s %8s %4s %6s %7s %7s %13s  %s\n",
+                 "%-22s %-14s %6s %6s %8s %9s %9s %9s %8s %4s %6s %7s %8s %7s %13s  %s\n",
                  "muscle", "shape", "wO_mm", "wI_mm", "Fmax_N", "attach_mm", "penet_mm", "curv_1/m",
-                 "minJac", "mech", "load", "ctrlPts", "time_s", "line_mid/max", "contact bones");
+                 "minJac", "mech", "load", "ctrlPts", "sheet_mm", "time_s", "line_mid/max",
+                 "contact bones");
     for (size_t k = 0; k < muscles.size(); ++k) {
         const GeneratedMuscle& m = muscles[k];
         const OpenSimMuscleAttachments& a = generated[k];
@@ -196,14 +197,14 @@ std::vector<Row> checkThoracoscapularMuscles(const Options& options) {
         const BSplineSurface& s = *m.restSurface;
         std::fprintf(stderr,
                      "%-22s %-14s %6.1f %6.1f %8.1f %9.3f %9.3f %9.0f %8.3f %4d %6.2f %3dx%-3d "
-                     "%7.1f %6.2f/%6.2f  %s%s\n",
+                     "%8.1f %7.1f %6.2f/%6.2f  %s%s\n",
                      m.name.c_str(), getMuscleShapeName(m.shape), a.originWidth_m * 1e3,
                      a.insertionWidth_m * 1e3, a.pcsa_m2 * rule.getOptions().specificTension_Pa,
                      q.maxAttachmentError_m * 1e3, q.maxPenetration_m * 1e3, q.maxCurvature_per_m,
                      q.minJacobianRatio, m.mechanicsConverged ? 1 : 0, m.releasedLoadFactor,
-                     s.getNumU(), s.getNumV(), m.totalTime_s, q.straightLineMidDepth_m * 1e3,
-                     q.straightLineMaxDepth_m * 1e3, contact.c_str(),
-                     a.widthClamped ? " (width bounded)" : "");
+                     s.getNumU(), s.getNumV(), m.generationSheetThickness_m * 1e3, m.totalTime_s,
+                     q.straightLineMidDepth_m * 1e3, q.straightLineMaxDepth_m * 1e3,
+                     contact.c_str(), a.widthClamped ? " (width bounded)" : "");
     }
 
     // determinism: the first definition generated twice (without the mechanics in --quick)

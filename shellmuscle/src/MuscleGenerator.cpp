@@ -273,8 +273,9 @@ MuscleGenerator::MuscleGenerator(std::vector<MuscleGeneratorBone> bones,
         !(options.narrowWidth_m > 0) || options.numLoadSteps < 1 || options.pathIterations < 0 ||
         !(options.attachmentBand_m >= 0) || options.attachmentBandIterations < 0 ||
         !(options.attachmentFitTolerance_m > 0) || !(options.fitFairing >= 0) ||
-        !(options.retryCurvature_per_m >= 0) || !(options.retrySheetThickness_m > 0) ||
-        options.retryContactSidePoints < 0 || options.contactSidePoints < 0)
+        !(options.retryCurvature_per_m >= 0) || !(options.retryPenetration_m > 0) ||
+        !(options.retrySheetThickness_m > 0) || options.retryContactSidePoints < 0 ||
+        options.contactSidePoints < 0)
         throw Error("MuscleGenerator: invalid options (moduli, widths and steps must be positive)");
 }
 
@@ -741,7 +742,9 @@ GeneratedMuscle MuscleGenerator::generate(const MuscleSegmentDefinition& def,
         GeneratedMuscle thin = MuscleGenerator(m_bones, options).generate(def, res);
         const bool same = m_options.retrySheetThickness_m == m_options.sheetThickness_m &&
                           m_options.retryContactSidePoints == m_options.contactSidePoints;
-        if (same || calcMetrics(thin).maxCurvature_per_m <= m_options.retryCurvature_per_m)
+        const MuscleGenerationMetrics q = calcMetrics(thin);
+        if (same || (q.maxCurvature_per_m <= m_options.retryCurvature_per_m &&
+                     q.maxPenetration_m <= m_options.retryPenetration_m))
             return thin;
         options.sheetThickness_m = m_options.retrySheetThickness_m;
         options.contactSidePoints = m_options.retryContactSidePoints;

@@ -1,10 +1,11 @@
 // Generation of a surface muscle from the thoracoscapular subject model (shared data, skipped when
 // absent) where the stepped release of the inflation pressure stalls: the anterior deltoid
 // (DeltoideusClavicle_A) at 0 degrees of elevation, the setting of `shellmuscle-verify
-// generation`. Before the release settled at once after a stall, this sheet kept a quarter of the
-// pressure (released_load_factor 0.25) and lay 6.6 mm inside the thorax surface. And the teres
-// major, whose free side curls with the 0.5 mm sheet where no bone holds it (1358 1/m), so that
-// the generator's second try with the 1 mm sheet is kept.
+// generation`, with the generation sheet at tautness 0.1 (the default before 0.5; at 0.5 this
+// release goes through). Before the release settled at once after a stall, this sheet kept a
+// quarter of the pressure (released_load_factor 0.25) and lay 6.6 mm inside the thorax surface. And
+// the teres major, whose free side curls with the 0.5 mm sheet where no bone holds it (1358 1/m),
+// so that the generator's second try with the 1 mm sheet is kept.
 
 #include <shellmuscle/MuscleGenerator.h>
 #include <shellmuscle/bodies/DefaultMuscles.h>
@@ -29,7 +30,9 @@ TEST(ThoracoscapularGeneration, AnteriorDeltoidSettlesAfterAStalledRelease) {
     const OpenSimMuscleAttachmentRule rule(model, bones);
     const MuscleSegmentDefinition def =
         rule.spreadPaths({"DeltoideusClavicle_A"}).front().definition;
-    const MuscleGenerator generator(bones, DefaultMuscleOptions().generator);
+    MuscleGeneratorOptions options = DefaultMuscleOptions().generator;
+    options.tautness = 0.1;
+    const MuscleGenerator generator(bones, options);
     const GeneratedMuscle m = generator.generate(def);
     const MuscleGenerationMetrics q = generator.calcMetrics(m);
     std::printf(

@@ -495,6 +495,7 @@ TEST(MuscleGenerator, StartsFromAValidStateWhenTheFitIsNoShell) {
     def.shape = MuscleShape::NarrowToNarrow;
     MuscleGeneratorOptions options;
     options.sheetThickness_m = 2.5 * bump;
+    options.tautness = 0.1;  // a stress-free state close to the fit: no valid shell either
     options.validStart = false;
     const GeneratedMuscle stuck = MuscleGenerator({plate, knob}, options).generate(def);
     EXPECT_FALSE(stuck.mechanicsConverged);

@@ -153,8 +153,10 @@ struct MuscleGeneratorOptions {
     double sheetThickness_m = 5e-4;
     /// Tautness (0..1]: the stress-free state of the generation sheet lies this fraction of the
     /// way from the initial path to the straight lines between the attachments (1 = straight),
-    /// so that the released sheet is stretched over the bones and settles onto them.
-    double tautness = 0.1;
+    /// so that the released sheet is stretched over the bones and settles onto them. Half way:
+    /// at 0.1 the thoracoscapular posterior deltoid's free side settled 1.90 mm off the humeral
+    /// head (0.3: 1.15 mm, 0.5: 0.61 mm); a tauter sheet presses on the bones harder.
+    double tautness = 0.5;
     /// Inflation pressure as a multiple of mu t / L (dimensionless), L the muscle length.
     double inflationPressureScale = 2.0;
     /// Contact: penalty stiffness (Pa/m, pressure per penetration) and the gap at which it
@@ -173,14 +175,17 @@ struct MuscleGeneratorOptions {
     int contactSidePoints = 0;
     /// Second try with a thicker sheet: a rest state whose largest principal curvature exceeds
     /// retryCurvature_per_m (a radius below 1 mm: a free side curled where no bone holds it, a
-    /// crease over a bone's edge) is generated again with a sheet of retrySheetThickness_m and
-    /// retryContactSidePoints contact points per side element, and the better rest state is
-    /// kept (settled and released first, then the smaller of penetration per contact gap and
-    /// curvature times pathClearance_m, as for MusclePathPush::GradientThenLowered). The
-    /// thicker sheet (bending stiffness x 8 at twice the thickness) holds such curls open but
-    /// twists a fan's skewed insertion corner more (the default posterior deltoid: 687 1/m with
-    /// 0.5 mm, 1186 with 1 mm), so it is the second try only. 0 = never retry.
+    /// crease over a bone's edge) or that lies deeper than retryPenetration_m inside a bone (a
+    /// free side between the Gauss points) is generated again with a sheet of
+    /// retrySheetThickness_m and retryContactSidePoints contact points per side element, and
+    /// the better rest state is kept (settled and released first, then the smaller of
+    /// penetration per contact gap and curvature times pathClearance_m, as for
+    /// MusclePathPush::GradientThenLowered). The thicker sheet (bending stiffness x 8 at twice
+    /// the thickness) holds such curls open but twists a fan's skewed insertion corner more (the
+    /// default posterior deltoid: 687 1/m with 0.5 mm, 1186 with 1 mm, at tautness 0.1), so it
+    /// is the second try only. retryCurvature_per_m = 0: never retry.
     double retryCurvature_per_m = 1000;
+    double retryPenetration_m = 0.5e-3;
     double retrySheetThickness_m = 1e-3;
     int retryContactSidePoints = 3;
     /// Backtracking line search in the generation solves (else the safeguard line search).
@@ -244,8 +249,7 @@ struct GeneratedMuscle {
     /// fitted surface was no valid shell (MuscleGeneratorOptions::validStart). Not cached.
     double generationTautness = 0;
     /// Thickness (m) of the generation sheet of the kept rest state: sheetThickness_m, or
-    /// retrySheetThickness_m when the second try was better (see retryCurvature_per_m). Not
-    /// cached.
+    /// retrySheetThickness_m when the second try was better (see retryCurvature_per_m).
     double generationSheetThickness_m = 0;
     /// Whether inflation and release converged. If not, the rest state is the fitted surface
     /// and mechanicsMessage says why.
