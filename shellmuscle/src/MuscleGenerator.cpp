@@ -735,8 +735,9 @@ std::pair<int, double> MuscleGenerator::calcBadness(const GeneratedMuscle& m) co
 GeneratedMuscle MuscleGenerator::generate(const MuscleSegmentDefinition& def,
                                           const MuscleResolution& res) const {
     if (m_options.retryCurvature_per_m > 0 && m_options.runMechanics) {
-        // the thin sheet first; where its rest state curls tighter than the bound, the thicker
-        // sheet too, and the better one is kept (see retryCurvature_per_m)
+        // the thin sheet first; where its rest state curls tighter than the bound or lies
+        // deeper in a bone, the thicker sheet too, and the better one is kept (see
+        // retryCurvature_per_m)
         MuscleGeneratorOptions options = m_options;
         options.retryCurvature_per_m = 0;
         GeneratedMuscle thin = MuscleGenerator(m_bones, options).generate(def, res);

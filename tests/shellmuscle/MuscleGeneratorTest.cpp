@@ -465,15 +465,25 @@ TEST(MuscleGenerator, RetriesWithTheThickerSheetAndKeepsTheBetter) {
     EXPECT_EQ(retried.generationSheetThickness_m,
               thickBetter ? thick.generationSheetThickness_m : thin.generationSheetThickness_m);
 
+    // the penetration bound alone triggers the second try too (the attachment rows lie on the
+    // sphere, so a bound far below the thin sheet's penetration is exceeded)
+    const double thinPenetration = lowGenerator.calcMetrics(thin).maxPenetration_m;
+    ASSERT_GT(thinPenetration, 0.0);
+    MuscleGeneratorOptions deep = high;
+    deep.retryPenetration_m = 0.5 * thinPenetration;
+    const GeneratedMuscle retriedForDepth = makeGenerator(deep).generate(makeWrap());
+    EXPECT_EQ(difference(retriedForDepth, thickBetter ? thick : thin), 0.0);
+
     MuscleGeneratorOptions bad;
     bad.retrySheetThickness_m = 0;
     EXPECT_THROW(makeGenerator(bad), Error);
     bad = MuscleGeneratorOptions();
     bad.retryCurvature_per_m = -1;
     EXPECT_THROW(makeGenerator(bad), Error);
-    std::printf("retry: thin curvature %.0f 1/m, thick %.0f 1/m, kept the %s sheet\n",
-                lowGenerator.calcMetrics(thin).maxCurvature_per_m,
-                lowGenerator.calcMetrics(thick).maxCurvature_per_m, thickBetter ? "thick" : "thin");
+    std::printf(
+        "retry: thin curvature %.0f 1/m, penetration %.2e m; thick %.0f 1/m; kept the %s sheet\n",
+        lowGenerator.calcMetrics(thin).maxCurvature_per_m, thinPenetration,
+        lowGenerator.calcMetrics(thick).maxCurvature_per_m, thickBetter ? "thick" : "thin");
 }
 
 // A sheet too thick for the bend of its fitted path (half the thickness above the bend radius

@@ -307,8 +307,9 @@ struct MuscleGenerationMetrics {
 ///     the rest of the pressure at once in one long solve (releaseStalledAt);
 ///  6. the settled control points are the rest state; the Laplace fibre field and the rest fibre
 ///     lengths are computed on it;
-///  7. a rest state curled tighter than retryCurvature_per_m is generated again with the thicker
-///     sheet and the better of the two kept (generationSheetThickness_m).
+///  7. a rest state curled tighter than retryCurvature_per_m or deeper in a bone than
+///     retryPenetration_m is generated again with the thicker sheet and the better of the two
+///     kept (generationSheetThickness_m).
 class MuscleGenerator {
 public:
     /// @throws shellmuscle::Error on a bone name used twice or bad options
