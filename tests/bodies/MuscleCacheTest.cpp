@@ -7,6 +7,7 @@
 #include <shellmuscle/bodies/DefaultMuscles.h>
 
 #include <gtest/gtest.h>
+#include <support/SphereArc.h>
 
 #include <unistd.h>
 
@@ -25,13 +26,7 @@ constexpr double kRadius = 0.024;
 
 // An arc of the sphere at longitude alpha around z, latitudes in [-beta, beta].
 Eigen::Matrix3Xd makeArc(double alpha, double beta, int count) {
-    Eigen::Matrix3Xd p(3, count);
-    for (int k = 0; k < count; ++k) {
-        const double b = -beta + 2 * beta * k / (count - 1);
-        p.col(k) = kRadius * Eigen::Vector3d(std::cos(alpha) * std::cos(b),
-                                             std::sin(alpha) * std::cos(b), std::sin(b));
-    }
-    return p;
+    return testsupport::makeSphereArc(kRadius, alpha, beta, count);
 }
 
 std::vector<MuscleSegmentDefinition> makeDefinitions() {
