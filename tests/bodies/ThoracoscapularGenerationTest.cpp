@@ -17,19 +17,34 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <string>
+#include <vector>
 
 namespace shellmuscle {
 namespace {
+
+// The generator's bones of the model in `file` at 0 degrees of elevation and one path spread
+// into its definition by the attachment rule.
+struct SpreadPath {
+    std::vector<MuscleGeneratorBone> bones;
+    MuscleSegmentDefinition definition;
+};
+
+SpreadPath spreadPath(const std::filesystem::path& file, const std::string& name) {
+    const ShoulderModelDescription model = tsmtest::importAtZeroElevation(file);
+    SpreadPath out{makeImportedMuscleGeneratorBones(model), {}};
+    out.definition =
+        OpenSimMuscleAttachmentRule(model, out.bones).spreadPaths({name}).front().definition;
+    return out;
+}
 
 TEST(ThoracoscapularGeneration, AnteriorDeltoidSettlesAfterAStalledRelease) {
     const std::filesystem::path file = tsmtest::getModelFile();
     if (!std::filesystem::exists(file))
         GTEST_SKIP() << file << " absent: skipping";
-    const ShoulderModelDescription model = tsmtest::importAtZeroElevation(file);
-    const std::vector<MuscleGeneratorBone> bones = makeImportedMuscleGeneratorBones(model);
-    const OpenSimMuscleAttachmentRule rule(model, bones);
-    const MuscleSegmentDefinition def =
-        rule.spreadPaths({"DeltoideusClavicle_A"}).front().definition;
+    const SpreadPath path = spreadPath(file, "DeltoideusClavicle_A");
+    const std::vector<MuscleGeneratorBone>& bones = path.bones;
+    const MuscleSegmentDefinition& def = path.definition;
     MuscleGeneratorOptions options = DefaultMuscleOptions().generator;
     options.tautness = 0.1;
     const MuscleGenerator generator(bones, options);
@@ -54,10 +69,9 @@ TEST(ThoracoscapularGeneration, TeresMajorKeepsTheThickerSheetsSecondTry) {
     const std::filesystem::path file = tsmtest::getModelFile();
     if (!std::filesystem::exists(file))
         GTEST_SKIP() << file << " absent: skipping";
-    const ShoulderModelDescription model = tsmtest::importAtZeroElevation(file);
-    const std::vector<MuscleGeneratorBone> bones = makeImportedMuscleGeneratorBones(model);
-    const OpenSimMuscleAttachmentRule rule(model, bones);
-    const MuscleSegmentDefinition def = rule.spreadPaths({"TeresMajor"}).front().definition;
+    const SpreadPath path = spreadPath(file, "TeresMajor");
+    const std::vector<MuscleGeneratorBone>& bones = path.bones;
+    const MuscleSegmentDefinition& def = path.definition;
     const MuscleGeneratorOptions options = DefaultMuscleOptions().generator;
     MuscleGeneratorOptions firstOnly = options;
     firstOnly.retryCurvature_per_m = 0;
