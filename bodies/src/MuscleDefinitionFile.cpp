@@ -1,6 +1,7 @@
 #include <shellmuscle/Error.h>
 #include <shellmuscle/bodies/MeshSignedDistance.h>
 #include <shellmuscle/bodies/MuscleDefinitionFile.h>
+#include <shellmuscle/bodies/OutsideBoundedGridView.h>
 #include <shellmuscle/bodies/SignedDistanceGrid.h>
 
 #include <nlohmann/json.hpp>
@@ -213,8 +214,11 @@ std::vector<MuscleGeneratorBone> makeMuscleGeneratorBones(const ShoulderModelDes
         // every cell of the band interpolated: cells answered exactly would bring the jumps back
         gridOptions.cellTolerance_h = 0;
         gridOptions.numThreads = 1;  // deterministic and polite on shared machines
-        bones.push_back({b.name, std::make_shared<const SignedDistanceGrid>(exact, gridOptions),
-                         b.X_TB, exact});
+        auto grid = std::make_shared<const SignedDistanceGrid>(exact, gridOptions);
+        // the contact solves skip the mesh search for points far outside (the inflated sheet):
+        // the same forces, 1.8 times faster (bench_MuscleGeneration, contact_view)
+        bones.push_back(
+            {b.name, grid, b.X_TB, exact, std::make_shared<OutsideBoundedGridView>(grid)});
     }
     return bones;
 }

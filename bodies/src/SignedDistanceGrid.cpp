@@ -357,12 +357,21 @@ bool SignedDistanceGrid::isInterpolated(const Eigen::Vector3d& p_BQ) const {
 }
 
 ContactQuery SignedDistanceGrid::findSignedDistance(const Eigen::Vector3d& p_BQ) const {
+    return query(p_BQ, false);
+}
+
+ContactQuery SignedDistanceGrid::findSignedDistanceBoundedOutside(
+    const Eigen::Vector3d& p_BQ) const {
+    return query(p_BQ, true);
+}
+
+ContactQuery SignedDistanceGrid::query(const Eigen::Vector3d& p_BQ, bool boundOutside) const {
     double t[3];
     int local[3], block = 0, stride = 1;
     for (int a = 0; a < 3; ++a) {
         const double x = (p_BQ[a] - m_origin_B[a]) * m_invH;
         if (!(x >= 0 && x < m_numCells[a]))
-            return findOutsideBand(p_BQ, -1, -1, local);
+            return findOutsideBand(p_BQ, -1, -1, local, boundOutside);
         const int cell = static_cast<int>(x);
         t[a] = x - cell;
         const int b = cell / kBlockCells;
@@ -372,10 +381,10 @@ ContactQuery SignedDistanceGrid::findSignedDistance(const Eigen::Vector3d& p_BQ)
     }
     const int slot = m_blockSlot[block];
     if (slot < 0)
-        return findOutsideBand(p_BQ, block, slot, local);
+        return findOutsideBand(p_BQ, block, slot, local, boundOutside);
     const int cell = (local[2] * kBlockCells + local[1]) * kBlockCells + local[0];
     if (!testBit(&m_cellExact[static_cast<size_t>(slot) * 8], cell))
-        return findOutsideBand(p_BQ, block, slot, local);
+        return findOutsideBand(p_BQ, block, slot, local, boundOutside);
 
     // Cells where interpolation was found inaccurate at build time (sharp or thin features
     // relative to h) are answered exactly.
@@ -398,8 +407,9 @@ ContactQuery SignedDistanceGrid::findSignedDistance(const Eigen::Vector3d& p_BQ)
 }
 
 ContactQuery SignedDistanceGrid::findOutsideBand(const Eigen::Vector3d& p_BQ, int block, int slot,
-                                                 const int local[3]) const {
-    if (m_options.exactOutsideBand)
+                                                 const int local[3], bool boundOutside) const {
+    const bool boundAll = !m_options.exactOutsideBand;
+    if (!boundAll && !boundOutside)
         return m_exact->findSignedDistance(p_BQ);
     ContactQuery result;
     if (block < 0) {
@@ -420,6 +430,8 @@ ContactQuery SignedDistanceGrid::findOutsideBand(const Eigen::Vector3d& p_BQ, in
         const double centre = info.centreDistance_m;
         const double bound = std::abs(centre) - m_blockHalfDiagonal_m;
         result.distance_m = centre >= 0 ? bound : -bound;
+        if (!boundAll && centre < 0)
+            return m_exact->findSignedDistance(p_BQ);
     } else {
         // A cell whose stencil has a node farther than band + 2 sqrt(3) h, all within
         // 2 sqrt(3) h of Q: |distance| > band. The sign is that of the cell's corner node when
@@ -430,6 +442,8 @@ ContactQuery SignedDistanceGrid::findOutsideBand(const Eigen::Vector3d& p_BQ, in
         if (!(std::abs(double(corner)) > std::sqrt(3.0) * m_h))
             return m_exact->findSignedDistance(p_BQ);
         result.distance_m = corner > 0 ? m_options.bandWidth_m : -m_options.bandWidth_m;
+        if (!boundAll && corner < 0)
+            return m_exact->findSignedDistance(p_BQ);
     }
     result.p_BClosest = p_BQ - result.distance_m * result.n_B;
     return result;

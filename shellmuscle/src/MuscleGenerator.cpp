@@ -1022,7 +1022,7 @@ GeneratedMuscle MuscleGenerator::generate(const MuscleSegmentDefinition& def,
         auto contact = std::make_shared<ShellContactTerm>(contactOptions);
         for (const auto& name : out.contactBones) {
             const MuscleGeneratorBone& bone = getBone(name);
-            const int i = contact->addBody(bone.surface.get(), m_options.contactGap_m, name);
+            const int i = contact->addBody(bone.getContactSurface(), m_options.contactGap_m, name);
             contact->setBodyPose(i, bone.X_GB.linear(), bone.X_GB.translation());
         }
         const double length =

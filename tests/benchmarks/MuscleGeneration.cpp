@@ -3,7 +3,11 @@
 // bones, without the cache, split into the generator's stages: initial path, least-squares fit
 // and the mechanical steps (inflation and release together, as GeneratedMuscle reports them),
 // with the Newton iterations of each. Also the one-time set-up of the bones (1 mm signed-distance
-// grids). A muscle takes seconds, so each runs once. Run: build/bin/bench_MuscleGeneration
+// grids). A muscle takes seconds, so each runs once. contact_view generates one muscle in one
+// process twice: with the bones' contact view (OutsideBoundedGridView, the default) and with the
+// full grids (an exact mesh search for every point far outside); full_over_view is the speed-up.
+// Both give the same rest state (test ContactViewGivesTheRestStateOfTheFullGrid).
+// Run: build/bin/bench_MuscleGeneration
 
 #include <shellmuscle/MuscleGenerator.h>
 #include <shellmuscle/bodies/DefaultMuscles.h>
@@ -73,6 +77,29 @@ void generateMuscle(benchmark::State& st, const std::string& name) {
     st.counters["mechanics_converged"] = converged / n;
 }
 
+void contactView(benchmark::State& st, const std::string& name) {
+    const Setup& s = getSetup();
+    const auto it = std::find_if(s.definitions.begin(), s.definitions.end(),
+                                 [&](const auto& d) { return d.name == name; });
+    if (it == s.definitions.end()) {
+        st.SkipWithError(("no default muscle '" + name + "'").c_str());
+        return;
+    }
+    std::vector<MuscleGeneratorBone> full = makeMuscleGeneratorBones(s.model);
+    for (auto& b : full)
+        b.contactSurface.reset();
+    const MuscleGenerator fullGenerator(full);
+    double view_s = 0, full_s = 0;
+    for (auto _ : st) {
+        view_s += s.generator->generate(*it).totalTime_s;
+        full_s += fullGenerator.generate(*it).totalTime_s;
+    }
+    const double n = static_cast<double>(st.iterations());
+    st.counters["view_s"] = view_s / n;
+    st.counters["full_grid_s"] = full_s / n;
+    st.counters["full_over_view"] = full_s / view_s;
+}
+
 }  // namespace
 
 BENCHMARK(boneSetup)->Iterations(1)->Unit(benchmark::kSecond);
@@ -83,6 +110,10 @@ BENCHMARK_CAPTURE(generateMuscle, teres_minor_strap, std::string("teres_minor"))
     ->Iterations(1)
     ->Unit(benchmark::kSecond);
 BENCHMARK_CAPTURE(generateMuscle, subscapularis_broad, std::string("subscapularis"))
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond);
+
+BENCHMARK_CAPTURE(contactView, deltoid_anterior, std::string("deltoid_anterior"))
     ->Iterations(1)
     ->Unit(benchmark::kSecond);
 

@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <vector>
 
 using namespace shellmuscle;
 
@@ -72,4 +73,33 @@ TEST(DefaultMuscleGeneration, SubscapularisGuideLeadsThePathBelowTheCoracoid) {
     EXPECT_LE(guided.maxAttachmentError_m, 1e-4);
     std::printf("subscapularis fit: penetration %.2f mm with the guide, %.2f mm without\n",
                 1e3 * guided.maxPenetration_m, 1e3 * unguided.maxPenetration_m);
+}
+
+// The default bones give the contact solves a view of their grids that only bounds the distance
+// of points far outside (OutsideBoundedGridView), which saves the mesh searches for the inflated
+// sheet. Contact acts only near and inside the bones, so the rest state must equal, bit for bit,
+// the one generated against the full grids.
+TEST(DefaultMuscleGeneration, ContactViewGivesTheRestStateOfTheFullGrid) {
+    const ShoulderModelDescription model = loadDefaultShoulderModel();
+    const std::vector<MuscleGeneratorBone> viewed = makeMuscleGeneratorBones(model);
+    std::vector<MuscleGeneratorBone> full = viewed;
+    for (auto& b : full) {
+        EXPECT_NE(b.contactSurface, nullptr) << b.name;
+        EXPECT_NE(b.getContactSurface(), b.surface.get()) << b.name;
+        b.contactSurface.reset();
+        EXPECT_EQ(b.getContactSurface(), b.surface.get()) << b.name;
+    }
+    const MuscleSegmentDefinition def = findDefinition(model, "teres_minor");
+    const GeneratedMuscle a = MuscleGenerator(viewed).generate(def);
+    const GeneratedMuscle b = MuscleGenerator(full).generate(def);
+    ASSERT_TRUE(a.mechanicsConverged) << a.mechanicsMessage;
+    ASSERT_TRUE(b.mechanicsConverged) << b.mechanicsMessage;
+    EXPECT_EQ(a.inflationIterations, b.inflationIterations);
+    EXPECT_EQ(a.releaseIterations, b.releaseIterations);
+    EXPECT_EQ((a.restSurface->getControlPoints() - b.restSurface->getControlPoints())
+                  .cwiseAbs()
+                  .maxCoeff(),
+              0.0);
+    std::printf("teres minor: %.2f s with the contact view, %.2f s with the full grids\n",
+                a.totalTime_s, b.totalTime_s);
 }

@@ -1,11 +1,13 @@
 // SignedDistanceGrid: interpolation error against the exact mesh distance within the band, an
 // analytic gradient that matches finite differences and is continuous across cells, exact
-// fallback (or a true lower bound) outside the band, and option checks.
+// fallback (or a true lower bound) outside the band, the bound for outside points only (the
+// contact view of muscle generation), and option checks.
 
 #include "bodies/MeshTestUtilities.h"
 
 #include <shellmuscle/Error.h>
 #include <shellmuscle/bodies/MeshPrimitives.h>
+#include <shellmuscle/bodies/OutsideBoundedGridView.h>
 #include <shellmuscle/bodies/SignedDistanceGrid.h>
 
 #include <gtest/gtest.h>
@@ -146,6 +148,44 @@ TEST_F(SphereGrid, BoundOutsideTheBand) {
         EXPECT_NEAR(g.n_B.norm(), 1.0, 1e-9);
     }
     EXPECT_GT(outside, 500);
+}
+
+TEST_F(SphereGrid, BoundOnlyOutsideForContact) {
+    // The exact-fallback grid queried with findSignedDistanceBoundedOutside, directly and through
+    // OutsideBoundedGridView: every point inside or within the band gets exactly the answer of
+    // findSignedDistance; points outside beyond the band get a lower bound >= the band.
+    const OutsideBoundedGridView view(std::shared_ptr<const SignedDistanceGrid>(
+        grid.get(), [](const SignedDistanceGrid*) {}));  // the fixture owns the grid
+    EXPECT_EQ(view.getExactBand_m(), kBand);
+    std::mt19937 rng(6);
+    int bounded = 0, exactInside = 0;
+    for (int i = 0; i < 3000; ++i) {
+        const Eigen::Vector3d p =
+            pointAt(rng, std::uniform_real_distribution<double>(-kRadius, 0.1)(rng));
+        const ContactQuery full = grid->findSignedDistance(p);
+        const ContactQuery q = view.findSignedDistance(p);
+        const ContactQuery direct = grid->findSignedDistanceBoundedOutside(p);
+        EXPECT_EQ(q.distance_m, direct.distance_m);
+        if (full.distance_m <= kBand) {
+            // bit for bit: distance, normal, gradient norm and closest point
+            EXPECT_EQ(q.distance_m, full.distance_m);
+            EXPECT_EQ(q.n_B, full.n_B);
+            EXPECT_EQ(q.gradientNorm, full.gradientNorm);
+            EXPECT_EQ(q.p_BClosest, full.p_BClosest);
+            exactInside += full.distance_m < -kBand ? 1 : 0;
+            continue;
+        }
+        bounded += q.distance_m < full.distance_m ? 1 : 0;
+        EXPECT_GE(q.distance_m, kBand - 1e-9);
+        EXPECT_LE(q.distance_m, full.distance_m + 1e-12);
+        EXPECT_NEAR(q.n_B.norm(), 1.0, 1e-9);
+    }
+    EXPECT_GT(bounded, 500);      // the bound is in use far outside
+    EXPECT_GT(exactInside, 300);  // and deep inside the answers stay exact (about 425)
+}
+
+TEST(OutsideBoundedGridView, RejectsANullGrid) {
+    EXPECT_THROW(OutsideBoundedGridView(nullptr), Error);
 }
 
 TEST_F(SphereGrid, UsesOnlyBlocksNearTheSurface) {

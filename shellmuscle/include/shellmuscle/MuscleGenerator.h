@@ -55,8 +55,16 @@ struct MuscleGeneratorBone {
     /// calcMinDistanceNear) when `surface` is an approximation such as an interpolated grid;
     /// null = measure against `surface`.
     std::shared_ptr<const ContactSurface> exactSurface;
+    /// Optional view of `surface` for the contact solves (null = `surface`): the same answers
+    /// inside the bone and near it, and only a lower bound of the distance for points far
+    /// outside, where contact exerts no force (e.g. OutsideBoundedGridView). The initial path,
+    /// which must climb out of deep inside, and the metrics do not use it.
+    std::shared_ptr<const ContactSurface> contactSurface;
     const ContactSurface* getMeasureSurface() const {
         return exactSurface ? exactSurface.get() : surface.get();
+    }
+    const ContactSurface* getContactSurface() const {
+        return contactSurface ? contactSurface.get() : surface.get();
     }
 };
 

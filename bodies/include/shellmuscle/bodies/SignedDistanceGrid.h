@@ -69,6 +69,12 @@ public:
     ContactQuery findSignedDistance(const Eigen::Vector3d& p_BQ) const override;
     /// 1e300 with exactOutsideBand, else the band width (m).
     double getExactBand_m() const override;
+    /// As findSignedDistance, except that a point outside the mesh and beyond the band gets the
+    /// cheap lower bound of exactOutsideBand = false (distance <= the exact one, approximate
+    /// normal) whatever the options. Points inside the mesh and within the band are answered as
+    /// by findSignedDistance. For contact solves, where a point far outside exerts no force but
+    /// one deep inside must be pushed out along the true normal (see OutsideBoundedGridView).
+    ContactQuery findSignedDistanceBoundedOutside(const Eigen::Vector3d& p_BQ) const;
 
     /// Whether p_BQ is answered from the grid (true) or by the fallback (false).
     bool isInterpolated(const Eigen::Vector3d& p_BQ) const;
@@ -97,8 +103,11 @@ private:
     };
 
     void buildGrid();
+    ContactQuery query(const Eigen::Vector3d& p_BQ, bool boundOutside) const;
+    /// The fallback beyond the band: the exact query, or the bound when the options ask for it or
+    /// `boundOutside` and the point is outside.
     ContactQuery findOutsideBand(const Eigen::Vector3d& p_BQ, int block, int slot,
-                                 const int local[3]) const;
+                                 const int local[3], bool boundOutside) const;
 
     std::shared_ptr<const MeshSignedDistance> m_exact;
     SignedDistanceGridOptions m_options;
