@@ -217,6 +217,7 @@ ReducedShoulderModel::ReducedShoulderModel(ShoulderModelDescription description,
         newton.lineSearch = ShellLineSearch::Backtracking;
         newton.modifyIndefiniteTangent = options.modifyIndefiniteTangent;
         muscle.setNewtonOptions(newton);
+        muscle.setFollowBonesPredictor(options.followBonesPredictor);
         m_muscles.addMuscle(muscle);
     }
 }

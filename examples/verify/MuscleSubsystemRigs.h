@@ -28,7 +28,8 @@ struct PinStripRig {
 
     /// offset_m: distance of the strip from the pin axis (along y).
     PinStripRig(int elementsU, int elementsV, double offset = 0.02, int rows = 1,
-                const ShellNewtonOptions& newton = ShellMuscle::makeDefaultNewtonOptions())
+                const ShellNewtonOptions& newton = ShellMuscle::makeDefaultNewtonOptions(),
+                bool followBonesPredictor = true)
         : offset_m(offset) {
         SimTK::Body::Rigid body(SimTK::MassProperties(1.0, SimTK::Vec3(0.1, 0, 0),
                                                       SimTK::UnitInertia(0.01, 0.02, 0.02)));
@@ -51,6 +52,7 @@ struct PinStripRig {
         muscle.attachEdge(ShellEdge::UMin, rows, SimTK::GroundIndex, SimTK::Transform());
         muscle.attachEdge(ShellEdge::UMax, rows, arm, SimTK::Transform());
         muscle.setNewtonOptions(newton);
+        muscle.setFollowBonesPredictor(followBonesPredictor);
         muscles.addMuscle(muscle);
     }
 

@@ -135,6 +135,11 @@ ShellMuscle& ShellMuscle::setMaxContinuationStep_m(double step_m) {
     return *this;
 }
 
+ShellMuscle& ShellMuscle::setFollowBonesPredictor(bool on) {
+    m_followBonesPredictor = on;
+    return *this;
+}
+
 ShellMuscle& ShellMuscle::setDefaultActivation(double activation) {
     if (!(activation >= 0 && activation <= 1))
         throw Error(where(m_name) + "default activation must be in [0, 1], got " +

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace shellmuscle {
@@ -27,6 +28,13 @@ Eigen::Vector3d toEigen(const Vec3& v) {
 Vec3 toVec3(const Eigen::Vector3d& v) {
     return {v[0], v[1], v[2]};
 }
+Eigen::Matrix3d toEigen(const SimTK::Rotation& R) {
+    Eigen::Matrix3d M;
+    for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c)
+            M(r, c) = R.asMat33()(r, c);
+    return M;
+}
 
 // Pose a fraction s of the way from X0 to X1: straight line for the origin, rotation about the
 // fixed axis of R0^T R1.
@@ -45,6 +53,9 @@ Transform interpolate(const Transform& X0, const Transform& X1, double s) {
 const int kMaxContinuationSteps = 256;
 // Largest activation change of one continuation step of a solve from the reference.
 const double kMaxActivationStep = 0.1;
+// Newton iterations a solve from the predicted start gets before it falls back (see solveFrom):
+// warm-started muscle solves of the abduction take 3-16, the hard ones hundreds.
+const int kPredictedTryIterations = 100;
 
 }  // namespace
 
@@ -114,6 +125,8 @@ void ShellMuscleSubsystem::Impl::buildRuntime() const {
                 dofs.fix(k);
         m_runtime[m].solver = std::make_unique<ShellNewtonSolver>(std::move(model), std::move(dofs),
                                                                   muscle.getNewtonOptions());
+        m_runtime[m].followWeights =
+            muscle.getFollowBonesPredictor() ? calcFollowWeights(muscle) : Eigen::MatrixXd();
         if (!muscle.getContactBodies().empty()) {
             // the surfaces are kept alive by the muscle description held here
             auto term = std::make_shared<ShellContactTerm>(muscle.getContactOptions());
@@ -219,12 +232,19 @@ void ShellMuscleSubsystem::Impl::solve(const State& state, int m, const ShellMus
         startActivation != a ? std::max(1, static_cast<int>(std::ceil(
                                                std::abs(a - startActivation) / kMaxActivationStep)))
                              : 0;
+    Runtime& runtime = m_runtime[m];
     for (int step = 1; step <= steps + activationSteps; ++step) {
         const double s = std::min(1.0, static_cast<double>(step) / steps);
         if (step > steps)
             MuscleFields::setModelActivation(
                 solver.updModel(),
                 startActivation + (a - startActivation) * (step - steps) / activationSteps);
+        bool predict = false;
+        if (step <= steps && runtime.followWeights.size() > 0) {
+            runtime.unpredicted = solver.getPositions();
+            predict =
+                predictFollowingBones(m, warm, solution, static_cast<double>(step - 1) / steps, s);
+        }
         for (size_t i = 0; i < numAttachments; ++i) {
             const ShellMuscleAttachment& att = attachments[i];
             const Transform X = interpolate(warm.X_GB[i], solution.X_GB[i], s);
@@ -239,10 +259,8 @@ void ShellMuscleSubsystem::Impl::solve(const State& state, int m, const ShellMus
             setContactPose(m, static_cast<int>(c), X);
         }
         try {
-            const ShellNewtonReport report = solver.solve(1.0);
-            solution.iterations += report.iterations;
+            const ShellNewtonReport report = solveFrom(solver, predict, runtime, solution);
             solution.residualNorm_N = report.residualNorm;
-            m_numIterations += report.iterations;
         } catch (const ConvergenceError& e) {
             std::ostringstream message;
             message << "ShellMuscleSubsystem: muscle '" << muscle.getName()
@@ -287,6 +305,94 @@ void ShellMuscleSubsystem::Impl::solve(const State& state, int m, const ShellMus
         solution.maxPenetration_m = contact.getMaxPenetration_m();
         solution.contactPressure_Pa = contact.getPressures_Pa();
     }
+}
+
+Eigen::MatrixXd ShellMuscleSubsystem::Impl::calcFollowWeights(const ShellMuscle& muscle) {
+    const Eigen::Matrix3Xd& x = muscle.getReferenceSurface().getControlPoints();
+    const auto& attachments = muscle.getAttachments();
+    Eigen::MatrixXd w =
+        Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(attachments.size()), x.cols());
+    if (attachments.empty())
+        return w;
+    for (int k = 0; k < x.cols(); ++k) {
+        for (size_t i = 0; i < attachments.size(); ++i) {
+            double d2 = std::numeric_limits<double>::infinity();
+            for (int c : attachments[i].controlPoints)
+                d2 = std::min(d2, (x.col(k) - x.col(c)).squaredNorm());
+            // an attached point (d = 0) follows its own attachment only
+            w(static_cast<Eigen::Index>(i), k) = d2 > 0 ? 1.0 / d2 : 1e300;
+        }
+        w.col(k) /= w.col(k).sum();
+    }
+    return w;
+}
+
+bool ShellMuscleSubsystem::Impl::predictFollowingBones(int m, const ShellMuscleWarmStart& warm,
+                                                       const ShellMuscleSolution& solution,
+                                                       double from, double to) const {
+    // every control point moves by the blend of the attachment bones' rigid motions between the
+    // continuation fractions `from` and `to`
+    const auto& attachments = m_muscles[m].getAttachments();
+    bool moved = false;
+    for (size_t i = 0; i < attachments.size() && !moved; ++i)
+        moved = warm.X_GB[i].p() != solution.X_GB[i].p() ||
+                warm.X_GB[i].R().asMat33() != solution.X_GB[i].R().asMat33();
+    if (!moved)  // e.g. the dtau/da re-solves at the accepted poses: nothing to predict
+        return false;
+    Runtime& runtime = m_runtime[m];
+    ShellNewtonSolver& solver = *runtime.solver;
+    const Eigen::Matrix3Xd& x = solver.getPositions();
+    runtime.predicted = x;  // same size every time: no allocation after the first solve
+    for (size_t i = 0; i < attachments.size(); ++i) {
+        const Transform motion = interpolate(warm.X_GB[i], solution.X_GB[i], to) *
+                                 ~interpolate(warm.X_GB[i], solution.X_GB[i], from);
+        const Eigen::Matrix3d R = toEigen(motion.R());
+        const Eigen::Vector3d p = toEigen(motion.p());
+        const Eigen::Index row = static_cast<Eigen::Index>(i);
+        for (Eigen::Index k = 0; k < x.cols(); ++k) {
+            const double w = runtime.followWeights(row, k);
+            if (w > 0)
+                runtime.predicted.col(k) += w * (R * x.col(k) + p - x.col(k));
+        }
+    }
+    solver.setPositions(runtime.predicted);
+    return true;
+}
+
+ShellNewtonReport ShellMuscleSubsystem::Impl::solveFrom(ShellNewtonSolver& solver, bool predicted,
+                                                        Runtime& runtime,
+                                                        ShellMuscleSolution& solution) const {
+    const auto count = [&](int iterations) {
+        solution.iterations += iterations;
+        m_numIterations += iterations;
+    };
+    if (predicted) {
+        // The predicted start can be worse than the last solution: blended bone motions kink a
+        // slack strip whose ends turn about a joint between them, and carry a wrapped sheet
+        // into its obstacle. So it gets a short try (no step halvings, kPredictedTryIterations)
+        // and, failing that, the solve starts again from the shape the prediction started from.
+        struct RestoreOptions {  // also when solve() throws something else
+            ShellNewtonOptions& options;
+            const ShellNewtonOptions full;
+            ~RestoreOptions() { options = full; }
+        } restore{solver.updOptions(), solver.getOptions()};
+        restore.options.maxIterations =
+            std::min(restore.full.maxIterations, kPredictedTryIterations);
+        restore.options.maxStepHalvings = 0;
+        try {
+            const ShellNewtonReport report = solver.solve(1.0);
+            count(report.iterations);
+            return report;
+        } catch (const ConvergenceError& e) {
+            count(e.getIterations());
+            ++m_numPredictorFallbacks;
+        }
+        restore.options = restore.full;
+        solver.setPositions(runtime.unpredicted);
+    }
+    const ShellNewtonReport report = solver.solve(1.0);
+    count(report.iterations);
+    return report;
 }
 
 void ShellMuscleSubsystem::Impl::setContactPose(int m, int c, const Transform& X_GB) const {
@@ -636,6 +742,10 @@ long long ShellMuscleSubsystem::getNumSolves() const {
 }
 long long ShellMuscleSubsystem::getNumNewtonIterations() const {
     return getImpl().getNumNewtonIterations();
+}
+
+long long ShellMuscleSubsystem::getNumPredictorFallbacks() const {
+    return getImpl().getNumPredictorFallbacks();
 }
 std::string ShellMuscleSubsystem::getLastSolveFailure() const {
     return getImpl().getLastSolveFailure();

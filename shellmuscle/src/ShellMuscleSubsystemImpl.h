@@ -62,6 +62,7 @@ public:
     const ShellModel& getShellModel(int m) const;
     long long getNumSolves() const { return m_numSolves; }
     long long getNumNewtonIterations() const { return m_numIterations; }
+    long long getNumPredictorFallbacks() const { return m_numPredictorFallbacks; }
     const std::string& getLastSolveFailure() const { return m_lastFailure; }
 
 private:
@@ -69,10 +70,26 @@ private:
         std::unique_ptr<ShellNewtonSolver> solver;
         std::shared_ptr<ShellContactTerm> contact;  // null without contact bodies
         std::vector<double> scratch;
+        /// Predictor (ShellMuscle::setFollowBonesPredictor): weight of attachment i (row) for
+        /// control point k (column), columns summing to 1. Empty when the predictor is off.
+        Eigen::MatrixXd followWeights;
+        // predictor workspace (no allocation per solve): the predicted start, and the shape it
+        // was predicted from (the start of the fallback solve)
+        Eigen::Matrix3Xd predicted, unpredicted;
     };
     void checkIndex(int m, const char* where) const;
     void setContactPose(int m, int c, const SimTK::Transform& X_GB) const;
     void buildRuntime() const;
+    static Eigen::MatrixXd calcFollowWeights(const ShellMuscle& muscle);
+    /// The predictor (ShellMuscle::setFollowBonesPredictor) of the continuation step from
+    /// fraction `from` to `to` of the way from the warm start's poses to the solution's; false
+    /// (and nothing done) when no attachment bone moved.
+    bool predictFollowingBones(int m, const ShellMuscleWarmStart& warm,
+                               const ShellMuscleSolution& solution, double from, double to) const;
+    /// solver.solve(1.0) from the current (predicted if `predicted`) start; a failed solve from
+    /// a predicted start is repeated from runtime.unpredicted. Counts the iterations of both.
+    ShellNewtonReport solveFrom(ShellNewtonSolver& solver, bool predicted, Runtime& runtime,
+                                ShellMuscleSolution& solution) const;
     ShellMuscleWarmStart makeReferenceWarmStart(int m) const;
 
 public:
@@ -101,7 +118,7 @@ private:
     mutable SimTK::CacheEntryIndex m_rateIndex;
     // Solvers are scratch: every solve starts from the state's warm start.
     mutable std::vector<Runtime> m_runtime;
-    mutable long long m_numSolves = 0, m_numIterations = 0;
+    mutable long long m_numSolves = 0, m_numIterations = 0, m_numPredictorFallbacks = 0;
     mutable std::string m_lastFailure;
 };
 

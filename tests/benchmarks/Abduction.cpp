@@ -14,6 +14,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
 #include <ctime>
 
@@ -73,10 +74,62 @@ void BM_Abduction(benchmark::State& bench) {
     bench.counters["saturated_steps"] = saturated / n;
     bench.counters["rmse_mm"] = 1e3 * rmse;
 }
+// The follow-the-bones predictor of the muscle solves (ReducedShoulderOptions::
+// followBonesPredictor) on and off in one process, over the first 0.5 s of the same abduction
+// (accuracy 1e-4): integrator Newton iterations and wall time of each, and their ratios.
+void BM_AbductionPredictor(benchmark::State& bench) {
+    struct Run {
+        double wall_s = 0;
+        long long newton = 0, fallbacks = 0;
+        double rmse_m = 0;
+    };
+    const auto run = [](bool predictor) {
+        ReducedShoulderOptions shoulder;
+        shoulder.followBonesPredictor = predictor;
+        auto model = ReducedShoulderModel::makeDefault(shoulder);
+        const ShellMuscleSubsystem& muscles = model->getMuscles();
+        SimTK::State state = model->initializeState();
+        ShellMuscleActuatorModel::Options actuatorOptions;
+        actuatorOptions.activationStep = 2e-3;
+        ShellMuscleActuatorModel actuators(muscles, actuatorOptions);
+        const ScapularPlaneAbduction task = makeScapularPlaneAbduction(*model, M_PI / 2, 3.0);
+        InverseController::Options options;
+        options.warn = [](const std::string&) {};
+        options.integratorAccuracy = 1e-4;
+        InverseController controller(model->getSystem(), actuators, task.targets, options);
+        controller.initializeActivations(state);
+        const long long n0 = muscles.getNumNewtonIterations();
+        const long long dn0 = actuators.getNumDerivativeNewtonIterations();
+        const ControlRunResult r = controller.run(state, 0.5);
+        Run out;
+        out.wall_s = r.wallTime_s;
+        out.newton = muscles.getNumNewtonIterations() - n0 -
+                     (actuators.getNumDerivativeNewtonIterations() - dn0);
+        out.fallbacks = muscles.getNumPredictorFallbacks();
+        out.rmse_m = std::max(r.log.calcRmsError_m(0), r.log.calcRmsError_m(1));
+        return out;
+    };
+    Run on, off;
+    for (auto _ : bench) {
+        on = run(true);
+        off = run(false);
+    }
+    bench.counters["newton_with"] = static_cast<double>(on.newton);
+    bench.counters["newton_without"] = static_cast<double>(off.newton);
+    bench.counters["newton_ratio"] = static_cast<double>(off.newton) / on.newton;
+    bench.counters["wall_with_s"] = on.wall_s;
+    bench.counters["wall_without_s"] = off.wall_s;
+    bench.counters["wall_ratio"] = off.wall_s / on.wall_s;
+    bench.counters["fallbacks"] = static_cast<double>(on.fallbacks);
+    bench.counters["rmse_with_mm"] = 1e3 * on.rmse_m;
+    bench.counters["rmse_without_mm"] = 1e3 * off.rmse_m;
+}
+
 // arguments: simulated time in tenths of a second (30 = the whole 3 s abduction) and the
 // RK-Merson accuracy 10^-k: the controller's default 1e-6 and the 1e-4 the abduction example and
 // verify.abduction use, in the same process (compare wall_s and integrator_muscle_solves)
 BENCHMARK(BM_Abduction)->Args({30, 4})->Args({30, 6})->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(BM_AbductionPredictor)->Iterations(1)->Unit(benchmark::kSecond);
 
 }  // namespace
 

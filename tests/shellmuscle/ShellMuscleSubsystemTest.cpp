@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdio>
+
 #include <cmath>
 #include <iostream>
 #include <utility>
@@ -136,6 +139,40 @@ TEST(ShellMuscleSubsystem, LargePoseJumpUsesContinuation) {
     }
     rig.system.realize(walk, SimTK::Stage::Dynamics);
     EXPECT_LT((rig.muscles.getSolution(walk, 0).x_G - s.x_G).cwiseAbs().maxCoeff(), 1e-9);
+}
+
+// The follow-the-bones predictor (ShellMuscle::setFollowBonesPredictor) changes where each solve
+// starts, not where it ends: arm steps of 0.1 rad accepted one after the other give the same
+// strip with the predictor as without. The pin sits under the middle of the strip, so blending
+// the arm's rotation into the strip kinks it there; some of those solves fail from the
+// predicted start and are solved again from the unpredicted one.
+TEST(ShellMuscleSubsystem, FollowBonesPredictorFallsBackAndKeepsTheSolutions) {
+    PinStripRig with(8, 2);
+    PinStripRig without(8, 2, 0.02, 1, ShellMuscle::makeDefaultNewtonOptions(), false);
+    SimTK::State sa = with.makeState(0.0, 0.3), sb = without.makeState(0.0, 0.3);
+    const long long a0 = with.muscles.getNumNewtonIterations();
+    const long long b0 = without.muscles.getNumNewtonIterations();
+    double worst = 0;
+    for (int i = 1; i <= 10; ++i) {
+        with.matter.getMobilizedBody(with.arm).setOneQ(sa, 0, 0.1 * i);
+        without.matter.getMobilizedBody(without.arm).setOneQ(sb, 0, 0.1 * i);
+        with.system.realize(sa, SimTK::Stage::Dynamics);
+        without.system.realize(sb, SimTK::Stage::Dynamics);
+        worst = std::max(
+            worst, (with.muscles.getSolution(sa, 0).x_G - without.muscles.getSolution(sb, 0).x_G)
+                       .cwiseAbs()
+                       .maxCoeff());
+        with.muscles.acceptSolution(sa);
+        without.muscles.acceptSolution(sb);
+    }
+    EXPECT_LT(worst, 1e-9);
+    EXPECT_GT(with.muscles.getNumPredictorFallbacks(), 0);
+    EXPECT_EQ(without.muscles.getNumPredictorFallbacks(), 0);
+    std::printf(
+        "10 arm steps of 0.1 rad: %lld Newton iterations with the predictor (%lld "
+        "fallbacks), %lld without\n",
+        with.muscles.getNumNewtonIterations() - a0, with.muscles.getNumPredictorFallbacks(),
+        without.muscles.getNumNewtonIterations() - b0);
 }
 
 TEST(ShellMuscleSubsystem, SolveIsDeterministicGivenTheState) {

@@ -94,6 +94,15 @@ public:
     /// ones) so that no Newton solve starts farther than this from its target. Default 5 mm.
     /// @throws shellmuscle::Error if not positive
     ShellMuscle& setMaxContinuationStep_m(double step_m);
+    /// Predictor of each solve: before a Newton solve toward new bone poses, every control point
+    /// of the start shape moves by the attachment bones' rigid motions, blended with weights
+    /// 1 / d^2 of its distance d to each attachment's control points in the reference surface.
+    /// Newton then starts from a sheet that has followed the bones rather than one whose attached
+    /// rows alone have jumped. Where that start is worse (a slack strip kinked by ends turning
+    /// about a joint between them, a wrapped sheet carried into its obstacle) and the solve
+    /// fails, it is repeated from the unpredicted start
+    /// (ShellMuscleSubsystem::getNumPredictorFallbacks). Default on.
+    ShellMuscle& setFollowBonesPredictor(bool on);
     /// Activation of the default state (in [0, 1]). Default: the minimum activation.
     ShellMuscle& setDefaultActivation(double activation);
 
@@ -107,6 +116,7 @@ public:
     const std::vector<ShellMuscleContactBody>& getContactBodies() const { return m_contacts; }
     const ActivationDynamics& getActivationDynamics() const { return m_activation; }
     double getMaxContinuationStep_m() const { return m_maxContinuationStep_m; }
+    bool getFollowBonesPredictor() const { return m_followBonesPredictor; }
     double getDefaultActivation() const;
     const ShellContactOptions& getContactOptions() const { return m_contactOptions; }
     double getContactOffset_m() const { return m_contactOffset_m; }
@@ -122,6 +132,7 @@ private:
     std::vector<ShellMuscleContactBody> m_contacts;
     ActivationDynamics m_activation;
     double m_maxContinuationStep_m = 5e-3;
+    bool m_followBonesPredictor = true;
     double m_defaultActivation = -1;  // < 0: the minimum activation
     ShellContactOptions m_contactOptions;
     double m_contactOffset_m = 0;

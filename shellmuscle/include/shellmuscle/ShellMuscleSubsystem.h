@@ -135,6 +135,9 @@ public:
     /// Total Newton iterations and solves since construction (for benchmarks).
     long long getNumSolves() const;
     long long getNumNewtonIterations() const;
+    /// Continuation steps whose solve from the predicted start (ShellMuscle::
+    /// setFollowBonesPredictor) failed and was repeated from the unpredicted one.
+    long long getNumPredictorFallbacks() const;
     /// The message of the most recent muscle solve that found no equilibrium (empty if none
     /// failed). An integrator that catches the failure inside a step reports only that it
     /// could not advance; this says which muscle failed, when and with what residual.

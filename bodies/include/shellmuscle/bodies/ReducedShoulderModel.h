@@ -78,6 +78,11 @@ struct ReducedShoulderOptions {
     /// Shift indefinite tangents to positive definite ones in the muscles' Newton steps
     /// (ShellNewtonOptions::modifyIndefiniteTangent).
     bool modifyIndefiniteTangent = true;
+    /// Start each muscle solve from a sheet moved with its bones
+    /// (ShellMuscle::setFollowBonesPredictor). On the first 0.5 s of the scapular-plane
+    /// abduction: 39 % fewer Newton iterations in the integrator's solves (bench_Abduction,
+    /// predictor).
+    bool followBonesPredictor = true;
 
     static ShellContactOptions makeDefaultContactOptions();
 };
