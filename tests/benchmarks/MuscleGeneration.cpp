@@ -3,7 +3,7 @@
 // bones, without the cache, split into the generator's stages: initial path, least-squares fit
 // and the mechanical steps (inflation and release together, as GeneratedMuscle reports them),
 // with the Newton iterations of each. Also the one-time set-up of the bones (1 mm signed-distance
-// grids). A muscle takes seconds, so each runs once. contact_view generates one muscle in one
+// grids). A muscle takes seconds, so each runs once. contactView generates one muscle in one
 // process twice: with the bones' contact view (OutsideBoundedGridView, the default) and with the
 // full grids (an exact mesh search for every point far outside); full_over_view is the speed-up.
 // Both give the same rest state (test ContactViewGivesTheRestStateOfTheFullGrid).
