@@ -241,7 +241,6 @@ void ShellMuscleSubsystem::Impl::solve(const State& state, int m, const ShellMus
                 startActivation + (a - startActivation) * (step - steps) / activationSteps);
         bool predict = false;
         if (step <= steps && runtime.followWeights.size() > 0) {
-            runtime.unpredicted = solver.getPositions();
             predict =
                 predictFollowingBones(m, warm, solution, static_cast<double>(step - 1) / steps, s);
         }
@@ -342,7 +341,9 @@ bool ShellMuscleSubsystem::Impl::predictFollowingBones(int m, const ShellMuscleW
     Runtime& runtime = m_runtime[m];
     ShellNewtonSolver& solver = *runtime.solver;
     const Eigen::Matrix3Xd& x = solver.getPositions();
-    runtime.predicted = x;  // same size every time: no allocation after the first solve
+    // same sizes every time: no allocation after the first solve
+    runtime.unpredicted = x;  // the start of the fallback solve
+    runtime.predicted = x;
     for (size_t i = 0; i < attachments.size(); ++i) {
         const Transform motion = interpolate(warm.X_GB[i], solution.X_GB[i], to) *
                                  ~interpolate(warm.X_GB[i], solution.X_GB[i], from);
@@ -396,12 +397,7 @@ ShellNewtonReport ShellMuscleSubsystem::Impl::solveFrom(ShellNewtonSolver& solve
 }
 
 void ShellMuscleSubsystem::Impl::setContactPose(int m, int c, const Transform& X_GB) const {
-    const SimTK::Mat33& R = X_GB.R().asMat33();
-    Eigen::Matrix3d R_GB;
-    for (int r = 0; r < 3; ++r)
-        for (int q = 0; q < 3; ++q)
-            R_GB(r, q) = R(r, q);
-    m_runtime[m].contact->setBodyPose(c, R_GB, toEigen(X_GB.p()));
+    m_runtime[m].contact->setBodyPose(c, toEigen(X_GB.R()), toEigen(X_GB.p()));
 }
 
 SimTK::Vector_<SpatialVec> ShellMuscleSubsystem::Impl::makeBodyForces(

@@ -50,14 +50,22 @@ void boneSetup(benchmark::State& st) {
     }
 }
 
-void generateMuscle(benchmark::State& st, const std::string& name) {
+// The default muscle `name`, or null after marking the benchmark as skipped.
+const MuscleSegmentDefinition* findDefinition(benchmark::State& st, const std::string& name) {
     const Setup& s = getSetup();
     const auto it = std::find_if(s.definitions.begin(), s.definitions.end(),
                                  [&](const auto& d) { return d.name == name; });
-    if (it == s.definitions.end()) {
-        st.SkipWithError(("no default muscle '" + name + "'").c_str());
+    if (it != s.definitions.end())
+        return &*it;
+    st.SkipWithError(("no default muscle '" + name + "'").c_str());
+    return nullptr;
+}
+
+void generateMuscle(benchmark::State& st, const std::string& name) {
+    const Setup& s = getSetup();
+    const MuscleSegmentDefinition* it = findDefinition(st, name);
+    if (!it)
         return;
-    }
     double path_s = 0, fit_s = 0, mechanics_s = 0, inflation = 0, release = 0, converged = 0;
     for (auto _ : st) {
         const GeneratedMuscle m = s.generator->generate(*it);
@@ -79,12 +87,9 @@ void generateMuscle(benchmark::State& st, const std::string& name) {
 
 void contactView(benchmark::State& st, const std::string& name) {
     const Setup& s = getSetup();
-    const auto it = std::find_if(s.definitions.begin(), s.definitions.end(),
-                                 [&](const auto& d) { return d.name == name; });
-    if (it == s.definitions.end()) {
-        st.SkipWithError(("no default muscle '" + name + "'").c_str());
+    const MuscleSegmentDefinition* it = findDefinition(st, name);
+    if (!it)
         return;
-    }
     std::vector<MuscleGeneratorBone> full = makeMuscleGeneratorBones(s.model);
     for (auto& b : full)
         b.contactSurface.reset();

@@ -96,10 +96,7 @@ TEST(DefaultMuscleGeneration, ContactViewGivesTheRestStateOfTheFullGrid) {
     ASSERT_TRUE(b.mechanicsConverged) << b.mechanicsMessage;
     EXPECT_EQ(a.inflationIterations, b.inflationIterations);
     EXPECT_EQ(a.releaseIterations, b.releaseIterations);
-    EXPECT_EQ((a.restSurface->getControlPoints() - b.restSurface->getControlPoints())
-                  .cwiseAbs()
-                  .maxCoeff(),
-              0.0);
+    EXPECT_EQ(a.restSurface->getControlPoints(), b.restSurface->getControlPoints());
     std::printf("teres minor: %.2f s with the contact view, %.2f s with the full grids\n",
                 a.totalTime_s, b.totalTime_s);
 }
