@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <set>
+#include <vector>
 
 namespace shellmuscle {
 
@@ -187,6 +188,50 @@ Eigen::Matrix3Xd OpenSimMuscleAttachmentRule::spreadEnd(
     return curve;
 }
 
+Eigen::Matrix3Xd OpenSimMuscleAttachmentRule::spreadAlongBone(
+    const std::string& muscle, const std::string& boneName, const Eigen::Vector3d& p_B,
+    const Eigen::Vector3d& via_G, double maxLength_m, double* length_m) const {
+    const MuscleGeneratorBone* bone = findBone(muscle, boneName);
+    const ContactSurface& surface = *bone->getMeasureSurface();  // checked by spreadEnd
+    const Eigen::Vector3d via_B = bone->X_GB.inverse() * via_G;
+    const double segment_m = (via_B - p_B).norm();
+    const int samples = std::max(1, static_cast<int>(std::ceil(segment_m / kReachStep_m)));
+    // the segment's samples at their closest points on the bone; past the bone's end they all
+    // fall on its tip and are dropped as repeats
+    std::vector<Eigen::Vector3d> kept{surface.findSignedDistance(p_B).p_BClosest};
+    std::vector<double> arc{0.0};
+    for (int k = 1; k <= samples && arc.back() < maxLength_m; ++k) {
+        const Eigen::Vector3d x = p_B + (via_B - p_B) * (static_cast<double>(k) / samples);
+        const Eigen::Vector3d p = surface.findSignedDistance(x).p_BClosest;
+        const double step = (p - kept.back()).norm();
+        if (step < 0.5 * kReachStep_m)
+            continue;
+        kept.push_back(p);
+        arc.push_back(arc.back() + step);
+    }
+    *length_m = std::min(arc.back(), maxLength_m);
+    if (*length_m < m_options.minWidth_m)
+        return {};
+    const int n = m_options.numCurvePoints;
+    Eigen::Matrix3Xd curve(3, n);
+    size_t segment = 1;
+    for (int k = 0; k < n; ++k) {
+        const double s = *length_m * k / (n - 1);
+        while (segment + 1 < kept.size() && arc[segment] < s)
+            ++segment;
+        const double w = std::clamp(
+            (s - arc[segment - 1]) / std::max(1e-15, arc[segment] - arc[segment - 1]), 0.0, 1.0);
+        const Eigen::Vector3d x = kept[segment - 1] + w * (kept[segment] - kept[segment - 1]);
+        curve.col(k) = surface.findSignedDistance(x).p_BClosest;
+    }
+    if (m_options.curveSmoothingWidth_m > 0)
+        curve = smoothOnSurface(curve, surface, m_options.curveSmoothingWidth_m);
+    *length_m = 0;
+    for (int k = 0; k + 1 < n; ++k)
+        *length_m += (curve.col(k + 1) - curve.col(k)).norm();
+    return curve;
+}
+
 OpenSimMuscleAttachments OpenSimMuscleAttachmentRule::spread(
     const MusclePathDescription& path) const {
     const std::string& name = path.name;
@@ -257,6 +302,17 @@ OpenSimMuscleAttachments OpenSimMuscleAttachmentRule::spread(
     def.origin.p_B_m = spreadEnd(name, def.origin.bone, points.front().p_B_m, out.originDirection_G,
                                  span_G, out.originWidth_m, &out.originProjection_m, &spread_m);
     out.originNarrowed = spread_m < out.originWidth_m;
+    if (o.originAlongBoneToVia && last >= 2 && points[1].bone != points[0].bone) {
+        double along_m = 0;
+        Eigen::Matrix3Xd curve = spreadAlongBone(name, def.origin.bone, points.front().p_B_m,
+                                                 p_G[1], out.originWidth_m, &along_m);
+        if (curve.cols() > 0) {
+            def.origin.p_B_m = std::move(curve);
+            out.originAlongBone = true;
+            out.originNarrowed = false;
+            spread_m = along_m;
+        }
+    }
     out.originWidth_m = spread_m;
     def.insertion.bone = points.back().bone;
     def.insertion.p_B_m =

@@ -197,14 +197,15 @@ std::vector<Row> checkThoracoscapularMuscles(const Options& options) {
         const BSplineSurface& s = *m.restSurface;
         std::fprintf(stderr,
                      "%-22s %-14s %6.1f %6.1f %8.1f %9.3f %9.3f %9.0f %8.3f %4d %6.2f %3dx%-3d "
-                     "%8.1f %7.1f %6.2f/%6.2f  %s%s\n",
+                     "%8.1f %7.1f %6.2f/%6.2f  %s%s%s\n",
                      m.name.c_str(), getMuscleShapeName(m.shape), a.originWidth_m * 1e3,
                      a.insertionWidth_m * 1e3, a.pcsa_m2 * rule.getOptions().specificTension_Pa,
                      q.maxAttachmentError_m * 1e3, q.maxPenetration_m * 1e3, q.maxCurvature_per_m,
                      q.minJacobianRatio, m.mechanicsConverged ? 1 : 0, m.releasedLoadFactor,
                      s.getNumU(), s.getNumV(), m.generationSheetThickness_m * 1e3, m.totalTime_s,
                      q.straightLineMidDepth_m * 1e3, q.straightLineMaxDepth_m * 1e3,
-                     contact.c_str(), a.widthClamped ? " (width bounded)" : "");
+                     contact.c_str(), a.widthClamped ? " (width bounded)" : "",
+                     a.originAlongBone ? " (origin along its bone, step 5b)" : "");
     }
 
     // determinism: the first definition generated twice (without the mechanics in --quick)

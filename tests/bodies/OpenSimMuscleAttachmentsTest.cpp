@@ -233,10 +233,12 @@ TEST(OpenSimMuscleAttachments, CurvesAreSmoothedOnTheBone) {
 // via point on the clavicle level with the top): spread across it, the curve would run 72
 // degrees around the sphere each side; it is narrowed to where the normal has turned 60 degrees
 // (arc 2 x 20.9 mm). The flat origin is not; without the limit (180 degrees) the full width is
-// spread.
+// spread. (The origin is spread across its line of action here, step 5b off: the via point on
+// the clavicle would otherwise lay it along the scapula, see OriginRunsAlongItsBoneToAViaPoint.)
 TEST(OpenSimMuscleAttachments, CurvesAreNarrowedWhereTheBoneTurnsAway) {
     const ShoulderModelDescription model = makeModel();
     OpenSimAttachmentOptions options;
+    options.originAlongBoneToVia = false;
     options.insertionWidthRatio = 1.0;
     MusclePathDescription path = makePath(model, 1e5);
     path.pathPoints.back().p_B_m =
@@ -264,6 +266,69 @@ TEST(OpenSimMuscleAttachments, CurvesAreNarrowedWhereTheBoneTurnsAway) {
     EXPECT_DOUBLE_EQ(full.insertionWidth_m, options.maxWidth_m);
     options.maxNormalTurn_rad = 0;
     EXPECT_THROW(makeRule(model, options), Error);
+}
+
+// Step 5b on a rod: a "clavicle" box 60 x 10 x 10 mm (x from -30 to 30 mm), a "scapula" box
+// beyond its +x end and a humeral sphere below. The origin sits on the rod's top face at
+// x = -10 mm, the next point is a via point above the scapula, 6 mm over the rod's top. The origin
+// curve runs along the top face from the origin point to the rod's end (40 mm) when the PCSA
+// width allows it, else for the PCSA width; with step 5b off, or with the via point on the
+// origin's own bone, it is spread across the line of action as before.
+TEST(OpenSimMuscleAttachments, OriginRunsAlongItsBoneToAViaPoint) {
+    ShoulderModelDescription model;
+    model.name = "rod";
+    model.bones.push_back(
+        makeBone("clavicle", MeshPrimitives::makeBox({0.03, 0.005, 0.005}, 4), {0, 0, 0}));
+    model.bones.push_back(
+        makeBone("scapula", MeshPrimitives::makeBox({0.01, 0.02, 0.01}), {0.045, 0, -0.01}));
+    model.bones.push_back(
+        makeBone("humerus", MeshPrimitives::makeIcosphere(0.02, 4), {0.05, 0, -0.06}));
+    MusclePathDescription path;
+    path.name = "rod_muscle";
+    path.pathPoints.push_back({"clavicle", Eigen::Vector3d(-0.01, 0, 0.005)});
+    path.pathPoints.push_back({"scapula", Eigen::Vector3d(0.0, 0, 0.021)});  // (45, 0, 11) mm
+    path.pathPoints.push_back({"humerus", Eigen::Vector3d(0.0, 0, -0.02)});
+    const auto spreadWith = [&](double width_m, bool along) {
+        OpenSimAttachmentOptions options;
+        options.originAlongBoneToVia = along;
+        MusclePathDescription p = path;
+        p.maxIsometricForce_N = width_m * width_m * options.specificTension_Pa;
+        return makeRule(model, options).spread(p);
+    };
+    const OpenSimMuscleAttachments a = spreadWith(0.045, true);
+    EXPECT_TRUE(a.originAlongBone);
+    EXPECT_FALSE(a.originNarrowed);
+    const Eigen::Matrix3Xd& c = a.definition.origin.p_B_m;
+    ASSERT_EQ(c.cols(), 33);
+    for (int k = 0; k < c.cols(); ++k) {
+        EXPECT_NEAR(c(2, k), 0.005, 1e-12) << "point " << k << " off the top face";
+        EXPECT_NEAR(c(1, k), 0.0, 1e-12) << "point " << k << " off the segment's course";
+        if (k > 0)
+            EXPECT_GT(c(0, k), c(0, k - 1)) << "point " << k;
+    }
+    EXPECT_LT((c.col(0) - Eigen::Vector3d(-0.01, 0, 0.005)).norm(), 1e-12);
+    EXPECT_NEAR(c(0, 32), 0.03, 1e-9);  // the rod's end
+    EXPECT_NEAR(a.originWidth_m, 0.04, 1e-9);
+    EXPECT_NEAR(polylineLength(c), 0.04, 1e-9);
+    EXPECT_EQ(a.definition.shape, MuscleShape::BroadToBroad);  // 40 mm and 0.4 x 45 = 18 mm
+
+    const OpenSimMuscleAttachments shorter = spreadWith(0.025, true);
+    EXPECT_TRUE(shorter.originAlongBone);
+    EXPECT_NEAR(shorter.originWidth_m, 0.025, 1e-9);
+    EXPECT_NEAR(shorter.definition.origin.p_B_m(0, 32), 0.015, 1e-9);
+
+    const OpenSimMuscleAttachments across = spreadWith(0.045, false);
+    EXPECT_FALSE(across.originAlongBone);
+    const Eigen::Matrix3Xd& d = across.definition.origin.p_B_m;
+    EXPECT_NEAR(std::abs(d(1, 32) - d(1, 0)), 0.01, 1e-9);  // across the 10 mm top face
+    EXPECT_LT(std::abs(d(0, 32) - d(0, 0)), 1e-9);
+
+    path.pathPoints[1] = {"clavicle", Eigen::Vector3d(0.02, 0, 0.011)};
+    const OpenSimMuscleAttachments sameBone = spreadWith(0.045, true);
+    EXPECT_FALSE(sameBone.originAlongBone);
+    EXPECT_LT(
+        std::abs(sameBone.definition.origin.p_B_m(0, 32) - sameBone.definition.origin.p_B_m(0, 0)),
+        1e-9);
 }
 
 TEST(OpenSimMuscleAttachments, SpreadingIsDeterministic) {
@@ -371,6 +436,9 @@ TEST(OpenSimMuscleAttachments, ThoracoscapularPathsToTheHumerusSpreadOntoTheBone
                     << path.name << " " << curve->bone << " point " << k;
         }
         EXPECT_GE(a.definition.contactBones.size(), 2u) << path.name;
+        // step 5b: only the clavicular deltoid has a via point on another bone than its origin
+        // (in front of the acromion); its origin runs along the clavicle to its lateral end
+        EXPECT_EQ(a.originAlongBone, path.name == "DeltoideusClavicle_A") << path.name;
         std::string contact;
         for (const auto& b : a.definition.contactBones)
             contact += " " + b;

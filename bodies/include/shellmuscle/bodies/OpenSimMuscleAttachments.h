@@ -59,6 +59,9 @@ struct OpenSimAttachmentOptions {
     /// Bones whose mesh comes within this distance (m) of the straight path (the polyline
     /// through the path points at rest) join the contact bones.
     double contactMargin_m = 0.01;
+    /// Step 5b: when the point after the origin is a via point on another bone, the origin
+    /// curve runs along the origin bone towards it instead of across the line of action.
+    bool originAlongBoneToVia = true;
     /// Muscle thickness given to the definitions (m; MuscleSegmentDefinition::thickness_m).
     double thickness_m = 5e-3;
 };
@@ -73,6 +76,8 @@ struct OpenSimMuscleAttachments {
     /// The curve was narrowed to originWidth_m / insertionWidth_m by maxNormalTurn_rad (from the
     /// width of the PCSA rule).
     bool originNarrowed = false, insertionNarrowed = false;
+    /// The origin curve runs along its bone towards a via point on another bone (step 5b).
+    bool originAlongBone = false;
     /// Distance (m) from each path point (origin, insertion) to its bone's mesh.
     double originProjection_m = 0, insertionProjection_m = 0;
     /// Unit line of action at each end in the generation frame G: towards the next path point
@@ -108,6 +113,20 @@ struct OpenSimMuscleAttachments {
 ///     centred on the path point. Where d is along the normal (n x d vanishes) the tangent
 ///     perpendicular to the direction to the other end of the muscle is used, else the one
 ///     perpendicular to the bone's x axis.
+///  5b. Origin along the bone: when the path's second point is a via point (not the insertion)
+///     on another bone than the origin, the fibres leave the origin bone over its neighbour,
+///     which a line model can only express by that via point (the thoracoscapular model's
+///     DeltoideusClavicle_A: clavicle, a via point in front of the acromion, humerus). Its fibres
+///     arise along the bone up to the joint (the clavicular deltoid from the lateral third of
+///     the clavicle up to the acromioclavicular joint, Gray's Anatomy, 41st ed.), so the origin
+///     curve starts at the projected origin point and follows the straight segment to the via
+///     point projected onto the origin bone (0.5 mm samples, each at its closest point on the
+///     mesh), until the projection stops advancing (the bone's end) or the arc length reaches
+///     the origin width of step 4. It is resampled to numCurvePoints by arc length and
+///     smoothed as in step 7; its width is its arc length, and it is not narrowed. A curve
+///     shorter than minWidth_m falls back to step 5. Only the origin: the insertion keeps
+///     steps 5-6 (tendinous insertions are narrow; the previous point sets their line of
+///     action). Off with originAlongBoneToVia = false.
 ///  6. Narrowing: each side of a curve is first marched in 0.5 mm steps; where the normal has
 ///     turned more than maxNormalTurn_rad from the middle one, that side ends. The curve's width
 ///     becomes twice the shorter side's reach (at most the width of step 4, at least
@@ -153,6 +172,11 @@ private:
                                const Eigen::Vector3d& p_B, const Eigen::Vector3d& d_G,
                                const Eigen::Vector3d& other_G, double width_m, double* projection_m,
                                double* spreadWidth_m) const;
+    /// Step 5b: the origin curve along its bone towards the via point at via_G; empty when
+    /// shorter than minWidth_m.
+    Eigen::Matrix3Xd spreadAlongBone(const std::string& muscle, const std::string& boneName,
+                                     const Eigen::Vector3d& p_B, const Eigen::Vector3d& via_G,
+                                     double maxLength_m, double* length_m) const;
 
     std::string m_source;  ///< the model's source, for messages
     std::vector<MusclePathDescription> m_paths;
