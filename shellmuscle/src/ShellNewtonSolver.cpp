@@ -5,8 +5,25 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <string>
+#include <utility>
 
 namespace shellmuscle {
+
+namespace {
+
+const char* const kInvalidState =
+    "an invalid state (a folded or collapsed element, or a strain outside the material's domain)";
+const char* const kNoFactorization = "the tangent could not be factorised";
+const char* const kNoSolve = "the factorised tangent could not be solved";
+
+// Records why a Newton attempt stopped; returns false for `return fail(...)`.
+bool fail(ShellNewtonReport& report, std::string reason) {
+    report.lastFailure = std::move(reason);
+    return false;
+}
+
+}  // namespace
 
 ShellNewtonSolver::ShellNewtonSolver(ShellModel model, ShellDofMap dofs,
                                      const ShellNewtonOptions& options)
@@ -159,7 +176,7 @@ bool ShellNewtonSolver::runNewton(double loadFactor, ShellNewtonReport& report) 
         }
         haveResidual = false;
         if (!current.valid)
-            return false;
+            return fail(report, kInvalidState);
         const double residual = m_assembler.getResidual().norm();
         const double forceScale =
             std::max({current.internalForceNorm, current.termForceNorm, opt.minForceScale_N});
@@ -167,7 +184,7 @@ bool ShellNewtonSolver::runNewton(double loadFactor, ShellNewtonReport& report) 
         report.residualNorm = residual;
         report.forceScale = forceScale;
         if (!std::isfinite(residual))
-            return false;
+            return fail(report, "the residual is not finite");
         if (haveTangent)
             m_maxDiagonal = m_assembler.calcMaxDiagonal();
         const double roundOff = 16.0 * std::numeric_limits<double>::epsilon() * m_maxDiagonal *
@@ -187,7 +204,8 @@ bool ShellNewtonSolver::runNewton(double loadFactor, ShellNewtonReport& report) 
         if (residualOk && incrementOk)
             return true;
         if (iteration >= opt.maxIterations)
-            return false;
+            return fail(report, "the iteration limit (" + std::to_string(opt.maxIterations) +
+                                    ") was reached");
         // Modified Newton: refactorise when the reused tangent stops reducing |r| fast enough.
         if (opt.reuseTangent && iteration > 0 && residual > opt.refreshRatio * previousResidual)
             refresh = true;
@@ -198,12 +216,12 @@ bool ShellNewtonSolver::runNewton(double loadFactor, ShellNewtonReport& report) 
             if (!haveTangent) {
                 current = m_assembler.assemble(m_x, loadFactor, true);
                 if (!current.valid)
-                    return false;
+                    return fail(report, kInvalidState);
             }
             m_maxDiagonal = m_assembler.calcMaxDiagonal();
             if (!factorize()) {
                 m_haveFactorization = false;
-                return false;
+                return fail(report, kNoFactorization);
             }
             ++report.factorizations;
             if (m_lastShift > 0)
@@ -211,7 +229,7 @@ bool ShellNewtonSolver::runNewton(double loadFactor, ShellNewtonReport& report) 
             refresh = !opt.reuseTangent;
         }
         if (!solveFactorized(m_rhs, m_dq))
-            return false;
+            return fail(report, kNoSolve);
         ++report.iterations;
 
         // Line search. Without tangent reuse the first trial also assembles the tangent: it is
@@ -242,7 +260,9 @@ bool ShellNewtonSolver::runNewton(double loadFactor, ShellNewtonReport& report) 
                     break;
                 if (cut >= opt.maxLineSearchSteps) {
                     if (!trial.valid || !std::isfinite(trialResidual))
-                        return false;
+                        return fail(report, "every step of the line search gave " +
+                                                std::string(trial.valid ? "a non-finite residual"
+                                                                        : kInvalidState));
                     break;  // take the shortest step tried
                 }
                 alpha *= 0.5;
@@ -253,7 +273,7 @@ bool ShellNewtonSolver::runNewton(double loadFactor, ShellNewtonReport& report) 
                 trialHasTangent = false;
             }
         } else if (!trial.valid) {
-            return false;
+            return fail(report, std::string("the Newton step gave ") + kInvalidState);
         }
         m_x.swap(m_trialX);
         lastIncrement = alpha * m_dq.lpNorm<Eigen::Infinity>();
@@ -282,17 +302,17 @@ bool ShellNewtonSolver::predictPrescribedMotion(double loadFactor, const Eigen::
     const bool reuse = m_options.reuseTangent && m_haveFactorization;
     const ShellAssemblyResult result = m_assembler.assemble(m_x, loadFactor, !reuse);
     if (!result.valid)
-        return false;
+        return fail(report, kInvalidState);
     if (!reuse) {
         if (!factorize())
-            return false;
+            return fail(report, kNoFactorization);
         ++report.factorizations;
     }
     m_assembler.multiplyFullTangent(m_motion, m_coupling);
     m_dofs.reduce(m_coupling, m_rhs);
     m_rhs = -(m_assembler.getResidual() + m_rhs);
     if (!solveFactorized(m_rhs, m_dq))
-        return false;
+        return fail(report, kNoSolve);
     ++report.iterations;
     m_q += m_dq;
     m_dofs.calcPositions(m_q, newFixed, m_x);
@@ -364,7 +384,10 @@ ShellNewtonReport ShellNewtonSolver::solve(double loadFactor) {
                     << startLoad + s * (loadFactor - startLoad) << ", last residual "
                     << report.residualNorm << " N against tolerance "
                     << m_options.residualTolerance * report.forceScale << " N, "
-                    << report.iterations << " Newton iterations); the state is unchanged";
+                    << report.iterations << " Newton iterations";
+            if (!report.lastFailure.empty())
+                message << "; last failure: " << report.lastFailure;
+            message << "); the state is unchanged";
             throw ConvergenceError(message.str(), report.iterations, report.residualNorm);
         }
         step *= 0.5;

@@ -7,11 +7,13 @@
 #include <shellmuscle/StVenantKirchhoffShellMaterial.h>
 
 #include <gtest/gtest.h>
+
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
 #include <cmath>
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace shellmuscle {
@@ -347,9 +349,34 @@ TEST(ShellNewtonSolver, NonConvergenceThrowsAndKeepsState) {
     } catch (const ConvergenceError& e) {
         EXPECT_GT(e.getIterations(), 0);
         EXPECT_GT(e.getResidualNorm(), 0.0);
+        EXPECT_NE(std::string(e.what()).find("last failure: the iteration limit (1) was reached"),
+                  std::string::npos)
+            << e.what();
     }
     EXPECT_EQ((solver.getPositions() - before).norm(), 0.0);
     EXPECT_EQ(solver.getLoadFactor(), 0.2);
+}
+
+// A start state no Newton step can leave (every free control point on one spot: the surface has
+// no tangent plane) fails without an iteration, and the error says why.
+TEST(ShellNewtonSolver, InvalidStartStateIsNamedInTheError) {
+    Strip strip = makeStrip(5.0);
+    ShellNewtonSolver& solver = *strip.solver;
+    solver.updOptions().maxStepHalvings = 0;
+    Eigen::Matrix3Xd collapsed = solver.getPositions();
+    for (int k = 0; k < collapsed.cols(); ++k)
+        collapsed.col(k) = collapsed.col(0);
+    solver.setPositions(collapsed);  // the clamped edge keeps its place
+    const Eigen::Matrix3Xd start = solver.getPositions();
+    try {
+        solver.solve(1.0);
+        FAIL() << "expected a ConvergenceError";
+    } catch (const ConvergenceError& e) {
+        EXPECT_EQ(e.getIterations(), 0);
+        EXPECT_NE(std::string(e.what()).find("last failure: an invalid state"), std::string::npos)
+            << e.what();
+    }
+    EXPECT_EQ((solver.getPositions() - start).norm(), 0.0);
 }
 
 TEST(ShellNewtonSolver, FollowerPressureUsesLU) {

@@ -12,6 +12,7 @@
 #include <Eigen/SparseLU>
 
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace shellmuscle {
@@ -98,6 +99,10 @@ struct ShellNewtonReport {
     double forceScale = 0;
     /// True if the sparse LU solver was used (a non-symmetric term is present).
     bool usedLU = false;
+    /// Why the last failed Newton attempt stopped (empty if none failed), e.g. an invalid state
+    /// (a folded or collapsed element, or a strain outside the material's domain) or the
+    /// iteration limit; part of the ConvergenceError message.
+    std::string lastFailure;
 };
 
 /// Solves r(x) = dE/dq = 0 for a shell (ShellModel), its constraints (ShellDofMap) and any energy
