@@ -19,13 +19,17 @@ if(SHELLMUSCLE_BUILD_TESTS)
     # the current muscles but takes about 22 minutes on 2 cores (hard muscle solves take thousands
     # of Newton iterations; docs/controllers.md). Run it by hand:
     # `SHELLMUSCLE_CACHE_DIR=build/muscle_cache shellmuscle-verify abduction`.
-    # The default model's generation rows (76) on the muscles the fixture generated into the
-    # build's cache. The whole suite also generates the imported thoracoscapular muscles and is
-    # not a ctest: 1 of their 192 rows fails (issue 7, docs/generation.md). Run it by hand with
-    # `shellmuscle-verify [--quick] generation`.
+    # The generation suite as two ctests: the default model's rows (76) on the muscles the
+    # fixture generated into the build's cache, and the imported thoracoscapular muscles' rows
+    # (192; skipped with a note without ../shared/data), generated on first use into the same
+    # cache (about 3 minutes on 2 cores from a clean build; docs/generation.md).
     add_test(NAME verify.generation_default
              COMMAND shellmuscle-verify --quick --check default_muscles generation)
     set_tests_properties(verify.generation_default PROPERTIES TIMEOUT 900
         ENVIRONMENT "SHELLMUSCLE_CACHE_DIR=${CMAKE_BINARY_DIR}/muscle_cache"
         FIXTURES_REQUIRED default_muscle_cache)
+    add_test(NAME verify.generation_thoracoscapular
+             COMMAND shellmuscle-verify --quick --check thoracoscapular_muscles generation)
+    set_tests_properties(verify.generation_thoracoscapular PROPERTIES TIMEOUT 900
+        ENVIRONMENT "SHELLMUSCLE_CACHE_DIR=${CMAKE_BINARY_DIR}/muscle_cache")
 endif()

@@ -272,8 +272,9 @@ TEST(OpenSimMuscleAttachments, CurvesAreNarrowedWhereTheBoneTurnsAway) {
 // beyond its +x end and a humeral sphere below. The origin sits on the rod's top face at
 // x = -10 mm, the next point is a via point above the scapula, 6 mm over the rod's top. The origin
 // curve runs along the top face from the origin point to the rod's end (40 mm) when the PCSA
-// width allows it, else for the PCSA width; with step 5b off, or with the via point on the
-// origin's own bone, it is spread across the line of action as before.
+// width allows it, else for the PCSA width; with step 5b off, with the via point straight above
+// the origin, or with the via point on the origin's own bone, it is spread across the line of
+// action as before.
 TEST(OpenSimMuscleAttachments, OriginRunsAlongItsBoneToAViaPoint) {
     ShoulderModelDescription model;
     model.name = "rod";
@@ -322,6 +323,13 @@ TEST(OpenSimMuscleAttachments, OriginRunsAlongItsBoneToAViaPoint) {
     const Eigen::Matrix3Xd& d = across.definition.origin.p_B_m;
     EXPECT_NEAR(std::abs(d(1, 32) - d(1, 0)), 0.01, 1e-9);  // across the 10 mm top face
     EXPECT_LT(std::abs(d(0, 32) - d(0, 0)), 1e-9);
+
+    // a via point on the scapula straight above the origin: the projected segment does not
+    // advance (shorter than minWidth_m), so the origin is spread across the line as in step 5
+    path.pathPoints[1] = {"scapula", Eigen::Vector3d(-0.055, 0, 0.035)};  // (-10, 0, 25) mm
+    const OpenSimMuscleAttachments above = spreadWith(0.045, true);
+    EXPECT_FALSE(above.originAlongBone);
+    EXPECT_LT(std::abs(above.definition.origin.p_B_m(2, 32) - 0.005), 1e-12);
 
     path.pathPoints[1] = {"clavicle", Eigen::Vector3d(0.02, 0, 0.011)};
     const OpenSimMuscleAttachments sameBone = spreadWith(0.045, true);

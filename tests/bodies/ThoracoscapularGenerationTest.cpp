@@ -30,19 +30,27 @@ struct SpreadPath {
     MuscleSegmentDefinition definition;
 };
 
-SpreadPath spreadPath(const std::filesystem::path& file, const std::string& name) {
+SpreadPath spreadPath(const std::filesystem::path& file, const std::string& name,
+                      const OpenSimAttachmentOptions& ruleOptions = {}) {
     const ShoulderModelDescription model = tsmtest::importAtZeroElevation(file);
     SpreadPath out{makeImportedMuscleGeneratorBones(model), {}};
-    out.definition =
-        OpenSimMuscleAttachmentRule(model, out.bones).spreadPaths({name}).front().definition;
+    out.definition = OpenSimMuscleAttachmentRule(model, out.bones, ruleOptions)
+                         .spreadPaths({name})
+                         .front()
+                         .definition;
     return out;
 }
 
+// The recovery from a stalled release: DeltoideusClavicle_A with its origin spread across the
+// clavicle (the rule without step 5b, which the suite used before it) at tautness 0.1 stalls in
+// the stepped release and is settled from there. (With step 5b its release does not stall.)
 TEST(ThoracoscapularGeneration, AnteriorDeltoidSettlesAfterAStalledRelease) {
     const std::filesystem::path file = tsmtest::getModelFile();
     if (!std::filesystem::exists(file))
         GTEST_SKIP() << file << " absent: skipping";
-    const SpreadPath path = spreadPath(file, "DeltoideusClavicle_A");
+    OpenSimAttachmentOptions across;
+    across.originAlongBoneToVia = false;
+    const SpreadPath path = spreadPath(file, "DeltoideusClavicle_A", across);
     const std::vector<MuscleGeneratorBone>& bones = path.bones;
     const MuscleSegmentDefinition& def = path.definition;
     MuscleGeneratorOptions options = DefaultMuscleOptions().generator;
