@@ -196,38 +196,35 @@ Eigen::Matrix3Xd OpenSimMuscleAttachmentRule::spreadAlongBone(
     const Eigen::Vector3d via_B = bone->X_GB.inverse() * via_G;
     const double segment_m = (via_B - p_B).norm();
     const int samples = std::max(1, static_cast<int>(std::ceil(segment_m / kReachStep_m)));
-    // the segment's samples at their closest points on the bone; past the bone's end they all
-    // fall on its tip and are dropped as repeats
+    // the segment's samples at their closest points on the bone, up to maxLength_m of arc; past
+    // the bone's end they all fall on its tip and are dropped as repeats
     std::vector<Eigen::Vector3d> kept{surface.findSignedDistance(p_B).p_BClosest};
-    std::vector<double> arc{0.0};
-    for (int k = 1; k <= samples && arc.back() < maxLength_m; ++k) {
+    double arc_m = 0;
+    for (int k = 1; k <= samples && arc_m < maxLength_m; ++k) {
         const Eigen::Vector3d x = p_B + (via_B - p_B) * (static_cast<double>(k) / samples);
-        const Eigen::Vector3d p = surface.findSignedDistance(x).p_BClosest;
-        const double step = (p - kept.back()).norm();
+        Eigen::Vector3d p = surface.findSignedDistance(x).p_BClosest;
+        double step = (p - kept.back()).norm();
         if (step < 0.5 * kReachStep_m)
             continue;
+        if (arc_m + step > maxLength_m) {  // end exactly at maxLength_m
+            p = kept.back() + (p - kept.back()) * ((maxLength_m - arc_m) / step);
+            step = maxLength_m - arc_m;
+        }
         kept.push_back(p);
-        arc.push_back(arc.back() + step);
+        arc_m += step;
     }
-    *length_m = std::min(arc.back(), maxLength_m);
-    if (*length_m < m_options.minWidth_m)
+    if (arc_m < m_options.minWidth_m)
         return {};
-    const int n = m_options.numCurvePoints;
-    Eigen::Matrix3Xd curve(3, n);
-    size_t segment = 1;
-    for (int k = 0; k < n; ++k) {
-        const double s = *length_m * k / (n - 1);
-        while (segment + 1 < kept.size() && arc[segment] < s)
-            ++segment;
-        const double w = std::clamp(
-            (s - arc[segment - 1]) / std::max(1e-15, arc[segment] - arc[segment - 1]), 0.0, 1.0);
-        const Eigen::Vector3d x = kept[segment - 1] + w * (kept[segment] - kept[segment - 1]);
-        curve.col(k) = surface.findSignedDistance(x).p_BClosest;
-    }
+    Eigen::Matrix3Xd curve = MuscleGenerator::resamplePolyline(
+        Eigen::Map<const Eigen::Matrix3Xd>(kept[0].data(), 3,
+                                           static_cast<Eigen::Index>(kept.size())),
+        m_options.numCurvePoints);
+    for (int k = 0; k < curve.cols(); ++k)
+        curve.col(k) = surface.findSignedDistance(Eigen::Vector3d(curve.col(k))).p_BClosest;
     if (m_options.curveSmoothingWidth_m > 0)
         curve = smoothOnSurface(curve, surface, m_options.curveSmoothingWidth_m);
     *length_m = 0;
-    for (int k = 0; k + 1 < n; ++k)
+    for (int k = 0; k + 1 < curve.cols(); ++k)
         *length_m += (curve.col(k + 1) - curve.col(k)).norm();
     return curve;
 }
