@@ -1,4 +1,7 @@
-# Activation dynamics, motion targets, the Ipopt tracking controller, forward controllers.
+# Actuator models and activation dynamics, motion input and targets, the Ipopt tracking
+# controller, forward controllers and the control loop they share.
 shellmuscle_add_library(controllers
-    PUBLIC_DEPENDS ShellMuscle::shellmuscle ShellMuscle::bodies
-    PRIVATE_DEPENDS PkgConfig::IPOPT)
+    LAYERS actuators motion inverse forward loop
+    PUBLIC_DEPENDS ShellMuscle::bodies
+    PRIVATE_DEPENDS PkgConfig::IPOPT
+    INSTALL_HEADERS)

@@ -1,7 +1,12 @@
-# Core: B-spline geometry, shell mechanics, materials, textures, equilibrium solver, and the
-# Simbody force subsystem of surface muscles. Geometry and mechanics use Eigen only (no Simbody
-# include in their headers), so they can be tested without a skeleton; only ShellMuscle*.h and
-# their sources use Simbody.
+# The core: B-spline geometry, shell mechanics, materials, fields (textures), shell-bone contact,
+# automatic generation and surface output. Eigen only: it builds, tests and installs without
+# Simbody (tests/consumer_core checks an installed copy).
 shellmuscle_add_library(shellmuscle
-    PUBLIC_DEPENDS Eigen3::Eigen Threads::Threads SimTKsimbody SimTKmath SimTKcommon
-    PRIVATE_DEPENDS PNG::PNG)
+    LAYERS geometry material shell fields contact generation io
+    PUBLIC_DEPENDS Eigen3::Eigen Threads::Threads
+    PRIVATE_DEPENDS PNG::PNG
+    INSTALL_HEADERS)
+# The Simbody force subsystem that applies surface muscles to the bones of a multibody system.
+shellmuscle_add_library(simbody
+    LAYERS simbody
+    PUBLIC_DEPENDS ShellMuscle::shellmuscle SimTKsimbody SimTKmath SimTKcommon)

@@ -4,10 +4,10 @@
 // the thoracoscapular data set. Writes CSV / .sto logs and .vtp frames. See README.md.
 
 #include <shellmuscle/Error.h>
-#include <shellmuscle/bodies/MuscleSceneVtpWriter.h>
-#include <shellmuscle/controllers/InverseController.h>
-#include <shellmuscle/controllers/ShellMuscleActuatorModel.h>
-#include <shellmuscle/controllers/ShoulderAbduction.h>
+#include <shellmuscle/bodies/skeleton/MuscleSceneVtpWriter.h>
+#include <shellmuscle/controllers/actuators/ShellMuscleActuatorModel.h>
+#include <shellmuscle/controllers/inverse/InverseController.h>
+#include <shellmuscle/controllers/motion/ShoulderAbduction.h>
 
 #include <chrono>
 #include <cmath>

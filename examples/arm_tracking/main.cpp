@@ -2,9 +2,9 @@
 // circle of the hand (or a prescribed excitation table played forward). See README.md.
 
 #include <shellmuscle/Error.h>
-#include <shellmuscle/controllers/ForwardController.h>
-#include <shellmuscle/controllers/InverseController.h>
-#include <shellmuscle/controllers/PlanarArmModel.h>
+#include <shellmuscle/controllers/forward/ForwardController.h>
+#include <shellmuscle/controllers/inverse/InverseController.h>
+#include "support/PlanarArmModel.h"
 
 #include <cmath>
 #include <cstdlib>

@@ -5,16 +5,16 @@
 // Usage: fibre_textures [--out DIR] [--elements-u N] [--elements-v N] [--activation A]
 //                       [--steps N] [--grid-u N] [--grid-v N]
 
-#include <shellmuscle/BSplinePrimitives.h>
 #include <shellmuscle/Error.h>
-#include <shellmuscle/Image.h>
-#include <shellmuscle/LaplaceFibreField.h>
-#include <shellmuscle/MuscleFields.h>
-#include <shellmuscle/MuscleShellMaterial.h>
-#include <shellmuscle/ShellDofMap.h>
-#include <shellmuscle/ShellModel.h>
-#include <shellmuscle/ShellNewtonSolver.h>
-#include <shellmuscle/SurfaceVtpWriter.h>
+#include <shellmuscle/fields/Image.h>
+#include <shellmuscle/fields/LaplaceFibreField.h>
+#include <shellmuscle/fields/MuscleFields.h>
+#include <shellmuscle/geometry/BSplinePrimitives.h>
+#include <shellmuscle/io/SurfaceVtpWriter.h>
+#include <shellmuscle/material/MuscleShellMaterial.h>
+#include <shellmuscle/shell/ShellDofMap.h>
+#include <shellmuscle/shell/ShellModel.h>
+#include <shellmuscle/shell/ShellNewtonSolver.h>
 
 #include <Eigen/Geometry>
 

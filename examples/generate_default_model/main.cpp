@@ -4,8 +4,8 @@
 // from the repository root; tests/bodies/DefaultModelTest.cpp checks that they match.
 
 #include <shellmuscle/Error.h>
-#include <shellmuscle/bodies/DefaultModelGenerator.h>
-#include <shellmuscle/bodies/ModelJson.h>
+#include <shellmuscle/bodies/model/ModelJson.h>
+#include "support/DefaultModelGenerator.h"
 
 #include <chrono>
 #include <cstdio>

@@ -3,12 +3,12 @@
 // deep they cut through bone. See README.md.
 
 #include <shellmuscle/Error.h>
-#include <shellmuscle/MuscleGenerator.h>
-#include <shellmuscle/SurfaceVtpWriter.h>
-#include <shellmuscle/bodies/DefaultMuscles.h>
-#include <shellmuscle/bodies/DefaultShoulderModel.h>
-#include <shellmuscle/bodies/MuscleDefinitionFile.h>
-#include <shellmuscle/bodies/VtpWriter.h>
+#include <shellmuscle/bodies/mesh/VtpWriter.h>
+#include <shellmuscle/bodies/model/DefaultMuscles.h>
+#include <shellmuscle/bodies/model/DefaultShoulderModel.h>
+#include <shellmuscle/bodies/model/MuscleDefinitionFile.h>
+#include <shellmuscle/generation/MuscleGenerator.h>
+#include <shellmuscle/io/SurfaceVtpWriter.h>
 
 #include <cstdio>
 #include <cstdlib>

@@ -2,11 +2,11 @@
 // (see README.md). Writes a CSV of the motion and muscle outputs and a .vtp series (+ .pvd) of
 // the muscle surfaces and bones.
 
-#include "SurfaceArm.h"
+#include "support/SurfaceArm.h"
 
 #include <shellmuscle/Error.h>
-#include <shellmuscle/bodies/MeshPrimitives.h>
-#include <shellmuscle/bodies/MuscleSceneVtpWriter.h>
+#include <shellmuscle/bodies/mesh/MeshPrimitives.h>
+#include <shellmuscle/bodies/skeleton/MuscleSceneVtpWriter.h>
 
 #include <chrono>
 #include <cstdlib>

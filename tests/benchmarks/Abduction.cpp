@@ -8,9 +8,9 @@
 // takes minutes; both integrator accuracies). Run: SHELLMUSCLE_CACHE_DIR=build/muscle_cache
 // build/bin/bench_Abduction
 
-#include <shellmuscle/controllers/InverseController.h>
-#include <shellmuscle/controllers/ShellMuscleActuatorModel.h>
-#include <shellmuscle/controllers/ShoulderAbduction.h>
+#include <shellmuscle/controllers/actuators/ShellMuscleActuatorModel.h>
+#include <shellmuscle/controllers/inverse/InverseController.h>
+#include <shellmuscle/controllers/motion/ShoulderAbduction.h>
 
 #include <benchmark/benchmark.h>
 

@@ -4,8 +4,8 @@
 // is shared, so wall time includes waiting for a core).
 // Run: build/bin/bench_InverseController
 
-#include <shellmuscle/controllers/InverseController.h>
-#include <shellmuscle/controllers/PlanarArmModel.h>
+#include <shellmuscle/controllers/inverse/InverseController.h>
+#include "support/PlanarArmModel.h"
 
 #include <benchmark/benchmark.h>
 

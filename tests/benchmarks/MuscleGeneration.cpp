@@ -9,10 +9,10 @@
 // Both give the same rest state (test ContactViewGivesTheRestStateOfTheFullGrid).
 // Run: build/bin/bench_MuscleGeneration
 
-#include <shellmuscle/MuscleGenerator.h>
-#include <shellmuscle/bodies/DefaultMuscles.h>
-#include <shellmuscle/bodies/DefaultShoulderModel.h>
-#include <shellmuscle/bodies/MuscleDefinitionFile.h>
+#include <shellmuscle/bodies/model/DefaultMuscles.h>
+#include <shellmuscle/bodies/model/DefaultShoulderModel.h>
+#include <shellmuscle/bodies/model/MuscleDefinitionFile.h>
+#include <shellmuscle/generation/MuscleGenerator.h>
 
 #include <benchmark/benchmark.h>
 

@@ -5,11 +5,11 @@
 // control points (14 x 6 elements) and 16 x 8 elements (18 x 10 control points).
 // Run: build/bin/bench_ShellContact [--benchmark_filter=...]
 
-#include "../../examples/verify/WrappingScenarios.h"
+#include "support/WrappingScenarios.h"
 
-#include <shellmuscle/CylinderContactSurface.h>
-#include <shellmuscle/bodies/MeshPrimitives.h>
-#include <shellmuscle/bodies/SignedDistanceGrid.h>
+#include <shellmuscle/bodies/distance/SignedDistanceGrid.h>
+#include <shellmuscle/bodies/mesh/MeshPrimitives.h>
+#include <shellmuscle/contact/CylinderContactSurface.h>
 
 #include <benchmark/benchmark.h>
 

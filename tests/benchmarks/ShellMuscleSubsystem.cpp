@@ -9,8 +9,8 @@
 //   each, two wrapping) under RK-Merson (i = 0) or CPodes (i = 1), accuracy 1e-4: steps, muscle
 //   solves (force evaluations), Newton iterations, real-time factor (simulated / wall time).
 
-#include "../../examples/surface_arm/SurfaceArm.h"
-#include "../../examples/verify/MuscleSubsystemRigs.h"
+#include "support/MuscleSubsystemRigs.h"
+#include "support/SurfaceArm.h"
 
 #include <benchmark/benchmark.h>
 

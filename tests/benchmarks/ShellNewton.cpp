@@ -3,9 +3,9 @@
 // warm-started re-solve after a small motion of a clamped edge (full and modified Newton).
 // Run: build/bin/bench_ShellNewton [--benchmark_filter=...]
 
-#include <shellmuscle/BSplinePrimitives.h>
-#include <shellmuscle/NeoHookeanShellMaterial.h>
-#include <shellmuscle/ShellNewtonSolver.h>
+#include <shellmuscle/geometry/BSplinePrimitives.h>
+#include <shellmuscle/material/NeoHookeanShellMaterial.h>
+#include <shellmuscle/shell/ShellNewtonSolver.h>
 
 #include <benchmark/benchmark.h>
 

@@ -6,10 +6,10 @@
 // RK-Merson and CPodes (BDF, Newton) at accuracies 1e-3 and 1e-5. Run:
 // build/bin/bench_ShoulderSkeleton
 
-#include <shellmuscle/bodies/DefaultShoulderModel.h>
-#include <shellmuscle/bodies/MeshContactSurfaces.h>
-#include <shellmuscle/bodies/PrimitiveShoulderDescription.h>
-#include <shellmuscle/bodies/ShoulderModel.h>
+#include <shellmuscle/bodies/model/DefaultShoulderModel.h>
+#include <shellmuscle/bodies/model/MeshContactSurfaces.h>
+#include <shellmuscle/bodies/model/PrimitiveShoulderDescription.h>
+#include <shellmuscle/bodies/skeleton/ShoulderModel.h>
 
 #include <benchmark/benchmark.h>
 

@@ -4,10 +4,10 @@
 // against the grid's cheap bound. Prints the BVH/grid CPU-time ratio and the grid's accuracy at
 // the end. Run: build/bin/bench_SignedDistance [--benchmark_filter=...]
 
-#include <shellmuscle/bodies/MeshLoader.h>
-#include <shellmuscle/bodies/MeshPrimitives.h>
-#include <shellmuscle/bodies/MeshSignedDistance.h>
-#include <shellmuscle/bodies/SignedDistanceGrid.h>
+#include <shellmuscle/bodies/distance/MeshSignedDistance.h>
+#include <shellmuscle/bodies/distance/SignedDistanceGrid.h>
+#include <shellmuscle/bodies/mesh/MeshLoader.h>
+#include <shellmuscle/bodies/mesh/MeshPrimitives.h>
 
 #include <benchmark/benchmark.h>
 

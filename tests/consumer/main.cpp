@@ -1,11 +1,11 @@
 // Builds against the installed package, evaluates a B-spline basis and builds the Simbody shoulder
 // skeleton: proves headers, libraries, exported targets and the Simbody compile flags (see
 // cmake/ShellMuscleSimbodyFlags.cmake) are complete.
-#include <shellmuscle/BSplineBasis.h>
-#include <shellmuscle/KnotVector.h>
-#include <shellmuscle/bodies/PrimitiveShoulderDescription.h>
-#include <shellmuscle/bodies/ShoulderModel.h>
-#include <shellmuscle/controllers/ActivationQpSolver.h>
+#include <shellmuscle/bodies/model/PrimitiveShoulderDescription.h>
+#include <shellmuscle/bodies/skeleton/ShoulderModel.h>
+#include <shellmuscle/controllers/inverse/ActivationQpSolver.h>
+#include <shellmuscle/geometry/BSplineBasis.h>
+#include <shellmuscle/geometry/KnotVector.h>
 
 #include <cmath>
 #include <iostream>

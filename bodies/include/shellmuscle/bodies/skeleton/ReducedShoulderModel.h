@@ -1,0 +1,162 @@
+#pragma once
+/// @file
+/// A reduced shoulder for tracking studies: the shoulder girdle fixed at its rest pose, the arm
+/// on a ball joint about the glenohumeral centre, and generated surface muscles.
+
+#include <shellmuscle/bodies/model/DefaultMuscles.h>
+#include <shellmuscle/bodies/model/ShoulderModelDescription.h>
+#include <shellmuscle/contact/ShellContactTerm.h>
+#include <shellmuscle/generation/MuscleGenerator.h>
+#include <shellmuscle/simbody/ShellMuscleSubsystem.h>
+
+#include <Simbody.h>
+#include <Eigen/Core>
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace shellmuscle {
+
+/// Settings of ReducedShoulderModel.
+struct ReducedShoulderOptions {
+    /// Gravity (the description's gravity_T_mps2) on or off.
+    bool gravity = true;
+    /// Muscles to keep, by name; empty = every generated muscle.
+    std::vector<std::string> muscleNames;
+    /// Linear damping of each of the ball joint's three angular speeds (N m s/rad, >= 0), a
+    /// stand-in for the capsule's damping (the full model's GH capsule uses 0.5).
+    double jointDamping_Nms_per_rad = 0.05;
+    /// Contact of the muscles with their bones: the generator's law (penalty 2e8 Pa/m, smoothing
+    /// 0.1 mm; of the curvature tangent only the concave part, concaveCurvatureOnly: without it
+    /// Newton stalls where a sheet lies in a fossa, with all of it Newton is erratic on the
+    /// interpolated distance grids) with offset 0 (the
+    /// mid-surface kept out of the bone). The generated rest surfaces lie on the bones within
+    /// 0.2 mm (0.8 mm: subscapularis on the humerus); with the generator's 0.6 mm offset or a
+    /// thickness offset they would start deep in the penalty, which no solve at rest survives.
+    /// At full activation (3 kN/m tension over a 24 mm head: 125 kPa) a muscle sinks 0.6 mm.
+    ShellContactOptions contact = makeDefaultContactOptions();
+    double contactOffset_m = 0;
+    /// A contact bone that a muscle's rest mid-surface already cuts into deeper than this (m) is
+    /// left out of that muscle's contact (and noted in getNotes()): the penalty would push the
+    /// sheet out through its own attachments, and the rest state has no equilibrium with it. The
+    /// default muscles' subscapularis (its fit cuts about 8 mm into the scapula) is such a case.
+    double maxRestPenetration_m = 1e-3;
+    /// Maximum isometric stress of every muscle (Pa). 1 MPa, the top of the 0.3-1.0 MPa that
+    /// musculoskeletal models use: the generated sheets have a uniform thickness, so a muscle's
+    /// force is sigma_max t w with w its narrow insertion width (6 mm for a point attachment),
+    /// far below its PCSA. At MuscleFields' 0.3 MPa (Blemker et al. 2005) the rest-posture
+    /// insertion forces at activation 1 are 16 N (teres minor) to 199 N (subscapularis),
+    /// middle deltoid 92 N, and an abduction with gravity saturates near 10 deg.
+    double sigmaMax_Pa = 1e6;
+    /// Newton settings of the muscles' solves (ShellNewtonOptions; full Newton, backtracking line
+    /// search). The muscle defaults (safeguard line search, relative residual 1e-10, 30
+    /// iterations per load step) fail on the generated muscles at rest: near-slack membranes at
+    /// the minimum activation diverge without an energy line search, and on the interpolated
+    /// bone grids (C1 distance) Newton stalls between 1e-8 and 2e-4 relative residual (up to
+    /// 2e-4 N) as the arm moves. So: residual 5e-4 relative (of the largest force in the
+    /// shell), at most 100 iterations per load step. A controller taking dtau/da by a central
+    /// difference then needs an activation step of about 2e-3 (error ~ tolerance / step); 1e-2
+    /// reaches activation 0 from the minimum 0.01, where the membrane is slack and fails.
+    /// The force scale is at least the muscle's capacity sigma_max t w (w the length of its
+    /// insertion edge, >= 6 mm; ShellNewtonOptions::minForceScale_N): near the minimum activation
+    /// a sheet's own forces are a few newtons and Newton on the grids stalls at a few hundredths
+    /// of a newton (the supraspinatus and middle deltoid at 0.3 s), far below what matters for
+    /// forces of 50-700 N.
+    double newtonResidualTolerance = 5e-4;
+    /// Kirchhoff-Love bending of the muscle sheets (their thickness from the definitions) in
+    /// addition to the membrane.
+    bool bending = false;
+    /// Estimated displacement error allowed, relative to the reference bounding box (the muscle
+    /// default 1e-6 fails where Newton converges linearly on the grids: 1e-4, about 10 um).
+    double newtonIncrementTolerance = 1e-4;
+    /// Newton iterations per load step. 400: with 100 the regenerated supraspinatus stalls at
+    /// 0.68 s of the abduction (a sheet slipping over the humeral head descends slowly); only the
+    /// hard solves use them.
+    int newtonMaxIterations = 400;
+    /// Shift indefinite tangents to positive definite ones in the muscles' Newton steps
+    /// (ShellNewtonOptions::modifyIndefiniteTangent).
+    bool modifyIndefiniteTangent = true;
+    /// Start each muscle solve from a sheet moved with its bones
+    /// (ShellMuscle::setFollowBonesPredictor). On the first 0.5 s of the scapular-plane
+    /// abduction: 39 % fewer Newton iterations in the integrator's solves (bench_Abduction,
+    /// predictor).
+    bool followBonesPredictor = true;
+
+    static ShellContactOptions makeDefaultContactOptions();
+};
+
+/// The reduced shoulder as a SimTK::MultibodySystem (frame G = the thorax frame T at rest):
+/// - thorax, clavicle and scapula welded to ground at their rest poses (X_TB of the description);
+/// - humerus on a Ball mobilizer about the humeral-head centre (q = identity in the rest
+///   posture), with a light linear damper per angular speed and no other passive element;
+/// - forearm + hand welded to the humerus at the rest elbow angle;
+/// - gravity (optional) and the generated muscles in a ShellMuscleSubsystem: reference surface =
+///   the generated rest surface, origin and insertion control points attached to their bones,
+///   contact with the muscle's contact bones (the generator's 1 mm signed-distance grids), fibre
+///   direction from the generated Laplace field, thickness from the muscle's definition (a
+///   contact bone the rest surface already cuts into is left out, see maxRestPenetration_m).
+/// No Simbody constraints, so the unconstrained M^-1 the inverse controller uses is exact.
+/// Neither copyable nor movable (Simbody subsystems refer to their system).
+class ReducedShoulderModel {
+public:
+    /// @param muscles      generated muscles (e.g. loadDefaultMuscles()) in the rest posture
+    /// @param definitions  their definitions (for the thickness; a muscle without one gets 5 mm)
+    /// @throws shellmuscle::Error for a missing bone, a muscle on an unknown bone, an unknown
+    ///         name in options.muscleNames, a non-positive mass or invalid options
+    ReducedShoulderModel(ShoulderModelDescription description,
+                         const std::vector<GeneratedMuscle>& muscles,
+                         const std::vector<MuscleSegmentDefinition>& definitions,
+                         const ReducedShoulderOptions& options = {});
+    ReducedShoulderModel(const ReducedShoulderModel&) = delete;
+    ReducedShoulderModel& operator=(const ReducedShoulderModel&) = delete;
+
+    /// The default model (loadDefaultShoulderModel()) with its default muscles
+    /// (loadDefaultMuscles(), cached as DefaultMuscleOptions says).
+    static std::unique_ptr<ReducedShoulderModel> makeDefault(
+        const ReducedShoulderOptions& options = {}, const DefaultMuscleOptions& muscles = {});
+
+    const ShoulderModelDescription& getDescription() const { return m_description; }
+    const ReducedShoulderOptions& getOptions() const { return m_options; }
+    const SimTK::MultibodySystem& getSystem() const { return m_system; }
+    SimTK::MultibodySystem& updSystem() { return m_system; }
+    const SimTK::SimbodyMatterSubsystem& getMatterSubsystem() const { return m_matter; }
+    const ShellMuscleSubsystem& getMuscles() const { return m_muscles; }
+
+    /// Realizes the topology and returns the rest state (time 0, zero speeds, default
+    /// activations), realized through Position.
+    SimTK::State initializeState();
+
+    /// @throws shellmuscle::Error for an unknown bone
+    SimTK::MobilizedBodyIndex getBodyIndex(const std::string& bone) const;
+    SimTK::MobilizedBodyIndex getHumerusIndex() const { return getBodyIndex(bone::kHumerus); }
+    /// Station of landmark `name` in the frame of `bone` (m).
+    /// @throws shellmuscle::Error for an unknown bone or landmark
+    SimTK::Vec3 getLandmarkStation(const std::string& bone, const std::string& name) const;
+    /// Landmark position in ground (m); Position stage.
+    Eigen::Vector3d findLandmarkLocationInGround(const SimTK::State& state, const std::string& bone,
+                                                 const std::string& name) const;
+    /// The glenohumeral (ball joint) centre in ground (m); fixed.
+    const Eigen::Vector3d& getGlenohumeralCentre_G_m() const { return m_centre_G_m; }
+    /// The contact surface of a bone (in its frame), null if none.
+    std::shared_ptr<const ContactSurface> findContactSurface(const std::string& bone) const;
+    /// Gravity in ground (m/s^2; zero when switched off).
+    Eigen::Vector3d getGravity_G_mps2() const;
+    /// What the construction left out or changed, one line each (e.g. a dropped contact bone).
+    const std::vector<std::string>& getNotes() const { return m_notes; }
+
+private:
+    ShoulderModelDescription m_description;
+    ReducedShoulderOptions m_options;
+    SimTK::MultibodySystem m_system;
+    SimTK::SimbodyMatterSubsystem m_matter;
+    SimTK::GeneralForceSubsystem m_forces;
+    ShellMuscleSubsystem m_muscles;
+    std::map<std::string, SimTK::MobilizedBodyIndex> m_bodyIndex;
+    std::map<std::string, std::shared_ptr<const ContactSurface>> m_surfaces;
+    Eigen::Vector3d m_centre_G_m = Eigen::Vector3d::Zero();
+    std::vector<std::string> m_notes;
+};
+
+}  // namespace shellmuscle

@@ -1,0 +1,35 @@
+#pragma once
+/// @file
+/// Options of the Simbody shoulder skeleton that are not part of the anatomy: the load in the
+/// hand, the prescribed elbow and thorax motion and the passive stabilisers. Gravity comes from
+/// the description (ShoulderModelDescription::gravity_T_mps2).
+
+#include <shellmuscle/bodies/forces/PassiveStabilizerParameters.h>
+
+#include <Simbody.h>
+
+#include <memory>
+#include <vector>
+
+namespace shellmuscle {
+
+/// How ShoulderModel builds the multibody system from a ShoulderModelDescription.
+struct ShoulderModelOptions {
+    /// Mass held in the hand (kg), >= 0: a point mass at the description's elbow.p_ForearmHand_m
+    /// merged into the forearm body, so it adds weight and inertia. Fixed at topology: changing
+    /// it needs a new ShoulderModel.
+    double handLoad_kg = 0;
+    /// Prescribed elbow flexion (rad) as a function of time (s), one argument, with first and
+    /// second derivatives (SimTK::Function::Constant, ::Sinusoid, ::Linear, a Spline from motion
+    /// data). Null: constant at the description's elbow.flexion_rad.
+    std::shared_ptr<const SimTK::Function> elbowFlexion_rad;
+    /// Prescribed thorax motion: empty for a thorax welded to ground at its description pose
+    /// X_GT0 (the thorax's X_TB, normally identity); otherwise six functions of time (s): body-
+    /// fixed X-Y-Z rotation angles (rad) and then the translation (m, in the X_GT0 axes) of the
+    /// thorax relative to X_GT0 (a Simbody Bushing mobilizer, singular at a middle angle of
+    /// +-90 deg). Gravity stays along -Y of ground.
+    std::vector<std::shared_ptr<const SimTK::Function>> thoraxMotion;
+    PassiveStabilizerParameters passive;
+};
+
+}  // namespace shellmuscle

@@ -1,0 +1,61 @@
+#pragma once
+/// @file
+/// Prescribed excitations over time: a piecewise-linear table and the controller that plays it.
+
+#include <shellmuscle/controllers/actuators/ActuatorModel.h>
+#include <shellmuscle/controllers/inverse/InverseController.h>
+#include <shellmuscle/controllers/motion/LandmarkTarget.h>
+
+#include <Eigen/Dense>
+
+#include <string>
+#include <vector>
+
+namespace shellmuscle {
+
+/// Excitations of named actuators at increasing times, linear in between and held constant before
+/// the first and after the last time.
+class ExcitationTable {
+public:
+    /// values is (number of names) x (number of times), each in [0, 1].
+    /// @throws shellmuscle::Error for size mismatch, non-increasing times, values outside [0, 1].
+    ExcitationTable(std::vector<std::string> names, Eigen::VectorXd times_s,
+                    Eigen::MatrixXd values);
+
+    /// Reads a CSV table `time,<actuator>,<actuator>,...` (times in s, excitations in [0, 1]).
+    /// @throws shellmuscle::Error naming the file and line for malformed content.
+    static ExcitationTable readCsv(const std::string& path);
+
+    const std::vector<std::string>& getNames() const { return m_names; }
+    /// Excitation of column `c` at `time_s`.
+    double calcExcitation(int c, double time_s) const;
+
+private:
+    std::vector<std::string> m_names;
+    Eigen::VectorXd m_times_s;
+    Eigen::MatrixXd m_values;
+};
+
+/// Plays an ExcitationTable on an actuator model at a fixed rate: at each control time t_k the
+/// excitations are the table's values at t_k, held until t_(k+1). Actuators not in the table get
+/// zero excitation. Records landmark positions (no targets) like the inverse controller.
+class ForwardController {
+public:
+    /// @throws shellmuscle::Error when a table column names no actuator of the model.
+    ForwardController(const SimTK::MultibodySystem& system, const ActuatorModel& actuators,
+                      ExcitationTable table, std::vector<Landmark> recordedLandmarks = {},
+                      double rate_Hz = 100, double integratorAccuracy = 1e-6);
+
+    ControlRunResult run(SimTK::State& state, double endTime_s);
+
+private:
+    const SimTK::MultibodySystem& m_system;
+    const ActuatorModel& m_actuators;
+    ExcitationTable m_table;
+    std::vector<int> m_columnOfActuator;  // -1: not in the table
+    std::vector<Landmark> m_landmarks;
+    double m_rate_Hz;
+    double m_accuracy;
+};
+
+}  // namespace shellmuscle

@@ -1,0 +1,119 @@
+#pragma once
+/// @file
+/// The inverse (tracking) controller: at a fixed rate, the excitations that make body landmarks
+/// follow their targets, from a bound-constrained least-squares problem solved with Ipopt.
+
+#include <shellmuscle/controllers/actuators/ActuatorModel.h>
+#include <shellmuscle/controllers/inverse/ActivationQpSolver.h>
+#include <shellmuscle/controllers/loop/TrackingLog.h>
+#include <shellmuscle/controllers/motion/LandmarkTarget.h>
+
+#include <Simbody.h>
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace shellmuscle {
+
+/// A warning or failure of one step, for the run's summary.
+struct ControlEvent {
+    double time_s = 0;
+    StepStatus status = StepStatus::Tracked;
+    std::string message;
+};
+
+/// The outcome of InverseController::run() / ForwardController::run().
+struct ControlRunResult {
+    TrackingLog log;
+    int steps = 0;
+    int saturatedSteps = 0;     ///< steps with StepStatus::Saturated
+    int solverFailedSteps = 0;  ///< steps with StepStatus::SolverFailed
+    std::vector<ControlEvent> events;
+    double minActivation = 0;  ///< smallest activation seen at any step (including the end)
+    double maxActivation = 0;  ///< largest activation seen at any step (including the end)
+    /// Reached the end time. False when the integrator failed (e.g. a muscle solve without
+    /// equilibrium): the run then stops at the last control time reached, the state passed to
+    /// run() is left there (its last valid value) and stopReason says what failed, where and when.
+    bool completed = false;
+    std::string stopReason;
+    double wallTime_s = 0;       ///< whole run
+    double solveWallTime_s = 0;  ///< in Ipopt
+};
+
+/// Per step k at t_k (every 1 / rate_Hz s), with the state realized at t_k:
+/// 1. wanted landmark accelerations by a critically damped PD chase of the targets,
+///    acc_wanted = acc_T + kv (v_T - v) + kp clamp(p_T - p), kp = omega^2, kv = 2 zeta omega
+///    (target evaluated at t_k + lookAhead_s; the position error clamped to maxPositionError_m);
+/// 2. the landmark accelerations are affine in the activations a at the current state:
+///    M udot = f(state) + T (a - a_now) with T the actuators' generalized forces per unit
+///    activation, so acc_l(a) = acc_l,now + J_l M^-1 T (a - a_now) (J_l from calcStationJacobian,
+///    acc_l,now from the realized state, which contains the bias J_l-dot u, gravity, passive forces
+///    and the current activations). This assumes no constraints (M^-1 is the unconstrained
+///    inverse);
+/// 3. min sum_l w_l |acc_l(a) - acc_wanted,l|^2 + eps |a|^2 + s |a - a_(k-1)|^2 over the
+///    activations reachable at t_(k+1) with excitations in [0, 1] (the bounds of the activation
+///    dynamics over one step, inside [0, 1]), by Ipopt (ActivationQpSolver, warm-started);
+/// 4. excitations from the exact inverse of the activation dynamics, so that the activation at
+///    t_(k+1) equals the solution (CMC-style, Thelen 2003: the activation lags the command by one
+///    step, which the PD chase absorbs);
+/// 5. integrate to t_(k+1) (RK-Merson) with the excitations held.
+/// A failed solve keeps the previous excitations; a solve that leaves an RMS acceleration residual
+/// above saturationResidual_mps2 is a saturated step: the target is out of reach at this step
+/// (activations held at their bounds, or the wanted direction is not actuated, e.g. an arm at full
+/// stretch). Both are reported (time, status) and the run goes on.
+class InverseController {
+public:
+    struct Options {
+        double rate_Hz = 100;                ///< control rate (Hz); default 100
+        double naturalFrequency_radps = 30;  ///< PD chase omega (rad/s): kp = omega^2
+        double dampingRatio = 1.0;           ///< PD chase zeta: kv = 2 zeta omega
+        double lookAhead_s = 0;              ///< target time offset (s)
+        /// The position error in the PD chase is clamped to this length (m), so that a far or
+        /// unreachable target asks for a bounded acceleration instead of a bang-bang swing.
+        double maxPositionError_m = 0.05;
+        double regularization = 1e-4;  ///< eps, weight of |a|^2 ((m/s^2)^2)
+        double smoothness = 0;         ///< s, weight of |a - a_prev|^2 ((m/s^2)^2)
+        /// RMS acceleration residual above which a step is reported as saturated (m/s^2)
+        double saturationResidual_mps2 = 0.05;
+        double integratorAccuracy = 1e-6;  ///< RK-Merson relative accuracy
+        ActivationQpSolver::Options solver;
+        /// Receives warnings (saturated or failed steps); default prints to std::cerr.
+        /// At most maxWarnings are passed on; all are counted in the result.
+        std::function<void(const std::string&)> warn;
+        int maxWarnings = 20;
+    };
+
+    /// `system` must be realized to Topology; `actuators` belong to it.
+    /// @throws shellmuscle::Error for no targets, non-positive rate or gains, negative weights.
+    InverseController(const SimTK::MultibodySystem& system, const ActuatorModel& actuators,
+                      std::vector<LandmarkTarget> targets, const Options& options);
+    InverseController(const SimTK::MultibodySystem& system, const ActuatorModel& actuators,
+                      std::vector<LandmarkTarget> targets);
+    ~InverseController();
+
+    /// Runs from state.getTime() to endTime_s; `state` ends as the final state.
+    /// @throws shellmuscle::Error when the integrator fails (naming the time).
+    ControlRunResult run(SimTK::State& state, double endTime_s);
+
+    /// One control step at `state` (time t_k): chooses and sets the excitations in `state` for
+    /// the interval [t_k, t_k + 1/rate_Hz) and returns the record (without integrating).
+    TrackingStep calcAndSetExcitations(SimTK::State& state);
+
+    /// Initial condition: solves the step's problem with bounds [minActivation, 1] instead of
+    /// the one-step reachable range and sets the activations to the solution and the excitations
+    /// to their steady-state values, so a run starts without an activation transient.
+    /// Returns the record of that solve.
+    TrackingStep initializeActivations(SimTK::State& state);
+
+    const Options& getOptions() const { return m_options; }
+
+private:
+    TrackingStep solveStep(SimTK::State& state, bool initial, double step_s);
+    class Impl;
+    std::unique_ptr<Impl> m_impl;
+    Options m_options;
+};
+
+}  // namespace shellmuscle

@@ -1,0 +1,171 @@
+#include <shellmuscle/Error.h>
+#include <shellmuscle/controllers/actuators/ShellMuscleActuatorModel.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+namespace shellmuscle {
+
+namespace {
+ControlActivationDynamics::Parameters toControllerParameters(
+    const ActivationDynamicsParameters& p) {
+    ControlActivationDynamics::Parameters c;
+    c.tauActivation_s = p.activationTimeConstant_s;
+    c.tauDeactivation_s = p.deactivationTimeConstant_s;
+    c.minActivation = p.minimumActivation;
+    return c;
+}
+}  // namespace
+
+ShellMuscleActuatorModel::ShellMuscleActuatorModel(const ShellMuscleSubsystem& muscles)
+    : ShellMuscleActuatorModel(muscles, Options()) {}
+
+ShellMuscleActuatorModel::ShellMuscleActuatorModel(const ShellMuscleSubsystem& muscles,
+                                                   const Options& options)
+    : m_muscles(muscles), m_options(options) {
+    if (muscles.getNumMuscles() == 0) {
+        throw Error("ShellMuscleActuatorModel: the subsystem has no muscles (add them first)");
+    }
+    if (!(options.activationStep > 0 && options.activationStep < 0.5)) {
+        std::ostringstream msg;
+        msg << "ShellMuscleActuatorModel: activationStep must be in (0, 0.5) (got "
+            << options.activationStep << ")";
+        throw Error(msg.str());
+    }
+    double largestMin = 0;
+    for (int i = 0; i < muscles.getNumMuscles(); ++i) {
+        const ShellMuscle& m = muscles.getMuscle(i);
+        m_names.push_back(m.getName());
+        const ActivationDynamicsParameters& p = m.getActivationDynamics().getParameters();
+        m_dynamics.emplace_back(toControllerParameters(p));
+        largestMin = std::max(largestMin, p.minimumActivation);
+    }
+    m_mapped = largestMin > 0;
+    std::ostringstream note;
+    note << "same law da/dt = (u - a)/tau and time constants; effective excitation differs "
+            "(subsystem u = clamp(e, aMin, 1), controllers u = aMin + (1 - aMin) e)";
+    if (m_mapped) {
+        note << ": the adapter stores e_s = aMin + (1 - aMin) e_c (largest aMin " << largestMin
+             << "), so both laws coincide";
+    } else {
+        note << ": identical here (aMin = 0 for every muscle), no mapping";
+    }
+    m_note = note.str();
+}
+
+void ShellMuscleActuatorModel::checkSize(const char* what, const Eigen::VectorXd& values) const {
+    if (values.size() != getNumActuators()) {
+        std::ostringstream msg;
+        msg << "ShellMuscleActuatorModel::" << what << ": " << values.size() << " values for "
+            << getNumActuators() << " muscles";
+        throw Error(msg.str());
+    }
+}
+
+void ShellMuscleActuatorModel::checkIndex(const char* what, int i) const {
+    if (i < 0 || i >= getNumActuators()) {
+        std::ostringstream msg;
+        msg << "ShellMuscleActuatorModel::" << what << ": muscle index " << i
+            << " out of range [0, " << getNumActuators() << ")";
+        throw Error(msg.str());
+    }
+}
+
+double ShellMuscleActuatorModel::calcSubsystemExcitation(int i, double controllerExcitation) const {
+    checkIndex("calcSubsystemExcitation", i);
+    if (!std::isfinite(controllerExcitation)) {
+        throw Error("ShellMuscleActuatorModel: excitation of muscle '" + m_names[i] +
+                    "' is not finite");
+    }
+    const double aMin = m_dynamics[i].getParameters().minActivation;
+    return aMin + (1.0 - aMin) * std::clamp(controllerExcitation, 0.0, 1.0);
+}
+
+int ShellMuscleActuatorModel::getNumActuators() const {
+    return static_cast<int>(m_names.size());
+}
+
+const std::string& ShellMuscleActuatorModel::getActuatorName(int i) const {
+    checkIndex("getActuatorName", i);
+    return m_names[i];
+}
+
+void ShellMuscleActuatorModel::setExcitations(SimTK::State& state,
+                                              const Eigen::VectorXd& excitations) const {
+    checkSize("setExcitations", excitations);
+    for (int i = 0; i < getNumActuators(); ++i) {
+        m_muscles.setExcitation(state, i, calcSubsystemExcitation(i, excitations[i]));
+    }
+}
+
+void ShellMuscleActuatorModel::getExcitations(const SimTK::State& state,
+                                              Eigen::VectorXd& excitations) const {
+    excitations.resize(getNumActuators());
+    for (int i = 0; i < getNumActuators(); ++i) {
+        const double aMin = m_dynamics[i].getParameters().minActivation;
+        const double e = m_muscles.getExcitation(state, i);
+        excitations[i] = std::clamp((e - aMin) / (1.0 - aMin), 0.0, 1.0);
+    }
+}
+
+void ShellMuscleActuatorModel::setActivations(SimTK::State& state,
+                                              const Eigen::VectorXd& activations) const {
+    checkSize("setActivations", activations);
+    for (int i = 0; i < getNumActuators(); ++i) {
+        m_muscles.setActivation(state, i, activations[i]);
+    }
+}
+
+void ShellMuscleActuatorModel::getActivations(const SimTK::State& state,
+                                              Eigen::VectorXd& activations) const {
+    activations.resize(getNumActuators());
+    for (int i = 0; i < getNumActuators(); ++i) {
+        activations[i] = m_muscles.getActivation(state, i);
+    }
+}
+
+void ShellMuscleActuatorModel::calcGeneralizedForcesPerUnitActivation(
+    const SimTK::State& state, Eigen::MatrixXd& tauPerActivation) const {
+    const auto start = std::chrono::steady_clock::now();
+    const long long solves0 = m_muscles.getNumSolves();
+    const long long newton0 = m_muscles.getNumNewtonIterations();
+    const int n = getNumActuators();
+    const int nu = state.getNU();
+    tauPerActivation.resize(nu, n);
+    for (int i = 0; i < n; ++i) {
+        const SimTK::Vector column =
+            m_muscles.calcGeneralizedForcePerUnitActivation(state, i, m_options.activationStep);
+        for (int j = 0; j < nu; ++j) {
+            tauPerActivation(j, i) = column[j];
+        }
+    }
+    m_derivativeWallTime_s +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    ++m_derivativeCalls;
+    m_derivativeSolves += m_muscles.getNumSolves() - solves0;
+    m_derivativeNewtonIterations += m_muscles.getNumNewtonIterations() - newton0;
+}
+
+void ShellMuscleActuatorModel::calcPassiveGeneralizedForces(const SimTK::State& state,
+                                                            Eigen::VectorXd& tauPassive) const {
+    const int nu = state.getNU();
+    tauPassive.setZero(nu);
+    for (int i = 0; i < getNumActuators(); ++i) {
+        const SimTK::Vector tau = m_muscles.calcGeneralizedForces(state, i);
+        const SimTK::Vector slope =
+            m_muscles.calcGeneralizedForcePerUnitActivation(state, i, m_options.activationStep);
+        const double a = m_muscles.getActivation(state, i);
+        for (int j = 0; j < nu; ++j) {
+            tauPassive[j] += tau[j] - a * slope[j];
+        }
+    }
+}
+
+const ControlActivationDynamics& ShellMuscleActuatorModel::getActivationDynamics(int i) const {
+    checkIndex("getActivationDynamics", i);
+    return m_dynamics[i];
+}
+
+}  // namespace shellmuscle

@@ -1,0 +1,260 @@
+#include <shellmuscle/Error.h>
+#include <shellmuscle/controllers/inverse/InverseController.h>
+
+#include "loop/ControlLoop.h"
+
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <sstream>
+
+namespace shellmuscle {
+
+class InverseController::Impl {
+public:
+    Impl(const SimTK::MultibodySystem& s, const ActuatorModel& a, std::vector<LandmarkTarget> t,
+         const Options& o)
+        : system(s),
+          matter(s.getMatterSubsystem()),
+          actuators(a),
+          targets(std::move(t)),
+          options(o),
+          solver(o.solver) {}
+
+    // buffers sized on the first step and reused (no allocation per step afterwards)
+    void resize(int nu) {
+        const int n = actuators.getNumActuators();
+        const int rows = 3 * static_cast<int>(targets.size());
+        if (problem.A.rows() == rows && problem.A.cols() == n && T.rows() == nu) {
+            return;
+        }
+        problem.A.resize(rows, n);
+        problem.d.resize(rows);
+        problem.rowWeights.resize(rows);
+        problem.lower.resize(n);
+        problem.upper.resize(n);
+        problem.previous.resize(n);
+        MinvT.resize(nu, n);
+        column.resize(nu);
+        MinvColumn.resize(nu);
+        JS.resize(3, nu);
+        haveActivationHistory = false;
+    }
+
+    const SimTK::MultibodySystem& system;
+    const SimTK::SimbodyMatterSubsystem& matter;
+    const ActuatorModel& actuators;
+    std::vector<LandmarkTarget> targets;
+    Options options;
+    ActivationQpSolver solver;
+
+    ActivationQpProblem problem;
+    Eigen::MatrixXd T, MinvT;
+    SimTK::Vector column, MinvColumn;
+    SimTK::Matrix JS;
+    Eigen::VectorXd aNow, ePrevious, eNext, accNow;
+    bool haveActivationHistory = false;
+    int warningsIssued = 0;
+};
+
+InverseController::InverseController(const SimTK::MultibodySystem& system,
+                                     const ActuatorModel& actuators,
+                                     std::vector<LandmarkTarget> targets)
+    : InverseController(system, actuators, std::move(targets), Options()) {}
+
+InverseController::InverseController(const SimTK::MultibodySystem& system,
+                                     const ActuatorModel& actuators,
+                                     std::vector<LandmarkTarget> targets, const Options& options)
+    : m_options(options) {
+    if (targets.empty()) {
+        throw Error("InverseController: no landmark targets");
+    }
+    for (const LandmarkTarget& t : targets) {
+        if (!t.target || !(t.weight >= 0)) {
+            throw Error("InverseController: landmark '" + t.landmark.name +
+                        "' needs a target trajectory and a weight >= 0");
+        }
+    }
+    if (!(options.rate_Hz > 0) || !(options.naturalFrequency_radps > 0) ||
+        !(options.dampingRatio >= 0) || !(options.regularization >= 0) ||
+        !(options.smoothness >= 0)) {
+        throw Error(
+            "InverseController: rate, natural frequency must be > 0 and damping ratio, "
+            "regularization, smoothness >= 0");
+    }
+    if (actuators.getNumActuators() < 1) {
+        throw Error("InverseController: the actuator model has no actuators");
+    }
+    if (!m_options.warn) {
+        m_options.warn = [](const std::string& m) { std::cerr << "warning: " << m << "\n"; };
+    }
+    m_impl = std::make_unique<Impl>(system, actuators, std::move(targets), m_options);
+}
+
+InverseController::~InverseController() = default;
+
+TrackingStep InverseController::calcAndSetExcitations(SimTK::State& state) {
+    return solveStep(state, false, 1.0 / m_options.rate_Hz);
+}
+
+TrackingStep InverseController::initializeActivations(SimTK::State& state) {
+    return solveStep(state, true, 1.0 / m_options.rate_Hz);
+}
+
+TrackingStep InverseController::solveStep(SimTK::State& state, bool initial, double h) {
+    Impl& c = *m_impl;
+    const Options& o = m_options;
+    const int n = c.actuators.getNumActuators();
+    const int nu = state.getNU();
+    const int L = static_cast<int>(c.targets.size());
+    c.resize(nu);
+    c.system.realize(state, SimTK::Stage::Acceleration);
+
+    TrackingStep step;
+    step.time_s = state.getTime();
+    step.landmarks_G_m.resize(3 * L);
+    step.targets_G_m.resize(3 * L);
+    c.actuators.getActivations(state, c.aNow);
+    c.actuators.getExcitations(state, c.ePrevious);
+    step.activations = c.aNow;
+
+    // actuator accelerations M^-1 T, one column per actuator
+    c.actuators.calcGeneralizedForcesPerUnitActivation(state, c.T);
+    for (int i = 0; i < n; ++i) {
+        for (int j = 0; j < nu; ++j) {
+            c.column[j] = c.T(j, i);
+        }
+        c.matter.multiplyByMInv(state, c.column, c.MinvColumn);
+        for (int j = 0; j < nu; ++j) {
+            c.MinvT(j, i) = c.MinvColumn[j];
+        }
+    }
+
+    const double kp = o.naturalFrequency_radps * o.naturalFrequency_radps;
+    const double kv = 2.0 * o.dampingRatio * o.naturalFrequency_radps;
+    for (int l = 0; l < L; ++l) {
+        const LandmarkTarget& t = c.targets[l];
+        const SimTK::MobilizedBody& body = c.matter.getMobilizedBody(t.landmark.body);
+        const SimTK::Vec3 p = body.findStationLocationInGround(state, t.landmark.p_BL_m);
+        const SimTK::Vec3 v = body.findStationVelocityInGround(state, t.landmark.p_BL_m);
+        const SimTK::Vec3 acc = body.findStationAccelerationInGround(state, t.landmark.p_BL_m);
+        Eigen::Vector3d pT, vT, aT;
+        t.target->calcTarget(step.time_s + o.lookAhead_s, pT, vT, aT);
+        if (!pT.allFinite() || !vT.allFinite() || !aT.allFinite()) {
+            std::ostringstream msg;
+            msg << "InverseController: target of landmark '" << t.landmark.name
+                << "' is not finite at t = " << step.time_s << " s";
+            throw Error(msg.str());
+        }
+        c.matter.calcStationJacobian(state, t.landmark.body, t.landmark.p_BL_m, c.JS);
+        Eigen::Vector3d positionError(pT[0] - p[0], pT[1] - p[1], pT[2] - p[2]);
+        const double errorNorm = positionError.norm();
+        if (errorNorm > o.maxPositionError_m) {
+            positionError *= o.maxPositionError_m / errorNorm;
+        }
+        for (int r = 0; r < 3; ++r) {
+            step.landmarks_G_m[3 * l + r] = p[r];
+            step.targets_G_m[3 * l + r] = pT[r];
+            const double wanted = aT[r] + kv * (vT[r] - v[r]) + kp * positionError[r];
+            double dot = 0;
+            for (int i = 0; i < n; ++i) {
+                double s = 0;
+                for (int j = 0; j < nu; ++j) {
+                    s += c.JS(r, j) * c.MinvT(j, i);
+                }
+                c.problem.A(3 * l + r, i) = s;
+                dot += s * c.aNow[i];
+            }
+            // d = wanted - (acc_now - A a_now)
+            c.problem.d[3 * l + r] = wanted - (acc[r] - dot);
+            c.problem.rowWeights[3 * l + r] = t.weight;
+        }
+    }
+
+    // bounds: what the activation dynamics can reach in one step, within [0, 1]
+    for (int i = 0; i < n; ++i) {
+        double lo, hi;
+        const ControlActivationDynamics& dynamics = c.actuators.getActivationDynamics(i);
+        if (initial) {
+            lo = dynamics.getParameters().minActivation;
+            hi = 1.0;
+        } else {
+            dynamics.calcReachableActivationRange(c.aNow[i], h, lo, hi);
+        }
+        c.problem.lower[i] = std::clamp(lo, 0.0, 1.0);
+        c.problem.upper[i] = std::clamp(hi, c.problem.lower[i], 1.0);
+    }
+    c.problem.regularization = o.regularization;
+    c.problem.smoothness = o.smoothness;
+    c.problem.previous = c.aNow;
+
+    const auto start = std::chrono::steady_clock::now();
+    const ActivationQpSolver::Result& r = c.solver.solve(c.problem);
+    step.solveTime_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    step.ipoptIterations = r.iterations;
+
+    if (!r.succeeded) {
+        step.status = StepStatus::SolverFailed;
+        step.excitations = c.ePrevious;  // keep the last (feasible) excitations
+        step.accelerationResidual_mps2 = std::nan("");
+        return step;
+    }
+    // residual of the wanted accelerations and whether bounds limit the solution
+    double residual2 = 0;
+    for (int k = 0; k < 3 * L; ++k) {
+        const double e = c.problem.A.row(k).dot(r.activations) - c.problem.d[k];
+        residual2 += e * e;
+    }
+    step.accelerationResidual_mps2 = std::sqrt(residual2 / L);
+    c.eNext.resize(n);
+    for (int i = 0; i < n; ++i) {
+        const ControlActivationDynamics& dynamics = c.actuators.getActivationDynamics(i);
+        const double a = r.activations[i];
+        const double aMin = dynamics.getParameters().minActivation;
+        c.eNext[i] = initial ? (a - aMin) / (1.0 - aMin)
+                             : dynamics.calcExcitationForActivation(c.aNow[i], a, h);
+    }
+    step.status = step.accelerationResidual_mps2 > o.saturationResidual_mps2 ? StepStatus::Saturated
+                                                                             : StepStatus::Tracked;
+    c.actuators.setExcitations(state, c.eNext);
+    if (initial) {
+        c.actuators.setActivations(state, r.activations);
+        step.activations = r.activations;
+        c.solver.resetWarmStart();  // the bounds of the run differ from these
+    }
+    step.excitations = c.eNext;
+    return step;
+}
+
+ControlRunResult InverseController::run(SimTK::State& state, double endTime_s) {
+    std::vector<std::string> landmarkNames;
+    for (const LandmarkTarget& t : m_impl->targets) {
+        landmarkNames.push_back(t.landmark.name);
+    }
+    ControlLoop loop(m_impl->system, m_impl->actuators, m_options.rate_Hz,
+                     m_options.integratorAccuracy);
+    ControlRunResult result = loop.run(
+        state, endTime_s, std::move(landmarkNames),
+        [this](SimTK::State& s, double h) { return solveStep(s, false, h); },
+        [this](const ControlEvent& e, int count) {
+            if (count <= m_options.maxWarnings) {
+                m_options.warn(e.message);
+            }
+        });
+    if (!result.completed)
+        m_options.warn(result.stopReason);
+    if (!result.events.empty()) {
+        std::ostringstream msg;
+        msg << "inverse control summary: " << result.saturatedSteps << " saturated and "
+            << result.solverFailedSteps << " failed steps of " << result.steps;
+        if (static_cast<int>(result.events.size()) > m_options.maxWarnings) {
+            msg << " (" << result.events.size() - m_options.maxWarnings
+                << " step warnings not shown)";
+        }
+        m_options.warn(msg.str());
+    }
+    return result;
+}
+
+}  // namespace shellmuscle

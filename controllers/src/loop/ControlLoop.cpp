@@ -1,0 +1,121 @@
+#include "loop/ControlLoop.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+namespace shellmuscle {
+
+ControlRunResult ControlLoop::run(
+    SimTK::State& state, double endTime_s, std::vector<std::string> landmarkNames,
+    const std::function<TrackingStep(SimTK::State&, double)>& step,
+    const std::function<void(const ControlEvent&, int)>& report) const {
+    const auto wallStart = std::chrono::steady_clock::now();
+    std::vector<std::string> actuatorNames;
+    for (int i = 0; i < m_actuators.getNumActuators(); ++i) {
+        actuatorNames.push_back(m_actuators.getActuatorName(i));
+    }
+    ControlRunResult result;
+    result.log = TrackingLog(std::move(landmarkNames), std::move(actuatorNames));
+    const double t0 = state.getTime();
+    const double h = 1.0 / m_rate_Hz;
+    // the last step is shorter when the duration is not a multiple of the control period
+    const int steps = std::max(0, static_cast<int>(std::ceil((endTime_s - t0) / h - 1e-9)));
+    result.log.reserve(steps);
+    result.minActivation = 1e300;
+    result.maxActivation = -1e300;
+    Eigen::VectorXd a;
+    auto noteActivations = [&](const SimTK::State& s) {
+        m_actuators.getActivations(s, a);
+        result.minActivation = std::min(result.minActivation, a.minCoeff());
+        result.maxActivation = std::max(result.maxActivation, a.maxCoeff());
+    };
+
+    SimTK::RungeKuttaMersonIntegrator integrator(m_system);
+    integrator.setAccuracy(m_accuracy);
+    const std::string failureBefore = m_actuators.getLastFailure();
+    for (int k = 0; k < steps; ++k) {
+        const double tNext = std::min(t0 + (k + 1) * h, endTime_s);
+        TrackingStep record;
+        try {
+            record = step(state, tNext - state.getTime());
+        } catch (const std::exception& ex) {
+            // e.g. a muscle solve of the controller's dtau/da without equilibrium
+            std::ostringstream msg;
+            msg << "controller: the control step at t = " << state.getTime()
+                << " s failed: " << ex.what() << "; the run stops there";
+            result.stopReason = msg.str();
+            noteActivations(state);
+            result.wallTime_s =
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
+            return result;
+        }
+        noteActivations(state);
+        if (record.status == StepStatus::Saturated || record.status == StepStatus::SolverFailed) {
+            ControlEvent e;
+            e.time_s = record.time_s;
+            e.status = record.status;
+            std::ostringstream msg;
+            msg << "t = " << record.time_s << " s: "
+                << (record.status == StepStatus::Saturated
+                        ? "target out of reach, activations saturated (acceleration residual "
+                        : "Ipopt failed, previous excitations kept (")
+                << record.accelerationResidual_mps2 << " m/s^2, " << record.ipoptIterations
+                << " Ipopt iterations)";
+            e.message = msg.str();
+            if (record.status == StepStatus::Saturated) {
+                ++result.saturatedSteps;
+            } else {
+                ++result.solverFailedSteps;
+            }
+            result.events.push_back(e);
+            report(e, static_cast<int>(result.events.size()));
+        }
+        result.solveWallTime_s += 1e-3 * record.solveTime_ms;
+        result.log.append(std::move(record));
+        // excitations are discrete state: a fresh start of the integrator at every control time
+        // is the simplest exact treatment of the discontinuity
+        // The integrator works on its own copy: `state` keeps the last valid state (at t_k) if
+        // this step fails, and the run stops there with the reason instead of throwing away the
+        // steps already logged.
+        std::string failure;
+        try {
+            integrator.initialize(state);
+            do {
+                integrator.stepTo(tNext, tNext);
+                if (integrator.isSimulationOver() &&
+                    integrator.getTerminationReason() != SimTK::Integrator::ReachedFinalTime) {
+                    failure = SimTK::Integrator::getTerminationReasonString(
+                        integrator.getTerminationReason());
+                    break;
+                }
+            } while (integrator.getTime() < tNext - 1e-12 * std::max(1.0, std::abs(tNext)));
+        } catch (const std::exception& ex) {
+            failure = ex.what();
+        }
+        if (!failure.empty()) {
+            std::ostringstream msg;
+            msg << "controller: the integrator failed between t = " << state.getTime() << " s and "
+                << tNext << " s: " << failure << "; the run stops at t = " << state.getTime()
+                << " s";
+            const std::string cause = m_actuators.getLastFailure();
+            if (!cause.empty() && cause != failureBefore)
+                msg << " (last actuator failure: " << cause << ")";
+            result.stopReason = msg.str();
+            noteActivations(state);
+            result.wallTime_s =
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
+            return result;
+        }
+        state = integrator.getState();
+        ++result.steps;
+    }
+    noteActivations(state);
+    result.completed = true;
+    result.wallTime_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
+    return result;
+}
+
+}  // namespace shellmuscle

@@ -1,0 +1,57 @@
+#include <shellmuscle/Error.h>
+#include <shellmuscle/controllers/motion/ShoulderLandmarks.h>
+
+#include <map>
+#include <sstream>
+
+namespace shellmuscle {
+
+std::vector<Landmark> makeShoulderLandmarks(const ShoulderModel& model) {
+    // a name on several bones (AC is on clavicle and scapula) is qualified by its bone
+    std::map<std::string, int> count;
+    for (const BoneDescription& bone : model.getDescription().bones) {
+        for (const auto& entry : bone.landmarks_B_m) {
+            ++count[entry.first];
+        }
+    }
+    std::vector<Landmark> landmarks;
+    for (const BoneDescription& bone : model.getDescription().bones) {
+        for (const auto& [name, p_B] : bone.landmarks_B_m) {
+            const std::string qualified = count[name] > 1 ? bone.name + "/" + name : name;
+            landmarks.push_back(Landmark{qualified, model.getBodyIndex(bone.name),
+                                         SimTK::Vec3(p_B[0], p_B[1], p_B[2])});
+        }
+    }
+    return landmarks;
+}
+
+std::vector<Eigen::Vector3d> findLandmarkLocations(const ShoulderModel& model,
+                                                   const SimTK::State& state,
+                                                   const std::vector<Landmark>& landmarks,
+                                                   const std::vector<std::string>& names) {
+    std::vector<Eigen::Vector3d> positions;
+    for (const std::string& name : names) {
+        const Landmark* found = nullptr;
+        for (const Landmark& l : landmarks) {
+            if (l.name == name) {
+                found = &l;
+            }
+        }
+        if (!found) {
+            std::ostringstream msg;
+            msg << "findLandmarkLocations: no landmark named '" << name << "' (landmarks:";
+            for (const Landmark& l : landmarks) {
+                msg << " " << l.name;
+            }
+            msg << ")";
+            throw Error(msg.str());
+        }
+        const SimTK::Vec3 p = model.getMatterSubsystem()
+                                  .getMobilizedBody(found->body)
+                                  .findStationLocationInGround(state, found->p_BL_m);
+        positions.emplace_back(p[0], p[1], p[2]);
+    }
+    return positions;
+}
+
+}  // namespace shellmuscle

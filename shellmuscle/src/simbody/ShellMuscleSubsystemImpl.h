@@ -1,0 +1,125 @@
+#pragma once
+// Internals of ShellMuscleSubsystem: the Simbody Guts with the per-muscle solvers.
+
+#include <shellmuscle/contact/ShellContactTerm.h>
+#include <shellmuscle/shell/ShellNewtonSolver.h>
+#include <shellmuscle/simbody/ShellMuscleSubsystem.h>
+
+#include <simbody/internal/ForceSubsystemGuts.h>
+
+#include <memory>
+#include <vector>
+
+namespace shellmuscle {
+
+/// The accepted solution a solve starts from, with the bone poses it was solved at.
+struct ShellMuscleWarmStart {
+    Eigen::Matrix3Xd x_G;
+    /// Pose of each attachment's body, then of each contact body.
+    std::vector<SimTK::Transform> X_GB;
+    /// False for contact poses that are unknown (the reference warm start): continuation then
+    /// uses the target pose of those bodies throughout.
+    bool haveContactPoses = false;
+    /// True for the unstressed reference shell: a flat membrane without stress has no stiffness
+    /// across its plane, so solves from it first run at the minimum activation (which tenses
+    /// the fibres) and then go to the requested activation.
+    bool isReference = false;
+};
+
+class ShellMuscleSubsystem::Impl : public SimTK::ForceSubsystem::Guts {
+public:
+    Impl();
+    Impl(const Impl& other);
+    Impl* cloneImpl() const override { return new Impl(*this); }
+
+    int addMuscle(const ShellMuscle& muscle);
+    int getNumMuscles() const { return static_cast<int>(m_muscles.size()); }
+    const ShellMuscle& getMuscle(int m) const;
+    int getMuscleIndex(const std::string& name) const;
+
+    int realizeSubsystemTopologyImpl(SimTK::State& state) const override;
+    int realizeSubsystemDynamicsImpl(const SimTK::State& state) const override;
+    SimTK::Real calcPotentialEnergy(const SimTK::State& state) const override;
+
+    void setExcitation(SimTK::State& state, int m, double e) const;
+    double getExcitation(const SimTK::State& state, int m) const;
+    double getActivation(const SimTK::State& state, int m) const;
+    void setActivation(SimTK::State& state, int m, double a) const;
+    double getActivationRate(const SimTK::State& state, int m) const;
+    void resetWarmStart(SimTK::State& state, int m) const;
+    void acceptSolution(SimTK::State& state) const;
+
+    const ShellMuscleSolution& getSolution(const SimTK::State& state, int m) const;
+    /// Energies (internal, contact) at the solution; re-assembles.
+    std::pair<double, double> calcEnergies(const SimTK::State& state, int m) const;
+    std::vector<double> calcFibreStretches(const SimTK::State& state, int m) const;
+    std::vector<double> calcFibreStresses(const SimTK::State& state, int m) const;
+    double calcLineLength(const Eigen::Matrix3Xd& x_G, int m) const;
+    SimTK::Vector calcGeneralizedForces(const SimTK::State& state, int m) const;
+    /// The muscle's generalized forces at a copy of `state` with activation a (solved from
+    /// state's solution).
+    SimTK::Vector calcGeneralizedForcesAt(const SimTK::State& state, int m, double a) const;
+    const ShellModel& getShellModel(int m) const;
+    long long getNumSolves() const { return m_numSolves; }
+    long long getNumNewtonIterations() const { return m_numIterations; }
+    long long getNumPredictorFallbacks() const { return m_numPredictorFallbacks; }
+    const std::string& getLastSolveFailure() const { return m_lastFailure; }
+
+private:
+    struct Runtime {
+        std::unique_ptr<ShellNewtonSolver> solver;
+        std::shared_ptr<ShellContactTerm> contact;  // null without contact bodies
+        std::vector<double> scratch;
+        /// Predictor (ShellMuscle::setFollowBonesPredictor): weight of attachment i (row) for
+        /// control point k (column), columns summing to 1. Empty when the predictor is off.
+        Eigen::MatrixXd followWeights;
+        // predictor workspace (no allocation per solve): the predicted start, and the shape it
+        // was predicted from (the start of the fallback solve)
+        Eigen::Matrix3Xd predicted, unpredicted;
+    };
+    void checkIndex(int m, const char* where) const;
+    void setContactPose(int m, int c, const SimTK::Transform& X_GB) const;
+    void buildRuntime() const;
+    static Eigen::MatrixXd calcFollowWeights(const ShellMuscle& muscle);
+    /// The predictor (ShellMuscle::setFollowBonesPredictor) of the continuation step from
+    /// fraction `from` to `to` of the way from the warm start's poses to the solution's; false
+    /// (and nothing done) when no attachment bone moved.
+    bool predictFollowingBones(int m, const ShellMuscleWarmStart& warm,
+                               const ShellMuscleSolution& solution, double from, double to) const;
+    /// solver.solve(1.0) from the current (predicted if `predicted`) start; a failed solve from
+    /// a predicted start is repeated from runtime.unpredicted. Counts the iterations of both.
+    ShellNewtonReport solveFrom(ShellNewtonSolver& solver, bool predicted, Runtime& runtime,
+                                ShellMuscleSolution& solution) const;
+    ShellMuscleWarmStart makeReferenceWarmStart(int m) const;
+
+public:
+    /// Solves muscle m at the bone poses of `state` (Position stage) and activation a, from
+    /// `warm`; does not touch the state's cache.
+    void solve(const SimTK::State& state, int m, const ShellMuscleWarmStart& warm, double a,
+               ShellMuscleSolution& solution) const;
+    double calcLineLengthAfterSolve(const SimTK::State& state, int m,
+                                    const ShellMuscleWarmStart& warm, double a) const {
+        ShellMuscleSolution s;
+        solve(state, m, warm, a, s);
+        return calcLineLength(s.x_G, m);
+    }
+
+private:
+    SimTK::Vector_<SimTK::SpatialVec> makeBodyForces(const SimTK::State& state,
+                                                     const ShellMuscleSolution& s) const;
+
+    std::vector<ShellMuscle> m_muscles;
+
+    // Topology-stage indices (written in realizeTopology, hence mutable).
+    mutable SimTK::ZIndex m_z0;
+    mutable SimTK::DiscreteVariableIndex m_excitationIndex;
+    mutable std::vector<SimTK::DiscreteVariableIndex> m_warmIndex;
+    mutable std::vector<SimTK::CacheEntryIndex> m_solutionIndex;
+    mutable SimTK::CacheEntryIndex m_rateIndex;
+    // Solvers are scratch: every solve starts from the state's warm start.
+    mutable std::vector<Runtime> m_runtime;
+    mutable long long m_numSolves = 0, m_numIterations = 0, m_numPredictorFallbacks = 0;
+    mutable std::string m_lastFailure;
+};
+
+}  // namespace shellmuscle

@@ -1,0 +1,139 @@
+// Exact signed distance to an ellipsoid: against a sphere's closed form, brute-force sampling of
+// the surface, and finite differences of the distance (its gradient must be the normal).
+
+#include <shellmuscle/Error.h>
+#include <shellmuscle/bodies/distance/EllipsoidContactSurface.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+namespace shellmuscle {
+namespace {
+
+constexpr double kTolerance = 1e-12;
+
+TEST(EllipsoidContactSurface, SphereMatchesClosedForm) {
+    Eigen::Isometry3d X_BE = Eigen::Isometry3d::Identity();
+    X_BE.translation() = Eigen::Vector3d(0.1, -0.2, 0.3);
+    const EllipsoidContactSurface sphere(Eigen::Vector3d::Constant(0.5), X_BE);
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (int k = 0; k < 200; ++k) {
+        const Eigen::Vector3d p(u(rng), u(rng), u(rng));
+        const Eigen::Vector3d r = p - X_BE.translation();
+        const ContactQuery q = sphere.findSignedDistance(p);
+        EXPECT_NEAR(q.distance_m, r.norm() - 0.5, kTolerance);
+        EXPECT_NEAR((q.n_B - r.normalized()).norm(), 0, 1e-12);
+        EXPECT_NEAR((q.p_BClosest - (X_BE.translation() + 0.5 * r.normalized())).norm(), 0,
+                    kTolerance);
+    }
+}
+
+class EllipsoidQueries : public ::testing::Test {
+protected:
+    void SetUp() override {
+        X_BE_ = Eigen::Isometry3d::Identity();
+        X_BE_.linear() =
+            Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+        X_BE_.translation() = Eigen::Vector3d(-0.08, -0.15, 0.02);
+        surface_ = std::make_unique<EllipsoidContactSurface>(radii_, X_BE_);
+    }
+    double implicit(const Eigen::Vector3d& p_B) const {
+        const Eigen::Vector3d p = X_BE_.inverse() * p_B;
+        return p.cwiseQuotient(radii_).squaredNorm();
+    }
+    Eigen::Vector3d radii_{0.10, 0.20, 0.13};
+    Eigen::Isometry3d X_BE_;
+    std::unique_ptr<EllipsoidContactSurface> surface_;
+};
+
+TEST_F(EllipsoidQueries, ClosestPointIsOnSurfaceAlongNormal) {
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> u(-0.35, 0.35);
+    for (int k = 0; k < 500; ++k) {
+        const Eigen::Vector3d p = X_BE_.translation() + Eigen::Vector3d(u(rng), u(rng), u(rng));
+        const ContactQuery q = surface_->findSignedDistance(p);
+        EXPECT_NEAR(implicit(q.p_BClosest), 1.0, 1e-12);
+        // p = closest + d n exactly (the segment to the closest point is normal to the surface)
+        EXPECT_NEAR((p - (q.p_BClosest + q.distance_m * q.n_B)).norm(), 0, 1e-12);
+        EXPECT_EQ(q.distance_m < 0, implicit(p) < 1);
+        EXPECT_NEAR(q.n_B.norm(), 1, 1e-14);
+    }
+}
+
+TEST_F(EllipsoidQueries, DistanceIsMinimumOverSampledSurface) {
+    // Brute force: the distance to a dense parametric sampling can only be larger than the
+    // exact distance, and must come close to it.
+    const int nTheta = 400, nPhi = 800;
+    std::vector<Eigen::Vector3d> samples;
+    samples.reserve(nTheta * nPhi);
+    for (int i = 0; i <= nTheta; ++i) {
+        const double theta = M_PI * i / nTheta;
+        for (int j = 0; j < nPhi; ++j) {
+            const double phi = 2 * M_PI * j / nPhi;
+            const Eigen::Vector3d p_E(radii_.x() * std::sin(theta) * std::cos(phi),
+                                      radii_.y() * std::sin(theta) * std::sin(phi),
+                                      radii_.z() * std::cos(theta));
+            samples.push_back(X_BE_ * p_E);
+        }
+    }
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> u(-0.3, 0.3);
+    for (int k = 0; k < 30; ++k) {
+        const Eigen::Vector3d p = X_BE_.translation() + Eigen::Vector3d(u(rng), u(rng), u(rng));
+        double best = 1e300;
+        for (const auto& s : samples)
+            best = std::min(best, (s - p).norm());
+        const double exact = std::abs(surface_->findSignedDistance(p).distance_m);
+        EXPECT_LE(exact, best + 1e-12);
+        EXPECT_LE(best - exact, 1e-5);  // sample spacing about 1 mm; error is second order
+    }
+}
+
+TEST_F(EllipsoidQueries, NormalIsGradientOfDistance) {
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> u(-0.3, 0.3);
+    const double h = 1e-6;
+    for (int k = 0; k < 100; ++k) {
+        const Eigen::Vector3d p = X_BE_.translation() + Eigen::Vector3d(u(rng), u(rng), u(rng));
+        const ContactQuery q = surface_->findSignedDistance(p);
+        if (std::abs(q.distance_m) > 0.05)
+            continue;  // the medial axis of a long ellipsoid is far inside; stay near the surface
+        Eigen::Vector3d gradient;
+        for (int i = 0; i < 3; ++i) {
+            const Eigen::Vector3d e = Eigen::Vector3d::Unit(i) * h;
+            gradient[i] = (surface_->findSignedDistance(p + e).distance_m -
+                           surface_->findSignedDistance(p - e).distance_m) /
+                          (2 * h);
+        }
+        EXPECT_NEAR((gradient - q.n_B).norm(), 0, 1e-7) << "at " << p.transpose();
+    }
+}
+
+TEST_F(EllipsoidQueries, PointsOnSymmetryPlanesAndCentre) {
+    // The degenerate branches of the closest-point search: on the principal planes and axes.
+    const std::vector<Eigen::Vector3d> p_E = {{0, 0, 0},       {0.05, 0, 0},     {0, 0.05, 0},
+                                              {0, 0, 0.05},    {0.3, 0, 0},      {0, 0.3, 0},
+                                              {0, 0, 0.3},     {0.02, 0.04, 0},  {0.02, 0, 0.04},
+                                              {0, 0.02, 0.04}, {0.2, 0.25, 0.0}, {0.0, 0.1, 0.2}};
+    for (const auto& p : p_E) {
+        const Eigen::Vector3d p_B = X_BE_ * p;
+        const ContactQuery q = surface_->findSignedDistance(p_B);
+        EXPECT_NEAR(implicit(q.p_BClosest), 1.0, 1e-12) << p.transpose();
+        EXPECT_NEAR((p_B - (q.p_BClosest + q.distance_m * q.n_B)).norm(), 0, 1e-12)
+            << p.transpose();
+    }
+    // from the centre the nearest surface point is the end of the shortest axis (x, 0.10 m)
+    EXPECT_NEAR(surface_->findSignedDistance(X_BE_.translation()).distance_m, -0.10, kTolerance);
+}
+
+TEST(EllipsoidContactSurface, RejectsBadRadii) {
+    EXPECT_THROW(EllipsoidContactSurface(Eigen::Vector3d(0.1, 0, 0.1)), Error);
+    EXPECT_THROW(EllipsoidContactSurface(Eigen::Vector3d(0.1, -1, 0.1)), Error);
+    EXPECT_THROW(EllipsoidContactSurface(Eigen::Vector3d(0.1, NAN, 0.1)), Error);
+}
+
+}  // namespace
+}  // namespace shellmuscle

@@ -1,0 +1,64 @@
+#include <shellmuscle/Error.h>
+#include <shellmuscle/bodies/distance/MeshSignedDistance.h>
+#include <shellmuscle/bodies/model/DefaultMuscles.h>
+#include <shellmuscle/bodies/model/DefaultShoulderModel.h>
+#include <shellmuscle/bodies/model/MuscleDefinitionFile.h>
+
+#include <gtest/gtest.h>
+
+#include <set>
+
+using namespace shellmuscle;
+
+namespace {
+constexpr double kOnSurface_m = 1e-6;
+}
+
+TEST(MuscleDefinitionFile, DefaultCurvesLieOnTheirBones) {
+    const ShoulderModelDescription model = loadDefaultShoulderModel();
+    const auto defs = MuscleDefinitionFile::read(findDefaultMuscleDefinitionFile(), model);
+    std::set<std::string> names;
+    for (const auto& d : defs)
+        names.insert(d.name);
+    for (const char* name : {"supraspinatus", "infraspinatus", "teres_minor", "subscapularis",
+                             "deltoid_anterior", "deltoid_middle", "deltoid_posterior"})
+        EXPECT_TRUE(names.count(name)) << name;
+    for (const auto& d : defs) {
+        for (const MuscleAttachmentCurve* c : {&d.origin, &d.insertion}) {
+            const MeshSignedDistance distance(model.getBone(c->bone).mesh);
+            ASSERT_GT(c->p_B_m.cols(), 1) << d.name;
+            for (int k = 0; k < c->p_B_m.cols(); ++k)
+                EXPECT_LT(std::abs(distance.findSignedDistance(c->p_B_m.col(k)).distance_m),
+                          kOnSurface_m)
+                    << d.name << " on " << c->bone << " point " << k;
+        }
+    }
+}
+
+TEST(MuscleDefinitionFile, ReportsBadInput) {
+    const ShoulderModelDescription model = loadDefaultShoulderModel();
+    const std::string head =
+        R"({"format": "shellmuscle-muscle-definitions", "formatVersion": 1, "muscles": [)";
+    const std::string good =
+        R"({"name": "m", "shape": "narrowToNarrow",
+           "origin": {"bone": "scapula", "points": [{"landmarks": {"TS": 1.0}}]},
+           "insertion": {"bone": "humerus", "points": [{"landmarks": {"GH": 1.0},
+                          "offset_headRadii": [0, 1, 0]}]}})";
+    EXPECT_NO_THROW(MuscleDefinitionFile::parse(head + good + "]}", "t.json", model));
+    std::string bad = good;
+    bad.replace(bad.find("\"TS\""), 4, "\"XX\"");
+    try {
+        MuscleDefinitionFile::parse(head + bad + "]}", "t.json", model);
+        FAIL() << "expected an error";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("/muscles/0/origin/points/0/landmarks"),
+                  std::string::npos)
+            << e.what();
+    }
+    bad = good;
+    bad.replace(bad.find("narrowToNarrow"), 14, "round");
+    EXPECT_THROW(MuscleDefinitionFile::parse(head + bad + "]}", "t.json", model), Error);
+    bad = good;
+    bad.replace(bad.find("\"humerus\""), 9, "\"femur\"");
+    EXPECT_THROW(MuscleDefinitionFile::parse(head + bad + "]}", "t.json", model), Error);
+}

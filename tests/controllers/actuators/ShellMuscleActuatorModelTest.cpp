@@ -1,0 +1,136 @@
+#include "support/MuscleSubsystemRigs.h"
+
+#include <shellmuscle/Error.h>
+#include <shellmuscle/controllers/actuators/ShellMuscleActuatorModel.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace shellmuscle;
+using shellmuscle::rigs::PinStripRig;
+using shellmuscle::rigs::WrapRig;
+
+namespace {
+
+// Central difference of the subsystem's own generalized force in activation, at a step 10x the
+// adapter's (so the two are different computations), with the shell solved from scratch at each
+// activation (makeState realizes a fresh topology).
+template <class Rig>
+double activationDifference(Rig& rig, double q, double a, double da) {
+    auto tauAt = [&](double activation) {
+        SimTK::State s = rig.system.realizeTopology();
+        rig.matter.getMobilizedBody(rig.arm).setOneQ(s, 0, q);
+        rig.muscles.setActivation(s, 0, activation);
+        rig.system.realize(s, SimTK::Stage::Dynamics);
+        return rig.muscles.calcGeneralizedForces(s, 0)[0];
+    };
+    return (tauAt(a + da) - tauAt(a - da)) / (2 * da);
+}
+
+}  // namespace
+
+TEST(ShellMuscleActuatorModel, ForcePerActivationMatchesDifferenceOfSubsystemForces) {
+    PinStripRig rig(8, 2);
+    const double q = 0.2, a = 0.4;
+    SimTK::State state = rig.makeState(q, a);
+    ShellMuscleActuatorModel model(rig.muscles);
+    Eigen::MatrixXd T;
+    model.calcGeneralizedForcesPerUnitActivation(state, T);
+    ASSERT_EQ(T.rows(), 1);
+    ASSERT_EQ(T.cols(), 1);
+    const double fd = activationDifference(rig, q, a, 1e-2);
+    ASSERT_GT(std::abs(fd), 1e-3);
+    std::cout << "[ info ] free strip: T = " << T(0, 0) << " N m, difference " << fd
+              << ", rel. error " << std::abs(T(0, 0) - fd) / std::abs(fd) << "\n";
+    EXPECT_NEAR(T(0, 0), fd, 1e-4 * std::abs(fd));
+    EXPECT_EQ(model.getNumDerivativeCalls(), 1);
+}
+
+TEST(ShellMuscleActuatorModel, ForcePerActivationOfAWrappedStripMatchesDifference) {
+    WrapRig rig(false, 0.02, 0.01, 16, 2);
+    const double q = -0.4, a = 0.3;
+    SimTK::State state = rig.system.realizeTopology();
+    // walk to the wrapped pose so every solve starts near its equilibrium
+    for (int k = 1; k <= 8; ++k) {
+        rig.matter.getMobilizedBody(rig.arm).setOneQ(state, 0, q * k / 8.0);
+        rig.muscles.setActivation(state, 0, a);
+        rig.system.realize(state, SimTK::Stage::Dynamics);
+        rig.muscles.acceptSolution(state);
+    }
+    ShellMuscleActuatorModel model(rig.muscles);
+    Eigen::MatrixXd T;
+    model.calcGeneralizedForcesPerUnitActivation(state, T);
+    const double fd = activationDifference(rig, q, a, 1e-2);
+    ASSERT_GT(std::abs(fd), 1e-3);
+    std::cout << "[ info ] wrapped strip: T = " << T(0, 0) << " N m, difference " << fd
+              << ", rel. error " << std::abs(T(0, 0) - fd) / std::abs(fd) << "\n";
+    EXPECT_NEAR(T(0, 0), fd, 1e-4 * std::abs(fd));
+}
+
+TEST(ShellMuscleActuatorModel, PassiveForceIsTheInterceptOfTheAffineModel) {
+    PinStripRig rig(8, 2);
+    SimTK::State state = rig.makeState(0.2, 0.4);
+    ShellMuscleActuatorModel model(rig.muscles);
+    Eigen::MatrixXd T;
+    Eigen::VectorXd passive, a;
+    model.calcGeneralizedForcesPerUnitActivation(state, T);
+    model.calcPassiveGeneralizedForces(state, passive);
+    model.getActivations(state, a);
+    const double tau = rig.muscles.calcGeneralizedForces(state, 0)[0];
+    EXPECT_NEAR(passive[0] + T(0, 0) * a[0], tau, 1e-9 * std::abs(tau));
+}
+
+TEST(ShellMuscleActuatorModel, NamesExcitationsAndActivationsRoundTrip) {
+    PinStripRig rig(4, 1);
+    ShellMuscleActuatorModel model(rig.muscles);
+    ASSERT_EQ(model.getNumActuators(), 1);
+    EXPECT_EQ(model.getActuatorName(0), "strip");
+    SimTK::State state = rig.system.realizeTopology();
+    const double aMin =
+        rig.muscles.getMuscle(0).getActivationDynamics().getParameters().minimumActivation;
+    ASSERT_GT(aMin, 0.0);
+    EXPECT_TRUE(model.isExcitationMapped());
+    for (double e : {0.0, 0.3, 1.0}) {
+        model.setExcitations(state, Eigen::VectorXd::Constant(1, e));
+        Eigen::VectorXd back;
+        model.getExcitations(state, back);
+        EXPECT_NEAR(back[0], e, 1e-15);
+        // what the subsystem stores makes its effective excitation the controller's
+        EXPECT_NEAR(rig.muscles.getExcitation(state, 0), aMin + (1 - aMin) * e, 1e-15);
+    }
+    for (double a : {0.05, 0.7}) {
+        model.setActivations(state, Eigen::VectorXd::Constant(1, a));
+        Eigen::VectorXd back;
+        model.getActivations(state, back);
+        EXPECT_EQ(back[0], a);
+        EXPECT_EQ(rig.muscles.getActivation(state, 0), a);
+    }
+    EXPECT_THROW(model.setExcitations(state, Eigen::VectorXd::Zero(2)), Error);
+    EXPECT_THROW(model.setActivations(state, Eigen::VectorXd::Zero(3)), Error);
+    EXPECT_THROW(model.getActuatorName(1), Error);
+    EXPECT_THROW(model.setExcitations(state, Eigen::VectorXd::Constant(1, std::nan(""))), Error);
+}
+
+TEST(ShellMuscleActuatorModel, SubsystemActivationFollowsTheControllersLaw) {
+    // the controller's one-step inverse is exact only if the subsystem integrates the same law
+    PinStripRig rig(4, 1);
+    ShellMuscleActuatorModel model(rig.muscles);
+    const ControlActivationDynamics& law = model.getActivationDynamics(0);
+    EXPECT_EQ(
+        law.getParameters().tauActivation_s,
+        rig.muscles.getMuscle(0).getActivationDynamics().getParameters().activationTimeConstant_s);
+    for (double e : {0.0, 0.005, 0.4, 1.0}) {
+        SimTK::State state = rig.makeState(0.0, 0.2);
+        model.setExcitations(state, Eigen::VectorXd::Constant(1, e));
+        SimTK::RungeKuttaMersonIntegrator integrator(rig.system);
+        integrator.setAccuracy(1e-9);
+        SimTK::TimeStepper stepper(rig.system, integrator);
+        stepper.initialize(state);
+        const double h = 0.01;
+        stepper.stepTo(h);
+        EXPECT_NEAR(rig.muscles.getActivation(integrator.getState(), 0),
+                    law.calcActivationAfter(0.2, e, h), 1e-7)
+            << "excitation " << e;
+    }
+}

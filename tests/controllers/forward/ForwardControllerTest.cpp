@@ -1,0 +1,123 @@
+// Forward control: piecewise-linear excitation tables, their CSV reader, and a run whose
+// activations follow the exact activation dynamics under the sampled excitations.
+
+#include <shellmuscle/Error.h>
+#include <shellmuscle/controllers/forward/ForwardController.h>
+#include "support/PlanarArmModel.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <stdexcept>
+
+namespace shellmuscle {
+namespace {
+
+constexpr double kTolerance = 1e-12;
+
+TEST(ExcitationTable, InterpolatesLinearlyAndHoldsTheEnds) {
+    Eigen::VectorXd t(3);
+    t << 0.0, 1.0, 2.0;
+    Eigen::MatrixXd v(1, 3);
+    v << 0.0, 1.0, 0.5;
+    const ExcitationTable table({"m"}, t, v);
+    EXPECT_NEAR(table.calcExcitation(0, -1.0), 0.0, kTolerance);
+    EXPECT_NEAR(table.calcExcitation(0, 0.25), 0.25, kTolerance);
+    EXPECT_NEAR(table.calcExcitation(0, 1.5), 0.75, kTolerance);
+    EXPECT_NEAR(table.calcExcitation(0, 3.0), 0.5, kTolerance);
+    v(0, 1) = 1.5;
+    EXPECT_THROW(ExcitationTable({"m"}, t, v), Error);
+}
+
+TEST(ExcitationTable, ReadsCsvAndNamesBadLines) {
+    const std::string path = ::testing::TempDir() + "shellmuscle_excitations.csv";
+    std::ofstream(path) << "time,shoulder_flexor,elbow_flexor\n0,0,0.1\n1,1,0.1\n";
+    const ExcitationTable table = ExcitationTable::readCsv(path);
+    EXPECT_NEAR(table.calcExcitation(0, 0.5), 0.5, kTolerance);
+    const std::string bad = ::testing::TempDir() + "shellmuscle_excitations_bad.csv";
+    std::ofstream(bad) << "time,a\n0,0\n1,abc\n";
+    try {
+        ExcitationTable::readCsv(bad);
+        FAIL();
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find(bad + ":3:"), std::string::npos) << e.what();
+    }
+}
+
+TEST(ForwardController, ActivationsFollowSampledExcitations) {
+    PlanarArmModel arm;
+    SimTK::State state = arm.makeState();
+    state.updQ()[1] = 1.0;
+    Eigen::VectorXd t(2);
+    t << 0.0, 0.3;
+    Eigen::MatrixXd v(2, 2);
+    v << 0.0, 1.0,  // shoulder_flexor ramps up
+        0.5, 0.5;   // elbow_flexor constant
+    ExcitationTable table({"shoulder_flexor", "elbow_flexor"}, t, v);
+    ForwardController controller(arm.getSystem(), arm.getActuators(), table,
+                                 {arm.getHandLandmark()}, 100, 1e-9);
+    const ControlRunResult result = controller.run(state, 0.3);
+    ASSERT_TRUE(result.completed);
+    ASSERT_EQ(result.steps, 30);
+    // activation of muscle 0 from the exact step solution with the excitations held per step
+    const ControlActivationDynamics& dynamics = arm.getActuators().getActivationDynamics(0);
+    double a = dynamics.getParameters().minActivation;
+    for (const TrackingStep& s : result.log.getSteps()) {
+        EXPECT_NEAR(s.excitations[0], table.calcExcitation(0, s.time_s), kTolerance);
+        EXPECT_NEAR(s.excitations[5], 0.0, kTolerance);  // not in the table
+        EXPECT_NEAR(s.activations[0], a, 1e-6);
+        a = dynamics.calcActivationAfter(a, s.excitations[0], 0.01);
+    }
+    Eigen::VectorXd final;
+    arm.getActuators().getActivations(state, final);
+    EXPECT_NEAR(final[0], a, 1e-6);
+    // a duration that is not a multiple of the control period ends exactly at the end time
+    const ControlRunResult partial = controller.run(state, 0.355);
+    EXPECT_EQ(partial.steps, 6);
+    EXPECT_NEAR(state.getTime(), 0.355, 1e-12);
+    EXPECT_THROW(ForwardController(arm.getSystem(), arm.getActuators(),
+                                   ExcitationTable({"nobody"}, t, v.topRows(1))),
+                 Error);
+}
+
+// A force that fails once the time passes failAfter_s, as a muscle solve without equilibrium does.
+class FailingForce : public SimTK::Force::Custom::Implementation {
+public:
+    explicit FailingForce(double failAfter_s) : m_failAfter_s(failAfter_s) {}
+    void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>&,
+                   SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector&) const override {
+        if (state.getTime() > m_failAfter_s)
+            throw std::runtime_error("test force: no equilibrium");
+    }
+    SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
+
+private:
+    double m_failAfter_s;
+};
+
+TEST(ForwardController, IntegratorFailureStopsAtTheLastValidStateWithTheReason) {
+    PlanarArmModel arm;
+    SimTK::Force::Custom(arm.updForces(), new FailingForce(0.055));
+    SimTK::State state = arm.makeState();
+    state.updQ()[1] = 1.0;
+    Eigen::VectorXd t(2);
+    t << 0.0, 0.3;
+    Eigen::MatrixXd v(1, 2);
+    v << 0.2, 0.2;
+    ExcitationTable table({"shoulder_flexor"}, t, v);
+    ForwardController controller(arm.getSystem(), arm.getActuators(), table,
+                                 {arm.getHandLandmark()}, 100, 1e-9);
+    const ControlRunResult result = controller.run(state, 0.3);
+    EXPECT_FALSE(result.completed);
+    EXPECT_EQ(result.steps, 5);  // 0 -> 0.05 s
+    EXPECT_EQ(result.log.getSteps().size(), 6u);
+    EXPECT_NEAR(state.getTime(), 0.05, 1e-12);  // the last valid state, not a failed one
+    for (int i = 0; i < state.getNQ(); ++i)
+        EXPECT_TRUE(std::isfinite(state.getQ()[i]));
+    EXPECT_NE(result.stopReason.find("integrator failed"), std::string::npos) << result.stopReason;
+    EXPECT_NE(result.stopReason.find("t = 0.05"), std::string::npos) << result.stopReason;
+}
+
+}  // namespace
+}  // namespace shellmuscle

@@ -1,0 +1,271 @@
+// The inverse controller on the planar two-joint arm with six line muscles: the hand tracks a
+// circle within 1 mm RMS, activations stay in their bounds, an out-of-reach target saturates
+// with warnings and the run completes, and a failing Ipopt keeps the previous excitations.
+
+#include <shellmuscle/Error.h>
+#include <shellmuscle/controllers/inverse/InverseController.h>
+#include "support/PlanarArmModel.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+
+namespace shellmuscle {
+namespace {
+
+constexpr double kMaxRmse_m = 1e-3;
+constexpr double kRadius_m = 0.08;
+constexpr double kPeriod_s = 2.0;
+const Eigen::Vector3d kCentre_m(0.30, 0.20, 0.0);
+
+std::shared_ptr<const TargetTrajectory> circle(const Eigen::Vector3d& centre, double radius) {
+    return std::make_shared<FunctionTargetTrajectory>(
+        [centre, radius](double t, Eigen::Vector3d& p, Eigen::Vector3d& v, Eigen::Vector3d& a) {
+            const double w = 2 * M_PI / kPeriod_s;
+            p = centre + radius * Eigen::Vector3d(std::cos(w * t), std::sin(w * t), 0);
+            v = radius * w * Eigen::Vector3d(-std::sin(w * t), std::cos(w * t), 0);
+            a = -w * w * (p - centre);
+        });
+}
+
+TEST(InverseController, ArmTracksCircleWithinOneMillimetre) {
+    PlanarArmModel arm;
+    SimTK::State state = arm.makeState();
+    LandmarkTarget target{arm.getHandLandmark(), circle(kCentre_m, kRadius_m), 1.0};
+    Eigen::Vector3d p, v, a;
+    target.target->calcTarget(0, p, v, a);
+    arm.setHandState(state, p, v);
+    InverseController controller(arm.getSystem(), arm.getActuators(), {target});
+    controller.initializeActivations(state);
+    const ControlRunResult result = controller.run(state, kPeriod_s);
+    EXPECT_TRUE(result.completed);
+    EXPECT_EQ(result.steps, 200);
+    const double rmse = result.log.calcRmsError_m(0);
+    std::printf("circle RMSE %.4g mm, saturated %d, failed %d, activations [%g, %g]\n", 1e3 * rmse,
+                result.saturatedSteps, result.solverFailedSteps, result.minActivation,
+                result.maxActivation);
+    EXPECT_LE(rmse, kMaxRmse_m);
+    EXPECT_EQ(result.solverFailedSteps, 0);
+    EXPECT_GE(result.minActivation, 0.0);
+    EXPECT_LE(result.maxActivation, 1.0);
+}
+
+}  // namespace
+}  // namespace shellmuscle
+
+namespace shellmuscle {
+namespace {
+
+TEST(InverseController, OutOfReachTargetSaturatesWarnsAndCompletes) {
+    PlanarArmModel arm;
+    SimTK::State state = arm.makeState();
+    arm.setHandState(state, Eigen::Vector3d(0.3, 0.2, 0), Eigen::Vector3d::Zero());
+    // 1 m from the shoulder, the arm reaches 0.6 m
+    const Eigen::Vector3d far(0.8, 0.6, 0);
+    auto fixed = std::make_shared<FunctionTargetTrajectory>(
+        [far](double, Eigen::Vector3d& p, Eigen::Vector3d& v, Eigen::Vector3d& a) {
+            p = far;
+            v.setZero();
+            a.setZero();
+        });
+    InverseController::Options options;
+    int warnings = 0;
+    options.warn = [&warnings](const std::string&) { ++warnings; };
+    InverseController controller(arm.getSystem(), arm.getActuators(),
+                                 {LandmarkTarget{arm.getHandLandmark(), fixed, 1.0}}, options);
+    const ControlRunResult result = controller.run(state, 1.0);
+    EXPECT_TRUE(result.completed);
+    EXPECT_EQ(result.steps, 100);
+    EXPECT_GT(result.saturatedSteps, 0);
+    // one per affected step up to maxWarnings, then the run's summary
+    EXPECT_EQ(warnings,
+              std::min(result.saturatedSteps + result.solverFailedSteps, options.maxWarnings) + 1);
+    EXPECT_EQ(result.events.size(),
+              static_cast<size_t>(result.saturatedSteps + result.solverFailedSteps));
+    EXPECT_GE(result.minActivation, 0.0);
+    EXPECT_LE(result.maxActivation, 1.0);
+    // the hand gets as close as the arm allows (0.4 m) at some point
+    double closest = 1e9;
+    for (size_t k = 0; k < result.log.getSteps().size(); ++k) {
+        closest = std::min(closest, result.log.calcError_m(k, 0));
+    }
+    EXPECT_LT(closest, 0.42);
+    std::printf(
+        "out of reach: %d saturated steps of %d, activations [%g, %g], closest %.4f m, "
+        "wall %.3f s (Ipopt %.3f s)\n",
+        result.saturatedSteps, result.steps, result.minActivation, result.maxActivation, closest,
+        result.wallTime_s, result.solveWallTime_s);
+}
+
+TEST(InverseController, TooFastCircleSaturatesActivations) {
+    // 4 Hz around a 8 cm circle asks for 50 m/s^2, more than the muscles can give
+    PlanarArmModel arm;
+    SimTK::State state = arm.makeState();
+    const double period = 0.25;
+    auto fast = std::make_shared<FunctionTargetTrajectory>(
+        [period](double t, Eigen::Vector3d& p, Eigen::Vector3d& v, Eigen::Vector3d& a) {
+            const double w = 2 * M_PI / period;
+            p = kCentre_m + kRadius_m * Eigen::Vector3d(std::cos(w * t), std::sin(w * t), 0);
+            v = kRadius_m * w * Eigen::Vector3d(-std::sin(w * t), std::cos(w * t), 0);
+            a = -w * w * (p - kCentre_m);
+        });
+    Eigen::Vector3d p, v, a;
+    fast->calcTarget(0, p, v, a);
+    arm.setHandState(state, p, Eigen::Vector3d::Zero());
+    InverseController::Options options;
+    int warnings = 0;
+    options.warn = [&warnings](const std::string&) { ++warnings; };
+    InverseController controller(arm.getSystem(), arm.getActuators(),
+                                 {LandmarkTarget{arm.getHandLandmark(), fast, 1.0}}, options);
+    const ControlRunResult result = controller.run(state, 0.5);
+    std::printf("too fast: %d saturated of %d, activations [%g, %g]\n", result.saturatedSteps,
+                result.steps, result.minActivation, result.maxActivation);
+    EXPECT_TRUE(result.completed);
+    EXPECT_GT(result.saturatedSteps, 0);
+    EXPECT_GT(warnings, 0);
+    EXPECT_NEAR(result.maxActivation, 1.0, 1e-3);  // full activation reached
+    EXPECT_LE(result.maxActivation, 1.0);
+    EXPECT_GE(result.minActivation, 0.0);
+}
+
+TEST(InverseController, FailedSolveKeepsPreviousExcitations) {
+    PlanarArmModel arm;
+    SimTK::State state = arm.makeState();
+    LandmarkTarget target{arm.getHandLandmark(), circle(kCentre_m, kRadius_m), 1.0};
+    Eigen::Vector3d p, v, a;
+    target.target->calcTarget(0, p, v, a);
+    arm.setHandState(state, p, v);
+    InverseController::Options options;
+    options.solver.maxIterations = 1;  // Ipopt cannot converge in one iteration
+    options.warn = [](const std::string&) {};
+    InverseController controller(arm.getSystem(), arm.getActuators(), {target}, options);
+    Eigen::VectorXd before(6);
+    before << 0.1, 0.2, 0.3, 0.4, 0.5, 0.6;
+    arm.getActuators().setExcitations(state, before);
+    const TrackingStep step = controller.calcAndSetExcitations(state);
+    EXPECT_EQ(step.status, StepStatus::SolverFailed);
+    Eigen::VectorXd after;
+    arm.getActuators().getExcitations(state, after);
+    EXPECT_EQ(after, before);
+    const ControlRunResult result = controller.run(state, 0.1);
+    EXPECT_TRUE(result.completed);
+    EXPECT_EQ(result.solverFailedSteps, 10);
+}
+
+TEST(InverseController, AccelerationModelIsExactForChangedActivations) {
+    // acc(a) = acc_now + J M^-1 T (a - a_now): set other activations and compare with Simbody
+    PlanarArmModel arm;
+    SimTK::State state = arm.makeState();
+    arm.setHandState(state, Eigen::Vector3d(0.3, 0.25, 0), Eigen::Vector3d(0.1, -0.2, 0));
+    const auto& muscles = arm.getActuators();
+    const auto& matter = arm.getSystem().getMatterSubsystem();
+    const Landmark hand = arm.getHandLandmark();
+    Eigen::VectorXd a0 = Eigen::VectorXd::Constant(6, 0.1), a1(6);
+    a1 << 0.5, 0.05, 0.3, 0.7, 0.2, 0.9;
+    muscles.setActivations(state, a0);
+    arm.getSystem().realize(state, SimTK::Stage::Acceleration);
+    const SimTK::Vec3 acc0 =
+        matter.getMobilizedBody(hand.body).findStationAccelerationInGround(state, hand.p_BL_m);
+    Eigen::MatrixXd T;
+    muscles.calcGeneralizedForcesPerUnitActivation(state, T);
+    SimTK::Vector tau(2), udot;
+    const Eigen::VectorXd dTau = T * (a1 - a0);
+    tau[0] = dTau[0];
+    tau[1] = dTau[1];
+    matter.multiplyByMInv(state, tau, udot);
+    SimTK::Matrix JS;
+    matter.calcStationJacobian(state, hand.body, hand.p_BL_m, JS);
+    const SimTK::Vector dAcc = JS * udot;
+    muscles.setActivations(state, a1);
+    arm.getSystem().realize(state, SimTK::Stage::Acceleration);
+    const SimTK::Vec3 acc1 =
+        matter.getMobilizedBody(hand.body).findStationAccelerationInGround(state, hand.p_BL_m);
+    for (int r = 0; r < 3; ++r) {
+        EXPECT_NEAR(acc1[r], acc0[r] + dAcc[r], 1e-9 * (1 + std::abs(acc1[r])));
+    }
+}
+
+TEST(InverseController, WritesCsvAndSto) {
+    PlanarArmModel arm;
+    SimTK::State state = arm.makeState();
+    LandmarkTarget target{arm.getHandLandmark(), circle(kCentre_m, kRadius_m), 1.0};
+    Eigen::Vector3d p, v, a;
+    target.target->calcTarget(0, p, v, a);
+    arm.setHandState(state, p, v);
+    InverseController controller(arm.getSystem(), arm.getActuators(), {target});
+    const ControlRunResult result = controller.run(state, 0.05);
+    const std::string csv = ::testing::TempDir() + "shellmuscle_tracking.csv";
+    const std::string sto = ::testing::TempDir() + "shellmuscle_tracking.sto";
+    result.log.writeCsv(csv);
+    result.log.writeSto(sto);
+    std::ifstream in(csv);
+    std::string header, line;
+    std::getline(in, header);
+    EXPECT_EQ(header.rfind("time,HAND_x,HAND_y,HAND_z,HAND_target_x", 0), 0u) << header;
+    EXPECT_NE(header.find("excitation_shoulder_flexor"), std::string::npos);
+    EXPECT_NE(header.find("activation_biarticular_extensor"), std::string::npos);
+    int rows = 0;
+    while (std::getline(in, line)) {
+        ++rows;
+    }
+    EXPECT_EQ(rows, 5);
+    std::ifstream stoIn(sto);
+    std::getline(stoIn, line);
+    EXPECT_EQ(line, "tracking");
+    std::getline(stoIn, line);
+    EXPECT_EQ(line, "version=1");
+    std::getline(stoIn, line);
+    EXPECT_EQ(line, "nRows=5");
+}
+
+TEST(InverseController, BadSetupIsAnError) {
+    PlanarArmModel arm;
+    EXPECT_THROW(InverseController(arm.getSystem(), arm.getActuators(), {}), Error);
+    InverseController::Options options;
+    options.rate_Hz = 0;
+    LandmarkTarget target{arm.getHandLandmark(), circle(kCentre_m, kRadius_m), 1.0};
+    EXPECT_THROW(InverseController(arm.getSystem(), arm.getActuators(), {target}, options), Error);
+}
+
+}  // namespace
+}  // namespace shellmuscle
+
+namespace shellmuscle {
+namespace {
+
+// sum over steps and muscles of |a_k - a_(k-1)|
+double activationVariation(const TrackingLog& log) {
+    double v = 0;
+    for (size_t k = 1; k < log.getSteps().size(); ++k) {
+        v += (log.getSteps()[k].activations - log.getSteps()[k - 1].activations).lpNorm<1>();
+    }
+    return v;
+}
+
+TEST(InverseController, SmoothnessWeightReducesActivationChanges) {
+    double variation[2], rmse[2];
+    const double weights[2] = {0.0, 100.0};
+    for (int run = 0; run < 2; ++run) {
+        PlanarArmModel arm;
+        SimTK::State state = arm.makeState();
+        LandmarkTarget target{arm.getHandLandmark(), circle(kCentre_m, kRadius_m), 1.0};
+        Eigen::Vector3d p, v, a;
+        target.target->calcTarget(0, p, v, a);
+        arm.setHandState(state, p, v);
+        InverseController::Options options;
+        options.smoothness = weights[run];
+        InverseController controller(arm.getSystem(), arm.getActuators(), {target}, options);
+        controller.initializeActivations(state);
+        const ControlRunResult result = controller.run(state, 1.0);
+        variation[run] = activationVariation(result.log);
+        rmse[run] = result.log.calcRmsError_m(0);
+    }
+    std::printf("activation variation %.4f (s = 0) vs %.4f (s = 100); RMSE %.4f vs %.4f mm\n",
+                variation[0], variation[1], 1e3 * rmse[0], 1e3 * rmse[1]);
+    EXPECT_LT(variation[1], variation[0]);
+    EXPECT_LE(rmse[1], kMaxRmse_m);
+}
+
+}  // namespace
+}  // namespace shellmuscle

@@ -1,0 +1,25 @@
+#pragma once
+// The thoracoscapular subject model of the shared data, as the generation tests use it: its
+// path, and the import at the pose of `shellmuscle-verify generation` (0 degrees of elevation,
+// the other coordinates at the file's defaults). A test skips when the file is absent.
+
+#include <shellmuscle/bodies/opensim/OpenSimShoulderImporter.h>
+
+#include <filesystem>
+
+namespace shellmuscle::tsmtest {
+
+/// The subject model without hand weight (may not exist: check before importing).
+inline std::filesystem::path getModelFile() {
+    return std::filesystem::path(SHELLMUSCLE_SHARED_DATA_DIR) / "thoracoscapular-seth2019" /
+           "TSM_subject_noWeight.osim";
+}
+
+/// The model imported at 0 degrees of elevation (shoulder_elv = 0).
+inline ShoulderModelDescription importAtZeroElevation(const std::filesystem::path& file) {
+    OpenSimShoulderImportOptions options;
+    options.coordinateOverrides["shoulder_elv"] = 0.0;
+    return OpenSimShoulderImporter(options).importFile(file.string());
+}
+
+}  // namespace shellmuscle::tsmtest
