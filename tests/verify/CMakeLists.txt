@@ -15,14 +15,12 @@ if(SHELLMUSCLE_BUILD_TESTS)
         add_test(NAME verify.${suite} COMMAND shellmuscle-verify ${suite})
         set_tests_properties(verify.${suite} PROPERTIES TIMEOUT 900)
     endforeach()
-    # The end-to-end abduction of issue 6 is its own suite, "abduction", not a ctest: it passes on
-    # the current muscles but takes about 22 minutes on 2 cores (hard muscle solves take thousands
-    # of Newton iterations; docs/controllers.md). Run it by hand:
+    # The end-to-end abduction is its own suite, "abduction", not a ctest: its hard muscle solves
+    # make it take tens of minutes (docs/results.md). Run it by hand:
     # `SHELLMUSCLE_CACHE_DIR=build/muscle_cache shellmuscle-verify abduction`.
-    # The generation suite as two ctests: the default model's rows (76) on the muscles the
-    # fixture generated into the build's cache, and the imported thoracoscapular muscles' rows
-    # (192; skipped with a note without ../shared/data), generated on first use into the same
-    # cache (about 3 minutes on 2 cores from a clean build; docs/generation.md).
+    # The generation suite as two ctests: the default model's rows on the muscles the fixture
+    # generated into the build's cache, and the imported thoracoscapular muscles' rows (they need
+    # ../shared/data), generated on first use into the same cache.
     add_test(NAME verify.generation_default
              COMMAND shellmuscle-verify --quick --check default_muscles generation)
     set_tests_properties(verify.generation_default PROPERTIES TIMEOUT 900

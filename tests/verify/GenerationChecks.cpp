@@ -1,6 +1,6 @@
 // Verification of automatic muscle generation (suite "generation"): every muscle of the default
 // model (assets/default_model/muscles.json) generated on the default bones, measured against the
-// requirements of issue 7. Rows per muscle:
+// requirements of a generated muscle. Rows per muscle:
 //   attachment_error_m     edges of the surface on their attachment curves (<= 0.1 mm)
 //   attachment_curve_on_bone_m  the attachment curves' points on their bone meshes (<= 0.1 mm;
 //                          the curves are smoothed along the bone normal within 0.08 mm)

@@ -1,7 +1,7 @@
 #pragma once
 // Rows of the generation suite shared by the default muscles (GenerationChecks.cpp) and the
 // muscles generated from an imported OpenSim model (GenerationOpenSimChecks.cpp): the same
-// requirements of issue 7 for every generated muscle.
+// requirements of a generated muscle for every one of them.
 
 #include "VerifyRegistry.h"
 

@@ -1,13 +1,12 @@
-// Suite "abduction" (issue 6, end to end): the reduced default shoulder (girdle welded at rest,
-// humerus + forearm on a ball about the GH centre) with the seven generated surface muscles of the
-// default model (ReducedShoulderModel, muscles from the cache) tracks EM and EL through a
-// scapular-plane abduction 0 -> 90 deg in 3 s (minimum jerk) with the InverseController. Gravity
-// on; muscles at ReducedShoulderOptions' sigma_max of 1 MPa (at MuscleFields' 0.3 MPa the muscles
-// saturate near 10 deg: docs/controllers.md). Rows: RMSE of EM and EL <= 2 mm (issue 6),
-// activations and excitations within [0, 1] at every step, no Ipopt failure. The full 3 s run is
-// the default; --quick runs the first 1 s of the same motion on the same muscles (the arm rises to
-// 19 deg). Timing to stderr. Not a ctest yet: with the current default muscles and bone contact a
-// muscle solve fails at rest (docs/controllers.md).
+// Suite "abduction" (end to end): the reduced default shoulder (girdle welded at rest, humerus +
+// forearm on a ball about the GH centre) with the seven generated surface muscles of the default
+// model (ReducedShoulderModel, muscles from the cache) tracks EM and EL through a scapular-plane
+// abduction 0 -> 90 deg in 3 s (minimum jerk) with the InverseController. Gravity on; muscles at
+// ReducedShoulderOptions' sigma_max of 1 MPa (at MuscleFields' 0.3 MPa they saturate early in the
+// lift). Rows: RMSE of EM and EL <= 2 mm, activations and excitations within [0, 1] at every step,
+// no Ipopt failure. The full 3 s run is the default; --quick runs the first 1 s of the same motion
+// on the same muscles (the arm rises to 19 deg). Timing to stderr. Not a ctest: the hard muscle
+// solves make the full run take tens of minutes (docs/results.md).
 
 #include "VerifyRegistry.h"
 
@@ -21,7 +20,7 @@
 namespace shellmuscle::verify {
 namespace {
 
-constexpr double kMaxRmse_m = 2e-3;  // issue 6
+constexpr double kMaxRmse_m = 2e-3;  // the tracking requirement: EM and EL within 2 mm
 constexpr double kDuration_s = 3.0;
 constexpr double kIntegratorAccuracy = 1e-4;
 
@@ -41,8 +40,8 @@ std::vector<Row> abductionChecks(const Options& opt) {
         const ScapularPlaneAbduction task =
             makeScapularPlaneAbduction(*model, M_PI / 2, kDuration_s);
         InverseController::Options options;
-        // RK-Merson at 1e-4 instead of the controller's 1e-6: the same RMSE (0.069 mm) with 8.5x
-        // fewer muscle solves (docs/controllers.md)
+        // RK-Merson at 1e-4 instead of the controller's 1e-6: the same RMSE with several times
+        // fewer muscle solves (bench_Abduction)
         options.integratorAccuracy = kIntegratorAccuracy;
         int warnings = 0;
         options.warn = [&warnings](const std::string& m) {

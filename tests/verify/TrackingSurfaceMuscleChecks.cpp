@@ -25,7 +25,7 @@ namespace shellmuscle::verify {
 namespace {
 
 constexpr double kLength_m = 0.2;    // muscle strips and forearm landmark distance
-constexpr double kMaxRmse_m = 2e-3;  // issue 6
+constexpr double kMaxRmse_m = 2e-3;  // the tracking requirement: within 2 mm
 constexpr double kSwing_rad = M_PI / 3;
 constexpr double kDuration_s = 1.0;
 

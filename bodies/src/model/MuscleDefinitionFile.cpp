@@ -216,7 +216,7 @@ std::vector<MuscleGeneratorBone> makeMuscleGeneratorBones(const ShoulderModelDes
         gridOptions.numThreads = 1;  // deterministic and polite on shared machines
         auto grid = std::make_shared<const SignedDistanceGrid>(exact, gridOptions);
         // the contact solves skip the mesh search for points far outside (the inflated sheet):
-        // the same forces, 1.8 times faster (bench_MuscleGeneration, contactView)
+        // those points exert no force, so the forces are the same at a fraction of the cost
         bones.push_back(
             {b.name, grid, b.X_TB, exact, std::make_shared<OutsideBoundedGridView>(grid)});
     }

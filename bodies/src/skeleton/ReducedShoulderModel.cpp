@@ -82,9 +82,9 @@ ShellContactOptions ReducedShoulderOptions::makeDefaultContactOptions() {
     ShellContactOptions c;
     c.stiffness_Pa_per_m = 2e8;
     c.smoothingWidth_m = 1e-4;
-    // phi'' n n^T alone is too soft where a sheet lies in a concave region (the supraspinatus in
-    // its fossa: Newton stalled at ~3 % per iteration and the abduction stopped at 0.126 s); the
-    // full curvature term on the C1 grids' convex regions makes Newton erratic.
+    // phi'' n n^T alone is too soft where a sheet lies in a concave region (a fossa: Newton
+    // converges too slowly there); the full curvature term on the C1 grids' convex regions makes
+    // Newton erratic.
     c.curvatureTangent = true;
     c.concaveCurvatureOnly = true;
     return c;

@@ -65,8 +65,8 @@ public:
         opts.SetStringValue("mehrotra_algorithm", "yes");
         opts.SetStringValue("mu_strategy", "adaptive");
         opts.SetStringValue("linear_solver", "mumps");
-        // MUMPS allocates (and the C library returns) its workspace at every solve; the default
-        // 1000 % extra workspace made a 7-variable solve cost 4.7 ms CPU here, 10 % gives 2.8 ms
+        // MUMPS allocates (and the C library returns) its workspace at every solve, so the
+        // default 1000 % extra workspace dominates the cost of these small solves
         opts.SetIntegerValue("mumps_mem_percent", 10);
         for (const auto& [name, value] : o.ipoptOptions) {
             // the registered type of the option decides how the value is read

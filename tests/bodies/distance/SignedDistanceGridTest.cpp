@@ -232,7 +232,7 @@ TEST(SignedDistanceGrid, BoxErrorAwayFromEdgesAndNearThem) {
     EXPECT_LE(worstSmooth, 1e-6 * h);
     // Inside, across the bisector plane of a 90-degree edge the gradient jumps by sqrt(2);
     // interpolating a kink of slope jump J on a grid of spacing h errs by up to about J h / 4
-    // (the linear-interpolation error of |x| at mid-cell). Measured: about 0.19 h.
+    // (the linear-interpolation error of |x| at mid-cell).
     EXPECT_LE(worstAll, std::sqrt(2.0) / 4 * h);
 }
 

@@ -30,7 +30,7 @@ MuscleSegmentDefinition findDefinition(const ShoulderModelDescription& model,
 }  // namespace
 
 // The teres minor, a narrow strap, becomes unstable under the full inflation pressure (Newton
-// stalls at about 0.43 of it). The generator then inflates it as far as a solve converges and
+// stalls part of the way). The generator then inflates it as far as a solve converges and
 // releases from there: the mechanics must converge all the way down to no pressure and leave
 // the sheet on the bones.
 TEST(DefaultMuscleGeneration, TeresMinorSettlesAfterAPartialInflation) {
@@ -53,7 +53,7 @@ TEST(DefaultMuscleGeneration, TeresMinorSettlesAfterAPartialInflation) {
 // The straight lines from the subscapularis' origin in the subscapular fossa to its insertion
 // on the lesser tuberosity run through the coracoid root of the default scapula; pushed out of
 // the bone along the distance gradient, the upper paths end over the root and the lower ones
-// below it, and the fit between them cut 6.7 mm into the bone. Its guide curve (in front of the
+// below it, and the fit between them cuts into the bone. Its guide curve (in front of the
 // glenoid neck, below the coracoid) starts every path below the root: the fit (before any
 // mechanics) is then within 1 mm of the bone surface.
 TEST(DefaultMuscleGeneration, SubscapularisGuideLeadsThePathBelowTheCoracoid) {

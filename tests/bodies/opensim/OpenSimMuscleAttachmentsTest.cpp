@@ -223,7 +223,7 @@ TEST(OpenSimMuscleAttachments, CurvesAreSmoothedOnTheBone) {
     std::printf("largest turning between segments: marched %.4f rad, smoothed %.4f rad\n",
                 maxTurning(marched), maxTurning(smoothed));
     EXPECT_GT(maxTurning(marched), 0.05);  // the facets are there to be smoothed
-    EXPECT_LT(maxTurning(smoothed), 0.3 * maxTurning(marched));  // measured 0.88 -> 0.17 rad
+    EXPECT_LT(maxTurning(smoothed), 0.3 * maxTurning(marched));  // the corners are gone
     OpenSimAttachmentOptions negative;
     negative.curveSmoothingWidth_m = -1e-3;
     EXPECT_THROW(makeRule(model, negative), Error);
@@ -504,8 +504,8 @@ TEST(OpenSimMuscleAttachments, ThoracoscapularThoraxLeavesTheGirdleOutsideAndFit
                                   std::abs(standIn.surface->findSignedDistance(front).distance_m));
     }
     EXPECT_GT(worstEllipsoid, 0.02);
-    // the generator's thorax is the muscle surface; the sternal head now spreads (its sternum
-    // point was 27 mm inside the ellipsoid, beyond the 20 mm limit) and the clavicular heads'
+    // the generator's thorax is the muscle surface; the sternal head spreads (its sternum point
+    // lies deeper inside the plain ellipsoid than the projection limit) and the clavicular heads'
     // curves lie outside the thorax
     const std::vector<MuscleGeneratorBone> bones = makeImportedMuscleGeneratorBones(model);
     const auto thoraxBone = std::find_if(bones.begin(), bones.end(),

@@ -1,11 +1,10 @@
 // Generation of a surface muscle from the thoracoscapular subject model (shared data, skipped when
 // absent) where the stepped release of the inflation pressure stalls: the anterior deltoid
 // (DeltoideusClavicle_A) at 0 degrees of elevation, the setting of `shellmuscle-verify
-// generation`, with the generation sheet at tautness 0.1 (the default before 0.5; at 0.5 this
-// release goes through). Before the release settled at once after a stall, this sheet kept a
-// quarter of the pressure (released_load_factor 0.25) and lay 6.6 mm inside the thorax surface. And
-// the teres major, whose free side curls with the 0.5 mm sheet where no bone holds it (1358 1/m),
-// so that the generator's second try with the 1 mm sheet is kept.
+// generation`, with the generation sheet at tautness 0.1 (at the default 0.5 this release goes
+// through): a stalled release must be finished by the long solve to zero pressure. And the teres
+// major, whose free side curls with the 0.5 mm sheet where no bone holds it, so that the
+// generator's second try with the 1 mm sheet is kept.
 
 #include <shellmuscle/bodies/model/DefaultMuscles.h>
 #include <shellmuscle/bodies/opensim/OpenSimMuscleAttachments.h>
@@ -42,7 +41,7 @@ SpreadPath spreadPath(const std::filesystem::path& file, const std::string& name
 }
 
 // The recovery from a stalled release: DeltoideusClavicle_A with its origin spread across the
-// clavicle (the rule without step 5b, which the suite used before it) at tautness 0.1 stalls in
+// clavicle (the rule with step 5b off) at tautness 0.1 stalls in
 // the stepped release and is settled from there. (With step 5b its release does not stall.)
 TEST(ThoracoscapularGeneration, AnteriorDeltoidSettlesAfterAStalledRelease) {
     const std::filesystem::path file = tsmtest::getModelFile();

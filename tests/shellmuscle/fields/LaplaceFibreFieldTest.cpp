@@ -80,7 +80,7 @@ TEST(LaplaceFibreFieldTest, SphereBandConvergesToTheLogTanProfile) {
         EXPECT_LT(error, 0.5 * previousError) << elements << " elements";
         previousError = error;
     }
-    // third order in the element size (measured: 4.9e-2, 1.0e-2, 1.1e-3, 1.9e-4)
+    // third order in the element size
     EXPECT_LT(previousError, 5e-4);
 }
 

@@ -41,8 +41,8 @@ struct ShellContactOptions {
     /// concave directions of the body (negative eigenvalues of d2d/dx2), so the contact tangent
     /// stays positive semidefinite. For interpolated bodies (C1 distance grids), where the full
     /// term on convex regions makes Newton erratic and phi'' n n^T alone is too soft where a
-    /// sheet lies in a concave fossa (a Newton step overshoots, the line search cuts it to 1/8
-    /// and the residual falls by ~3 % per iteration). Only the tangent changes, not the forces.
+    /// sheet lies in a concave fossa (Newton steps overshoot, the line search cuts them short and
+    /// the residual falls slowly). Only the tangent changes, not the forces.
     bool concaveCurvatureOnly = false;
     /// Contact points on the side edges v = 0 and v = 1 (in a muscle the free edges between the
     /// attachment rows u = 0 and u = 1). The interior Gauss points leave a strip along every

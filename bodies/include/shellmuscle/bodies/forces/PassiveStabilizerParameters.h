@@ -7,12 +7,11 @@
 ///
 /// The defaults are engineering choices for a stable passive model, not measured tissue values:
 /// they hold the clavicle, scapula and hanging arm within a few degrees of the rest posture under
-/// gravity with a 2 kg hand load (SC 4.3 deg, AC 3.4 deg, GH 2.3 deg, GH head translation 0.3 mm
-/// in the primitive model). Capsule damping on SC and AC is small on purpose: the clavicle's
+/// gravity with a 2 kg hand load (and the humeral head within a fraction of a millimetre of its
+/// socket). Capsule damping on SC and AC is small on purpose: the clavicle's
 /// inertia about its long axis is tiny (about 5e-6 kg m^2), so a damping of c N m s/rad there is
 /// a decay rate of c / 5e-6 1/s that an explicit integrator must resolve; its spin mode against
-/// the capsule stiffness (about 5000 rad/s) already sets the RK-Merson step (about 0.7 ms). Later
-/// issues (muscles) may lower the capsule stiffness or add neutral zones once muscles carry load.
+/// the capsule stiffness (about 5000 rad/s) already sets the RK-Merson step (about 0.7 ms).
 
 namespace shellmuscle {
 

@@ -37,13 +37,11 @@ struct ThoraxEllipsoidStandIn {
     /// (makeImportedMuscleGeneratorBones): the intersection (IntersectionContactSurface) of
     /// `surface` with its copy shifted down by muscleShift_m. Why: the fit is stretched upwards
     /// by the cervical spine in the thorax mesh, and scaled to touch the scapula on the back, so
-    /// in front its top contains the sternal end of the clavicle and the coracoid (the
-    /// thoracoscapular subject model: 142 of 203 clavicle vertices inside, up to 40 mm, the
-    /// sternum 20-25 mm inside it at the manubrium). A muscle attached to a bone inside its
-    /// contact surface cannot avoid penetrating it. The shifted copy lowers the top in front and
-    /// on the sides and follows the sternum (on that model within 2 mm from 40 to 160 mm below
-    /// the thorax origin) while below the crease, where the two copies meet (muscleShift_m / 2
-    /// below the fit's centre), the ellipsoid is unchanged.
+    /// in front its top contains the sternal end of the clavicle, the coracoid and the front of
+    /// the sternum. A muscle attached to a bone inside its contact surface cannot avoid
+    /// penetrating it. The shifted copy lowers the top in front and on the sides and follows the
+    /// sternum, while below the crease, where the two copies meet (muscleShift_m / 2 below the
+    /// fit's centre), the ellipsoid is unchanged.
     std::shared_ptr<const ContactSurface> muscleSurface;
 
     /// Makes the stand-in from the description's thorax mesh and contact points. The ribcage

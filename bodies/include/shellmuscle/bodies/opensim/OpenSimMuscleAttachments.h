@@ -187,10 +187,8 @@ private:
 
 /// Offset surfaces of imported bones for muscle generation: 1 mm outside the mesh, remeshed at
 /// the 1.5 mm grid step and not coarsened (MeshOffsetOptions' default coarsens edges up to 3 mm,
-/// whose facet kinks the attachment curves and the settled sheets followed: on the
-/// thoracoscapular model 180 of 192 generation rows passed with it, 182 without; e.g. the
-/// curvature of Supraspinatus_A 3013 -> 145 1/m, the penetration of Subscapularis_S 0.84 ->
-/// 0.095 mm; the humerus mesh has 36,710 triangles instead of 9,144).
+/// and the attachment curves and the settled sheets follow the kinks between such facets, which
+/// shows as curvature and penetration of the generated muscles).
 inline MeshOffsetOptions makeMuscleBoneOffsetOptions() {
     MeshOffsetOptions options;
     options.targetEdgeLength_m = options.spacing_m;

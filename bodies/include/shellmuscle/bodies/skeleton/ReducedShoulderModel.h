@@ -29,59 +29,49 @@ struct ReducedShoulderOptions {
     /// stand-in for the capsule's damping (the full model's GH capsule uses 0.5).
     double jointDamping_Nms_per_rad = 0.05;
     /// Contact of the muscles with their bones: the generator's law (penalty 2e8 Pa/m, smoothing
-    /// 0.1 mm; of the curvature tangent only the concave part, concaveCurvatureOnly: without it
-    /// Newton stalls where a sheet lies in a fossa, with all of it Newton is erratic on the
-    /// interpolated distance grids) with offset 0 (the
-    /// mid-surface kept out of the bone). The generated rest surfaces lie on the bones within
-    /// 0.2 mm (0.8 mm: subscapularis on the humerus); with the generator's 0.6 mm offset or a
-    /// thickness offset they would start deep in the penalty, which no solve at rest survives.
-    /// At full activation (3 kN/m tension over a 24 mm head: 125 kPa) a muscle sinks 0.6 mm.
+    /// 0.1 mm; of the curvature tangent only the concave part, concaveCurvatureOnly, which keeps
+    /// Newton converging both in a fossa and over the interpolated grids' convex regions) with
+    /// offset 0 (the mid-surface kept out of the bone). The generated rest surfaces lie on the
+    /// bones, so a larger offset would start them deep in the penalty, which no solve at rest
+    /// survives.
     ShellContactOptions contact = makeDefaultContactOptions();
     double contactOffset_m = 0;
     /// A contact bone that a muscle's rest mid-surface already cuts into deeper than this (m) is
     /// left out of that muscle's contact (and noted in getNotes()): the penalty would push the
-    /// sheet out through its own attachments, and the rest state has no equilibrium with it. The
-    /// default muscles' subscapularis (its fit cuts about 8 mm into the scapula) is such a case.
+    /// sheet out through its own attachments, and the rest state has no equilibrium with it.
     double maxRestPenetration_m = 1e-3;
     /// Maximum isometric stress of every muscle (Pa). 1 MPa, the top of the 0.3-1.0 MPa that
     /// musculoskeletal models use: the generated sheets have a uniform thickness, so a muscle's
     /// force is sigma_max t w with w its narrow insertion width (6 mm for a point attachment),
-    /// far below its PCSA. At MuscleFields' 0.3 MPa (Blemker et al. 2005) the rest-posture
-    /// insertion forces at activation 1 are 16 N (teres minor) to 199 N (subscapularis),
-    /// middle deltoid 92 N, and an abduction with gravity saturates near 10 deg.
+    /// far below its PCSA; at lower stresses the arm cannot be lifted against gravity.
     double sigmaMax_Pa = 1e6;
     /// Newton settings of the muscles' solves (ShellNewtonOptions; full Newton, backtracking line
-    /// search). The muscle defaults (safeguard line search, relative residual 1e-10, 30
-    /// iterations per load step) fail on the generated muscles at rest: near-slack membranes at
-    /// the minimum activation diverge without an energy line search, and on the interpolated
-    /// bone grids (C1 distance) Newton stalls between 1e-8 and 2e-4 relative residual (up to
-    /// 2e-4 N) as the arm moves. So: residual 5e-4 relative (of the largest force in the
-    /// shell), at most 100 iterations per load step. A controller taking dtau/da by a central
-    /// difference then needs an activation step of about 2e-3 (error ~ tolerance / step); 1e-2
-    /// reaches activation 0 from the minimum 0.01, where the membrane is slack and fails.
+    /// search). Residual 5e-4 relative (of the largest force in the shell): the muscle default
+    /// 1e-10 is out of reach on the interpolated bone grids (C1 distance), where Newton
+    /// converges only linearly, and the energy line search keeps near-slack membranes at the
+    /// minimum activation from diverging. A controller taking dtau/da by a central difference
+    /// then needs an activation step of about 2e-3 (error ~ tolerance / step); a step that
+    /// reaches activation 0 from the minimum 0.01 meets a slack membrane, which fails.
     /// The force scale is at least the muscle's capacity sigma_max t w (w the length of its
     /// insertion edge, >= 6 mm; ShellNewtonOptions::minForceScale_N): near the minimum activation
-    /// a sheet's own forces are a few newtons and Newton on the grids stalls at a few hundredths
-    /// of a newton (the supraspinatus and middle deltoid at 0.3 s), far below what matters for
-    /// forces of 50-700 N.
+    /// a sheet's own forces are a few newtons, and a tolerance relative to them would ask for
+    /// hundredths of a newton, far below what matters for forces of 50-700 N.
     double newtonResidualTolerance = 5e-4;
     /// Kirchhoff-Love bending of the muscle sheets (their thickness from the definitions) in
     /// addition to the membrane.
     bool bending = false;
-    /// Estimated displacement error allowed, relative to the reference bounding box (the muscle
-    /// default 1e-6 fails where Newton converges linearly on the grids: 1e-4, about 10 um).
+    /// Estimated displacement error allowed, relative to the reference bounding box (1e-4, about
+    /// 10 um; the muscle default 1e-6 fails where Newton converges linearly on the grids).
     double newtonIncrementTolerance = 1e-4;
-    /// Newton iterations per load step. 400: with 100 the regenerated supraspinatus stalls at
-    /// 0.68 s of the abduction (a sheet slipping over the humeral head descends slowly); only the
-    /// hard solves use them.
+    /// Newton iterations per load step. A sheet slipping over the humeral head descends slowly in
+    /// energy and needs hundreds of iterations; only such hard solves use them.
     int newtonMaxIterations = 400;
     /// Shift indefinite tangents to positive definite ones in the muscles' Newton steps
     /// (ShellNewtonOptions::modifyIndefiniteTangent).
     bool modifyIndefiniteTangent = true;
     /// Start each muscle solve from a sheet moved with its bones
-    /// (ShellMuscle::setFollowBonesPredictor). On the first 0.5 s of the scapular-plane
-    /// abduction: 39 % fewer Newton iterations in the integrator's solves (bench_Abduction,
-    /// predictor).
+    /// (ShellMuscle::setFollowBonesPredictor): fewer Newton iterations in the integrator's
+    /// solves, the same solutions.
     bool followBonesPredictor = true;
 
     static ShellContactOptions makeDefaultContactOptions();
