@@ -1,7 +1,10 @@
 #pragma once
 // The thoracoscapular subject model of the shared data, as the generation tests use it: its
 // path, and the import at the pose of `shellmuscle-verify generation` (0 degrees of elevation,
-// the other coordinates at the file's defaults). A test skips when the file is absent.
+// the other coordinates at the file's defaults). A test requires the file with
+// SHELLMUSCLE_REQUIRE_SHARED_DATA (support/SharedData.h).
+
+#include "support/SharedData.h"
 
 #include <shellmuscle/bodies/opensim/OpenSimShoulderImporter.h>
 
@@ -11,8 +14,7 @@ namespace shellmuscle::tsmtest {
 
 /// The subject model without hand weight (may not exist: check before importing).
 inline std::filesystem::path getModelFile() {
-    return std::filesystem::path(SHELLMUSCLE_SHARED_DATA_DIR) / "thoracoscapular-seth2019" /
-           "TSM_subject_noWeight.osim";
+    return test::getSharedDataPath("thoracoscapular-seth2019/TSM_subject_noWeight.osim");
 }
 
 /// The model imported at 0 degrees of elevation (shoulder_elv = 0).

@@ -16,6 +16,7 @@
 
 #include "GenerationRows.h"
 #include "VerifyRegistry.h"
+#include "support/SharedData.h"
 
 #include <shellmuscle/bodies/model/DefaultMuscles.h>
 #include <shellmuscle/bodies/model/MuscleDefinitionFile.h>
@@ -38,8 +39,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const fs::path kModelFile = fs::path(SHELLMUSCLE_SHARED_DATA_DIR) / "thoracoscapular-seth2019" /
-                            "TSM_subject_noWeight.osim";
+const fs::path kModelFile =
+    test::getSharedDataPath("thoracoscapular-seth2019/TSM_subject_noWeight.osim");
 
 // The thoracoscapular paths generated: the rotator cuff and deltoid elements (humeral-head rows)
 // and the other paths that end on the humerus.
@@ -107,11 +108,9 @@ Row errorRow(const std::string& check, const std::string& message) {
 }
 
 std::vector<Row> checkThoracoscapularMuscles(const Options& options) {
-    if (!fs::exists(kModelFile)) {
-        std::cerr << "shellmuscle-verify: note: " << kModelFile.string()
-                  << " absent: the generation rows of the thoracoscapular model are skipped\n";
-        return {};
-    }
+    if (std::vector<Row> missing;
+        !hasSharedData(kModelFile, "thoracoscapular model: generation rows", missing))
+        return missing;
     // the rest pose of the requirement: 0 degrees of elevation (the file's default is 18
     // degrees); the other coordinates keep their defaults
     OpenSimShoulderImportOptions importOptions;

@@ -5,6 +5,7 @@
 // rest coordinates. Rows are produced only when the shared data folder is present.
 
 #include "VerifyRegistry.h"
+#include "support/SharedData.h"
 
 #include <shellmuscle/Error.h>
 #include <shellmuscle/bodies/opensim/OpenSimKinematics.h>
@@ -27,7 +28,7 @@ using shellmuscle::verify::Row;
 constexpr double kDistanceTolerance = 1e-6;  // relative
 constexpr double kClosureBound_m = 1e-9;
 
-const fs::path kData(SHELLMUSCLE_SHARED_DATA_DIR);
+const fs::path kData = shellmuscle::test::getSharedDataDir();
 
 struct ModelCase {
     std::string label;
@@ -49,11 +50,9 @@ std::string boneOf(const std::string& body) {
 }
 
 std::vector<Row> runCase(const ModelCase& c) {
-    if (!fs::exists(kData / c.file)) {
-        std::cerr << "shellmuscle-verify: note: " << (kData / c.file).string()
-                  << " absent: the skeleton import rows of '" << c.label << "' are skipped\n";
-        return {};
-    }
+    if (std::vector<Row> missing; !shellmuscle::verify::hasSharedData(
+            kData / c.file, c.label + ": skeleton import rows", missing))
+        return missing;
     shellmuscle::OpenSimShoulderImportOptions options;
     for (const auto& g : c.geometryPaths)
         options.readOptions.geometrySearchPaths.push_back((kData / g).string());

@@ -15,6 +15,7 @@
 
 #include "SkeletonHangingArm.h"
 #include "VerifyRegistry.h"
+#include "support/SharedData.h"
 
 #include <shellmuscle/bodies/model/ThoraxEllipsoidStandIn.h>
 #include <shellmuscle/bodies/opensim/OpenSimShoulderImporter.h>
@@ -28,17 +29,15 @@ namespace shellmuscle::verify {
 namespace {
 
 namespace fs = std::filesystem;
-const fs::path kData(SHELLMUSCLE_SHARED_DATA_DIR);
+const fs::path kData = shellmuscle::test::getSharedDataDir();
 constexpr double kMaxFitRms_m = 0.03;
 
 std::vector<Row> runCase(const std::string& label, const std::string& file, const Options& options,
                          const std::string& meshFolder = "") {
     const fs::path path = kData / file;
-    if (!fs::exists(path)) {
-        std::cerr << "shellmuscle-verify: note: " << path.string()
-                  << " absent: the imported hanging-arm rows of '" << label << "' are skipped\n";
-        return {};
-    }
+    if (std::vector<Row> missing;
+        !hasSharedData(path, label + ": imported hanging-arm rows", missing))
+        return missing;
     OpenSimShoulderImportOptions importOptions;
     if (!meshFolder.empty())
         importOptions.readOptions.geometrySearchPaths.push_back((kData / meshFolder).string());

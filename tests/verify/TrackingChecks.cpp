@@ -11,6 +11,7 @@
 //   shared data is present.
 
 #include "VerifyRegistry.h"
+#include "support/SharedData.h"
 
 #include <shellmuscle/controllers/forward/ForwardController.h>
 #include <shellmuscle/controllers/inverse/ActivationQpSolver.h>
@@ -220,12 +221,9 @@ std::vector<Row> armChecks(const Options&) {
 
 std::vector<Row> trcChecks(const Options&) {
     const std::string path =
-        std::string(SHELLMUSCLE_SHARED_DATA_DIR) + "/thoracoscapular-seth2019/markers/ABD01.trc";
-    if (!std::filesystem::exists(path)) {
-        std::cerr << "shellmuscle-verify: note: " << path
-                  << " absent: the .trc reader rows are skipped\n";
-        return {};
-    }
+        test::getSharedDataPath("thoracoscapular-seth2019/markers/ABD01.trc").string();
+    if (std::vector<Row> missing; !hasSharedData(path, "ABD01.trc: .trc reader rows", missing))
+        return missing;
     TrcHeader header;
     const MarkerTrajectories m = readTrcFile(path, &header);
     std::vector<Row> rows;

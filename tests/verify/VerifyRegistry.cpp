@@ -1,6 +1,9 @@
 #include "VerifyRegistry.h"
 
+#include "support/SharedData.h"
+
 #include <cmath>
+#include <iostream>
 
 namespace shellmuscle::verify {
 
@@ -33,6 +36,23 @@ Row bound(const std::string& check, double boundValue, double computed) {
     row.passed = std::isfinite(computed) && computed <= boundValue;
     row.status = row.passed ? "pass" : "FAIL";
     return row;
+}
+
+bool hasSharedData(const std::filesystem::path& path, const std::string& what,
+                   std::vector<Row>& rows) {
+    if (std::filesystem::exists(path))
+        return true;
+    const std::string message = test::describeMissingSharedData(path);
+    if (test::isContinuousIntegration()) {
+        Row row;
+        row.check = what;
+        row.passed = false;
+        row.status = "ERROR: " + message;
+        rows.push_back(row);
+    } else {
+        std::cerr << "shellmuscle-verify: note: " << message << ": " << what << " skipped\n";
+    }
+    return false;
 }
 
 }  // namespace shellmuscle::verify

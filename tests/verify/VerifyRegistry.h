@@ -3,6 +3,7 @@
 // one suite with SHELLMUSCLE_VERIFY_CHECK; main() runs the requested suites and prints CSV rows
 //   suite,check,reference,computed,rel_error,tolerance,status
 
+#include <filesystem>
 #include <functional>
 #include <string>
 #include <vector>
@@ -29,6 +30,12 @@ Row match(const std::string& check, double reference, double computed, double to
           double scale = 0.0);
 /// A row requiring computed <= bound (both >= 0).
 Row bound(const std::string& check, double bound, double computed);
+
+/// Whether the shared data `path` (a file or folder of ../shared/data, see support/SharedData.h)
+/// exists. If not, `what` (the rows that need it) are left out: outside CI with a note on stderr,
+/// in CI (CI=true) with an ERROR row named `what` appended to `rows`, so that the run fails.
+bool hasSharedData(const std::filesystem::path& path, const std::string& what,
+                   std::vector<Row>& rows);
 
 /// Options from the command line that checks may read.
 struct Options {

@@ -5,6 +5,8 @@
 #include <shellmuscle/Error.h>
 #include <shellmuscle/bodies/mesh/VtpReader.h>
 
+#include "support/SharedData.h"
+
 #include <gtest/gtest.h>
 #include <zlib.h>
 #include <Eigen/Geometry>
@@ -516,9 +518,8 @@ TEST_F(VtpFiles, WrongCounts) {
 // ---- every mesh of the shared data --------------------------------------------------------
 
 TEST(VtpSharedData, EveryVtpFileLoads) {
-    const fs::path root(SHELLMUSCLE_SHARED_DATA_DIR);
-    if (!fs::exists(root))
-        GTEST_SKIP() << "shared data folder " << root << " absent: skipping the real-mesh test";
+    const fs::path root = shellmuscle::test::getSharedDataDir();
+    SHELLMUSCLE_REQUIRE_SHARED_DATA(root);
     int files = 0;
     for (const auto& entry : fs::recursive_directory_iterator(root)) {
         if (entry.path().extension() != ".vtp")

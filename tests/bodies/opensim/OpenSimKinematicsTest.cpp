@@ -7,6 +7,8 @@
 #include <shellmuscle/bodies/opensim/OpenSimModelReader.h>
 #include <shellmuscle/bodies/opensim/OpenSimSimbodyTree.h>
 
+#include "support/SharedData.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -178,7 +180,7 @@ TEST(OpenSimKinematics, TreeErrorsNameTheJoint) {
 
 // ---- the shared models ------------------------------------------------------------------
 
-const fs::path kData(SHELLMUSCLE_SHARED_DATA_DIR);
+const fs::path kData = shellmuscle::test::getSharedDataDir();
 
 struct SharedModel {
     const char* file;
@@ -191,8 +193,7 @@ const SharedModel kModels[] = {
     {"das3-arm-model/das4_v4.osim", ""}};
 
 TEST(OpenSimKinematicsSharedData, ModelsMatchSimbodyAtDefaultAndRandomCoordinates) {
-    if (!fs::exists(kData))
-        GTEST_SKIP() << "shared data folder " << kData << " absent: skipping";
+    SHELLMUSCLE_REQUIRE_SHARED_DATA(kData);
     std::mt19937 rng(11);
     for (const auto& m : kModels) {
         SCOPED_TRACE(m.file);
@@ -205,8 +206,7 @@ TEST(OpenSimKinematicsSharedData, ModelsMatchSimbodyAtDefaultAndRandomCoordinate
 }
 
 TEST(OpenSimKinematicsSharedData, PointConstraintAssembly) {
-    if (!fs::exists(kData))
-        GTEST_SKIP() << "shared data folder " << kData << " absent: skipping";
+    SHELLMUSCLE_REQUIRE_SHARED_DATA(kData);
     // The generic model's defaults satisfy its AC PointConstraint (they were assembled by
     // OpenSim with the same ScapulothoracicJoint kinematics): a check of that joint's formula.
     const OpenSimModel generic = readOpenSimModel(
@@ -247,8 +247,7 @@ TEST(OpenSimKinematicsSharedData, PointConstraintAssembly) {
 }
 
 TEST(OpenSimKinematicsSharedData, CouplersSetDependentDefaults) {
-    if (!fs::exists(kData))
-        GTEST_SKIP() << "shared data folder " << kData << " absent: skipping";
+    SHELLMUSCLE_REQUIRE_SHARED_DATA(kData);
     OpenSimModel das = readOpenSimModel((kData / "das3-arm-model/das4_v4.osim").string());
     // Change the independent default: the dependent one follows the coupler's spline.
     for (auto& c : das.coordinates)

@@ -4,6 +4,8 @@
 #include <shellmuscle/Error.h>
 #include <shellmuscle/bodies/opensim/OpenSimModelReader.h>
 
+#include "support/SharedData.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -269,7 +271,7 @@ TEST(OpenSimModelReader, MalformedModelsGiveFileAndLine) {
 
 // ---- the shared models ------------------------------------------------------------------
 
-const fs::path kData(SHELLMUSCLE_SHARED_DATA_DIR);
+const fs::path kData = shellmuscle::test::getSharedDataDir();
 
 struct Expected {
     const char* file;
@@ -277,8 +279,7 @@ struct Expected {
 };
 
 TEST(OpenSimModelReaderSharedData, ShoulderModelsLoad) {
-    if (!fs::exists(kData))
-        GTEST_SKIP() << "shared data folder " << kData << " absent: skipping";
+    SHELLMUSCLE_REQUIRE_SHARED_DATA(kData);
     const Expected models[] = {
         {"thoracoscapular-seth2019/TSM_subject_noWeight.osim", 7, 7, 24, 33, 7},
         {"thoracoscapular-seth2019/TSM_subject_2kgWeight.osim", 7, 7, 24, 33, 7},
@@ -322,8 +323,7 @@ TEST(OpenSimModelReaderSharedData, ShoulderModelsLoad) {
 }
 
 TEST(OpenSimModelReaderSharedData, ThoracoscapularDetails) {
-    if (!fs::exists(kData))
-        GTEST_SKIP() << "shared data folder " << kData << " absent: skipping";
+    SHELLMUSCLE_REQUIRE_SHARED_DATA(kData);
     const OpenSimModel m =
         readOpenSimModel((kData / "thoracoscapular-seth2019/TSM_subject_noWeight.osim").string());
     const OpenSimJoint* st = m.findJoint("scapulothoracic");

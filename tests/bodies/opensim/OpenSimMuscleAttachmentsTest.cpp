@@ -9,6 +9,7 @@
 #include <shellmuscle/bodies/opensim/OpenSimMuscleAttachments.h>
 #include <shellmuscle/bodies/opensim/OpenSimShoulderImporter.h>
 
+#include "support/SharedData.h"
 #include "support/ThoracoscapularTestModel.h"
 
 #include <gtest/gtest.h>
@@ -400,8 +401,7 @@ TEST(OpenSimMuscleAttachments, SpreadPathsUsesTheModelsPathsByName) {
 // paths spread into curves on them.
 TEST(OpenSimMuscleAttachments, ThoracoscapularPathsToTheHumerusSpreadOntoTheBones) {
     const std::filesystem::path file = tsmtest::getModelFile();
-    if (!std::filesystem::exists(file))
-        GTEST_SKIP() << file << " absent: skipping";
+    SHELLMUSCLE_REQUIRE_SHARED_DATA(file);
     const ShoulderModelDescription model = OpenSimShoulderImporter().importFile(file.string());
     std::vector<std::string> notes;
     const std::vector<MuscleGeneratorBone> bones = makeImportedMuscleGeneratorBones(model, &notes);
@@ -467,8 +467,7 @@ TEST(OpenSimMuscleAttachments, ThoracoscapularPathsToTheHumerusSpreadOntoTheBone
 // sternum, and the sternal head of the pectoralis major spreads onto it.
 TEST(OpenSimMuscleAttachments, ThoracoscapularThoraxLeavesTheGirdleOutsideAndFitsTheSternum) {
     const std::filesystem::path file = tsmtest::getModelFile();
-    if (!std::filesystem::exists(file))
-        GTEST_SKIP() << file << " absent: skipping";
+    SHELLMUSCLE_REQUIRE_SHARED_DATA(file);
     const ShoulderModelDescription model = tsmtest::importAtZeroElevation(file);
     const ThoraxEllipsoidStandIn standIn = ThoraxEllipsoidStandIn::calcFromDescription(model);
     EXPECT_GT(standIn.muscleShift_m, 0.05);

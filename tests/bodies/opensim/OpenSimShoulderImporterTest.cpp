@@ -7,6 +7,8 @@
 #include <shellmuscle/bodies/opensim/OpenSimModelReader.h>
 #include <shellmuscle/bodies/opensim/OpenSimShoulderImporter.h>
 
+#include "support/SharedData.h"
+
 #include <gtest/gtest.h>
 #include <Eigen/Eigenvalues>
 
@@ -21,7 +23,7 @@ namespace shellmuscle {
 namespace {
 
 namespace fs = std::filesystem;
-const fs::path kData(SHELLMUSCLE_SHARED_DATA_DIR);
+const fs::path kData = shellmuscle::test::getSharedDataDir();
 const std::string kSubject =
     (kData / "thoracoscapular-seth2019/TSM_subject_noWeight.osim").string();
 const std::string kSubject2kg =
@@ -29,10 +31,6 @@ const std::string kSubject2kg =
 const std::string kGeneric =
     (kData / "opensim-core-thoracoscapular/ThoracoscapularShoulderModel.osim").string();
 const std::string kDas = (kData / "das3-arm-model/das4_v4.osim").string();
-
-#define SKIP_WITHOUT_DATA() \
-    if (!fs::exists(kData)) \
-    GTEST_SKIP() << "shared data folder " << kData << " absent: skipping"
 
 OpenSimShoulderImportOptions withGenericGeometry() {
     OpenSimShoulderImportOptions options;
@@ -89,14 +87,14 @@ void expectMarkerDistancesKept(const std::string& file,
 }
 
 TEST(OpenSimShoulderImporter, MarkerDistancesOnABodyAreKept) {
-    SKIP_WITHOUT_DATA();
+    SHELLMUSCLE_REQUIRE_SHARED_DATA(kData);
     expectMarkerDistancesKept(kSubject, {});
     expectMarkerDistancesKept(kGeneric, withGenericGeometry());
     expectMarkerDistancesKept(kDas, {});
 }
 
 TEST(OpenSimShoulderImporter, IsbFramesFollowTheirDefinitions) {
-    SKIP_WITHOUT_DATA();
+    SHELLMUSCLE_REQUIRE_SHARED_DATA(kData);
     for (const std::string& file : {kSubject, kDas}) {
         SCOPED_TRACE(file);
         const ShoulderModelDescription d = OpenSimShoulderImporter().importFile(file);
@@ -145,7 +143,7 @@ TEST(OpenSimShoulderImporter, IsbFramesFollowTheirDefinitions) {
 }
 
 TEST(OpenSimShoulderImporter, BonesAndLandmarksInPlausiblePlaces) {
-    SKIP_WITHOUT_DATA();
+    SHELLMUSCLE_REQUIRE_SHARED_DATA(kData);
     using Landmarks = std::vector<std::pair<std::string, std::string>>;
     const Landmarks all = {{"thorax", "IJ"},  {"scapula", "AA"}, {"scapula", "TS"},
                            {"scapula", "AI"}, {"humerus", "EL"}, {"humerus", "EM"}};
@@ -253,7 +251,7 @@ TEST(OpenSimShoulderImporter, BonesAndLandmarksInPlausiblePlaces) {
 }
 
 TEST(OpenSimShoulderImporter, ForearmMassPropertiesMergeByParallelAxes) {
-    SKIP_WITHOUT_DATA();
+    SHELLMUSCLE_REQUIRE_SHARED_DATA(kData);
     const OpenSimModel model = readOpenSimModel(kSubject);
     const ShoulderModelDescription d = OpenSimShoulderImporter().importModel(model);
     // Independent computation in ground with the assembled rest pose.
@@ -300,7 +298,7 @@ TEST(OpenSimShoulderImporter, ForearmMassPropertiesMergeByParallelAxes) {
 }
 
 TEST(OpenSimShoulderImporter, MusclePathsFollowTheirBones) {
-    SKIP_WITHOUT_DATA();
+    SHELLMUSCLE_REQUIRE_SHARED_DATA(kData);
     const OpenSimModel model = readOpenSimModel(kSubject);
     const ShoulderModelDescription d = OpenSimShoulderImporter().importModel(model);
     ASSERT_EQ(d.musclePaths.size(), 33u);
@@ -348,7 +346,7 @@ TEST(OpenSimShoulderImporter, MusclePathsFollowTheirBones) {
 }
 
 TEST(OpenSimShoulderImporter, UnusedElementsAreListed) {
-    SKIP_WITHOUT_DATA();
+    SHELLMUSCLE_REQUIRE_SHARED_DATA(kData);
     const ShoulderModelDescription d = OpenSimShoulderImporter().importFile(kSubject);
     for (const char* fragment :
          {"ScapulothoracicJoint 'scapulothoracic'", "WrapEllipsoid 'Thorax'", "WrapCylinder",
@@ -369,7 +367,7 @@ TEST(OpenSimShoulderImporter, UnusedElementsAreListed) {
 }
 
 TEST(OpenSimShoulderImporter, InertiasAreMadeAcceptableToSimbody) {
-    SKIP_WITHOUT_DATA();
+    SHELLMUSCLE_REQUIRE_SHARED_DATA(kData);
     const OpenSimModel model = readOpenSimModel(kSubject);
     const auto principal = [](const Eigen::Matrix3d& I) {
         return Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(I).eigenvalues().eval();
@@ -401,7 +399,7 @@ TEST(OpenSimShoulderImporter, InertiasAreMadeAcceptableToSimbody) {
 }
 
 TEST(OpenSimShoulderImporter, OpenSimFramesOptionKeepsTheBodyFrames) {
-    SKIP_WITHOUT_DATA();
+    SHELLMUSCLE_REQUIRE_SHARED_DATA(kData);
     OpenSimShoulderImportOptions options;
     options.useIsbFrames = false;
     const OpenSimModel model = readOpenSimModel(kSubject);
@@ -424,7 +422,7 @@ TEST(OpenSimShoulderImporter, OpenSimFramesOptionKeepsTheBodyFrames) {
 }
 
 TEST(OpenSimShoulderImporter, ErrorsAndMissingData) {
-    SKIP_WITHOUT_DATA();
+    SHELLMUSCLE_REQUIRE_SHARED_DATA(kData);
     OpenSimModel model = readOpenSimModel(kSubject);
     OpenSimShoulderImportOptions noScapula;
     noScapula.scapulaBodies = {"omoplate"};

@@ -10,6 +10,7 @@
 #include <shellmuscle/bodies/opensim/OpenSimMuscleAttachments.h>
 #include <shellmuscle/generation/MuscleGenerator.h>
 
+#include "support/SharedData.h"
 #include "support/ThoracoscapularTestModel.h"
 
 #include <gtest/gtest.h>
@@ -45,8 +46,7 @@ SpreadPath spreadPath(const std::filesystem::path& file, const std::string& name
 // the stepped release and is settled from there. (With step 5b its release does not stall.)
 TEST(ThoracoscapularGeneration, AnteriorDeltoidSettlesAfterAStalledRelease) {
     const std::filesystem::path file = tsmtest::getModelFile();
-    if (!std::filesystem::exists(file))
-        GTEST_SKIP() << file << " absent: skipping";
+    SHELLMUSCLE_REQUIRE_SHARED_DATA(file);
     OpenSimAttachmentOptions across;
     across.originAlongBoneToVia = false;
     const SpreadPath path = spreadPath(file, "DeltoideusClavicle_A", across);
@@ -74,8 +74,7 @@ TEST(ThoracoscapularGeneration, AnteriorDeltoidSettlesAfterAStalledRelease) {
 
 TEST(ThoracoscapularGeneration, TeresMajorKeepsTheThickerSheetsSecondTry) {
     const std::filesystem::path file = tsmtest::getModelFile();
-    if (!std::filesystem::exists(file))
-        GTEST_SKIP() << file << " absent: skipping";
+    SHELLMUSCLE_REQUIRE_SHARED_DATA(file);
     const SpreadPath path = spreadPath(file, "TeresMajor");
     const std::vector<MuscleGeneratorBone>& bones = path.bones;
     const MuscleSegmentDefinition& def = path.definition;

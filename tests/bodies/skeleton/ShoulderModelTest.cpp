@@ -12,6 +12,8 @@
 #include <shellmuscle/bodies/skeleton/ShoulderModel.h>
 #include <shellmuscle/bodies/skeleton/StaticEquilibriumSolver.h>
 
+#include "support/SharedData.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -390,9 +392,8 @@ TEST(ShoulderModel, MeshThoraxAgreesWithAnalyticEllipsoid) {
 
 TEST(ShoulderModel, BuildsAndSettlesImportedOpenSimModels) {
     namespace fs = std::filesystem;
-    const fs::path data(SHELLMUSCLE_SHARED_DATA_DIR);
-    if (!fs::exists(data))
-        GTEST_SKIP() << "shared data folder " << data << " absent: skipping the imported models";
+    const fs::path data = shellmuscle::test::getSharedDataDir();
+    SHELLMUSCLE_REQUIRE_SHARED_DATA(data);
     // The bone meshes of these models are open surfaces, so they give no signed distance; the
     // scapula rests on an ellipsoid fitted to the thorax mesh (ThoraxEllipsoidStandIn).
     for (const char* file :

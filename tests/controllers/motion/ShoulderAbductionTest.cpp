@@ -5,6 +5,8 @@
 #include <shellmuscle/bodies/model/DefaultShoulderModel.h>
 #include <shellmuscle/controllers/motion/ShoulderAbduction.h>
 
+#include "support/SharedData.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -112,9 +114,8 @@ TEST(ShoulderAbduction, RotatedPointTargetDerivativesAndScapularPlaneAxis) {
 
 TEST(ShoulderAbduction, MarkerTrialTargets) {
     const std::string path =
-        SHELLMUSCLE_SHARED_DATA_DIR "/thoracoscapular-seth2019/markers/ABD01.trc";
-    if (!std::filesystem::exists(path))
-        GTEST_SKIP() << path << " not present";
+        shellmuscle::test::getSharedDataPath("thoracoscapular-seth2019/markers/ABD01.trc").string();
+    SHELLMUSCLE_REQUIRE_SHARED_DATA(path);
     auto model = makeBareModel();
     MarkerAbductionOptions options;
     options.start_s = 3.0;

@@ -7,6 +7,8 @@
 #include <shellmuscle/controllers/motion/ShoulderLandmarks.h>
 #include <shellmuscle/controllers/motion/TrcFile.h>
 
+#include "support/SharedData.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -52,10 +54,8 @@ TEST_F(ShoulderLandmarksFixture, LandmarksMatchTheModel) {
 
 TEST_F(ShoulderLandmarksFixture, RegistersAbd01ThoraxMarkers) {
     const std::string path =
-        std::string(SHELLMUSCLE_SHARED_DATA_DIR) + "/thoracoscapular-seth2019/markers/ABD01.trc";
-    if (!std::filesystem::exists(path)) {
-        GTEST_SKIP() << "shared data absent: " << path;
-    }
+        shellmuscle::test::getSharedDataPath("thoracoscapular-seth2019/markers/ABD01.trc").string();
+    SHELLMUSCLE_REQUIRE_SHARED_DATA(path);
     MarkerTrajectories markers = readTrcFile(path);
     const std::vector<Eigen::Vector3d> p =
         findLandmarkLocations(*model_, state_, landmarks_, {"IJ", "C7", "PX", "T8"});

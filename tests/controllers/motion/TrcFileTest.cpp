@@ -5,6 +5,8 @@
 #include <shellmuscle/controllers/motion/LandmarkTarget.h>
 #include <shellmuscle/controllers/motion/TrcFile.h>
 
+#include "support/SharedData.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -15,7 +17,7 @@ namespace shellmuscle {
 namespace {
 
 const std::string kAbd01 =
-    std::string(SHELLMUSCLE_SHARED_DATA_DIR) + "/thoracoscapular-seth2019/markers/ABD01.trc";
+    shellmuscle::test::getSharedDataPath("thoracoscapular-seth2019/markers/ABD01.trc").string();
 
 std::string writeFile(const std::string& name, const std::string& text) {
     const std::string path = (std::filesystem::temp_directory_path() / name).string();
@@ -33,9 +35,7 @@ const char* kHeader =
     "\n";
 
 TEST(TrcFile, Abd01MatchesItsHeader) {
-    if (!std::filesystem::exists(kAbd01)) {
-        GTEST_SKIP() << "shared data absent: " << kAbd01;
-    }
+    SHELLMUSCLE_REQUIRE_SHARED_DATA(kAbd01);
     TrcHeader header;
     const MarkerTrajectories m = readTrcFile(kAbd01, &header);
     EXPECT_EQ(m.getNumMarkers(), header.numMarkers);
@@ -48,9 +48,7 @@ TEST(TrcFile, Abd01MatchesItsHeader) {
 }
 
 TEST(TrcFile, Abd01BecomesSmoothLandmarkTargets) {
-    if (!std::filesystem::exists(kAbd01)) {
-        GTEST_SKIP() << "shared data absent: " << kAbd01;
-    }
+    SHELLMUSCLE_REQUIRE_SHARED_DATA(kAbd01);
     MarkerTrajectories m = readTrcFile(kAbd01);
     m.fillGaps();
     m.lowPassFilter(6.0);
