@@ -6,6 +6,34 @@ set(SHELLMUSCLE_TEST_DEFINES
     SHELLMUSCLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     SHELLMUSCLE_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 
+# ctest labels: every test has exactly one of
+#   unit    self-contained and quick (GoogleTest tests, the style check, short example runs)
+#   verify  a suite of shellmuscle-verify that needs no third-party data
+#   data    needs ../shared/data (skips without it, fails when CI=true); "data;slow" if also slow
+#   slow    takes about half a minute or more on 2 cores, or builds a project
+# and a TIMEOUT (s). E.g. `ctest -L unit`, `ctest -LE slow`, `ctest -L data`.
+set(SHELLMUSCLE_UNIT_TIMEOUT 300)
+set(SHELLMUSCLE_DATA_TIMEOUT 900)
+
+# GoogleTest tests that read ../shared/data, as a gtest filter per test executable ("*": all of
+# them); they are labelled data, the others of the executable unit.
+set(shellmuscle_data_tests_bodies_mesh_VtpReaderTest "VtpSharedData.*")
+set(shellmuscle_data_tests_bodies_opensim_OpenSimKinematicsTest "OpenSimKinematicsSharedData.*")
+set(shellmuscle_data_tests_bodies_opensim_OpenSimModelReaderTest "OpenSimModelReaderSharedData.*")
+set(shellmuscle_data_tests_bodies_opensim_OpenSimShoulderImporterTest "*")
+set(shellmuscle_data_tests_bodies_opensim_OpenSimMuscleAttachmentsTest
+    "OpenSimMuscleAttachments.Thoracoscapular*")
+set(shellmuscle_data_tests_bodies_opensim_ThoracoscapularGenerationTest "*")
+set(shellmuscle_data_tests_bodies_skeleton_ShoulderModelTest
+    "ShoulderModel.BuildsAndSettlesImportedOpenSimModels")
+set(shellmuscle_data_tests_controllers_motion_ShoulderAbductionTest
+    "ShoulderAbduction.MarkerTrialTargets")
+set(shellmuscle_data_tests_controllers_motion_ShoulderLandmarksTest
+    "ShoulderLandmarksFixture.RegistersAbd01ThoraxMarkers")
+set(shellmuscle_data_tests_controllers_motion_TrcFileTest "TrcFile.Abd01*")
+# Test executables whose data tests are also slow (each generates muscles for tens of seconds).
+set(SHELLMUSCLE_SLOW_DATA_TESTS bodies_opensim_ThoracoscapularGenerationTest)
+
 # One executable per test file (tests/<folder>/<layer>/<Name>Test.cpp), so that a test file can be
 # built and run on its own; ctest names are <folder>.<layer>.<Suite>.<Test>.
 function(shellmuscle_add_tests folder layer)
@@ -17,8 +45,28 @@ function(shellmuscle_add_tests folder layer)
         target_link_libraries(${target} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
         target_compile_definitions(${target} PRIVATE ${SHELLMUSCLE_TEST_DEFINES})
         target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-        gtest_discover_tests(${target} DISCOVERY_MODE PRE_TEST TEST_PREFIX "${folder}.${layer}."
-                             DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+        set(discover DISCOVERY_MODE PRE_TEST TEST_PREFIX "${folder}.${layer}." DISCOVERY_TIMEOUT 60)
+        set(data_filter "${shellmuscle_data_tests_${target}}")
+        if(data_filter STREQUAL "")
+            gtest_discover_tests(${target} ${discover}
+                                 PROPERTIES LABELS unit TIMEOUT ${SHELLMUSCLE_UNIT_TIMEOUT})
+        else()
+            gtest_discover_tests(${target} ${discover} TEST_FILTER "${data_filter}"
+                                 TEST_LIST ${target}_DATA_TESTS
+                                 PROPERTIES LABELS data TIMEOUT ${SHELLMUSCLE_DATA_TIMEOUT})
+            if(target IN_LIST SHELLMUSCLE_SLOW_DATA_TESTS)
+                # a second label cannot pass through gtest_discover_tests' PROPERTIES (the list
+                # is flattened), so a script that ctest includes after the discovery adds it
+                set(script ${CMAKE_CURRENT_BINARY_DIR}/${target}_labels.cmake)
+                file(WRITE ${script} "set_tests_properties(\${${target}_DATA_TESTS} "
+                                     "PROPERTIES LABELS \"data;slow\")\n")
+                set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${script})
+            endif()
+            if(NOT data_filter STREQUAL "*")
+                gtest_discover_tests(${target} ${discover} TEST_FILTER "-${data_filter}"
+                                     PROPERTIES LABELS unit TIMEOUT ${SHELLMUSCLE_UNIT_TIMEOUT})
+            endif()
+        endif()
     endforeach()
 endfunction()
 
@@ -40,6 +88,7 @@ add_subdirectory(verify)
 add_test(NAME style.clang_format
          COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(style.clang_format PROPERTIES LABELS unit TIMEOUT 300)
+# each installs the build tree and configures and builds a small project against it
 add_test(NAME install.consumer_project
          COMMAND ${PROJECT_SOURCE_DIR}/scripts/test-consumer.sh ${PROJECT_BINARY_DIR}
                  ${CMAKE_CURRENT_SOURCE_DIR}/consumer)

@@ -9,11 +9,17 @@ target_compile_definitions(shellmuscle-verify PRIVATE
 install(TARGETS shellmuscle-verify RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 if(SHELLMUSCLE_BUILD_TESTS)
-    # Suites with registered checks; add a suite here when its first *Checks.cpp lands.
+    # Suites with registered checks; add a suite here when its first *Checks.cpp lands. Labels
+    # (tests/CMakeLists.txt): verify, or data for the suites with rows on ../shared/data.
     set(SHELLMUSCLE_VERIFY_SUITES shells fibres skeleton tracking wrapping)
+    set(SHELLMUSCLE_VERIFY_DATA_SUITES skeleton tracking)
     foreach(suite ${SHELLMUSCLE_VERIFY_SUITES})
         add_test(NAME verify.${suite} COMMAND shellmuscle-verify ${suite})
-        set_tests_properties(verify.${suite} PROPERTIES TIMEOUT 900)
+        if(suite IN_LIST SHELLMUSCLE_VERIFY_DATA_SUITES)
+            set_tests_properties(verify.${suite} PROPERTIES TIMEOUT 900 LABELS data)
+        else()
+            set_tests_properties(verify.${suite} PROPERTIES TIMEOUT 900 LABELS verify)
+        endif()
     endforeach()
     # The end-to-end abduction is its own suite, "abduction", not a ctest: its hard muscle solves
     # make it take tens of minutes (docs/results.md). Run it by hand:
@@ -23,11 +29,11 @@ if(SHELLMUSCLE_BUILD_TESTS)
     # ../shared/data), generated on first use into the same cache.
     add_test(NAME verify.generation_default
              COMMAND shellmuscle-verify --quick --check default_muscles generation)
-    set_tests_properties(verify.generation_default PROPERTIES TIMEOUT 900
+    set_tests_properties(verify.generation_default PROPERTIES TIMEOUT 900 LABELS verify
         ENVIRONMENT "SHELLMUSCLE_CACHE_DIR=${CMAKE_BINARY_DIR}/muscle_cache"
         FIXTURES_REQUIRED default_muscle_cache)
     add_test(NAME verify.generation_thoracoscapular
              COMMAND shellmuscle-verify --quick --check thoracoscapular_muscles generation)
     set_tests_properties(verify.generation_thoracoscapular PROPERTIES TIMEOUT 900
-        ENVIRONMENT "SHELLMUSCLE_CACHE_DIR=${CMAKE_BINARY_DIR}/muscle_cache")
+        LABELS "data;slow" ENVIRONMENT "SHELLMUSCLE_CACHE_DIR=${CMAKE_BINARY_DIR}/muscle_cache")
 endif()
