@@ -2,7 +2,7 @@
 # automatic generation and surface output. Eigen only: it builds, tests and installs without
 # Simbody (tests/consumer_core checks an installed copy).
 shellmuscle_add_library(shellmuscle
-    LAYERS geometry material shell fields contact generation io
+    LAYERS geometry material shell fields contact muscle generation io
     PUBLIC_DEPENDS Eigen3::Eigen Threads::Threads
     PRIVATE_DEPENDS PNG::PNG
     INSTALL_HEADERS)

@@ -23,7 +23,7 @@ function(shellmuscle_add_tests folder layer)
 endfunction()
 
 # The core's tests link the core alone: they build and run without Simbody.
-foreach(layer geometry material shell fields contact generation io)
+foreach(layer geometry material shell fields contact muscle generation io)
     shellmuscle_add_tests(shellmuscle ${layer} ShellMuscle::shellmuscle)
 endforeach()
 shellmuscle_add_tests(shellmuscle simbody ShellMuscle::simbody)

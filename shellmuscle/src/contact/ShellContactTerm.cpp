@@ -278,96 +278,178 @@ void ShellContactTerm::prepareSidePoints(const ShellModel& model) const {
 
 // -- Energy, gradient, tangent ------------------------------------------------------------------
 
+template <class Visit>
+bool ShellContactTerm::forEachPoint(const ShellModel& model, const Eigen::Matrix3Xd& x_G, int b,
+                                    const Visit& visit) const {
+    const Body& body = m_bodies[b];
+    if (!isBodyReachable(body))
+        return true;
+    const int nE = model.getNumElementControlPoints();
+    const int perElement = model.getNumQuadraturePointsPerElement();
+    ContactPoint point;
+    point.numElementPoints = nE;
+    const auto visitPoint = [&]() {
+        point.x_G.setZero();
+        for (int i = 0; i < nE; ++i)
+            point.x_G += point.basisAt(i) * x_G.col(point.controlPoints[i]);
+        point.p_BQ = body.R_GB.transpose() * (point.x_G - body.p_GB);
+        return visit(point);
+    };
+    for (int e = 0; e < model.getNumElements(); ++e) {
+        if (!isElementNear(body, e))
+            continue;
+        point.element = e;
+        point.controlPoints = model.getElementControlPoints(e);
+        const int first = model.getElementFirstQuadraturePoint(e);
+        for (int q = first; q < first + perElement; ++q) {
+            point.quadraturePoint = q;
+            point.basis = model.getBasis(q).data();  // row 0 of a column-major 6 x nE block
+            point.basisStride = 6;
+            point.area_m2 = model.getQuadraturePoint(q).area_m2;
+            point.shift_m = getShift(b, q);
+            if (!visitPoint())
+                return false;
+        }
+        for (int s = m_sideFirst[e]; s < m_sideFirst[e + 1]; ++s) {
+            point.quadraturePoint = -1;
+            point.basis = m_sideBasis.data() + static_cast<size_t>(s) * nE;
+            point.basisStride = 1;
+            point.area_m2 = m_sideArea_m2[s];
+            point.shift_m = 0.0;
+            if (!visitPoint())
+                return false;
+        }
+    }
+    return true;
+}
+
+Eigen::Matrix3d ShellContactTerm::calcPointTangent(const Body& body, const ContactPoint& point,
+                                                   const ContactQuery& query, double gap,
+                                                   const Eigen::Vector3d& n_G) const {
+    const double k = m_options.stiffness_Pa_per_m, w = m_options.smoothingWidth_m;
+    Eigen::Matrix3d K = (point.area_m2 * calcPressureSlope(gap, k, w)) * n_G * n_G.transpose();
+    if (m_options.curvatureTangent) {
+        Eigen::Matrix3d H_B = body.surface->calcDistanceHessian(point.p_BQ, query);
+        if (m_options.concaveCurvatureOnly) {
+            const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(H_B);
+            H_B = eigen.eigenvectors() * eigen.eigenvalues().cwiseMin(0.0).asDiagonal() *
+                  eigen.eigenvectors().transpose();
+        }
+        K -= (point.area_m2 * calcPressure(gap, k, w)) * (body.R_GB * H_B * body.R_GB.transpose());
+    }
+    return K;
+}
+
 void ShellContactTerm::addContribution(const ShellTermInput& in, ShellTermOutput& out) const {
     if (m_bodies.empty())
         return;
     const ShellModel& model = in.model;
     const int nE = model.getNumElementControlPoints();
-    const int perElement = model.getNumQuadraturePointsPerElement();
     const double k = m_options.stiffness_Pa_per_m, w = m_options.smoothingWidth_m;
     const bool tangent = in.wantTangent;
-    const bool curvature = tangent && m_options.curvatureTangent;
     checkShiftSize(model);
     computeElementSpheres(model, in.x_G);
     prepareSidePoints(model);
     double energy = 0;
     for (int b = 0; b < getNumBodies(); ++b) {
         const Body& body = m_bodies[b];
-        if (!isBodyReachable(body))
-            continue;
-        for (int e = 0; e < model.getNumElements(); ++e) {
-            if (!isElementNear(body, e))
-                continue;
-            const int* cps = model.getElementControlPoints(e);
-            // one point: basisAt(i) the value of the element's basis function i there; false
-            // when the query is not finite
-            const auto addPoint = [&](const auto& basisAt, double area, double shift) {
-                Eigen::Vector3d x = Eigen::Vector3d::Zero();
-                for (int i = 0; i < nE; ++i)
-                    x += basisAt(i) * in.x_G.col(cps[i]);
-                const Eigen::Vector3d p_BQ = body.R_GB.transpose() * (x - body.p_GB);
-                const ContactQuery query = body.surface->findSignedDistance(p_BQ);
-                if (!std::isfinite(query.distance_m) || !query.n_B.allFinite() ||
-                    !std::isfinite(query.gradientNorm))
-                    return false;
-                const double gap = query.distance_m - body.offset_m - shift;
-                if (gap >= 0)
-                    return true;
-                const double pressure = calcPressure(gap, k, w);
-                energy += area * calcEnergyDensity(gap, k, w);
-                // grad d (= n unless the field is interpolated, see ContactQuery::gradientNorm).
-                const Eigen::Vector3d n_G = query.gradientNorm * (body.R_GB * query.n_B);
-                const Eigen::Vector3d g = (-area * pressure) * n_G;
-                for (int i = 0; i < nE; ++i)
-                    out.addGradient(cps[i], basisAt(i) * g);
-                if (!tangent)
-                    return true;
-                Eigen::Matrix3d K = (area * calcPressureSlope(gap, k, w)) * n_G * n_G.transpose();
-                if (curvature) {
-                    Eigen::Matrix3d H_B = body.surface->calcDistanceHessian(p_BQ, query);
-                    if (m_options.concaveCurvatureOnly) {
-                        const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(H_B);
-                        H_B = eigen.eigenvectors() *
-                              eigen.eigenvalues().cwiseMin(0.0).asDiagonal() *
-                              eigen.eigenvectors().transpose();
-                    }
-                    K -= (area * pressure) * (body.R_GB * H_B * body.R_GB.transpose());
-                }
-                for (int j = 0; j < nE; ++j) {
-                    if (basisAt(j) == 0.0)
-                        continue;
-                    for (int i = 0; i < nE; ++i)
-                        if (basisAt(i) != 0.0)
-                            out.addElementTangent(e, i, j, (basisAt(i) * basisAt(j)) * K, nE);
-                }
+        const bool finite = forEachPoint(model, in.x_G, b, [&](const ContactPoint& point) {
+            const ContactQuery query = body.surface->findSignedDistance(point.p_BQ);
+            if (!std::isfinite(query.distance_m) || !query.n_B.allFinite() ||
+                !std::isfinite(query.gradientNorm))
+                return false;
+            const double gap = query.distance_m - body.offset_m - point.shift_m;
+            if (gap >= 0)
                 return true;
-            };
-            const int first = model.getElementFirstQuadraturePoint(e);
-            for (int q = first; q < first + perElement; ++q) {
-                const auto basis = model.getBasis(q);
-                if (!addPoint([&](int i) { return basis(0, i); },
-                              model.getQuadraturePoint(q).area_m2, getShift(b, q))) {
-                    out.markInvalid();
-                    return;
-                }
+            const double pressure = calcPressure(gap, k, w);
+            energy += point.area_m2 * calcEnergyDensity(gap, k, w);
+            // grad d (= n unless the field is interpolated, see ContactQuery::gradientNorm).
+            const Eigen::Vector3d n_G = query.gradientNorm * (body.R_GB * query.n_B);
+            const Eigen::Vector3d g = (-point.area_m2 * pressure) * n_G;
+            for (int i = 0; i < nE; ++i)
+                out.addGradient(point.controlPoints[i], point.basisAt(i) * g);
+            if (!tangent)
+                return true;
+            const Eigen::Matrix3d K = calcPointTangent(body, point, query, gap, n_G);
+            for (int j = 0; j < nE; ++j) {
+                if (point.basisAt(j) == 0.0)
+                    continue;
+                for (int i = 0; i < nE; ++i)
+                    if (point.basisAt(i) != 0.0)
+                        out.addElementTangent(point.element, i, j,
+                                              (point.basisAt(i) * point.basisAt(j)) * K, nE);
             }
-            for (int s = m_sideFirst[e]; s < m_sideFirst[e + 1]; ++s) {
-                const double* basis = m_sideBasis.data() + static_cast<size_t>(s) * nE;
-                if (!addPoint([&](int i) { return basis[i]; }, m_sideArea_m2[s], 0.0)) {
-                    out.markInvalid();
-                    return;
-                }
-            }
+            return true;
+        });
+        if (!finite) {
+            out.markInvalid();
+            return;
         }
     }
     out.addEnergy(energy);
 }
 
+void ShellContactTerm::calcBodyMotionDerivatives(const ShellModel& model,
+                                                 const Eigen::Matrix3Xd& x_G, int i,
+                                                 const Eigen::Vector3d& o_G,
+                                                 ShellContactMotionDerivatives& out) const {
+    checkBody(i, "calcBodyMotionDerivatives");
+    const int numPoints = model.getNumControlPoints();
+    if (out.dGradient_dMotion.rows() != 3 * numPoints)
+        out.dGradient_dMotion.resize(3 * numPoints, 6);
+    out.dGradient_dMotion.setZero();
+    out.gradient.setZero();
+    out.hessian.setZero();
+    const Body& body = m_bodies[i];
+    if (!body.enabled)
+        return;
+    const int nE = model.getNumElementControlPoints();
+    const double k = m_options.stiffness_Pa_per_m, w = m_options.smoothingWidth_m;
+    checkShiftSize(model);
+    computeElementSpheres(model, x_G);
+    prepareSidePoints(model);
+    const auto cross = [](const Eigen::Vector3d& v) {
+        Eigen::Matrix3d C;
+        C << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
+        return C;
+    };
+    forEachPoint(model, x_G, i, [&](const ContactPoint& point) {
+        const ContactQuery query = body.surface->findSignedDistance(point.p_BQ);
+        const double gap = query.distance_m - body.offset_m - point.shift_m;
+        if (!std::isfinite(gap) || gap >= 0)
+            return true;
+        const Eigen::Vector3d n_G = query.gradientNorm * (body.R_GB * query.n_B);
+        // the point's energy gradient and tangent in x, as in addContribution
+        const Eigen::Vector3d g = (-point.area_m2 * calcPressure(gap, k, w)) * n_G;
+        const Eigen::Matrix3d H = calcPointTangent(body, point, query, gap, n_G);
+        // Moving the body by (omega, t) about o moves the point, seen from the body, to
+        // x' = exp(-[omega]) (x - o - t) + o: dx'/d(omega, t) = [[r]x, -I] with r = x - o.
+        const Eigen::Vector3d r = point.x_G - o_G;
+        const Eigen::Matrix3d Cr = cross(r), Cg = cross(g);
+        Eigen::Matrix<double, 3, 6> J;
+        J << Cr, -Eigen::Matrix3d::Identity();
+        out.gradient += J.transpose() * g;
+        Eigen::Matrix<double, 6, 6> hessian = J.transpose() * H * J;
+        // second derivatives of x' contracted with the gradient
+        hessian.topLeftCorner<3, 3>() +=
+            0.5 * (r * g.transpose() + g * r.transpose()) - r.dot(g) * Eigen::Matrix3d::Identity();
+        hessian.topRightCorner<3, 3>() -= Cg;
+        hessian.bottomLeftCorner<3, 3>() += Cg;
+        out.hessian += hessian;
+        // dE/dx_k = R_k exp([omega]) grad E(x'): its derivative rotates the gradient too
+        Eigen::Matrix<double, 3, 6> dg;
+        dg << H * Cr - Cg, -H;
+        for (int j = 0; j < nE; ++j)
+            if (point.basisAt(j) != 0.0)
+                out.dGradient_dMotion.middleRows<3>(3 * point.controlPoints[j]) +=
+                    point.basisAt(j) * dg;
+        return true;
+    });
+}
+
 // -- Results ----------------------------------------------------------------------------------
 
 void ShellContactTerm::calcResults(const ShellModel& model, const Eigen::Matrix3Xd& x_G) {
-    const int nE = model.getNumElementControlPoints();
-    const int perElement = model.getNumQuadraturePointsPerElement();
     const double k = m_options.stiffness_Pa_per_m, w = m_options.smoothingWidth_m;
     if (static_cast<int>(m_pressures_Pa.size()) != model.getNumQuadraturePoints())
         m_pressures_Pa.resize(model.getNumQuadraturePoints());
@@ -380,44 +462,24 @@ void ShellContactTerm::calcResults(const ShellModel& model, const Eigen::Matrix3
         const Body& body = m_bodies[b];
         ShellContactBodyResult& result = m_results[b];
         result = ShellContactBodyResult();
-        if (!isBodyReachable(body))
-            continue;
-        for (int e = 0; e < model.getNumElements(); ++e) {
-            if (!isElementNear(body, e))
-                continue;
-            const int* cps = model.getElementControlPoints(e);
-            // one point; returns its pressure (Pa)
-            const auto addPoint = [&](const auto& basisAt, double area, double shift) {
-                Eigen::Vector3d x = Eigen::Vector3d::Zero();
-                for (int i = 0; i < nE; ++i)
-                    x += basisAt(i) * x_G.col(cps[i]);
-                const Eigen::Vector3d p_BQ = body.R_GB.transpose() * (x - body.p_GB);
-                const ContactQuery query = body.surface->findSignedDistance(p_BQ);
-                result.maxPenetration_m =
-                    std::max(result.maxPenetration_m, body.offset_m - query.distance_m);
-                const double gap = query.distance_m - body.offset_m - shift;
-                if (gap >= 0)
-                    return 0.0;
-                const double pressure = calcPressure(gap, k, w);
-                const Eigen::Vector3d f_G =
-                    (-area * pressure * query.gradientNorm) * (body.R_GB * query.n_B);
-                result.force_G_N += f_G;
-                result.moment_G_Nm += (x - body.p_GB).cross(f_G);
-                result.energy_J += area * calcEnergyDensity(gap, k, w);
-                result.numActivePoints += pressure > 0 ? 1 : 0;
-                return pressure;
-            };
-            const int first = model.getElementFirstQuadraturePoint(e);
-            for (int q = first; q < first + perElement; ++q) {
-                const auto basis = model.getBasis(q);
-                m_pressures_Pa[q] += addPoint([&](int i) { return basis(0, i); },
-                                              model.getQuadraturePoint(q).area_m2, getShift(b, q));
-            }
-            for (int s = m_sideFirst[e]; s < m_sideFirst[e + 1]; ++s) {
-                const double* basis = m_sideBasis.data() + static_cast<size_t>(s) * nE;
-                addPoint([&](int i) { return basis[i]; }, m_sideArea_m2[s], 0.0);
-            }
-        }
+        forEachPoint(model, x_G, b, [&](const ContactPoint& point) {
+            const ContactQuery query = body.surface->findSignedDistance(point.p_BQ);
+            result.maxPenetration_m =
+                std::max(result.maxPenetration_m, body.offset_m - query.distance_m);
+            const double gap = query.distance_m - body.offset_m - point.shift_m;
+            if (gap >= 0)
+                return true;
+            const double pressure = calcPressure(gap, k, w);
+            const Eigen::Vector3d f_G =
+                (-point.area_m2 * pressure * query.gradientNorm) * (body.R_GB * query.n_B);
+            result.force_G_N += f_G;
+            result.moment_G_Nm += (point.x_G - body.p_GB).cross(f_G);
+            result.energy_J += point.area_m2 * calcEnergyDensity(gap, k, w);
+            result.numActivePoints += pressure > 0 ? 1 : 0;
+            if (point.quadraturePoint >= 0)
+                m_pressures_Pa[point.quadraturePoint] += pressure;
+            return true;
+        });
     }
 }
 

@@ -273,6 +273,15 @@ ShellAssemblyResult ShellAssembler::assemble(const Eigen::Matrix3Xd& x_G, double
     return result;
 }
 
+void ShellAssembler::addToDiagonal(const Eigen::VectorXd& d) {
+    if (d.size() != static_cast<Eigen::Index>(m_permutation.size()))
+        throw Error("ShellAssembler::addToDiagonal: " + std::to_string(d.size()) + " values for " +
+                    std::to_string(m_permutation.size()) + " free dofs");
+    double* values = m_tangent.valuePtr();
+    for (size_t dof = 0; dof < m_permutation.size(); ++dof)
+        values[m_diagonalIndex[m_permutation[dof]]] += d[static_cast<Eigen::Index>(dof)];
+}
+
 double ShellAssembler::calcMaxDiagonal() const {
     double maxDiagonal = 0;
     const double* values = m_tangent.valuePtr();

@@ -73,6 +73,21 @@ struct ShellContactBodyResult {
     int numActivePoints = 0;
 };
 
+/// Derivatives of the contact energy E of one body with respect to a rigid motion of that body,
+/// for coupling a shell to the body's motion (ShellContactTerm::calcBodyMotionDerivatives). The
+/// motion is the twist (omega, t) about a point o: rotation vector omega (rad) and translation t
+/// (m) of the origin o, both in G, so that a body point p moves to exp([omega]) (p - o) + o + t.
+/// Its dual generalized force is (moment about o (N m), force (N)).
+struct ShellContactMotionDerivatives {
+    /// dE/d(omega, t) at zero motion: minus the (moment about o, force) the shell exerts on the
+    /// body.
+    Eigen::Matrix<double, 6, 1> gradient = Eigen::Matrix<double, 6, 1>::Zero();
+    /// d2E/d(omega, t)^2 (6 x 6), including the terms of the second-order rotation.
+    Eigen::Matrix<double, 6, 6> hessian = Eigen::Matrix<double, 6, 6>::Zero();
+    /// d(dE/dx_k)/d(omega, t) for every control point k (3 N x 6, row 3 k + c).
+    Eigen::MatrixXd dGradient_dMotion;
+};
+
 /// A ShellEnergyTerm keeping the quadrature points of a shell's mid-surface (and, optionally,
 /// points on its side edges: ShellContactOptions::sidePointsPerElement) at least `offset` away
 /// from a list of rigid bodies. Each body is a ContactSurface (queried in its frame B, not owned:
@@ -153,6 +168,14 @@ public:
     /// from the last calcResults() (empty before).
     const std::vector<double>& getPressures_Pa() const { return m_pressures_Pa; }
 
+    /// Derivatives of body i's contact energy at control points x_G with respect to a rigid
+    /// motion of the body about o_G (see ShellContactMotionDerivatives), with the tangent the
+    /// term assembles (so with concaveCurvatureOnly they are those of that tangent, not exact).
+    /// @throws shellmuscle::Error on a bad index
+    void calcBodyMotionDerivatives(const ShellModel& model, const Eigen::Matrix3Xd& x_G, int i,
+                                   const Eigen::Vector3d& o_G,
+                                   ShellContactMotionDerivatives& out) const;
+
     // -- Augmented Lagrangian ---------------------------------------------------------------------
     /// Sets every point's multiplier to the pressure at x_G (Uzawa update): the next solve uses
     /// p = p_penalty(g - lambda / k), which adds lambda to the pressure of a point in contact.
@@ -183,6 +206,30 @@ private:
         Eigen::Vector3d lo_B = Eigen::Vector3d::Zero(), hi_B = Eigen::Vector3d::Zero();
         double maxShift_m = 0;  // largest augmented-Lagrangian gap shift (broad phase)
     };
+    // One contact point of a shell (a quadrature point or a side point) near a body.
+    struct ContactPoint {
+        int element = 0;
+        int quadraturePoint = -1;  // -1 for a side point
+        const int* controlPoints = nullptr;
+        int numElementPoints = 0;
+        const double* basis = nullptr;  // basis values, basisStride apart
+        int basisStride = 1;
+        double area_m2 = 0;
+        double shift_m = 0;  // augmented-Lagrangian gap shift
+        Eigen::Vector3d x_G = Eigen::Vector3d::Zero();
+        Eigen::Vector3d p_BQ = Eigen::Vector3d::Zero();
+        double basisAt(int i) const { return basis[i * basisStride]; }
+    };
+    // Calls visit(point) for every contact point of every element near body b (quadrature points,
+    // then side points); returns false as soon as visit does. The element spheres and side points
+    // must be prepared.
+    template <class Visit>
+    bool forEachPoint(const ShellModel& model, const Eigen::Matrix3Xd& x_G, int b,
+                      const Visit& visit) const;
+    // The tangent block d2E/dx_q^2 of a point in contact (N/m), as the options ask for.
+    Eigen::Matrix3d calcPointTangent(const Body& body, const ContactPoint& point,
+                                     const ContactQuery& query, double gap,
+                                     const Eigen::Vector3d& n_G) const;
     void checkBody(int i, const char* where) const;
     // Per element bounding spheres of the control points at x_G (centre, radius), into m_spheres.
     void computeElementSpheres(const ShellModel& model, const Eigen::Matrix3Xd& x_G) const;

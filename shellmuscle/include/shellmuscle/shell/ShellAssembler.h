@@ -64,6 +64,11 @@ public:
     /// New index of each free dof in the tangent's order.
     const std::vector<int>& getPermutation() const { return m_permutation; }
     bool isSymmetricStorage() const { return m_symmetric; }
+    /// Adds d[dof] to the reduced tangent's diagonal entry of every free dof (d in dof order), e.g.
+    /// a lumped mass matrix over h^2 for an implicit time step. Changes the stored tangent until
+    /// the next assembly with tangent.
+    /// @throws shellmuscle::Error if d has not one entry per free dof
+    void addToDiagonal(const Eigen::VectorXd& d);
     /// Largest |diagonal entry| of the reduced tangent of the last assembly with tangent (N/m).
     double calcMaxDiagonal() const;
     /// y = K dx with the full (unconstrained) tangent of the last assembly with tangent, in

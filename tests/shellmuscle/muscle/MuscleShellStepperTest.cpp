@@ -1,0 +1,254 @@
+#include <shellmuscle/Error.h>
+#include <shellmuscle/muscle/MuscleShellStepper.h>
+
+#include "support/StripStepperRig.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace shellmuscle {
+namespace {
+
+using stepping::moveBone;
+using stepping::StripRig;
+using stepping::StripSetup;
+
+// A strip pulled by its two bones over a cylinder on a third bone: every coupling path (both
+// attachments, contact, geometric terms) is active.
+StripSetup makeWrappedSetup() {
+    StripSetup setup;
+    setup.cylinderRadius_m = 0.02;
+    setup.contactStiffness_Pa_per_m = 1e6;
+    setup.contactSmoothing_m = 1e-4;
+    return setup;
+}
+
+// Bones moved off the rest poses (end bone turned and shifted, cylinder raised into the strip).
+BonePoses makeMovedPoses(const BonePoses& rest) {
+    BonePoses X = rest;
+    X[0] = moveBone(rest[0], Eigen::Vector3d(0.02, -0.03, 0.01), Eigen::Vector3d(0, 0, 1e-3));
+    // with the cylinder on it (2 bones), the end bone is also raised so that the cylinder presses
+    const double raise = X.size() > 2 ? 0.0 : 5e-3;
+    X[1] =
+        moveBone(rest[1], Eigen::Vector3d(-0.01, 0.05, 0.02), Eigen::Vector3d(-2e-3, 1e-3, raise));
+    if (X.size() > 2)
+        X[2] = moveBone(rest[2], Eigen::Vector3d(0, 0.01, 0), Eigen::Vector3d(0, 0, 3e-3));
+    return X;
+}
+
+// At rest in static equilibrium at poses X: the step there is zero, so the element is the exact
+// linearisation of the step (away from equilibrium the element leaves out terms of the order of
+// the step times the change of the tangent).
+MuscleShellState makeEquilibriumState(StripRig& rig, const BonePoses& X, double a) {
+    MuscleShellState state = rig.makeRestState();
+    state.x_G = rig.solveStatic(X, state.x_G, a);
+    return state;
+}
+
+MuscleShellState makeMovingState(StripRig& rig) {
+    MuscleShellState state = rig.makeRestState();
+    for (int k = 0; k < state.v_G.cols(); ++k)
+        state.v_G.col(k) = Eigen::Vector3d(0.01 * std::sin(k), 0.02 * std::cos(2.0 * k), 0.03);
+    return state;
+}
+
+// Checks the element against steps prepared at perturbed poses, for the cylinder on a bone of its
+// own (3 bones) or on the end bone (2 bones: attachment and contact coupled on one bone).
+void checkBoneMotionLinearisation(bool cylinderOnBone1) {
+    StripSetup setup = makeWrappedSetup();
+    setup.cylinderOnBone1 = cylinderOnBone1;
+    StripRig rig(setup);
+    const BonePoses rest = rig.makeRestPoses();
+    const BonePoses predicted = makeMovedPoses(rest);
+    const MuscleShellState state = makeEquilibriumState(rig, predicted, 0.3);
+    const double a = 0.3, h = 0.01;
+    MuscleBoneElement element;
+    rig.updStepper().prepare(state, rest, predicted, a, h, 0.0, element);
+    const int numBones = rig.getNumBones();
+    rig.getContact()->calcResults(rig.updSolver().getModel(), state.x_G);
+    EXPECT_GT(rig.getContact()->getNumActivePoints(), 10);
+    ASSERT_TRUE(element.isValid());
+    ASSERT_EQ(element.wrench.size(), 6 * numBones);
+    EXPECT_GT(element.wrench.segment<3>(9).norm(), 1.0);  // the end bone carries the tension
+    if (!cylinderOnBone1)
+        EXPECT_GT(element.wrench.segment<3>(15).norm(), 0.1);  // the cylinder is pressed
+
+    const double eps = 1e-6;
+    for (int bone = 0; bone < numBones; ++bone)
+        for (int c = 0; c < 6; ++c) {
+            Eigen::VectorXd W[2], L[2];
+            for (int side = 0; side < 2; ++side) {
+                Eigen::Matrix<double, 6, 1> twist = Eigen::Matrix<double, 6, 1>::Zero();
+                twist[c] = side == 0 ? eps : -eps;
+                BonePoses X = predicted;
+                X[bone] = moveBone(predicted[bone], twist.head<3>(), twist.tail<3>());
+                MuscleBoneElement moved;
+                rig.updStepper().prepare(state, rest, X, a, h, 0.0, moved);
+                W[side] = moved.wrench;
+                element.calcWrenches(X, a, L[side]);
+            }
+            const Eigen::VectorXd fd = (W[0] - W[1]) / (2 * eps);
+            const Eigen::VectorXd linear = (L[0] - L[1]) / (2 * eps);
+            EXPECT_LE((fd - linear).norm(), 1e-5 * (fd.norm() + 1.0))
+                << "bone " << bone << " twist component " << c << "\nfd     " << fd.transpose()
+                << "\nlinear " << linear.transpose();
+        }
+}
+
+TEST(MuscleShellStepper, ElementIsTheLinearisationOfTheStepInTheBoneMotion) {
+    checkBoneMotionLinearisation(false);
+}
+
+TEST(MuscleShellStepper, ElementIsTheLinearisationWithContactOnAnAttachmentBone) {
+    checkBoneMotionLinearisation(true);
+}
+
+TEST(MuscleShellStepper, ElementIsTheLinearisationOfTheStepInTheActivation) {
+    StripRig rig(makeWrappedSetup());
+    const BonePoses rest = rig.makeRestPoses();
+    const BonePoses predicted = makeMovedPoses(rest);
+    const MuscleShellState state = makeEquilibriumState(rig, predicted, 0.3);
+    const double a = 0.3, h = 0.01, da = 1e-5;
+    MuscleBoneElement element, up, down;
+    rig.updStepper().prepare(state, rest, predicted, a, h, 0.0, element);
+    rig.updStepper().prepare(state, rest, predicted, a + da, h, 0.0, up);
+    rig.updStepper().prepare(state, rest, predicted, a - da, h, 0.0, down);
+    const Eigen::VectorXd fd = (up.wrench - down.wrench) / (2 * da);
+    EXPECT_GT(fd.norm(), 1.0);
+    EXPECT_LE((fd - element.wrenchPerActivation).norm(), 1e-6 * fd.norm());
+}
+
+TEST(MuscleShellStepper, FinishAtOtherPosesIsTheLinearisedStep) {
+    // The shape after finish() at poses X from an element made at the predicted poses changes
+    // with X as a step prepared at X does (to first order).
+    StripRig rig(makeWrappedSetup());
+    const BonePoses rest = rig.makeRestPoses();
+    const BonePoses predicted = makeMovedPoses(rest);
+    const MuscleShellState state = makeEquilibriumState(rig, predicted, 0.3);
+    const double a = 0.3, h = 0.01, eps = 1e-6;
+    MuscleBoneElement element;
+    for (int bone = 0; bone < 3; ++bone) {
+        Eigen::Matrix3Xd fromElement[2], fromPrepared[2];
+        for (int side = 0; side < 2; ++side) {
+            const double s = side == 0 ? eps : -eps;
+            BonePoses X = predicted;
+            X[bone] = moveBone(predicted[bone], Eigen::Vector3d(s, -s, 0.5 * s),
+                               Eigen::Vector3d(-s, 0, s));
+            MuscleStepReport report;
+            MuscleShellState next;
+            rig.updStepper().prepare(state, rest, predicted, a, h, 0.0, element);
+            rig.updStepper().finish(X, a, next, report);
+            fromElement[side] = next.x_G;
+            rig.updStepper().prepare(state, rest, X, a, h, 0.0, element);
+            rig.updStepper().finish(X, a, next, report);
+            fromPrepared[side] = next.x_G;
+        }
+        const Eigen::Matrix3Xd a1 = (fromElement[0] - fromElement[1]) / (2 * eps);
+        const Eigen::Matrix3Xd a2 = (fromPrepared[0] - fromPrepared[1]) / (2 * eps);
+        EXPECT_GT(a2.norm(), 0.1) << "bone " << bone;
+        EXPECT_LE((a1 - a2).norm(), 1e-5 * a2.norm()) << "bone " << bone;
+    }
+}
+
+TEST(MuscleShellStepper, ConvergedStepBalancesForcesAndMoments) {
+    // With Newton iterated to convergence, the forces and moments the shell applies to its bones
+    // (attachments and contact) plus its inertial force and weight sum to zero.
+    StripSetup setup = makeWrappedSetup();
+    setup.step.maxIterations = 50;
+    setup.step.residualTolerance = 1e-13;
+    setup.step.gravity_G = Eigen::Vector3d(0, 0, -9.81);
+    StripRig rig(setup);
+    MuscleShellState state = makeMovingState(rig);
+    const BonePoses rest = rig.makeRestPoses();
+    const BonePoses X = makeMovedPoses(rest);
+    const double h = 0.005;
+    MuscleBoneElement element;
+    MuscleStepReport report;
+    MuscleShellState next;
+    rig.updStepper().prepare(state, rest, X, 0.3, h, 0.0, element);
+    rig.updStepper().finish(X, 0.3, next, report);
+    EXPECT_GT(report.factorizations, 1);
+    EXPECT_LE(report.residualNorm_N, 1e-12 * report.forceScale_N);
+
+    const Eigen::Matrix3Xd& g = rig.updStepper().getEndGradient();
+    const Eigen::VectorXd& m = rig.updStepper().getMasses();
+    Eigen::Vector3d force = Eigen::Vector3d::Zero(), moment = Eigen::Vector3d::Zero();
+    double scale = 0;
+    for (const MuscleBoneAttachment& att : rig.getAttachments())
+        for (int k : att.controlPoints) {
+            force += -g.col(k);  // on the bone
+            moment += next.x_G.col(k).cross(-g.col(k));
+            scale += g.col(k).norm();
+        }
+    const ShellContactBodyResult& contact = rig.getContact()->getBodyResult(0);
+    force += contact.force_G_N;
+    moment += contact.moment_G_Nm + X[2].translation().cross(contact.force_G_N);
+    scale += contact.force_G_N.norm();
+    EXPECT_GT(contact.force_G_N.norm(), 0.1);
+    for (int k = 0; k < next.x_G.cols(); ++k) {
+        if (m[k] == 0)
+            continue;
+        // inertial force m a and weight m g of control point k
+        const Eigen::Vector3d inertia = m[k] * (next.v_G.col(k) - state.v_G.col(k)) / h;
+        const Eigen::Vector3d weight = m[k] * setup.step.gravity_G;
+        force += inertia - weight;
+        moment += next.x_G.col(k).cross(inertia - weight);
+    }
+    EXPECT_LE(force.norm(), 1e-9 * scale);
+    EXPECT_LE(moment.norm(), 1e-9 * scale * setup.length_m);
+}
+
+TEST(MuscleShellStepper, SlowMotionApproachesStaticEquilibrium) {
+    // The end bone turns 0.2 rad about z in 2 s: the stepped shell stays within 0.5 % of the
+    // static solution's end force.
+    StripRig rig(makeWrappedSetup());
+    MuscleShellState state = rig.makeRestState();
+    const double a = 0.3, h = 0.01;
+    BonePoses X = rig.makeRestPoses();
+    X[2] = moveBone(X[2], Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0, 2e-3));
+    state.x_G = rig.solveStatic(X, state.x_G, a);
+    MuscleBoneElement element;
+    MuscleStepReport report;
+    for (int step = 1; step <= 200; ++step) {
+        BonePoses next = X;
+        next[1] = moveBone(X[1], Eigen::Vector3d(0, 0, 0.001 * step), Eigen::Vector3d::Zero());
+        BonePoses now = X;
+        now[1] = moveBone(X[1], Eigen::Vector3d(0, 0, 0.001 * (step - 1)), Eigen::Vector3d::Zero());
+        rig.updStepper().prepare(state, now, next, a, h, (step - 1) * h, element);
+        rig.updStepper().finish(next, a, state, report);
+        if (step == 200) {
+            const Eigen::Vector3d stepped =
+                rig.calcAttachmentForce(1, rig.updStepper().getEndGradient());
+            rig.solveStatic(next, state.x_G, a);
+            rig.updSolver().assemble(false);
+            const Eigen::Vector3d reference =
+                rig.calcAttachmentForce(1, rig.updSolver().getFullGradient());
+            EXPECT_GT(reference.norm(), 1.0);
+            EXPECT_LE((stepped - reference).norm(), 5e-3 * reference.norm())
+                << "stepped " << stepped.transpose() << ", static " << reference.transpose();
+        }
+    }
+}
+
+TEST(MuscleShellStepper, RejectsBadInputWithTheMusclesName) {
+    StripRig rig(StripSetup{});
+    const MuscleShellState state = rig.makeRestState();
+    const BonePoses rest = rig.makeRestPoses();
+    MuscleBoneElement element;
+    try {
+        rig.updStepper().prepare(state, rest, rest, 0.1, -1.0, 0.5, element);
+        FAIL() << "a negative step was accepted";
+    } catch (const ConvergenceError& e) {
+        EXPECT_NE(std::string(e.what()).find("'strip'"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("t = 0.5"), std::string::npos) << e.what();
+    }
+    EXPECT_THROW(rig.updStepper().prepare(state, BonePoses(1), rest, 0.1, 0.01, 0, element),
+                 ConvergenceError);
+    MuscleStepReport report;
+    MuscleShellState next;
+    EXPECT_THROW(rig.updStepper().finish(rest, 0.1, next, report), ConvergenceError);
+}
+
+}  // namespace
+}  // namespace shellmuscle

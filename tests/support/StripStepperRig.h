@@ -1,0 +1,163 @@
+#pragma once
+// A membrane strip between bones for the muscle stepper's tests and the "stepping" verification
+// suite: the strip lies along x from 0 to L (width along y, z = 0 at rest), its end u = 0 moves
+// with bone 0 and its end u = 1 with bone 1; optionally a cylinder (axis along y) on a bone of
+// its own or on bone 1 lies under its middle. Core only: no Simbody.
+
+#include <shellmuscle/contact/CylinderContactSurface.h>
+#include <shellmuscle/contact/ShellContactTerm.h>
+#include <shellmuscle/fields/MuscleFields.h>
+#include <shellmuscle/geometry/BSplinePrimitives.h>
+#include <shellmuscle/material/MuscleShellMaterial.h>
+#include <shellmuscle/material/NeoHookeanShellMaterial.h>
+#include <shellmuscle/muscle/MuscleShellStepper.h>
+#include <shellmuscle/shell/ShellDofMap.h>
+#include <shellmuscle/shell/ShellModel.h>
+#include <shellmuscle/shell/ShellNewtonSolver.h>
+
+#include <Eigen/Geometry>
+
+#include <memory>
+#include <vector>
+
+namespace shellmuscle::stepping {
+
+struct StripSetup {
+    double length_m = 0.1, width_m = 0.02, thickness_m = 5e-3;
+    int elementsU = 12, elementsV = 2;
+    /// Muscle material with fibres along x (activation used); false: neo-Hookean shearModulus_Pa.
+    bool muscle = true;
+    double shearModulus_Pa = 1e5;
+    /// Rows attached at each end (1: a hinge line of a membrane).
+    int attachedRows = 1;
+    /// End u = 1 free (a strip hanging from its end u = 0).
+    bool freeEnd = false;
+    /// Cylinder of this radius under the strip's middle (0: none), on bone 2 or, if
+    /// cylinderOnBone1, on bone 1.
+    double cylinderRadius_m = 0;
+    bool cylinderOnBone1 = false;
+    double contactStiffness_Pa_per_m = 1e8;
+    double contactSmoothing_m = 1e-5;
+    MuscleStepOptions step;
+};
+
+class StripRig {
+public:
+    explicit StripRig(const StripSetup& setup) : m_setup(setup) {
+        BSplineSurface surface = makeRectangle(setup.length_m, setup.width_m, 2, 2)
+                                     .refine(setup.elementsU, setup.elementsV);
+        Eigen::Matrix3Xd X = surface.getControlPoints();
+        X.row(1).array() -= 0.5 * setup.width_m;
+        surface.setControlPoints(X);
+        ShellMaterialParameters parameters;
+        parameters.thickness_m = setup.thickness_m;
+        std::shared_ptr<const ShellMaterial> material;
+        if (setup.muscle)
+            material = std::make_shared<MuscleShellMaterial>();
+        else
+            material = std::make_shared<NeoHookeanShellMaterial>(setup.shearModulus_Pa);
+        ShellModelOptions options;
+        options.bending = false;
+        ShellModel model(surface, material, parameters, options);
+        ShellDofMap dofs(model);
+        m_numBones = setup.cylinderRadius_m > 0 && !setup.cylinderOnBone1 ? 3 : 2;
+        for (int end = 0; end < (setup.freeEnd ? 1 : 2); ++end) {
+            MuscleBoneAttachment a;
+            a.bone = end;
+            for (int row = 0; row < setup.attachedRows; ++row)
+                for (int k : model.getEdgeControlPoints(
+                         end == 0 ? ShellEdge::UMin : ShellEdge::UMax, row)) {
+                    dofs.fix(k);
+                    a.controlPoints.push_back(k);
+                    a.p_BQ.push_back(X.col(k));
+                }
+            m_attachments.push_back(a);
+        }
+        ShellNewtonOptions newton;
+        newton.residualTolerance = 1e-11;
+        newton.lineSearch = ShellLineSearch::Backtracking;
+        newton.maxIterations = 200;
+        m_solver = std::make_unique<ShellNewtonSolver>(std::move(model), std::move(dofs), newton);
+        if (setup.cylinderRadius_m > 0) {
+            // axis along y at depth R + t/2 under the middle of the strip: the strip's mid-surface
+            // touches it at rest
+            m_cylinder = std::make_shared<CylinderContactSurface>(
+                setup.cylinderRadius_m,
+                Eigen::Vector3d(0.5 * setup.length_m, 0,
+                                -(setup.cylinderRadius_m + 0.5 * setup.thickness_m)),
+                Eigen::Vector3d::UnitY());
+            ShellContactOptions contact;
+            contact.stiffness_Pa_per_m = setup.contactStiffness_Pa_per_m;
+            contact.smoothingWidth_m = setup.contactSmoothing_m;
+            m_contact = std::make_shared<ShellContactTerm>(contact);
+            m_contact->addBody(m_cylinder.get(), 0.5 * setup.thickness_m, "cylinder");
+            m_solver->addTerm(m_contact);
+            m_contactBones.push_back(setup.cylinderOnBone1 ? 1 : 2);
+        }
+        m_stepper = std::make_unique<MuscleShellStepper>(
+            m_solver->updModel(), m_solver->getDofMap(), m_solver->getTerms(), m_contact.get(),
+            m_attachments, m_contactBones, m_numBones, "strip", setup.step);
+    }
+
+    int getNumBones() const { return m_numBones; }
+    BonePoses makeRestPoses() const { return BonePoses(m_numBones, Eigen::Isometry3d::Identity()); }
+    MuscleShellState makeRestState() const {
+        MuscleShellState state;
+        state.x_G = m_solver->getModel().getReferenceControlPoints();
+        state.v_G.setZero(3, state.x_G.cols());
+        return state;
+    }
+    void setActivation(double a) { MuscleFields::setModelActivation(m_solver->updModel(), a); }
+    /// Static equilibrium at bone poses X_GB from the shape x_G (returns the solved shape).
+    Eigen::Matrix3Xd solveStatic(const BonePoses& X_GB, const Eigen::Matrix3Xd& x_G, double a) {
+        setActivation(a);
+        m_solver->setPositions(x_G);
+        for (const MuscleBoneAttachment& att : m_attachments)
+            for (size_t j = 0; j < att.controlPoints.size(); ++j)
+                m_solver->updDofMap().setPrescribedPosition(att.controlPoints[j],
+                                                            X_GB[att.bone] * att.p_BQ[j]);
+        for (size_t i = 0; i < m_contactBones.size(); ++i)
+            m_contact->setBodyPose(static_cast<int>(i), X_GB[m_contactBones[i]].linear(),
+                                   X_GB[m_contactBones[i]].translation());
+        m_solver->setLoadFactor(1.0);
+        m_solver->solve(1.0);
+        return m_solver->getPositions();
+    }
+    /// Force the shell applies to bone b's attachment at a shape whose full energy gradient is g.
+    Eigen::Vector3d calcAttachmentForce(int bone, const Eigen::Matrix3Xd& gradient) const {
+        Eigen::Vector3d f = Eigen::Vector3d::Zero();
+        for (const MuscleBoneAttachment& att : m_attachments)
+            if (att.bone == bone)
+                for (int k : att.controlPoints)
+                    f -= gradient.col(k);
+        return f;
+    }
+
+    MuscleShellStepper& updStepper() { return *m_stepper; }
+    ShellNewtonSolver& updSolver() { return *m_solver; }
+    ShellContactTerm* getContact() const { return m_contact.get(); }
+    const std::vector<MuscleBoneAttachment>& getAttachments() const { return m_attachments; }
+    const std::vector<int>& getContactBones() const { return m_contactBones; }
+
+private:
+    StripSetup m_setup;
+    int m_numBones = 2;
+    std::unique_ptr<ShellNewtonSolver> m_solver;
+    std::shared_ptr<const ContactSurface> m_cylinder;
+    std::shared_ptr<ShellContactTerm> m_contact;
+    std::vector<MuscleBoneAttachment> m_attachments;
+    std::vector<int> m_contactBones;
+    std::unique_ptr<MuscleShellStepper> m_stepper;
+};
+
+/// Pose X moved by the twist (omega, t) about its own origin.
+inline Eigen::Isometry3d moveBone(const Eigen::Isometry3d& X, const Eigen::Vector3d& omega,
+                                  const Eigen::Vector3d& t) {
+    Eigen::Isometry3d moved = X;
+    if (omega.norm() > 0)
+        moved.linear() = Eigen::AngleAxisd(omega.norm(), omega.normalized()).matrix() * X.linear();
+    moved.translation() = X.translation() + t;
+    return moved;
+}
+
+}  // namespace shellmuscle::stepping
