@@ -37,7 +37,7 @@ PlanarArmModel::PlanarArmModel(const Options& options)
     m_actuators = std::make_unique<LineMuscleActuatorModel>(m_matter, m_forces);
 
     const SimTK::MobilizedBodyIndex ground = SimTK::GroundIndex;
-    const ControlActivationDynamics dynamics(options.activation);
+    const ActivationDynamics dynamics(options.activation);
     const double F = options.maxForceScale;
     // base set: (name, origin body, origin, insertion body, insertion, max force)
     struct Template {

@@ -30,7 +30,7 @@ public:
         double upperArmMass_kg = 2.0;
         double forearmMass_kg = 1.5;
         double maxForceScale = 1.0;  ///< multiplies the base maximum forces (800, 600, 700 N)
-        ControlActivationDynamics::Parameters activation;  ///< of every muscle
+        ActivationDynamicsParameters activation;  ///< of every muscle
     };
 
     PlanarArmModel() : PlanarArmModel(Options()) {}

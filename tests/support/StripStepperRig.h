@@ -17,6 +17,8 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
+#include <cmath>
 #include <memory>
 #include <vector>
 
@@ -158,6 +160,57 @@ inline Eigen::Isometry3d moveBone(const Eigen::Isometry3d& X, const Eigen::Vecto
         moved.linear() = Eigen::AngleAxisd(omega.norm(), omega.normalized()).matrix() * X.linear();
     moved.translation() = X.translation() + t;
     return moved;
+}
+
+/// A strip hanging from a pin line (its end u = 0, the y axis), released at rest from angle
+/// `angle_rad` off the vertical (gravity along +x) and stepped with step h_s for duration_s.
+struct HangingStripRun {
+    /// Time between the first and the third zero crossing of the centre of mass's horizontal
+    /// coordinate z: one period (s); -1 with fewer than three crossings.
+    double period_s = -1;
+    /// z of the centre of mass (m) every sampleInterval_s, from t = 0.
+    std::vector<double> centreZ_m;
+};
+
+inline HangingStripRun runHangingStrip(double h_s, double angle_rad, double duration_s,
+                                       double sampleInterval_s = 0.01, int maxIterations = 1) {
+    StripSetup setup;
+    setup.muscle = false;
+    setup.shearModulus_Pa = 1e5;
+    setup.freeEnd = true;
+    setup.elementsU = 12;
+    setup.elementsV = 1;
+    setup.step.gravity_G = Eigen::Vector3d(9.81, 0, 0);
+    setup.step.maxIterations = maxIterations;
+    StripRig rig(setup);
+    MuscleShellState state = rig.makeRestState();
+    const Eigen::Matrix3d R = Eigen::AngleAxisd(-angle_rad, Eigen::Vector3d::UnitY()).matrix();
+    state.x_G = R * state.x_G;  // the pin line (x = z = 0) stays
+    const BonePoses X = rig.makeRestPoses();
+    const Eigen::VectorXd& m = rig.updStepper().getMasses();
+    const auto centre = [&](const Eigen::Matrix3Xd& x) { return (x.row(2) * m)(0) / m.sum(); };
+    const long steps = std::lround(duration_s / h_s);
+    const long perSample = std::max(1L, std::lround(sampleInterval_s / h_s));
+    MuscleBoneElement element;
+    MuscleStepReport report;
+    std::vector<double> crossings;
+    HangingStripRun run;
+    double previous = centre(state.x_G);
+    run.centreZ_m.push_back(previous);
+    for (long n = 0; n < steps; ++n) {
+        const double t = n * h_s;
+        rig.updStepper().prepare(state, X, X, 0.0, h_s, t, element);
+        rig.updStepper().finish(X, 0.0, state, report);
+        const double z = centre(state.x_G);
+        if ((previous > 0) != (z > 0))
+            crossings.push_back(t + h_s * previous / (previous - z));
+        if ((n + 1) % perSample == 0)
+            run.centreZ_m.push_back(z);
+        previous = z;
+    }
+    if (crossings.size() >= 3)
+        run.period_s = crossings[2] - crossings[0];
+    return run;
 }
 
 }  // namespace shellmuscle::stepping

@@ -201,8 +201,8 @@ std::vector<Row> armChecks(const Options&) {
                                      ExcitationTable({"shoulder_flexor"}, t, e), {}, 100, 1e-9);
         const ControlRunResult r = controller.run(state, 0.3);
         all.add(r);
-        const ControlActivationDynamics& dynamics = arm.getActuators().getActivationDynamics(0);
-        double exact = dynamics.getParameters().minActivation, worst = 0;
+        const ActivationDynamics& dynamics = arm.getActuators().getActivationDynamics(0);
+        double exact = dynamics.getParameters().minimumActivation, worst = 0;
         for (const TrackingStep& s : r.log.getSteps()) {
             worst = std::max(worst, std::abs(s.activations[0] - exact));
             exact = dynamics.calcActivationAfter(exact, s.excitations[0], 0.01);

@@ -89,8 +89,6 @@ std::vector<Row> surfaceArmChecks(const Options& opt) {
     std::vector<Row> rows;
     SurfaceMuscleArm arm(opt.quick ? 8 : 16, opt.quick ? 1 : 2);
     ShellMuscleActuatorModel actuators(arm.muscles);
-    std::cerr << "[tracking] surface arm activation law: " << actuators.getActivationLawNote()
-              << "\n";
     auto target = std::make_shared<FunctionTargetTrajectory>(
         [](double t, Eigen::Vector3d& p, Eigen::Vector3d& v, Eigen::Vector3d& a) {
             double th, w, al;
@@ -151,7 +149,7 @@ std::vector<Row> surfaceArmChecks(const Options& opt) {
 
     // The controller's excitation inverse is exact only if the subsystem integrates the
     // controller's law: hold excitations for one control interval from the final state and
-    // compare the subsystem's activations with ControlActivationDynamics' exact step. One
+    // compare the subsystem's activations with ActivationDynamics' exact step. One
     // excitation is below aMin, where the subsystem's raw map and the controller's differ most.
     double lawError = NAN;
     try {

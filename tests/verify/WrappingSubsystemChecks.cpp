@@ -245,7 +245,7 @@ std::vector<Row> activationDynamics(const Options&) {
         stepper.stepTo(t);
         std::ostringstream name;
         name << "activation rise (e = 1 from a = 0.01), t = " << t * 1e3 << " ms";
-        rows.push_back(match(name.str(), dynamics.calcStepResponse(1.0, 0.01, t),
+        rows.push_back(match(name.str(), dynamics.calcActivationAfter(0.01, 1.0, t),
                              rig.muscles.getActivation(integrator.getState(), 0),
                              kActivationTolerance, 1.0));
     }
@@ -257,7 +257,7 @@ std::vector<Row> activationDynamics(const Options&) {
         stepper.stepTo(0.03 + dt);
         std::ostringstream name;
         name << "activation fall (e = 0 -> minimum 0.01), " << dt * 1e3 << " ms after switch-off";
-        rows.push_back(match(name.str(), dynamics.calcStepResponse(0.0, a0, dt),
+        rows.push_back(match(name.str(), dynamics.calcActivationAfter(a0, 0.0, dt),
                              rig.muscles.getActivation(integrator.getState(), 0),
                              kActivationTolerance, 1.0));
     }

@@ -58,7 +58,7 @@ public:
         const int n = static_cast<int>(muscles.size());
         SimTK::Vector z0(n), e0(n);
         for (int i = 0; i < n; ++i) {
-            z0[i] = muscles[i].dynamics.getParameters().minActivation;
+            z0[i] = muscles[i].dynamics.getParameters().minimumActivation;
             e0[i] = 0.0;
         }
         zStart = m_forces.allocateZ(state, z0);
@@ -212,7 +212,7 @@ void LineMuscleActuatorModel::calcGeneralizedForcesPerUnitActivation(
     }
 }
 
-const ControlActivationDynamics& LineMuscleActuatorModel::getActivationDynamics(int i) const {
+const ActivationDynamics& LineMuscleActuatorModel::getActivationDynamics(int i) const {
     return m_impl->muscles.at(i).dynamics;
 }
 

@@ -8,17 +8,6 @@
 
 namespace shellmuscle {
 
-namespace {
-ControlActivationDynamics::Parameters toControllerParameters(
-    const ActivationDynamicsParameters& p) {
-    ControlActivationDynamics::Parameters c;
-    c.tauActivation_s = p.activationTimeConstant_s;
-    c.tauDeactivation_s = p.deactivationTimeConstant_s;
-    c.minActivation = p.minimumActivation;
-    return c;
-}
-}  // namespace
-
 ShellMuscleActuatorModel::ShellMuscleActuatorModel(const ShellMuscleSubsystem& muscles)
     : ShellMuscleActuatorModel(muscles, Options()) {}
 
@@ -34,25 +23,8 @@ ShellMuscleActuatorModel::ShellMuscleActuatorModel(const ShellMuscleSubsystem& m
             << options.activationStep << ")";
         throw Error(msg.str());
     }
-    double largestMin = 0;
-    for (int i = 0; i < muscles.getNumMuscles(); ++i) {
-        const ShellMuscle& m = muscles.getMuscle(i);
-        m_names.push_back(m.getName());
-        const ActivationDynamicsParameters& p = m.getActivationDynamics().getParameters();
-        m_dynamics.emplace_back(toControllerParameters(p));
-        largestMin = std::max(largestMin, p.minimumActivation);
-    }
-    m_mapped = largestMin > 0;
-    std::ostringstream note;
-    note << "same law da/dt = (u - a)/tau and time constants; effective excitation differs "
-            "(subsystem u = clamp(e, aMin, 1), controllers u = aMin + (1 - aMin) e)";
-    if (m_mapped) {
-        note << ": the adapter stores e_s = aMin + (1 - aMin) e_c (largest aMin " << largestMin
-             << "), so both laws coincide";
-    } else {
-        note << ": identical here (aMin = 0 for every muscle), no mapping";
-    }
-    m_note = note.str();
+    for (int i = 0; i < muscles.getNumMuscles(); ++i)
+        m_names.push_back(muscles.getMuscle(i).getName());
 }
 
 void ShellMuscleActuatorModel::checkSize(const char* what, const Eigen::VectorXd& values) const {
@@ -73,16 +45,6 @@ void ShellMuscleActuatorModel::checkIndex(const char* what, int i) const {
     }
 }
 
-double ShellMuscleActuatorModel::calcSubsystemExcitation(int i, double controllerExcitation) const {
-    checkIndex("calcSubsystemExcitation", i);
-    if (!std::isfinite(controllerExcitation)) {
-        throw Error("ShellMuscleActuatorModel: excitation of muscle '" + m_names[i] +
-                    "' is not finite");
-    }
-    const double aMin = m_dynamics[i].getParameters().minActivation;
-    return aMin + (1.0 - aMin) * std::clamp(controllerExcitation, 0.0, 1.0);
-}
-
 int ShellMuscleActuatorModel::getNumActuators() const {
     return static_cast<int>(m_names.size());
 }
@@ -96,18 +58,15 @@ void ShellMuscleActuatorModel::setExcitations(SimTK::State& state,
                                               const Eigen::VectorXd& excitations) const {
     checkSize("setExcitations", excitations);
     for (int i = 0; i < getNumActuators(); ++i) {
-        m_muscles.setExcitation(state, i, calcSubsystemExcitation(i, excitations[i]));
+        m_muscles.setExcitation(state, i, excitations[i]);
     }
 }
 
 void ShellMuscleActuatorModel::getExcitations(const SimTK::State& state,
                                               Eigen::VectorXd& excitations) const {
     excitations.resize(getNumActuators());
-    for (int i = 0; i < getNumActuators(); ++i) {
-        const double aMin = m_dynamics[i].getParameters().minActivation;
-        const double e = m_muscles.getExcitation(state, i);
-        excitations[i] = std::clamp((e - aMin) / (1.0 - aMin), 0.0, 1.0);
-    }
+    for (int i = 0; i < getNumActuators(); ++i)
+        excitations[i] = m_muscles.getExcitation(state, i);
 }
 
 void ShellMuscleActuatorModel::setActivations(SimTK::State& state,
@@ -163,9 +122,19 @@ void ShellMuscleActuatorModel::calcPassiveGeneralizedForces(const SimTK::State& 
     }
 }
 
-const ControlActivationDynamics& ShellMuscleActuatorModel::getActivationDynamics(int i) const {
+const ActivationDynamics& ShellMuscleActuatorModel::getActivationDynamics(int i) const {
     checkIndex("getActivationDynamics", i);
-    return m_dynamics[i];
+    return m_muscles.getMuscle(i).getActivationDynamics();
+}
+
+void ShellMuscleActuatorModel::beginInterval(SimTK::State& state, double h_s) const {
+    if (m_muscles.getScheme() == ShellMuscleScheme::LinearizedImplicit)
+        m_muscles.prepareStep(state, h_s);
+}
+
+void ShellMuscleActuatorModel::endInterval(SimTK::State& state) const {
+    if (m_muscles.getScheme() == ShellMuscleScheme::LinearizedImplicit)
+        m_muscles.finishStep(state);
 }
 
 }  // namespace shellmuscle

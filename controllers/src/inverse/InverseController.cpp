@@ -174,9 +174,9 @@ TrackingStep InverseController::solveStep(SimTK::State& state, bool initial, dou
     // bounds: what the activation dynamics can reach in one step, within [0, 1]
     for (int i = 0; i < n; ++i) {
         double lo, hi;
-        const ControlActivationDynamics& dynamics = c.actuators.getActivationDynamics(i);
+        const ActivationDynamics& dynamics = c.actuators.getActivationDynamics(i);
         if (initial) {
-            lo = dynamics.getParameters().minActivation;
+            lo = dynamics.getParameters().minimumActivation;
             hi = 1.0;
         } else {
             dynamics.calcReachableActivationRange(c.aNow[i], h, lo, hi);
@@ -209,9 +209,9 @@ TrackingStep InverseController::solveStep(SimTK::State& state, bool initial, dou
     step.accelerationResidual_mps2 = std::sqrt(residual2 / L);
     c.eNext.resize(n);
     for (int i = 0; i < n; ++i) {
-        const ControlActivationDynamics& dynamics = c.actuators.getActivationDynamics(i);
+        const ActivationDynamics& dynamics = c.actuators.getActivationDynamics(i);
         const double a = r.activations[i];
-        const double aMin = dynamics.getParameters().minActivation;
+        const double aMin = dynamics.getParameters().minimumActivation;
         c.eNext[i] = initial ? (a - aMin) / (1.0 - aMin)
                              : dynamics.calcExcitationForActivation(c.aNow[i], a, h);
     }

@@ -39,9 +39,12 @@ ControlRunResult ControlLoop::run(
         const double tNext = std::min(t0 + (k + 1) * h, endTime_s);
         TrackingStep record;
         try {
+            // stepped actuators linearise the interval first: the controller's dtau/da is theirs
+            m_actuators.beginInterval(state, tNext - state.getTime());
             record = step(state, tNext - state.getTime());
         } catch (const std::exception& ex) {
-            // e.g. a muscle solve of the controller's dtau/da without equilibrium
+            // e.g. a muscle step that cannot be linearised, or a muscle solve of the
+            // controller's dtau/da without equilibrium
             std::ostringstream msg;
             msg << "controller: the control step at t = " << state.getTime()
                 << " s failed: " << ex.what() << "; the run stops there";
@@ -91,6 +94,10 @@ ControlRunResult ControlLoop::run(
                     break;
                 }
             } while (integrator.getTime() < tNext - 1e-12 * std::max(1.0, std::abs(tNext)));
+            if (failure.empty()) {
+                m_next = integrator.getState();
+                m_actuators.endInterval(m_next);
+            }
         } catch (const std::exception& ex) {
             failure = ex.what();
         }
@@ -108,7 +115,7 @@ ControlRunResult ControlLoop::run(
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
             return result;
         }
-        state = integrator.getState();
+        state = m_next;
         ++result.steps;
     }
     noteActivations(state);

@@ -1,8 +1,9 @@
 #pragma once
-// The fixed-rate loop shared by the inverse and forward controllers: call the step function at
-// every control time (with the length of the coming interval, shorter for a last partial one), hold
-// its excitations while RK-Merson integrates to the next control time, collect the records and the
-// summary.
+// The fixed-rate loop shared by the inverse and forward controllers: at every control time the
+// actuators begin the interval (stepped muscles linearise their step), the step function chooses
+// the excitations (given the length of the coming interval, shorter for a last partial one), the
+// excitations are held while RK-Merson integrates to the next control time, and the actuators end
+// the interval; the records and the summary are collected.
 
 #include <shellmuscle/controllers/actuators/ActuatorModel.h>
 #include <shellmuscle/controllers/inverse/InverseController.h>
@@ -27,6 +28,8 @@ private:
     const ActuatorModel& m_actuators;
     double m_rate_Hz;
     double m_accuracy;
+    // the state at the end of an interval, before it is accepted
+    mutable SimTK::State m_next;
 };
 
 }  // namespace shellmuscle

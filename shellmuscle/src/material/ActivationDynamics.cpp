@@ -25,7 +25,8 @@ ActivationDynamics::ActivationDynamics(const ActivationDynamicsParameters& param
 double ActivationDynamics::calcEffectiveExcitation(double excitation) const {
     if (!std::isfinite(excitation))
         throw Error("ActivationDynamics: excitation is not finite");
-    return std::clamp(excitation, m_parameters.minimumActivation, 1.0);
+    const double aMin = m_parameters.minimumActivation;
+    return aMin + (1.0 - aMin) * std::clamp(excitation, 0.0, 1.0);
 }
 
 double ActivationDynamics::calcActivationRate(double excitation, double activation) const {
@@ -37,12 +38,32 @@ double ActivationDynamics::calcActivationRate(double excitation, double activati
     return (u - activation) / tau;
 }
 
-double ActivationDynamics::calcStepResponse(double excitation, double activation0,
-                                            double t_s) const {
+double ActivationDynamics::calcActivationAfter(double activation, double excitation,
+                                               double step_s) const {
     const double u = calcEffectiveExcitation(excitation);
-    const double tau = u > activation0 ? m_parameters.activationTimeConstant_s
-                                       : m_parameters.deactivationTimeConstant_s;
-    return u + (activation0 - u) * std::exp(-t_s / tau);
+    const double tau = u > activation ? m_parameters.activationTimeConstant_s
+                                      : m_parameters.deactivationTimeConstant_s;
+    return u + (activation - u) * std::exp(-step_s / tau);
+}
+
+void ActivationDynamics::calcReachableActivationRange(double activation, double step_s,
+                                                      double& lowest, double& highest) const {
+    lowest = calcActivationAfter(activation, 0.0, step_s);
+    highest = calcActivationAfter(activation, 1.0, step_s);
+    if (lowest > highest)  // only when the activation is outside [a_min, 1]
+        std::swap(lowest, highest);
+}
+
+double ActivationDynamics::calcExcitationForActivation(double activation, double wantedActivation,
+                                                       double step_s) const {
+    // rising needs the activation constant, falling the deactivation one; solve
+    // wanted = u + (a - u) d for u with d = exp(-h / tau), then e from u
+    const double tau = wantedActivation > activation ? m_parameters.activationTimeConstant_s
+                                                     : m_parameters.deactivationTimeConstant_s;
+    const double d = std::exp(-step_s / tau);
+    const double u = (wantedActivation - activation * d) / (1.0 - d);
+    const double aMin = m_parameters.minimumActivation;
+    return std::clamp((u - aMin) / (1.0 - aMin), 0.0, 1.0);
 }
 
 }  // namespace shellmuscle

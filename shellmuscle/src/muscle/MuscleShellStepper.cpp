@@ -21,6 +21,16 @@ Eigen::Vector3d twistField(int c, const Eigen::Vector3d& r) {
 
 }  // namespace
 
+void checkMuscleStepOptions(const MuscleStepOptions& options, const std::string& where) {
+    if (!(options.density_kg_per_m3 > 0) || !std::isfinite(options.density_kg_per_m3) ||
+        !options.gravity_G.allFinite() || options.maxIterations < 1 ||
+        !(options.residualTolerance > 0) || options.maxSubsteps < 1 ||
+        !(options.indefiniteShift > 0) || !std::isfinite(options.indefiniteShift))
+        throw Error(where +
+                    "invalid step options (density > 0, finite gravity, maxIterations >= 1, "
+                    "residualTolerance > 0, maxSubsteps >= 1, indefiniteShift > 0)");
+}
+
 // -- MuscleBoneElement ------------------------------------------------------------------------
 
 void MuscleBoneElement::calcWrenches(const BonePoses& X_GB_now, double a,
@@ -53,13 +63,7 @@ MuscleShellStepper::MuscleShellStepper(ShellModel& model, const ShellDofMap& dof
     const std::string where = "MuscleShellStepper (muscle '" + m_name + "'): ";
     if (numBones < 1)
         throw Error(where + "a muscle needs at least one bone");
-    if (!(options.density_kg_per_m3 > 0) || !std::isfinite(options.density_kg_per_m3) ||
-        !options.gravity_G.allFinite() || options.maxIterations < 1 ||
-        !(options.residualTolerance > 0) || options.maxSubsteps < 1 ||
-        !(options.indefiniteShift > 0))
-        throw Error(where +
-                    "invalid options (density > 0, finite gravity, maxIterations >= 1, "
-                    "residualTolerance > 0, maxSubsteps >= 1, indefiniteShift > 0)");
+    checkMuscleStepOptions(options, where);
     const int numPoints = model.getNumControlPoints();
     for (const MuscleBoneAttachment& a : m_attachments) {
         if (a.bone < 0 || a.bone >= numBones)
@@ -225,7 +229,8 @@ void MuscleShellStepper::prepare(const MuscleShellState& state, const BonePoses&
     if (!std::isfinite(activation))
         fail("the activation is not finite", 0);
     element.step_s = 0;
-    m_start = &state;
+    m_prepared = false;
+    m_start = state;
     m_startPoses = X_GB_start;
     m_predictedPoses = X_GB_predicted;
     m_activation = std::clamp(activation, 0.0, 1.0);
@@ -347,6 +352,7 @@ void MuscleShellStepper::prepare(const MuscleShellState& state, const BonePoses&
     element.activation = m_activation;
     element.X_GB = m_predictedPoses;
     element.step_s = h_s;
+    m_prepared = true;
 }
 
 bool MuscleShellStepper::takeStep(const MuscleShellState& from, const BonePoses& X_GB, double a,
@@ -367,13 +373,13 @@ bool MuscleShellStepper::takeStep(const MuscleShellState& from, const BonePoses&
 
 void MuscleShellStepper::finish(const BonePoses& X_GB, double activation, MuscleShellState& next,
                                 MuscleStepReport& report) {
-    if (!m_start)
+    if (!m_prepared)
         fail("finish() without prepare()", 0);
     if (static_cast<int>(X_GB.size()) != m_numBones)
         fail("expected the poses of " + std::to_string(m_numBones) + " bones", 0);
     if (!std::isfinite(activation))
         fail("the activation at the end of the step is not finite", 0);
-    const MuscleShellState& start = *m_start;
+    const MuscleShellState& start = m_start;
     const double aEnd = std::clamp(activation, 0.0, 1.0);
     report = MuscleStepReport();
     report.assemblies = 2;
@@ -446,7 +452,7 @@ void MuscleShellStepper::finish(const BonePoses& X_GB, double activation, Muscle
     }
     if (m_contact)
         m_contact->calcResults(m_model, next.x_G);
-    m_start = nullptr;
+    m_prepared = false;
 }
 
 }  // namespace shellmuscle

@@ -127,6 +127,12 @@ ShellMuscle& ShellMuscle::setNewtonOptions(const ShellNewtonOptions& options) {
     return *this;
 }
 
+ShellMuscle& ShellMuscle::setStepOptions(const MuscleStepOptions& options) {
+    checkMuscleStepOptions(options, where(m_name));
+    m_stepOptions = options;
+    return *this;
+}
+
 ShellMuscle& ShellMuscle::setMaxContinuationStep_m(double step_m) {
     if (!(step_m > 0) || !std::isfinite(step_m))
         throw Error(where(m_name) + "the continuation step must be positive, got " +

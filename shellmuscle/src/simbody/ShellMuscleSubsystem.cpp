@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -65,7 +66,29 @@ const int kPredictedTryIterations = 100;
 ShellMuscleSubsystem::Impl::Impl() : SimTK::ForceSubsystem::Guts("ShellMuscleSubsystem", "0.1") {}
 
 ShellMuscleSubsystem::Impl::Impl(const Impl& other)
-    : SimTK::ForceSubsystem::Guts(other), m_muscles(other.m_muscles) {}
+    : SimTK::ForceSubsystem::Guts(other),
+      m_muscles(other.m_muscles),
+      m_scheme(other.m_scheme),
+      m_numThreads(other.m_numThreads) {}
+
+void ShellMuscleSubsystem::Impl::setScheme(ShellMuscleScheme scheme) {
+    m_scheme = scheme;
+    invalidateSubsystemTopologyCache();
+}
+
+void ShellMuscleSubsystem::Impl::setNumThreads(int numThreads) {
+    if (numThreads < 1)
+        throw Error("ShellMuscleSubsystem::setNumThreads: needs at least one thread, got " +
+                    std::to_string(numThreads));
+    m_numThreads = numThreads;
+    m_pool.reset();
+}
+
+WorkerPool& ShellMuscleSubsystem::Impl::updPool() const {
+    if (!m_pool || m_pool->getNumThreads() != m_numThreads)
+        m_pool = std::make_unique<WorkerPool>(m_numThreads);
+    return *m_pool;
+}
 
 void ShellMuscleSubsystem::Impl::checkIndex(int m, const char* where) const {
     if (m < 0 || m >= getNumMuscles())
@@ -135,6 +158,34 @@ void ShellMuscleSubsystem::Impl::buildRuntime() const {
             m_runtime[m].solver->addTerm(term);
             m_runtime[m].contact = term;
         }
+        if (!isStepped())
+            continue;
+        Runtime& runtime = m_runtime[m];
+        const auto boneOf = [&](SimTK::MobilizedBodyIndex body) {
+            const auto it = std::find(runtime.bones.begin(), runtime.bones.end(), body);
+            if (it != runtime.bones.end())
+                return static_cast<int>(it - runtime.bones.begin());
+            runtime.bones.push_back(body);
+            return static_cast<int>(runtime.bones.size()) - 1;
+        };
+        std::vector<MuscleBoneAttachment> attachments;
+        for (const ShellMuscleAttachment& a : muscle.getAttachments()) {
+            MuscleBoneAttachment attachment;
+            attachment.bone = boneOf(a.body);
+            attachment.controlPoints = a.controlPoints;
+            for (const Vec3& p : a.stations_B)
+                attachment.p_BQ.push_back(toEigen(p));
+            attachments.push_back(std::move(attachment));
+        }
+        std::vector<int> contactBones;
+        for (const ShellMuscleContactBody& c : muscle.getContactBodies())
+            contactBones.push_back(boneOf(c.body));
+        runtime.stepper = std::make_unique<MuscleShellStepper>(
+            runtime.solver->updModel(), runtime.solver->getDofMap(), runtime.solver->getTerms(),
+            runtime.contact.get(), std::move(attachments), std::move(contactBones),
+            static_cast<int>(runtime.bones.size()), muscle.getName(), muscle.getStepOptions());
+        runtime.X_now.resize(runtime.bones.size());
+        runtime.X_next.resize(runtime.bones.size());
     }
 }
 
@@ -169,6 +220,10 @@ int ShellMuscleSubsystem::Impl::realizeSubsystemTopologyImpl(State& state) const
             allocateCacheEntry(state, Stage::Dynamics, new Value<ShellMuscleSolution>());
     }
     m_rateIndex = allocateCacheEntry(state, Stage::Dynamics, new Value<Vector>(Vector(n, 0.0)));
+    m_stepIndex.assign(isStepped() ? n : 0, SimTK::DiscreteVariableIndex());
+    for (size_t m = 0; m < m_stepIndex.size(); ++m)
+        m_stepIndex[m] =
+            allocateDiscreteVariable(state, Stage::Dynamics, new Value<ShellMuscleStepState>());
     return 0;
 }
 
@@ -277,14 +332,25 @@ void ShellMuscleSubsystem::Impl::solve(const State& state, int m, const ShellMus
     solution.x_G = solver.getPositions();
     solution.gradient_G = solver.getFullGradient();
 
+    if (m_runtime[m].contact)
+        m_runtime[m].contact->calcResults(solver.getModel(), solution.x_G);
+    fillLoads(m, solution.gradient_G, solution);
+}
+
+void ShellMuscleSubsystem::Impl::fillLoads(int m, const Eigen::Matrix3Xd& gradient,
+                                           ShellMuscleSolution& solution) const {
     // reactions: minus the gradient at the attached control points, moments about body origins
+    const ShellMuscle& muscle = m_muscles[m];
+    const auto& attachments = muscle.getAttachments();
+    const size_t numAttachments = attachments.size();
+    const size_t numContacts = muscle.getContactBodies().size();
     solution.attachmentLoads.resize(numAttachments);
     for (size_t i = 0; i < numAttachments; ++i) {
         const ShellMuscleAttachment& att = attachments[i];
         const Eigen::Vector3d origin = toEigen(solution.X_GB[i].p());
         Eigen::Vector3d f = Eigen::Vector3d::Zero(), moment = Eigen::Vector3d::Zero();
         for (int k : att.controlPoints) {
-            const Eigen::Vector3d fk = -solution.gradient_G.col(k);
+            const Eigen::Vector3d fk = -gradient.col(k);
             f += fk;
             moment += (solution.x_G.col(k) - origin).cross(fk);
         }
@@ -294,8 +360,8 @@ void ShellMuscleSubsystem::Impl::solve(const State& state, int m, const ShellMus
     solution.maxPenetration_m = 0;
     solution.contactPressure_Pa.clear();
     if (numContacts > 0) {
-        ShellContactTerm& contact = *m_runtime[m].contact;
-        contact.calcResults(solver.getModel(), solution.x_G);
+        // the caller has evaluated the contact term's results at solution.x_G
+        const ShellContactTerm& contact = *m_runtime[m].contact;
         for (size_t c = 0; c < numContacts; ++c) {
             const ShellContactBodyResult& r = contact.getBodyResult(static_cast<int>(c));
             solution.contactLoads[c] = {muscle.getContactBodies()[c].body, toVec3(r.force_G_N),
@@ -419,6 +485,14 @@ int ShellMuscleSubsystem::Impl::realizeSubsystemDynamicsImpl(const State& state)
     Vector& rates = updCacheEntry(state, m_rateIndex).updValue<Vector>();
     Vector& zdot = updZDot(state);
     for (int m = 0; m < getNumMuscles(); ++m) {
+        if (isStepped() && getStepState(state, m).initialized) {
+            addSteppedForces(state, m, bodyForces);
+            rates[m] =
+                m_muscles[m].getActivationDynamics().calcActivationRate(excitation[m], z[m_z0 + m]);
+            zdot[m_z0 + m] = rates[m];
+            continue;
+        }
+        // quasi-static, or stepped before the first step: the static equilibrium
         const ShellMuscleWarmStart& warm =
             getDiscreteVariable(state, m_warmIndex[m]).getValue<ShellMuscleWarmStart>();
         ShellMuscleSolution& solution =
@@ -444,6 +518,170 @@ int ShellMuscleSubsystem::Impl::realizeSubsystemDynamicsImpl(const State& state)
     }
     markCacheValueRealized(state, m_rateIndex);
     return 0;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Stepped scheme
+
+const ShellMuscleStepState& ShellMuscleSubsystem::Impl::getStepState(const State& state,
+                                                                     int m) const {
+    return getDiscreteVariable(state, m_stepIndex[m]).getValue<ShellMuscleStepState>();
+}
+
+void ShellMuscleSubsystem::Impl::findBonePoses(const State& state, int m, BonePoses& X_GB) const {
+    const SimTK::SimbodyMatterSubsystem& matter = getMultibodySystem().getMatterSubsystem();
+    const std::vector<SimTK::MobilizedBodyIndex>& bones = m_runtime[m].bones;
+    X_GB.resize(bones.size());
+    for (size_t j = 0; j < bones.size(); ++j) {
+        const Transform& X = matter.getMobilizedBody(bones[j]).getBodyTransform(state);
+        X_GB[j].linear() = toEigen(X.R());
+        X_GB[j].translation() = toEigen(X.p());
+        X_GB[j].makeAffine();
+    }
+}
+
+void ShellMuscleSubsystem::Impl::addSteppedForces(const State& state, int m,
+                                                  SimTK::Vector_<SpatialVec>& forces) const {
+    const ShellMuscleStepState& step = getStepState(state, m);
+    if (!step.element.isValid()) {
+        // between steps: the loads of the shell's current (nonlinear) state
+        for (const ShellMuscleBodyLoad& load : step.solution.attachmentLoads)
+            forces[load.body] += SpatialVec(load.moment_G_Nm, load.force_G_N);
+        for (const ShellMuscleBodyLoad& load : step.solution.contactLoads)
+            forces[load.body] += SpatialVec(load.moment_G_Nm, load.force_G_N);
+        return;
+    }
+    // inside a step: the step's affine element at the bodies' poses and the activation
+    thread_local BonePoses X;
+    thread_local Eigen::VectorXd wrenches;
+    findBonePoses(state, m, X);
+    step.element.calcWrenches(X, getZ(state)[m_z0 + m], wrenches);
+    const std::vector<SimTK::MobilizedBodyIndex>& bones = m_runtime[m].bones;
+    for (size_t j = 0; j < bones.size(); ++j)
+        forces[bones[j]] +=
+            SpatialVec(toVec3(wrenches.segment<3>(6 * j)), toVec3(wrenches.segment<3>(6 * j + 3)));
+}
+
+void ShellMuscleSubsystem::Impl::prepareStep(State& state, double h_s) const {
+    if (!isStepped())
+        throw Error(
+            "ShellMuscleSubsystem::prepareStep: the subsystem uses the quasi-static "
+            "scheme (setScheme(ShellMuscleScheme::LinearizedImplicit) to step)");
+    if (!(h_s > 0) || !std::isfinite(h_s))
+        throw Error(
+            "ShellMuscleSubsystem::prepareStep: the step must be positive and finite, got " +
+            std::to_string(h_s) + " s");
+    const auto wallStart = std::chrono::steady_clock::now();
+    const SimTK::MultibodySystem& system = getMultibodySystem();
+    const SimTK::SimbodyMatterSubsystem& matter = system.getMatterSubsystem();
+    system.realize(state, Stage::Velocity);
+    const int n = getNumMuscles();
+    const double t = state.getTime();
+    const Vector& z = getZ(state);
+    // a muscle without a shell state starts at rest in its static equilibrium here
+    std::vector<ShellMuscleStepState> initial(n);
+    for (int m = 0; m < n; ++m) {
+        if (getStepState(state, m).initialized)
+            continue;
+        ShellMuscleStepState& step = initial[m];
+        solve(state, m, makeReferenceWarmStart(m), z[m_z0 + m], step.solution);
+        step.shell.x_G = step.solution.x_G;
+        step.shell.v_G.setZero(3, step.shell.x_G.cols());
+        step.initialized = true;
+    }
+    // inputs of every muscle's step, then the steps in parallel, each into its own results
+    std::vector<MuscleBoneElement> elements(n);
+    for (int m = 0; m < n; ++m) {
+        Runtime& runtime = m_runtime[m];
+        findBonePoses(state, m, runtime.X_now);
+        for (size_t j = 0; j < runtime.bones.size(); ++j) {
+            const SimTK::MobilizedBody& body = matter.getMobilizedBody(runtime.bones[j]);
+            runtime.X_next[j] =
+                extrapolatePose(runtime.X_now[j], toEigen(body.getBodyAngularVelocity(state)),
+                                toEigen(body.getBodyOriginVelocity(state)), h_s);
+        }
+    }
+    updPool().run(n, [&](int m) {
+        const ShellMuscleStepState& step =
+            initial[m].initialized ? initial[m] : getStepState(state, m);
+        Runtime& runtime = m_runtime[m];
+        runtime.preparedStep = -1;
+        runtime.stepper->prepare(step.shell, runtime.X_now, runtime.X_next, z[m_z0 + m], h_s, t,
+                                 elements[m]);
+    });
+    for (int m = 0; m < n; ++m) {
+        ShellMuscleStepState& step =
+            updDiscreteVariable(state, m_stepIndex[m]).updValue<ShellMuscleStepState>();
+        if (initial[m].initialized)
+            step = std::move(initial[m]);
+        step.element = std::move(elements[m]);
+        step.X_GB_start = m_runtime[m].X_now;
+        step.startTime_s = t;
+        step.stepId = ++m_stepCounter;
+        m_runtime[m].preparedStep = step.stepId;
+    }
+    m_stepStatistics.prepareWall_s +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
+}
+
+void ShellMuscleSubsystem::Impl::finishStep(State& state) const {
+    if (!isStepped())
+        throw Error("ShellMuscleSubsystem::finishStep: the subsystem uses the quasi-static scheme");
+    const auto wallStart = std::chrono::steady_clock::now();
+    const SimTK::MultibodySystem& system = getMultibodySystem();
+    system.realize(state, Stage::Position);
+    const int n = getNumMuscles();
+    const Vector& z = getZ(state);
+    for (int m = 0; m < n; ++m)
+        if (!getStepState(state, m).element.isValid())
+            throw Error("ShellMuscleSubsystem::finishStep: muscle '" + m_muscles[m].getName() +
+                        "' has no prepared step at t = " + std::to_string(state.getTime()) +
+                        " s (call prepareStep first)");
+    std::vector<ShellMuscleStepState> next(n);
+    updPool().run(n, [&](int m) {
+        const ShellMuscleStepState& step = getStepState(state, m);
+        Runtime& runtime = m_runtime[m];
+        MuscleBoneElement element;
+        if (runtime.preparedStep != step.stepId)  // the stepper holds another step: redo this one
+            runtime.stepper->prepare(step.shell, step.X_GB_start, step.element.X_GB,
+                                     step.element.activation, step.element.step_s, step.startTime_s,
+                                     element);
+        runtime.preparedStep = -1;
+        findBonePoses(state, m, runtime.X_now);
+        ShellMuscleStepState& result = next[m];
+        result.initialized = true;
+        runtime.stepper->finish(runtime.X_now, z[m_z0 + m], result.shell, runtime.report);
+        ShellMuscleSolution& solution = result.solution;
+        solution.x_G = result.shell.x_G;
+        solution.gradient_G = runtime.stepper->getEndGradient();
+        solution.activation = std::clamp(z[m_z0 + m], 0.0, 1.0);
+        solution.iterations = runtime.report.factorizations;
+        solution.continuationSteps = runtime.report.substeps;
+        solution.residualNorm_N = runtime.report.residualNorm_N;
+        const ShellMuscle& muscle = m_muscles[m];
+        const SimTK::SimbodyMatterSubsystem& matter = system.getMatterSubsystem();
+        solution.X_GB.clear();
+        for (const ShellMuscleAttachment& a : muscle.getAttachments())
+            solution.X_GB.push_back(matter.getMobilizedBody(a.body).getBodyTransform(state));
+        for (const ShellMuscleContactBody& c : muscle.getContactBodies())
+            solution.X_GB.push_back(matter.getMobilizedBody(c.body).getBodyTransform(state));
+        fillLoads(m, solution.gradient_G, solution);
+    });
+    for (int m = 0; m < n; ++m) {
+        ShellMuscleStepState& step =
+            updDiscreteVariable(state, m_stepIndex[m]).updValue<ShellMuscleStepState>();
+        step.shell = std::move(next[m].shell);
+        step.solution = std::move(next[m].solution);
+        step.element = MuscleBoneElement();
+        step.stepId = -1;
+        const MuscleStepReport& report = m_runtime[m].report;
+        m_stepStatistics.assemblies += report.assemblies;
+        m_stepStatistics.factorizations += report.factorizations;
+        m_stepStatistics.substeps += report.substeps > 1 ? 1 : 0;
+    }
+    ++m_stepStatistics.steps;
+    m_stepStatistics.finishWall_s +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
 }
 
 SimTK::Real ShellMuscleSubsystem::Impl::calcPotentialEnergy(const State& state) const {
@@ -500,6 +738,8 @@ void ShellMuscleSubsystem::Impl::acceptSolution(State& state) const {
 const ShellMuscleSolution& ShellMuscleSubsystem::Impl::getSolution(const State& state,
                                                                    int m) const {
     checkIndex(m, "getSolution");
+    if (isStepped() && getStepState(state, m).initialized)
+        return getStepState(state, m).solution;
     if (!isCacheValueRealized(state, m_solutionIndex[m]))
         throw Error("ShellMuscleSubsystem: the solution of muscle '" + m_muscles[m].getName() +
                     "' is not realized: realize the state to Stage::Dynamics first");
@@ -572,6 +812,13 @@ double ShellMuscleSubsystem::Impl::calcLineLength(const Eigen::Matrix3Xd& x_G, i
 
 SimTK::Vector ShellMuscleSubsystem::Impl::calcGeneralizedForces(const State& state, int m) const {
     Vector tau;
+    if (isStepped() && getStepState(state, m).initialized) {
+        const SimTK::SimbodyMatterSubsystem& matter = getMultibodySystem().getMatterSubsystem();
+        SimTK::Vector_<SpatialVec> forces(matter.getNumBodies(), SpatialVec(Vec3(0), Vec3(0)));
+        addSteppedForces(state, m, forces);
+        matter.multiplyBySystemJacobianTranspose(state, forces, tau);
+        return tau;
+    }
     getMultibodySystem().getMatterSubsystem().multiplyBySystemJacobianTranspose(
         state, makeBodyForces(state, getSolution(state, m)), tau);
     return tau;
@@ -589,6 +836,27 @@ SimTK::Vector ShellMuscleSubsystem::Impl::calcGeneralizedForcesAt(const State& s
     Vector tau;
     getMultibodySystem().getMatterSubsystem().multiplyBySystemJacobianTranspose(
         state, makeBodyForces(state, perturbed), tau);
+    return tau;
+}
+
+SimTK::Vector ShellMuscleSubsystem::Impl::calcSteppedForcePerUnitActivation(const State& state,
+                                                                            int m) const {
+    checkIndex(m, "calcGeneralizedForcePerUnitActivation");
+    const ShellMuscleStepState& step = getStepState(state, m);
+    if (!step.element.isValid())
+        throw Error("ShellMuscleSubsystem::calcGeneralizedForcePerUnitActivation: muscle '" +
+                    m_muscles[m].getName() +
+                    "' has no prepared step at t = " + std::to_string(state.getTime()) +
+                    " s (the stepped scheme takes it from the step: call prepareStep first)");
+    const SimTK::SimbodyMatterSubsystem& matter = getMultibodySystem().getMatterSubsystem();
+    SimTK::Vector_<SpatialVec> forces(matter.getNumBodies(), SpatialVec(Vec3(0), Vec3(0)));
+    const std::vector<SimTK::MobilizedBodyIndex>& bones = m_runtime[m].bones;
+    const Eigen::VectorXd& w = step.element.wrenchPerActivation;
+    for (size_t j = 0; j < bones.size(); ++j)
+        forces[bones[j]] +=
+            SpatialVec(toVec3(w.segment<3>(6 * j)), toVec3(w.segment<3>(6 * j + 3)));
+    Vector tau;
+    matter.multiplyBySystemJacobianTranspose(state, forces, tau);
     return tau;
 }
 
@@ -620,6 +888,27 @@ ShellMuscleSubsystem::Impl& ShellMuscleSubsystem::updImpl() {
 
 int ShellMuscleSubsystem::addMuscle(const ShellMuscle& muscle) {
     return updImpl().addMuscle(muscle);
+}
+void ShellMuscleSubsystem::setScheme(ShellMuscleScheme scheme) {
+    updImpl().setScheme(scheme);
+}
+ShellMuscleScheme ShellMuscleSubsystem::getScheme() const {
+    return getImpl().getScheme();
+}
+void ShellMuscleSubsystem::setNumThreads(int numThreads) {
+    updImpl().setNumThreads(numThreads);
+}
+int ShellMuscleSubsystem::getNumThreads() const {
+    return getImpl().getNumThreads();
+}
+void ShellMuscleSubsystem::prepareStep(State& state, double h_s) const {
+    getImpl().prepareStep(state, h_s);
+}
+void ShellMuscleSubsystem::finishStep(State& state) const {
+    getImpl().finishStep(state);
+}
+ShellMuscleStepStatistics ShellMuscleSubsystem::getStepStatistics() const {
+    return getImpl().getStepStatistics();
 }
 int ShellMuscleSubsystem::getNumMuscles() const {
     return getImpl().getNumMuscles();
@@ -723,6 +1012,9 @@ SimTK::Vector ShellMuscleSubsystem::calcGeneralizedForcePerUnitActivation(const 
             "ShellMuscleSubsystem::calcGeneralizedForcePerUnitActivation: step must be "
             "in (0, 0.5), got " +
             std::to_string(da));
+    const Impl& impl = getImpl();
+    if (impl.getScheme() == ShellMuscleScheme::LinearizedImplicit)
+        return impl.calcSteppedForcePerUnitActivation(state, m);
     const double a = getImpl().getSolution(state, m).activation;
     const double hi = std::min(1.0, a + da), lo = std::max(0.0, a - da);
     return (getImpl().calcGeneralizedForcesAt(state, m, hi) -

@@ -2,10 +2,13 @@
 // Internals of ShellMuscleSubsystem: the Simbody Guts with the per-muscle solvers.
 
 #include <shellmuscle/contact/ShellContactTerm.h>
+#include <shellmuscle/muscle/MuscleShellStepper.h>
 #include <shellmuscle/shell/ShellNewtonSolver.h>
 #include <shellmuscle/simbody/ShellMuscleSubsystem.h>
 
 #include <simbody/internal/ForceSubsystemGuts.h>
+
+#include "simbody/WorkerPool.h"
 
 #include <memory>
 #include <vector>
@@ -26,6 +29,24 @@ struct ShellMuscleWarmStart {
     bool isReference = false;
 };
 
+/// A muscle's part of the state under the stepped scheme (ShellMuscleScheme::LinearizedImplicit).
+struct ShellMuscleStepState {
+    /// False until the first prepareStep() gave the shell its initial (static) shape.
+    bool initialized = false;
+    /// Shape and velocities of the shell at the end of the last step.
+    MuscleShellState shell;
+    /// The prepared step's element (invalid between finishStep() and the next prepareStep()).
+    MuscleBoneElement element;
+    /// Poses of the muscle's bones and time at the start of the prepared step.
+    BonePoses X_GB_start;
+    double startTime_s = 0;
+    /// Identifies the prepared step, so that the muscle's stepper can tell whether it still holds
+    /// that step's factorisation (else the step is prepared again, with the same result).
+    long long stepId = -1;
+    /// The shell at the end of the last step (or the initial equilibrium), for outputs.
+    ShellMuscleSolution solution;
+};
+
 class ShellMuscleSubsystem::Impl : public SimTK::ForceSubsystem::Guts {
 public:
     Impl();
@@ -33,6 +54,13 @@ public:
     Impl* cloneImpl() const override { return new Impl(*this); }
 
     int addMuscle(const ShellMuscle& muscle);
+    void setScheme(ShellMuscleScheme scheme);
+    ShellMuscleScheme getScheme() const { return m_scheme; }
+    void setNumThreads(int numThreads);
+    int getNumThreads() const { return m_numThreads; }
+    void prepareStep(SimTK::State& state, double h_s) const;
+    void finishStep(SimTK::State& state) const;
+    ShellMuscleStepStatistics getStepStatistics() const { return m_stepStatistics; }
     int getNumMuscles() const { return static_cast<int>(m_muscles.size()); }
     const ShellMuscle& getMuscle(int m) const;
     int getMuscleIndex(const std::string& name) const;
@@ -58,6 +86,8 @@ public:
     SimTK::Vector calcGeneralizedForces(const SimTK::State& state, int m) const;
     /// The muscle's generalized forces at a copy of `state` with activation a (solved from
     /// state's solution).
+    /// d tau / d a of the prepared step's element (stepped scheme).
+    SimTK::Vector calcSteppedForcePerUnitActivation(const SimTK::State& state, int m) const;
     SimTK::Vector calcGeneralizedForcesAt(const SimTK::State& state, int m, double a) const;
     const ShellModel& getShellModel(int m) const;
     long long getNumSolves() const { return m_numSolves; }
@@ -76,6 +106,13 @@ private:
         // predictor workspace (no allocation per solve): the predicted start, and the shape it
         // was predicted from (the start of the fallback solve)
         Eigen::Matrix3Xd predicted, unpredicted;
+        // stepped scheme: the muscle's bones (attachment bodies, then further contact bodies),
+        // its stepper on the solver's model, and the step whose factorisation it holds
+        std::vector<SimTK::MobilizedBodyIndex> bones;
+        std::unique_ptr<MuscleShellStepper> stepper;
+        long long preparedStep = -1;
+        MuscleStepReport report;
+        BonePoses X_now, X_next;
     };
     void checkIndex(int m, const char* where) const;
     void setContactPose(int m, int c, const SimTK::Transform& X_GB) const;
@@ -107,19 +144,35 @@ public:
 private:
     SimTK::Vector_<SimTK::SpatialVec> makeBodyForces(const SimTK::State& state,
                                                      const ShellMuscleSolution& s) const;
+    // stepped scheme
+    bool isStepped() const { return m_scheme == ShellMuscleScheme::LinearizedImplicit; }
+    const ShellMuscleStepState& getStepState(const SimTK::State& state, int m) const;
+    void findBonePoses(const SimTK::State& state, int m, BonePoses& X_GB) const;
+    // the muscle's forces at `state` under the stepped scheme, added to `forces` (per body)
+    void addSteppedForces(const SimTK::State& state, int m,
+                          SimTK::Vector_<SimTK::SpatialVec>& forces) const;
+    // loads of the solution from its gradient and the contact term's results at solution.x_G
+    void fillLoads(int m, const Eigen::Matrix3Xd& gradient, ShellMuscleSolution& solution) const;
+    WorkerPool& updPool() const;
 
     std::vector<ShellMuscle> m_muscles;
+    ShellMuscleScheme m_scheme = ShellMuscleScheme::QuasiStatic;
+    int m_numThreads = 1;
 
     // Topology-stage indices (written in realizeTopology, hence mutable).
     mutable SimTK::ZIndex m_z0;
     mutable SimTK::DiscreteVariableIndex m_excitationIndex;
     mutable std::vector<SimTK::DiscreteVariableIndex> m_warmIndex;
     mutable std::vector<SimTK::CacheEntryIndex> m_solutionIndex;
+    mutable std::vector<SimTK::DiscreteVariableIndex> m_stepIndex;
     mutable SimTK::CacheEntryIndex m_rateIndex;
     // Solvers are scratch: every solve starts from the state's warm start.
     mutable std::vector<Runtime> m_runtime;
     mutable long long m_numSolves = 0, m_numIterations = 0, m_numPredictorFallbacks = 0;
     mutable std::string m_lastFailure;
+    mutable long long m_stepCounter = 0;
+    mutable ShellMuscleStepStatistics m_stepStatistics;
+    mutable std::unique_ptr<WorkerPool> m_pool;
 };
 
 }  // namespace shellmuscle

@@ -87,17 +87,12 @@ TEST(ShellMuscleActuatorModel, NamesExcitationsAndActivationsRoundTrip) {
     ASSERT_EQ(model.getNumActuators(), 1);
     EXPECT_EQ(model.getActuatorName(0), "strip");
     SimTK::State state = rig.system.realizeTopology();
-    const double aMin =
-        rig.muscles.getMuscle(0).getActivationDynamics().getParameters().minimumActivation;
-    ASSERT_GT(aMin, 0.0);
-    EXPECT_TRUE(model.isExcitationMapped());
     for (double e : {0.0, 0.3, 1.0}) {
         model.setExcitations(state, Eigen::VectorXd::Constant(1, e));
         Eigen::VectorXd back;
         model.getExcitations(state, back);
-        EXPECT_NEAR(back[0], e, 1e-15);
-        // what the subsystem stores makes its effective excitation the controller's
-        EXPECT_NEAR(rig.muscles.getExcitation(state, 0), aMin + (1 - aMin) * e, 1e-15);
+        EXPECT_EQ(back[0], e);
+        EXPECT_EQ(rig.muscles.getExcitation(state, 0), e);
     }
     for (double a : {0.05, 0.7}) {
         model.setActivations(state, Eigen::VectorXd::Constant(1, a));
@@ -116,9 +111,9 @@ TEST(ShellMuscleActuatorModel, SubsystemActivationFollowsTheControllersLaw) {
     // the controller's one-step inverse is exact only if the subsystem integrates the same law
     PinStripRig rig(4, 1);
     ShellMuscleActuatorModel model(rig.muscles);
-    const ControlActivationDynamics& law = model.getActivationDynamics(0);
+    const ActivationDynamics& law = model.getActivationDynamics(0);
     EXPECT_EQ(
-        law.getParameters().tauActivation_s,
+        law.getParameters().activationTimeConstant_s,
         rig.muscles.getMuscle(0).getActivationDynamics().getParameters().activationTimeConstant_s);
     for (double e : {0.0, 0.005, 0.4, 1.0}) {
         SimTK::State state = rig.makeState(0.0, 0.2);

@@ -61,8 +61,8 @@ TEST(ForwardController, ActivationsFollowSampledExcitations) {
     ASSERT_TRUE(result.completed);
     ASSERT_EQ(result.steps, 30);
     // activation of muscle 0 from the exact step solution with the excitations held per step
-    const ControlActivationDynamics& dynamics = arm.getActuators().getActivationDynamics(0);
-    double a = dynamics.getParameters().minActivation;
+    const ActivationDynamics& dynamics = arm.getActuators().getActivationDynamics(0);
+    double a = dynamics.getParameters().minimumActivation;
     for (const TrackingStep& s : result.log.getSteps()) {
         EXPECT_NEAR(s.excitations[0], table.calcExcitation(0, s.time_s), kTolerance);
         EXPECT_NEAR(s.excitations[5], 0.0, kTolerance);  // not in the table

@@ -231,6 +231,35 @@ TEST(MuscleShellStepper, SlowMotionApproachesStaticEquilibrium) {
     }
 }
 
+TEST(MuscleShellStepper, HangingStripSwingsWithTheConvergedPeriod) {
+    // A strip released 0.3 rad off the vertical, over one and a quarter periods (a period is about
+    // 0.54 s): at 5 ms steps the period is within 2 % of the converged one (0.1 ms steps), and the
+    // error of the swing (largest deviation of the centre of mass from the converged one, sampled
+    // every 10 ms, relative to the amplitude) falls at least linearly with the step.
+    const double duration = 0.75;
+    const stepping::HangingStripRun reference = stepping::runHangingStrip(1e-4, 0.3, duration);
+    ASSERT_GT(reference.period_s, 0);
+    const double amplitude = reference.centreZ_m.front();
+    double previousError = 0;
+    for (double h : {0.01, 0.005, 0.0025, 0.00125}) {
+        const stepping::HangingStripRun run = stepping::runHangingStrip(h, 0.3, duration);
+        ASSERT_EQ(run.centreZ_m.size(), reference.centreZ_m.size());
+        double error = 0;
+        for (size_t i = 0; i < run.centreZ_m.size(); ++i)
+            error = std::max(error, std::abs(run.centreZ_m[i] - reference.centreZ_m[i]));
+        error /= amplitude;
+        const double periodError = std::abs(run.period_s - reference.period_s) / reference.period_s;
+        if (h == 0.005)
+            EXPECT_LE(periodError, 0.02);
+        if (previousError > 0)
+            EXPECT_LE(error, 0.6 * previousError) << "h " << h << " s";
+        std::cout << "h " << h << " s: period " << run.period_s << " s (converged "
+                  << reference.period_s << " s, error " << periodError << "), swing error " << error
+                  << "\n";
+        previousError = error;
+    }
+}
+
 TEST(MuscleShellStepper, RejectsBadInputWithTheMusclesName) {
     StripRig rig(StripSetup{});
     const MuscleShellState state = rig.makeRestState();

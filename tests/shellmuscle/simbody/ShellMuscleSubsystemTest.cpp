@@ -110,7 +110,7 @@ TEST(ShellMuscleSubsystem, ActivationFollowsTheFirstOrderResponse) {
     for (double t : {0.005, 0.01, 0.03}) {
         stepper.stepTo(t);
         EXPECT_NEAR(rig.muscles.getActivation(integrator.getState(), 0),
-                    dynamics.calcStepResponse(1.0, 0.01, t), 1e-6)
+                    dynamics.calcActivationAfter(0.01, 1.0, t), 1e-6)
             << "rise, t = " << t;
     }
     // switch off: falls with the deactivation time constant towards the minimum activation
@@ -121,7 +121,7 @@ TEST(ShellMuscleSubsystem, ActivationFollowsTheFirstOrderResponse) {
     for (double dt : {0.01, 0.05}) {
         stepper.stepTo(0.03 + dt);
         EXPECT_NEAR(rig.muscles.getActivation(integrator.getState(), 0),
-                    dynamics.calcStepResponse(0.0, a0, dt), 1e-6)
+                    dynamics.calcActivationAfter(a0, 0.0, dt), 1e-6)
             << "fall, dt = " << dt;
     }
 }

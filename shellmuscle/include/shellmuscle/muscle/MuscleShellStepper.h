@@ -56,6 +56,11 @@ struct MuscleStepOptions {
     double indefiniteShift = 1e-8;
 };
 
+/// Throws shellmuscle::Error, its message starting with `where`, if an option is out of range
+/// (density > 0, finite gravity, maxIterations >= 1, residualTolerance > 0, maxSubsteps >= 1,
+/// indefiniteShift > 0).
+void checkMuscleStepOptions(const MuscleStepOptions& options, const std::string& where);
+
 /// The kinematic state of a muscle's shell between steps.
 struct MuscleShellState {
     /// Control points (3 x N, m, G); attached ones at their bones' poses.
@@ -157,7 +162,7 @@ public:
 
     /// Starts the step of length h_s (s, > 0) from `state`, with the bones at X_GB_start now and
     /// predicted at X_GB_predicted at its end, at activation a: assembles, factorises and fills
-    /// `element`. `state` must stay alive and unchanged until finish().
+    /// `element` (the start state is copied).
     /// @throws shellmuscle::ConvergenceError if the start state is invalid or the system cannot be
     /// factorised (message with the muscle's name and time_s)
     void prepare(const MuscleShellState& state, const BonePoses& X_GB_start,
@@ -208,7 +213,8 @@ private:
     Eigen::VectorXd m_dofMasses;  // per free dof (kg)
 
     // the prepared step
-    const MuscleShellState* m_start = nullptr;
+    bool m_prepared = false;
+    MuscleShellState m_start;
     BonePoses m_startPoses, m_predictedPoses;
     double m_h = 0, m_time = 0, m_activation = 0;
     Eigen::Matrix3Xd m_y;   // start shape with the attached points at the predicted poses

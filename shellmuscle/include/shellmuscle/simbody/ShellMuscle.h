@@ -10,6 +10,7 @@
 #include <shellmuscle/geometry/BSplineSurface.h>
 #include <shellmuscle/material/ActivationDynamics.h>
 #include <shellmuscle/material/MuscleShellMaterial.h>
+#include <shellmuscle/muscle/MuscleShellStepper.h>
 #include <shellmuscle/shell/ShellModel.h>
 #include <shellmuscle/shell/ShellNewtonSolver.h>
 
@@ -103,6 +104,10 @@ public:
     /// fails, it is repeated from the unpredicted start
     /// (ShellMuscleSubsystem::getNumPredictorFallbacks). Default on.
     ShellMuscle& setFollowBonesPredictor(bool on);
+    /// Time stepping of the muscle's shell with its tissue mass (ShellMuscleScheme::
+    /// LinearizedImplicit): density, gravity on the muscle, solves per step, sub-steps.
+    /// @throws shellmuscle::Error on invalid options (see MuscleStepOptions)
+    ShellMuscle& setStepOptions(const MuscleStepOptions& options);
     /// Activation of the default state (in [0, 1]). Default: the minimum activation.
     ShellMuscle& setDefaultActivation(double activation);
 
@@ -116,6 +121,7 @@ public:
     const std::vector<ShellMuscleContactBody>& getContactBodies() const { return m_contacts; }
     const ActivationDynamics& getActivationDynamics() const { return m_activation; }
     double getMaxContinuationStep_m() const { return m_maxContinuationStep_m; }
+    const MuscleStepOptions& getStepOptions() const { return m_stepOptions; }
     bool getFollowBonesPredictor() const { return m_followBonesPredictor; }
     double getDefaultActivation() const;
     const ShellContactOptions& getContactOptions() const { return m_contactOptions; }
@@ -132,6 +138,7 @@ private:
     std::vector<ShellMuscleContactBody> m_contacts;
     ActivationDynamics m_activation;
     double m_maxContinuationStep_m = 5e-3;
+    MuscleStepOptions m_stepOptions;
     bool m_followBonesPredictor = true;
     double m_defaultActivation = -1;  // < 0: the minimum activation
     ShellContactOptions m_contactOptions;

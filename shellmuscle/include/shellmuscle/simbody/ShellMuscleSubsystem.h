@@ -46,6 +46,33 @@ struct ShellMuscleSolution {
     std::vector<SimTK::Transform> X_GB;
 };
 
+/// How the subsystem advances its muscles in time.
+enum class ShellMuscleScheme {
+    /// Massless shells in static equilibrium at every state: every realization of Dynamics solves
+    /// every muscle by Newton to convergence from its last accepted solution. Exact for slow motion
+    /// and works under any integrator; the cost per state is unbounded (folds of the equilibrium
+    /// path need many iterations). The reference of the stepped scheme.
+    QuasiStatic,
+    /// Shells with their tissue mass, advanced in steps: prepareStep() linearises each muscle's
+    /// backward-Euler step at its bones' predicted poses (one factorisation), the integrator then
+    /// sees every muscle as an affine element of its bones' poses and activation (cheap to
+    /// evaluate, and stiff where the muscle is), and finishStep() moves the shells to the bones'
+    /// actual poses. Fixed cost per step; a fold of the equilibrium path becomes a short dynamic
+    /// snap-through.
+    LinearizedImplicit,
+};
+
+/// Work and time of the stepped scheme since construction (ShellMuscleScheme::
+/// LinearizedImplicit), over all muscles.
+struct ShellMuscleStepStatistics {
+    long long steps = 0;           ///< finishStep() calls that advanced the muscles
+    long long assemblies = 0;      ///< shell assemblies (with or without tangent)
+    long long factorizations = 0;  ///< sparse factorisations
+    long long substeps = 0;        ///< steps taken again in sub-steps (invalid first end state)
+    double prepareWall_s = 0;      ///< wall time in prepareStep()
+    double finishWall_s = 0;       ///< wall time in finishStep()
+};
+
 /// A SimTK::ForceSubsystem holding surface muscles (DESIGN.md, "Muscles in Simbody").
 ///
 /// Per state, at Stage::Dynamics, every muscle's attached control points are placed from the
@@ -65,6 +92,13 @@ struct ShellMuscleSolution {
 ///
 /// Muscles are added before the system's topology is realized; adding one later invalidates
 /// the topology (states made before are invalid).
+///
+/// The above is the quasi-static scheme (ShellMuscleScheme::QuasiStatic, the default). With
+/// setScheme(ShellMuscleScheme::LinearizedImplicit) each muscle's shell keeps its shape and
+/// velocities in the state and is advanced by prepareStep() / finishStep() around each step of
+/// the skeleton's integrator (MuscleShellStepper); between the two, forces come from the affine
+/// element the step made. Before the first prepareStep() a muscle applies its static equilibrium
+/// at the state's poses, from which the first step starts (at rest).
 class ShellMuscleSubsystem : public SimTK::ForceSubsystem {
 public:
     ShellMuscleSubsystem();
@@ -79,6 +113,31 @@ public:
     const ShellMuscle& getMuscle(int muscle) const;
     /// @throws shellmuscle::Error for an unknown name
     int getMuscleIndex(const std::string& name) const;
+
+    // -- Time scheme -----------------------------------------------------------------------------
+    /// Chooses the time scheme; invalidates the topology (call before initializing states).
+    void setScheme(ShellMuscleScheme scheme);
+    ShellMuscleScheme getScheme() const;
+    /// Threads for the per-muscle work of prepareStep() / finishStep() (>= 1; default 1). The
+    /// muscles are independent given their bones' poses, so results are identical for any count.
+    /// @throws shellmuscle::Error if not positive
+    void setNumThreads(int numThreads);
+    int getNumThreads() const;
+    /// Starts a step of length h_s (s, > 0) from `state` (realized to Velocity): every muscle's
+    /// step is linearised at its bones' poses extrapolated over h_s with their current velocities,
+    /// and the muscle's forces become the affine element of that step until finishStep(). A muscle
+    /// whose shell has no state yet starts at rest in its static equilibrium at the state's poses.
+    /// @throws shellmuscle::Error with the scheme QuasiStatic; shellmuscle::ConvergenceError when a
+    ///         muscle's step cannot be linearised (muscle, time); the state is then unchanged
+    void prepareStep(SimTK::State& state, double h_s) const;
+    /// Ends the step prepared on `state` (advanced by the integrator: its time is the step's end),
+    /// moving every muscle's shell to its bones' actual poses and activation.
+    /// @throws shellmuscle::Error without a prepared step; shellmuscle::ConvergenceError when no
+    ///         sub-stepping gives a valid shell (muscle, time, residual); the state is then
+    ///         unchanged
+    void finishStep(SimTK::State& state) const;
+    /// The figures of the stepped scheme so far.
+    ShellMuscleStepStatistics getStepStatistics() const;
 
     // -- State ---------------------------------------------------------------------------------
     /// Excitation (dimensionless; the dynamics clamps it to [minimum activation, 1]).
@@ -100,6 +159,9 @@ public:
     void acceptSolution(SimTK::State& state) const;
 
     // -- Outputs (Dynamics stage) --------------------------------------------------------------
+    /// With the stepped scheme: the shell at the end of the last finished step (or the initial
+    /// equilibrium), its loads those of the nonlinear end state; the forces applied while the
+    /// integrator is inside a step are the element's.
     const ShellMuscleSolution& getSolution(const SimTK::State& state, int muscle) const;
     /// Load on the origin bone (first attachment) and on the insertion bone (second).
     const ShellMuscleBodyLoad& getOriginLoad(const SimTK::State& state, int muscle) const;
@@ -112,7 +174,8 @@ public:
     std::vector<double> calcFibreStresses(const SimTK::State& state, int muscle) const;
     /// Line-equivalent length (m): the length of the mid fibre curve v = (v0 + v1)/2, u0..u1.
     double calcLineLength(const SimTK::State& state, int muscle) const;
-    /// Generalized forces (nu) of this muscle alone.
+    /// Generalized forces (nu) of this muscle alone (with the stepped scheme, of its element at
+    /// the state's poses and activation).
     SimTK::Vector calcGeneralizedForces(const SimTK::State& state, int muscle) const;
     /// Moment arms by virtual work (m, one per mobility): the generalized force of the muscle
     /// divided by its tension, the magnitude of the resultant force on the insertion bone.
@@ -126,7 +189,9 @@ public:
     /// d tau / d a (N m, or N, per unit activation, one per mobility): the change of the
     /// muscle's generalized forces with its activation at fixed bone poses, by a central
     /// difference of step da in activation (one-sided at the bounds of [0, 1]), the shell
-    /// re-solved from this state's solution each time. Truncation error O(da^2).
+    /// re-solved from this state's solution each time. Truncation error O(da^2). With the
+    /// stepped scheme, the exact derivative of the prepared step's element instead (one
+    /// back-substitution in prepareStep(), nothing re-solved; `da` unused).
     SimTK::Vector calcGeneralizedForcePerUnitActivation(const SimTK::State& state, int muscle,
                                                         double da = 1e-3) const;
     /// The muscle's shell model (reference, material, parameters sampled from its fields; the

@@ -5,7 +5,7 @@
 /// for tests and examples) and surface muscles (a ShellMuscleSubsystem adapter) are
 /// interchangeable.
 
-#include <shellmuscle/controllers/actuators/ControlActivationDynamics.h>
+#include <shellmuscle/material/ActivationDynamics.h>
 
 #include <Simbody.h>
 #include <Eigen/Dense>
@@ -22,13 +22,12 @@ namespace shellmuscle {
 ///   (+ passive terms that do not depend on activation), and it is included in the forces the
 ///   model's System applies;
 /// - activations are continuous state driven by the excitations through getActivationDynamics(i)
-///   (the same law, so that the controller's inverse is exact);
+///   (the project's one activation law, so that the controller's inverse is exact);
 /// - excitations are discrete state; setting them invalidates Stage::Dynamics and later.
 ///
 /// A ShellMuscleSubsystem adapter implements it by forwarding to the subsystem's
 /// calcGeneralizedForcePerUnitActivation(state, muscle) (one column per muscle), its excitation and
-/// activation accessors, and an ControlActivationDynamics built from the subsystem's time
-/// constants.
+/// activation accessors and its muscles' ActivationDynamics.
 class ActuatorModel {
 public:
     virtual ~ActuatorModel() = default;
@@ -57,7 +56,15 @@ public:
                                               Eigen::VectorXd& tauPassive) const;
 
     /// The activation dynamics of actuator i.
-    virtual const ControlActivationDynamics& getActivationDynamics(int i) const = 0;
+    virtual const ActivationDynamics& getActivationDynamics(int i) const = 0;
+    /// Called by the control loop at the start of every control interval of length h_s (s), before
+    /// the controller chooses the interval's excitations: actuators whose state advances in
+    /// steps (surface muscles under ShellMuscleScheme::LinearizedImplicit) prepare the step here,
+    /// so that the controller's calcGeneralizedForcesPerUnitActivation() is that of the step.
+    /// Default: nothing.
+    virtual void beginInterval(SimTK::State& state, double h_s) const {}
+    /// Called after the system was integrated to the end of the interval. Default: nothing.
+    virtual void endInterval(SimTK::State& state) const {}
     /// What the actuators' most recent failed force evaluation said (e.g. a muscle solve without
     /// equilibrium inside an integrator step, which the integrator reports only as a failed
     /// step); empty if none failed or the model does not record it.

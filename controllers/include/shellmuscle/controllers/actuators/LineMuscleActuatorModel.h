@@ -22,7 +22,7 @@ struct LineMuscle {
     SimTK::MobilizedBodyIndex insertionBody;
     SimTK::Vec3 p_BI_m;       ///< insertion in the insertion body's frame (m)
     double maxForce_N = 100;  ///< tension at full activation (N), > 0
-    ControlActivationDynamics dynamics;
+    ActivationDynamics dynamics;
 };
 
 /// Line muscles applied to a Simbody system through a SimTK::Force::Custom; activations are
@@ -52,7 +52,7 @@ public:
     void getActivations(const SimTK::State& state, Eigen::VectorXd& activations) const override;
     void calcGeneralizedForcesPerUnitActivation(const SimTK::State& state,
                                                 Eigen::MatrixXd& tauPerActivation) const override;
-    const ControlActivationDynamics& getActivationDynamics(int i) const override;
+    const ActivationDynamics& getActivationDynamics(int i) const override;
 
     class Implementation;
 

@@ -15,30 +15,22 @@
 namespace shellmuscle {
 
 /// Adapter from a ShellMuscleSubsystem to ActuatorModel (one actuator per muscle, same order and
-/// names).
-///
-/// Activation law. The subsystem and the controllers use the same first-order law
-/// da/dt = (u - a) / tau with the same time constants (taken from each muscle's
-/// ShellMuscle::getActivationDynamics()), but they map the excitation e to the effective
-/// excitation u differently:
-///   subsystem:   u = clamp(e_s, aMin, 1)
-///   controllers: u = aMin + (1 - aMin) clamp(e_c, 0, 1)
-/// The two agree only for aMin = 0. This adapter makes them agree exactly by storing
-/// e_s = aMin + (1 - aMin) clamp(e_c, 0, 1) in the subsystem's excitation state, so the
-/// controller's one-step inverse is exact; getExcitations() returns the controller's e_c
-/// (e_s below aMin, which the subsystem treats as aMin, reads back as 0). The excitations written
-/// to outputs by the controllers are therefore e_c, not the subsystem's stored e_s; the
-/// difference is reported by getActivationLawNote() and isExcitationMapped().
+/// names). Excitations, activations and the activation law are the subsystem's (each muscle's
+/// ShellMuscle::getActivationDynamics()), so the controllers' one-step inverse is exact.
 ///
 /// Generalized force per unit activation: the subsystem's
-/// calcGeneralizedForcePerUnitActivation() (central difference in activation with the shell
-/// re-solved at fixed bone poses, 2 solves per muscle). A shell's generalized force is not linear
-/// in activation (the equilibrium shape changes with it), so the controllers' affine model holds
-/// to first order about the current activation.
+/// calcGeneralizedForcePerUnitActivation(). Under the stepped scheme
+/// (ShellMuscleScheme::LinearizedImplicit) it is the exact derivative of the interval's step, from
+/// the factorisation made by beginInterval(); under the quasi-static scheme a central difference
+/// in activation with the shell re-solved at fixed bone poses (2 solves per muscle). Either way a
+/// shell's force is not linear in activation (its shape changes with it), so the controllers'
+/// affine model holds to first order about the current activation.
 ///
 /// Passive generalized forces: the affine intercept tau_i(a_now) - a_now dtau_i/da at the current
-/// state, summed over muscles, i.e. what the controller's model predicts at activation 0. It
-/// equals the muscles' forces at activation 0 only as far as tau is linear in a (no extra solve).
+/// state, summed over muscles, i.e. what the controller's model predicts at activation 0.
+///
+/// Stepping: under the stepped scheme beginInterval() and endInterval() are the subsystem's
+/// prepareStep() and finishStep(); under the quasi-static scheme they do nothing.
 ///
 /// Lifetime: refers to the subsystem, which must outlive it. The system's topology must be
 /// realized before the first call that takes a state.
@@ -55,15 +47,9 @@ public:
 
     const ShellMuscleSubsystem& getSubsystem() const { return m_muscles; }
 
-    /// True when some muscle has aMin > 0, so the adapter rescales excitations (see above).
-    bool isExcitationMapped() const { return m_mapped; }
-    /// One sentence on how the subsystem's and the controllers' activation laws compare.
-    const std::string& getActivationLawNote() const { return m_note; }
-    /// The subsystem excitation e_s stored for controller excitation e_c of muscle i.
-    double calcSubsystemExcitation(int i, double controllerExcitation) const;
-
-    /// Wall time (s) spent in calcGeneralizedForcesPerUnitActivation() since construction (the
-    /// muscle re-solves of the controller's linearisation), and the number of calls.
+    /// Wall time (s) spent in calcGeneralizedForcesPerUnitActivation() since construction (under
+    /// the quasi-static scheme the muscle re-solves of the controller's linearisation), and the
+    /// number of calls.
     double getDerivativeWallTime_s() const { return m_derivativeWallTime_s; }
     long long getNumDerivativeCalls() const { return m_derivativeCalls; }
     /// Muscle solves and Newton iterations of those calls (from the subsystem's counters).
@@ -80,7 +66,9 @@ public:
                                                 Eigen::MatrixXd& tauPerActivation) const override;
     void calcPassiveGeneralizedForces(const SimTK::State& state,
                                       Eigen::VectorXd& tauPassive) const override;
-    const ControlActivationDynamics& getActivationDynamics(int i) const override;
+    const ActivationDynamics& getActivationDynamics(int i) const override;
+    void beginInterval(SimTK::State& state, double h_s) const override;
+    void endInterval(SimTK::State& state) const override;
     /// ShellMuscleSubsystem::getLastSolveFailure().
     std::string getLastFailure() const override { return m_muscles.getLastSolveFailure(); }
 
@@ -91,9 +79,6 @@ private:
     const ShellMuscleSubsystem& m_muscles;
     Options m_options;
     std::vector<std::string> m_names;
-    std::vector<ControlActivationDynamics> m_dynamics;
-    bool m_mapped = false;
-    std::string m_note;
     mutable double m_derivativeWallTime_s = 0;
     mutable long long m_derivativeCalls = 0;
     mutable long long m_derivativeSolves = 0;

@@ -101,7 +101,7 @@ public:
     /// the interval [t_k, t_k + 1/rate_Hz) and returns the record (without integrating).
     TrackingStep calcAndSetExcitations(SimTK::State& state);
 
-    /// Initial condition: solves the step's problem with bounds [minActivation, 1] instead of
+    /// Initial condition: solves the step's problem with bounds [minimum activation, 1] instead of
     /// the one-step reachable range and sets the activations to the solution and the excitations
     /// to their steady-state values, so a run starts without an activation transient.
     /// Returns the record of that solve.

@@ -2,7 +2,7 @@
 // the inverse reaches the wanted activation exactly, bounds of the reachable range, bad parameters.
 
 #include <shellmuscle/Error.h>
-#include <shellmuscle/controllers/actuators/ControlActivationDynamics.h>
+#include <shellmuscle/material/ActivationDynamics.h>
 
 #include <gtest/gtest.h>
 
@@ -15,8 +15,8 @@ constexpr double kTolerance = 1e-10;
 constexpr double kIntegrationTolerance = 1e-8;
 constexpr double kStep_s = 0.01;
 
-TEST(ControlActivationDynamics, ClosedFormStepMatchesIntegratedRate) {
-    const ControlActivationDynamics dynamics;
+TEST(ActivationDynamics, ClosedFormStepMatchesIntegratedRate) {
+    const ActivationDynamics dynamics;
     for (double a0 : {0.01, 0.3, 0.9}) {
         for (double e : {0.0, 0.2, 0.5, 1.0}) {
             // RK4 with 10000 sub-steps
@@ -36,8 +36,8 @@ TEST(ControlActivationDynamics, ClosedFormStepMatchesIntegratedRate) {
     }
 }
 
-TEST(ControlActivationDynamics, InverseReachesWantedActivation) {
-    const ControlActivationDynamics dynamics;
+TEST(ActivationDynamics, InverseReachesWantedActivation) {
+    const ActivationDynamics dynamics;
     for (double a0 : {0.01, 0.3, 0.9}) {
         double lo, hi;
         dynamics.calcReachableActivationRange(a0, kStep_s, lo, hi);
@@ -56,21 +56,21 @@ TEST(ControlActivationDynamics, InverseReachesWantedActivation) {
     }
 }
 
-TEST(ControlActivationDynamics, ActivationRisesFasterThanItFalls) {
-    const ControlActivationDynamics dynamics;
+TEST(ActivationDynamics, ActivationRisesFasterThanItFalls) {
+    const ActivationDynamics dynamics;
     const double rise = dynamics.calcActivationAfter(0.01, 1.0, kStep_s) - 0.01;
     const double fall = 1.0 - dynamics.calcActivationAfter(1.0, 0.0, kStep_s);
     EXPECT_NEAR(rise, 0.99 * (1 - std::exp(-1.0)), kTolerance);   // tau 10 ms
     EXPECT_NEAR(fall, 0.99 * (1 - std::exp(-0.25)), kTolerance);  // tau 40 ms
 }
 
-TEST(ControlActivationDynamics, BadParametersAreErrors) {
-    ControlActivationDynamics::Parameters p;
-    p.tauActivation_s = 0;
-    EXPECT_THROW(ControlActivationDynamics{p}, Error);
-    p = ControlActivationDynamics::Parameters();
-    p.minActivation = 1.0;
-    EXPECT_THROW(ControlActivationDynamics{p}, Error);
+TEST(ActivationDynamics, BadParametersAreErrors) {
+    ActivationDynamicsParameters p;
+    p.activationTimeConstant_s = 0;
+    EXPECT_THROW(ActivationDynamics{p}, Error);
+    p = ActivationDynamicsParameters();
+    p.minimumActivation = 1.0;
+    EXPECT_THROW(ActivationDynamics{p}, Error);
 }
 
 }  // namespace
