@@ -38,6 +38,8 @@ struct Arguments {
     double sigmaMax_Pa = 1e6;
     double accuracy = 1e-4;  // RK-Merson; the controller's 1e-6 costs 8.5x the solves
     bool bending = false;
+    bool quasiStatic = false;  // the reference scheme instead of the stepped one
+    int threads = 1;
 };
 
 Arguments parse(int argc, char** argv) {
@@ -64,6 +66,10 @@ Arguments parse(int argc, char** argv) {
             a.bending = true;
             continue;
         }
+        if (flag == "--quasi-static") {
+            a.quasiStatic = true;
+            continue;
+        }
         if (flag == "--trc-raw") {
             a.trcRaw = true;
             continue;
@@ -74,7 +80,7 @@ Arguments parse(int argc, char** argv) {
                          "       [--trc-end S] [--trc-raw] [--trc-model-landmarks] [--muscles "
                          "NAME,NAME,...]\n"
                          "       [--no-gravity] [--strength] [--sigma-max PA]\n"
-                         "       [--accuracy A] [--bending]\n";
+                         "       [--accuracy A] [--bending] [--quasi-static] [--threads N]\n";
             std::exit(0);
         }
         if (i + 1 >= argc)
@@ -97,6 +103,8 @@ Arguments parse(int argc, char** argv) {
                 a.muscles.push_back(name);
         } else if (flag == "--accuracy")
             a.accuracy = std::stod(value);
+        else if (flag == "--threads")
+            a.threads = std::stoi(value);
         else if (flag == "--sigma-max")
             a.sigmaMax_Pa = std::stod(value);
         else if (flag == "--trc")
@@ -223,6 +231,9 @@ int main(int argc, char** argv) {
         modelOptions.gravity = args.gravity;
         modelOptions.sigmaMax_Pa = args.sigmaMax_Pa;
         modelOptions.bending = args.bending;
+        modelOptions.scheme = args.quasiStatic ? ShellMuscleScheme::QuasiStatic
+                                               : ShellMuscleScheme::LinearizedImplicit;
+        modelOptions.numThreads = args.threads;
         auto model = ReducedShoulderModel::makeDefault(modelOptions);
         SimTK::State state = model->initializeState();
         const ShellMuscleSubsystem& muscles = model->getMuscles();

@@ -182,6 +182,8 @@ inline HangingStripRun runHangingStrip(double h_s, double angle_rad, double dura
     setup.elementsV = 1;
     setup.step.gravity_G = Eigen::Vector3d(9.81, 0, 0);
     setup.step.maxIterations = maxIterations;
+    // the scheme itself: no sub-steps, so that the error is that of the step h_s
+    setup.step.maxSubsteps = 1;
     StripRig rig(setup);
     MuscleShellState state = rig.makeRestState();
     const Eigen::Matrix3d R = Eigen::AngleAxisd(-angle_rad, Eigen::Vector3d::UnitY()).matrix();

@@ -105,6 +105,8 @@ ReducedShoulderModel::ReducedShoulderModel(ShoulderModelDescription description,
         throw Error(describe(d) + ": joint damping must be finite and >= 0");
     if (!(options.contactOffset_m >= 0) || !(options.sigmaMax_Pa >= 0))
         throw Error(describe(d) + ": contact offset and sigmaMax must be >= 0");
+    m_muscles.setScheme(options.scheme);
+    m_muscles.setNumThreads(options.numThreads);
 
     // girdle welded to ground at the rest posture (G = thorax frame T at rest)
     for (const char* name : {bone::kThorax, bone::kClavicle, bone::kScapula}) {
@@ -218,6 +220,7 @@ ReducedShoulderModel::ReducedShoulderModel(ShoulderModelDescription description,
         newton.modifyIndefiniteTangent = options.modifyIndefiniteTangent;
         muscle.setNewtonOptions(newton);
         muscle.setFollowBonesPredictor(options.followBonesPredictor);
+        muscle.setStepOptions(options.step);
         m_muscles.addMuscle(muscle);
     }
 }

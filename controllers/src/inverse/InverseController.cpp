@@ -98,6 +98,8 @@ TrackingStep InverseController::calcAndSetExcitations(SimTK::State& state) {
 }
 
 TrackingStep InverseController::initializeActivations(SimTK::State& state) {
+    // stepped actuators give dtau/da only for a prepared interval
+    m_impl->actuators.beginInterval(state, 1.0 / m_options.rate_Hz);
     return solveStep(state, true, 1.0 / m_options.rate_Hz);
 }
 

@@ -25,10 +25,12 @@ void checkMuscleStepOptions(const MuscleStepOptions& options, const std::string&
     if (!(options.density_kg_per_m3 > 0) || !std::isfinite(options.density_kg_per_m3) ||
         !options.gravity_G.allFinite() || options.maxIterations < 1 ||
         !(options.residualTolerance > 0) || options.maxSubsteps < 1 ||
-        !(options.indefiniteShift > 0) || !std::isfinite(options.indefiniteShift))
+        !(options.maxPenetrationIncrease_m > 0) || !(options.indefiniteShift > 0) ||
+        !std::isfinite(options.indefiniteShift))
         throw Error(where +
                     "invalid step options (density > 0, finite gravity, maxIterations >= 1, "
-                    "residualTolerance > 0, maxSubsteps >= 1, indefiniteShift > 0)");
+                    "residualTolerance > 0, maxSubsteps >= 1, maxPenetrationIncrease_m > 0, "
+                    "indefiniteShift > 0)");
 }
 
 // -- MuscleBoneElement ------------------------------------------------------------------------
@@ -401,44 +403,68 @@ void MuscleShellStepper::finish(const BonePoses& X_GB, double activation, Muscle
         setPoses(X, x);
         setActivation(a);
         for (int iteration = 1;; ++iteration) {
-            const bool iterate = iteration < m_options.maxIterations;
             ++report.assemblies;
-            if (!assembleGradient(x, iterate, m_endGradient))
+            if (!assembleGradient(x, false, m_endGradient))
                 return false;
             calcStepResidual(from, x, m_endGradient, h, m_reduced);
             report.residualNorm_N = m_reduced.norm();
             report.forceScale_N = m_endGradient.norm();
-            if (!iterate || report.residualNorm_N <=
-                                m_options.residualTolerance * std::max(report.forceScale_N, 1e-300))
+            if (iteration >= m_options.maxIterations ||
+                report.residualNorm_N <=
+                    m_options.residualTolerance * std::max(report.forceScale_N, 1e-300))
                 return true;
-            if (!factorize(h, &report))
+            // a Newton correction of the nonlinear backward-Euler equations
+            ++report.assemblies;
+            if (!assembleGradient(x, true, m_endGradient) || !factorize(h, &report))
                 return false;
             solve(-m_reduced, m_solution);
             m_dofs.addIncrement(m_solution, 1.0, x);
         }
     };
+    // A step is kept when its end state is valid, Newton left the nonlinear residual below the
+    // tolerance and no contact point went deeper than maxPenetrationIncrease_m into a bone; else
+    // it is taken again in 2, 4, ... sub-steps. At maxSubsteps a valid end state is kept as it is.
+    const double startPenetration =
+        start.maxPenetration_m >= 0 ? start.maxPenetration_m : calcPenetration(start.x_G);
+    double penetration = 0;
+    const auto acceptable = [&](const Eigen::Matrix3Xd& x, double fromPenetration) {
+        penetration = calcPenetration(x);
+        return report.residualNorm_N <=
+                   m_options.residualTolerance * std::max(report.forceScale_N, 1e-300) &&
+               penetration <= fromPenetration + m_options.maxPenetrationIncrease_m;
+    };
     bool valid = complete(start, X_GB, aEnd, m_h, m_x);
-    if (!valid) {
+    if (valid && (acceptable(m_x, startPenetration) || m_options.maxSubsteps < 2)) {
+        next.v_G = (m_x - start.x_G) / m_h;
+        next.x_G = m_x;
+    } else {
         MuscleShellState substate;
         BonePoses X(m_numBones);
-        for (int n = 2; n <= m_options.maxSubsteps && !valid; n *= 2) {
+        bool done = false;
+        for (int n = 2; n <= m_options.maxSubsteps && !done; n *= 2) {
             report.substeps = n;
+            const bool last = 2 * n > m_options.maxSubsteps;
             substate = start;
+            substate.maxPenetration_m = startPenetration;
             valid = true;
-            for (int i = 1; i <= n && valid; ++i) {
+            bool accepted = true;
+            for (int i = 1; i <= n && valid && (accepted || last); ++i) {
                 const double s = static_cast<double>(i) / n;
                 for (int j = 0; j < m_numBones; ++j)
                     X[j] = interpolatePose(m_startPoses[j], X_GB[j], s);
                 const double a = m_activation + s * (aEnd - m_activation);
                 valid = takeStep(substate, X, a, m_h / n, m_x, report) &&
                         complete(substate, X, a, m_h / n, m_x);
-                if (valid) {
-                    substate.v_G = (m_x - substate.x_G) / (m_h / n);
-                    substate.x_G = m_x;
-                }
+                if (!valid)
+                    break;
+                accepted = acceptable(m_x, substate.maxPenetration_m);
+                substate.v_G = (m_x - substate.x_G) / (m_h / n);
+                substate.x_G = m_x;
+                substate.maxPenetration_m = penetration;
             }
+            done = valid && (accepted || last);
         }
-        if (!valid)
+        if (!done)
             fail(
                 "no valid end state (a folded element, a strain outside the material's domain or "
                 "a non-finite value) with up to " +
@@ -446,13 +472,16 @@ void MuscleShellStepper::finish(const BonePoses& X_GB, double activation, Muscle
                 report.residualNorm_N);
         next.v_G = substate.v_G;
         next.x_G = substate.x_G;
-    } else {
-        next.v_G = (m_x - start.x_G) / m_h;
-        next.x_G = m_x;
     }
-    if (m_contact)
-        m_contact->calcResults(m_model, next.x_G);
+    next.maxPenetration_m = calcPenetration(next.x_G);  // leaves the contact results of next.x_G
     m_prepared = false;
+}
+
+double MuscleShellStepper::calcPenetration(const Eigen::Matrix3Xd& x) {
+    if (!m_contact)
+        return 0;
+    m_contact->calcResults(m_model, x);
+    return m_contact->getMaxPenetration_m();
 }
 
 }  // namespace shellmuscle

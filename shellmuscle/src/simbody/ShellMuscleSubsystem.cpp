@@ -907,6 +907,18 @@ void ShellMuscleSubsystem::prepareStep(State& state, double h_s) const {
 void ShellMuscleSubsystem::finishStep(State& state) const {
     getImpl().finishStep(state);
 }
+const MuscleBoneElement& ShellMuscleSubsystem::getStepElement(const State& state, int m) const {
+    const Impl& impl = getImpl();
+    if (impl.getScheme() != ShellMuscleScheme::LinearizedImplicit)
+        throw Error(
+            "ShellMuscleSubsystem::getStepElement: the subsystem uses the quasi-static "
+            "scheme");
+    impl.getMuscle(m);  // checks the index
+    return impl.getStepStateOf(state, m).element;
+}
+const std::vector<SimTK::MobilizedBodyIndex>& ShellMuscleSubsystem::getStepBones(int m) const {
+    return getImpl().getStepBones(m);
+}
 ShellMuscleStepStatistics ShellMuscleSubsystem::getStepStatistics() const {
     return getImpl().getStepStatistics();
 }

@@ -1,6 +1,7 @@
 #pragma once
 // Internals of ShellMuscleSubsystem: the Simbody Guts with the per-muscle solvers.
 
+#include <shellmuscle/Error.h>
 #include <shellmuscle/contact/ShellContactTerm.h>
 #include <shellmuscle/muscle/MuscleShellStepper.h>
 #include <shellmuscle/shell/ShellNewtonSolver.h>
@@ -61,6 +62,15 @@ public:
     void prepareStep(SimTK::State& state, double h_s) const;
     void finishStep(SimTK::State& state) const;
     ShellMuscleStepStatistics getStepStatistics() const { return m_stepStatistics; }
+    const ShellMuscleStepState& getStepStateOf(const SimTK::State& state, int m) const {
+        return getStepState(state, m);
+    }
+    const std::vector<SimTK::MobilizedBodyIndex>& getStepBones(int m) const {
+        checkIndex(m, "getStepBones");
+        if (m_runtime.size() != m_muscles.size())
+            throw Error("ShellMuscleSubsystem: realize the topology before asking for bones");
+        return m_runtime[m].bones;
+    }
     int getNumMuscles() const { return static_cast<int>(m_muscles.size()); }
     const ShellMuscle& getMuscle(int m) const;
     int getMuscleIndex(const std::string& name) const;

@@ -37,19 +37,29 @@ struct MuscleStepOptions {
     /// segments' masses usually include the soft tissue, so the muscle's weight would count twice;
     /// its mass still gives the step its inertia.
     Eigen::Vector3d gravity_G = Eigen::Vector3d::Zero();
-    /// Linear solves (each an assembly and a factorisation) per step, >= 1. 1 is linearised
-    /// backward Euler, the fixed-cost scheme; more iterate Newton on the nonlinear backward-Euler
-    /// equations until the residual is below residualTolerance times the force scale (the
-    /// reference, and the mode in which the balance of forces holds to round-off).
-    int maxIterations = 1;
-    /// Relative residual of the nonlinear backward-Euler equations that ends the iterations when
-    /// maxIterations > 1 (dimensionless, > 0). Default 1e-10.
-    double residualTolerance = 1e-10;
+    /// Linear solves (each an assembly and a factorisation) per step at most, >= 1. The first is
+    /// the linearised backward-Euler step; when its end state leaves a residual of the nonlinear
+    /// backward-Euler equations above residualTolerance times the force scale (a contact that
+    /// opened or closed within the step, a snap-through), Newton corrects the shape at the
+    /// bones' actual poses, up to this many solves in all. Default 3: most steps take one, and
+    /// the cost of a step stays bounded. A tight tolerance with many iterations converges each
+    /// step (the reference, in which forces and moments balance to round-off).
+    int maxIterations = 3;
+    /// Relative residual of the nonlinear backward-Euler equations (of the force scale: the norm
+    /// of every control point's energy gradient, reactions included) below which a step needs no
+    /// correction (dimensionless, > 0). Default 0.02.
+    double residualTolerance = 0.02;
     /// A step whose end state is invalid (a folded element, a strain outside the material's
-    /// domain, a non-finite value) is taken again in 2, 4, ... equal sub-steps with the bone poses
-    /// and the activation interpolated, up to this many (>= 1); past that the step fails.
-    /// Default 16.
+    /// domain, a non-finite value), whose residual stays above residualTolerance after its
+    /// Newton corrections, or in which a contact point goes more than maxPenetrationIncrease_m
+    /// deeper into a bone is taken again in 2, 4, ... equal sub-steps with the bone poses and the
+    /// activation interpolated, up to this many (>= 1). At the limit a valid end state is kept
+    /// (its residual reported); an invalid one fails the step. Default 16.
     int maxSubsteps = 16;
+    /// Largest growth of the deepest penetration of the shell into its bones over one step (m,
+    /// > 0): a linear step does not see a contact that is not active at its start, so a sheet
+    /// that a jump in activation pulls fast could pass into a bone. Default 1 mm.
+    double maxPenetrationIncrease_m = 1e-3;
     /// When M / h^2 + K is not positive definite (a compressed, wrinkling or snapping sheet),
     /// tau I is added with tau growing tenfold from indefiniteShift * max diag until it is
     /// (dimensionless, > 0). Default 1e-8.
@@ -58,7 +68,7 @@ struct MuscleStepOptions {
 
 /// Throws shellmuscle::Error, its message starting with `where`, if an option is out of range
 /// (density > 0, finite gravity, maxIterations >= 1, residualTolerance > 0, maxSubsteps >= 1,
-/// indefiniteShift > 0).
+/// maxPenetrationIncrease_m > 0, indefiniteShift > 0).
 void checkMuscleStepOptions(const MuscleStepOptions& options, const std::string& where);
 
 /// The kinematic state of a muscle's shell between steps.
@@ -67,6 +77,8 @@ struct MuscleShellState {
     Eigen::Matrix3Xd x_G;
     /// Velocities of the control points (3 x N, m/s, G).
     Eigen::Matrix3Xd v_G;
+    /// Deepest penetration of the shell's contact points into its bones (m; < 0: not known yet).
+    double maxPenetration_m = -1;
 };
 
 /// The wrench a muscle applies to each of its bones at the end of a step, affine in the bones'
@@ -194,6 +206,8 @@ private:
     // the options say; false if the end state is invalid
     bool takeStep(const MuscleShellState& from, const BonePoses& X_GB, double a, double h_s,
                   Eigen::Matrix3Xd& x, MuscleStepReport& report);
+    // deepest penetration at x (contact results of x left in the contact term); 0 without contact
+    double calcPenetration(const Eigen::Matrix3Xd& x);
     [[noreturn]] void fail(const std::string& what, double residual) const;
 
     ShellModel& m_model;

@@ -136,6 +136,12 @@ public:
     ///         sub-stepping gives a valid shell (muscle, time, residual); the state is then
     ///         unchanged
     void finishStep(SimTK::State& state) const;
+    /// The element of muscle m's prepared step in `state` (MuscleBoneElement::isValid() false
+    /// between steps), with its bones in the order of getStepBones(m).
+    /// @throws shellmuscle::Error with the quasi-static scheme
+    const MuscleBoneElement& getStepElement(const SimTK::State& state, int muscle) const;
+    /// The bodies of muscle m's element: its attachment bodies, then its other contact bodies.
+    const std::vector<SimTK::MobilizedBodyIndex>& getStepBones(int muscle) const;
     /// The figures of the stepped scheme so far.
     ShellMuscleStepStatistics getStepStatistics() const;
 

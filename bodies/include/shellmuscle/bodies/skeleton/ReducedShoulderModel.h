@@ -83,6 +83,13 @@ struct ReducedShoulderOptions {
     /// abduction: 39 % fewer Newton iterations in the integrator's solves (bench_Abduction,
     /// predictor).
     bool followBonesPredictor = true;
+    /// How the muscles advance in time: stepped with their tissue mass (fixed cost per step,
+    /// the default) or in static equilibrium at every state (the reference).
+    ShellMuscleScheme scheme = ShellMuscleScheme::LinearizedImplicit;
+    /// Time stepping of each muscle under the stepped scheme (density, solves per step, ...).
+    MuscleStepOptions step;
+    /// Threads for the muscles' per-step work (>= 1); results do not depend on it.
+    int numThreads = 1;
 
     static ShellContactOptions makeDefaultContactOptions();
 };
