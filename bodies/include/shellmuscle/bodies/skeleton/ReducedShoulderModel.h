@@ -73,6 +73,13 @@ struct ReducedShoulderOptions {
     /// (ShellMuscle::setFollowBonesPredictor): fewer Newton iterations in the integrator's
     /// solves, the same solutions.
     bool followBonesPredictor = true;
+    /// How the muscles advance in time: stepped with their tissue mass (fixed cost per step,
+    /// the default) or in static equilibrium at every state (the reference).
+    ShellMuscleScheme scheme = ShellMuscleScheme::LinearizedImplicit;
+    /// Time stepping of each muscle under the stepped scheme (density, solves per step, ...).
+    MuscleStepOptions step;
+    /// Threads for the muscles' per-step work (>= 1); results do not depend on it.
+    int numThreads = 1;
 
     static ShellContactOptions makeDefaultContactOptions();
 };
