@@ -21,9 +21,18 @@ if(SHELLMUSCLE_BUILD_TESTS)
             set_tests_properties(verify.${suite} PROPERTIES TIMEOUT 900 LABELS verify)
         endif()
     endforeach()
-    # The end-to-end abduction is its own suite, "abduction", not a ctest: its hard muscle solves
-    # make it take tens of minutes (docs/results.md). Run it by hand:
-    # `SHELLMUSCLE_CACHE_DIR=build/muscle_cache shellmuscle-verify abduction`.
+    # The end-to-end abduction (stepped muscles) and the stepping suite run the reduced shoulder on
+    # the default muscles the fixture generated into the build's cache. The stepping suite's
+    # --quick compares with the quasi-static scheme over the first 0.5 s of the abduction (the
+    # whole 3 s without --quick: that reference run takes tens of minutes).
+    add_test(NAME verify.abduction COMMAND shellmuscle-verify abduction)
+    set_tests_properties(verify.abduction PROPERTIES TIMEOUT 900 LABELS verify
+        ENVIRONMENT "SHELLMUSCLE_CACHE_DIR=${CMAKE_BINARY_DIR}/muscle_cache"
+        FIXTURES_REQUIRED default_muscle_cache)
+    add_test(NAME verify.stepping COMMAND shellmuscle-verify --quick stepping)
+    set_tests_properties(verify.stepping PROPERTIES TIMEOUT 900 LABELS "data;slow"
+        ENVIRONMENT "SHELLMUSCLE_CACHE_DIR=${CMAKE_BINARY_DIR}/muscle_cache"
+        FIXTURES_REQUIRED default_muscle_cache)
     # The generation suite as two ctests: the default model's rows on the muscles the fixture
     # generated into the build's cache, and the imported thoracoscapular muscles' rows (they need
     # ../shared/data), generated on first use into the same cache.
