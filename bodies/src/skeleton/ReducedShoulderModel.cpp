@@ -105,6 +105,8 @@ ReducedShoulderModel::ReducedShoulderModel(ShoulderModelDescription description,
         throw Error(describe(d) + ": joint damping must be finite and >= 0");
     if (!(options.contactOffset_m >= 0) || !(options.sigmaMax_Pa >= 0))
         throw Error(describe(d) + ": contact offset and sigmaMax must be >= 0");
+    if (options.refinementU < 1 || options.copies < 1)
+        throw Error(describe(d) + ": refinementU and copies must be >= 1");
     m_muscles.setScheme(options.scheme);
     m_muscles.setNumThreads(options.numThreads);
 
@@ -148,7 +150,9 @@ ReducedShoulderModel::ReducedShoulderModel(ShoulderModelDescription description,
         if (std::none_of(muscles.begin(), muscles.end(),
                          [&](const GeneratedMuscle& m) { return m.name == name; }))
             throw Error(describe(d) + ": no generated muscle named '" + name + "'");
-    auto kept = [&](const GeneratedMuscle& g) { return wanted.empty() || wanted.count(g.name); };
+    auto kept = [&](const GeneratedMuscle& g) {
+        return options.surfaceMuscles && (wanted.empty() || wanted.count(g.name));
+    };
 
     // Contact surfaces of the bones the kept muscles touch: 1 mm interpolated grids as the
     // generator settled the rest surfaces on (makeMuscleGeneratorBones), but answering beyond the
@@ -190,11 +194,25 @@ ReducedShoulderModel::ReducedShoulderModel(ShoulderModelDescription description,
             fields.setFibreDirectionField(g.fibreField);
         ShellModelOptions shell = ShellMuscle::makeDefaultShellOptions();
         shell.bending = options.bending;
-        ShellMuscle muscle(g.name, *g.restSurface, std::make_shared<MuscleShellMaterial>(), fields,
-                           shell);
-        muscle.addAttachment(getBodyIndex(g.originBone), pose(g.originBone), g.originControlPoints);
-        muscle.addAttachment(getBodyIndex(g.insertionBone), pose(g.insertionBone),
-                             g.insertionControlPoints);
+        const BSplineSurface surface = options.refinementU > 1
+                                           ? g.restSurface->refine(options.refinementU, 1)
+                                           : *g.restSurface;
+        ShellMuscle muscle(g.name, surface, std::make_shared<MuscleShellMaterial>(), fields, shell);
+        if (options.refinementU > 1) {
+            // the generator attaches the edge rows u = 0 and u = 1, which refinement keeps
+            if (static_cast<int>(g.originControlPoints.size()) != g.restSurface->getNumV() ||
+                static_cast<int>(g.insertionControlPoints.size()) != g.restSurface->getNumV())
+                throw Error(describe(d) + ": muscle '" + g.name +
+                            "' is not attached by its edge rows; it cannot be refined");
+            muscle.attachEdge(ShellEdge::UMin, 1, getBodyIndex(g.originBone), pose(g.originBone));
+            muscle.attachEdge(ShellEdge::UMax, 1, getBodyIndex(g.insertionBone),
+                              pose(g.insertionBone));
+        } else {
+            muscle.addAttachment(getBodyIndex(g.originBone), pose(g.originBone),
+                                 g.originControlPoints);
+            muscle.addAttachment(getBodyIndex(g.insertionBone), pose(g.insertionBone),
+                                 g.insertionControlPoints);
+        }
         for (const std::string& bone : g.contactBones) {
             auto surface = findContactSurface(bone);
             if (!surface)
@@ -222,6 +240,8 @@ ReducedShoulderModel::ReducedShoulderModel(ShoulderModelDescription description,
         muscle.setFollowBonesPredictor(options.followBonesPredictor);
         muscle.setStepOptions(options.step);
         m_muscles.addMuscle(muscle);
+        for (int copy = 2; copy <= options.copies; ++copy)
+            m_muscles.addMuscle(muscle.withName(g.name + "#" + std::to_string(copy)));
     }
 }
 

@@ -40,7 +40,10 @@ ControlRunResult ControlLoop::run(
         TrackingStep record;
         try {
             // stepped actuators linearise the interval first: the controller's dtau/da is theirs
+            const auto begin = std::chrono::steady_clock::now();
             m_actuators.beginInterval(state, tNext - state.getTime());
+            result.intervalWallTime_s +=
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
             record = step(state, tNext - state.getTime());
         } catch (const std::exception& ex) {
             // e.g. a muscle step that cannot be linearised, or a muscle solve of the
@@ -84,6 +87,7 @@ ControlRunResult ControlLoop::run(
         // steps already logged.
         std::string failure;
         try {
+            const auto integrationStart = std::chrono::steady_clock::now();
             integrator.initialize(state);
             do {
                 integrator.stepTo(tNext, tNext);
@@ -94,9 +98,15 @@ ControlRunResult ControlLoop::run(
                     break;
                 }
             } while (integrator.getTime() < tNext - 1e-12 * std::max(1.0, std::abs(tNext)));
+            const auto integrationEnd = std::chrono::steady_clock::now();
+            result.integratorWallTime_s +=
+                std::chrono::duration<double>(integrationEnd - integrationStart).count();
             if (failure.empty()) {
                 m_next = integrator.getState();
                 m_actuators.endInterval(m_next);
+                result.intervalWallTime_s +=
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - integrationEnd)
+                        .count();
             }
         } catch (const std::exception& ex) {
             failure = ex.what();

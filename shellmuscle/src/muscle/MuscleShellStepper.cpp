@@ -4,12 +4,28 @@
 #include <shellmuscle/shell/ShellMass.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <sstream>
 
 namespace shellmuscle {
 
 namespace {
+
+// Adds the wall time of its scope to `total` (s).
+class ScopedTimer {
+public:
+    explicit ScopedTimer(double& total)
+        : m_total(total), m_start(std::chrono::steady_clock::now()) {}
+    ~ScopedTimer() {
+        m_total +=
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - m_start).count();
+    }
+
+private:
+    double& m_total;
+    std::chrono::steady_clock::time_point m_start;
+};
 
 // Velocity of a point at r from the bone origin for unit twist component c: rotation about axis
 // c (c < 3) or translation along axis c - 3.
@@ -117,7 +133,16 @@ MuscleShellStepper::MuscleShellStepper(ShellModel& model, const ShellDofMap& dof
     m_endGradient.setZero(3, numPoints);
     m_y.setZero(3, numPoints);
     m_coupling.setZero(numFree, 6 * numBones);
+    m_fixedBones.assign(numBones, false);
     m_Z.setZero(numFree, 6 * numBones);
+}
+
+void MuscleShellStepper::setFixedBones(const std::vector<bool>& fixed) {
+    if (static_cast<int>(fixed.size()) != m_numBones)
+        throw Error("MuscleShellStepper (muscle '" + m_name +
+                    "'): " + std::to_string(fixed.size()) + " flags for " +
+                    std::to_string(m_numBones) + " bones");
+    m_fixedBones = fixed;
 }
 
 void MuscleShellStepper::fail(const std::string& what, double residual) const {
@@ -145,6 +170,7 @@ void MuscleShellStepper::setActivation(double a) {
 
 bool MuscleShellStepper::assembleGradient(const Eigen::Matrix3Xd& x, bool wantTangent,
                                           Eigen::Matrix3Xd& g) {
+    ScopedTimer timer(m_timings.assembly_s);
     const ShellAssemblyResult result = m_assembler.assemble(x, 1.0, wantTangent);
     if (!result.valid)
         return false;
@@ -156,6 +182,7 @@ bool MuscleShellStepper::assembleGradient(const Eigen::Matrix3Xd& x, bool wantTa
 }
 
 bool MuscleShellStepper::factorize(double h_s, MuscleStepReport* report) {
+    ScopedTimer timer(m_timings.factorization_s);
     m_assembler.addToDiagonal(m_dofMasses / (h_s * h_s));
     const Eigen::SparseMatrix<double>& A = m_assembler.getTangent();
     if (!m_analyzed) {
@@ -191,6 +218,7 @@ bool MuscleShellStepper::factorize(double h_s, MuscleStepReport* report) {
 }
 
 void MuscleShellStepper::solve(const Eigen::VectorXd& rhs, Eigen::VectorXd& solution) {
+    ScopedTimer timer(m_timings.solve_s);
     const std::vector<int>& permutation = m_assembler.getPermutation();
     const int n = static_cast<int>(rhs.size());
     m_permuted.resize(n);
@@ -239,22 +267,26 @@ void MuscleShellStepper::prepare(const MuscleShellState& state, const BonePoses&
 
     m_y = state.x_G;
     setPoses(X_GB_predicted, m_y);
-    // the activation derivative: the active stress is linear in the activation, so a
-    // difference of two residuals is exact (up to rounding)
-    const double a2 = m_activation <= 0.5 ? m_activation + 0.5 : m_activation - 0.5;
-    setActivation(a2);
-    if (!assembleGradient(m_y, false, m_gradient2))
-        fail(
-            "the shape at the predicted bone poses is invalid (a folded element or a strain "
-            "outside the material's domain)",
-            0);
     setActivation(m_activation);
     if (!assembleGradient(m_y, true, m_gradient))
         fail(
             "the shape at the predicted bone poses is invalid (a folded element or a strain "
             "outside the material's domain)",
             0);
-    m_gradient2 = (m_gradient2 - m_gradient) / (a2 - m_activation);  // dE/dx per activation
+    // the activation derivative: only the strain energy depends on the activation, and its
+    // active stress linearly, so a difference of two internal gradients is exact (to rounding)
+    m_gradient2 = m_assembler.getFullGradient() - m_assembler.getTermGradient();
+    const double a2 = m_activation <= 0.5 ? m_activation + 0.5 : m_activation - 0.5;
+    setActivation(a2);
+    {
+        ScopedTimer timer(m_timings.assembly_s);
+        if (!m_assembler.assembleInternalOnly(m_y).valid)
+            fail("the shape at the predicted bone poses is invalid at activation " +
+                     std::to_string(a2),
+                 0);
+    }
+    setActivation(m_activation);
+    m_gradient2 = (m_assembler.getFullGradient() - m_gradient2) / (a2 - m_activation);
     if (!factorize(h_s, nullptr))
         fail("M / h^2 + K could not be factorised", 0);
 
@@ -273,6 +305,8 @@ void MuscleShellStepper::prepare(const MuscleShellState& state, const BonePoses&
     // sum over the attached points of twist field (row) . v(k)
     const auto addAttachedRows = [&](const auto& valueAt, int column, bool symmetric) {
         for (const MuscleBoneAttachment& a : m_attachments) {
+            if (m_fixedBones[a.bone])
+                continue;
             const Eigen::Vector3d o = m_predictedPoses[a.bone].translation();
             for (int k : a.controlPoints) {
                 const Eigen::Vector3d v = valueAt(k);
@@ -286,7 +320,10 @@ void MuscleShellStepper::prepare(const MuscleShellState& state, const BonePoses&
             }
         }
     };
+    m_coupling.setZero();
     for (int j = 0; j < m_numBones; ++j) {
+        if (m_fixedBones[j])
+            continue;
         const Eigen::Vector3d o = m_predictedPoses[j].translation();
         for (int c = 0; c < 6; ++c) {
             const int column = 6 * j + c;
@@ -303,6 +340,8 @@ void MuscleShellStepper::prepare(const MuscleShellState& state, const BonePoses&
         }
     }
     for (const MuscleBoneAttachment& a : m_attachments) {
+        if (m_fixedBones[a.bone])
+            continue;
         const Eigen::Vector3d o = m_predictedPoses[a.bone].translation();
         for (int k : a.controlPoints) {
             const Eigen::Vector3d r = m_y.col(k) - o;
@@ -318,9 +357,14 @@ void MuscleShellStepper::prepare(const MuscleShellState& state, const BonePoses&
     }
     for (size_t i = 0; i < m_contactBones.size(); ++i) {
         const int j = m_contactBones[i];
-        m_contact->calcBodyMotionDerivatives(m_model, m_y, static_cast<int>(i),
-                                             m_predictedPoses[j].translation(),
-                                             m_contactDerivatives);
+        if (m_fixedBones[j])
+            continue;
+        {
+            ScopedTimer timer(m_timings.assembly_s);
+            m_contact->calcBodyMotionDerivatives(m_model, m_y, static_cast<int>(i),
+                                                 m_predictedPoses[j].translation(),
+                                                 m_contactDerivatives);
+        }
         const Eigen::MatrixXd& D = m_contactDerivatives.dGradient_dMotion;
         for (int c = 0; c < 6; ++c) {
             const Eigen::Map<const Eigen::Matrix3Xd> column(D.col(c).data(), 3,
@@ -332,7 +376,10 @@ void MuscleShellStepper::prepare(const MuscleShellState& state, const BonePoses&
         Q.block<6, 6>(6 * j, 6 * j) += m_contactDerivatives.hessian;
         gradientTheta.segment<6>(6 * j) += m_contactDerivatives.gradient;
     }
+    m_Z.setZero();
     for (int column = 0; column < numB; ++column) {
+        if (m_fixedBones[column / 6])
+            continue;
         solve(m_coupling.col(column), m_solution);
         m_Z.col(column) = m_solution;
     }
@@ -342,6 +389,8 @@ void MuscleShellStepper::prepare(const MuscleShellState& state, const BonePoses&
     // coordinates (rotation vector about the predicted one) its moment M picks up
     // d/domega (J_l^-T) M = 1/2 [M]x (J_l the left Jacobian of SO(3), I + [omega]x / 2 + ...).
     for (int j = 0; j < m_numBones; ++j) {
+        if (m_fixedBones[j])
+            continue;
         const Eigen::Vector3d M = element.wrench.segment<3>(6 * j);
         Eigen::Matrix3d C;
         C << 0, -M.z(), M.y(), M.z(), 0, -M.x(), -M.y(), M.x(), 0;
@@ -351,6 +400,11 @@ void MuscleShellStepper::prepare(const MuscleShellState& state, const BonePoses&
     m_dofs.reduce(m_gradient2, m_reduced);
     solve(-m_reduced, m_dxPerActivation);
     element.wrenchPerActivation = -perActivationTheta - m_coupling.transpose() * m_dxPerActivation;
+    for (int j = 0; j < m_numBones; ++j)
+        if (m_fixedBones[j]) {
+            element.wrench.segment<6>(6 * j).setZero();
+            element.wrenchPerActivation.segment<6>(6 * j).setZero();
+        }
     element.activation = m_activation;
     element.X_GB = m_predictedPoses;
     element.step_s = h_s;
@@ -435,6 +489,8 @@ void MuscleShellStepper::finish(const BonePoses& X_GB, double activation, Muscle
     };
     bool valid = complete(start, X_GB, aEnd, m_h, m_x);
     if (valid && (acceptable(m_x, startPenetration) || m_options.maxSubsteps < 2)) {
+        if (m_options.maxSubsteps < 2)
+            penetration = calcPenetration(m_x);
         next.v_G = (m_x - start.x_G) / m_h;
         next.x_G = m_x;
     } else {
@@ -473,13 +529,15 @@ void MuscleShellStepper::finish(const BonePoses& X_GB, double activation, Muscle
         next.v_G = substate.v_G;
         next.x_G = substate.x_G;
     }
-    next.maxPenetration_m = calcPenetration(next.x_G);  // leaves the contact results of next.x_G
+    // the accepted state's penetration was the last one evaluated (contact results of next.x_G)
+    next.maxPenetration_m = penetration;
     m_prepared = false;
 }
 
 double MuscleShellStepper::calcPenetration(const Eigen::Matrix3Xd& x) {
     if (!m_contact)
         return 0;
+    ScopedTimer timer(m_timings.assembly_s);
     m_contact->calcResults(m_model, x);
     return m_contact->getMaxPenetration_m();
 }

@@ -282,6 +282,22 @@ void ShellAssembler::addToDiagonal(const Eigen::VectorXd& d) {
         values[m_diagonalIndex[m_permutation[dof]]] += d[static_cast<Eigen::Index>(dof)];
 }
 
+ShellAssemblyResult ShellAssembler::assembleInternalOnly(const Eigen::Matrix3Xd& x_G) {
+    if (!m_model)
+        throw Error("ShellAssembler::assembleInternalOnly: initialize() was not called");
+    if (x_G.cols() != m_model->getNumControlPoints())
+        throw Error("ShellAssembler::assembleInternalOnly: " + std::to_string(x_G.cols()) +
+                    " control points given, the model has " +
+                    std::to_string(m_model->getNumControlPoints()));
+    ShellAssemblyResult result;
+    m_gradient.setZero();
+    assembleInternal(x_G, false, result);
+    result.internalForceNorm = m_gradient.norm();
+    result.energy = result.valid ? result.internalEnergy : std::numeric_limits<double>::infinity();
+    m_dofs->reduce(m_gradient, m_residual);
+    return result;
+}
+
 double ShellAssembler::calcMaxDiagonal() const {
     double maxDiagonal = 0;
     const double* values = m_tangent.valuePtr();

@@ -127,6 +127,14 @@ ShellMuscle& ShellMuscle::setNewtonOptions(const ShellNewtonOptions& options) {
     return *this;
 }
 
+ShellMuscle ShellMuscle::withName(std::string name) const {
+    if (name.empty())
+        throw Error(where(m_name) + "a copy needs a name");
+    ShellMuscle copy = *this;
+    copy.m_name = std::move(name);
+    return copy;
+}
+
 ShellMuscle& ShellMuscle::setStepOptions(const MuscleStepOptions& options) {
     checkMuscleStepOptions(options, where(m_name));
     m_stepOptions = options;

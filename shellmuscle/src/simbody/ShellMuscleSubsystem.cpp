@@ -184,6 +184,15 @@ void ShellMuscleSubsystem::Impl::buildRuntime() const {
             runtime.solver->updModel(), runtime.solver->getDofMap(), runtime.solver->getTerms(),
             runtime.contact.get(), std::move(attachments), std::move(contactBones),
             static_cast<int>(runtime.bones.size()), muscle.getName(), muscle.getStepOptions());
+        // bones welded to ground never move: the element needs no coupling to them
+        std::vector<bool> fixed;
+        for (SimTK::MobilizedBodyIndex b : runtime.bones) {
+            const SimTK::MobilizedBody* body = &matter.getMobilizedBody(b);
+            while (!body->isGround() && SimTK::MobilizedBody::Weld::isInstanceOf(*body))
+                body = &body->getParentMobilizedBody();
+            fixed.push_back(body->isGround());
+        }
+        runtime.stepper->setFixedBones(fixed);
         runtime.X_now.resize(runtime.bones.size());
         runtime.X_next.resize(runtime.bones.size());
     }
@@ -682,6 +691,18 @@ void ShellMuscleSubsystem::Impl::finishStep(State& state) const {
     ++m_stepStatistics.steps;
     m_stepStatistics.finishWall_s +=
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
+}
+
+ShellMuscleStepStatistics ShellMuscleSubsystem::Impl::getStepStatistics() const {
+    ShellMuscleStepStatistics statistics = m_stepStatistics;
+    for (const Runtime& runtime : m_runtime)
+        if (runtime.stepper) {
+            const MuscleStepTimings& t = runtime.stepper->getTimings();
+            statistics.assemblyWall_s += t.assembly_s;
+            statistics.factorizationWall_s += t.factorization_s;
+            statistics.solveWall_s += t.solve_s;
+        }
+    return statistics;
 }
 
 SimTK::Real ShellMuscleSubsystem::Impl::calcPotentialEnergy(const State& state) const {

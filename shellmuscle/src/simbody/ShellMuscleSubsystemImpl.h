@@ -61,7 +61,7 @@ public:
     int getNumThreads() const { return m_numThreads; }
     void prepareStep(SimTK::State& state, double h_s) const;
     void finishStep(SimTK::State& state) const;
-    ShellMuscleStepStatistics getStepStatistics() const { return m_stepStatistics; }
+    ShellMuscleStepStatistics getStepStatistics() const;
     const ShellMuscleStepState& getStepStateOf(const SimTK::State& state, int m) const {
         return getStepState(state, m);
     }

@@ -47,8 +47,8 @@ struct MuscleStepOptions {
     int maxIterations = 3;
     /// Relative residual of the nonlinear backward-Euler equations (of the force scale: the norm
     /// of every control point's energy gradient, reactions included) below which a step needs no
-    /// correction (dimensionless, > 0). Default 0.02.
-    double residualTolerance = 0.02;
+    /// correction (dimensionless, > 0). Default 0.05.
+    double residualTolerance = 0.05;
     /// A step whose end state is invalid (a folded element, a strain outside the material's
     /// domain, a non-finite value), whose residual stays above residualTolerance after its
     /// Newton corrections, or in which a contact point goes more than maxPenetrationIncrease_m
@@ -124,6 +124,13 @@ struct MuscleStepReport {
     double forceScale_N = 0;
 };
 
+/// Wall time a stepper spent in its parts since construction (s).
+struct MuscleStepTimings {
+    double assembly_s = 0;       ///< residual and tangent assemblies (contact included)
+    double factorization_s = 0;  ///< sparse factorisations
+    double solve_s = 0;          ///< back-substitutions
+};
+
 /// Linearised backward Euler for the free control points x of a shell with lumped masses M,
 ///   (M / h^2 + K) dx = M v / h - dE/dx,   x+ = x + dx,   v+ = dx / h,
 /// where E is the shell's potential (strain, contact with its bones, gravity) and K its tangent,
@@ -167,6 +174,10 @@ public:
     MuscleShellStepper& operator=(const MuscleShellStepper&) = delete;
 
     const MuscleStepOptions& getOptions() const { return m_options; }
+    /// Marks bones that never move (e.g. welded to ground): their motion is not coupled into the
+    /// element (saving its back-substitutions) and their rows of the element are zero.
+    /// @throws shellmuscle::Error unless there is one flag per bone
+    void setFixedBones(const std::vector<bool>& fixed);
     int getNumBones() const { return m_numBones; }
     /// Lumped mass of each control point (kg); attached ones are 0 (their tissue moves with the
     /// bone and belongs to it).
@@ -191,6 +202,7 @@ public:
     /// control point, minus the force the shell applies to its bone. Contact results of the end
     /// state are in the contact term (ShellContactTerm::calcResults is called).
     const Eigen::Matrix3Xd& getEndGradient() const { return m_endGradient; }
+    const MuscleStepTimings& getTimings() const { return m_timings; }
 
 private:
     void setPoses(const BonePoses& X_GB, Eigen::Matrix3Xd& x) const;
@@ -241,6 +253,8 @@ private:
     Eigen::MatrixXd m_coupling;  // E~_f,theta
     Eigen::VectorXd m_rhs, m_solution, m_reduced, m_permuted, m_permutedSolution;
     ShellContactMotionDerivatives m_contactDerivatives;
+    MuscleStepTimings m_timings;
+    std::vector<bool> m_fixedBones;
 };
 
 }  // namespace shellmuscle

@@ -53,10 +53,15 @@ public:
     /// Assembles at control points x_G (3 x N) and load factor: energy, full gradient, reduced
     /// residual and (if wantTangent) the reduced tangent.
     ShellAssemblyResult assemble(const Eigen::Matrix3Xd& x_G, double loadFactor, bool wantTangent);
+    /// The shell's internal (strain) energy alone, without the terms: energy, full gradient and
+    /// reduced residual of the internal part; the tangent is not touched.
+    ShellAssemblyResult assembleInternalOnly(const Eigen::Matrix3Xd& x_G);
 
     /// Gradient of the total energy at every control-point coordinate (3 x N, N), constrained
     /// ones included: at a fixed control point it is the force the support exerts on the shell.
     const Eigen::Matrix3Xd& getFullGradient() const { return m_gradient; }
+    /// The terms' part of the full gradient of the last assemble() (3 x N, N).
+    const Eigen::Matrix3Xd& getTermGradient() const { return m_termGradient; }
     /// Reduced residual r = T^T dE/dx (free degrees of freedom, N).
     const Eigen::VectorXd& getResidual() const { return m_residual; }
     /// Reduced tangent dr/dq in the permuted order (upper triangle only if symmetric).

@@ -112,6 +112,9 @@ public:
     ShellMuscle& setDefaultActivation(double activation);
 
     const std::string& getName() const { return m_name; }
+    /// A copy of this muscle under another name.
+    /// @throws shellmuscle::Error on an empty name
+    ShellMuscle withName(std::string name) const;
     const BSplineSurface& getReferenceSurface() const { return m_reference; }
     const std::shared_ptr<const MuscleShellMaterial>& getMaterial() const { return m_material; }
     const MuscleFields& getFields() const { return m_fields; }

@@ -71,6 +71,11 @@ struct ShellMuscleStepStatistics {
     long long substeps = 0;        ///< steps taken again in sub-steps (invalid first end state)
     double prepareWall_s = 0;      ///< wall time in prepareStep()
     double finishWall_s = 0;       ///< wall time in finishStep()
+    /// Of the muscles' work (summed over muscles, so over threads): assemblies (with contact),
+    /// factorisations and back-substitutions (s).
+    double assemblyWall_s = 0;
+    double factorizationWall_s = 0;
+    double solveWall_s = 0;
 };
 
 /// A SimTK::ForceSubsystem holding surface muscles (DESIGN.md, "Muscles in Simbody").

@@ -80,6 +80,15 @@ struct ReducedShoulderOptions {
     MuscleStepOptions step;
     /// Threads for the muscles' per-step work (>= 1); results do not depend on it.
     int numThreads = 1;
+    /// Knot spans of each muscle surface split into this many along u, the fibre direction
+    /// (>= 1): a finer sheet (about this many times the control points) of the same shape.
+    int refinementU = 1;
+    /// Each kept muscle is added this many times (>= 1; copies named "<name>#2", ...), e.g. to
+    /// measure how the cost grows with the number of muscles.
+    int copies = 1;
+    /// False: the skeleton without surface muscles, for actuators of the caller's own (line
+    /// muscles through updForceSubsystem(), say).
+    bool surfaceMuscles = true;
 
     static ShellContactOptions makeDefaultContactOptions();
 };
@@ -120,6 +129,9 @@ public:
     SimTK::MultibodySystem& updSystem() { return m_system; }
     const SimTK::SimbodyMatterSubsystem& getMatterSubsystem() const { return m_matter; }
     const ShellMuscleSubsystem& getMuscles() const { return m_muscles; }
+    /// The force subsystem of gravity and the joint damping, where other force elements may be
+    /// added (before initializeState()).
+    SimTK::GeneralForceSubsystem& updForceSubsystem() { return m_forces; }
 
     /// Realizes the topology and returns the rest state (time 0, zero speeds, default
     /// activations), realized through Position.

@@ -40,6 +40,10 @@ struct ControlRunResult {
     std::string stopReason;
     double wallTime_s = 0;       ///< whole run
     double solveWallTime_s = 0;  ///< in Ipopt
+    /// In the integrator (the skeleton over the intervals, with the actuators' forces) and in the
+    /// actuators' interval hooks (stepped muscles: prepare and finish their steps) (s).
+    double integratorWallTime_s = 0;
+    double intervalWallTime_s = 0;
 };
 
 /// Per step k at t_k (every 1 / rate_Hz s), with the state realized at t_k:
