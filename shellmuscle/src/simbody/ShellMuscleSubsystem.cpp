@@ -37,26 +37,12 @@ Eigen::Matrix3d toEigen(const SimTK::Rotation& R) {
     return M;
 }
 
-// Pose a fraction s of the way from X0 to X1: straight line for the origin, rotation about the
-// fixed axis of R0^T R1.
-Transform interpolate(const Transform& X0, const Transform& X1, double s) {
-    if (s >= 1.0)
-        return X1;
-    const SimTK::Rotation R01 = ~X0.R() * X1.R();
-    const SimTK::Vec4 angleAxis = R01.convertRotationToAngleAxis();
-    SimTK::Rotation R = X0.R();
-    if (std::abs(angleAxis[0]) > 0)
-        R = X0.R() * SimTK::Rotation(s * angleAxis[0],
-                                     SimTK::UnitVec3(angleAxis[1], angleAxis[2], angleAxis[3]));
-    return Transform(R, X0.p() + s * (X1.p() - X0.p()));
+Eigen::Isometry3d toIsometry(const Transform& X) {
+    Eigen::Isometry3d Y = Eigen::Isometry3d::Identity();
+    Y.linear() = toEigen(X.R());
+    Y.translation() = toEigen(X.p());
+    return Y;
 }
-
-const int kMaxContinuationSteps = 256;
-// Largest activation change of one continuation step of a solve from the reference.
-const double kMaxActivationStep = 0.1;
-// Newton iterations a solve from the predicted start gets before it falls back (see solveFrom):
-// warm-started muscle solves of the abduction take 3-16, the hard ones hundreds.
-const int kPredictedTryIterations = 100;
 
 }  // namespace
 
@@ -139,51 +125,46 @@ void ShellMuscleSubsystem::Impl::buildRuntime() const {
             checkBody(a.body, "attachment");
         for (const ShellMuscleContactBody& c : muscle.getContactBodies())
             checkBody(c.body, "contact '" + c.name + "'");
-        ShellModel model(muscle.getReferenceSurface(), muscle.getMaterial(),
-                         ShellMaterialParameters{}, muscle.getShellOptions());
-        muscle.getFields().applyTo(model);
-        ShellDofMap dofs(model);
-        for (const ShellMuscleAttachment& a : muscle.getAttachments())
-            for (int k : a.controlPoints)
-                dofs.fix(k);
-        m_runtime[m].solver = std::make_unique<ShellNewtonSolver>(std::move(model), std::move(dofs),
-                                                                  muscle.getNewtonOptions());
-        m_runtime[m].followWeights =
-            muscle.getFollowBonesPredictor() ? calcFollowWeights(muscle) : Eigen::MatrixXd();
-        if (!muscle.getContactBodies().empty()) {
-            // the surfaces are kept alive by the muscle description held here
-            auto term = std::make_shared<ShellContactTerm>(muscle.getContactOptions());
-            for (const ShellMuscleContactBody& c : muscle.getContactBodies())
-                term->addBody(c.surface.get(), muscle.getContactOffset_m(), c.name);
-            m_runtime[m].solver->addTerm(term);
-            m_runtime[m].contact = term;
-        }
-        if (!isStepped())
-            continue;
+        // the muscle's bones: its attachment bodies, then its other contact bodies
         Runtime& runtime = m_runtime[m];
         const auto boneOf = [&](SimTK::MobilizedBodyIndex body) {
             const auto it = std::find(runtime.bones.begin(), runtime.bones.end(), body);
             if (it != runtime.bones.end())
                 return static_cast<int>(it - runtime.bones.begin());
             runtime.bones.push_back(body);
+            runtime.X_GB_rest.push_back(Eigen::Isometry3d::Identity());
             return static_cast<int>(runtime.bones.size()) - 1;
         };
         std::vector<MuscleBoneAttachment> attachments;
         for (const ShellMuscleAttachment& a : muscle.getAttachments()) {
             MuscleBoneAttachment attachment;
             attachment.bone = boneOf(a.body);
+            runtime.X_GB_rest[attachment.bone] = toIsometry(a.X_GB_rest);
             attachment.controlPoints = a.controlPoints;
             for (const Vec3& p : a.stations_B)
                 attachment.p_BQ.push_back(toEigen(p));
             attachments.push_back(std::move(attachment));
         }
-        std::vector<int> contactBones;
+        std::vector<MuscleContactBody> contacts;
         for (const ShellMuscleContactBody& c : muscle.getContactBodies())
-            contactBones.push_back(boneOf(c.body));
-        runtime.stepper = std::make_unique<MuscleShellStepper>(
-            runtime.solver->updModel(), runtime.solver->getDofMap(), runtime.solver->getTerms(),
-            runtime.contact.get(), std::move(attachments), std::move(contactBones),
-            static_cast<int>(runtime.bones.size()), muscle.getName(), muscle.getStepOptions());
+            contacts.push_back({boneOf(c.body), c.surface, c.name});
+        MuscleShellOptions options;
+        options.newton = muscle.getNewtonOptions();
+        options.contact = muscle.getContactOptions();
+        options.contactOffset_m = muscle.getContactOffset_m();
+        options.maxContinuationStep_m = muscle.getMaxContinuationStep_m();
+        options.followBonesPredictor = muscle.getFollowBonesPredictor();
+        options.minimumActivation =
+            muscle.getActivationDynamics().getParameters().minimumActivation;
+        options.step = muscle.getStepOptions();
+        runtime.shell = std::make_unique<MuscleShell>(
+            muscle.getName(), muscle.getReferenceSurface(), muscle.getMaterial(),
+            muscle.getFields(), muscle.getShellOptions(), static_cast<int>(runtime.bones.size()),
+            std::move(attachments), std::move(contacts), options);
+        runtime.X_now.resize(runtime.bones.size());
+        runtime.X_next.resize(runtime.bones.size());
+        if (!isStepped())
+            continue;
         // bones welded to ground never move: the element needs no coupling to them
         std::vector<bool> fixed;
         for (SimTK::MobilizedBodyIndex b : runtime.bones) {
@@ -192,22 +173,28 @@ void ShellMuscleSubsystem::Impl::buildRuntime() const {
                 body = &body->getParentMobilizedBody();
             fixed.push_back(body->isGround());
         }
-        runtime.stepper->setFixedBones(fixed);
-        runtime.X_now.resize(runtime.bones.size());
-        runtime.X_next.resize(runtime.bones.size());
+        runtime.shell->updStepper().setFixedBones(fixed);
     }
 }
 
-ShellMuscleWarmStart ShellMuscleSubsystem::Impl::makeReferenceWarmStart(int m) const {
-    const ShellMuscle& muscle = m_muscles[m];
-    ShellMuscleWarmStart warm;
-    warm.x_G = muscle.getReferenceSurface().getControlPoints();
-    for (const ShellMuscleAttachment& a : muscle.getAttachments())
-        warm.X_GB.push_back(a.X_GB_rest);
-    warm.X_GB.resize(muscle.getAttachments().size() + muscle.getContactBodies().size());
-    warm.haveContactPoses = false;
-    warm.isReference = true;
+MuscleWarmStart ShellMuscleSubsystem::Impl::makeWarmStart(int m,
+                                                          const ShellMuscleSolution& s) const {
+    const MuscleShell& shell = *m_runtime[m].shell;
+    MuscleWarmStart warm;
+    warm.x_G = s.x_G;
+    warm.X_GB.assign(shell.getNumBones(), Eigen::Isometry3d::Identity());
+    const size_t numAttachments = shell.getAttachments().size();
+    for (size_t i = 0; i < numAttachments; ++i)
+        warm.X_GB[shell.getAttachments()[i].bone] = toIsometry(s.X_GB[i]);
+    for (size_t c = 0; c < shell.getContacts().size(); ++c)
+        warm.X_GB[shell.getContacts()[c].bone] = toIsometry(s.X_GB[numAttachments + c]);
+    warm.haveContactPoses = true;
+    warm.isReference = false;
     return warm;
+}
+
+MuscleWarmStart ShellMuscleSubsystem::Impl::makeReferenceWarmStart(int m) const {
+    return m_runtime[m].shell->makeReferenceStart(m_runtime[m].X_GB_rest);
 }
 
 int ShellMuscleSubsystem::Impl::realizeSubsystemTopologyImpl(State& state) const {
@@ -223,7 +210,7 @@ int ShellMuscleSubsystem::Impl::realizeSubsystemTopologyImpl(State& state) const
     m_solutionIndex.assign(n, SimTK::CacheEntryIndex());
     for (int m = 0; m < n; ++m) {
         m_warmIndex[m] = allocateAutoUpdateDiscreteVariable(
-            state, Stage::Dynamics, new Value<ShellMuscleWarmStart>(makeReferenceWarmStart(m)),
+            state, Stage::Dynamics, new Value<MuscleWarmStart>(makeReferenceWarmStart(m)),
             Stage::Dynamics);
         m_solutionIndex[m] =
             allocateCacheEntry(state, Stage::Dynamics, new Value<ShellMuscleSolution>());
@@ -236,113 +223,38 @@ int ShellMuscleSubsystem::Impl::realizeSubsystemTopologyImpl(State& state) const
     return 0;
 }
 
-void ShellMuscleSubsystem::Impl::solve(const State& state, int m, const ShellMuscleWarmStart& warm,
+void ShellMuscleSubsystem::Impl::solve(const State& state, int m, const MuscleWarmStart& warm,
                                        double activation, ShellMuscleSolution& solution) const {
     const ShellMuscle& muscle = m_muscles[m];
-    ShellNewtonSolver& solver = *m_runtime[m].solver;
-    const SimTK::SimbodyMatterSubsystem& matter = getMultibodySystem().getMatterSubsystem();
-    if (!std::isfinite(activation))
-        throw Error("ShellMuscleSubsystem: muscle '" + muscle.getName() +
-                    "': activation is not finite at t = " + std::to_string(state.getTime()) + " s");
-    const double a = std::clamp(activation, 0.0, 1.0);
-    // From the stress-free reference the bones move first at the minimum activation (a taut sheet
-    // is easier to move than a slack or a strongly contracting one), then the activation goes to
-    // its value in steps of at most kMaxActivationStep.
-    const double startActivation =
-        warm.isReference ? muscle.getActivationDynamics().getParameters().minimumActivation : a;
-    MuscleFields::setModelActivation(solver.updModel(), startActivation);
-
-    const auto& attachments = muscle.getAttachments();
-    const size_t numAttachments = attachments.size();
-    const size_t numBodies = numAttachments + muscle.getContactBodies().size();
-    solution.X_GB.resize(numBodies);
-    for (size_t i = 0; i < numAttachments; ++i)
-        solution.X_GB[i] = matter.getMobilizedBody(attachments[i].body).getBodyTransform(state);
-    for (size_t c = 0; c < muscle.getContactBodies().size(); ++c)
-        solution.X_GB[numAttachments + c] =
-            matter.getMobilizedBody(muscle.getContactBodies()[c].body).getBodyTransform(state);
-
-    // continuation: no Newton solve starts farther than the step from its target
-    double maxMove_m = 0;
-    for (size_t i = 0; i < numAttachments; ++i) {
-        const ShellMuscleAttachment& att = attachments[i];
-        for (size_t j = 0; j < att.controlPoints.size(); ++j) {
-            const Eigen::Vector3d target = toEigen(solution.X_GB[i] * att.stations_B[j]);
-            maxMove_m = std::max(maxMove_m, (target - warm.x_G.col(att.controlPoints[j])).norm());
-        }
-    }
-    const size_t numContacts = muscle.getContactBodies().size();
-    if (warm.haveContactPoses) {
-        for (size_t c = 0; c < numContacts; ++c) {
-            const Transform X01 =
-                solution.X_GB[numAttachments + c] * ~warm.X_GB[numAttachments + c];
-            for (int k = 0; k < warm.x_G.cols(); ++k) {
-                const Eigen::Vector3d x = warm.x_G.col(k);
-                maxMove_m = std::max(maxMove_m, (toEigen(X01 * toVec3(x)) - x).norm());
-            }
-        }
-    }
-    const int steps = std::min(
-        kMaxContinuationSteps,
-        std::max(1, static_cast<int>(std::ceil(maxMove_m / muscle.getMaxContinuationStep_m()))));
-
-    solver.setPositions(warm.x_G);
-    solver.setLoadFactor(1.0);
-    ShellDofMap& dofs = solver.updDofMap();
-    solution.iterations = 0;
-    solution.continuationSteps = steps;
-    solution.activation = a;
-    const int activationSteps =
-        startActivation != a ? std::max(1, static_cast<int>(std::ceil(
-                                               std::abs(a - startActivation) / kMaxActivationStep)))
-                             : 0;
     Runtime& runtime = m_runtime[m];
-    for (int step = 1; step <= steps + activationSteps; ++step) {
-        const double s = std::min(1.0, static_cast<double>(step) / steps);
-        if (step > steps)
-            MuscleFields::setModelActivation(
-                solver.updModel(),
-                startActivation + (a - startActivation) * (step - steps) / activationSteps);
-        bool predict = false;
-        if (step <= steps && runtime.followWeights.size() > 0) {
-            predict =
-                predictFollowingBones(m, warm, solution, static_cast<double>(step - 1) / steps, s);
-        }
-        for (size_t i = 0; i < numAttachments; ++i) {
-            const ShellMuscleAttachment& att = attachments[i];
-            const Transform X = interpolate(warm.X_GB[i], solution.X_GB[i], s);
-            for (size_t j = 0; j < att.controlPoints.size(); ++j)
-                dofs.setPrescribedPosition(att.controlPoints[j], toEigen(X * att.stations_B[j]));
-        }
-        for (size_t c = 0; c < numContacts; ++c) {
-            const Transform& target = solution.X_GB[numAttachments + c];
-            const Transform X = warm.haveContactPoses
-                                    ? interpolate(warm.X_GB[numAttachments + c], target, s)
-                                    : target;
-            setContactPose(m, static_cast<int>(c), X);
-        }
-        try {
-            const ShellNewtonReport report = solveFrom(solver, predict, runtime, solution);
-            solution.residualNorm_N = report.residualNorm;
-        } catch (const ConvergenceError& e) {
-            std::ostringstream message;
-            message << "ShellMuscleSubsystem: muscle '" << muscle.getName()
-                    << "': no static equilibrium at t = " << state.getTime()
-                    << " s (continuation step " << step << " of " << steps + activationSteps
-                    << ", activation " << a << "), residual " << e.getResidualNorm() << " N after "
-                    << e.getIterations() << " iterations: " << e.what();
-            m_lastFailure = message.str();
-            throw ConvergenceError(message.str(), e.getIterations(), e.getResidualNorm());
-        }
+    MuscleShell& shell = *runtime.shell;
+    findBonePoses(state, m, runtime.X_now);
+    const long long iterations0 = shell.getNumNewtonIterations(),
+                    fallbacks0 = shell.getNumPredictorFallbacks();
+    MuscleStaticReport report;
+    try {
+        report = shell.solveStatic(runtime.X_now, warm, activation, state.getTime());
+    } catch (const ConvergenceError& e) {
+        m_numIterations += shell.getNumNewtonIterations() - iterations0;
+        m_numPredictorFallbacks += shell.getNumPredictorFallbacks() - fallbacks0;
+        m_lastFailure = std::string("ShellMuscleSubsystem: ") + e.what();
+        throw ConvergenceError(m_lastFailure, e.getIterations(), e.getResidualNorm());
     }
     ++m_numSolves;
-    if (solver.getNumFreeDofs() == 0)
-        solver.assemble(false);
-    solution.x_G = solver.getPositions();
-    solution.gradient_G = solver.getFullGradient();
-
-    if (m_runtime[m].contact)
-        m_runtime[m].contact->calcResults(solver.getModel(), solution.x_G);
+    m_numIterations += shell.getNumNewtonIterations() - iterations0;
+    m_numPredictorFallbacks += shell.getNumPredictorFallbacks() - fallbacks0;
+    const SimTK::SimbodyMatterSubsystem& matter = getMultibodySystem().getMatterSubsystem();
+    solution.X_GB.clear();
+    for (const ShellMuscleAttachment& a : muscle.getAttachments())
+        solution.X_GB.push_back(matter.getMobilizedBody(a.body).getBodyTransform(state));
+    for (const ShellMuscleContactBody& c : muscle.getContactBodies())
+        solution.X_GB.push_back(matter.getMobilizedBody(c.body).getBodyTransform(state));
+    solution.activation = std::clamp(activation, 0.0, 1.0);
+    solution.iterations = report.iterations;
+    solution.continuationSteps = report.continuationSteps;
+    solution.residualNorm_N = report.residualNorm_N;
+    solution.x_G = shell.getSolver().getPositions();
+    solution.gradient_G = shell.getSolver().getFullGradient();
     fillLoads(m, solution.gradient_G, solution);
 }
 
@@ -370,7 +282,7 @@ void ShellMuscleSubsystem::Impl::fillLoads(int m, const Eigen::Matrix3Xd& gradie
     solution.contactPressure_Pa.clear();
     if (numContacts > 0) {
         // the caller has evaluated the contact term's results at solution.x_G
-        const ShellContactTerm& contact = *m_runtime[m].contact;
+        const ShellContactTerm& contact = *m_runtime[m].shell->getContact();
         for (size_t c = 0; c < numContacts; ++c) {
             const ShellContactBodyResult& r = contact.getBodyResult(static_cast<int>(c));
             solution.contactLoads[c] = {muscle.getContactBodies()[c].body, toVec3(r.force_G_N),
@@ -379,100 +291,6 @@ void ShellMuscleSubsystem::Impl::fillLoads(int m, const Eigen::Matrix3Xd& gradie
         solution.maxPenetration_m = contact.getMaxPenetration_m();
         solution.contactPressure_Pa = contact.getPressures_Pa();
     }
-}
-
-Eigen::MatrixXd ShellMuscleSubsystem::Impl::calcFollowWeights(const ShellMuscle& muscle) {
-    const Eigen::Matrix3Xd& x = muscle.getReferenceSurface().getControlPoints();
-    const auto& attachments = muscle.getAttachments();
-    Eigen::MatrixXd w =
-        Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(attachments.size()), x.cols());
-    if (attachments.empty())
-        return w;
-    for (int k = 0; k < x.cols(); ++k) {
-        for (size_t i = 0; i < attachments.size(); ++i) {
-            double d2 = std::numeric_limits<double>::infinity();
-            for (int c : attachments[i].controlPoints)
-                d2 = std::min(d2, (x.col(k) - x.col(c)).squaredNorm());
-            // an attached point (d = 0) follows its own attachment only
-            w(static_cast<Eigen::Index>(i), k) = d2 > 0 ? 1.0 / d2 : 1e300;
-        }
-        w.col(k) /= w.col(k).sum();
-    }
-    return w;
-}
-
-bool ShellMuscleSubsystem::Impl::predictFollowingBones(int m, const ShellMuscleWarmStart& warm,
-                                                       const ShellMuscleSolution& solution,
-                                                       double from, double to) const {
-    // every control point moves by the blend of the attachment bones' rigid motions between the
-    // continuation fractions `from` and `to`
-    const auto& attachments = m_muscles[m].getAttachments();
-    bool moved = false;
-    for (size_t i = 0; i < attachments.size() && !moved; ++i)
-        moved = warm.X_GB[i].p() != solution.X_GB[i].p() ||
-                warm.X_GB[i].R().asMat33() != solution.X_GB[i].R().asMat33();
-    if (!moved)  // e.g. the dtau/da re-solves at the accepted poses: nothing to predict
-        return false;
-    Runtime& runtime = m_runtime[m];
-    ShellNewtonSolver& solver = *runtime.solver;
-    const Eigen::Matrix3Xd& x = solver.getPositions();
-    // same sizes every time: no allocation after the first solve
-    runtime.unpredicted = x;  // the start of the fallback solve
-    runtime.predicted = x;
-    for (size_t i = 0; i < attachments.size(); ++i) {
-        const Transform motion = interpolate(warm.X_GB[i], solution.X_GB[i], to) *
-                                 ~interpolate(warm.X_GB[i], solution.X_GB[i], from);
-        const Eigen::Matrix3d R = toEigen(motion.R());
-        const Eigen::Vector3d p = toEigen(motion.p());
-        const Eigen::Index row = static_cast<Eigen::Index>(i);
-        for (Eigen::Index k = 0; k < x.cols(); ++k) {
-            const double w = runtime.followWeights(row, k);
-            if (w > 0)
-                runtime.predicted.col(k) += w * (R * x.col(k) + p - x.col(k));
-        }
-    }
-    solver.setPositions(runtime.predicted);
-    return true;
-}
-
-ShellNewtonReport ShellMuscleSubsystem::Impl::solveFrom(ShellNewtonSolver& solver, bool predicted,
-                                                        Runtime& runtime,
-                                                        ShellMuscleSolution& solution) const {
-    const auto count = [&](int iterations) {
-        solution.iterations += iterations;
-        m_numIterations += iterations;
-    };
-    if (predicted) {
-        // The predicted start can be worse than the last solution: blended bone motions kink a
-        // slack strip whose ends turn about a joint between them, and carry a wrapped sheet
-        // into its obstacle. So it gets a short try (no step halvings, kPredictedTryIterations)
-        // and, failing that, the solve starts again from the shape the prediction started from.
-        struct RestoreOptions {  // also when solve() throws something else
-            ShellNewtonOptions& options;
-            const ShellNewtonOptions full;
-            ~RestoreOptions() { options = full; }
-        } restore{solver.updOptions(), solver.getOptions()};
-        restore.options.maxIterations =
-            std::min(restore.full.maxIterations, kPredictedTryIterations);
-        restore.options.maxStepHalvings = 0;
-        try {
-            const ShellNewtonReport report = solver.solve(1.0);
-            count(report.iterations);
-            return report;
-        } catch (const ConvergenceError& e) {
-            count(e.getIterations());
-            ++m_numPredictorFallbacks;
-        }
-        restore.options = restore.full;
-        solver.setPositions(runtime.unpredicted);
-    }
-    const ShellNewtonReport report = solver.solve(1.0);
-    count(report.iterations);
-    return report;
-}
-
-void ShellMuscleSubsystem::Impl::setContactPose(int m, int c, const Transform& X_GB) const {
-    m_runtime[m].contact->setBodyPose(c, toEigen(X_GB.R()), toEigen(X_GB.p()));
 }
 
 SimTK::Vector_<SpatialVec> ShellMuscleSubsystem::Impl::makeBodyForces(
@@ -502,18 +320,19 @@ int ShellMuscleSubsystem::Impl::realizeSubsystemDynamicsImpl(const State& state)
             continue;
         }
         // quasi-static, or stepped before the first step: the static equilibrium
-        const ShellMuscleWarmStart& warm =
-            getDiscreteVariable(state, m_warmIndex[m]).getValue<ShellMuscleWarmStart>();
+        const MuscleWarmStart& warm =
+            getDiscreteVariable(state, m_warmIndex[m]).getValue<MuscleWarmStart>();
         ShellMuscleSolution& solution =
             updCacheEntry(state, m_solutionIndex[m]).updValue<ShellMuscleSolution>();
         solve(state, m, warm, z[m_z0 + m], solution);
         markCacheValueRealized(state, m_solutionIndex[m]);
 
-        ShellMuscleWarmStart& next =
-            updDiscreteVarUpdateValue(state, m_warmIndex[m]).updValue<ShellMuscleWarmStart>();
+        MuscleWarmStart& next =
+            updDiscreteVarUpdateValue(state, m_warmIndex[m]).updValue<MuscleWarmStart>();
         next.x_G = solution.x_G;
-        next.X_GB = solution.X_GB;
+        next.X_GB = m_runtime[m].X_now;  // the poses solve() solved at
         next.haveContactPoses = true;
+        next.isReference = false;
         markDiscreteVarUpdateValueRealized(state, m_warmIndex[m]);
 
         for (const ShellMuscleBodyLoad& load : solution.attachmentLoads)
@@ -615,8 +434,8 @@ void ShellMuscleSubsystem::Impl::prepareStep(State& state, double h_s) const {
             initial[m].initialized ? initial[m] : getStepState(state, m);
         Runtime& runtime = m_runtime[m];
         runtime.preparedStep = -1;
-        runtime.stepper->prepare(step.shell, runtime.X_now, runtime.X_next, z[m_z0 + m], h_s, t,
-                                 elements[m]);
+        runtime.shell->updStepper().prepare(step.shell, runtime.X_now, runtime.X_next, z[m_z0 + m],
+                                            h_s, t, elements[m]);
     });
     for (int m = 0; m < n; ++m) {
         ShellMuscleStepState& step =
@@ -652,17 +471,18 @@ void ShellMuscleSubsystem::Impl::finishStep(State& state) const {
         Runtime& runtime = m_runtime[m];
         MuscleBoneElement element;
         if (runtime.preparedStep != step.stepId)  // the stepper holds another step: redo this one
-            runtime.stepper->prepare(step.shell, step.X_GB_start, step.element.X_GB,
-                                     step.element.activation, step.element.step_s, step.startTime_s,
-                                     element);
+            runtime.shell->updStepper().prepare(step.shell, step.X_GB_start, step.element.X_GB,
+                                                step.element.activation, step.element.step_s,
+                                                step.startTime_s, element);
         runtime.preparedStep = -1;
         findBonePoses(state, m, runtime.X_now);
         ShellMuscleStepState& result = next[m];
         result.initialized = true;
-        runtime.stepper->finish(runtime.X_now, z[m_z0 + m], result.shell, runtime.report);
+        runtime.shell->updStepper().finish(runtime.X_now, z[m_z0 + m], result.shell,
+                                           runtime.report);
         ShellMuscleSolution& solution = result.solution;
         solution.x_G = result.shell.x_G;
-        solution.gradient_G = runtime.stepper->getEndGradient();
+        solution.gradient_G = runtime.shell->updStepper().getEndGradient();
         solution.activation = std::clamp(z[m_z0 + m], 0.0, 1.0);
         solution.iterations = runtime.report.factorizations;
         solution.continuationSteps = runtime.report.substeps;
@@ -696,8 +516,8 @@ void ShellMuscleSubsystem::Impl::finishStep(State& state) const {
 ShellMuscleStepStatistics ShellMuscleSubsystem::Impl::getStepStatistics() const {
     ShellMuscleStepStatistics statistics = m_stepStatistics;
     for (const Runtime& runtime : m_runtime)
-        if (runtime.stepper) {
-            const MuscleStepTimings& t = runtime.stepper->getTimings();
+        if (runtime.shell && isStepped()) {
+            const MuscleStepTimings& t = runtime.shell->updStepper().getTimings();
             statistics.assemblyWall_s += t.assembly_s;
             statistics.factorizationWall_s += t.factorization_s;
             statistics.solveWall_s += t.solve_s;
@@ -747,7 +567,7 @@ double ShellMuscleSubsystem::Impl::getActivationRate(const State& state, int m) 
 
 void ShellMuscleSubsystem::Impl::resetWarmStart(State& state, int m) const {
     checkIndex(m, "resetWarmStart");
-    updDiscreteVariable(state, m_warmIndex[m]).updValue<ShellMuscleWarmStart>() =
+    updDiscreteVariable(state, m_warmIndex[m]).updValue<MuscleWarmStart>() =
         makeReferenceWarmStart(m);
 }
 
@@ -770,13 +590,12 @@ const ShellMuscleSolution& ShellMuscleSubsystem::Impl::getSolution(const State& 
 std::pair<double, double> ShellMuscleSubsystem::Impl::calcEnergies(const State& state,
                                                                    int m) const {
     const ShellMuscleSolution& s = getSolution(state, m);
-    ShellNewtonSolver& solver = *m_runtime[m].solver;
+    MuscleShell& shell = *m_runtime[m].shell;
+    ShellNewtonSolver& solver = shell.updSolver();
     MuscleFields::setModelActivation(solver.updModel(), s.activation);
     solver.setPositions(s.x_G);
     solver.setLoadFactor(1.0);
-    const size_t numAttachments = m_muscles[m].getAttachments().size();
-    for (size_t c = 0; c < m_muscles[m].getContactBodies().size(); ++c)
-        setContactPose(m, static_cast<int>(c), s.X_GB[numAttachments + c]);
+    shell.setContactPoses(makeWarmStart(m, s).X_GB);
     const ShellAssemblyResult result = solver.assemble(false);
     return {result.internalEnergy, result.energy - result.internalEnergy};
 }
@@ -847,11 +666,7 @@ SimTK::Vector ShellMuscleSubsystem::Impl::calcGeneralizedForces(const State& sta
 
 SimTK::Vector ShellMuscleSubsystem::Impl::calcGeneralizedForcesAt(const State& state, int m,
                                                                   double a) const {
-    const ShellMuscleSolution& current = getSolution(state, m);
-    ShellMuscleWarmStart warm;
-    warm.x_G = current.x_G;
-    warm.X_GB = current.X_GB;
-    warm.haveContactPoses = true;
+    const MuscleWarmStart warm = makeWarmStart(m, getSolution(state, m));
     ShellMuscleSolution perturbed;
     solve(state, m, warm, a, perturbed);
     Vector tau;
@@ -885,7 +700,7 @@ const ShellModel& ShellMuscleSubsystem::Impl::getShellModel(int m) const {
     checkIndex(m, "getShellModel");
     if (m_runtime.size() != m_muscles.size())
         throw Error("ShellMuscleSubsystem: realize the topology before asking for shell models");
-    return m_runtime[m].solver->getModel();
+    return m_runtime[m].shell->getSolver().getModel();
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -1027,10 +842,7 @@ SimTK::Vector ShellMuscleSubsystem::calcExcursionMomentArms(const State& state, 
             perturbed.updQ() += (side == 0 ? h : -h) * dq;
             system.realize(perturbed, Stage::Position);
             // the perturbed solve starts from this state's solution
-            ShellMuscleWarmStart warm;
-            warm.x_G = current.x_G;
-            warm.X_GB = current.X_GB;
-            warm.haveContactPoses = true;
+            const MuscleWarmStart warm = impl.makeWarmStart(m, current);
             length[side] = impl.calcLineLengthAfterSolve(perturbed, m, warm, current.activation);
         }
         arms[i] = -(length[0] - length[1]) / (2 * h);

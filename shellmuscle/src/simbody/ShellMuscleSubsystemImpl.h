@@ -3,7 +3,7 @@
 
 #include <shellmuscle/Error.h>
 #include <shellmuscle/contact/ShellContactTerm.h>
-#include <shellmuscle/muscle/MuscleShellStepper.h>
+#include <shellmuscle/muscle/MuscleShell.h>
 #include <shellmuscle/shell/ShellNewtonSolver.h>
 #include <shellmuscle/simbody/ShellMuscleSubsystem.h>
 
@@ -15,20 +15,6 @@
 #include <vector>
 
 namespace shellmuscle {
-
-/// The accepted solution a solve starts from, with the bone poses it was solved at.
-struct ShellMuscleWarmStart {
-    Eigen::Matrix3Xd x_G;
-    /// Pose of each attachment's body, then of each contact body.
-    std::vector<SimTK::Transform> X_GB;
-    /// False for contact poses that are unknown (the reference warm start): continuation then
-    /// uses the target pose of those bodies throughout.
-    bool haveContactPoses = false;
-    /// True for the unstressed reference shell: a flat membrane without stress has no stiffness
-    /// across its plane, so solves from it first run at the minimum activation (which tenses
-    /// the fibres) and then go to the requested activation.
-    bool isReference = false;
-};
 
 /// A muscle's part of the state under the stepped scheme (ShellMuscleScheme::LinearizedImplicit).
 struct ShellMuscleStepState {
@@ -107,45 +93,28 @@ public:
 
 private:
     struct Runtime {
-        std::unique_ptr<ShellNewtonSolver> solver;
-        std::shared_ptr<ShellContactTerm> contact;  // null without contact bodies
-        std::vector<double> scratch;
-        /// Predictor (ShellMuscle::setFollowBonesPredictor): weight of attachment i (row) for
-        /// control point k (column), columns summing to 1. Empty when the predictor is off.
-        Eigen::MatrixXd followWeights;
-        // predictor workspace (no allocation per solve): the predicted start, and the shape it
-        // was predicted from (the start of the fallback solve)
-        Eigen::Matrix3Xd predicted, unpredicted;
-        // stepped scheme: the muscle's bones (attachment bodies, then further contact bodies),
-        // its stepper on the solver's model, and the step whose factorisation it holds
+        // the muscle's bones (its attachment bodies, then its other contact bodies), their rest
+        // poses, the muscle's shell on them, and the step whose factorisation its stepper holds
         std::vector<SimTK::MobilizedBodyIndex> bones;
-        std::unique_ptr<MuscleShellStepper> stepper;
+        BonePoses X_GB_rest;
+        std::unique_ptr<MuscleShell> shell;
         long long preparedStep = -1;
         MuscleStepReport report;
         BonePoses X_now, X_next;
     };
     void checkIndex(int m, const char* where) const;
-    void setContactPose(int m, int c, const SimTK::Transform& X_GB) const;
     void buildRuntime() const;
-    static Eigen::MatrixXd calcFollowWeights(const ShellMuscle& muscle);
-    /// The predictor (ShellMuscle::setFollowBonesPredictor) of the continuation step from
-    /// fraction `from` to `to` of the way from the warm start's poses to the solution's; false
-    /// (and nothing done) when no attachment bone moved.
-    bool predictFollowingBones(int m, const ShellMuscleWarmStart& warm,
-                               const ShellMuscleSolution& solution, double from, double to) const;
-    /// solver.solve(1.0) from the current (predicted if `predicted`) start; a failed solve from
-    /// a predicted start is repeated from runtime.unpredicted. Counts the iterations of both.
-    ShellNewtonReport solveFrom(ShellNewtonSolver& solver, bool predicted, Runtime& runtime,
-                                ShellMuscleSolution& solution) const;
-    ShellMuscleWarmStart makeReferenceWarmStart(int m) const;
+    MuscleWarmStart makeReferenceWarmStart(int m) const;
 
 public:
     /// Solves muscle m at the bone poses of `state` (Position stage) and activation a, from
     /// `warm`; does not touch the state's cache.
-    void solve(const SimTK::State& state, int m, const ShellMuscleWarmStart& warm, double a,
+    void solve(const SimTK::State& state, int m, const MuscleWarmStart& warm, double a,
                ShellMuscleSolution& solution) const;
-    double calcLineLengthAfterSolve(const SimTK::State& state, int m,
-                                    const ShellMuscleWarmStart& warm, double a) const {
+    /// The warm start of a solution (its shape and the poses it was solved at).
+    MuscleWarmStart makeWarmStart(int m, const ShellMuscleSolution& s) const;
+    double calcLineLengthAfterSolve(const SimTK::State& state, int m, const MuscleWarmStart& warm,
+                                    double a) const {
         ShellMuscleSolution s;
         solve(state, m, warm, a, s);
         return calcLineLength(s.x_G, m);

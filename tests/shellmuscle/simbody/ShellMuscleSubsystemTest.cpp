@@ -143,10 +143,8 @@ TEST(ShellMuscleSubsystem, LargePoseJumpUsesContinuation) {
 
 // The follow-the-bones predictor (ShellMuscle::setFollowBonesPredictor) changes where each solve
 // starts, not where it ends: arm steps of 0.1 rad accepted one after the other give the same
-// strip with the predictor as without. The pin sits under the middle of the strip, so blending
-// the arm's rotation into the strip kinks it there; some of those solves fail from the
-// predicted start and are solved again from the unpredicted one.
-TEST(ShellMuscleSubsystem, FollowBonesPredictorFallsBackAndKeepsTheSolutions) {
+// strip with the predictor as without (its fallback is tested on MuscleShell).
+TEST(ShellMuscleSubsystem, FollowBonesPredictorKeepsTheSolutions) {
     PinStripRig with(8, 2);
     PinStripRig without(8, 2, 0.02, 1, ShellMuscle::makeDefaultNewtonOptions(), false);
     SimTK::State sa = with.makeState(0.0, 0.3), sb = without.makeState(0.0, 0.3);
@@ -166,7 +164,6 @@ TEST(ShellMuscleSubsystem, FollowBonesPredictorFallsBackAndKeepsTheSolutions) {
         without.muscles.acceptSolution(sb);
     }
     EXPECT_LT(worst, 1e-9);
-    EXPECT_GT(with.muscles.getNumPredictorFallbacks(), 0);
     EXPECT_EQ(without.muscles.getNumPredictorFallbacks(), 0);
     std::printf(
         "10 arm steps of 0.1 rad: %lld Newton iterations with the predictor (%lld "
