@@ -1,6 +1,12 @@
 #include <shellmuscle/Error.h>
 #include <shellmuscle/controllers/motion/RigidRegistration.h>
 
+#include <Eigen/Geometry>
+#include <Eigen/SVD>
+
+#include <algorithm>
+#include <cmath>
+
 namespace shellmuscle {
 
 RigidTransform calcRigidRegistration(const std::vector<Eigen::Vector3d>& measured,
@@ -10,38 +16,34 @@ RigidTransform calcRigidRegistration(const std::vector<Eigen::Vector3d>& measure
                     std::to_string(measured.size()) + " measured, " + std::to_string(model.size()) +
                     " model)");
     }
-    const double n = static_cast<double>(measured.size());
-    Eigen::Vector3d cMeasured = Eigen::Vector3d::Zero(), cModel = Eigen::Vector3d::Zero();
-    for (size_t i = 0; i < measured.size(); ++i) {
+    const Eigen::Index n = static_cast<Eigen::Index>(measured.size());
+    Eigen::Matrix3Xd from(3, n), to(3, n);
+    for (Eigen::Index i = 0; i < n; ++i) {
         if (!measured[i].allFinite() || !model[i].allFinite()) {
             throw Error("calcRigidRegistration: point pair " + std::to_string(i) +
                         " is not finite");
         }
-        cMeasured += measured[i] / n;
-        cModel += model[i] / n;
+        from.col(i) = measured[i];
+        to.col(i) = model[i];
     }
-    Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
-    double scale = 0;
-    for (size_t i = 0; i < measured.size(); ++i) {
-        H += (measured[i] - cMeasured) * (model[i] - cModel).transpose();
-        scale += (measured[i] - cMeasured).squaredNorm();
-    }
-    const Eigen::JacobiSVD<Eigen::Matrix3d> svd(H, Eigen::ComputeFullU | Eigen::ComputeFullV);
-    const Eigen::Vector3d sigma = svd.singularValues();
-    // two non-zero singular values fix the rotation; collinear points leave a free spin
-    if (!(sigma[1] > 1e-10 * std::max(scale, 1e-300))) {
+    // Two non-zero singular values of the cross-covariance fix the rotation; collinear or
+    // coincident points leave a free spin that umeyama would resolve arbitrarily.
+    const Eigen::Matrix3Xd fromCentred = from.colwise() - from.rowwise().mean();
+    const Eigen::Matrix3Xd toCentred = to.colwise() - to.rowwise().mean();
+    const Eigen::Vector3d sigma =
+        Eigen::JacobiSVD<Eigen::Matrix3d>(fromCentred * toCentred.transpose()).singularValues();
+    if (!(sigma[1] > 1e-10 * std::max(fromCentred.squaredNorm(), 1e-300))) {
         throw Error("calcRigidRegistration: the points are collinear or coincident");
     }
-    Eigen::Matrix3d D = Eigen::Matrix3d::Identity();
-    D(2, 2) = (svd.matrixV() * svd.matrixU().transpose()).determinant() < 0 ? -1.0 : 1.0;
+    const Eigen::Matrix4d T = Eigen::umeyama(from, to, /*with_scaling=*/false);
     RigidTransform X;
-    X.R = svd.matrixV() * D * svd.matrixU().transpose();
-    X.p_offset_m = cModel - X.R * cMeasured;
+    X.R = T.topLeftCorner<3, 3>();
+    X.p_offset_m = T.topRightCorner<3, 1>();
     double sum = 0;
     for (size_t i = 0; i < measured.size(); ++i) {
         sum += (X.R * measured[i] + X.p_offset_m - model[i]).squaredNorm();
     }
-    X.rmsResidual_m = std::sqrt(sum / n);
+    X.rmsResidual_m = std::sqrt(sum / static_cast<double>(n));
     return X;
 }
 

@@ -2,7 +2,7 @@
 #include <shellmuscle/controllers/motion/ShoulderAbduction.h>
 #include <shellmuscle/controllers/motion/TrcFile.h>
 
-#include <Eigen/SVD>
+#include <Eigen/Geometry>
 
 #include <algorithm>
 #include <cmath>
@@ -22,16 +22,20 @@ Eigen::Matrix3d thoraxAxes_G(const ReducedShoulderModel& model) {
     return model.getDescription().getBone(bone::kThorax).X_TB.linear();
 }
 
-// Rotation R minimising sum |R a_i - b_i|^2 (Kabsch without translation, reflection fixed).
+// Rotation R minimising sum |R a_i - b_i|^2 (a rotation about the origin, no translation).
+// The points together with their mirror images through the origin have their centroid there,
+// so Umeyama's rotation about the centroids is the rotation about the origin.
 Eigen::Matrix3d fitRotation(const std::vector<Eigen::Vector3d>& a,
                             const std::vector<Eigen::Vector3d>& b) {
-    Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
-    for (size_t i = 0; i < a.size(); ++i)
-        H += a[i] * b[i].transpose();
-    Eigen::JacobiSVD<Eigen::Matrix3d> svd(H, Eigen::ComputeFullU | Eigen::ComputeFullV);
-    Eigen::Matrix3d D = Eigen::Matrix3d::Identity();
-    D(2, 2) = (svd.matrixV() * svd.matrixU().transpose()).determinant() < 0 ? -1 : 1;
-    return svd.matrixV() * D * svd.matrixU().transpose();
+    const Eigen::Index n = static_cast<Eigen::Index>(a.size());
+    Eigen::Matrix3Xd from(3, 2 * n), to(3, 2 * n);
+    for (Eigen::Index i = 0; i < n; ++i) {
+        from.col(2 * i) = a[i];
+        from.col(2 * i + 1) = -a[i];
+        to.col(2 * i) = b[i];
+        to.col(2 * i + 1) = -b[i];
+    }
+    return Eigen::umeyama(from, to, /*with_scaling=*/false).topLeftCorner<3, 3>();
 }
 
 double elevation_deg(const Eigen::Vector3d& arm_G, const Eigen::Vector3d& up_G) {

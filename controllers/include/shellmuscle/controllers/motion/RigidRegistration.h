@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Rigid registration of measured points onto model points (Kabsch 1976, with the reflection fix).
+/// Rigid registration of measured points onto model points (Kabsch 1976; Umeyama 1991).
 
 #include <shellmuscle/controllers/motion/MarkerTrajectories.h>
 
@@ -18,8 +18,8 @@ struct RigidTransform {
     double rmsResidual_m = 0;  ///< RMS distance of the registered points from their targets (m)
 };
 
-/// Least-squares rigid transform taking `measured[i]` onto `model[i]` (Kabsch: SVD of the
-/// cross-covariance, determinant corrected so R is a rotation).
+/// Least-squares rigid transform taking `measured[i]` onto `model[i]`: `Eigen::umeyama` without
+/// scaling (SVD of the cross-covariance, determinant corrected so R is a rotation).
 /// @throws shellmuscle::Error for fewer than 3 pairs, size mismatch, NaN, or collinear points.
 RigidTransform calcRigidRegistration(const std::vector<Eigen::Vector3d>& measured,
                                      const std::vector<Eigen::Vector3d>& model);
