@@ -3,6 +3,7 @@
 #include <shellmuscle/bodies/model/ModelJson.h>
 
 #include <shellmuscle/bodies/mesh/ImplicitSurfaceMesher.h>
+#include <shellmuscle/bodies/mesh/MassProperties.h>
 #include "support/ImplicitShapes.h"
 
 #include <Eigen/Dense>
@@ -662,28 +663,6 @@ TriangleMesh meshBone(const std::function<double(const Vec3&)>& f, const Eigen::
     return mesh;
 }
 
-// Volume, centroid and inertia about the centroid of a closed mesh as a uniform solid of unit
-// density (divergence theorem over the tetrahedra from the origin).
-void calcUniformSolid(const TriangleMesh& mesh, double& volume, Vec3& centroid, Mat3& inertia) {
-    volume = 0;
-    Vec3 first = Vec3::Zero();
-    Mat3 second = Mat3::Zero();  // integral of x x^T
-    for (int t = 0; t < mesh.getNumTriangles(); ++t) {
-        const Vec3 a = mesh.vertices_m.col(mesh.triangles(0, t));
-        const Vec3 b = mesh.vertices_m.col(mesh.triangles(1, t));
-        const Vec3 c = mesh.vertices_m.col(mesh.triangles(2, t));
-        const double v = a.dot(b.cross(c)) / 6.0;
-        volume += v;
-        first += v * (a + b + c) / 4.0;
-        const Vec3 s = a + b + c;
-        second += v / 20.0 *
-                  (a * a.transpose() + b * b.transpose() + c * c.transpose() + s * s.transpose());
-    }
-    centroid = first / volume;
-    const Mat3 secondAboutCentroid = second - volume * centroid * centroid.transpose();
-    inertia = secondAboutCentroid.trace() * Mat3::Identity() - secondAboutCentroid;
-}
-
 // Segment inertia from de Leva's radii of gyration: about the axes (sagittal, longitudinal,
 // transverse), with the longitudinal axis along `axis` and the sagittal axis as close to `front`
 // as possible, all in the same frame.
@@ -806,13 +785,10 @@ ShoulderModelDescription DefaultModelGenerator::calcDescription() const {
     {
         // clavicle and scapula: literature mass, distribution of the generated solid
         for (BoneDescription* b : {&clavicle, &scapula}) {
-            double volume;
-            Vec3 centroid;
-            Mat3 I;
-            calcUniformSolid(b->mesh, volume, centroid, I);
             b->mass_kg = b == &clavicle ? kClavicleMass_kg : kScapulaMass_kg;
-            b->p_BCom_m = centroid;
-            b->I_BCom_kgm2 = I * (b->mass_kg / volume);
+            const MassProperties solid = MassProperties::calcFromMass(b->mesh, b->mass_kg);
+            b->p_BCom_m = solid.getCentroid_B_m();
+            b->I_BCom_kgm2 = solid.getInertiaAboutCentroid_B_kgm2();
         }
         // humerus: de Leva's upper arm between the shoulder and elbow joint centres
         const Vec3 elbow_H = kElbowCentre_H;
