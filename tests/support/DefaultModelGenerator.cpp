@@ -1,5 +1,6 @@
 #include "support/DefaultModelGenerator.h"
 #include <shellmuscle/Error.h>
+#include <shellmuscle/bodies/model/IsbFrames.h>
 #include <shellmuscle/bodies/model/ModelJson.h>
 
 #include <shellmuscle/bodies/mesh/ImplicitSurfaceMesher.h>
@@ -79,35 +80,6 @@ Iso makeFrame(const Vec3& origin, const Vec3& x, const Vec3& y, const Vec3& z) {
     Mat3 R;
     R << x, y, z;
     return makePose(R, origin);
-}
-
-// ---------------------------------------------------------------------------------------------
-// ISB frames from landmarks given in the thorax frame (Wu et al. 2005).
-
-Iso calcClavicleFrame(const Vec3& SC, const Vec3& AC) {
-    const Vec3 z = (AC - SC).normalized();
-    const Vec3 x = Vec3::UnitY().cross(z).normalized();  // perpendicular to Zc and Yt, forward
-    return makeFrame(SC, x, z.cross(x), z);
-}
-
-Iso calcScapulaFrame(const Vec3& AA, const Vec3& TS, const Vec3& AI) {
-    const Vec3 z = (AA - TS).normalized();
-    const Vec3 x = (TS - AI).cross(AA - AI).normalized();  // normal of AI-AA-TS, forward
-    return makeFrame(AA, x, z.cross(x), z);
-}
-
-Iso calcHumerusFrame(const Vec3& GH, const Vec3& EM, const Vec3& EL) {
-    const Vec3 y = (GH - 0.5 * (EM + EL)).normalized();
-    const Vec3 x = y.cross(EL - EM).normalized();  // normal of EL-EM-GH, forward
-    return makeFrame(GH, x, y, x.cross(y));
-}
-
-// ISB forearm axes; the origin is put at the elbow flexion centre instead of US.
-Iso calcForearmFrame(const Vec3& origin, const Vec3& US, const Vec3& RS, const Vec3& EM,
-                     const Vec3& EL) {
-    const Vec3 y = (0.5 * (EM + EL) - US).normalized();
-    const Vec3 x = (0.5 * (EM + EL) - US).cross(RS - US).normalized();
-    return makeFrame(origin, x, y, x.cross(y));
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -235,7 +207,7 @@ Layout calcLayout() {
         kSC + kClavicleLength * Vec3(-std::sin(kClavicleRetraction) * std::cos(kClavicleElevation),
                                      std::sin(kClavicleElevation),
                                      std::cos(kClavicleRetraction) * std::cos(kClavicleElevation));
-    L.X_TC = calcClavicleFrame(kSC, L.AC_T);
+    L.X_TC = IsbFrames::calcClavicleFrame(kSC, L.AC_T, Vec3::UnitY());
 
     // scapula orientation, then the acromion plate (its long axis along the thorax's anterior
     // direction, its normal the scapula's Y axis) and AC on its medial edge
@@ -292,9 +264,10 @@ Layout calcLayout() {
 
     // forearm: extended elbow, palm forward
     L.X_TD = makePose(Mat3::Identity(), L.X_TH * kElbowCentre_H);
-    const Iso X_TF = calcForearmFrame(L.X_TD * Vec3::Zero(), L.X_TD * kUS_D, L.X_TD * kRS_D,
-                                      L.X_TH * L.EM_H, L.X_TH * L.EL_H);
-    L.X_TF = X_TF;
+    // ISB forearm axes; the origin is put at the elbow flexion centre instead of US
+    L.X_TF = IsbFrames::calcForearmFrame(L.X_TD * kUS_D, L.X_TD * kRS_D, L.X_TH * L.EL_H,
+                                         L.X_TH * L.EM_H);
+    L.X_TF.translation() = L.X_TD.translation();
 
     // the designed poses must be the ISB frames of the designed landmarks
     auto check = [](const Iso& a, const Iso& b, const char* bone) {
@@ -302,9 +275,9 @@ Layout calcLayout() {
             throw Error(std::string("DefaultModelGenerator: the ") + bone +
                         " pose is not the ISB frame of its landmarks");
     };
-    check(calcScapulaFrame(L.X_TSc * Vec3::Zero(), TS_T, AI_T), L.X_TSc, "scapula");
-    check(calcHumerusFrame(L.X_TH * Vec3::Zero(), L.X_TH * L.EM_H, L.X_TH * L.EL_H), L.X_TH,
-          "humerus");
+    check(IsbFrames::calcScapulaFrame(L.X_TSc * Vec3::Zero(), TS_T, AI_T), L.X_TSc, "scapula");
+    check(IsbFrames::calcHumerusFrame(L.X_TH * Vec3::Zero(), L.X_TH * L.EL_H, L.X_TH * L.EM_H),
+          L.X_TH, "humerus");
     return L;
 }
 

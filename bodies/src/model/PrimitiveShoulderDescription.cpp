@@ -1,5 +1,6 @@
 #include <shellmuscle/bodies/distance/EllipsoidContactSurface.h>
 #include <shellmuscle/bodies/mesh/MeshPrimitives.h>
+#include <shellmuscle/bodies/model/IsbFrames.h>
 #include <shellmuscle/bodies/model/PrimitiveShoulderDescription.h>
 
 #include <Eigen/Geometry>
@@ -36,14 +37,6 @@ Eigen::Isometry3d makePose(const Matrix3d& R_TB, const Vector3d& p_TB) {
     X.linear() = R_TB;
     X.translation() = p_TB;
     return X;
-}
-
-Matrix3d axesToRotation(const Vector3d& x, const Vector3d& y, const Vector3d& z) {
-    Matrix3d R;
-    R.col(0) = x;
-    R.col(1) = y;
-    R.col(2) = z;
-    return R;
 }
 
 // Uniform rod of mass m and length L along axis `axis` (0, 1, 2), with a small radius.
@@ -94,23 +87,16 @@ ShoulderModelDescription makePrimitiveShoulderDescription() {
             kThoraxCentre_T + thorax.mesh.vertices_m.col(i).cwiseProduct(kThoraxRadii_m);
     thorax.mesh.source = "primitive shoulder: thorax ellipsoid (icosphere, 5 subdivisions)";
 
-    // clavicle (ISB): origin SC, Z to AC, X perpendicular to Z and Y_T, forward
-    const Vector3d zC = (AC - SC).normalized();
-    const Vector3d xC = Vector3d::UnitY().cross(zC).normalized();
-    const Eigen::Isometry3d X_TC = makePose(axesToRotation(xC, zC.cross(xC), zC), SC);
+    // clavicle (ISB); the thorax frame T is the ISB thorax frame, so Y_T is +Y
+    const Eigen::Isometry3d X_TC = IsbFrames::calcClavicleFrame(SC, AC, Vector3d::UnitY());
     const double clavicleLength_m = (AC - SC).norm();
     BoneDescription clavicle =
         makeBone(bone::kClavicle, 0.16, Vector3d(0, 0, 0.5 * clavicleLength_m),
                  rodInertia(0.16, clavicleLength_m, 0.008, 2), X_TC);
     clavicle.landmarks_B_m = {{"SC", X_TC.inverse() * SC}, {"AC", X_TC.inverse() * AC}};
 
-    // scapula (ISB): origin AA, Z from TS to AA, X normal to (AI, AA, TS) forward, Y = Z x X
-    const Vector3d zS = (AA - TS).normalized();
-    Vector3d xS = (AA - TS).cross(AI - TS).normalized();
-    if (xS.x() < 0)
-        xS = -xS;
-    const Vector3d yS = zS.cross(xS);
-    const Eigen::Isometry3d X_TSc = makePose(axesToRotation(xS, yS, zS), AA);
+    // scapula (ISB)
+    const Eigen::Isometry3d X_TSc = IsbFrames::calcScapulaFrame(AA, TS, AI);
     const Eigen::Isometry3d X_ScT = X_TSc.inverse();
     const Vector3d comSc_T = (AA + TS + AI) / 3;
     BoneDescription scapula = makeBone(bone::kScapula, 0.70, X_ScT * comSc_T,
@@ -187,7 +173,7 @@ ShoulderModelDescription makePrimitiveShoulderDescription() {
         for (int i = 0; i < nAlong; ++i) {
             const double t = static_cast<double>(i) / (nAlong - 1);
             const Vector3d border = (1 - t) * TS + t * AI;
-            const Vector3d p = border + row * 0.03 * zS;
+            const Vector3d p = border + row * 0.03 * X_TSc.linear().col(2);
             d.scapulothoracic.p_ScPoints_m.push_back(X_ScT *
                                                      onPosteriorThorax(p.y(), p.z(), kGap_m));
         }
