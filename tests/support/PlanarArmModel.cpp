@@ -1,5 +1,6 @@
 #include "support/PlanarArmModel.h"
 #include <shellmuscle/Error.h>
+#include <shellmuscle/simbody/SimbodyEigen.h>
 
 #include <cmath>
 #include <sstream>
@@ -118,9 +119,8 @@ void PlanarArmModel::setHandState(SimTK::State& state, const Eigen::Vector3d& p,
 
 Eigen::Vector3d PlanarArmModel::findHandLocation(const SimTK::State& state) const {
     const Landmark hand = getHandLandmark();
-    const SimTK::Vec3 p =
-        m_matter.getMobilizedBody(hand.body).findStationLocationInGround(state, hand.p_BL_m);
-    return Eigen::Vector3d(p[0], p[1], p[2]);
+    return toEigen(
+        m_matter.getMobilizedBody(hand.body).findStationLocationInGround(state, hand.p_BL_m));
 }
 
 }  // namespace shellmuscle

@@ -1,7 +1,7 @@
 #include <shellmuscle/Error.h>
 #include <shellmuscle/bodies/forces/GlenohumeralJointForce.h>
 
-#include "skeleton/SimbodyEigen.h"
+#include <shellmuscle/simbody/SimbodyEigen.h>
 
 #include <cmath>
 #include <limits>
@@ -23,7 +23,7 @@ GlenohumeralJointForce::GlenohumeralJointForce(const SimTK::SimbodyMatterSubsyst
       m_humerus(humerus),
       m_p_ScSocket(p_ScSocket_m),
       m_p_HHead(p_HHead_m),
-      m_p_ScGlenoidCentre(detail::toVec3(glenoid.p_ScCentre_m)),
+      m_p_ScGlenoidCentre(toVec3(glenoid.p_ScCentre_m)),
       m_rimSuperiorInferior_m(glenoid.rimRadiusSuperiorInferior_m),
       m_rimAnteriorPosterior_m(glenoid.rimRadiusAnteriorPosterior_m),
       m_parameters(parameters),
@@ -43,8 +43,8 @@ GlenohumeralJointForce::GlenohumeralJointForce(const SimTK::SimbodyMatterSubsyst
             ", n.s = " + std::to_string(n.dot(s)) + ")");
     if (!(glenoid.rimRadiusSuperiorInferior_m > 0) || !(glenoid.rimRadiusAnteriorPosterior_m > 0))
         throw Error("Glenohumeral joint: the glenoid rim radii must be > 0");
-    m_n_Sc = SimTK::UnitVec3(detail::toVec3(n));
-    m_s_Sc = SimTK::UnitVec3(detail::toVec3(s));
+    m_n_Sc = SimTK::UnitVec3(toVec3(n));
+    m_s_Sc = SimTK::UnitVec3(toVec3(s));
     m_a_Sc = SimTK::UnitVec3(SimTK::cross(m_s_Sc, m_n_Sc));
 }
 
@@ -75,7 +75,7 @@ GlenohumeralForce GlenohumeralJointForce::calcGlenohumeralForce(const SimTK::Sta
     const SimTK::Vec3 p_ScHead = ~X_GSc * p_GHead;
 
     GlenohumeralForce out;
-    out.f_G_N = detail::toEigen(f_G);
+    out.f_G_N = toEigen(f_G);
     out.compression_N = ~f_Sc * m_n_Sc;
     out.shearSuperior_N = ~f_Sc * m_s_Sc;
     out.shearAnterior_N = ~f_Sc * m_a_Sc;

@@ -1,7 +1,7 @@
 #include <shellmuscle/Error.h>
 #include <shellmuscle/bodies/forces/ScapulothoracicContactForce.h>
 
-#include "skeleton/SimbodyEigen.h"
+#include <shellmuscle/simbody/SimbodyEigen.h>
 
 #include <algorithm>
 #include <cmath>
@@ -37,14 +37,14 @@ ScapulothoracicContactForce::PointContact ScapulothoracicContactForce::calcPoint
     c.p_GQ = scapula.findStationLocationInGround(state, m_p_ScPoints[i]);
     const SimTK::Transform& X_GT = thorax.getBodyTransform(state);
     const SimTK::Vec3 p_TQ = ~X_GT * c.p_GQ;
-    const ContactQuery query = m_surface->findSignedDistance(detail::toEigen(p_TQ));
+    const ContactQuery query = m_surface->findSignedDistance(toEigen(p_TQ));
     if (!std::isfinite(query.distance_m))
         throw Error(
             "Scapulothoracic contact: the thorax surface returned a non-finite distance "
             "for scapula contact point " +
             std::to_string(i));
     c.distance_m = query.distance_m;
-    c.n_G = SimTK::UnitVec3(X_GT.R() * detail::toVec3(query.n_B));
+    c.n_G = SimTK::UnitVec3(X_GT.R() * toVec3(query.n_B));
     c.forceOnScapula_N = 0;
     if (!withForce || c.distance_m >= 0)
         return c;

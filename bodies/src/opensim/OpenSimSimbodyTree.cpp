@@ -1,5 +1,6 @@
 #include <shellmuscle/Error.h>
 #include <shellmuscle/bodies/opensim/OpenSimSimbodyTree.h>
+#include <shellmuscle/simbody/SimbodyEigen.h>
 
 #include <Eigen/Eigenvalues>
 
@@ -11,30 +12,6 @@
 namespace shellmuscle {
 
 namespace {
-
-SimTK::Transform toSimTK(const Eigen::Isometry3d& X) {
-    SimTK::Mat33 R;
-    for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j)
-            R(i, j) = X.linear()(i, j);
-    return SimTK::Transform(
-        SimTK::Rotation(R, true),
-        SimTK::Vec3(X.translation().x(), X.translation().y(), X.translation().z()));
-}
-
-Eigen::Isometry3d toEigen(const SimTK::Transform& X) {
-    Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
-    for (int i = 0; i < 3; ++i) {
-        for (int j = 0; j < 3; ++j)
-            out.linear()(i, j) = X.R().asMat33()(i, j);
-        out.translation()(i) = X.p()[i];
-    }
-    return out;
-}
-
-SimTK::Vec3 toVec3(const Eigen::Vector3d& v) {
-    return SimTK::Vec3(v.x(), v.y(), v.z());
-}
 
 // An OpenSim function of 0 or 1 arguments as a SimTK::Function for FunctionBased mobilizers.
 class FunctionAdapter : public SimTK::Function {
@@ -112,9 +89,10 @@ OpenSimSimbodyTree::OpenSimSimbodyTree(const OpenSimModel& model) : m_model(mode
             parent = &m_matter->updMobilizedBody(m_bodies.at(parentBody));
             Eigen::Isometry3d X;
             kinematics.findBaseFrame(joint->parentFrame, X);
-            X_PF = toSimTK(X);
+            // OpenSim frames are rotations built from angles: orthonormal to machine precision
+            X_PF = toTransform(X, /*isOrthonormal=*/true);
             kinematics.findBaseFrame(joint->childFrame, X);
-            X_BM = toSimTK(X);
+            X_BM = toTransform(X, /*isOrthonormal=*/true);
         }
         const SimTK::Body::Rigid body = bodyInfo(bodyPath);
         const std::string where = joint ? m_model.where(joint->line) : m_model.sourcePath;
@@ -134,7 +112,8 @@ OpenSimSimbodyTree::OpenSimSimbodyTree(const OpenSimModel& model) : m_model(mode
                     .getMobilizedBodyIndex();
         } else if (type == "WeldJoint" || (type == "CustomJoint" && joint->coordinates.empty())) {
             const Eigen::Isometry3d X_FM = kinematics.calcJointTransform(*joint, {});
-            index = SimTK::MobilizedBody::Weld(*parent, X_PF * toSimTK(X_FM), body, X_BM)
+            index = SimTK::MobilizedBody::Weld(
+                        *parent, X_PF * toTransform(X_FM, /*isOrthonormal=*/true), body, X_BM)
                         .getMobilizedBodyIndex();
         } else if (type == "CustomJoint") {
             std::vector<const SimTK::Function*> functions;

@@ -1,6 +1,7 @@
 #include <shellmuscle/Error.h>
 #include <shellmuscle/bodies/mesh/VtpWriter.h>
 #include <shellmuscle/bodies/skeleton/MuscleSceneVtpWriter.h>
+#include <shellmuscle/simbody/SimbodyEigen.h>
 
 #include <filesystem>
 #include <fstream>
@@ -17,10 +18,6 @@ std::string sanitize(const std::string& name) {
         if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_'))
             c = '_';
     return out;
-}
-
-Eigen::Vector3d toEigen(const SimTK::Vec3& v) {
-    return {v[0], v[1], v[2]};
 }
 
 }  // namespace
@@ -89,7 +86,7 @@ TriangleMesh MuscleSceneVtpWriter::calcMuscleMesh(
             double pk = 0;
             for (size_t c = 0; c < muscle.getContactBodies().size(); ++c) {
                 const SimTK::Transform& X_GB = solution.X_GB[numAttachments + c];
-                const SimTK::Vec3 p_B = ~X_GB * SimTK::Vec3(d.x[0], d.x[1], d.x[2]);
+                const SimTK::Vec3 p_B = ~X_GB * toVec3(d.x);
                 const ContactQuery q =
                     muscle.getContactBodies()[c].surface->findSignedDistance(toEigen(p_B));
                 pk += ShellContactTerm::calcPressure(q.distance_m - muscle.getContactOffset_m(),
@@ -135,8 +132,7 @@ void MuscleSceneVtpWriter::writeFrame(const SimTK::State& state) {
         const SimTK::Transform& X_GB = matter.getMobilizedBody(bone.body).getBodyTransform(state);
         TriangleMesh mesh = bone.mesh;
         for (int k = 0; k < mesh.getNumVertices(); ++k) {
-            const Eigen::Vector3d p = mesh.vertices_m.col(k);
-            mesh.vertices_m.col(k) = toEigen(X_GB * SimTK::Vec3(p[0], p[1], p[2]));
+            mesh.vertices_m.col(k) = toEigen(X_GB * toVec3(mesh.vertices_m.col(k)));
         }
         const std::string file = m_prefix + "_" + sanitize(bone.name) + "_" + frame.str() + ".vtp";
         VtpWriter(mesh).write((std::filesystem::path(m_directory) / file).string());

@@ -7,17 +7,13 @@
 #include <shellmuscle/material/MuscleShellMaterial.h>
 #include <shellmuscle/simbody/ShellMuscle.h>
 
-#include "skeleton/SimbodyEigen.h"
+#include <shellmuscle/simbody/SimbodyEigen.h>
 
 #include <algorithm>
 #include <cmath>
 #include <set>
 
 namespace shellmuscle {
-
-using detail::toEigen;
-using detail::toTransform;
-using detail::toVec3;
 
 namespace {
 
@@ -36,7 +32,7 @@ SimTK::MassProperties makeMassProperties(const ShoulderModelDescription& d,
         throw Error(describe(d) + ": bone '" + b.name + "' has a non-finite inertia");
     const SimTK::Vec3 p_BCom = toVec3(b.p_BCom_m);
     try {
-        const SimTK::Inertia I_BCom(detail::toMat33(I));
+        const SimTK::Inertia I_BCom(toMat33(I));
         return SimTK::MassProperties(b.mass_kg, p_BCom,
                                      I_BCom.shiftFromMassCenter(p_BCom, b.mass_kg));
     } catch (const std::exception& e) {
@@ -120,7 +116,7 @@ ReducedShoulderModel::ReducedShoulderModel(ShoulderModelDescription description,
     const Eigen::Vector3d p_HCentre = d.humeralHead.p_HCentre_m;
     m_centre_G_m = humerus.X_TB * p_HCentre;
     const Eigen::Isometry3d X_ScH = scapula.X_TB.inverse() * humerus.X_TB;
-    const SimTK::Transform X_ScF(detail::toRotation(X_ScH.linear()),
+    const SimTK::Transform X_ScF(toRotation(X_ScH.linear()),
                                  toVec3(scapula.X_TB.inverse() * m_centre_G_m));
     SimTK::MobilizedBody::Ball ball(m_matter.updMobilizedBody(m_bodyIndex.at(bone::kScapula)),
                                     X_ScF, SimTK::Body::Rigid(makeMassProperties(d, humerus)),

@@ -6,7 +6,7 @@
 #include <shellmuscle/bodies/forces/TensionOnlyLigament.h>
 #include <shellmuscle/bodies/skeleton/ShoulderModel.h>
 
-#include "skeleton/SimbodyEigen.h"
+#include <shellmuscle/simbody/SimbodyEigen.h>
 
 #include <algorithm>
 #include <cmath>
@@ -16,10 +16,6 @@
 namespace shellmuscle {
 
 namespace {
-
-using detail::toEigen;
-using detail::toTransform;
-using detail::toVec3;
 
 // Joint centres given on both bones may disagree by this much in the rest posture (m).
 constexpr double kJointCentreTolerance_m = 1e-3;
@@ -49,7 +45,7 @@ SimTK::MassProperties makeMassProperties(const ShoulderModelDescription& d,
         !((I - I.transpose()).cwiseAbs().maxCoeff() <= kInertiaSymmetryTolerance * scale))
         throw Error(describe(d) + ": bone '" + b.name + "' has a non-symmetric inertia matrix");
     try {
-        const SimTK::Inertia I_BCom(detail::toMat33(0.5 * (I + I.transpose())));
+        const SimTK::Inertia I_BCom(toMat33(0.5 * (I + I.transpose())));
         const SimTK::Vec3 p_BCom = toVec3(b.p_BCom_m);
         SimTK::Inertia I_Bo = I_BCom.shiftFromMassCenter(p_BCom, b.mass_kg);
         double mass_kg = b.mass_kg;
@@ -90,9 +86,8 @@ JointFrames makeJointFrames(const ShoulderModelDescription& d, const std::string
                     " in the parent in the rest posture) are " + std::to_string(1e3 * mismatch_m) +
                     " mm apart (tolerance 1 mm)");
     JointFrames f;
-    f.X_PF = SimTK::Transform(detail::toRotation(R_PF), toVec3(p_PCentre));
-    f.X_CM =
-        SimTK::Transform(detail::toRotation(X_PC.linear().transpose() * R_PF), toVec3(p_CCentre));
+    f.X_PF = SimTK::Transform(toRotation(R_PF), toVec3(p_PCentre));
+    f.X_CM = SimTK::Transform(toRotation(X_PC.linear().transpose() * R_PF), toVec3(p_CCentre));
     return f;
 }
 
@@ -200,7 +195,7 @@ void ShoulderModel::build() {
         throw Error(describe(d) + ": the elbow axis " + formatVector(axis_H) +
                     " is not a unit vector");
     const Eigen::Matrix3d R_HElbowF =
-        toEigen(SimTK::Mat33(SimTK::Rotation(SimTK::UnitVec3(toVec3(axis_H)), SimTK::ZAxis)));
+        toEigen(SimTK::Rotation(SimTK::UnitVec3(toVec3(axis_H)), SimTK::ZAxis));
     const JointFrames elbowFrames = makeJointFrames(
         d, "elbow", humerusD, forearmD, d.elbow.p_HCentre_m, d.elbow.p_ForearmCentre_m, R_HElbowF);
     SimTK::Body::Rigid forearmBody(

@@ -1,5 +1,6 @@
 #include <shellmuscle/Error.h>
 #include <shellmuscle/controllers/inverse/InverseController.h>
+#include <shellmuscle/simbody/SimbodyEigen.h>
 
 #include "loop/ControlLoop.h"
 
@@ -147,7 +148,7 @@ TrackingStep InverseController::solveStep(SimTK::State& state, bool initial, dou
             throw Error(msg.str());
         }
         c.matter.calcStationJacobian(state, t.landmark.body, t.landmark.p_BL_m, c.JS);
-        Eigen::Vector3d positionError(pT[0] - p[0], pT[1] - p[1], pT[2] - p[2]);
+        Eigen::Vector3d positionError = pT - toEigen(p);
         const double errorNorm = positionError.norm();
         if (errorNorm > o.maxPositionError_m) {
             positionError *= o.maxPositionError_m / errorNorm;

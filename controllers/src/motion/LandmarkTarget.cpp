@@ -1,5 +1,6 @@
 #include <shellmuscle/Error.h>
 #include <shellmuscle/controllers/motion/LandmarkTarget.h>
+#include <shellmuscle/simbody/SimbodyEigen.h>
 
 #include <algorithm>
 #include <sstream>
@@ -24,7 +25,7 @@ MarkerTargetTrajectory::MarkerTargetTrajectory(const MarkerTrajectories& traject
     const Eigen::Matrix3Xd& p = trajectories.getPositions_m(markerIndex);
     for (int j = 0; j < frames; ++j) {
         x[j] = trajectories.getTimes_s()[j];
-        y[j] = SimTK::Vec3(p(0, j), p(1, j), p(2, j));
+        y[j] = toVec3(p.col(j));
     }
     m_spline = SimTK::SplineFitter<SimTK::Vec3>::fitForSmoothingParameter(3, x, y, 0.0).getSpline();
     m_start_s = x[0];
@@ -36,7 +37,7 @@ void MarkerTargetTrajectory::calcTarget(double time_s, Eigen::Vector3d& p, Eigen
     const bool outside = time_s < m_start_s || time_s > m_end_s;
     const double t = std::clamp(time_s, m_start_s, m_end_s);
     const SimTK::Vec3 pv = m_spline.calcValue(t);
-    p = Eigen::Vector3d(pv[0], pv[1], pv[2]);
+    p = toEigen(pv);
     if (outside) {
         v.setZero();
         a.setZero();
@@ -44,8 +45,8 @@ void MarkerTargetTrajectory::calcTarget(double time_s, Eigen::Vector3d& p, Eigen
     }
     const SimTK::Vec3 vv = m_spline.calcDerivative(1, t);
     const SimTK::Vec3 av = m_spline.calcDerivative(2, t);
-    v = Eigen::Vector3d(vv[0], vv[1], vv[2]);
-    a = Eigen::Vector3d(av[0], av[1], av[2]);
+    v = toEigen(vv);
+    a = toEigen(av);
 }
 
 std::vector<LandmarkTarget> makeMarkerTargets(

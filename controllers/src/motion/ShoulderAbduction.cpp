@@ -1,6 +1,7 @@
 #include <shellmuscle/Error.h>
 #include <shellmuscle/controllers/motion/ShoulderAbduction.h>
 #include <shellmuscle/controllers/motion/TrcFile.h>
+#include <shellmuscle/simbody/SimbodyEigen.h>
 
 #include <Eigen/Geometry>
 
@@ -14,8 +15,8 @@ namespace {
 
 Eigen::Vector3d restLandmark(const ReducedShoulderModel& model, const std::string& bone,
                              const std::string& name) {
-    const SimTK::Vec3 p = model.getLandmarkStation(bone, name);
-    return model.getDescription().getBone(bone).X_TB * Eigen::Vector3d(p[0], p[1], p[2]);
+    return model.getDescription().getBone(bone).X_TB *
+           toEigen(model.getLandmarkStation(bone, name));
 }
 
 Eigen::Matrix3d thoraxAxes_G(const ReducedShoulderModel& model) {
@@ -201,13 +202,9 @@ void setHumerusRotation(const ReducedShoulderModel& model, SimTK::State& state,
                         const Eigen::Matrix3d& R_G) {
     const Eigen::Matrix3d R_GH = model.getDescription().getBone(bone::kHumerus).X_TB.linear();
     const Eigen::Matrix3d R_FM = R_GH.transpose() * R_G * R_GH;
-    SimTK::Mat33 m;
-    for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j)
-            m(i, j) = R_FM(i, j);
     model.getMatterSubsystem()
         .getMobilizedBody(model.getHumerusIndex())
-        .setQToFitRotation(state, SimTK::Rotation(m));
+        .setQToFitRotation(state, toRotation(R_FM));
 }
 
 }  // namespace shellmuscle

@@ -1,5 +1,6 @@
 #include <shellmuscle/Error.h>
 #include <shellmuscle/controllers/motion/ShoulderLandmarks.h>
+#include <shellmuscle/simbody/SimbodyEigen.h>
 
 #include <map>
 #include <sstream>
@@ -18,8 +19,7 @@ std::vector<Landmark> makeShoulderLandmarks(const ShoulderModel& model) {
     for (const BoneDescription& bone : model.getDescription().bones) {
         for (const auto& [name, p_B] : bone.landmarks_B_m) {
             const std::string qualified = count[name] > 1 ? bone.name + "/" + name : name;
-            landmarks.push_back(Landmark{qualified, model.getBodyIndex(bone.name),
-                                         SimTK::Vec3(p_B[0], p_B[1], p_B[2])});
+            landmarks.push_back(Landmark{qualified, model.getBodyIndex(bone.name), toVec3(p_B)});
         }
     }
     return landmarks;
@@ -49,7 +49,7 @@ std::vector<Eigen::Vector3d> findLandmarkLocations(const ShoulderModel& model,
         const SimTK::Vec3 p = model.getMatterSubsystem()
                                   .getMobilizedBody(found->body)
                                   .findStationLocationInGround(state, found->p_BL_m);
-        positions.emplace_back(p[0], p[1], p[2]);
+        positions.push_back(toEigen(p));
     }
     return positions;
 }

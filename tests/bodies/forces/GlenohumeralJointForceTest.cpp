@@ -4,6 +4,7 @@
 
 #include <shellmuscle/Error.h>
 #include <shellmuscle/bodies/forces/GlenohumeralJointForce.h>
+#include <shellmuscle/simbody/SimbodyEigen.h>
 
 #include <gtest/gtest.h>
 
@@ -39,12 +40,10 @@ protected:
         glenoid_.p_ScCentre_m = Eigen::Vector3d(0.01, -0.035, -0.02);
         glenoid_.rimRadiusSuperiorInferior_m = 0.019;
         glenoid_.rimRadiusAnteriorPosterior_m = 0.013;
-        n_ = SimTK::Vec3(glenoid_.n_ScNormal.x(), glenoid_.n_ScNormal.y(), glenoid_.n_ScNormal.z());
-        s_ = SimTK::Vec3(glenoid_.e_ScSuperior.x(), glenoid_.e_ScSuperior.y(),
-                         glenoid_.e_ScSuperior.z());
+        n_ = toVec3(glenoid_.n_ScNormal);
+        s_ = toVec3(glenoid_.e_ScSuperior);
         a_ = SimTK::cross(s_, n_);
-        const SimTK::Vec3 centre(glenoid_.p_ScCentre_m.x(), glenoid_.p_ScCentre_m.y(),
-                                 glenoid_.p_ScCentre_m.z());
+        const SimTK::Vec3 centre = toVec3(glenoid_.p_ScCentre_m);
         socket_ = centre + kHeadRadius_m * n_;
         joint_ = new GlenohumeralJointForce(*matter_, scapula_, socket_, humerus_, p_HHead_,
                                             glenoid_, {kStiffness_Npm, damping_Nspm});

@@ -11,6 +11,7 @@
 #include <shellmuscle/bodies/opensim/OpenSimShoulderImporter.h>
 #include <shellmuscle/bodies/skeleton/ShoulderModel.h>
 #include <shellmuscle/bodies/skeleton/StaticEquilibriumSolver.h>
+#include <shellmuscle/simbody/SimbodyEigen.h>
 
 #include <gtest/gtest.h>
 
@@ -359,8 +360,7 @@ TEST(ShoulderModel, ForceSubsystemsAddedBeforeInitializationAct) {
     StaticEquilibriumSolver(model.getSystem()).solve(state);
     model.getSystem().realize(state, SimTK::Stage::Velocity);
     const Eigen::Vector3d expected =
-        -model.getMassBelowGlenohumeral_kg() * model.getGravity_G_mps2() -
-        Eigen::Vector3d(pull_G[0], pull_G[1], pull_G[2]);
+        -model.getMassBelowGlenohumeral_kg() * model.getGravity_G_mps2() - toEigen(pull_G);
     EXPECT_NEAR((model.calcGlenohumeralForce(state).f_G_N - expected).norm(), 0,
                 1e-9 * expected.norm());
 }
