@@ -8,13 +8,13 @@
 #include <shellmuscle/bodies/model/DefaultShoulderModel.h>
 #include <shellmuscle/bodies/model/MuscleDefinitionFile.h>
 #include <shellmuscle/generation/MuscleGenerator.h>
+#include <shellmuscle/io/PolyDataVtpWriter.h>
 #include <shellmuscle/io/SurfaceVtpWriter.h>
 
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <string>
 
 namespace {
@@ -53,33 +53,23 @@ void writeStraightLines(const std::string& path, const MuscleGenerator& generato
             }
     }
     const int numLines = static_cast<int>(points.size()) / (nL + 1);
-    std::ofstream f(path);
-    if (!f)
-        throw Error("cannot write '" + path + "'");
-    f << "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\">\n<PolyData>\n"
-      << "<Piece NumberOfPoints=\"" << points.size() << "\" NumberOfLines=\"" << numLines
-      << "\">\n<Points><DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
-    f.precision(9);
-    for (const auto& p : points)
-        f << p.x() << ' ' << p.y() << ' ' << p.z() << '\n';
-    f << "</DataArray></Points>\n<PointData Scalars=\"signedDistance_m\">\n"
-      << "<DataArray type=\"Float64\" Name=\"signedDistance_m\" format=\"ascii\">\n";
-    for (double d : distance)
-        f << d << '\n';
-    f << "</DataArray>\n<DataArray type=\"Float64\" Name=\"muscle\" format=\"ascii\">\n";
-    for (double m : muscleIndex)
-        f << m << '\n';
-    f << "</DataArray>\n</PointData>\n<Lines>\n"
-      << "<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
-    for (int l = 0; l < numLines; ++l) {
-        for (int k = 0; k <= nL; ++k)
-            f << l * (nL + 1) + k << ' ';
-        f << '\n';
-    }
-    f << "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
+    std::vector<int> connectivity(points.size()), offsets(numLines);
+    for (size_t k = 0; k < points.size(); ++k)
+        connectivity[k] = static_cast<int>(k);
     for (int l = 0; l < numLines; ++l)
-        f << (l + 1) * (nL + 1) << '\n';
-    f << "</DataArray>\n</Lines>\n</Piece>\n</PolyData>\n</VTKFile>\n";
+        offsets[l] = (l + 1) * (nL + 1);
+    Eigen::Matrix3Xd p(3, points.size());
+    for (size_t k = 0; k < points.size(); ++k)
+        p.col(k) = points[k];
+    PolyDataVtpWriter("straight lines")
+        .setPrecision(9, 9)
+        .setPoints(p)
+        .setLines(std::move(connectivity), std::move(offsets))
+        .addPointScalars("signedDistance_m", Eigen::Map<const Eigen::VectorXd>(
+                                                 distance.data(), Eigen::Index(distance.size())))
+        .addPointScalars("muscle", Eigen::Map<const Eigen::VectorXd>(
+                                       muscleIndex.data(), Eigen::Index(muscleIndex.size())))
+        .write(path);
 }
 
 }  // namespace

@@ -1,10 +1,10 @@
 #include <shellmuscle/Error.h>
 #include <shellmuscle/bodies/mesh/VtpWriter.h>
 #include <shellmuscle/bodies/skeleton/MuscleSceneVtpWriter.h>
+#include <shellmuscle/io/SurfaceVtpWriter.h>
 #include <shellmuscle/simbody/SimbodyEigen.h>
 
 #include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <sstream>
 
@@ -29,7 +29,8 @@ MuscleSceneVtpWriter::MuscleSceneVtpWriter(const ShellMuscleSubsystem& muscles,
       m_directory(std::move(directory)),
       m_prefix(std::move(prefix)),
       m_gridU(gridU),
-      m_gridV(gridV) {
+      m_gridV(gridV),
+      m_index("MuscleSceneVtpWriter") {
     if (gridU < 2 || gridV < 2)
         throw Error("MuscleSceneVtpWriter: grid needs at least 2 x 2 points, got " +
                     std::to_string(gridU) + " x " + std::to_string(gridV));
@@ -61,7 +62,6 @@ TriangleMesh MuscleSceneVtpWriter::calcMuscleMesh(
     TriangleMesh mesh;
     mesh.source = "muscle " + muscle.getName();
     mesh.vertices_m.resize(3, n);
-    mesh.triangles.resize(3, 2 * (m_gridU - 1) * (m_gridV - 1));
     Eigen::VectorXd activation(n), stretch(n), stress(n), pressure(n);
     const size_t numAttachments = muscle.getAttachments().size();
     for (int j = 0; j < m_gridV; ++j) {
@@ -96,14 +96,7 @@ TriangleMesh MuscleSceneVtpWriter::calcMuscleMesh(
             pressure[k] = pk;
         }
     }
-    int t = 0;
-    for (int j = 0; j + 1 < m_gridV; ++j) {
-        for (int i = 0; i + 1 < m_gridU; ++i) {
-            const int a = i + m_gridU * j, b = a + 1, c = a + m_gridU, e = c + 1;
-            mesh.triangles.col(t++) = Eigen::Vector3i(a, b, e);
-            mesh.triangles.col(t++) = Eigen::Vector3i(a, e, c);
-        }
-    }
+    mesh.triangles = SurfaceVtpWriter::calcGridTriangles(m_gridU, m_gridV);
     fields = {{"activation", activation},
               {"fibre_stretch", stretch},
               {"fibre_stress_Pa", stress},
@@ -124,7 +117,7 @@ void MuscleSceneVtpWriter::writeFrame(const SimTK::State& state) {
         const std::string file = m_prefix + "_" + sanitize(m_muscles.getMuscle(m).getName()) + "_" +
                                  frame.str() + ".vtp";
         writer.write((std::filesystem::path(m_directory) / file).string());
-        m_entries.push_back({state.getTime(), part, file});
+        m_index.addDataSet(state.getTime(), file, part);
     }
     const SimTK::SimbodyMatterSubsystem& matter =
         SimTK::MultibodySystem::downcast(m_muscles.getSystem()).getMatterSubsystem();
@@ -136,31 +129,14 @@ void MuscleSceneVtpWriter::writeFrame(const SimTK::State& state) {
         }
         const std::string file = m_prefix + "_" + sanitize(bone.name) + "_" + frame.str() + ".vtp";
         VtpWriter(mesh).write((std::filesystem::path(m_directory) / file).string());
-        m_entries.push_back({state.getTime(), part++, file});
+        m_index.addDataSet(state.getTime(), file, part++);
     }
     ++m_frame;
-    writeIndex();
+    m_index.write(getIndexPath());
 }
 
 std::string MuscleSceneVtpWriter::getIndexPath() const {
     return (std::filesystem::path(m_directory) / (m_prefix + ".pvd")).string();
-}
-
-void MuscleSceneVtpWriter::writeIndex() const {
-    const std::string path = getIndexPath();
-    std::ofstream out(path);
-    if (!out)
-        throw Error("MuscleSceneVtpWriter: cannot write '" + path + "'");
-    out << std::setprecision(17);
-    out << "<?xml version=\"1.0\"?>\n"
-        << "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
-        << "  <Collection>\n";
-    for (const Entry& e : m_entries)
-        out << "    <DataSet timestep=\"" << e.time << "\" group=\"\" part=\"" << e.part
-            << "\" file=\"" << e.file << "\"/>\n";
-    out << "  </Collection>\n</VTKFile>\n";
-    if (!out)
-        throw Error("MuscleSceneVtpWriter: cannot write '" + path + "'");
 }
 
 }  // namespace shellmuscle

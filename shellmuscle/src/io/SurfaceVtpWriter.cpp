@@ -1,9 +1,7 @@
 #include <shellmuscle/Error.h>
+#include <shellmuscle/io/PolyDataVtpWriter.h>
 #include <shellmuscle/io/SurfaceVtpWriter.h>
-#include <shellmuscle/io/XmlEscape.h>
 
-#include <fstream>
-#include <iomanip>
 #include <sstream>
 
 namespace shellmuscle {
@@ -50,6 +48,20 @@ void SurfaceVtpWriter::clearFields() {
     m_fields.clear();
 }
 
+Eigen::Matrix3Xi SurfaceVtpWriter::calcGridTriangles(int numPointsU, int numPointsV) {
+    Eigen::Matrix3Xi triangles(3, 2 * (numPointsU - 1) * (numPointsV - 1));
+    // Two counter-clockwise triangles per cell (in (u, v)), so the normals follow x_u x x_v.
+    int t = 0;
+    for (int j = 0; j + 1 < numPointsV; ++j) {
+        for (int i = 0; i + 1 < numPointsU; ++i) {
+            const int a = i + numPointsU * j, b = a + 1, c = a + numPointsU + 1, d = a + numPointsU;
+            triangles.col(t++) = Eigen::Vector3i(a, b, c);
+            triangles.col(t++) = Eigen::Vector3i(a, c, d);
+        }
+    }
+    return triangles;
+}
+
 void SurfaceVtpWriter::write(const std::string& path, const Eigen::Matrix3Xd& controlPoints) const {
     if (controlPoints.cols() != m_surface.getNumControlPoints())
         throw Error("SurfaceVtpWriter: " + std::to_string(controlPoints.cols()) +
@@ -57,9 +69,7 @@ void SurfaceVtpWriter::write(const std::string& path, const Eigen::Matrix3Xd& co
                     std::to_string(m_surface.getNumControlPoints()) + " (writing " + path + ")");
     // Evaluate everything first, so that a bad field leaves no half-written file.
     const int numPoints = getNumPoints();
-    std::ostringstream points, data;
-    points << std::setprecision(12);
-    data << std::setprecision(10);
+    Eigen::Matrix3Xd points(3, numPoints);
     SurfaceBasisValues basis;
     for (int j = 0; j < m_numV; ++j) {
         for (int i = 0; i < m_numU; ++i) {
@@ -71,13 +81,15 @@ void SurfaceVtpWriter::write(const std::string& path, const Eigen::Matrix3Xd& co
             if (!x.allFinite())
                 throw Error("SurfaceVtpWriter: control points are not finite (writing " + path +
                             ")");
-            points << x[0] << " " << x[1] << " " << x[2] << "\n";
+            points.col(i + m_numU * j) = x;
         }
     }
+    PolyDataVtpWriter file("SurfaceVtpWriter (writing " + path + ")");
+    // 12 digits for points and 10 for fields: a plotted surface needs no exact round trip, and
+    // the files stay smaller.
+    file.setPrecision(12, 10).setPoints(points).setTriangles(calcGridTriangles(m_numU, m_numV));
     for (const Field& field : m_fields) {
-        const int components = field.scalar ? 1 : 3;
-        data << "        <DataArray type=\"Float64\" Name=\"" << escapeXml(field.name)
-             << "\" NumberOfComponents=\"" << components << "\" format=\"ascii\">\n";
+        Eigen::Matrix3Xd values = Eigen::Matrix3Xd::Zero(3, numPoints);
         for (int j = 0; j < m_numV; ++j) {
             for (int i = 0; i < m_numU; ++i) {
                 const Eigen::Vector2d uv = getParameters(i, j);
@@ -92,51 +104,15 @@ void SurfaceVtpWriter::write(const std::string& path, const Eigen::Matrix3Xd& co
                     throw Error("SurfaceVtpWriter: field '" + field.name + "' is not finite at " +
                                 where.str() + " (writing " + path + ")");
                 }
-                if (field.scalar)
-                    data << value[0] << "\n";
-                else
-                    data << value[0] << " " << value[1] << " " << value[2] << "\n";
+                values.col(i + m_numU * j) = value;
             }
         }
-        data << "        </DataArray>\n";
+        if (field.scalar)
+            file.addPointScalars(field.name, values.row(0).transpose());
+        else
+            file.addPointVectors(field.name, values);
     }
-
-    std::ofstream out(path);
-    if (!out)
-        throw Error("SurfaceVtpWriter: cannot open " + path + " for writing");
-    out << "<?xml version=\"1.0\"?>\n"
-        << "<VTKFile type=\"PolyData\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
-        << "  <PolyData>\n"
-        << "    <Piece NumberOfPoints=\"" << numPoints << "\" NumberOfVerts=\"0\" "
-        << "NumberOfLines=\"0\" NumberOfStrips=\"0\" NumberOfPolys=\"" << getNumTriangles()
-        << "\">\n"
-        << "      <PointData>\n"
-        << data.str() << "      </PointData>\n"
-        << "      <Points>\n"
-        << "        <DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n"
-        << points.str() << "        </DataArray>\n"
-        << "      </Points>\n"
-        << "      <Polys>\n"
-        << "        <DataArray type=\"Int32\" Name=\"connectivity\" format=\"ascii\">\n";
-    // Two counter-clockwise triangles per cell (in (u, v)), so the normals follow x_u x x_v.
-    for (int j = 0; j + 1 < m_numV; ++j) {
-        for (int i = 0; i + 1 < m_numU; ++i) {
-            const int a = i + m_numU * j, b = a + 1, c = a + m_numU + 1, d = a + m_numU;
-            out << a << " " << b << " " << c << "\n" << a << " " << c << " " << d << "\n";
-        }
-    }
-    out << "        </DataArray>\n"
-        << "        <DataArray type=\"Int32\" Name=\"offsets\" format=\"ascii\">\n";
-    for (int k = 1; k <= getNumTriangles(); ++k)
-        out << 3 * k << (k % 16 == 0 ? "\n" : " ");
-    out << "\n        </DataArray>\n"
-        << "      </Polys>\n"
-        << "    </Piece>\n"
-        << "  </PolyData>\n"
-        << "</VTKFile>\n";
-    out.close();
-    if (!out)
-        throw Error("SurfaceVtpWriter: writing " + path + " failed");
+    file.write(path);
 }
 
 }  // namespace shellmuscle

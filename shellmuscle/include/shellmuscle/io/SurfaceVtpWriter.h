@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// Writes a tessellated B-spline surface with point fields as an ASCII VTK PolyData file (.vtp)
-/// that ParaView opens.
+/// that ParaView opens (through PolyDataVtpWriter).
 
 #include <shellmuscle/geometry/BSplineSurface.h>
 
@@ -43,6 +43,10 @@ public:
     void write(const std::string& path, const Eigen::Matrix3Xd& controlPoints) const;
     /// Writes the surface's own control points.
     void write(const std::string& path) const { write(path, m_surface.getControlPoints()); }
+
+    /// The triangles of a numPointsU x numPointsV grid of points (point i + numPointsU * j), two
+    /// per grid cell, counter-clockwise in (u, v) so that their normals follow x_u x x_v.
+    static Eigen::Matrix3Xi calcGridTriangles(int numPointsU, int numPointsV);
 
 private:
     struct Field {

@@ -4,6 +4,7 @@
 /// ParaView collections (.pvd) that make a time series of them.
 
 #include <shellmuscle/bodies/mesh/TriangleMesh.h>
+#include <shellmuscle/io/PolyDataVtpWriter.h>
 
 #include <Eigen/Core>
 
@@ -14,7 +15,8 @@
 namespace shellmuscle {
 
 /// A .vtp file of one triangle mesh with optional named fields: scalars (one value) or vectors
-/// (three components) per point or per triangle (cell). Field values are written as Float64
+/// (three components) per point or per triangle (cell); the mesh's source goes into a comment.
+/// The adapter of a TriangleMesh to PolyDataVtpWriter: coordinates and field values are written
 /// with 17 significant digits, so a reader gets the doubles back exactly.
 ///
 /// Typical use, once per frame: VtpWriter(mesh).addPointScalars("activation", a).write(path).
@@ -47,17 +49,7 @@ public:
                                 const std::vector<std::pair<double, std::string>>& timeAndFile);
 
 private:
-    struct Field {
-        std::string name;
-        int components;
-        std::vector<double> values;  // row-major: components per entry
-    };
-    VtpWriter& addField(std::vector<Field>& fields, const std::string& kind,
-                        const std::string& name, const double* data, int components,
-                        Eigen::Index entries, Eigen::Index expected);
-
-    TriangleMesh m_mesh;
-    std::vector<Field> m_pointFields, m_cellFields;
+    PolyDataVtpWriter m_file;
 };
 
 }  // namespace shellmuscle

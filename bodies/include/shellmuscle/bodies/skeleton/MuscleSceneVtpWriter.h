@@ -5,6 +5,7 @@
 /// listing every file with its time and part.
 
 #include <shellmuscle/bodies/mesh/TriangleMesh.h>
+#include <shellmuscle/io/PvdCollectionWriter.h>
 #include <shellmuscle/simbody/ShellMuscleSubsystem.h>
 
 #include <Simbody.h>
@@ -55,18 +56,12 @@ private:
         SimTK::MobilizedBodyIndex body;
         TriangleMesh mesh;
     };
-    struct Entry {
-        double time;
-        int part;
-        std::string file;
-    };
-    void writeIndex() const;
 
     const ShellMuscleSubsystem& m_muscles;
     std::string m_directory, m_prefix;
     int m_gridU, m_gridV;
     std::vector<Bone> m_bones;
-    std::vector<Entry> m_entries;
+    PvdCollectionWriter m_index;
     int m_frame = 0;
 };
 
