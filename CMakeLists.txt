@@ -33,6 +33,11 @@ add_subdirectory(bodies)
 add_subdirectory(controllers)
 if(SHELLMUSCLE_BUILD_EXAMPLES OR SHELLMUSCLE_BUILD_TESTS)
     add_subdirectory(tests/support)
+    # The command-line helpers (CLI11) of the examples and of shellmuscle-verify.
+    add_library(shellmuscle_example_cli INTERFACE)
+    target_include_directories(shellmuscle_example_cli INTERFACE
+                               ${PROJECT_SOURCE_DIR}/examples/common)
+    target_link_libraries(shellmuscle_example_cli INTERFACE CLI11::CLI11)
 endif()
 if(SHELLMUSCLE_BUILD_EXAMPLES)
     add_subdirectory(examples)

@@ -14,3 +14,5 @@ find_package(nlohmann_json 3.10 REQUIRED CONFIG)
 find_package(PNG REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(Threads REQUIRED)
+# Command lines of the examples and of shellmuscle-verify (header-only).
+find_package(CLI11 2.1 REQUIRED CONFIG)

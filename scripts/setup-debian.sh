@@ -8,5 +8,5 @@ $SUDO apt-get update -qq
 $SUDO apt-get install -y -qq --no-install-recommends \
     build-essential cmake pkg-config git clang-format \
     libeigen3-dev libsimbody-dev libccd-dev libassimp-dev coinor-libipopt-dev \
-    libtinyxml2-dev libpng-dev zlib1g-dev nlohmann-json3-dev \
+    libtinyxml2-dev libpng-dev zlib1g-dev nlohmann-json3-dev libcli11-dev \
     libgtest-dev libgmock-dev libbenchmark-dev

@@ -1,7 +1,7 @@
 # abduction: the inverse controller moving the reduced default shoulder (seven generated surface
 # muscles) through a scapular-plane abduction and the ABD01 trial; see README.md.
 add_executable(abduction main.cpp)
-target_link_libraries(abduction PRIVATE ShellMuscle::controllers ShellMuscle::bodies)
+target_link_libraries(abduction PRIVATE ShellMuscle::controllers ShellMuscle::bodies shellmuscle_example_cli)
 target_compile_definitions(abduction PRIVATE
     SHELLMUSCLE_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 

@@ -9,6 +9,8 @@
 #include <shellmuscle/controllers/inverse/InverseController.h>
 #include <shellmuscle/controllers/motion/ShoulderAbduction.h>
 
+#include "ExampleCommandLine.h"
+
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -40,77 +42,39 @@ struct Arguments {
     bool bending = false;
 };
 
-Arguments parse(int argc, char** argv) {
-    Arguments a;
-    for (int i = 1; i < argc; ++i) {
-        const std::string flag = argv[i];
-        if (flag == "--no-trc") {
-            a.runTrc = false;
-            continue;
-        }
-        if (flag == "--strength") {
-            a.strength = true;
-            continue;
-        }
-        if (flag == "--no-gravity") {
-            a.gravity = false;
-            continue;
-        }
-        if (flag == "--trc-model-landmarks") {
-            a.trcModelLandmarks = true;
-            continue;
-        }
-        if (flag == "--bending") {
-            a.bending = true;
-            continue;
-        }
-        if (flag == "--trc-raw") {
-            a.trcRaw = true;
-            continue;
-        }
-        if (flag == "--help" || flag == "-h") {
-            std::cout << "usage: abduction [--out DIR] [--duration S] [--angle DEG] [--end S]\n"
-                         "       [--vtp-frames N] [--trc FILE | --no-trc] [--trc-start S]\n"
-                         "       [--trc-end S] [--trc-raw] [--trc-model-landmarks] [--muscles "
-                         "NAME,NAME,...]\n"
-                         "       [--no-gravity] [--strength] [--sigma-max PA]\n"
-                         "       [--accuracy A] [--bending]\n";
-            std::exit(0);
-        }
-        if (i + 1 >= argc)
-            throw Error("abduction: " + flag + " needs a value");
-        const std::string value = argv[++i];
-        if (flag == "--out")
-            a.out = value;
-        else if (flag == "--duration")
-            a.duration_s = std::stod(value);
-        else if (flag == "--angle")
-            a.angle_deg = std::stod(value);
-        else if (flag == "--end")
-            a.end_s = std::stod(value);
-        else if (flag == "--vtp-frames")
-            a.vtpFrames = std::stoi(value);
-        else if (flag == "--muscles") {
-            std::stringstream list(value);
-            std::string name;
-            while (std::getline(list, name, ','))
-                a.muscles.push_back(name);
-        } else if (flag == "--accuracy")
-            a.accuracy = std::stod(value);
-        else if (flag == "--sigma-max")
-            a.sigmaMax_Pa = std::stod(value);
-        else if (flag == "--trc")
-            a.trc = value;
-        else if (flag == "--trc-start")
-            a.trcStart_s = std::stod(value);
-        else if (flag == "--trc-end")
-            a.trcEnd_s = std::stod(value);
-        else
-            throw Error("abduction: unknown flag " + flag);
-    }
-    if (!(a.duration_s > 0) || a.vtpFrames < 0)
-        throw Error("abduction: --duration must be > 0 and --vtp-frames >= 0");
-    return a;
+// The flags of README.md, with their defaults from Arguments.
+void addFlags(CLI::App& app, Arguments& a, std::string& muscleList) {
+    app.add_option("--out", a.out, "output folder");
+    app.add_option("--duration", a.duration_s, "duration of the 0 -> angle rotation (s)")
+        ->check(examples::greaterThan(0));
+    app.add_option("--angle", a.angle_deg, "abduction angle (deg)");
+    app.add_option("--end", a.end_s, "simulated time (s)")->default_str("the duration");
+    app.add_option("--vtp-frames", a.vtpFrames,
+                   ".vtp frames after t = 0 (evenly spaced; the run is split there)")
+        ->check(examples::atLeast(0));
+    app.add_option("--trc", a.trc, "trial (.trc marker file)");
+    app.add_flag("--no-trc", "skip the trial")->each([&a](const std::string&) {
+        a.runTrc = false;
+    });
+    app.add_option("--trc-start", a.trcStart_s, "start of the trial's window (s)");
+    app.add_option("--trc-end", a.trcEnd_s, "end of the trial's window (s)");
+    app.add_flag("--trc-raw", a.trcRaw,
+                 "registered markers as they are (no GH re-centring, no scaling)");
+    app.add_flag("--trc-model-landmarks", a.trcModelLandmarks,
+                 "targets = the model's own EM, EL rotated by the subject's humerus rotation");
+    app.add_option("--muscles", muscleList, "keep only these muscles (comma-separated)")
+        ->type_name("NAME,NAME,...")
+        ->default_str("all");
+    app.add_flag("--no-gravity", "switch gravity off")->each([&a](const std::string&) {
+        a.gravity = false;
+    });
+    app.add_flag("--strength", a.strength,
+                 "print each muscle's insertion force at activation 1 in the rest posture");
+    app.add_option("--sigma-max", a.sigmaMax_Pa, "maximum isometric stress of every muscle (Pa)");
+    app.add_option("--accuracy", a.accuracy, "RK-Merson accuracy of the controller's integration")
+        ->check(examples::greaterThan(0));
+    app.add_flag("--bending", a.bending,
+                 "Kirchhoff-Love bending of the muscle sheets (default: membranes)");
 }
 
 // Runs the controller to endTime_s in vtp.getNumFrames() pieces, writing a .vtp frame at the
@@ -214,8 +178,20 @@ void report(const std::string& name, const ControlRunResult& r,
 }  // namespace
 
 int main(int argc, char** argv) {
+    Arguments args;
+    std::string muscleList;
+    CLI::App app{
+        "The inverse controller drives the default model's seven surface muscles "
+        "through a scapular-plane abduction and the ABD01 trial (see README.md).",
+        "abduction"};
+    examples::showDefaults(app);
+    addFlags(app, args, muscleList);
+    if (const int status = examples::parseCommandLine(app, argc, argv); status >= 0)
+        return status;
+    std::stringstream list(muscleList);
+    for (std::string name; std::getline(list, name, ',');)
+        args.muscles.push_back(name);
     try {
-        const Arguments args = parse(argc, argv);
         std::filesystem::create_directories(args.out);
         const auto build0 = std::chrono::steady_clock::now();
         ReducedShoulderOptions modelOptions;

@@ -6,6 +6,8 @@
 #include <shellmuscle/controllers/inverse/InverseController.h>
 #include "support/PlanarArmModel.h"
 
+#include "ExampleCommandLine.h"
+
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -24,41 +26,34 @@ struct Arguments {
     std::string excitations;
 };
 
-Arguments parse(int argc, char** argv) {
-    Arguments a;
-    for (int i = 1; i < argc; ++i) {
-        const std::string flag = argv[i];
-        if (i + 1 >= argc) {
-            throw shellmuscle::Error("arm_tracking: " + flag + " needs a value");
-        }
-        const std::string value = argv[++i];
-        if (flag == "--out") {
-            a.out = value;
-        } else if (flag == "--duration") {
-            a.duration_s = std::stod(value);
-        } else if (flag == "--period") {
-            a.period_s = std::stod(value);
-        } else if (flag == "--radius") {
-            a.radius_m = std::stod(value);
-        } else if (flag == "--muscles") {
-            a.muscles = std::stoi(value);
-        } else if (flag == "--rate") {
-            a.rate_Hz = std::stod(value);
-        } else if (flag == "--excitations") {
-            a.excitations = value;
-        } else {
-            throw shellmuscle::Error("arm_tracking: unknown flag " + flag);
-        }
-    }
-    return a;
+// The flags of README.md, with their defaults from Arguments.
+void addFlags(CLI::App& app, Arguments& a) {
+    app.add_option("--out", a.out, "output folder");
+    app.add_option("--duration", a.duration_s, "simulated time (s)");
+    app.add_option("--period", a.period_s, "circle period (s)");
+    app.add_option("--radius", a.radius_m, "circle radius (m)");
+    app.add_option("--muscles", a.muscles,
+                   "number of line muscles (the base set repeated with shifted attachments)");
+    app.add_option("--rate", a.rate_Hz, "control rate (Hz)");
+    app.add_option("--excitations", a.excitations,
+                   "instead of tracking, play this table (time,<muscle>,...) forward")
+        ->type_name("TABLE.csv");
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
     using namespace shellmuscle;
+    Arguments args;
+    CLI::App app{
+        "The inverse controller on a planar two-joint arm with line muscles: the hand "
+        "follows a circle, or an excitation table is played forward (see README.md).",
+        "arm_tracking"};
+    examples::showDefaults(app);
+    addFlags(app, args);
+    if (const int status = examples::parseCommandLine(app, argc, argv); status >= 0)
+        return status;
     try {
-        const Arguments args = parse(argc, argv);
         std::filesystem::create_directories(args.out);
         PlanarArmModel::Options armOptions;
         armOptions.numMuscles = args.muscles;

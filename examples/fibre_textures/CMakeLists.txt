@@ -1,6 +1,6 @@
 # fibre_textures: an activated synthetic muscle shell, intact and locally paralysed; see README.md.
 add_executable(fibre_textures main.cpp)
-target_link_libraries(fibre_textures PRIVATE ShellMuscle::shellmuscle)
+target_link_libraries(fibre_textures PRIVATE ShellMuscle::shellmuscle shellmuscle_example_cli)
 
 if(SHELLMUSCLE_BUILD_TESTS)
     # Headless smoke run on a coarse mesh, output in the build folder.

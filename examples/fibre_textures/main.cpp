@@ -2,8 +2,7 @@
 // once intact and once with a paralysed spot. Tendon ends and the paralysis come from PNG
 // textures, the fibre directions from a Laplace problem between the two tendon edges.
 // Writes <out>/intact.vtp, <out>/paralysed.vtp (ParaView), <out>/forces.csv and the textures.
-// Usage: fibre_textures [--out DIR] [--elements-u N] [--elements-v N] [--activation A]
-//                       [--steps N] [--grid-u N] [--grid-v N]
+// Flags: see README.md or --help.
 
 #include <shellmuscle/Error.h>
 #include <shellmuscle/fields/Image.h>
@@ -15,6 +14,8 @@
 #include <shellmuscle/shell/ShellDofMap.h>
 #include <shellmuscle/shell/ShellModel.h>
 #include <shellmuscle/shell/ShellNewtonSolver.h>
+
+#include "ExampleCommandLine.h"
 
 #include <Eigen/Geometry>
 
@@ -48,64 +49,18 @@ constexpr double kBellyWidth_m = 0.04;
 constexpr double kThickness_m = 5e-3;
 constexpr double kSigmaMax_Pa = 3e5;
 
-void printUsage(std::ostream& out) {
-    const Settings d;
-    out << "usage: fibre_textures [options]\n"
-        << "  --out DIR         output folder (default " << d.outDir << ")\n"
-        << "  --elements-u N    elements along the muscle (default " << d.elementsU << ")\n"
-        << "  --elements-v N    elements across the muscle (default " << d.elementsV << ")\n"
-        << "  --activation A    final activation in [0, 1] (default " << d.activation << ")\n"
-        << "  --steps N         activation increments (default " << d.steps << ")\n"
-        << "  --grid-u N        written grid points along u (default " << d.gridU << ")\n"
-        << "  --grid-v N        written grid points along v (default " << d.gridV << ")\n";
-}
-
-Settings parseArguments(int argc, char** argv) {
-    Settings s;
-    for (int i = 1; i < argc; ++i) {
-        const std::string arg = argv[i];
-        auto value = [&]() -> std::string {
-            if (i + 1 >= argc)
-                throw Error("fibre_textures: " + arg + " needs a value");
-            return argv[++i];
-        };
-        auto integer = [&](int minimum) {
-            const std::string text = value();
-            char* end = nullptr;
-            const long n = std::strtol(text.c_str(), &end, 10);
-            if (*end != '\0' || n < minimum)
-                throw Error("fibre_textures: " + arg + " needs an integer >= " +
-                            std::to_string(minimum) + ", got '" + text + "'");
-            return static_cast<int>(n);
-        };
-        if (arg == "--help" || arg == "-h") {
-            printUsage(std::cout);
-            std::exit(0);
-        } else if (arg == "--out") {
-            s.outDir = value();
-        } else if (arg == "--elements-u") {
-            s.elementsU = integer(2);
-        } else if (arg == "--elements-v") {
-            s.elementsV = integer(1);
-        } else if (arg == "--activation") {
-            const std::string text = value();
-            char* end = nullptr;
-            s.activation = std::strtod(text.c_str(), &end);
-            if (*end != '\0' || !(s.activation >= 0 && s.activation <= 1))
-                throw Error("fibre_textures: --activation needs a number in [0, 1], got '" + text +
-                            "'");
-        } else if (arg == "--steps") {
-            s.steps = integer(1);
-        } else if (arg == "--grid-u") {
-            s.gridU = integer(2);
-        } else if (arg == "--grid-v") {
-            s.gridV = integer(2);
-        } else {
-            printUsage(std::cerr);
-            throw Error("fibre_textures: unknown option " + arg);
-        }
-    }
-    return s;
+// The flags of README.md, with their defaults from Settings.
+void addFlags(CLI::App& app, Settings& s) {
+    app.add_option("--out", s.outDir, "output folder (created)");
+    app.add_option("--elements-u", s.elementsU, "elements along the muscle")
+        ->check(examples::atLeast(2));
+    app.add_option("--elements-v", s.elementsV, "elements across the muscle")
+        ->check(examples::atLeast(1));
+    app.add_option("--activation", s.activation, "final activation")
+        ->check(examples::between(0, 1));
+    app.add_option("--steps", s.steps, "activation increments")->check(examples::atLeast(1));
+    app.add_option("--grid-u", s.gridU, "written grid points along u")->check(examples::atLeast(2));
+    app.add_option("--grid-v", s.gridV, "written grid points along v")->check(examples::atLeast(2));
 }
 
 // A flat fusiform sheet in the z = 0 plane: a refined rectangle whose control columns are
@@ -303,8 +258,16 @@ void writeForces(const std::string& path, const std::vector<CaseResult>& results
 }  // namespace
 
 int main(int argc, char** argv) {
+    Settings settings;
+    CLI::App app{
+        "A synthetic fusiform muscle shell between two fixed blocks, fully activated, "
+        "intact and with a paralysed spot (see README.md).",
+        "fibre_textures"};
+    examples::showDefaults(app);
+    addFlags(app, settings);
+    if (const int status = examples::parseCommandLine(app, argc, argv); status >= 0)
+        return status;
     try {
-        const Settings settings = parseArguments(argc, argv);
         fs::create_directories(settings.outDir);
 
         // Textures: written as PNG and read back, as a user's painted textures would be.

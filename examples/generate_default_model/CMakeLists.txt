@@ -1,6 +1,6 @@
 # shellmuscle-generate-default-model: writes the embedded default shoulder model (assets/default_model).
 add_executable(shellmuscle-generate-default-model main.cpp)
-target_link_libraries(shellmuscle-generate-default-model PRIVATE shellmuscle_support)
+target_link_libraries(shellmuscle-generate-default-model PRIVATE shellmuscle_support shellmuscle_example_cli)
 install(TARGETS shellmuscle-generate-default-model RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 if(SHELLMUSCLE_BUILD_TESTS)

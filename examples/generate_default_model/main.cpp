@@ -7,37 +7,23 @@
 #include <shellmuscle/bodies/model/ModelJson.h>
 #include "support/DefaultModelGenerator.h"
 
+#include "ExampleCommandLine.h"
+
 #include <chrono>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
 #include <string>
 
-namespace {
-
-void printUsage() {
-    std::printf(
-        "usage: shellmuscle-generate-default-model [directory]\n"
-        "  Writes model.json and <bone>.obj of the default right-shoulder model into directory\n"
-        "  (default: default_model in the current folder) and prints a summary.\n");
-}
-
-}  // namespace
-
 int main(int argc, char** argv) {
     std::string directory = "default_model";
-    for (int i = 1; i < argc; ++i) {
-        if (!std::strcmp(argv[i], "-h") || !std::strcmp(argv[i], "--help")) {
-            printUsage();
-            return 0;
-        }
-        if (argv[i][0] == '-') {
-            std::fprintf(stderr, "unknown option '%s'\n", argv[i]);
-            printUsage();
-            return 2;
-        }
-        directory = argv[i];
-    }
+    CLI::App app{
+        "Writes model.json and <bone>.obj of the default right-shoulder model into a "
+        "folder and prints a summary (see README.md).",
+        "shellmuscle-generate-default-model"};
+    shellmuscle::examples::showDefaults(app);
+    app.add_option("directory", directory, "output folder (created if missing)");
+    if (const int status = shellmuscle::examples::parseCommandLine(app, argc, argv); status >= 0)
+        return status;
     try {
         const auto start = std::chrono::steady_clock::now();
         const shellmuscle::DefaultModelGenerator generator;

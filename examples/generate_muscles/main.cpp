@@ -11,25 +11,16 @@
 #include <shellmuscle/io/PolyDataVtpWriter.h>
 #include <shellmuscle/io/SurfaceVtpWriter.h>
 
+#include "ExampleCommandLine.h"
+
 #include <cstdio>
-#include <cstdlib>
-#include <cstring>
 #include <filesystem>
+#include <sstream>
 #include <string>
 
 namespace {
 
 using namespace shellmuscle;
-
-void printUsage() {
-    std::printf(
-        "usage: shellmuscle-generate-muscles [--out DIR] [--no-cache] [--no-files] [--fit-only]\n"
-        "       [--contact-smoothing WIDTH_M] [--curvature-tangent]\n"
-        "  Generates the default model's muscles (assets/default_model/muscles.json) and writes\n"
-        "  DIR/<muscle>.vtp, DIR/bone_<bone>.vtp and DIR/straight_lines.vtp (default DIR:\n"
-        "  generated_muscles). --no-cache regenerates instead of reading the cache;\n"
-        "  --fit-only stops after the least-squares fit (no inflation and settling).\n");
-}
 
 // Straight lines between matching attachment points as VTK line cells, with the signed distance
 // to the nearest bone at every point (negative = inside bone).
@@ -76,39 +67,49 @@ void writeStraightLines(const std::string& path, const MuscleGenerator& generato
 
 int main(int argc, char** argv) {
     std::string out = "generated_muscles";
-    bool useCache = true, writeFiles = true, fitOnly = false;
+    bool noCache = false, noFiles = false, fitOnly = false;
     double tautness = -1, pressure = -1, sheetThickness = -1, contactSmoothing = -1;
     bool lineSearch = false, curvatureTangent = false;
-    for (int i = 1; i < argc; ++i) {
-        if (!std::strcmp(argv[i], "-h") || !std::strcmp(argv[i], "--help")) {
-            printUsage();
-            return 0;
-        } else if (!std::strcmp(argv[i], "--out") && i + 1 < argc) {
-            out = argv[++i];
-        } else if (!std::strcmp(argv[i], "--no-cache")) {
-            useCache = false;
-        } else if (!std::strcmp(argv[i], "--tautness") && i + 1 < argc) {
-            tautness = std::atof(argv[++i]);
-        } else if (!std::strcmp(argv[i], "--pressure") && i + 1 < argc) {
-            pressure = std::atof(argv[++i]);
-        } else if (!std::strcmp(argv[i], "--sheet-thickness") && i + 1 < argc) {
-            sheetThickness = std::atof(argv[++i]);
-        } else if (!std::strcmp(argv[i], "--line-search")) {
-            lineSearch = true;
-        } else if (!std::strcmp(argv[i], "--contact-smoothing") && i + 1 < argc) {
-            contactSmoothing = std::atof(argv[++i]);
-        } else if (!std::strcmp(argv[i], "--curvature-tangent")) {
-            curvatureTangent = true;
-        } else if (!std::strcmp(argv[i], "--fit-only")) {
-            fitOnly = true;
-        } else if (!std::strcmp(argv[i], "--no-files")) {
-            writeFiles = false;
-        } else {
-            std::fprintf(stderr, "unknown option '%s'\n", argv[i]);
-            printUsage();
-            return 2;
-        }
-    }
+    // The overrides of generator options apply only when given; --help shows the generator's
+    // defaults.
+    const MuscleGeneratorOptions defaults = DefaultMuscleOptions().generator;
+    auto shown = [](double x) {
+        std::ostringstream text;
+        text << x;
+        return text.str();
+    };
+    CLI::App app{
+        "Generates the default model's muscles (assets/default_model/muscles.json) and "
+        "writes DIR/<muscle>.vtp, DIR/bone_<bone>.vtp and DIR/straight_lines.vtp "
+        "(see README.md).",
+        "shellmuscle-generate-muscles"};
+    examples::showDefaults(app);
+    app.add_option("--out", out, "output folder")->type_name("DIR");
+    app.add_flag("--no-cache", noCache, "regenerate instead of reading the cache");
+    app.add_flag("--no-files", noFiles, "print the table only, write no files");
+    app.add_flag("--fit-only", fitOnly,
+                 "stop after the least-squares fit (no inflation and settling)");
+    app.add_option("--tautness", tautness, "generator tautness")
+        ->check(examples::noLessThan(0))
+        ->default_str(shown(defaults.tautness));
+    app.add_option("--pressure", pressure, "generator inflation pressure scale")
+        ->check(examples::noLessThan(0))
+        ->default_str(shown(defaults.inflationPressureScale));
+    app.add_option("--sheet-thickness", sheetThickness,
+                   "generation sheet thickness (m), same membrane stiffness")
+        ->check(examples::greaterThan(0))
+        ->type_name("T_m")
+        ->default_str(shown(defaults.sheetThickness_m));
+    app.add_flag("--line-search", lineSearch, "backtracking line search in the generator");
+    app.add_option("--contact-smoothing", contactSmoothing, "contact smoothing width (m)")
+        ->check(examples::greaterThan(0))
+        ->type_name("WIDTH_M")
+        ->default_str(shown(defaults.contactSmoothingWidth_m));
+    app.add_flag("--curvature-tangent", curvatureTangent,
+                 "contact tangent with the obstacle's curvature");
+    if (const int status = examples::parseCommandLine(app, argc, argv); status >= 0)
+        return status;
+    const bool useCache = !noCache, writeFiles = !noFiles;
     try {
         const ShoulderModelDescription model = loadDefaultShoulderModel();
         DefaultMuscleOptions options;

@@ -1,6 +1,6 @@
 # surface_arm: a 1-DOF arm moved by four surface muscles (ShellMuscleSubsystem); see README.md.
 add_executable(surface_arm main.cpp)
-target_link_libraries(surface_arm PRIVATE ShellMuscle::bodies shellmuscle_support)
+target_link_libraries(surface_arm PRIVATE ShellMuscle::bodies shellmuscle_support shellmuscle_example_cli)
 
 if(SHELLMUSCLE_BUILD_TESTS)
     # Headless smoke run: 0.1 s on coarse muscles, output in the build folder.

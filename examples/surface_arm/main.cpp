@@ -8,6 +8,8 @@
 #include <shellmuscle/bodies/mesh/MeshPrimitives.h>
 #include <shellmuscle/bodies/skeleton/MuscleSceneVtpWriter.h>
 
+#include "ExampleCommandLine.h"
+
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -30,72 +32,39 @@ struct Settings {
     bool writeVtp = true;
 };
 
-void printUsage(std::ostream& out) {
-    const Settings d;
-    out << "usage: surface_arm [options]\n"
-        << "  --out DIR              output folder (default " << d.outDir << ")\n"
-        << "  --duration T           simulated time in s (default " << d.duration_s << ")\n"
-        << "  --frame-interval DT    output interval in s (default " << d.frameInterval_s << ")\n"
-        << "  --integrator NAME      rk-merson or cpodes (default " << d.integrator << ")\n"
-        << "  --accuracy A           integrator accuracy (default " << d.accuracy << ")\n"
-        << "  --elements-u N         elements along each muscle (default " << d.elementsU << ")\n"
-        << "  --elements-v N         elements across (default " << d.elementsV << ")\n"
-        << "  --no-vtp               write the CSV only\n";
-}
-
-Settings parseArguments(int argc, char** argv) {
-    Settings s;
-    for (int i = 1; i < argc; ++i) {
-        const std::string arg = argv[i];
-        auto value = [&]() -> std::string {
-            if (i + 1 >= argc)
-                throw Error("surface_arm: " + arg + " needs a value");
-            return argv[++i];
-        };
-        auto number = [&](double lo) {
-            const std::string text = value();
-            char* end = nullptr;
-            const double x = std::strtod(text.c_str(), &end);
-            if (*end != '\0' || !(x > lo))
-                throw Error("surface_arm: " + arg + " needs a number > " + std::to_string(lo) +
-                            ", got '" + text + "'");
-            return x;
-        };
-        if (arg == "--help" || arg == "-h") {
-            printUsage(std::cout);
-            std::exit(0);
-        } else if (arg == "--out") {
-            s.outDir = value();
-        } else if (arg == "--duration") {
-            s.duration_s = number(0);
-        } else if (arg == "--frame-interval") {
-            s.frameInterval_s = number(0);
-        } else if (arg == "--integrator") {
-            s.integrator = value();
-            if (s.integrator != "rk-merson" && s.integrator != "cpodes")
-                throw Error("surface_arm: --integrator must be rk-merson or cpodes, got '" +
-                            s.integrator + "'");
-        } else if (arg == "--accuracy") {
-            s.accuracy = number(0);
-        } else if (arg == "--elements-u") {
-            s.elementsU = static_cast<int>(number(1));
-        } else if (arg == "--elements-v") {
-            s.elementsV = static_cast<int>(number(0));
-        } else if (arg == "--no-vtp") {
-            s.writeVtp = false;
-        } else {
-            printUsage(std::cerr);
-            throw Error("surface_arm: unknown option " + arg);
-        }
-    }
-    return s;
+// The flags of README.md, with their defaults from Settings.
+void addFlags(CLI::App& app, Settings& s) {
+    app.add_option("--out", s.outDir, "output folder")->type_name("DIR");
+    app.add_option("--duration", s.duration_s, "simulated time (s)")
+        ->check(examples::greaterThan(0));
+    app.add_option("--frame-interval", s.frameInterval_s, "output interval (s)")
+        ->check(examples::greaterThan(0));
+    app.add_option("--integrator", s.integrator, "integrator")
+        ->check(CLI::IsMember({"rk-merson", "cpodes"}));
+    app.add_option("--accuracy", s.accuracy, "integrator accuracy")
+        ->check(examples::greaterThan(0));
+    app.add_option("--elements-u", s.elementsU, "elements along each muscle")
+        ->check(examples::atLeast(2));
+    app.add_option("--elements-v", s.elementsV, "elements across each muscle")
+        ->check(examples::atLeast(1));
+    app.add_flag("--no-vtp", "write the CSV only")->each([&s](const std::string&) {
+        s.writeVtp = false;
+    });
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
+    Settings settings;
+    CLI::App app{
+        "A 1-DOF elbow-like arm moved by four surface muscles under prescribed "
+        "excitation (see README.md).",
+        "surface_arm"};
+    examples::showDefaults(app);
+    addFlags(app, settings);
+    if (const int status = examples::parseCommandLine(app, argc, argv); status >= 0)
+        return status;
     try {
-        const Settings settings = parseArguments(argc, argv);
         std::filesystem::create_directories(settings.outDir);
         ArmSettings armSettings;
         armSettings.elementsU = settings.elementsU;

@@ -2,7 +2,7 @@
 file(GLOB check_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*Checks.cpp)
 add_executable(shellmuscle-verify main.cpp VerifyRegistry.cpp ${check_sources})
 target_link_libraries(shellmuscle-verify PRIVATE ShellMuscle::opensim ShellMuscle::controllers
-                                                 shellmuscle_support)
+                                                 shellmuscle_support shellmuscle_example_cli)
 target_compile_definitions(shellmuscle-verify PRIVATE
     SHELLMUSCLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     SHELLMUSCLE_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")

@@ -1,15 +1,19 @@
 // shellmuscle-verify: runs the verification suites and prints one CSV row per check.
 // Usage: shellmuscle-verify [--quick] [--convergence] [--list] [--check NAME] [suite ...|all]
-// (--check NAME: only the checks of that name in the chosen suites, see --list)
+// (--check NAME: only the checks of that name in the chosen suites, see --list; --help)
 // Exit status: 0 if every row passed, 1 if any failed, 2 on bad usage.
 
 #include "VerifyRegistry.h"
+
+#include "ExampleCommandLine.h"
 
 #include <exception>
 #include <iomanip>
 #include <iostream>
 #include <set>
 #include <sstream>
+#include <string>
+#include <vector>
 
 using shellmuscle::verify::Options;
 using shellmuscle::verify::registry;
@@ -26,60 +30,43 @@ std::string csvField(const std::string& text) {
     return quoted + "\"";
 }
 
-void printUsage(std::ostream& out) {
-    std::set<std::string> suites;
-    for (const auto& check : registry())
-        suites.insert(check.suite);
-    out << "usage: shellmuscle-verify [--quick] [--convergence] [--list] [--check NAME] "
-           "[suite ...|all]\n"
-        << "suites:";
-    for (const auto& s : suites)
-        out << " " << s;
-    out << "\n";
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
     Options options;
-    std::set<std::string> wanted;
     bool list = false;
-    std::set<std::string> checks;  // empty = every check of the suites
-    for (int i = 1; i < argc; ++i) {
-        const std::string arg = argv[i];
-        if (arg == "--check") {
-            if (i + 1 >= argc) {
-                std::cerr << "shellmuscle-verify: --check needs a check name\n";
-                return 2;
-            }
-            checks.insert(argv[++i]);
-        } else if (arg == "--quick") {
-            options.quick = true;
-        } else if (arg == "--convergence") {
-            options.convergence = true;
-        } else if (arg == "--list") {
-            list = true;
-        } else if (arg == "--help" || arg == "-h") {
-            printUsage(std::cout);
-            return 0;
-        } else if (!arg.empty() && arg[0] == '-') {
-            std::cerr << "shellmuscle-verify: unknown option " << arg << "\n";
-            printUsage(std::cerr);
-            return 2;
-        } else {
-            wanted.insert(arg);
-        }
-    }
+    std::vector<std::string> checkNames, suiteNames;
     std::set<std::string> known;
     for (const auto& check : registry())
         known.insert(check.suite);
-    for (const auto& suite : wanted) {
-        if (suite != "all" && !known.count(suite)) {
-            std::cerr << "shellmuscle-verify: unknown suite '" << suite << "'\n";
-            printUsage(std::cerr);
-            return 2;
-        }
-    }
+    std::string suitesText;
+    for (const auto& suite : known)
+        suitesText += " " + suite;
+    CLI::App app{
+        "Runs the verification suites and prints one CSV row per check. Exit status: 0 "
+        "if every row passed, 1 if any failed, 2 on bad usage. Suites:" +
+            suitesText,
+        "shellmuscle-verify"};
+    shellmuscle::examples::showDefaults(app);
+    app.add_flag("--quick", options.quick, "coarser meshes (smoke runs)");
+    app.add_flag("--convergence", options.convergence,
+                 "also print mesh-convergence tables to stderr");
+    app.add_flag("--list", list, "list the chosen checks (suite,check) instead of running them");
+    app.add_option("--check", checkNames,
+                   "only the checks of that name in the chosen suites (repeatable, see --list)")
+        ->type_name("NAME")
+        ->default_str("every check")
+        ->allow_extra_args(false);
+    std::vector<std::string> allowed(known.begin(), known.end());
+    allowed.push_back("all");
+    app.add_option("suites", suiteNames, "the suites to run")
+        ->type_name("SUITE")
+        ->default_str("all")
+        ->check(CLI::IsMember(allowed));
+    if (const int status = shellmuscle::examples::parseCommandLine(app, argc, argv, 2); status >= 0)
+        return status;
+    const std::set<std::string> wanted(suiteNames.begin(), suiteNames.end());
+    const std::set<std::string> checks(checkNames.begin(), checkNames.end());  // empty = all
     const bool all = wanted.empty() || wanted.count("all");
     auto chosen = [&](const shellmuscle::verify::Check& check) {
         return (all || wanted.count(check.suite)) && (checks.empty() || checks.count(check.name));
