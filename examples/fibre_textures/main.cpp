@@ -135,7 +135,7 @@ EndLoad calcEndLoad(ShellNewtonSolver& solver, ShellEdge edge) {
     const Eigen::Matrix3Xd& g = solver.getFullGradient();
     const Eigen::Matrix3Xd& x = solver.getPositions();
     const double u = (edge == ShellEdge::UMin) ? 0.0 : 1.0;
-    const Eigen::Vector3d centre = model.getReferenceSurface().evaluate(u, 0.5);
+    const Eigen::Vector3d centre = model.getReferenceSurface().calcPoint(u, 0.5);
     EndLoad load;
     for (int row = 0; row < 2; ++row) {
         for (int k : model.getEdgeControlPoints(edge, row)) {
@@ -160,8 +160,8 @@ void addSurfaceFields(SurfaceVtpWriter& writer, const MuscleFields& fields,
         Point point;
         point.p = fields.calcParameters(reference, u, v);
         point.p.activation = activation;
-        const SurfaceDerivatives d0 = reference.evaluateDerivatives(u, v);
-        const SurfaceDerivatives d = reference.evaluateDerivatives(u, v, x);
+        const SurfaceDerivatives d0 = reference.calcDerivatives(u, v);
+        const SurfaceDerivatives d = reference.calcDerivatives(u, v, x);
         ShellSectionState state;
         state.A = Eigen::Vector3d(d0.xu.dot(d0.xu), d0.xv.dot(d0.xv), d0.xu.dot(d0.xv));
         state.a = Eigen::Vector3d(d.xu.dot(d.xu), d.xv.dot(d.xv), d.xu.dot(d.xv));

@@ -14,7 +14,7 @@ int main() {
     const shellmuscle::KnotVector knots = shellmuscle::KnotVector::openUniform(2, 4);
     const shellmuscle::BSplineBasis basis(knots);
     double sum = 0;
-    for (double value : basis.evaluateAll(0.37, 0))
+    for (double value : basis.calcAll(0.37, 0))
         sum += value;
     std::cout << "partition of unity: " << sum << "\n";
 

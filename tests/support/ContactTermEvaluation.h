@@ -22,8 +22,8 @@ struct TermValues {
     bool valid = true;
 };
 
-inline TermValues evaluateTerm(const ShellEnergyTerm& term, const ShellModel& model,
-                               const Eigen::Matrix3Xd& x_G, bool wantTangent) {
+inline TermValues calcTermValues(const ShellEnergyTerm& term, const ShellModel& model,
+                                 const Eigen::Matrix3Xd& x_G, bool wantTangent) {
     std::vector<std::pair<int, int>> extra;
     term.appendCouplings(model, extra);
     const ShellCouplingGraph graph(model, extra);
@@ -56,7 +56,7 @@ inline FiniteDifferenceErrors checkTermByFiniteDifferences(const ShellEnergyTerm
                                                            const ShellModel& model,
                                                            const Eigen::Matrix3Xd& x_G,
                                                            double step_m) {
-    const TermValues at = evaluateTerm(term, model, x_G, true);
+    const TermValues at = calcTermValues(term, model, x_G, true);
     FiniteDifferenceErrors e;
     e.gradientScale = at.gradient.cwiseAbs().maxCoeff();
     e.tangentScale = at.tangent.cwiseAbs().maxCoeff();
@@ -68,8 +68,8 @@ inline FiniteDifferenceErrors checkTermByFiniteDifferences(const ShellEnergyTerm
             Eigen::Matrix3Xd plus = x_G, minus = x_G;
             plus(c, k) += step_m;
             minus(c, k) -= step_m;
-            const TermValues p = evaluateTerm(term, model, plus, false);
-            const TermValues m = evaluateTerm(term, model, minus, false);
+            const TermValues p = calcTermValues(term, model, plus, false);
+            const TermValues m = calcTermValues(term, model, minus, false);
             const double fdGradient = (p.energy - m.energy) / (2 * step_m);
             e.gradientError = std::max(e.gradientError, std::abs(fdGradient - at.gradient(c, k)));
             const Eigen::Matrix3Xd fdColumn = (p.gradient - m.gradient) / (2 * step_m);

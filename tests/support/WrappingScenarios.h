@@ -144,7 +144,7 @@ public:
         Eigen::Vector2d mean = Eigen::Vector2d::Zero();
         for (int i = 0; i < n; ++i) {
             const double u = u0 + (u1 - u0) * i / (n - 1);
-            const Eigen::Vector3d x = S.evaluateDerivatives(u, v, m_solver->getPositions()).x;
+            const Eigen::Vector3d x = S.calcDerivatives(u, v, m_solver->getPositions()).x;
             points.emplace_back(x.x(), x.y());
             mean += points.back();
         }

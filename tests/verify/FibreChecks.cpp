@@ -107,9 +107,8 @@ struct Strip {
         for (int i = 0; i <= 200; ++i) {
             for (int j = 0; j <= 20; ++j) {
                 const double u = i / 200.0, v = j / 20.0;
-                const SurfaceDerivatives d =
-                    surface.evaluateDerivatives(u, v, solver->getPositions());
-                const SurfaceDerivatives d0 = surface.evaluateDerivatives(u, v);
+                const SurfaceDerivatives d = surface.calcDerivatives(u, v, solver->getPositions());
+                const SurfaceDerivatives d0 = surface.calcDerivatives(u, v);
                 ratio = std::min(ratio, d.xu.cross(d.xv)[2] / d0.xu.cross(d0.xv)[2]);
             }
         }
@@ -136,7 +135,7 @@ struct Strip {
     double calcCentreLineX(double s) const {
         return getModel()
             .getReferenceSurface()
-            .evaluateDerivatives(s, 0.5, solver->getPositions())
+            .calcDerivatives(s, 0.5, solver->getPositions())
             .x[0];
     }
 };
@@ -157,7 +156,7 @@ double calcMuscleUniaxialStress(const MuscleMaterialProperties& props, double ac
     const ActiveForceLength fl(props.forceLengthShape, props.gaussianWidth);
     const PassiveFiberForce fp(props.passiveFibreShape);
     const double l = lambda / props.optimalFibreStretch;
-    return kSigmaMax_Pa * (activation * fl.evaluate(l).value + fp.evaluate(l).value) +
+    return kSigmaMax_Pa * (activation * fl.calcValue(l).value + fp.calcValue(l).value) +
            props.muscleShearModulus_Pa * (lambda - 1.0 / (lambda * lambda));
 }
 
@@ -285,7 +284,7 @@ std::vector<Row> checkHalfParalysed(const Options& options) {
     // action is the middle of that half, w/4 below the centre line.
     const double passive = kThickness_m * width * calcMuscleUniaxialStress(props, 0.0, lambda);
     const double active = kThickness_m * 0.5 * width * kSigmaMax_Pa *
-                          ActiveForceLength(props.forceLengthShape).evaluate(lambda).value;
+                          ActiveForceLength(props.forceLengthShape).calcValue(lambda).value;
     const double moment = -active * 0.25 * width;
     std::vector<Row> rows;
     rows.push_back(match("strip at lambda = 1.1: intact end force (N)", passive + 2 * active,
@@ -377,7 +376,7 @@ DirectionErrors sampleDirections(const LaplaceFibreField& field,
         for (int j = 0; j <= 20; ++j) {
             const double u = 0.01 + 0.98 * i / 20.0, v = 0.01 + 0.98 * j / 20.0;
             const Eigen::Vector3d f = field.calcDirection_G(u, v);
-            const SurfaceDerivatives d = s.evaluateDerivatives(u, v);
+            const SurfaceDerivatives d = s.calcDerivatives(u, v);
             const Eigen::Vector3d n = d.xu.cross(d.xv).normalized();
             const Eigen::Vector3d ref = expected(u, v).normalized();
             const double cosine = std::min(1.0, std::abs(f.normalized().dot(ref)));
@@ -421,8 +420,7 @@ std::vector<Row> checkLaplaceFields(const Options& options) {
     const LaplaceFibreField onBand(band, ShellEdge::UMin, ShellEdge::UMax);
     appendDirectionRows(
         "Laplace field, sphere band",
-        sampleDirections(onBand,
-                         [&](double u, double v) { return band.evaluateDerivatives(u, v).xu; }),
+        sampleDirections(onBand, [&](double u, double v) { return band.calcDerivatives(u, v).xu; }),
         rows);
 
     // Cylinder patch R = 0.04, 0.03 long, over 150 deg of arc, origin and insertion on the two
@@ -433,7 +431,7 @@ std::vector<Row> checkLaplaceFields(const Options& options) {
     appendDirectionRows(
         "Laplace field, cylinder patch",
         sampleDirections(onCylinder,
-                         [&](double u, double v) { return cylinder.evaluateDerivatives(u, v).xv; }),
+                         [&](double u, double v) { return cylinder.calcDerivatives(u, v).xv; }),
         rows);
 
     // Cylinder patch R = 0.04 over 90 deg, 0.15 long, fibres from end circle to end circle (the

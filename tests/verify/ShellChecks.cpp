@@ -260,7 +260,7 @@ Sample runCantileverMoment(const Mesh& mesh) {
         previous = f;
         const Eigen::Vector3d tip = solver.getModel()
                                         .getReferenceSurface()
-                                        .evaluateDerivatives(1.0, 0.5, solver.getPositions())
+                                        .calcDerivatives(1.0, 0.5, solver.getPositions())
                                         .x;
         sample.values.push_back(tip[0]);
         sample.values.push_back(tip[2]);
@@ -319,10 +319,8 @@ Sample runCantileverShear(const Mesh& mesh) {
     load->addEdgeForce(solver.getModel(), ShellEdge::UMax, Eigen::Vector3d(0, 0, P / b));
     solver.addTerm(load);
     const ShellNewtonReport report = solver.solve(1.0);
-    const Eigen::Vector3d tip = solver.getModel()
-                                    .getReferenceSurface()
-                                    .evaluateDerivatives(1.0, 0.5, solver.getPositions())
-                                    .x;
+    const Eigen::Vector3d tip =
+        solver.getModel().getReferenceSurface().calcDerivatives(1.0, 0.5, solver.getPositions()).x;
     return Sample{mesh,
                   solver.getModel().getNumControlPoints(),
                   {L - tip[0], tip[2]},

@@ -84,18 +84,18 @@ std::vector<Row> qpChecks(const Options&) {
 
     const ActivationQpProblem q = randomProblem(6, 5, 3, 1.0);
     const Eigen::VectorXd a = Eigen::VectorXd::LinSpaced(5, 0.1, 0.9);
-    const Eigen::VectorXd g = solver.evalGradient(q, a);
-    const Eigen::MatrixXd H = solver.evalHessian(q, a);
+    const Eigen::VectorXd g = solver.calcGradient(q, a);
+    const Eigen::MatrixXd H = solver.calcHessian(q, a);
     double gradError = 0, hessError = 0;
     const double h = 1e-5;
     for (int i = 0; i < 5; ++i) {
         Eigen::VectorXd ap = a, am = a;
         ap[i] += h;
         am[i] -= h;
-        const double fd = (solver.evalObjective(q, ap) - solver.evalObjective(q, am)) / (2 * h);
+        const double fd = (solver.calcObjective(q, ap) - solver.calcObjective(q, am)) / (2 * h);
         gradError = std::max(gradError, std::abs(g[i] - fd) / (std::abs(fd) + 1.0));
         const Eigen::VectorXd dg =
-            (solver.evalGradient(q, ap) - solver.evalGradient(q, am)) / (2 * h);
+            (solver.calcGradient(q, ap) - solver.calcGradient(q, am)) / (2 * h);
         for (int j = 0; j < 5; ++j) {
             hessError = std::max(hessError, std::abs(H(j, i) - dg[j]) / (std::abs(dg[j]) + 1.0));
         }

@@ -142,7 +142,7 @@ std::vector<Row> checkStripOverSphere(const Options& options) {
         mid = strip.getSolver()
                   .getModel()
                   .getReferenceSurface()
-                  .evaluateDerivatives(0.5, 0.5, strip.getSolver().getPositions())
+                  .calcDerivatives(0.5, 0.5, strip.getSolver().getPositions())
                   .x;
         minHeight = std::min(minHeight, mid.y());
     }

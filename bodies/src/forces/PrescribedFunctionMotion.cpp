@@ -21,8 +21,8 @@ PrescribedFunctionMotion::PrescribedFunctionMotion(
     }
 }
 
-void PrescribedFunctionMotion::evaluate(const SimTK::State& state, int nq, int derivativeOrder,
-                                        SimTK::Real* out) const {
+void PrescribedFunctionMotion::calcDerivative(const SimTK::State& state, int nq,
+                                              int derivativeOrder, SimTK::Real* out) const {
     if (nq != static_cast<int>(m_functions.size()))
         throw Error("PrescribedFunctionMotion: the mobilizer has " + std::to_string(nq) +
                     " coordinates but " + std::to_string(m_functions.size()) +
@@ -45,17 +45,17 @@ void PrescribedFunctionMotion::evaluate(const SimTK::State& state, int nq, int d
 
 void PrescribedFunctionMotion::calcPrescribedPosition(const SimTK::State& state, int nq,
                                                       SimTK::Real* q) const {
-    evaluate(state, nq, 0, q);
+    calcDerivative(state, nq, 0, q);
 }
 
 void PrescribedFunctionMotion::calcPrescribedPositionDot(const SimTK::State& state, int nq,
                                                          SimTK::Real* qdot) const {
-    evaluate(state, nq, 1, qdot);
+    calcDerivative(state, nq, 1, qdot);
 }
 
 void PrescribedFunctionMotion::calcPrescribedPositionDotDot(const SimTK::State& state, int nq,
                                                             SimTK::Real* qdotdot) const {
-    evaluate(state, nq, 2, qdotdot);
+    calcDerivative(state, nq, 2, qdotdot);
 }
 
 }  // namespace shellmuscle

@@ -69,8 +69,8 @@ TriangleMesh MuscleSceneVtpWriter::calcMuscleMesh(
             const int k = i + m_gridU * j;
             const double u = u0 + (u1 - u0) * i / (m_gridU - 1);
             const double v = v0 + (v1 - v0) * j / (m_gridV - 1);
-            const SurfaceDerivatives d0 = reference.evaluateDerivatives(u, v);
-            const SurfaceDerivatives d = reference.evaluateDerivatives(u, v, solution.x_G);
+            const SurfaceDerivatives d0 = reference.calcDerivatives(u, v);
+            const SurfaceDerivatives d = reference.calcDerivatives(u, v, solution.x_G);
             mesh.vertices_m.col(k) = d.x;
             ShellMaterialParameters p = muscle.getFields().calcParameters(reference, u, v);
             p.activation = solution.activation;

@@ -51,7 +51,7 @@ double calcRestPenetration(const BSplineSurface& s, const ContactSurface& bone,
     const int n = 40;
     for (int i = 0; i <= n; ++i)
         for (int j = 0; j <= n; ++j) {
-            const Eigen::Vector3d p = s.evaluate(u0 + (u1 - u0) * i / n, v0 + (v1 - v0) * j / n);
+            const Eigen::Vector3d p = s.calcPoint(u0 + (u1 - u0) * i / n, v0 + (v1 - v0) * j / n);
             depth = std::max(depth, -bone.findSignedDistance(X_BG * p).distance_m);
         }
     return depth;
@@ -63,9 +63,9 @@ double calcInsertionWidth_m(const BSplineSurface& s) {
     const double u1 = s.getKnotsU().getDomainEnd();
     const double v0 = s.getKnotsV().getDomainStart(), v1 = s.getKnotsV().getDomainEnd();
     double width = 0;
-    Eigen::Vector3d previous = s.evaluate(u1, v0);
+    Eigen::Vector3d previous = s.calcPoint(u1, v0);
     for (int j = 1; j <= 32; ++j) {
-        const Eigen::Vector3d p = s.evaluate(u1, v0 + (v1 - v0) * j / 32);
+        const Eigen::Vector3d p = s.calcPoint(u1, v0 + (v1 - v0) * j / 32);
         width += (p - previous).norm();
         previous = p;
     }

@@ -168,13 +168,13 @@ const ActivationQpSolver::Result& ActivationQpSolver::solve(const ActivationQpPr
         r.objective = nlp.solutionObjective;
     } else {
         r.activations = nlp.start;
-        r.objective = evalObjective(problem, r.activations);
+        r.objective = calcObjective(problem, r.activations);
     }
     s.haveSolution = r.succeeded;
     return r;
 }
 
-double ActivationQpSolver::evalObjective(const ActivationQpProblem& problem,
+double ActivationQpSolver::calcObjective(const ActivationQpProblem& problem,
                                          const Eigen::VectorXd& a) {
     ActivationQpNlp nlp;
     nlp.setProblem(problem);
@@ -183,7 +183,7 @@ double ActivationQpSolver::evalObjective(const ActivationQpProblem& problem,
     return f;
 }
 
-Eigen::VectorXd ActivationQpSolver::evalGradient(const ActivationQpProblem& problem,
+Eigen::VectorXd ActivationQpSolver::calcGradient(const ActivationQpProblem& problem,
                                                  const Eigen::VectorXd& a) {
     ActivationQpNlp nlp;
     nlp.setProblem(problem);
@@ -192,7 +192,7 @@ Eigen::VectorXd ActivationQpSolver::evalGradient(const ActivationQpProblem& prob
     return g;
 }
 
-Eigen::MatrixXd ActivationQpSolver::evalHessian(const ActivationQpProblem& problem,
+Eigen::MatrixXd ActivationQpSolver::calcHessian(const ActivationQpProblem& problem,
                                                 const Eigen::VectorXd& a) {
     ActivationQpNlp nlp;
     nlp.setProblem(problem);

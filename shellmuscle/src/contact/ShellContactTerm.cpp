@@ -170,8 +170,8 @@ double ShellContactTerm::calcPressureSlope(double gap_m, double k, double w) {
 
 // -- Broad phase ------------------------------------------------------------------------------
 
-void ShellContactTerm::computeElementSpheres(const ShellModel& model,
-                                             const Eigen::Matrix3Xd& x_G) const {
+void ShellContactTerm::calcElementSpheres(const ShellModel& model,
+                                          const Eigen::Matrix3Xd& x_G) const {
     const int numElements = model.getNumElements();
     const int nE = model.getNumElementControlPoints();
     if (static_cast<int>(m_spheres.size()) != numElements)
@@ -254,7 +254,7 @@ void ShellContactTerm::prepareSidePoints(const ShellModel& model) const {
         for (const double v : edges) {
             for (int g = 0; g < n; ++g) {
                 const double u = rule.getNode(g, breaksU[eu], breaksU[eu + 1]);
-                surface.evaluateBasis(u, v, values);
+                surface.calcBasis(u, v, values);
                 Eigen::Vector3d Xu = Eigen::Vector3d::Zero(), Xv = Xu;
                 for (int c = 0; c < nE; ++c) {
                     if (values.controlPoint[c] != cps[c])
@@ -288,7 +288,7 @@ void ShellContactTerm::addContribution(const ShellTermInput& in, ShellTermOutput
     const bool tangent = in.wantTangent;
     const bool curvature = tangent && m_options.curvatureTangent;
     checkShiftSize(model);
-    computeElementSpheres(model, in.x_G);
+    calcElementSpheres(model, in.x_G);
     prepareSidePoints(model);
     double energy = 0;
     for (int b = 0; b < getNumBodies(); ++b) {
@@ -374,7 +374,7 @@ void ShellContactTerm::calcResults(const ShellModel& model, const Eigen::Matrix3
     std::fill(m_pressures_Pa.begin(), m_pressures_Pa.end(), 0.0);
     m_results.resize(m_bodies.size());
     checkShiftSize(model);
-    computeElementSpheres(model, x_G);
+    calcElementSpheres(model, x_G);
     prepareSidePoints(model);
     for (int b = 0; b < getNumBodies(); ++b) {
         const Body& body = m_bodies[b];

@@ -126,7 +126,7 @@ void LaplaceFibreField::solve() {
                     const double v = ruleV.getNode(gv, breaksV[ev], breaksV[ev + 1]);
                     const double w = ruleU.getWeight(gu, breaksU[eu], breaksU[eu + 1]) *
                                      ruleV.getWeight(gv, breaksV[ev], breaksV[ev + 1]);
-                    S.evaluateBasis(u, v, basis);
+                    S.calcBasis(u, v, basis);
                     const LocalMetric m = calcLocalMetric(S, basis);
                     if (!(m.area > 0) || !std::isfinite(m.area))
                         throw Error("LaplaceFibreField: the surface is degenerate at (u, v) = (" +
@@ -173,7 +173,7 @@ void LaplaceFibreField::solve() {
 
 double LaplaceFibreField::calcPotential(double u, double v) const {
     SurfaceBasisValues basis;
-    m_surface.evaluateBasis(u, v, basis);
+    m_surface.calcBasis(u, v, basis);
     double value = 0;
     for (int c = 0; c < basis.count; ++c)
         value += basis.values(0, c) * m_phi[basis.controlPoint[c]];
@@ -182,7 +182,7 @@ double LaplaceFibreField::calcPotential(double u, double v) const {
 
 Eigen::Vector2d LaplaceFibreField::calcParametricGradient(double u, double v) const {
     SurfaceBasisValues basis;
-    m_surface.evaluateBasis(u, v, basis);
+    m_surface.calcBasis(u, v, basis);
     Eigen::Vector2d g = Eigen::Vector2d::Zero();
     for (int c = 0; c < basis.count; ++c)
         g += basis.values.block<2, 1>(1, c) * m_phi[basis.controlPoint[c]];
@@ -191,7 +191,7 @@ Eigen::Vector2d LaplaceFibreField::calcParametricGradient(double u, double v) co
 
 Eigen::Vector2d LaplaceFibreField::calcDirection(double u, double v) const {
     SurfaceBasisValues basis;
-    m_surface.evaluateBasis(u, v, basis);
+    m_surface.calcBasis(u, v, basis);
     const LocalMetric m = calcLocalMetric(m_surface, basis);
     Eigen::Vector2d g = Eigen::Vector2d::Zero();
     for (int c = 0; c < basis.count; ++c)
@@ -211,7 +211,7 @@ Eigen::Vector2d LaplaceFibreField::calcDirection(double u, double v) const {
 
 Eigen::Vector3d LaplaceFibreField::calcDirection_G(double u, double v) const {
     const Eigen::Vector2d f = calcDirection(u, v);
-    const SurfaceDerivatives d = m_surface.evaluateDerivatives(u, v);
+    const SurfaceDerivatives d = m_surface.calcDerivatives(u, v);
     return f[0] * d.xu + f[1] * d.xv;
 }
 

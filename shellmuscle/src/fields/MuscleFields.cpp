@@ -171,7 +171,7 @@ Eigen::Vector2d MuscleFields::calcFibreDirection(const BSplineSurface& reference
                 "(control net or degrees differ)");
         return m_laplace->calcDirection(u, v);
     }
-    const SurfaceDerivatives d = reference.evaluateDerivatives(u, v);
+    const SurfaceDerivatives d = reference.calcDerivatives(u, v);
     const double length1 = d.xu.norm(), length2 = d.xv.norm();
     if (!(length1 > 0) || !(length2 > 0))
         throw Error("MuscleFields: the reference surface is degenerate at (u, v) = (" +

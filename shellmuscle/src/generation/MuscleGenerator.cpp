@@ -41,7 +41,7 @@ Eigen::Matrix3Xd fitCurve(const BSplineBasis& basis, const Eigen::Matrix3Xd& poi
     const int m = static_cast<int>(params.size());
     Eigen::MatrixXd N = Eigen::MatrixXd::Zero(m, n);
     for (int r = 0; r < m; ++r) {
-        const std::vector<double> values = basis.evaluateAll(params[r], 0);
+        const std::vector<double> values = basis.calcAll(params[r], 0);
         for (int c = 0; c < n; ++c)
             N(r, c) = values[c];
     }
@@ -70,7 +70,7 @@ std::vector<double> calcCurveFitErrors(const BSplineBasis& basis, const Eigen::M
     for (size_t e = 0; e + 1 < breaks.size(); ++e)
         for (int k = 0; k <= 16; ++k) {
             const double v = breaks[e] + (breaks[e + 1] - breaks[e]) * k / 16.0;
-            const std::vector<double> values = basis.evaluateAll(v, 0);
+            const std::vector<double> values = basis.calcAll(v, 0);
             Eigen::Vector3d x = Eigen::Vector3d::Zero();
             for (int j = 0; j < basis.getNumBasis(); ++j)
                 x += values[j] * row.col(j);
@@ -138,7 +138,7 @@ SurfaceShape calcSurfaceShape(const BSplineSurface& s, int n) {
     double sumJ = 0;
     for (int j = 0; j <= n; ++j)
         for (int i = 0; i <= n; ++i) {
-            const SurfaceDerivatives d = s.evaluateDerivatives(double(i) / n, double(j) / n);
+            const SurfaceDerivatives d = s.calcDerivatives(double(i) / n, double(j) / n);
             const Eigen::Vector3d c = d.xu.cross(d.xv);
             const double J = c.norm();
             jac[i + (n + 1) * j] = J;
@@ -420,7 +420,7 @@ Eigen::Matrix3Xd MuscleGenerator::fitCurveWithinTolerance(const BSplineBasis& ba
     // normal equations of the data term (mean squared distance) ...
     Eigen::MatrixXd N = Eigen::MatrixXd::Zero(m, n);
     for (int r = 0; r < m; ++r) {
-        const std::vector<double> values = basis.evaluateAll(params[r], 0);
+        const std::vector<double> values = basis.calcAll(params[r], 0);
         for (int c = 0; c < n; ++c)
             N(r, c) = values[c];
     }
@@ -433,7 +433,7 @@ Eigen::Matrix3Xd MuscleGenerator::fitCurveWithinTolerance(const BSplineBasis& ba
     for (size_t e = 0; e + 1 < breaks.size(); ++e) {
         const double h = breaks[e + 1] - breaks[e];
         for (const double xi : {0.5 - gauss, 0.5 + gauss}) {
-            const std::vector<double> d2 = basis.evaluateAll(breaks[e] + xi * h, 2);
+            const std::vector<double> d2 = basis.calcAll(breaks[e] + xi * h, 2);
             const Eigen::Map<const Eigen::VectorXd> g(d2.data(), n);
             B += 0.5 * h * g * g.transpose();
         }
@@ -443,7 +443,7 @@ Eigen::Matrix3Xd MuscleGenerator::fitCurveWithinTolerance(const BSplineBasis& ba
         for (size_t e = 0; e + 1 < breaks.size(); ++e)
             for (int k = 0; k <= 16; ++k) {
                 const std::vector<double> values =
-                    basis.evaluateAll(breaks[e] + (breaks[e + 1] - breaks[e]) * k / 16.0, 0);
+                    basis.calcAll(breaks[e] + (breaks[e + 1] - breaks[e]) * k / 16.0, 0);
                 Eigen::Vector3d x = Eigen::Vector3d::Zero();
                 for (int j = 0; j < n; ++j)
                     x += values[j] * row.col(j);
@@ -900,12 +900,12 @@ GeneratedMuscle MuscleGenerator::generate(const MuscleSegmentDefinition& def,
         const int nU = fitted.getNumU(), nV = fitted.getNumV();
         Eigen::MatrixXd Nu(nA, nU), Nv = Eigen::MatrixXd::Zero(nB + nV - 2, nV);
         for (int a = 0; a < nA; ++a) {
-            const std::vector<double> values = fitted.getBasisU().evaluateAll(paramsU[a], 0);
+            const std::vector<double> values = fitted.getBasisU().calcAll(paramsU[a], 0);
             for (int i = 0; i < nU; ++i)
                 Nu(a, i) = values[i];
         }
         for (int b = 0; b < nB; ++b) {
-            const std::vector<double> values = fitted.getBasisV().evaluateAll(paramsV[b], 0);
+            const std::vector<double> values = fitted.getBasisV().calcAll(paramsV[b], 0);
             for (int j = 0; j < nV; ++j)
                 Nv(b, j) = values[j];
         }
@@ -950,7 +950,7 @@ GeneratedMuscle MuscleGenerator::generate(const MuscleSegmentDefinition& def,
         double sum = 0;
         for (int b = 0; b < nB; ++b)
             for (int a = 1; a + 1 < nA; ++a) {
-                const SurfaceDerivatives d = fitted.evaluateDerivatives(paramsU[a], paramsV[b]);
+                const SurfaceDerivatives d = fitted.calcDerivatives(paramsU[a], paramsV[b]);
                 Eigen::Vector3d n;
                 if (findSignedDistance(d.x, out.contactBones, &n) < 1e299)
                     sum += d.xu.cross(d.xv).normalized().dot(n);
@@ -1260,9 +1260,9 @@ GeneratedMuscle MuscleGenerator::generate(const MuscleSegmentDefinition& def,
     for (int b = 0; b < nB; ++b) {
         const double v = double(b) / (nB - 1);
         double length = 0;
-        Eigen::Vector3d prev = rest.evaluate(0.0, v);
+        Eigen::Vector3d prev = rest.calcPoint(0.0, v);
         for (int k = 1; k <= numLength; ++k) {
-            const Eigen::Vector3d x = rest.evaluate(double(k) / numLength, v);
+            const Eigen::Vector3d x = rest.calcPoint(double(k) / numLength, v);
             length += (x - prev).norm();
             prev = x;
         }
@@ -1284,8 +1284,8 @@ MuscleGenerationMetrics MuscleGenerator::calcMetrics(const GeneratedMuscle& musc
         const double v = double(j) / n;
         m.maxAttachmentError_m =
             std::max({m.maxAttachmentError_m,
-                      calcDistanceToPolyline(s.evaluate(0.0, v), muscle.originCurve_G),
-                      calcDistanceToPolyline(s.evaluate(1.0, v), muscle.insertionCurve_G)});
+                      calcDistanceToPolyline(s.calcPoint(0.0, v), muscle.originCurve_G),
+                      calcDistanceToPolyline(s.calcPoint(1.0, v), muscle.insertionCurve_G)});
     }
     for (int e = 0; e < 2; ++e) {
         const MuscleGeneratorBone& bone =
@@ -1308,7 +1308,7 @@ MuscleGenerationMetrics MuscleGenerator::calcMetrics(const GeneratedMuscle& musc
     m.maxCurvature_per_m = shape.maxCurvature_per_m;
     for (int j = 0; j <= n; ++j)
         for (int i = 0; i <= n; ++i) {
-            const Eigen::Vector3d x = s.evaluate(double(i) / n, double(j) / n);
+            const Eigen::Vector3d x = s.calcPoint(double(i) / n, double(j) / n);
             for (const auto& b : m_bones) {
                 if (!b.surface)
                     continue;
@@ -1353,7 +1353,7 @@ double MuscleGenerator::calcMinDistanceNear(const GeneratedMuscle& muscle, const
     double best = 1e300;
     for (int j = 0; j <= n; ++j)
         for (int i = 0; i <= n; ++i) {
-            const Eigen::Vector3d x = s.evaluate(double(i) / n, double(j) / n);
+            const Eigen::Vector3d x = s.calcPoint(double(i) / n, double(j) / n);
             if ((x - centre_G).norm() > radius_m)
                 continue;
             best = std::min(

@@ -7,7 +7,8 @@ namespace shellmuscle {
 
 BSplineBasis::BSplineBasis(KnotVector knots) : m_knots(std::move(knots)) {}
 
-void BSplineBasis::evaluate(double u, int numDerivatives, int& span, BasisDerivatives& ders) const {
+void BSplineBasis::calcNonZero(double u, int numDerivatives, int& span,
+                               BasisDerivatives& ders) const {
     // The NURBS Book, algorithm A2.3, with fixed-size scratch arrays.
     const int p = m_knots.getDegree();
     const int nd = std::min(numDerivatives, kMaxBasisDerivative);
@@ -69,13 +70,13 @@ void BSplineBasis::evaluate(double u, int numDerivatives, int& span, BasisDeriva
     }
 }
 
-std::vector<double> BSplineBasis::evaluateAll(double u, int derivativeOrder) const {
+std::vector<double> BSplineBasis::calcAll(double u, int derivativeOrder) const {
     if (derivativeOrder < 0 || derivativeOrder > kMaxBasisDerivative)
-        throw Error("BSplineBasis::evaluateAll: derivative order must be 0, 1 or 2");
+        throw Error("BSplineBasis::calcAll: derivative order must be 0, 1 or 2");
     std::vector<double> all(getNumBasis(), 0.0);
     int span = 0;
     BasisDerivatives ders;
-    evaluate(u, derivativeOrder, span, ders);
+    calcNonZero(u, derivativeOrder, span, ders);
     const int p = getDegree();
     for (int j = 0; j <= p; ++j)
         all[span - p + j] = ders(derivativeOrder, j);

@@ -61,15 +61,15 @@ void BSplineSurface::setControlPoints(const Eigen::Matrix3Xd& controlPoints) {
     m_controlPoints = controlPoints;
 }
 
-void BSplineSurface::evaluateBasis(double u, double v, SurfaceBasisValues& out) const {
+void BSplineSurface::calcBasis(double u, double v, SurfaceBasisValues& out) const {
     if (!std::isfinite(u) || !std::isfinite(v))
-        throw Error("BSplineSurface::evaluateBasis: parameter (" + std::to_string(u) + ", " +
+        throw Error("BSplineSurface::calcBasis: parameter (" + std::to_string(u) + ", " +
                     std::to_string(v) + ") is not finite");
     const int p = getDegreeU(), q = getDegreeV();
     const int numU = getNumU();
     BasisDerivatives Nu, Nv;
-    m_basisU.evaluate(u, 2, out.spanU, Nu);
-    m_basisV.evaluate(v, 2, out.spanV, Nv);
+    m_basisU.calcNonZero(u, 2, out.spanU, Nu);
+    m_basisV.calcNonZero(v, 2, out.spanV, Nv);
     out.count = (p + 1) * (q + 1);
     out.values.resize(6, out.count);
     // Column c = a + (p+1) b belongs to control point (spanU-p+a, spanV-q+b). First the
@@ -115,27 +115,27 @@ void BSplineSurface::evaluateBasis(double u, double v, SurfaceBasisValues& out) 
     }
 }
 
-Eigen::Vector3d BSplineSurface::evaluate(double u, double v) const {
+Eigen::Vector3d BSplineSurface::calcPoint(double u, double v) const {
     SurfaceBasisValues basis;
-    evaluateBasis(u, v, basis);
+    calcBasis(u, v, basis);
     Eigen::Vector3d x = Eigen::Vector3d::Zero();
     for (int c = 0; c < basis.count; ++c)
         x += basis.values(0, c) * m_controlPoints.col(basis.controlPoint[c]);
     return x;
 }
 
-SurfaceDerivatives BSplineSurface::evaluateDerivatives(double u, double v) const {
-    return evaluateDerivatives(u, v, m_controlPoints);
+SurfaceDerivatives BSplineSurface::calcDerivatives(double u, double v) const {
+    return calcDerivatives(u, v, m_controlPoints);
 }
 
-SurfaceDerivatives BSplineSurface::evaluateDerivatives(
-    double u, double v, const Eigen::Matrix3Xd& controlPoints) const {
+SurfaceDerivatives BSplineSurface::calcDerivatives(double u, double v,
+                                                   const Eigen::Matrix3Xd& controlPoints) const {
     if (controlPoints.cols() != getNumControlPoints())
-        throw Error("BSplineSurface::evaluateDerivatives: " + std::to_string(controlPoints.cols()) +
+        throw Error("BSplineSurface::calcDerivatives: " + std::to_string(controlPoints.cols()) +
                     " control points given, the surface has " +
                     std::to_string(getNumControlPoints()));
     SurfaceBasisValues basis;
-    evaluateBasis(u, v, basis);
+    calcBasis(u, v, basis);
     SurfaceDerivatives d;
     d.x.setZero();
     d.xu.setZero();
@@ -257,10 +257,10 @@ Eigen::MatrixXd elevateAlongFirst(const Eigen::MatrixXd& H, int n2, KnotVector& 
         for (int s = 0; s <= q; ++s) {
             const int row = e * (q + 1) + s;
             const double u = breaks[e] + (breaks[e + 1] - breaks[e]) * (s + 0.5) / (q + 1);
-            oldBasis.evaluate(u, 0, span, ders);
+            oldBasis.calcNonZero(u, 0, span, ders);
             for (int c = 0; c <= p; ++c)
                 Aold(row, span - p + c) = ders(0, c);
-            newBasis.evaluate(u, 0, span, ders);
+            newBasis.calcNonZero(u, 0, span, ders);
             for (int c = 0; c <= q; ++c)
                 Anew(row, span - q + c) = ders(0, c);
         }
@@ -387,7 +387,7 @@ Eigen::ColPivHouseholderQR<Eigen::MatrixXd> factorFitMatrix(const BSplineBasis& 
             throw Error(std::string("BSplineSurface::fitLeastSquares: ") + direction +
                         " parameter " + std::to_string(a) + " = " + std::to_string(u) +
                         " is outside the domain of " + knots.toString());
-        basis.evaluate(u, 0, span, ders);
+        basis.calcNonZero(u, 0, span, ders);
         for (int c = 0; c <= p; ++c)
             A(a, span - p + c) = ders(0, c);
     }

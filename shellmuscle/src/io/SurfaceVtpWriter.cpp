@@ -74,7 +74,7 @@ void SurfaceVtpWriter::write(const std::string& path, const Eigen::Matrix3Xd& co
     for (int j = 0; j < m_numV; ++j) {
         for (int i = 0; i < m_numU; ++i) {
             const Eigen::Vector2d uv = getParameters(i, j);
-            m_surface.evaluateBasis(uv[0], uv[1], basis);
+            m_surface.calcBasis(uv[0], uv[1], basis);
             Eigen::Vector3d x = Eigen::Vector3d::Zero();
             for (int c = 0; c < basis.count; ++c)
                 x += basis.values(0, c) * controlPoints.col(basis.controlPoint[c]);

@@ -11,7 +11,7 @@ ActiveForceLength::ActiveForceLength(ForceLengthShape shape, double gaussianWidt
         throw Error("ActiveForceLength: the Gaussian width must be positive");
 }
 
-CurveValue ActiveForceLength::evaluate(double l) const {
+CurveValue ActiveForceLength::calcValue(double l) const {
     if (m_shape == ForceLengthShape::ThelenGaussian) {
         const double f = std::exp(-(l - 1) * (l - 1) / m_width);
         return {f, -2 * (l - 1) / m_width * f};
@@ -25,7 +25,7 @@ CurveValue ActiveForceLength::evaluate(double l) const {
     return {9 * (l - 1.6) * (l - 1.6), 18 * (l - 1.6)};
 }
 
-double ActiveForceLength::evaluateIntegral(double l) const {
+double ActiveForceLength::calcIntegral(double l) const {
     if (m_shape == ForceLengthShape::ThelenGaussian) {
         // int exp(-(s-1)^2/w) ds = sqrt(pi w)/2 erf((s-1)/sqrt(w)), taken from s = 0.
         const double root = std::sqrt(m_width);
@@ -52,7 +52,7 @@ double ActiveForceLength::evaluateIntegral(double l) const {
 
 PassiveFiberForce::PassiveFiberForce(PassiveFiberShape shape) : m_shape(shape) {}
 
-CurveValue PassiveFiberForce::evaluate(double l) const {
+CurveValue PassiveFiberForce::calcValue(double l) const {
     if (l <= 1)
         return {0, 0};
     if (m_shape == PassiveFiberShape::ThelenExponential) {
@@ -71,7 +71,7 @@ CurveValue PassiveFiberForce::evaluate(double l) const {
     return {p1 * (eStar - 1) + slope * (l - lambdaStar), slope};
 }
 
-double PassiveFiberForce::evaluateIntegral(double l) const {
+double PassiveFiberForce::calcIntegral(double l) const {
     if (l <= 1)
         return 0;
     if (m_shape == PassiveFiberShape::ThelenExponential) {
@@ -96,7 +96,7 @@ ForceVelocity::ForceVelocity(double maxContractionVelocity, double curvature,
         throw Error("ForceVelocity: need vmax > 0, curvature > 0 and eccentric plateau > 1");
 }
 
-CurveValue ForceVelocity::evaluate(double v) const {
+CurveValue ForceVelocity::calcValue(double v) const {
     const double w = v / m_vmax;
     if (w <= -1)
         return {0, 0};

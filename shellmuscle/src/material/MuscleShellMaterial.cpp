@@ -88,11 +88,12 @@ double MuscleShellMaterial::calcFibreStretch(const ShellSectionState& state,
 FibreStress MuscleShellMaterial::calcFibreStress(double lambda, const ShellMaterialParameters& p,
                                                  double* energy) const {
     checkParameters(p);
-    return evaluateFibre(lambda, p, energy);
+    return calcFibreStressUnchecked(lambda, p, energy);
 }
 
-FibreStress MuscleShellMaterial::evaluateFibre(double lambda, const ShellMaterialParameters& p,
-                                               double* energy) const {
+FibreStress MuscleShellMaterial::calcFibreStressUnchecked(double lambda,
+                                                          const ShellMaterialParameters& p,
+                                                          double* energy) const {
     const MuscleMaterialProperties& props = m_properties;
     const double r = p.tendonRatio;
     const double lambdaOpt = props.optimalFibreStretch;
@@ -101,14 +102,14 @@ FibreStress MuscleShellMaterial::evaluateFibre(double lambda, const ShellMateria
 
     double fV = 1.0;
     if (props.useForceVelocity)
-        fV = m_forceVelocity.evaluate(p.fibreStretchRate_per_s / lambdaOpt).value;
+        fV = m_forceVelocity.calcValue(p.fibreStretchRate_per_s / lambdaOpt).value;
     const double aEff = p.activation * (1.0 - p.extra[kParalysisSlot]);
     const double muscle = 1.0 - r;
 
     FibreStress out;
     out.stretch = lambda;
-    const CurveValue fL = m_forceLength.evaluate(l);
-    const CurveValue fP = m_passive.evaluate(l);
+    const CurveValue fL = m_forceLength.calcValue(l);
+    const CurveValue fP = m_passive.calcValue(l);
     const double activeScale = muscle * aEff * p.sigmaMax_Pa * fV;
     const double passiveScale = muscle * p.sigmaMax_Pa;
     out.active = activeScale * fL.value;
@@ -140,10 +141,9 @@ FibreStress MuscleShellMaterial::evaluateFibre(double lambda, const ShellMateria
     if (energy) {
         const double activeEnergy =
             activeScale * lambdaOpt *
-            (m_forceLength.evaluateIntegral(l) - m_forceLength.evaluateIntegral(l0));
+            (m_forceLength.calcIntegral(l) - m_forceLength.calcIntegral(l0));
         const double passiveEnergy =
-            passiveScale * lambdaOpt *
-            (m_passive.evaluateIntegral(l) - m_passive.evaluateIntegral(l0));
+            passiveScale * lambdaOpt * (m_passive.calcIntegral(l) - m_passive.calcIntegral(l0));
         *energy = activeEnergy + passiveEnergy + r * tendonEnergy;
     }
     return out;
@@ -189,7 +189,7 @@ void MuscleShellMaterial::calcSectionResponse(const ShellSectionState& state,
         if (!(c > 0))
             return false;
         const double lambda = std::sqrt(c);
-        const FibreStress fibre = evaluateFibre(lambda, parameters, &psiFibre);
+        const FibreStress fibre = calcFibreStressUnchecked(lambda, parameters, &psiFibre);
         psi = mu * psiMatrix + psiFibre;
         S = mu * S + (fibre.total / lambda) * F;
         if (wantTangent) {

@@ -127,7 +127,7 @@ void ShellAssembler::assembleInternal(const Eigen::Matrix3Xd& x_G, bool wantTang
         for (int qi = firstPoint; qi < firstPoint + perElement; ++qi) {
             const ShellQuadraturePoint& point = model.getQuadraturePoint(qi);
             const auto basis = model.getBasis(qi);
-            if (!m_kinematics.compute(basis, m_elementX, bending)) {
+            if (!m_kinematics.calc(basis, m_elementX, bending)) {
                 result.valid = false;
                 continue;
             }

@@ -27,7 +27,7 @@ void ShellDeadLoad::addControlPointForce(int k, const Eigen::Vector3d& force_N) 
 void ShellDeadLoad::addPointForce(const ShellModel& model, double u, double v,
                                   const Eigen::Vector3d& force_N) {
     SurfaceBasisValues basis;
-    model.getReferenceSurface().evaluateBasis(u, v, basis);
+    model.getReferenceSurface().calcBasis(u, v, basis);
     for (int c = 0; c < basis.count; ++c)
         if (basis.values(0, c) != 0.0)
             addControlPointForce(basis.controlPoint[c], basis.values(0, c) * force_N);
@@ -51,7 +51,7 @@ void ShellDeadLoad::addEdgeForce(const ShellModel& model, ShellEdge edge,
             const double w = rule.getWeight(g, breaks[e], breaks[e + 1]);
             const double u = alongV ? fixedParameter : s;
             const double v = alongV ? s : fixedParameter;
-            surface.evaluateBasis(u, v, basis);
+            surface.calcBasis(u, v, basis);
             Eigen::Vector3d tangent = Eigen::Vector3d::Zero();
             const int row = alongV ? 2 : 1;
             for (int c = 0; c < basis.count; ++c)

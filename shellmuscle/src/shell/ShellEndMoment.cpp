@@ -35,7 +35,7 @@ ShellEndMoment::ShellEndMoment(const ShellModel& model, ShellEdge edge,
         for (int g = 0; g < rule.getNumPoints(); ++g) {
             const double s = rule.getNode(g, breaks[e], breaks[e + 1]);
             const double w = rule.getWeight(g, breaks[e], breaks[e + 1]);
-            surface.evaluateBasis(alongV ? fixedParameter : s, alongV ? s : fixedParameter, basis);
+            surface.calcBasis(alongV ? fixedParameter : s, alongV ? s : fixedParameter, basis);
             for (int c = 0; c < basis.count; ++c)
                 for (size_t j = 0; j < m_outer.size(); ++j)
                     if (basis.controlPoint[c] == m_outer[j])

@@ -30,9 +30,8 @@ void ShellKinematics::resize(int numControlPoints) {
     m_mR.resize(m_n);
 }
 
-bool ShellKinematics::compute(
-    const Eigen::Ref<const Eigen::Matrix<double, 6, Eigen::Dynamic>>& basis,
-    const Eigen::Ref<const Eigen::Matrix3Xd>& x, bool bending) {
+bool ShellKinematics::calc(const Eigen::Ref<const Eigen::Matrix<double, 6, Eigen::Dynamic>>& basis,
+                           const Eigen::Ref<const Eigen::Matrix3Xd>& x, bool bending) {
     m_bending = bending;
     m_basis = basis.data();
     const int n = m_n;

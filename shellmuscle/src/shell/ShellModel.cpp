@@ -61,7 +61,7 @@ ShellModel::ShellModel(BSplineSurface reference, std::shared_ptr<const ShellMate
                     point.v = ruleV.getNode(gv, breaksV[ev], breaksV[ev + 1]);
                     point.weight = ruleU.getWeight(gu, breaksU[eu], breaksU[eu + 1]) *
                                    ruleV.getWeight(gv, breaksV[ev], breaksV[ev + 1]);
-                    m_surface.evaluateBasis(point.u, point.v, values);
+                    m_surface.calcBasis(point.u, point.v, values);
                     if (values.count != nE)
                         throw Error("ShellModel: unexpected basis support size");
                     if (gu == 0 && gv == 0) {

@@ -29,7 +29,7 @@ void ShellPressureLoad::forEachQuadraturePoint(const ShellModel& model, const Ei
         for (int q = first; q < first + model.getNumQuadraturePointsPerElement(); ++q) {
             const auto basis = model.getBasis(q);
             const double w = model.getQuadraturePoint(q).weight;
-            m_kinematics.compute(basis, m_elementX, false);
+            m_kinematics.calc(basis, m_elementX, false);
             const ShellPointGeometry& g = m_kinematics.getGeometry();
             const Eigen::Vector3d t = g.a1.cross(g.a2);
             visit(e, cps, basis, w, g, t);

@@ -563,7 +563,7 @@ double ShellMuscleSubsystem::Impl::calcLineLength(const Eigen::Matrix3Xd& x_G, i
             const double c = breaks[b] + (s + 0.5) * h;
             for (int g = 0; g < 3; ++g) {
                 const double u = c + 0.5 * h * kNodes[g];
-                length += 0.5 * h * kWeights[g] * surface.evaluateDerivatives(u, v, x_G).xu.norm();
+                length += 0.5 * h * kWeights[g] * surface.calcDerivatives(u, v, x_G).xu.norm();
             }
         }
     }

@@ -47,7 +47,7 @@ TEST(ActivationQpSolver, BoundedSolutionSatisfiesKkt) {
     ActivationQpSolver solver;
     const ActivationQpSolver::Result r = solver.solve(p);
     ASSERT_TRUE(r.succeeded) << r.statusText;
-    const Eigen::VectorXd g = solver.evalGradient(p, r.activations);
+    const Eigen::VectorXd g = solver.calcGradient(p, r.activations);
     const double scale = g.cwiseAbs().maxCoeff() + 1.0;
     int active = 0;
     for (int i = 0; i < 12; ++i) {
@@ -71,17 +71,17 @@ TEST(ActivationQpSolver, GradientAndHessianMatchFiniteDifferences) {
     const ActivationQpProblem p = makeProblem(6, 5, 3, 1.0);
     ActivationQpSolver solver;
     const Eigen::VectorXd a = Eigen::VectorXd::LinSpaced(5, 0.1, 0.9);
-    const Eigen::VectorXd g = solver.evalGradient(p, a);
-    const Eigen::MatrixXd H = solver.evalHessian(p, a);
+    const Eigen::VectorXd g = solver.calcGradient(p, a);
+    const Eigen::MatrixXd H = solver.calcHessian(p, a);
     const double h = 1e-5;
     for (int i = 0; i < 5; ++i) {
         Eigen::VectorXd ap = a, am = a;
         ap[i] += h;
         am[i] -= h;
-        const double fd = (solver.evalObjective(p, ap) - solver.evalObjective(p, am)) / (2 * h);
+        const double fd = (solver.calcObjective(p, ap) - solver.calcObjective(p, am)) / (2 * h);
         EXPECT_NEAR(g[i], fd, kFdTolerance * (std::abs(fd) + 1.0));
         const Eigen::VectorXd dg =
-            (solver.evalGradient(p, ap) - solver.evalGradient(p, am)) / (2 * h);
+            (solver.calcGradient(p, ap) - solver.calcGradient(p, am)) / (2 * h);
         for (int j = 0; j < 5; ++j) {
             EXPECT_NEAR(H(j, i), dg[j], kFdTolerance * (std::abs(dg[j]) + 1.0));
         }

@@ -311,7 +311,7 @@ TEST(ShellContactTerm, ResultsAreTheResultantsOfTheGradient) {
         ShellContactTerm single(testOptions());
         single.addBody(cases[b].surface.get(), kOffset);
         single.setBodyPose(0, cases[b].R_GB, cases[b].p_GB);
-        const test::TermValues v = test::evaluateTerm(single, model, x, false);
+        const test::TermValues v = test::calcTermValues(single, model, x, false);
         Eigen::Vector3d force = Eigen::Vector3d::Zero(), moment = Eigen::Vector3d::Zero();
         for (int k = 0; k < x.cols(); ++k) {
             force += v.gradient.col(k);
@@ -335,7 +335,7 @@ TEST(ShellContactTerm, ResultsAreTheResultantsOfTheGradient) {
     EXPECT_GT(positive, 0);
     EXPECT_LE(positive, active);
     // Energy of all bodies = sum of single-body energies (the term is additive).
-    EXPECT_NEAR(test::evaluateTerm(term, model, x, false).energy, energy, 1e-12 * energy);
+    EXPECT_NEAR(test::calcTermValues(term, model, x, false).energy, energy, 1e-12 * energy);
 }
 
 // Side points (ShellContactOptions::sidePointsPerElement): a plane tilted about x so that only
@@ -364,7 +364,7 @@ TEST(ShellContactTerm, SidePointsHoldTheFreeEdgeOutOfABody) {
     side.calcResults(model, x);
     EXPECT_EQ(side.getNumActivePoints(), 3 * model.getNumElementsU());  // every point on v = 0
     EXPECT_NEAR(side.getMaxPenetration_m(), kOffset - std::cos(slope) * (kOffset - 1e-4), 1e-12);
-    const test::TermValues v = test::evaluateTerm(side, model, x, false);
+    const test::TermValues v = test::calcTermValues(side, model, x, false);
     Eigen::Vector3d force = Eigen::Vector3d::Zero();
     for (int k = 0; k < x.cols(); ++k)
         force += v.gradient.col(k);
@@ -405,15 +405,15 @@ TEST(ShellContactTerm, BroadPhaseSkipsFarBodiesWithoutChangingTheResult) {
     ShellContactTerm term(testOptions());
     term.addBody(c.surface.get(), kOffset);
     term.setBodyPose(0, c.R_GB, c.p_GB);
-    const test::TermValues a = test::evaluateTerm(term, model, x, true);
+    const test::TermValues a = test::calcTermValues(term, model, x, true);
     // A box that holds the sphere changes nothing.
     term.setBodyBoundingBox(0, Eigen::Vector3d::Constant(-0.2), Eigen::Vector3d::Constant(0.2));
-    const test::TermValues b = test::evaluateTerm(term, model, x, true);
+    const test::TermValues b = test::calcTermValues(term, model, x, true);
     EXPECT_EQ(a.energy, b.energy);
     EXPECT_EQ((a.gradient - b.gradient).cwiseAbs().maxCoeff(), 0.0);
     // Moved away: no contact at all; disabled: nothing either.
     term.setBodyPose(0, c.R_GB, Eigen::Vector3d(0.05, 0.05, -0.5));
-    EXPECT_EQ(test::evaluateTerm(term, model, x, true).energy, 0.0);
+    EXPECT_EQ(test::calcTermValues(term, model, x, true).energy, 0.0);
     term.setBodyPose(0, c.R_GB, c.p_GB);
     term.setBodyEnabled(0, false);
     term.calcResults(model, x);
@@ -456,7 +456,7 @@ TEST(ShellContactTerm, NonFiniteDistanceMarksTheStateInvalid) {
     const ShellModel model = makePlate();
     ShellContactTerm term(testOptions());
     term.addBody(&broken, kOffset);
-    EXPECT_FALSE(test::evaluateTerm(term, model, wrinkled(model), true).valid);
+    EXPECT_FALSE(test::calcTermValues(term, model, wrinkled(model), true).valid);
 }
 
 }  // namespace

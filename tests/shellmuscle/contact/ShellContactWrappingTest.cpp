@@ -64,12 +64,11 @@ TEST(ShellContactWrapping, StripOverSphereStaysOnItsSide) {
         const ShellNewtonReport report = strip.solve(deg * M_PI / 180);
         ASSERT_TRUE(report.converged);
         const ShellContactTerm& contact = strip.getContact();
-        const Eigen::Vector3d mid =
-            strip.getSolver()
-                .getModel()
-                .getReferenceSurface()
-                .evaluateDerivatives(0.5, 0.5, strip.getSolver().getPositions())
-                .x;
+        const Eigen::Vector3d mid = strip.getSolver()
+                                        .getModel()
+                                        .getReferenceSurface()
+                                        .calcDerivatives(0.5, 0.5, strip.getSolver().getPositions())
+                                        .x;
         std::printf(
             "theta %3d deg: iterations %2d, penetration %.3e m, active %d, middle (%.5f, "
             "%.5f, %.5f) |.| %.5f\n",

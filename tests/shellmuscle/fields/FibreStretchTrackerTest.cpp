@@ -76,7 +76,7 @@ TEST(FibreStretchTrackerTest, ForceVelocityUsesTheTrackedRate) {
     tracker.updateRates(model, x, 0.01);
     const ShellMaterialParameters& p = model.getParameters(0);
     EXPECT_NEAR(p.fibreStretchRate_per_s, -2.0, 1e-9);
-    const double isometric = 3e5 * ActiveForceLength().evaluate(0.98).value;
+    const double isometric = 3e5 * ActiveForceLength().calcValue(0.98).value;
     EXPECT_NEAR(material.calcFibreStress(0.98, p).active,
-                isometric * ForceVelocity().evaluate(-2.0).value, 1e-6);
+                isometric * ForceVelocity().calcValue(-2.0).value, 1e-6);
 }

@@ -41,14 +41,14 @@ TEST(LaplaceFibreFieldTest, LinearPotentialOnADistortedRectangle) {
     double maxParametricAngle = 0;
     for (double u : {0.05, 0.3, 0.55, 0.9}) {
         for (double v : {0.1, 0.5, 0.8}) {
-            const Eigen::Vector3d x = s.evaluate(u, v);
+            const Eigen::Vector3d x = s.calcPoint(u, v);
             EXPECT_NEAR(field.calcPotential(u, v), 2 * x[0] / 0.12 - 1, kTolerance);
             const Eigen::Vector3d f = field.calcDirection_G(u, v);
             EXPECT_NEAR(f.norm(), 1.0, kTolerance);
             EXPECT_NEAR(f[0], 1.0, kTolerance);  // points from origin to insertion
             maxParametricAngle =
                 std::max(maxParametricAngle,
-                         angleDegrees(s.evaluateDerivatives(u, v).xu, Eigen::Vector3d::UnitX()));
+                         angleDegrees(s.calcDerivatives(u, v).xu, Eigen::Vector3d::UnitX()));
         }
     }
     EXPECT_GT(maxParametricAngle, 5.0);  // the test would be trivial otherwise
@@ -67,12 +67,12 @@ TEST(LaplaceFibreFieldTest, SphereBandConvergesToTheLogTanProfile) {
         double error = 0;
         for (int i = 1; i < 20; ++i) {
             const double u = i / 20.0;
-            const Eigen::Vector3d x = band.evaluate(u, 0.4);
+            const Eigen::Vector3d x = band.calcPoint(u, 0.4);
             const double theta = std::acos(x[2] / x.norm());
             const double exact = -1 + 2 * (g(theta) - g(theta0)) / (g(theta1) - g(theta0));
             error = std::max(error, std::abs(field.calcPotential(u, 0.4) - exact));
             // tangent, and along the meridian x_u
-            const SurfaceDerivatives d = band.evaluateDerivatives(u, 0.4);
+            const SurfaceDerivatives d = band.calcDerivatives(u, 0.4);
             const Eigen::Vector3d f = field.calcDirection_G(u, 0.4);
             EXPECT_NEAR(f.dot(d.xu.cross(d.xv).normalized()), 0.0, kTolerance);
             EXPECT_LT(angleDegrees(f, d.xu), 1e-6);

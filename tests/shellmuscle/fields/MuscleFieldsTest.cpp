@@ -120,7 +120,7 @@ TEST(MuscleFieldsTest, RgbFibreDirectionIsDecodedProjectedAndNormalised) {
     // RGB (1, 0.5, 0.9): d = (1, 0, 0.8): along A1/|A1| plus a normal part that is dropped
     MuscleFields fields;
     fields.setFibreDirectionTexture(Texture::constant({1.0, 0.5, 0.9}));
-    const SurfaceDerivatives d = sheared.evaluateDerivatives(0.3, 0.6);
+    const SurfaceDerivatives d = sheared.calcDerivatives(0.3, 0.6);
     Eigen::Vector2d f = fields.calcFibreDirection(sheared, 0.3, 0.6);
     Eigen::Vector3d f_G = f[0] * d.xu + f[1] * d.xv;
     EXPECT_NEAR(f_G.norm(), 1.0, kTolerance);

@@ -103,17 +103,18 @@ TEST(MuscleGenerator, WrapsASphereWithoutPenetration) {
     const int n = 60;
     for (int i = 0; i <= n; ++i)
         for (int j = 0; j <= n; ++j) {
-            const SurfaceDerivatives d = s.evaluateDerivatives(double(i) / n, double(j) / n);
+            const SurfaceDerivatives d = s.calcDerivatives(double(i) / n, double(j) / n);
             minDistance = std::min(minDistance, sphere.findSignedDistance(d.x).distance_m);
             // orientation: normal away from the sphere, so the Jacobian sign is meaningful
             minJacobian = std::min(minJacobian, d.xu.cross(d.xv).dot(d.x.normalized()));
         }
     for (int j = 0; j <= n; ++j) {
-        maxEdgeError = std::max(maxEdgeError, MuscleGenerator::calcDistanceToPolyline(
-                                                  s.evaluate(0.0, double(j) / n), m.originCurve_G));
         maxEdgeError =
             std::max(maxEdgeError, MuscleGenerator::calcDistanceToPolyline(
-                                       s.evaluate(1.0, double(j) / n), m.insertionCurve_G));
+                                       s.calcPoint(0.0, double(j) / n), m.originCurve_G));
+        maxEdgeError =
+            std::max(maxEdgeError, MuscleGenerator::calcDistanceToPolyline(
+                                       s.calcPoint(1.0, double(j) / n), m.insertionCurve_G));
     }
     EXPECT_GT(minDistance, -kPenetrationTolerance_m);
     EXPECT_LT(minDistance, 2e-3) << "the sheet should rest on the sphere";
@@ -281,14 +282,14 @@ double calcFitError(const KnotVector& knots, const Eigen::Matrix3Xd& curve) {
     const int m = static_cast<int>(curve.cols()), n = basis.getNumBasis();
     Eigen::MatrixXd N(m, n);
     for (int r = 0; r < m; ++r) {
-        const std::vector<double> values = basis.evaluateAll(double(r) / (m - 1), 0);
+        const std::vector<double> values = basis.calcAll(double(r) / (m - 1), 0);
         for (int c = 0; c < n; ++c)
             N(r, c) = values[c];
     }
     const Eigen::MatrixXd P = N.colPivHouseholderQr().solve(Eigen::MatrixXd(curve.transpose()));
     double worst = 0;
     for (int k = 0; k <= 1000; ++k) {
-        const std::vector<double> values = basis.evaluateAll(k / 1000.0, 0);
+        const std::vector<double> values = basis.calcAll(k / 1000.0, 0);
         Eigen::Vector3d x = Eigen::Vector3d::Zero();
         for (int c = 0; c < n; ++c)
             x += values[c] * P.row(c).transpose();
@@ -408,9 +409,9 @@ TEST(MuscleGenerator, ConservativeReleaseSettlesLikeTheFollowerRelease) {
     double maxDifference = 0, minDistance = 1e300;
     for (int i = 0; i <= 40; ++i)
         for (int j = 0; j <= 40; ++j) {
-            const Eigen::Vector3d x = a.restSurface->evaluate(i / 40.0, j / 40.0);
+            const Eigen::Vector3d x = a.restSurface->calcPoint(i / 40.0, j / 40.0);
             maxDifference =
-                std::max(maxDifference, (x - b.restSurface->evaluate(i / 40.0, j / 40.0)).norm());
+                std::max(maxDifference, (x - b.restSurface->calcPoint(i / 40.0, j / 40.0)).norm());
             minDistance = std::min(minDistance, sphere.findSignedDistance(x).distance_m);
         }
     EXPECT_GT(minDistance, -kPenetrationTolerance_m);
@@ -524,7 +525,7 @@ std::pair<double, double> measureEdge(const BSplineBasis& basis, const Eigen::Ma
     const int count = 2000;
     for (int k = 0; k <= count; ++k) {
         const double v = double(k) / count;
-        const std::vector<double> n0 = basis.evaluateAll(v, 0), n2 = basis.evaluateAll(v, 2);
+        const std::vector<double> n0 = basis.calcAll(v, 0), n2 = basis.calcAll(v, 2);
         Eigen::Vector3d x = Eigen::Vector3d::Zero(), xvv = Eigen::Vector3d::Zero();
         for (int j = 0; j < basis.getNumBasis(); ++j) {
             x += n0[j] * row.col(j);

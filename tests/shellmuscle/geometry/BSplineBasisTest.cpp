@@ -53,7 +53,7 @@ TEST(BSplineBasis, PartitionOfUnityNonNegativityAndLinearPrecision) {
             for (double u : samples(k, 97)) {
                 int span = 0;
                 BasisDerivatives d;
-                basis.evaluate(u, 2, span, d);
+                basis.calcNonZero(u, 2, span, d);
                 ASSERT_EQ(d.cols(), p + 1);
                 ASSERT_EQ(d.rows(), 3);
                 EXPECT_NEAR(d.row(0).sum(), 1.0, 1e-14) << k.toString() << " u=" << u;
@@ -85,12 +85,12 @@ TEST(BSplineBasis, DerivativesMatchCentralDifferences) {
             for (size_t e = 0; e + 1 < breaks.size(); ++e)
                 for (double s : {0.13, 0.5, 0.91}) {
                     const double u = breaks[e] + s * (breaks[e + 1] - breaks[e]);
-                    const std::vector<double> n1 = basis.evaluateAll(u, 1);
-                    const std::vector<double> n2 = basis.evaluateAll(u, 2);
-                    const std::vector<double> f1 = basis.evaluateAll(u + h, 0);
-                    const std::vector<double> f0 = basis.evaluateAll(u - h, 0);
-                    const std::vector<double> d1 = basis.evaluateAll(u + h, 1);
-                    const std::vector<double> d0 = basis.evaluateAll(u - h, 1);
+                    const std::vector<double> n1 = basis.calcAll(u, 1);
+                    const std::vector<double> n2 = basis.calcAll(u, 2);
+                    const std::vector<double> f1 = basis.calcAll(u + h, 0);
+                    const std::vector<double> f0 = basis.calcAll(u - h, 0);
+                    const std::vector<double> d1 = basis.calcAll(u + h, 1);
+                    const std::vector<double> d0 = basis.calcAll(u - h, 1);
                     for (int i = 0; i < basis.getNumBasis(); ++i) {
                         const double fd1 = (f1[i] - f0[i]) / (2 * h);
                         const double fd2 = (d1[i] - d0[i]) / (2 * h);
@@ -111,21 +111,21 @@ TEST(BSplineBasis, DerivativesAboveTheDegreeVanish) {
     const BSplineBasis linear(KnotVector::openUniform(1, 3));
     int span = 0;
     BasisDerivatives d;
-    linear.evaluate(0.4, 2, span, d);
+    linear.calcNonZero(0.4, 2, span, d);
     EXPECT_EQ(span, 2);
     EXPECT_EQ(d.row(2).cwiseAbs().maxCoeff(), 0.0);
     EXPECT_DOUBLE_EQ(d(1, 0), -3.0);
     EXPECT_DOUBLE_EQ(d(1, 1), 3.0);
     // Only the requested rows are filled.
-    linear.evaluate(0.4, 0, span, d);
+    linear.calcNonZero(0.4, 0, span, d);
     EXPECT_EQ(d.rows(), 1);
-    EXPECT_THROW(linear.evaluateAll(0.4, 3), Error);
+    EXPECT_THROW(linear.calcAll(0.4, 3), Error);
 }
 
 TEST(BSplineBasis, OpenVectorsInterpolateTheEnds) {
     const BSplineBasis basis(KnotVector::openUniform(4, 3));
-    const std::vector<double> start = basis.evaluateAll(0.0, 0);
-    const std::vector<double> end = basis.evaluateAll(1.0, 0);
+    const std::vector<double> start = basis.calcAll(0.0, 0);
+    const std::vector<double> end = basis.calcAll(1.0, 0);
     EXPECT_DOUBLE_EQ(start.front(), 1.0);
     EXPECT_DOUBLE_EQ(end.back(), 1.0);
     EXPECT_DOUBLE_EQ(std::accumulate(start.begin(), start.end(), 0.0), 1.0);

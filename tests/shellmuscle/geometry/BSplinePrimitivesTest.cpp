@@ -60,7 +60,7 @@ double calcArea(const BSplineSurface& s, int n) {
             for (int a = 0; a < n; ++a)
                 for (int b = 0; b < n; ++b) {
                     const SurfaceDerivatives d =
-                        s.evaluateDerivatives(bu[e] + hu * x[a], bv[f] + hv * x[b]);
+                        s.calcDerivatives(bu[e] + hu * x[a], bv[f] + hv * x[b]);
                     area += w[a] * w[b] * hu * hv * d.xu.cross(d.xv).norm();
                 }
         }
@@ -81,7 +81,7 @@ TEST(BSplinePrimitives, Rectangle) {
     EXPECT_FALSE(s.isRational());
     for (double u : grid(7))
         for (double v : grid(5)) {
-            const SurfaceDerivatives d = s.evaluateDerivatives(u, v);
+            const SurfaceDerivatives d = s.calcDerivatives(u, v);
             EXPECT_LT((d.x - Eigen::Vector3d(2.0 * u, 0.5 * v, 0.0)).norm(), kExact);
             EXPECT_LT((d.xu - Eigen::Vector3d(2.0, 0, 0)).norm(), kExact);
             EXPECT_LT((d.xv - Eigen::Vector3d(0, 0.5, 0)).norm(), kExact);
@@ -111,7 +111,7 @@ TEST(BSplinePrimitives, CylinderRadiusIsExact) {
             EXPECT_EQ(s.getNumV(), 2 * segments + 1);
             for (double u : grid(6))
                 for (double v : grid(64)) {
-                    const Eigen::Vector3d x = s.evaluate(u, v);
+                    const Eigen::Vector3d x = s.calcPoint(u, v);
                     const double error = std::abs(std::hypot(x.y(), x.z()) - R);
                     maxRadiusError = std::max(maxRadiusError, error);
                     EXPECT_LT(error, kExact);
@@ -119,10 +119,10 @@ TEST(BSplinePrimitives, CylinderRadiusIsExact) {
                 }
             // The ends of the arc are at the requested angles.
             EXPECT_LT(
-                (s.evaluate(0, 0) - Eigen::Vector3d(0, R * std::cos(a0), R * std::sin(a0))).norm(),
+                (s.calcPoint(0, 0) - Eigen::Vector3d(0, R * std::cos(a0), R * std::sin(a0))).norm(),
                 kExact);
             EXPECT_LT(
-                (s.evaluate(1, 1) - Eigen::Vector3d(L, R * std::cos(a1), R * std::sin(a1))).norm(),
+                (s.calcPoint(1, 1) - Eigen::Vector3d(L, R * std::cos(a1), R * std::sin(a1))).norm(),
                 kExact);
         }
     }
@@ -134,7 +134,7 @@ TEST(BSplinePrimitives, CylinderNormalsAndCurvature) {
     const BSplineSurface s = makeCylinderPatch(R, 1.0, -0.5, 2.9, 3);
     for (double u : grid(4))
         for (double v : grid(40)) {
-            const SurfaceDerivatives d = s.evaluateDerivatives(u, v);
+            const SurfaceDerivatives d = s.calcDerivatives(u, v);
             const Eigen::Vector3d n = d.xu.cross(d.xv).normalized();
             const Eigen::Vector3d towardsAxis = -Eigen::Vector3d(0, d.x.y(), d.x.z()) / R;
             EXPECT_LT((n - towardsAxis).norm(), 1e-12);
@@ -171,17 +171,17 @@ TEST(BSplinePrimitives, SphereRadiusIsExactIncludingThePole) {
         us.insert(us.end(), {1e-12, 1e-8, 1e-5, 1 - 1e-8});
         for (double u : us)
             for (double v : grid(48)) {
-                const Eigen::Vector3d x = s.evaluate(u, v);
+                const Eigen::Vector3d x = s.calcPoint(u, v);
                 const double error = std::abs(x.norm() - R);
                 maxRadiusError = std::max(maxRadiusError, error);
                 EXPECT_LT(error, kExact) << "u=" << u << " v=" << v;
             }
         // Corner points have the requested polar and azimuth angles.
-        const Eigen::Vector3d c = s.evaluate(1.0, 1.0);
+        const Eigen::Vector3d c = s.calcPoint(1.0, 1.0);
         EXPECT_NEAR(std::acos(c.z() / R), p1, 1e-7);
         if (p1 < kPi - 1e-9)
             EXPECT_NEAR(std::remainder(std::atan2(c.y(), c.x()) - az1, 2 * kPi), 0.0, 1e-12);
-        EXPECT_NEAR(std::acos(s.evaluate(0.0, 0.0).z() / R), p0, 1e-7);
+        EXPECT_NEAR(std::acos(s.calcPoint(0.0, 0.0).z() / R), p0, 1e-7);
     }
     RecordProperty("maxRadiusError", formatNumber(maxRadiusError));
 }
@@ -195,8 +195,8 @@ TEST(BSplinePrimitives, SpherePoleIsACollapsedRow) {
     }
     for (double v : grid(10)) {
         // The rational basis sums to one up to round-off only.
-        EXPECT_LT((s.evaluate(0.0, v) - Eigen::Vector3d(0, 0, R)).norm(), 1e-15);
-        EXPECT_LT((s.evaluate(1.0, v) - Eigen::Vector3d(0, 0, -R)).norm(), 1e-15);
+        EXPECT_LT((s.calcPoint(0.0, v) - Eigen::Vector3d(0, 0, R)).norm(), 1e-15);
+        EXPECT_LT((s.calcPoint(1.0, v) - Eigen::Vector3d(0, 0, -R)).norm(), 1e-15);
     }
 }
 
@@ -208,7 +208,7 @@ TEST(BSplinePrimitives, SphereNormalsAreRadialAndCurvatureIsOneOverR) {
     double maxNormalError = 0.0;
     for (double u : us)
         for (double v : grid(30)) {
-            const SurfaceDerivatives d = s.evaluateDerivatives(u, v);
+            const SurfaceDerivatives d = s.calcDerivatives(u, v);
             const Eigen::Vector3d n = d.xu.cross(d.xv).normalized();
             const double normalError = (n - d.x / R).norm();
             maxNormalError = std::max(maxNormalError, normalError);
@@ -240,8 +240,8 @@ TEST(BSplinePrimitives, RefinedPrimitivesStayExact) {
     const BSplineSurface c = makeCylinderPatch(1.0, 1.0, 0.0, 3.0, 2).elevateDegreeV().refine(2, 3);
     for (double u : grid(20))
         for (double v : grid(20)) {
-            EXPECT_NEAR(s.evaluate(u, v).norm(), 1.0, kExact);
-            const Eigen::Vector3d x = c.evaluate(u, v);
+            EXPECT_NEAR(s.calcPoint(u, v).norm(), 1.0, kExact);
+            const Eigen::Vector3d x = c.calcPoint(u, v);
             EXPECT_NEAR(std::hypot(x.y(), x.z()), 1.0, kExact);
         }
 }

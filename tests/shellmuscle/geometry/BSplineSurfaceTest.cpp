@@ -79,7 +79,7 @@ TEST(BSplineSurface, RejectsWrongSizesAndWeights) {
     EXPECT_THROW(BSplineSurface(k, k, P), Error);
     BSplineSurface s(k, k, Eigen::Matrix3Xd::Zero(3, 16));
     EXPECT_THROW(s.setControlPoints(Eigen::Matrix3Xd::Zero(3, 12)), Error);
-    EXPECT_THROW(s.evaluate(std::nan(""), 0.5), Error);
+    EXPECT_THROW(s.calcPoint(std::nan(""), 0.5), Error);
     try {
         BSplineSurface(k, k, Eigen::Matrix3Xd::Zero(3, 15));
     } catch (const Error& e) {
@@ -98,7 +98,7 @@ TEST(BSplineSurface, RationalBasisIsPartitionOfUnity) {
     for (const BSplineSurface& s : {makeWavyRationalSurface(), makeWavyPolynomialSurface()}) {
         SurfaceBasisValues b;
         for (auto [u, v] : samplePoints(s, 200)) {
-            s.evaluateBasis(u, v, b);
+            s.calcBasis(u, v, b);
             ASSERT_EQ(b.count, (s.getDegreeU() + 1) * (s.getDegreeV() + 1));
             for (int r = 0; r < 6; ++r)
                 EXPECT_NEAR(b.values.row(r).sum(), r == 0 ? 1.0 : 0.0, 1e-12) << "row " << r;
@@ -115,11 +115,11 @@ TEST(BSplineSurface, RationalBasisDerivativesMatchFiniteDifferences) {
     for (auto [u, v] : std::vector<std::pair<double, double>>{
              {0.1, -0.5}, {0.41, 0.9}, {0.77, 1.8}, {0.2, 1.2}, {0.6, -0.9}}) {
         SurfaceBasisValues b, bu1, bu0, bv1, bv0;
-        s.evaluateBasis(u, v, b);
-        s.evaluateBasis(u + h, v, bu1);
-        s.evaluateBasis(u - h, v, bu0);
-        s.evaluateBasis(u, v + h, bv1);
-        s.evaluateBasis(u, v - h, bv0);
+        s.calcBasis(u, v, b);
+        s.calcBasis(u + h, v, bu1);
+        s.calcBasis(u - h, v, bu0);
+        s.calcBasis(u, v + h, bv1);
+        s.calcBasis(u, v - h, bv0);
         ASSERT_EQ(bu1.spanU, b.spanU);
         ASSERT_EQ(bv1.spanV, b.spanV);
         for (int c = 0; c < b.count; ++c) {
@@ -148,12 +148,12 @@ TEST(BSplineSurface, EvaluateDerivativesMatchFiniteDifferences) {
     const BSplineSurface s = makeWavyRationalSurface();
     const double h = 1e-6;
     for (auto [u, v] : std::vector<std::pair<double, double>>{{0.15, -0.3}, {0.7, 1.7}}) {
-        const SurfaceDerivatives d = s.evaluateDerivatives(u, v);
-        EXPECT_LT((d.x - s.evaluate(u, v)).norm(), kExact);
-        const SurfaceDerivatives u1 = s.evaluateDerivatives(u + h, v);
-        const SurfaceDerivatives u0 = s.evaluateDerivatives(u - h, v);
-        const SurfaceDerivatives v1 = s.evaluateDerivatives(u, v + h);
-        const SurfaceDerivatives v0 = s.evaluateDerivatives(u, v - h);
+        const SurfaceDerivatives d = s.calcDerivatives(u, v);
+        EXPECT_LT((d.x - s.calcPoint(u, v)).norm(), kExact);
+        const SurfaceDerivatives u1 = s.calcDerivatives(u + h, v);
+        const SurfaceDerivatives u0 = s.calcDerivatives(u - h, v);
+        const SurfaceDerivatives v1 = s.calcDerivatives(u, v + h);
+        const SurfaceDerivatives v0 = s.calcDerivatives(u, v - h);
         const double tol = 1e-6;
         EXPECT_LT((d.xu - (u1.x - u0.x) / (2 * h)).norm(), tol);
         EXPECT_LT((d.xv - (v1.x - v0.x) / (2 * h)).norm(), tol);
@@ -168,12 +168,12 @@ TEST(BSplineSurface, EvaluateDerivativesWithOtherControlPoints) {
     const BSplineSurface s = makeWavyRationalSurface();
     Eigen::Matrix3Xd moved = 2.0 * s.getControlPoints();
     moved.row(2).array() += 1.0;  // translation: the rational basis sums to one
-    const SurfaceDerivatives a = s.evaluateDerivatives(0.3, 0.4);
-    const SurfaceDerivatives b = s.evaluateDerivatives(0.3, 0.4, moved);
+    const SurfaceDerivatives a = s.calcDerivatives(0.3, 0.4);
+    const SurfaceDerivatives b = s.calcDerivatives(0.3, 0.4, moved);
     EXPECT_LT((b.x - (2.0 * a.x + Eigen::Vector3d::UnitZ())).norm(), kExact);
     EXPECT_LT((b.xu - 2.0 * a.xu).norm(), kExact);
     EXPECT_LT((b.xuv - 2.0 * a.xuv).norm(), 1e-11);
-    EXPECT_THROW(s.evaluateDerivatives(0.3, 0.4, Eigen::Matrix3Xd::Zero(3, 5)), Error);
+    EXPECT_THROW(s.calcDerivatives(0.3, 0.4, Eigen::Matrix3Xd::Zero(3, 5)), Error);
 }
 
 // Largest distance between two surfaces over random points of the (shared) domain, plus corners.
@@ -182,7 +182,7 @@ double g_largestDistance = 0.0;
 double maxDistance(const BSplineSurface& a, const BSplineSurface& b) {
     double d = 0.0;
     for (auto [u, v] : samplePoints(a, 400, 11))
-        d = std::max(d, (a.evaluate(u, v) - b.evaluate(u, v)).norm());
+        d = std::max(d, (a.calcPoint(u, v) - b.calcPoint(u, v)).norm());
     g_largestDistance = std::max(g_largestDistance, d);
     return d;
 }
@@ -254,8 +254,8 @@ TEST(BSplineSurface, RefineSplitsElementsAndKeepsTheSurface) {
         EXPECT_EQ(r.getNumV(), s.getNumV() + s.getKnotsV().getNumElements());
         EXPECT_LT(maxDistance(s, r), kExact);
         // The first and second derivatives are those of the same surface as well.
-        const SurfaceDerivatives a = s.evaluateDerivatives(0.23, 0.71);
-        const SurfaceDerivatives b = r.evaluateDerivatives(0.23, 0.71);
+        const SurfaceDerivatives a = s.calcDerivatives(0.23, 0.71);
+        const SurfaceDerivatives b = r.calcDerivatives(0.23, 0.71);
         EXPECT_LT((a.xu - b.xu).norm(), 1e-10);
         EXPECT_LT((a.xuv - b.xuv).norm(), 1e-9);
         EXPECT_LT((a.xvv - b.xvv).norm(), 1e-9);
@@ -302,7 +302,7 @@ TEST(BSplineSurface, FitReproducesASurfaceOfTheSpace) {
     Eigen::Matrix3Xd points(3, pu.size() * pv.size());
     for (size_t b = 0; b < pv.size(); ++b)
         for (size_t a = 0; a < pu.size(); ++a)
-            points.col(a + pu.size() * b) = s.evaluate(pu[a], pv[b]);
+            points.col(a + pu.size() * b) = s.calcPoint(pu[a], pv[b]);
     const BSplineSurface fit =
         BSplineSurface::fitLeastSquares(points, pu, pv, s.getKnotsU(), s.getKnotsV());
     EXPECT_FALSE(fit.isRational());
@@ -344,7 +344,7 @@ TEST(BSplineSurface, FitOfAPlaneWithChordLengthParameters) {
     const BSplineSurface fit = BSplineSurface::fitLeastSquares(
         points, pu, pv, KnotVector::openUniform(2, 3), KnotVector::openUniform(2, 2));
     for (auto [u, v] : samplePoints(fit, 100)) {
-        const Eigen::Vector3d x = fit.evaluate(u, v);
+        const Eigen::Vector3d x = fit.calcPoint(u, v);
         EXPECT_NEAR(x.z() - 0.5 * x.x() + x.y(), 0.0, 1e-12);
     }
 }
@@ -400,15 +400,15 @@ TEST(BSplineSurface, EvaluationDoesNotAllocate) {
     double sum = 0.0;
     const long before = test::getNumAllocations();
     for (int i = 0; i < 50; ++i) {
-        s.evaluateBasis(0.02 * i, -1.0 + 0.06 * i, b);
-        sum += b.values(4, 0) + s.evaluate(0.3, 0.02 * i).x() +
-               s.evaluateDerivatives(0.01 * i, 0.5, moved).xuv.z();
+        s.calcBasis(0.02 * i, -1.0 + 0.06 * i, b);
+        sum += b.values(4, 0) + s.calcPoint(0.3, 0.02 * i).x() +
+               s.calcDerivatives(0.01 * i, 0.5, moved).xuv.z();
     }
     EXPECT_EQ(test::getNumAllocations() - before, 0);
     EXPECT_TRUE(std::isfinite(sum));
-    // The counter does see allocations (evaluateAll returns a std::vector).
+    // The counter does see allocations (calcAll returns a std::vector).
     const long beforeAll = test::getNumAllocations();
-    const std::vector<double> all = s.getBasisU().evaluateAll(0.3, 1);
+    const std::vector<double> all = s.getBasisU().calcAll(0.3, 1);
     EXPECT_GT(test::getNumAllocations() - beforeAll, 0);
     EXPECT_EQ(static_cast<int>(all.size()), s.getNumU());
 }

@@ -64,7 +64,7 @@ TEST_F(SurfaceVtpWriterTest, WritesPointsTrianglesAndFields) {
     EXPECT_EQ(writer.getNumPoints(), 20);
     EXPECT_EQ(writer.getNumTriangles(), 24);
     writer.addScalarField("u times v", [](double u, double v) { return u * v; });
-    writer.addVectorField("position", [&](double u, double v) { return cylinder.evaluate(u, v); });
+    writer.addVectorField("position", [&](double u, double v) { return cylinder.calcPoint(u, v); });
     Eigen::Matrix3Xd moved = cylinder.getControlPoints();
     moved.row(2).array() += 0.5;
     writer.write(path("cylinder.vtp"), moved);
@@ -85,7 +85,7 @@ TEST_F(SurfaceVtpWriterTest, WritesPointsTrianglesAndFields) {
             const Eigen::Vector2d p = writer.getParameters(i, j);
             EXPECT_NEAR(p[0], i / 4.0, 1e-15);
             EXPECT_NEAR(p[1], j / 3.0, 1e-15);
-            const Eigen::Vector3d x = cylinder.evaluate(p[0], p[1]);
+            const Eigen::Vector3d x = cylinder.calcPoint(p[0], p[1]);
             EXPECT_NEAR(points[3 * k + 0], x[0], 1e-10);
             EXPECT_NEAR(points[3 * k + 1], x[1], 1e-10);
             EXPECT_NEAR(points[3 * k + 2], x[2] + 0.5, 1e-10);  // the given control points
@@ -106,7 +106,7 @@ TEST_F(SurfaceVtpWriterTest, WritesPointsTrianglesAndFields) {
     };
     const Eigen::Vector3d a = pointAt(int(connectivity[0])), b = pointAt(int(connectivity[1])),
                           c = pointAt(int(connectivity[2]));
-    const SurfaceDerivatives d = cylinder.evaluateDerivatives(0.1, 0.1);
+    const SurfaceDerivatives d = cylinder.calcDerivatives(0.1, 0.1);
     EXPECT_GT((b - a).cross(c - a).dot(d.xu.cross(d.xv)), 0.0);
 }
 

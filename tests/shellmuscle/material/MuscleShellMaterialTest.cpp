@@ -147,7 +147,7 @@ TEST(MuscleShellMaterialTest, ForceVelocityAndParalysisScaleTheActiveStressOnly)
 
     p.fibreStretchRate_per_s = -2.0;  // shortening: less force
     const FibreStress shortening = material.calcFibreStress(lambda, p);
-    EXPECT_NEAR(shortening.active, isometric * ForceVelocity().evaluate(-2.0).value, 1e-9);
+    EXPECT_NEAR(shortening.active, isometric * ForceVelocity().calcValue(-2.0).value, 1e-9);
     EXPECT_LT(shortening.active, isometric);
     expectConsistent(material, makeState(false, lambda, 0.9, 0.0), p);
 
@@ -188,7 +188,7 @@ TEST(MuscleShellMaterialTest, OptimalStretchShiftsThePeak) {
     const auto p = makeParameters(1.0, 0.0, Eigen::Vector2d(1, 0));
     EXPECT_NEAR(material.calcFibreStress(1.2, p).active, 3e5, 1e-9);
     EXPECT_NEAR(material.calcFibreStress(1.2, p).derivative,
-                3e5 * material.getPassiveFibre().evaluate(1.0).derivative / 1.2, 1e-6);
+                3e5 * material.getPassiveFibre().calcValue(1.0).derivative / 1.2, 1e-6);
     EXPECT_LT(material.calcFibreStress(1.0, p).active, 3e5);
     double energy = 1;
     material.calcFibreStress(1.0, p, &energy);

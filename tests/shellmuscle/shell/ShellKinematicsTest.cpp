@@ -48,7 +48,7 @@ struct PointSetup {
 
 PointSetup makePoint(const BSplineSurface& s, double u, double v, unsigned seed) {
     SurfaceBasisValues values;
-    s.evaluateBasis(u, v, values);
+    s.calcBasis(u, v, values);
     PointSetup setup;
     setup.basis = values.values.leftCols(values.count);
     setup.x.resize(3, values.count);
@@ -63,7 +63,7 @@ PointSetup makePoint(const BSplineSurface& s, double u, double v, unsigned seed)
 // Strains relative to a fixed (arbitrary) reference metric and curvature.
 void calcStrains(ShellKinematics& kin, const PointSetup& p, const Eigen::Matrix3Xd& x,
                  Eigen::Vector3d& eps, Eigen::Vector3d& kappa) {
-    kin.compute(p.basis, x, true);
+    kin.calc(p.basis, x, true);
     ShellSectionState state;
     state.A = Eigen::Vector3d(1.1, 0.9, 0.1);
     state.B = Eigen::Vector3d(0.2, -0.1, 0.05);
@@ -76,13 +76,13 @@ TEST(ShellKinematics, GeometryMatchesSurfaceDerivatives) {
     const BSplineSurface s = makeCurvedSurface();
     const double u = 0.63, v = 0.27;
     SurfaceBasisValues values;
-    s.evaluateBasis(u, v, values);
+    s.calcBasis(u, v, values);
     Eigen::Matrix3Xd x(3, values.count);
     for (int c = 0; c < values.count; ++c)
         x.col(c) = s.getControlPoints().col(values.controlPoint[c]);
     ShellKinematics kin(values.count);
-    ASSERT_TRUE(kin.compute(values.values.leftCols(values.count), x, true));
-    const SurfaceDerivatives d = s.evaluateDerivatives(u, v);
+    ASSERT_TRUE(kin.calc(values.values.leftCols(values.count), x, true));
+    const SurfaceDerivatives d = s.calcDerivatives(u, v);
     const ShellPointGeometry& g = kin.getGeometry();
     EXPECT_LT((g.x - d.x).norm(), 1e-12);
     EXPECT_LT((g.a1 - d.xu).norm(), 1e-12);
@@ -102,7 +102,7 @@ TEST_P(ShellKinematicsDerivatives, FirstDerivativesMatchFiniteDifferences) {
     const PointSetup p = makePoint(s, GetParam().first, GetParam().second, 3);
     const int n = static_cast<int>(p.x.cols());
     ShellKinematics kin(n);
-    ASSERT_TRUE(kin.compute(p.basis, p.x, true));
+    ASSERT_TRUE(kin.calc(p.basis, p.x, true));
     Eigen::MatrixXd dEps, dKappa;
     kin.getStrainJacobians(dEps, dKappa);
 
@@ -134,13 +134,13 @@ TEST_P(ShellKinematicsDerivatives, SecondDerivativesMatchFiniteDifferences) {
     const int n = static_cast<int>(p.x.cols());
     const Eigen::Vector3d weightN(0.7, -1.3, 0.4), weightM(-0.6, 0.9, 1.7);
     ShellKinematics kin(n);
-    ASSERT_TRUE(kin.compute(p.basis, p.x, true));
+    ASSERT_TRUE(kin.calc(p.basis, p.x, true));
     kin.prepareSecondDerivatives(weightN, weightM);
 
     // Gradient of weightN . eps + weightM . kappa, analytic, at a configuration.
     ShellKinematics probe(n);
     const auto gradient = [&](const Eigen::Matrix3Xd& x) {
-        probe.compute(p.basis, x, true);
+        probe.calc(p.basis, x, true);
         Eigen::MatrixXd dEps, dKappa;
         probe.getStrainJacobians(dEps, dKappa);
         Eigen::VectorXd g = dEps.transpose() * weightN + dKappa.transpose() * weightM;
@@ -177,7 +177,7 @@ TEST(ShellKinematics, MembraneOnlySkipsCurvature) {
     const BSplineSurface s = makeCurvedSurface();
     const PointSetup p = makePoint(s, 0.3, 0.6, 9);
     ShellKinematics kin(static_cast<int>(p.x.cols()));
-    ASSERT_TRUE(kin.compute(p.basis, p.x, false));
+    ASSERT_TRUE(kin.calc(p.basis, p.x, false));
     kin.prepareSecondDerivatives(Eigen::Vector3d(1, 2, 3), Eigen::Vector3d(4, 5, 6));
     // Only the membrane part remains: a multiple of the identity.
     const Eigen::Matrix3d block = kin.calcSecondDerivativeBlock(1, 2);

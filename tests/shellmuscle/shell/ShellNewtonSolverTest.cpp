@@ -123,7 +123,7 @@ TEST(ShellPatchTest, UniformTractionGivesExactHomogeneousStretch) {
         const int* cps = m.getElementControlPoints(point.element);
         for (int c = 0; c < m.getNumElementControlPoints(); ++c)
             xe.col(c) = solver.getPositions().col(cps[c]);
-        kinematics.compute(m.getBasis(q), xe, true);
+        kinematics.calc(m.getBasis(q), xe, true);
         ShellSectionState state;
         state.A = point.A;
         state.B = point.B;
@@ -170,7 +170,7 @@ double calcPlateDeflection(bool half, double rotation, bool nonlinear) {
         solver.solveLinear(1.0);
     const Eigen::Matrix3Xd& x = solver.getPositions();
     const double uMid = half ? 1.0 : 0.5;
-    return -solver.getModel().getReferenceSurface().evaluateDerivatives(uMid, 0.5, x).x[2];
+    return -solver.getModel().getReferenceSurface().calcDerivatives(uMid, 0.5, x).x[2];
 }
 
 TEST(ShellSymmetry, HalfModelMatchesFullModel) {

@@ -185,7 +185,7 @@ private:
     };
     void checkBody(int i, const char* where) const;
     // Per element bounding spheres of the control points at x_G (centre, radius), into m_spheres.
-    void computeElementSpheres(const ShellModel& model, const Eigen::Matrix3Xd& x_G) const;
+    void calcElementSpheres(const ShellModel& model, const Eigen::Matrix3Xd& x_G) const;
     bool isBodyReachable(const Body& body) const;
     bool isElementNear(const Body& body, int e) const;
     void checkShiftSize(const ShellModel& model) const;

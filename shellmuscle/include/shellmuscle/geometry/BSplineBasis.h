@@ -35,11 +35,11 @@ public:
     /// (<= kMaxBasisDerivative, derivatives of order > p are zero).
     /// @param[out] span  knot span index; the functions are N_{span-p} .. N_{span}
     /// @param[out] ders  (numDerivatives+1) x (p+1)
-    void evaluate(double u, int numDerivatives, int& span, BasisDerivatives& ders) const;
+    void calcNonZero(double u, int numDerivatives, int& span, BasisDerivatives& ders) const;
 
     /// All n basis functions (or their derivativeOrder-th derivative) at u, zeros included.
     /// Allocates: for tests and tools, not for inner loops.
-    std::vector<double> evaluateAll(double u, int derivativeOrder) const;
+    std::vector<double> calcAll(double u, int derivativeOrder) const;
 
 private:
     KnotVector m_knots;

@@ -73,14 +73,14 @@ public:
     /// belongs to control point (spanU - p + a, spanV - q + b). Parameters outside the domain are
     /// clamped to it.
     /// @throws shellmuscle::Error if u or v is not finite
-    void evaluateBasis(double u, double v, SurfaceBasisValues& out) const;
+    void calcBasis(double u, double v, SurfaceBasisValues& out) const;
     /// Point on the surface.
-    Eigen::Vector3d evaluate(double u, double v) const;
+    Eigen::Vector3d calcPoint(double u, double v) const;
     /// Point and first and second parametric derivatives, with the given control points (same
     /// layout as getControlPoints(); lets a deformed configuration reuse this basis).
-    SurfaceDerivatives evaluateDerivatives(double u, double v) const;
-    SurfaceDerivatives evaluateDerivatives(double u, double v,
-                                           const Eigen::Matrix3Xd& controlPoints) const;
+    SurfaceDerivatives calcDerivatives(double u, double v) const;
+    SurfaceDerivatives calcDerivatives(double u, double v,
+                                       const Eigen::Matrix3Xd& controlPoints) const;
 
     /// Knot insertion (Boehm, in homogeneous coordinates w P, w): inserts u `times` times into
     /// the u (or v) knot vector. The surface is geometrically unchanged.

@@ -25,10 +25,10 @@ class ActiveForceLength {
 public:
     explicit ActiveForceLength(ForceLengthShape shape = ForceLengthShape::ThelenGaussian,
                                double gaussianWidth = 0.45);
-    CurveValue evaluate(double normalizedStretch) const;
+    CurveValue calcValue(double normalizedStretch) const;
     /// Antiderivative int_0^l f_L(s) ds (dimensionless), the active fibre energy for a fixed
     /// activation: closed form (erf for the Gaussian, cubic pieces for Blemker 2005).
-    double evaluateIntegral(double normalizedStretch) const;
+    double calcIntegral(double normalizedStretch) const;
     ForceLengthShape getShape() const { return m_shape; }
     double getGaussianWidth() const { return m_width; }
 
@@ -50,10 +50,10 @@ enum class PassiveFiberShape {
 class PassiveFiberForce {
 public:
     explicit PassiveFiberForce(PassiveFiberShape shape = PassiveFiberShape::Blemker2005);
-    CurveValue evaluate(double normalizedStretch) const;
+    CurveValue calcValue(double normalizedStretch) const;
     /// Antiderivative int_0^l f_P(s) ds (dimensionless; zero for l <= 1), the passive fibre
     /// energy: closed form.
-    double evaluateIntegral(double normalizedStretch) const;
+    double calcIntegral(double normalizedStretch) const;
     PassiveFiberShape getShape() const { return m_shape; }
 
 private:
@@ -71,7 +71,7 @@ public:
     /// @param eccentricPlateau        fEcc, force ratio for fast lengthening (default 1.8)
     explicit ForceVelocity(double maxContractionVelocity = 10.0, double curvature = 0.25,
                            double eccentricPlateau = 1.8);
-    CurveValue evaluate(double stretchRate_perSecond) const;
+    CurveValue calcValue(double stretchRate_perSecond) const;
     double getMaxContractionVelocity() const { return m_vmax; }
 
 private:

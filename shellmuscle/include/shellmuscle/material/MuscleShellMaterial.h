@@ -132,8 +132,8 @@ private:
                                            const ShellMaterialParameters& parameters);
     void checkParameters(const ShellMaterialParameters& parameters) const;
     // calcFibreStress without the parameter checks (done once per section).
-    FibreStress evaluateFibre(double stretch, const ShellMaterialParameters& parameters,
-                              double* energy) const;
+    FibreStress calcFibreStressUnchecked(double stretch, const ShellMaterialParameters& parameters,
+                                         double* energy) const;
 
     MuscleMaterialProperties m_properties;
     ActiveForceLength m_forceLength;

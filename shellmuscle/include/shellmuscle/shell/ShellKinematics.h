@@ -22,7 +22,7 @@ struct ShellPointGeometry {
 };
 
 /// Workspace that evaluates the kinematics of one quadrature point at a time. Sized once for the
-/// number of control points per element; compute() and the derivative queries never allocate.
+/// number of control points per element; calc() and the derivative queries never allocate.
 ///
 /// Degrees of freedom are the Cartesian coordinates of the element's control points, ordered
 /// (point 0: x, y, z), (point 1: x, y, z), ... Derivatives are returned per control point as 3 x 3
@@ -37,8 +37,8 @@ public:
     /// Geometry and first derivatives at a point with basis values `basis` (6 x n: R, R_u, R_v,
     /// R_uu, R_uv, R_vv) and the element's current control points x (3 x n).
     /// @return false if the surface is degenerate there (j = 0 or not finite, bending only)
-    bool compute(const Eigen::Ref<const Eigen::Matrix<double, 6, Eigen::Dynamic>>& basis,
-                 const Eigen::Ref<const Eigen::Matrix3Xd>& x, bool bending);
+    bool calc(const Eigen::Ref<const Eigen::Matrix<double, 6, Eigen::Dynamic>>& basis,
+              const Eigen::Ref<const Eigen::Matrix3Xd>& x, bool bending);
 
     const ShellPointGeometry& getGeometry() const { return m_geometry; }
     /// d eps / d x_k (3 x 3): eps = [eps_11, eps_22, 2 eps_12].
@@ -60,7 +60,7 @@ public:
 private:
     int m_n = 0;
     bool m_bending = true;
-    const double* m_basis = nullptr;  // 6 x n column-major, valid between compute() calls
+    const double* m_basis = nullptr;  // 6 x n column-major, valid between calc() calls
     ShellPointGeometry m_geometry;
     std::vector<Eigen::Matrix3d> m_dEps, m_dKappa;
     // Bending: T_k = d(a1 x a2)/dx_k, A3_k = d a3 / dx_k, their contractions with a3 and M.

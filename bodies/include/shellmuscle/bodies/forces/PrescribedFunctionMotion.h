@@ -36,7 +36,8 @@ public:
                                       SimTK::Real* qdotdot) const override;
 
 private:
-    void evaluate(const SimTK::State& state, int nq, int derivativeOrder, SimTK::Real* out) const;
+    void calcDerivative(const SimTK::State& state, int nq, int derivativeOrder,
+                        SimTK::Real* out) const;
 
     std::vector<std::shared_ptr<const SimTK::Function>> m_functions;
 };

@@ -66,9 +66,9 @@ public:
 
     /// The TNLP's objective, gradient and Hessian (full symmetric n x n) at `a`, evaluated
     /// through the same eval_f / eval_grad_f / eval_h calls Ipopt makes (for derivative checks).
-    double evalObjective(const ActivationQpProblem& problem, const Eigen::VectorXd& a);
-    Eigen::VectorXd evalGradient(const ActivationQpProblem& problem, const Eigen::VectorXd& a);
-    Eigen::MatrixXd evalHessian(const ActivationQpProblem& problem, const Eigen::VectorXd& a);
+    double calcObjective(const ActivationQpProblem& problem, const Eigen::VectorXd& a);
+    Eigen::VectorXd calcGradient(const ActivationQpProblem& problem, const Eigen::VectorXd& a);
+    Eigen::MatrixXd calcHessian(const ActivationQpProblem& problem, const Eigen::VectorXd& a);
 
     /// Closed-form minimiser without bounds: (A^T W A + (eps + s) I)^-1 (A^T W d + s aPrevious).
     static Eigen::VectorXd solveUnconstrained(const ActivationQpProblem& problem);
