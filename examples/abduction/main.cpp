@@ -43,7 +43,7 @@ struct Arguments {
 };
 
 // The flags of README.md, with their defaults from Arguments.
-void addFlags(CLI::App& app, Arguments& a, std::string& muscleList) {
+void addFlags(CLI::App& app, Arguments& a) {
     app.add_option("--out", a.out, "output folder");
     app.add_option("--duration", a.duration_s, "duration of the 0 -> angle rotation (s)")
         ->check(examples::greaterThan(0));
@@ -62,7 +62,14 @@ void addFlags(CLI::App& app, Arguments& a, std::string& muscleList) {
                  "registered markers as they are (no GH re-centring, no scaling)");
     app.add_flag("--trc-model-landmarks", a.trcModelLandmarks,
                  "targets = the model's own EM, EL rotated by the subject's humerus rotation");
-    app.add_option("--muscles", muscleList, "keep only these muscles (comma-separated)")
+    app.add_option_function<std::string>(
+           "--muscles",
+           [&a](const std::string& list) {
+               std::stringstream names(list);
+               for (std::string name; std::getline(names, name, ',');)
+                   a.muscles.push_back(name);
+           },
+           "keep only these muscles (comma-separated)")
         ->type_name("NAME,NAME,...")
         ->default_str("all");
     app.add_flag("--no-gravity", "switch gravity off")->each([&a](const std::string&) {
@@ -175,130 +182,119 @@ void report(const std::string& name, const ControlRunResult& r,
               << perNewton * newton << " s of them at the re-solve cost per iteration)\n";
 }
 
+// The program once its flags are parsed.
+int run(const Arguments& args) {
+    std::filesystem::create_directories(args.out);
+    const auto build0 = std::chrono::steady_clock::now();
+    ReducedShoulderOptions modelOptions;
+    modelOptions.muscleNames = args.muscles;
+    modelOptions.gravity = args.gravity;
+    modelOptions.sigmaMax_Pa = args.sigmaMax_Pa;
+    modelOptions.bending = args.bending;
+    auto model = ReducedShoulderModel::makeDefault(modelOptions);
+    SimTK::State state = model->initializeState();
+    const ShellMuscleSubsystem& muscles = model->getMuscles();
+    std::cout << "reduced shoulder with " << muscles.getNumMuscles() << " muscles built in "
+              << std::chrono::duration<double>(std::chrono::steady_clock::now() - build0).count()
+              << " s\n";
+    for (const std::string& note : model->getNotes())
+        std::cout << "  note: " << note << "\n";
+    if (args.strength) {
+        // each muscle's pull at full activation in the rest posture (the others at minimum)
+        std::cout << "insertion force at activation 1, rest posture:";
+        for (int m = 0; m < muscles.getNumMuscles(); ++m) {
+            SimTK::State s = state;
+            muscles.setActivation(s, m, 1.0);
+            try {
+                model->getSystem().realize(s, SimTK::Stage::Dynamics);
+                std::cout << " " << muscles.getMuscle(m).getName() << " "
+                          << muscles.getInsertionLoad(s, m).force_G_N.norm() << " N";
+            } catch (const std::exception&) {
+                std::cout << " " << muscles.getMuscle(m).getName() << " (no solve)";
+            }
+        }
+        std::cout << "\n";
+    }
+    ShellMuscleActuatorModel::Options actuatorOptions;
+    actuatorOptions.activationStep = 2e-3;  // the muscles solve to 5e-4 relative
+    ShellMuscleActuatorModel actuators(muscles, actuatorOptions);
+    InverseController::Options options;
+    options.integratorAccuracy = args.accuracy;
+    options.warn = [](const std::string& m) { std::cerr << "abduction: " << m << "\n"; };
+
+    bool incomplete = false;  // a run that stopped early makes the exit status 2
+
+    // 1. scapular-plane abduction
+    const ScapularPlaneAbduction task =
+        makeScapularPlaneAbduction(*model, args.angle_deg * M_PI / 180, args.duration_s);
+    std::cout << "scapular plane " << task.planeAngleFromFrontal_deg
+              << " deg anterior of the frontal plane, axis (" << task.axis_G.transpose() << ")\n";
+    {
+        MuscleSceneVtpWriter vtp(muscles, args.out, "abduction", 21, 9);
+        for (const std::string& b : {"thorax", "clavicle", "scapula", "humerus", "forearm"})
+            vtp.addBone(b, model->getBodyIndex(b), model->getDescription().getBone(b).mesh);
+        InverseController controller(model->getSystem(), actuators, task.targets, options);
+        const double d0 = actuators.getDerivativeWallTime_s();
+        const long long ds0 = actuators.getNumDerivativeSolves(),
+                        dn0 = actuators.getNumDerivativeNewtonIterations(),
+                        s0 = muscles.getNumSolves(), n0 = muscles.getNumNewtonIterations();
+        controller.initializeActivations(state);
+        const double end = args.end_s > 0 ? args.end_s : args.duration_s;
+        const ControlRunResult r =
+            runWithFrames(controller, *model, state, end, args.vtpFrames, vtp);
+        writeLog(r, args.out, "abduction");
+        std::cout << "  wrote " << vtp.getIndexPath() << "\n";
+        report("scapular-plane abduction", r, actuators, muscles, d0, ds0, s0, n0, dn0,
+               state.getTime());
+        incomplete = incomplete || !r.completed;
+    }
+
+    // 2. the ABD01 trial
+    if (args.runTrc) {
+        if (!std::filesystem::exists(args.trc)) {
+            std::cout << "trial: " << args.trc << " not found, skipped\n";
+            return incomplete ? 2 : 0;
+        }
+        MarkerAbductionOptions mo;
+        mo.start_s = args.trcStart_s;
+        mo.end_s = args.trcEnd_s;
+        mo.relativeToGlenohumeral = !args.trcRaw;
+        mo.scaleToModel = !args.trcRaw;
+        mo.modelLandmarks = args.trcModelLandmarks;
+        const MarkerAbduction trial = makeMarkerAbduction(*model, args.trc, mo);
+        std::cout << "trial " << args.trc << " [" << args.trcStart_s << ", " << args.trcEnd_s
+                  << "] s: thorax registration RMS " << 1e3 * trial.registration.rmsResidual_m
+                  << " mm, scale " << trial.scale << ", elevation " << trial.startElevation_deg
+                  << " -> max " << trial.maxElevation_deg << " deg, initial pose fit "
+                  << 1e3 * trial.initialFitResidual_m << " mm\n";
+        SimTK::State s = model->initializeState();
+        setHumerusRotation(*model, s, trial.R_initial);
+        model->getSystem().realize(s, SimTK::Stage::Position);
+        MuscleSceneVtpWriter vtp(muscles, args.out, "trial", 21, 9);
+        for (const std::string& b : {"thorax", "clavicle", "scapula", "humerus", "forearm"})
+            vtp.addBone(b, model->getBodyIndex(b), model->getDescription().getBone(b).mesh);
+        InverseController controller(model->getSystem(), actuators, trial.targets, options);
+        const double d0 = actuators.getDerivativeWallTime_s();
+        const long long ds0 = actuators.getNumDerivativeSolves(),
+                        dn0 = actuators.getNumDerivativeNewtonIterations(),
+                        s0 = muscles.getNumSolves(), n0 = muscles.getNumNewtonIterations();
+        controller.initializeActivations(s);
+        const ControlRunResult r =
+            runWithFrames(controller, *model, s, trial.duration_s, args.vtpFrames, vtp);
+        writeLog(r, args.out, "trial");
+        std::cout << "  wrote " << vtp.getIndexPath() << "\n";
+        report("trial", r, actuators, muscles, d0, ds0, s0, n0, dn0, s.getTime());
+        incomplete = incomplete || !r.completed;
+    }
+    return incomplete ? 2 : 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-    Arguments args;
-    std::string muscleList;
-    CLI::App app{
+    return examples::runProgram<Arguments>(
+        argc, argv, "abduction",
         "The inverse controller drives the default model's seven surface muscles "
         "through a scapular-plane abduction and the ABD01 trial (see README.md).",
-        "abduction"};
-    examples::showDefaults(app);
-    addFlags(app, args, muscleList);
-    if (const int status = examples::parseCommandLine(app, argc, argv); status >= 0)
-        return status;
-    std::stringstream list(muscleList);
-    for (std::string name; std::getline(list, name, ',');)
-        args.muscles.push_back(name);
-    try {
-        std::filesystem::create_directories(args.out);
-        const auto build0 = std::chrono::steady_clock::now();
-        ReducedShoulderOptions modelOptions;
-        modelOptions.muscleNames = args.muscles;
-        modelOptions.gravity = args.gravity;
-        modelOptions.sigmaMax_Pa = args.sigmaMax_Pa;
-        modelOptions.bending = args.bending;
-        auto model = ReducedShoulderModel::makeDefault(modelOptions);
-        SimTK::State state = model->initializeState();
-        const ShellMuscleSubsystem& muscles = model->getMuscles();
-        std::cout
-            << "reduced shoulder with " << muscles.getNumMuscles() << " muscles built in "
-            << std::chrono::duration<double>(std::chrono::steady_clock::now() - build0).count()
-            << " s\n";
-        for (const std::string& note : model->getNotes())
-            std::cout << "  note: " << note << "\n";
-        if (args.strength) {
-            // each muscle's pull at full activation in the rest posture (the others at minimum)
-            std::cout << "insertion force at activation 1, rest posture:";
-            for (int m = 0; m < muscles.getNumMuscles(); ++m) {
-                SimTK::State s = state;
-                muscles.setActivation(s, m, 1.0);
-                try {
-                    model->getSystem().realize(s, SimTK::Stage::Dynamics);
-                    std::cout << " " << muscles.getMuscle(m).getName() << " "
-                              << muscles.getInsertionLoad(s, m).force_G_N.norm() << " N";
-                } catch (const std::exception&) {
-                    std::cout << " " << muscles.getMuscle(m).getName() << " (no solve)";
-                }
-            }
-            std::cout << "\n";
-        }
-        ShellMuscleActuatorModel::Options actuatorOptions;
-        actuatorOptions.activationStep = 2e-3;  // the muscles solve to 5e-4 relative
-        ShellMuscleActuatorModel actuators(muscles, actuatorOptions);
-        InverseController::Options options;
-        options.integratorAccuracy = args.accuracy;
-        options.warn = [](const std::string& m) { std::cerr << "abduction: " << m << "\n"; };
-
-        bool incomplete = false;  // a run that stopped early makes the exit status 2
-
-        // 1. scapular-plane abduction
-        const ScapularPlaneAbduction task =
-            makeScapularPlaneAbduction(*model, args.angle_deg * M_PI / 180, args.duration_s);
-        std::cout << "scapular plane " << task.planeAngleFromFrontal_deg
-                  << " deg anterior of the frontal plane, axis (" << task.axis_G.transpose()
-                  << ")\n";
-        {
-            MuscleSceneVtpWriter vtp(muscles, args.out, "abduction", 21, 9);
-            for (const std::string& b : {"thorax", "clavicle", "scapula", "humerus", "forearm"})
-                vtp.addBone(b, model->getBodyIndex(b), model->getDescription().getBone(b).mesh);
-            InverseController controller(model->getSystem(), actuators, task.targets, options);
-            const double d0 = actuators.getDerivativeWallTime_s();
-            const long long ds0 = actuators.getNumDerivativeSolves(),
-                            dn0 = actuators.getNumDerivativeNewtonIterations(),
-                            s0 = muscles.getNumSolves(), n0 = muscles.getNumNewtonIterations();
-            controller.initializeActivations(state);
-            const double end = args.end_s > 0 ? args.end_s : args.duration_s;
-            const ControlRunResult r =
-                runWithFrames(controller, *model, state, end, args.vtpFrames, vtp);
-            writeLog(r, args.out, "abduction");
-            std::cout << "  wrote " << vtp.getIndexPath() << "\n";
-            report("scapular-plane abduction", r, actuators, muscles, d0, ds0, s0, n0, dn0,
-                   state.getTime());
-            incomplete = incomplete || !r.completed;
-        }
-
-        // 2. the ABD01 trial
-        if (args.runTrc) {
-            if (!std::filesystem::exists(args.trc)) {
-                std::cout << "trial: " << args.trc << " not found, skipped\n";
-                return incomplete ? 2 : 0;
-            }
-            MarkerAbductionOptions mo;
-            mo.start_s = args.trcStart_s;
-            mo.end_s = args.trcEnd_s;
-            mo.relativeToGlenohumeral = !args.trcRaw;
-            mo.scaleToModel = !args.trcRaw;
-            mo.modelLandmarks = args.trcModelLandmarks;
-            const MarkerAbduction trial = makeMarkerAbduction(*model, args.trc, mo);
-            std::cout << "trial " << args.trc << " [" << args.trcStart_s << ", " << args.trcEnd_s
-                      << "] s: thorax registration RMS " << 1e3 * trial.registration.rmsResidual_m
-                      << " mm, scale " << trial.scale << ", elevation " << trial.startElevation_deg
-                      << " -> max " << trial.maxElevation_deg << " deg, initial pose fit "
-                      << 1e3 * trial.initialFitResidual_m << " mm\n";
-            SimTK::State s = model->initializeState();
-            setHumerusRotation(*model, s, trial.R_initial);
-            model->getSystem().realize(s, SimTK::Stage::Position);
-            MuscleSceneVtpWriter vtp(muscles, args.out, "trial", 21, 9);
-            for (const std::string& b : {"thorax", "clavicle", "scapula", "humerus", "forearm"})
-                vtp.addBone(b, model->getBodyIndex(b), model->getDescription().getBone(b).mesh);
-            InverseController controller(model->getSystem(), actuators, trial.targets, options);
-            const double d0 = actuators.getDerivativeWallTime_s();
-            const long long ds0 = actuators.getNumDerivativeSolves(),
-                            dn0 = actuators.getNumDerivativeNewtonIterations(),
-                            s0 = muscles.getNumSolves(), n0 = muscles.getNumNewtonIterations();
-            controller.initializeActivations(s);
-            const ControlRunResult r =
-                runWithFrames(controller, *model, s, trial.duration_s, args.vtpFrames, vtp);
-            writeLog(r, args.out, "trial");
-            std::cout << "  wrote " << vtp.getIndexPath() << "\n";
-            report("trial", r, actuators, muscles, d0, ds0, s0, n0, dn0, s.getTime());
-            incomplete = incomplete || !r.completed;
-        }
-        return incomplete ? 2 : 0;
-    } catch (const std::exception& e) {
-        std::cerr << "abduction: " << e.what() << "\n";
-        return 1;
-    }
+        addFlags, run);
 }

@@ -40,63 +40,57 @@ void addFlags(CLI::App& app, Arguments& a) {
         ->type_name("TABLE.csv");
 }
 
+// The program once its flags are parsed.
+int run(const Arguments& args) {
+    using namespace shellmuscle;
+    std::filesystem::create_directories(args.out);
+    PlanarArmModel::Options armOptions;
+    armOptions.numMuscles = args.muscles;
+    PlanarArmModel arm(armOptions);
+    SimTK::State state = arm.makeState();
+    const Eigen::Vector3d centre(0.30, 0.20, 0);
+    const double w = 2 * M_PI / args.period_s, r = args.radius_m;
+    auto circle = std::make_shared<FunctionTargetTrajectory>(
+        [=](double t, Eigen::Vector3d& p, Eigen::Vector3d& v, Eigen::Vector3d& a) {
+            p = centre + r * Eigen::Vector3d(std::cos(w * t), std::sin(w * t), 0);
+            v = r * w * Eigen::Vector3d(-std::sin(w * t), std::cos(w * t), 0);
+            a = -w * w * (p - centre);
+        });
+    Eigen::Vector3d p, v, a;
+    circle->calcTarget(0, p, v, a);
+    arm.setHandState(state, p, v);
+
+    ControlRunResult result;
+    if (!args.excitations.empty()) {
+        ForwardController controller(arm.getSystem(), arm.getActuators(),
+                                     ExcitationTable::readCsv(args.excitations),
+                                     {arm.getHandLandmark()}, args.rate_Hz);
+        result = controller.run(state, args.duration_s);
+    } else {
+        InverseController::Options options;
+        options.rate_Hz = args.rate_Hz;
+        InverseController controller(arm.getSystem(), arm.getActuators(),
+                                     {LandmarkTarget{arm.getHandLandmark(), circle, 1.0}}, options);
+        controller.initializeActivations(state);
+        result = controller.run(state, args.duration_s);
+        std::cout << "hand RMSE " << 1e3 * result.log.calcRmsError_m(0) << " mm, ";
+    }
+    std::cout << result.steps << " steps, " << result.saturatedSteps << " saturated, "
+              << result.solverFailedSteps << " Ipopt failures, activations ["
+              << result.minActivation << ", " << result.maxActivation << "], wall "
+              << result.wallTime_s << " s (Ipopt " << result.solveWallTime_s << " s)\n";
+    result.log.writeCsv(args.out + "/tracking.csv");
+    result.log.writeSto(args.out + "/tracking.sto");
+    std::cout << "wrote " << args.out << "/tracking.csv and tracking.sto\n";
+    return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-    using namespace shellmuscle;
-    Arguments args;
-    CLI::App app{
+    return shellmuscle::examples::runProgram<Arguments>(
+        argc, argv, "arm_tracking",
         "The inverse controller on a planar two-joint arm with line muscles: the hand "
         "follows a circle, or an excitation table is played forward (see README.md).",
-        "arm_tracking"};
-    examples::showDefaults(app);
-    addFlags(app, args);
-    if (const int status = examples::parseCommandLine(app, argc, argv); status >= 0)
-        return status;
-    try {
-        std::filesystem::create_directories(args.out);
-        PlanarArmModel::Options armOptions;
-        armOptions.numMuscles = args.muscles;
-        PlanarArmModel arm(armOptions);
-        SimTK::State state = arm.makeState();
-        const Eigen::Vector3d centre(0.30, 0.20, 0);
-        const double w = 2 * M_PI / args.period_s, r = args.radius_m;
-        auto circle = std::make_shared<FunctionTargetTrajectory>(
-            [=](double t, Eigen::Vector3d& p, Eigen::Vector3d& v, Eigen::Vector3d& a) {
-                p = centre + r * Eigen::Vector3d(std::cos(w * t), std::sin(w * t), 0);
-                v = r * w * Eigen::Vector3d(-std::sin(w * t), std::cos(w * t), 0);
-                a = -w * w * (p - centre);
-            });
-        Eigen::Vector3d p, v, a;
-        circle->calcTarget(0, p, v, a);
-        arm.setHandState(state, p, v);
-
-        ControlRunResult result;
-        if (!args.excitations.empty()) {
-            ForwardController controller(arm.getSystem(), arm.getActuators(),
-                                         ExcitationTable::readCsv(args.excitations),
-                                         {arm.getHandLandmark()}, args.rate_Hz);
-            result = controller.run(state, args.duration_s);
-        } else {
-            InverseController::Options options;
-            options.rate_Hz = args.rate_Hz;
-            InverseController controller(arm.getSystem(), arm.getActuators(),
-                                         {LandmarkTarget{arm.getHandLandmark(), circle, 1.0}},
-                                         options);
-            controller.initializeActivations(state);
-            result = controller.run(state, args.duration_s);
-            std::cout << "hand RMSE " << 1e3 * result.log.calcRmsError_m(0) << " mm, ";
-        }
-        std::cout << result.steps << " steps, " << result.saturatedSteps << " saturated, "
-                  << result.solverFailedSteps << " Ipopt failures, activations ["
-                  << result.minActivation << ", " << result.maxActivation << "], wall "
-                  << result.wallTime_s << " s (Ipopt " << result.solveWallTime_s << " s)\n";
-        result.log.writeCsv(args.out + "/tracking.csv");
-        result.log.writeSto(args.out + "/tracking.sto");
-        std::cout << "wrote " << args.out << "/tracking.csv and tracking.sto\n";
-        return 0;
-    } catch (const std::exception& e) {
-        std::cerr << "arm_tracking: " << e.what() << "\n";
-        return 1;
-    }
+        addFlags, run);
 }

@@ -5,6 +5,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include <exception>
+#include <iostream>
 #include <sstream>
 #include <string>
 
@@ -71,20 +73,42 @@ inline CLI::Validator atLeast(int lower) {
         ">= " + std::to_string(lower));
 }
 
-// Options added after this print their default value in --help.
-inline void showDefaults(CLI::App& app) {
+// Parses the command line of program `name`, whose flags `addFlags(app)` adds to a CLI::App
+// that prints every default in --help. Returns -1 to go on, else the exit status: 0 after --help
+// (printed to stdout), `errorStatus` after a bad flag or value (the message, naming the flag, on
+// stderr).
+template <class AddFlags>
+int parseCommandLine(int argc, char** argv, const std::string& name, const std::string& description,
+                     AddFlags&& addFlags, int errorStatus = 1) {
+    CLI::App app{description, name};
     app.option_defaults()->always_capture_default();
     app.set_help_flag("-h,--help", "print the flags with their defaults and exit");
-}
-
-// Parses the command line. Returns -1 to go on, else the exit status: 0 after --help (printed
-// to stdout), `errorStatus` after a bad flag or value (the message, naming the flag, on stderr).
-inline int parseCommandLine(CLI::App& app, int argc, char** argv, int errorStatus = 1) {
+    addFlags(app);
     try {
         app.parse(argc, argv);
         return -1;
     } catch (const CLI::ParseError& e) {
         return app.exit(e) == 0 ? 0 : errorStatus;
+    }
+}
+
+// The main of an example: parses the flags into a default `Settings` with
+// `addFlags(app, settings)` (see parseCommandLine), then returns `run(settings)`, or 1 after an
+// exception, whose message goes to stderr after the program's name.
+template <class Settings, class AddFlags, class Run>
+int runProgram(int argc, char** argv, const std::string& name, const std::string& description,
+               AddFlags&& addFlags, Run&& run) {
+    Settings settings;
+    const int status = parseCommandLine(argc, argv, name, description,
+                                        [&](CLI::App& app) { addFlags(app, settings); });
+    if (status >= 0)
+        return status;
+    try {
+        return run(settings);
+    } catch (const std::exception& e) {
+        const std::string message = e.what();
+        std::cerr << (message.rfind(name + ":", 0) == 0 ? "" : name + ": ") << message << "\n";
+        return 1;
     }
 }
 

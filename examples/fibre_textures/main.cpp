@@ -255,58 +255,52 @@ void writeForces(const std::string& path, const std::vector<CaseResult>& results
     }
 }
 
+// The program once its flags are parsed.
+int run(const Settings& settings) {
+    fs::create_directories(settings.outDir);
+
+    // Textures: written as PNG and read back, as a user's painted textures would be.
+    const std::string tendonPath = (fs::path(settings.outDir) / "tendon_ratio.png").string();
+    const std::string paralysisPath = (fs::path(settings.outDir) / "activation_scale.png").string();
+    makeTendonImage().writePng(tendonPath, 16);
+    makeParalysisImage().writePng(paralysisPath, 16);
+
+    const BSplineSurface sheet = makeFusiformSheet(settings.elementsU, settings.elementsV);
+    auto material = std::make_shared<const MuscleShellMaterial>();
+    auto laplace =
+        std::make_shared<const LaplaceFibreField>(sheet, ShellEdge::UMin, ShellEdge::UMax);
+    MuscleFields intact;
+    intact.setThickness_m(kThickness_m);
+    intact.setSigmaMax_Pa(kSigmaMax_Pa);
+    intact.setTendonRatioTexture(Texture::fromPngFile(tendonPath));
+    intact.setFibreDirectionField(laplace);
+    MuscleFields paralysed = intact;
+    paralysed.setActivationScaleTexture(Texture::fromPngFile(paralysisPath));
+
+    std::vector<CaseResult> results;
+    results.push_back(runCase("intact", settings, intact, sheet, material));
+    results.push_back(runCase("paralysed", settings, paralysed, sheet, material));
+    const std::string csv = (fs::path(settings.outDir) / "forces.csv").string();
+    writeForces(csv, results);
+
+    std::cout << std::setprecision(4);
+    for (const CaseResult& r : results) {
+        const Eigen::Vector3d balance = r.origin.force_N + r.insertion.force_N;
+        std::cout << r.name << ": force on the insertion block Fx = " << r.insertion.force_N[0]
+                  << " N (towards the origin), Fy = " << r.insertion.force_N[1]
+                  << " N, moment about its centre Mz = " << r.insertion.moment_Nm[2]
+                  << " N m; balance |F_origin + F_insertion| = " << balance.norm() << " N\n";
+    }
+    std::cout << "wrote " << csv << "\n";
+    return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-    Settings settings;
-    CLI::App app{
+    return examples::runProgram<Settings>(
+        argc, argv, "fibre_textures",
         "A synthetic fusiform muscle shell between two fixed blocks, fully activated, "
         "intact and with a paralysed spot (see README.md).",
-        "fibre_textures"};
-    examples::showDefaults(app);
-    addFlags(app, settings);
-    if (const int status = examples::parseCommandLine(app, argc, argv); status >= 0)
-        return status;
-    try {
-        fs::create_directories(settings.outDir);
-
-        // Textures: written as PNG and read back, as a user's painted textures would be.
-        const std::string tendonPath = (fs::path(settings.outDir) / "tendon_ratio.png").string();
-        const std::string paralysisPath =
-            (fs::path(settings.outDir) / "activation_scale.png").string();
-        makeTendonImage().writePng(tendonPath, 16);
-        makeParalysisImage().writePng(paralysisPath, 16);
-
-        const BSplineSurface sheet = makeFusiformSheet(settings.elementsU, settings.elementsV);
-        auto material = std::make_shared<const MuscleShellMaterial>();
-        auto laplace =
-            std::make_shared<const LaplaceFibreField>(sheet, ShellEdge::UMin, ShellEdge::UMax);
-        MuscleFields intact;
-        intact.setThickness_m(kThickness_m);
-        intact.setSigmaMax_Pa(kSigmaMax_Pa);
-        intact.setTendonRatioTexture(Texture::fromPngFile(tendonPath));
-        intact.setFibreDirectionField(laplace);
-        MuscleFields paralysed = intact;
-        paralysed.setActivationScaleTexture(Texture::fromPngFile(paralysisPath));
-
-        std::vector<CaseResult> results;
-        results.push_back(runCase("intact", settings, intact, sheet, material));
-        results.push_back(runCase("paralysed", settings, paralysed, sheet, material));
-        const std::string csv = (fs::path(settings.outDir) / "forces.csv").string();
-        writeForces(csv, results);
-
-        std::cout << std::setprecision(4);
-        for (const CaseResult& r : results) {
-            const Eigen::Vector3d balance = r.origin.force_N + r.insertion.force_N;
-            std::cout << r.name << ": force on the insertion block Fx = " << r.insertion.force_N[0]
-                      << " N (towards the origin), Fy = " << r.insertion.force_N[1]
-                      << " N, moment about its centre Mz = " << r.insertion.moment_Nm[2]
-                      << " N m; balance |F_origin + F_insertion| = " << balance.norm() << " N\n";
-        }
-        std::cout << "wrote " << csv << "\n";
-        return 0;
-    } catch (const std::exception& e) {
-        std::cerr << e.what() << "\n";
-        return 1;
-    }
+        addFlags, run);
 }

@@ -16,13 +16,14 @@
 
 int main(int argc, char** argv) {
     std::string directory = "default_model";
-    CLI::App app{
-        "Writes model.json and <bone>.obj of the default right-shoulder model into a "
-        "folder and prints a summary (see README.md).",
-        "shellmuscle-generate-default-model"};
-    shellmuscle::examples::showDefaults(app);
-    app.add_option("directory", directory, "output folder (created if missing)");
-    if (const int status = shellmuscle::examples::parseCommandLine(app, argc, argv); status >= 0)
+    const int status = shellmuscle::examples::parseCommandLine(
+        argc, argv, "shellmuscle-generate-default-model",
+        "Writes model.json and <bone>.obj of the default right-shoulder model into a folder and "
+        "prints a summary (see README.md).",
+        [&](CLI::App& app) {
+            app.add_option("directory", directory, "output folder (created if missing)");
+        });
+    if (status >= 0)
         return status;
     try {
         const auto start = std::chrono::steady_clock::now();

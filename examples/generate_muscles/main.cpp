@@ -78,36 +78,37 @@ int main(int argc, char** argv) {
         text << x;
         return text.str();
     };
-    CLI::App app{
-        "Generates the default model's muscles (assets/default_model/muscles.json) and "
-        "writes DIR/<muscle>.vtp, DIR/bone_<bone>.vtp and DIR/straight_lines.vtp "
-        "(see README.md).",
-        "shellmuscle-generate-muscles"};
-    examples::showDefaults(app);
-    app.add_option("--out", out, "output folder")->type_name("DIR");
-    app.add_flag("--no-cache", noCache, "regenerate instead of reading the cache");
-    app.add_flag("--no-files", noFiles, "print the table only, write no files");
-    app.add_flag("--fit-only", fitOnly,
-                 "stop after the least-squares fit (no inflation and settling)");
-    app.add_option("--tautness", tautness, "generator tautness")
-        ->check(examples::noLessThan(0))
-        ->default_str(shown(defaults.tautness));
-    app.add_option("--pressure", pressure, "generator inflation pressure scale")
-        ->check(examples::noLessThan(0))
-        ->default_str(shown(defaults.inflationPressureScale));
-    app.add_option("--sheet-thickness", sheetThickness,
-                   "generation sheet thickness (m), same membrane stiffness")
-        ->check(examples::greaterThan(0))
-        ->type_name("T_m")
-        ->default_str(shown(defaults.sheetThickness_m));
-    app.add_flag("--line-search", lineSearch, "backtracking line search in the generator");
-    app.add_option("--contact-smoothing", contactSmoothing, "contact smoothing width (m)")
-        ->check(examples::greaterThan(0))
-        ->type_name("WIDTH_M")
-        ->default_str(shown(defaults.contactSmoothingWidth_m));
-    app.add_flag("--curvature-tangent", curvatureTangent,
-                 "contact tangent with the obstacle's curvature");
-    if (const int status = examples::parseCommandLine(app, argc, argv); status >= 0)
+    auto addFlags = [&](CLI::App& app) {
+        app.add_option("--out", out, "output folder")->type_name("DIR");
+        app.add_flag("--no-cache", noCache, "regenerate instead of reading the cache");
+        app.add_flag("--no-files", noFiles, "print the table only, write no files");
+        app.add_flag("--fit-only", fitOnly,
+                     "stop after the least-squares fit (no inflation and settling)");
+        app.add_option("--tautness", tautness, "generator tautness")
+            ->check(examples::noLessThan(0))
+            ->default_str(shown(defaults.tautness));
+        app.add_option("--pressure", pressure, "generator inflation pressure scale")
+            ->check(examples::noLessThan(0))
+            ->default_str(shown(defaults.inflationPressureScale));
+        app.add_option("--sheet-thickness", sheetThickness,
+                       "generation sheet thickness (m), same membrane stiffness")
+            ->check(examples::greaterThan(0))
+            ->type_name("T_m")
+            ->default_str(shown(defaults.sheetThickness_m));
+        app.add_flag("--line-search", lineSearch, "backtracking line search in the generator");
+        app.add_option("--contact-smoothing", contactSmoothing, "contact smoothing width (m)")
+            ->check(examples::greaterThan(0))
+            ->type_name("WIDTH_M")
+            ->default_str(shown(defaults.contactSmoothingWidth_m));
+        app.add_flag("--curvature-tangent", curvatureTangent,
+                     "contact tangent with the obstacle's curvature");
+    };
+    const int status = examples::parseCommandLine(
+        argc, argv, "shellmuscle-generate-muscles",
+        "Generates the default model's muscles (assets/default_model/muscles.json) and writes "
+        "DIR/<muscle>.vtp, DIR/bone_<bone>.vtp and DIR/straight_lines.vtp (see README.md).",
+        addFlags);
+    if (status >= 0)
         return status;
     const bool useCache = !noCache, writeFiles = !noFiles;
     try {

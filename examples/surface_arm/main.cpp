@@ -52,94 +52,88 @@ void addFlags(CLI::App& app, Settings& s) {
     });
 }
 
+// The program once its flags are parsed.
+int run(const Settings& settings) {
+    std::filesystem::create_directories(settings.outDir);
+    ArmSettings armSettings;
+    armSettings.elementsU = settings.elementsU;
+    armSettings.elementsV = settings.elementsV;
+    SurfaceArm arm(armSettings);
+    const ShellMuscleSubsystem& muscles = arm.getMuscles();
+
+    SimTK::State state = arm.updSystem().realizeTopology();
+    applyExcitations(arm, state);
+    std::unique_ptr<SimTK::Integrator> integrator;
+    if (settings.integrator == "cpodes")
+        integrator = std::make_unique<SimTK::CPodesIntegrator>(arm.getSystem());
+    else
+        integrator = std::make_unique<SimTK::RungeKuttaMersonIntegrator>(arm.getSystem());
+    integrator->setAccuracy(settings.accuracy);
+    SimTK::TimeStepper stepper(arm.getSystem(), *integrator);
+    stepper.initialize(state);
+
+    MuscleSceneVtpWriter vtp(muscles, settings.outDir, "surface_arm", 33, 5);
+    vtp.addBone("forearm", arm.getForearm(),
+                MeshPrimitives::makeBox(Eigen::Vector3d(0.12, 0.008, 0.008)));
+    TriangleMesh olecranon = MeshPrimitives::makeIcosphere(armSettings.olecranonRadius_m, 2);
+    vtp.addBone("olecranon", SimTK::GroundIndex, olecranon);
+
+    std::ofstream csv(settings.outDir + "/surface_arm.csv");
+    if (!csv)
+        throw Error("surface_arm: cannot write " + settings.outDir + "/surface_arm.csv");
+    csv << "time_s,elbow_angle_rad,elbow_speed_rad_per_s";
+    for (int m = 0; m < muscles.getNumMuscles(); ++m) {
+        const std::string n = muscles.getMuscle(m).getName();
+        csv << "," << n << "_excitation," << n << "_activation," << n << "_insertion_force_N," << n
+            << "_moment_arm_m," << n << "_line_length_m," << n << "_contact_force_N," << n
+            << "_newton_iterations," << n << "_continuation_steps";
+    }
+    csv << "\n";
+    auto record = [&](const SimTK::State& s) {
+        arm.getSystem().realize(s, SimTK::Stage::Dynamics);
+        csv << s.getTime() << "," << arm.getElbowAngle(s) << ","
+            << arm.getMatter().getMobilizedBody(arm.getForearm()).getOneU(s, 0);
+        for (int m = 0; m < muscles.getNumMuscles(); ++m) {
+            double contact = 0;
+            for (const ShellMuscleBodyLoad& l : muscles.getSolution(s, m).contactLoads)
+                contact += l.force_G_N.norm();
+            csv << "," << muscles.getExcitation(s, m) << "," << muscles.getActivation(s, m) << ","
+                << muscles.getInsertionLoad(s, m).force_G_N.norm() << ","
+                << muscles.calcMomentArms(s, m)[0] << "," << muscles.calcLineLength(s, m) << ","
+                << contact << "," << muscles.getSolution(s, m).iterations << ","
+                << muscles.getSolution(s, m).continuationSteps;
+        }
+        csv << "\n";
+        if (settings.writeVtp)
+            vtp.writeFrame(s);
+    };
+
+    const auto start = std::chrono::steady_clock::now();
+    record(integrator->getState());
+    const int frames = static_cast<int>(std::round(settings.duration_s / settings.frameInterval_s));
+    for (int i = 1; i <= frames; ++i) {
+        stepper.stepTo(i * settings.frameInterval_s);
+        record(integrator->getState());
+    }
+    const double wall_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::cout << "surface_arm: " << settings.duration_s << " s simulated with "
+              << settings.integrator << " in " << wall_s << " s wall ("
+              << integrator->getNumStepsTaken() << " steps, " << muscles.getNumSolves()
+              << " muscle solves, " << muscles.getNumNewtonIterations()
+              << " Newton iterations); final elbow angle "
+              << arm.getElbowAngle(integrator->getState()) << " rad\n"
+              << "wrote " << settings.outDir << "/surface_arm.csv"
+              << (settings.writeVtp ? " and " + vtp.getIndexPath() : std::string()) << "\n";
+    return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-    Settings settings;
-    CLI::App app{
+    return examples::runProgram<Settings>(
+        argc, argv, "surface_arm",
         "A 1-DOF elbow-like arm moved by four surface muscles under prescribed "
         "excitation (see README.md).",
-        "surface_arm"};
-    examples::showDefaults(app);
-    addFlags(app, settings);
-    if (const int status = examples::parseCommandLine(app, argc, argv); status >= 0)
-        return status;
-    try {
-        std::filesystem::create_directories(settings.outDir);
-        ArmSettings armSettings;
-        armSettings.elementsU = settings.elementsU;
-        armSettings.elementsV = settings.elementsV;
-        SurfaceArm arm(armSettings);
-        const ShellMuscleSubsystem& muscles = arm.getMuscles();
-
-        SimTK::State state = arm.updSystem().realizeTopology();
-        applyExcitations(arm, state);
-        std::unique_ptr<SimTK::Integrator> integrator;
-        if (settings.integrator == "cpodes")
-            integrator = std::make_unique<SimTK::CPodesIntegrator>(arm.getSystem());
-        else
-            integrator = std::make_unique<SimTK::RungeKuttaMersonIntegrator>(arm.getSystem());
-        integrator->setAccuracy(settings.accuracy);
-        SimTK::TimeStepper stepper(arm.getSystem(), *integrator);
-        stepper.initialize(state);
-
-        MuscleSceneVtpWriter vtp(muscles, settings.outDir, "surface_arm", 33, 5);
-        vtp.addBone("forearm", arm.getForearm(),
-                    MeshPrimitives::makeBox(Eigen::Vector3d(0.12, 0.008, 0.008)));
-        TriangleMesh olecranon = MeshPrimitives::makeIcosphere(armSettings.olecranonRadius_m, 2);
-        vtp.addBone("olecranon", SimTK::GroundIndex, olecranon);
-
-        std::ofstream csv(settings.outDir + "/surface_arm.csv");
-        if (!csv)
-            throw Error("surface_arm: cannot write " + settings.outDir + "/surface_arm.csv");
-        csv << "time_s,elbow_angle_rad,elbow_speed_rad_per_s";
-        for (int m = 0; m < muscles.getNumMuscles(); ++m) {
-            const std::string n = muscles.getMuscle(m).getName();
-            csv << "," << n << "_excitation," << n << "_activation," << n << "_insertion_force_N,"
-                << n << "_moment_arm_m," << n << "_line_length_m," << n << "_contact_force_N," << n
-                << "_newton_iterations," << n << "_continuation_steps";
-        }
-        csv << "\n";
-        auto record = [&](const SimTK::State& s) {
-            arm.getSystem().realize(s, SimTK::Stage::Dynamics);
-            csv << s.getTime() << "," << arm.getElbowAngle(s) << ","
-                << arm.getMatter().getMobilizedBody(arm.getForearm()).getOneU(s, 0);
-            for (int m = 0; m < muscles.getNumMuscles(); ++m) {
-                double contact = 0;
-                for (const ShellMuscleBodyLoad& l : muscles.getSolution(s, m).contactLoads)
-                    contact += l.force_G_N.norm();
-                csv << "," << muscles.getExcitation(s, m) << "," << muscles.getActivation(s, m)
-                    << "," << muscles.getInsertionLoad(s, m).force_G_N.norm() << ","
-                    << muscles.calcMomentArms(s, m)[0] << "," << muscles.calcLineLength(s, m) << ","
-                    << contact << "," << muscles.getSolution(s, m).iterations << ","
-                    << muscles.getSolution(s, m).continuationSteps;
-            }
-            csv << "\n";
-            if (settings.writeVtp)
-                vtp.writeFrame(s);
-        };
-
-        const auto start = std::chrono::steady_clock::now();
-        record(integrator->getState());
-        const int frames =
-            static_cast<int>(std::round(settings.duration_s / settings.frameInterval_s));
-        for (int i = 1; i <= frames; ++i) {
-            stepper.stepTo(i * settings.frameInterval_s);
-            record(integrator->getState());
-        }
-        const double wall_s =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        std::cout << "surface_arm: " << settings.duration_s << " s simulated with "
-                  << settings.integrator << " in " << wall_s << " s wall ("
-                  << integrator->getNumStepsTaken() << " steps, " << muscles.getNumSolves()
-                  << " muscle solves, " << muscles.getNumNewtonIterations()
-                  << " Newton iterations); final elbow angle "
-                  << arm.getElbowAngle(integrator->getState()) << " rad\n"
-                  << "wrote " << settings.outDir << "/surface_arm.csv"
-                  << (settings.writeVtp ? " and " + vtp.getIndexPath() : std::string()) << "\n";
-        return 0;
-    } catch (const std::exception& e) {
-        std::cerr << e.what() << "\n";
-        return 1;
-    }
+        addFlags, run);
 }

@@ -16,6 +16,8 @@
 #include <chrono>
 #include <ctime>
 #include <memory>
+#include <string>
+#include <utility>
 
 namespace {
 
@@ -73,28 +75,21 @@ void passiveHangingArm(benchmark::State& st, Model which, Method method) {
 
 }  // namespace
 
-// the argument is 1 / accuracy
-BENCHMARK_CAPTURE(passiveHangingArm, DefaultModel_RungeKuttaMerson, Model::Default,
-                  Method::RungeKuttaMerson)
-    ->Arg(1000)
-    ->Arg(100000)
-    ->Unit(benchmark::kMillisecond)
-    ->Iterations(3);
-BENCHMARK_CAPTURE(passiveHangingArm, DefaultModel_CPodes, Model::Default, Method::CPodes)
-    ->Arg(1000)
-    ->Arg(100000)
-    ->Unit(benchmark::kMillisecond)
-    ->Iterations(3);
-BENCHMARK_CAPTURE(passiveHangingArm, Primitive_RungeKuttaMerson, Model::Primitive,
-                  Method::RungeKuttaMerson)
-    ->Arg(1000)
-    ->Arg(100000)
-    ->Unit(benchmark::kMillisecond)
-    ->Iterations(3);
-BENCHMARK_CAPTURE(passiveHangingArm, Primitive_CPodes, Model::Primitive, Method::CPodes)
-    ->Arg(1000)
-    ->Arg(100000)
-    ->Unit(benchmark::kMillisecond)
-    ->Iterations(3);
+// Every model with every integrator; the argument is 1 / accuracy.
+const bool kRegistered = [] {
+    for (const auto& [model, modelName] :
+         {std::pair{Model::Default, "DefaultModel"}, std::pair{Model::Primitive, "Primitive"}})
+        for (const auto& [method, methodName] :
+             {std::pair{Method::RungeKuttaMerson, "RungeKuttaMerson"},
+              std::pair{Method::CPodes, "CPodes"}})
+            benchmark::RegisterBenchmark(
+                (std::string("passiveHangingArm/") + modelName + "_" + methodName).c_str(),
+                passiveHangingArm, model, method)
+                ->Arg(1000)
+                ->Arg(100000)
+                ->Unit(benchmark::kMillisecond)
+                ->Iterations(3);
+    return true;
+}();
 
 BENCHMARK_MAIN();

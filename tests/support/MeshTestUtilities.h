@@ -3,6 +3,7 @@
 // reads, analytic signed distances and an independent inside/outside test.
 
 #include <shellmuscle/bodies/mesh/TriangleMesh.h>
+#include "support/TempDir.h"
 
 #include <Eigen/Geometry>
 
@@ -18,23 +19,7 @@
 namespace shellmuscle::meshtest {
 
 /// A fresh directory under the system temp dir, removed when the object goes away.
-class TempDir {
-public:
-    TempDir() {
-        std::random_device rd;
-        m_path = std::filesystem::temp_directory_path() /
-                 ("shellmuscle_mesh_" + std::to_string(rd()) + std::to_string(rd()));
-        std::filesystem::create_directories(m_path);
-    }
-    ~TempDir() {
-        std::error_code ec;
-        std::filesystem::remove_all(m_path, ec);
-    }
-    std::string file(const std::string& name) const { return (m_path / name).string(); }
-
-private:
-    std::filesystem::path m_path;
-};
+using test::TempDir;
 
 inline void writeText(const std::string& path, const std::string& text) {
     std::ofstream out(path, std::ios::binary);

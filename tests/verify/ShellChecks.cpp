@@ -228,6 +228,30 @@ std::vector<Row> checkPinchedHemisphere(const Options& options) {
                   reference, s.values[0], 0.03)};
 }
 
+// ---- Cantilevers ---------------------------------------------------------------------------
+// A strip L x b of thickness h, St.Venant-Kirchhoff with E and nu = 0, clamped at u = 0.
+std::unique_ptr<ShellNewtonSolver> makeCantilever(const Mesh& mesh, double L, double b, double h,
+                                                  double E, int numLoadSteps) {
+    BSplineSurface surface = makeRectangle(L, b, mesh.degree, 2);
+    surface = surface.refine(mesh.elementsU, mesh.elementsV);
+    ShellMaterialParameters params;
+    params.thickness_m = h;
+    ShellModel model(surface, std::make_shared<StVenantKirchhoffShellMaterial>(E, 0.0), params);
+    ShellDofMap dofs(model);
+    dofs.clampEdge(model, ShellEdge::UMin);
+    ShellNewtonOptions options;
+    options.numLoadSteps = numLoadSteps;
+    return std::make_unique<ShellNewtonSolver>(std::move(model), std::move(dofs), options);
+}
+
+// The solved mid-point of the free end, u = 1.
+Eigen::Vector3d calcTipPoint(const ShellNewtonSolver& solver) {
+    return solver.getModel()
+        .getReferenceSurface()
+        .calcDerivatives(1.0, 0.5, solver.getPositions())
+        .x;
+}
+
 // ---- Cantilever under an end moment (geometrically nonlinear) -------------------------------
 // L = 12, b = 1, h = 0.1, E = 1.2e6, nu = 0, M_max = 2 pi E I / L: the beam rolls into a circle.
 // Solved with warm starts from fraction to fraction; values are the tip mid-point (x, z).
@@ -238,16 +262,8 @@ Sample runCantileverMoment(const Mesh& mesh) {
     const auto start = std::chrono::steady_clock::now();
     const double L = kMomentLength, b = 1, h = 0.1, E = 1.2e6;
     const double I = b * h * h * h / 12, Mmax = 2 * M_PI * E * I / L;
-    BSplineSurface surface = makeRectangle(L, b, mesh.degree, 2);
-    surface = surface.refine(mesh.elementsU, mesh.elementsV);
-    ShellMaterialParameters params;
-    params.thickness_m = h;
-    ShellModel model(surface, std::make_shared<StVenantKirchhoffShellMaterial>(E, 0.0), params);
-    ShellDofMap dofs(model);
-    dofs.clampEdge(model, ShellEdge::UMin);
-    ShellNewtonOptions options;
-    options.numLoadSteps = 8;
-    ShellNewtonSolver solver(std::move(model), std::move(dofs), options);
+    const std::unique_ptr<ShellNewtonSolver> cantilever = makeCantilever(mesh, L, b, h, E, 8);
+    ShellNewtonSolver& solver = *cantilever;
     // Axis -y turns the tip tangent from +x towards +z.
     solver.addTerm(std::make_shared<ShellEndMoment>(solver.getModel(), ShellEdge::UMax,
                                                     -Eigen::Vector3d::UnitY(), Mmax));
@@ -258,10 +274,7 @@ Sample runCantileverMoment(const Mesh& mesh) {
             std::max(1, static_cast<int>(std::lround((f - previous) * 20)));
         sample.iterations += solver.solve(f).iterations;
         previous = f;
-        const Eigen::Vector3d tip = solver.getModel()
-                                        .getReferenceSurface()
-                                        .calcDerivatives(1.0, 0.5, solver.getPositions())
-                                        .x;
+        const Eigen::Vector3d tip = calcTipPoint(solver);
         sample.values.push_back(tip[0]);
         sample.values.push_back(tip[2]);
     }
@@ -305,22 +318,13 @@ std::vector<Row> checkCantileverMoment(const Options& options) {
 Sample runCantileverShear(const Mesh& mesh) {
     const auto start = std::chrono::steady_clock::now();
     const double L = 10, b = 1, h = 0.1, E = 1.2e6, P = 4;
-    BSplineSurface surface = makeRectangle(L, b, mesh.degree, 2);
-    surface = surface.refine(mesh.elementsU, mesh.elementsV);
-    ShellMaterialParameters params;
-    params.thickness_m = h;
-    ShellModel model(surface, std::make_shared<StVenantKirchhoffShellMaterial>(E, 0.0), params);
-    ShellDofMap dofs(model);
-    dofs.clampEdge(model, ShellEdge::UMin);
-    ShellNewtonOptions options;
-    options.numLoadSteps = 10;
-    ShellNewtonSolver solver(std::move(model), std::move(dofs), options);
+    const std::unique_ptr<ShellNewtonSolver> cantilever = makeCantilever(mesh, L, b, h, E, 10);
+    ShellNewtonSolver& solver = *cantilever;
     auto load = std::make_shared<ShellDeadLoad>();
     load->addEdgeForce(solver.getModel(), ShellEdge::UMax, Eigen::Vector3d(0, 0, P / b));
     solver.addTerm(load);
     const ShellNewtonReport report = solver.solve(1.0);
-    const Eigen::Vector3d tip =
-        solver.getModel().getReferenceSurface().calcDerivatives(1.0, 0.5, solver.getPositions()).x;
+    const Eigen::Vector3d tip = calcTipPoint(solver);
     return Sample{mesh,
                   solver.getModel().getNumControlPoints(),
                   {L - tip[0], tip[2]},

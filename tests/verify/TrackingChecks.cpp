@@ -17,6 +17,7 @@
 #include <shellmuscle/controllers/inverse/InverseController.h>
 #include <shellmuscle/controllers/motion/TrcFile.h>
 #include "support/PlanarArmModel.h"
+#include "support/RandomActivationQp.h"
 
 #include <algorithm>
 #include <cmath>
@@ -56,25 +57,10 @@ std::shared_ptr<const TargetTrajectory> circle(double period_s) {
         });
 }
 
-ActivationQpProblem randomProblem(int rows, int n, unsigned seed, double bound) {
-    std::mt19937 rng(seed);
-    std::uniform_real_distribution<double> u(-1, 1);
-    ActivationQpProblem p;
-    p.A = Eigen::MatrixXd::NullaryExpr(rows, n, [&]() { return 20 * u(rng); });
-    p.d = Eigen::VectorXd::NullaryExpr(rows, [&]() { return 10 * u(rng); });
-    p.rowWeights = Eigen::VectorXd::NullaryExpr(rows, [&]() { return 1.0 + 0.5 * u(rng); });
-    p.regularization = 1e-2;
-    p.smoothness = 0.3;
-    p.previous = Eigen::VectorXd::NullaryExpr(n, [&]() { return 0.5 + 0.4 * u(rng); });
-    p.lower = Eigen::VectorXd::Constant(n, -bound);
-    p.upper = Eigen::VectorXd::Constant(n, bound);
-    return p;
-}
-
 std::vector<Row> qpChecks(const Options&) {
     std::vector<Row> rows;
     // |bounds| >= 1e19 are infinite for Ipopt: the unconstrained problem
-    const ActivationQpProblem p = randomProblem(9, 7, 1, 1e20);
+    const ActivationQpProblem p = test::makeRandomActivationQp(9, 7, 1, 1e20);
     ActivationQpSolver solver;
     const ActivationQpSolver::Result& r = solver.solve(p);
     const Eigen::VectorXd ls = ActivationQpSolver::solveUnconstrained(p);
@@ -82,7 +68,7 @@ std::vector<Row> qpChecks(const Options&) {
         bound("unconstrained QP (7 activations): |a_ipopt - a_closed_form| / |a_closed_form|",
               kClosedFormTolerance, r.succeeded ? (r.activations - ls).norm() / ls.norm() : NAN));
 
-    const ActivationQpProblem q = randomProblem(6, 5, 3, 1.0);
+    const ActivationQpProblem q = test::makeRandomActivationQp(6, 5, 3, 1.0);
     const Eigen::VectorXd a = Eigen::VectorXd::LinSpaced(5, 0.1, 0.9);
     const Eigen::VectorXd g = solver.calcGradient(q, a);
     const Eigen::MatrixXd H = solver.calcHessian(q, a);

@@ -42,28 +42,31 @@ int main(int argc, char** argv) {
     std::string suitesText;
     for (const auto& suite : known)
         suitesText += " " + suite;
-    CLI::App app{
+    auto addFlags = [&](CLI::App& app) {
+        app.add_flag("--quick", options.quick, "coarser meshes (smoke runs)");
+        app.add_flag("--convergence", options.convergence,
+                     "also print mesh-convergence tables to stderr");
+        app.add_flag("--list", list,
+                     "list the chosen checks (suite,check) instead of running them");
+        app.add_option("--check", checkNames,
+                       "only the checks of that name in the chosen suites (repeatable, see --list)")
+            ->type_name("NAME")
+            ->default_str("every check")
+            ->allow_extra_args(false);
+        std::vector<std::string> allowed(known.begin(), known.end());
+        allowed.push_back("all");
+        app.add_option("suites", suiteNames, "the suites to run")
+            ->type_name("SUITE")
+            ->default_str("all")
+            ->check(CLI::IsMember(allowed));
+    };
+    const int status = shellmuscle::examples::parseCommandLine(
+        argc, argv, "shellmuscle-verify",
         "Runs the verification suites and prints one CSV row per check. Exit status: 0 "
         "if every row passed, 1 if any failed, 2 on bad usage. Suites:" +
             suitesText,
-        "shellmuscle-verify"};
-    shellmuscle::examples::showDefaults(app);
-    app.add_flag("--quick", options.quick, "coarser meshes (smoke runs)");
-    app.add_flag("--convergence", options.convergence,
-                 "also print mesh-convergence tables to stderr");
-    app.add_flag("--list", list, "list the chosen checks (suite,check) instead of running them");
-    app.add_option("--check", checkNames,
-                   "only the checks of that name in the chosen suites (repeatable, see --list)")
-        ->type_name("NAME")
-        ->default_str("every check")
-        ->allow_extra_args(false);
-    std::vector<std::string> allowed(known.begin(), known.end());
-    allowed.push_back("all");
-    app.add_option("suites", suiteNames, "the suites to run")
-        ->type_name("SUITE")
-        ->default_str("all")
-        ->check(CLI::IsMember(allowed));
-    if (const int status = shellmuscle::examples::parseCommandLine(app, argc, argv, 2); status >= 0)
+        addFlags, 2);
+    if (status >= 0)
         return status;
     const std::set<std::string> wanted(suiteNames.begin(), suiteNames.end());
     const std::set<std::string> checks(checkNames.begin(), checkNames.end());  // empty = all

@@ -310,69 +310,42 @@ std::string readBinaryPayload(const FileSettings& settings, ByteReader& reader,
     return payload;
 }
 
+// The value of type Stored at `bytes` (unaligned), widened to Wide.
+template <class Stored, class Wide>
+Wide readAs(const char* bytes) {
+    Stored x;
+    std::memcpy(&x, bytes, sizeof(Stored));
+    return static_cast<Wide>(x);
+}
+
+// An integer of `size` bytes (1, 2, 4 or 8) at `bytes`, of the signedness of Int64.
+template <class Int8, class Int16, class Int32, class Int64>
+Int64 readInteger(const char* bytes, int size) {
+    switch (size) {
+        case 1:
+            return readAs<Int8, Int64>(bytes);
+        case 2:
+            return readAs<Int16, Int64>(bytes);
+        case 4:
+            return readAs<Int32, Int64>(bytes);
+        default:
+            return readAs<Int64, Int64>(bytes);
+    }
+}
+
 template <class T>
 T convertScalar(const char* bytes, const ScalarType& type) {
     switch (type.kind) {
         case ScalarKind::Float:
-            if (type.size == 4) {
-                float v;
-                std::memcpy(&v, bytes, 4);
-                return static_cast<T>(v);
-            } else {
-                double v;
-                std::memcpy(&v, bytes, 8);
-                return static_cast<T>(v);
-            }
-        case ScalarKind::SignedInt: {
-            std::int64_t v = 0;
-            switch (type.size) {
-                case 1: {
-                    std::int8_t x;
-                    std::memcpy(&x, bytes, 1);
-                    v = x;
-                    break;
-                }
-                case 2: {
-                    std::int16_t x;
-                    std::memcpy(&x, bytes, 2);
-                    v = x;
-                    break;
-                }
-                case 4: {
-                    std::int32_t x;
-                    std::memcpy(&x, bytes, 4);
-                    v = x;
-                    break;
-                }
-                default:
-                    std::memcpy(&v, bytes, 8);
-            }
-            return static_cast<T>(v);
-        }
+            return type.size == 4 ? readAs<float, T>(bytes) : readAs<double, T>(bytes);
+        case ScalarKind::SignedInt:
+            return static_cast<T>(
+                readInteger<std::int8_t, std::int16_t, std::int32_t, std::int64_t>(bytes,
+                                                                                   type.size));
         case ScalarKind::UnsignedInt: {
-            std::uint64_t v = 0;
-            switch (type.size) {
-                case 1: {
-                    std::uint8_t x;
-                    std::memcpy(&x, bytes, 1);
-                    v = x;
-                    break;
-                }
-                case 2: {
-                    std::uint16_t x;
-                    std::memcpy(&x, bytes, 2);
-                    v = x;
-                    break;
-                }
-                case 4: {
-                    std::uint32_t x;
-                    std::memcpy(&x, bytes, 4);
-                    v = x;
-                    break;
-                }
-                default:
-                    std::memcpy(&v, bytes, 8);
-            }
+            const std::uint64_t v =
+                readInteger<std::uint8_t, std::uint16_t, std::uint32_t, std::uint64_t>(bytes,
+                                                                                       type.size);
             // Indices above int64 range are rejected by the range checks of the caller.
             if (v > static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max()))
                 return static_cast<T>(-1);
@@ -608,48 +581,42 @@ void parsePiece(const FileSettings& settings, const tinyxml2::XMLElement* piece,
         return base + static_cast<int>(v);
     };
 
-    if (numPolys > 0) {
-        const auto* polys = piece->FirstChildElement("Polys");
-        if (!polys)
-            fail(where, "NumberOfPolys=" + std::to_string(numPolys) + " but no <Polys>");
+    // The cells of the block `tag` (Polys or Strips), each of at least 3 points: addCell(n,
+    // vertex) gets a cell's size and vertex(k), the checked global index of its point k.
+    const auto forEachCell = [&](const std::string& tag, std::size_t count, const char* noun,
+                                 const auto& addCell) {
+        const auto* cells = piece->FirstChildElement(tag.c_str());
+        if (!cells)
+            fail(where, "NumberOf" + tag + "=" + std::to_string(count) + " but no <" + tag + ">");
         std::vector<std::int64_t> conn, begins, ends;
-        readCells(settings, polys, numPolys, "Polys", conn, begins, ends);
+        readCells(settings, cells, count, tag, conn, begins, ends);
         for (std::size_t c = 0; c < begins.size(); ++c) {
             const std::int64_t n = ends[c] - begins[c];
             if (n < 3)
-                fail({settings.source, polys->GetLineNum()},
-                     "Polys cell " + std::to_string(c) + " has " + std::to_string(n) +
-                         " vertices; a polygon needs at least 3");
-            const int v0 = checkIndex(conn[begins[c]], polys, "Polys", c);
-            for (std::int64_t k = 1; k + 1 < n; ++k)
-                triangles.emplace_back(v0, checkIndex(conn[begins[c] + k], polys, "Polys", c),
-                                       checkIndex(conn[begins[c] + k + 1], polys, "Polys", c));
+                fail({settings.source, cells->GetLineNum()},
+                     tag + " cell " + std::to_string(c) + " has " + std::to_string(n) +
+                         " vertices; a " + noun + " needs at least 3");
+            addCell(n,
+                    [&](std::int64_t k) { return checkIndex(conn[begins[c] + k], cells, tag, c); });
         }
-    }
-    if (numStrips > 0) {
-        const auto* strips = piece->FirstChildElement("Strips");
-        if (!strips)
-            fail(where, "NumberOfStrips=" + std::to_string(numStrips) + " but no <Strips>");
-        std::vector<std::int64_t> conn, begins, ends;
-        readCells(settings, strips, numStrips, "Strips", conn, begins, ends);
-        for (std::size_t c = 0; c < begins.size(); ++c) {
-            const std::int64_t n = ends[c] - begins[c];
-            if (n < 3)
-                fail({settings.source, strips->GetLineNum()},
-                     "Strips cell " + std::to_string(c) + " has " + std::to_string(n) +
-                         " vertices; a strip needs at least 3");
+    };
+    if (numPolys > 0)
+        forEachCell("Polys", numPolys, "polygon", [&](std::int64_t n, const auto& vertex) {
+            const int v0 = vertex(0);
+            for (std::int64_t k = 1; k + 1 < n; ++k)
+                triangles.emplace_back(v0, vertex(k), vertex(k + 1));
+        });
+    if (numStrips > 0)
+        forEachCell("Strips", numStrips, "strip", [&](std::int64_t n, const auto& vertex) {
             for (std::int64_t k = 0; k + 2 < n; ++k) {
-                const int a = checkIndex(conn[begins[c] + k], strips, "Strips", c);
-                const int b = checkIndex(conn[begins[c] + k + 1], strips, "Strips", c);
-                const int d = checkIndex(conn[begins[c] + k + 2], strips, "Strips", c);
+                const int a = vertex(k), b = vertex(k + 1), d = vertex(k + 2);
                 // Every second triangle of a strip is wound the other way round.
                 if (k % 2 == 0)
                     triangles.emplace_back(a, b, d);
                 else
                     triangles.emplace_back(b, a, d);
             }
-        }
-    }
+        });
 }
 
 }  // namespace

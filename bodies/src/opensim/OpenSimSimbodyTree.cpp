@@ -105,6 +105,12 @@ OpenSimSimbodyTree::OpenSimSimbodyTree(const OpenSimModel& model) : m_model(mode
                             std::to_string(n) + " coordinates");
         };
         SimTK::MobilizedBodyIndex index;
+        // The joint's mobilizer: its first n mobilities are the joint's first n coordinates.
+        const auto adopt = [&](const SimTK::MobilizedBody& mobod, int n) {
+            index = mobod.getMobilizedBodyIndex();
+            for (int i = 0; i < n; ++i)
+                slot(mobod, i, joint->coordinates[i]);
+        };
         const std::string type = joint ? joint->type : "FreeJoint(implicit)";
         if (!joint) {
             index =
@@ -161,20 +167,17 @@ OpenSimSimbodyTree::OpenSimSimbodyTree(const OpenSimModel& model) : m_model(mode
                                         "' has parallel " + joint->spatialTransform[i].name +
                                         " and " + joint->spatialTransform[k].name + " axes");
                         }
-            const SimTK::MobilizedBody::FunctionBased mobod(
-                *parent, X_PF, body, X_BM, static_cast<int>(joint->coordinates.size()), functions,
-                arguments, axes);
-            index = mobod.getMobilizedBodyIndex();
-            for (std::size_t i = 0; i < joint->coordinates.size(); ++i)
-                slot(mobod, static_cast<int>(i), joint->coordinates[i]);
+            const int n = static_cast<int>(joint->coordinates.size());
+            adopt(SimTK::MobilizedBody::FunctionBased(*parent, X_PF, body, X_BM, n, functions,
+                                                      arguments, axes),
+                  n);
         } else if (type == "PinJoint" || type == "SliderJoint") {
             coords(1);
             SimTK::MobilizedBody mobod =
                 type == "PinJoint"
                     ? SimTK::MobilizedBody(SimTK::MobilizedBody::Pin(*parent, X_PF, body, X_BM))
                     : SimTK::MobilizedBody(SimTK::MobilizedBody::Slider(*parent, X_PF, body, X_BM));
-            index = mobod.getMobilizedBodyIndex();
-            slot(mobod, 0, joint->coordinates[0]);
+            adopt(mobod, 1);
         } else if (type == "BallJoint" || type == "GimbalJoint" || type == "EllipsoidJoint") {
             coords(3);
             SimTK::MobilizedBody mobod;
@@ -185,27 +188,16 @@ OpenSimSimbodyTree::OpenSimSimbodyTree(const OpenSimModel& model) : m_model(mode
             else
                 mobod = SimTK::MobilizedBody::Ellipsoid(*parent, X_PF, body, X_BM,
                                                         toVec3(joint->ellipsoidRadii_m));
-            index = mobod.getMobilizedBodyIndex();
-            for (int i = 0; i < 3; ++i)
-                slot(mobod, i, joint->coordinates[i]);
+            adopt(mobod, 3);
         } else if (type == "UniversalJoint") {
             coords(2);
-            const SimTK::MobilizedBody::Universal mobod(*parent, X_PF, body, X_BM);
-            index = mobod.getMobilizedBodyIndex();
-            for (int i = 0; i < 2; ++i)
-                slot(mobod, i, joint->coordinates[i]);
+            adopt(SimTK::MobilizedBody::Universal(*parent, X_PF, body, X_BM), 2);
         } else if (type == "FreeJoint") {
             coords(6);
-            const SimTK::MobilizedBody::Free mobod(*parent, X_PF, body, X_BM);
-            index = mobod.getMobilizedBodyIndex();
-            for (int i = 0; i < 6; ++i)
-                slot(mobod, i, joint->coordinates[i]);
+            adopt(SimTK::MobilizedBody::Free(*parent, X_PF, body, X_BM), 6);
         } else if (type == "PlanarJoint") {
             coords(3);
-            const SimTK::MobilizedBody::Planar mobod(*parent, X_PF, body, X_BM);
-            index = mobod.getMobilizedBodyIndex();
-            for (int i = 0; i < 3; ++i)
-                slot(mobod, i, joint->coordinates[i]);
+            adopt(SimTK::MobilizedBody::Planar(*parent, X_PF, body, X_BM), 3);
         } else if (type == "ScapulothoracicJoint") {
             coords(4);
             const SimTK::Rotation quarterTurn(SimTK::Pi / 2, SimTK::ZAxis);

@@ -49,26 +49,25 @@ void MarkerTargetTrajectory::calcTarget(double time_s, Eigen::Vector3d& p, Eigen
     a = toEigen(av);
 }
 
+const Landmark& findLandmark(const std::vector<Landmark>& landmarks, const std::string& name,
+                             const std::string& caller) {
+    for (auto l = landmarks.rbegin(); l != landmarks.rend(); ++l)
+        if (l->name == name)
+            return *l;
+    std::ostringstream msg;
+    msg << caller << ": no landmark named '" << name << "' (landmarks:";
+    for (const Landmark& l : landmarks)
+        msg << " " << l.name;
+    msg << ")";
+    throw Error(msg.str());
+}
+
 std::vector<LandmarkTarget> makeMarkerTargets(
     const MarkerTrajectories& trajectories, const std::vector<Landmark>& landmarks,
     const std::vector<std::pair<std::string, std::string>>& pairs) {
     std::vector<LandmarkTarget> targets;
     for (const auto& [landmarkName, markerName] : pairs) {
-        const Landmark* found = nullptr;
-        for (const Landmark& l : landmarks) {
-            if (l.name == landmarkName) {
-                found = &l;
-            }
-        }
-        if (!found) {
-            std::ostringstream msg;
-            msg << "makeMarkerTargets: no landmark named '" << landmarkName << "' (landmarks:";
-            for (const Landmark& l : landmarks) {
-                msg << " " << l.name;
-            }
-            msg << ")";
-            throw Error(msg.str());
-        }
+        const Landmark* found = &findLandmark(landmarks, landmarkName, "makeMarkerTargets");
         const int k = trajectories.getMarkerIndex(markerName);  // throws for unknown markers
         LandmarkTarget t;
         t.landmark = *found;

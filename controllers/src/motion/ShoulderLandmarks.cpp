@@ -31,21 +31,7 @@ std::vector<Eigen::Vector3d> findLandmarkLocations(const ShoulderModel& model,
                                                    const std::vector<std::string>& names) {
     std::vector<Eigen::Vector3d> positions;
     for (const std::string& name : names) {
-        const Landmark* found = nullptr;
-        for (const Landmark& l : landmarks) {
-            if (l.name == name) {
-                found = &l;
-            }
-        }
-        if (!found) {
-            std::ostringstream msg;
-            msg << "findLandmarkLocations: no landmark named '" << name << "' (landmarks:";
-            for (const Landmark& l : landmarks) {
-                msg << " " << l.name;
-            }
-            msg << ")";
-            throw Error(msg.str());
-        }
+        const Landmark* found = &findLandmark(landmarks, name, "findLandmarkLocations");
         const SimTK::Vec3 p = model.getMatterSubsystem()
                                   .getMobilizedBody(found->body)
                                   .findStationLocationInGround(state, found->p_BL_m);

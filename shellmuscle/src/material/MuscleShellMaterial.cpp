@@ -164,27 +164,15 @@ void MuscleShellMaterial::calcSectionResponse(const ShellSectionState& state,
     const double mu = calcMatrixShearModulus_Pa(parameters.tendonRatio);
     const Eigen::Vector3d F = calcFibreTensor(state.A, parameters);
 
-    response.valid = true;
-    response.m.setZero();
-    if (wantTangent)
-        response.tangent.setZero();
-
-    auto markInvalid = [&response]() {
-        response.valid = false;
-        response.energy = std::numeric_limits<double>::infinity();
-        response.n.setZero();
-        response.m.setZero();
-    };
-
-    // One material layer: stress S and tangent C per unit volume for reference and current
-    // metrics G, g and the fibre Green strain Eff.
+    // One material layer: the unit neo-Hookean matrix scaled by mu plus the fibre stress along
+    // F, at the fibre Green strain of the layer's height.
     double psiMatrix = 0, psiFibre = 0;
-    Eigen::Vector3d S;
-    Eigen::Matrix3d C;
-    auto evaluateLayer = [&](const Eigen::Vector3d& G, const Eigen::Vector3d& g, double Eff,
-                             double& psi) -> bool {
+    auto layer = [&](const Eigen::Vector3d& G, const Eigen::Vector3d& g, double theta, double& psi,
+                     Eigen::Vector3d& S, Eigen::Matrix3d& C) -> bool {
         if (!m_unitMatrix.calcLayer(G, g, wantTangent, psiMatrix, S, C))
             return false;
+        const double Eff =
+            state.hasBending ? F.dot(state.epsilon + theta * state.kappa) : F.dot(state.epsilon);
         const double c = 1.0 + 2.0 * Eff;
         if (!(c > 0))
             return false;
@@ -198,44 +186,7 @@ void MuscleShellMaterial::calcSectionResponse(const ShellSectionState& state,
         }
         return true;
     };
-
-    double psi = 0;
-    if (!state.hasBending) {
-        if (!evaluateLayer(state.A, state.a, F.dot(state.epsilon), psi)) {
-            markInvalid();
-            return;
-        }
-        response.energy = t * psi;
-        response.n = t * S;
-        if (wantTangent)
-            response.tangent.topLeftCorner<3, 3>() = t * C;
-        return;
-    }
-
-    response.energy = 0;
-    response.n.setZero();
-    const int numLayers = m_thicknessRule.getNumPoints();
-    for (int i = 0; i < numLayers; ++i) {
-        const double theta = m_thicknessRule.getNode(i, -0.5 * t, 0.5 * t);
-        const double w = m_thicknessRule.getWeight(i, -0.5 * t, 0.5 * t);
-        const Eigen::Vector3d G = state.A - 2.0 * theta * state.B;
-        const Eigen::Vector3d g = state.a - 2.0 * theta * state.b;
-        const double Eff = F.dot(state.epsilon + theta * state.kappa);
-        if (!evaluateLayer(G, g, Eff, psi)) {
-            markInvalid();
-            return;
-        }
-        response.energy += w * psi;
-        response.n += w * S;
-        response.m += (w * theta) * S;
-        if (wantTangent) {
-            response.tangent.topLeftCorner<3, 3>() += w * C;
-            response.tangent.topRightCorner<3, 3>() += (w * theta) * C;
-            response.tangent.bottomRightCorner<3, 3>() += (w * theta * theta) * C;
-        }
-    }
-    if (wantTangent)
-        response.tangent.bottomLeftCorner<3, 3>() = response.tangent.topRightCorner<3, 3>();
+    integrateShellLayers(state, t, m_thicknessRule, wantTangent, layer, response);
 }
 
 }  // namespace shellmuscle

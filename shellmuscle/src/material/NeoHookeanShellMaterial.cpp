@@ -39,53 +39,12 @@ void NeoHookeanShellMaterial::calcSectionResponse(const ShellSectionState& state
                                                   const ShellMaterialParameters& parameters,
                                                   bool wantTangent,
                                                   ShellSectionResponse& response) const {
-    const double t = parameters.thickness_m;
-    response.valid = true;
-    response.m.setZero();
-    if (wantTangent)
-        response.tangent.setZero();
-
-    double psi = 0;
-    Eigen::Vector3d S;
-    Eigen::Matrix3d C;
-    if (!state.hasBending) {
-        if (!calcLayer(state.A, state.a, wantTangent, psi, S, C)) {
-            response.valid = false;
-            response.energy = std::numeric_limits<double>::infinity();
-            response.n.setZero();
-            return;
-        }
-        response.energy = t * psi;
-        response.n = t * S;
-        if (wantTangent)
-            response.tangent.topLeftCorner<3, 3>() = t * C;
-        return;
-    }
-
-    response.energy = 0;
-    response.n.setZero();
-    const int numLayers = m_thicknessRule.getNumPoints();
-    for (int i = 0; i < numLayers; ++i) {
-        const double theta = m_thicknessRule.getNode(i, -0.5 * t, 0.5 * t);
-        const double w = m_thicknessRule.getWeight(i, -0.5 * t, 0.5 * t);
-        const Eigen::Vector3d G = state.A - 2.0 * theta * state.B;
-        const Eigen::Vector3d g = state.a - 2.0 * theta * state.b;
-        if (!calcLayer(G, g, wantTangent, psi, S, C)) {
-            response.valid = false;
-            response.energy = std::numeric_limits<double>::infinity();
-            return;
-        }
-        response.energy += w * psi;
-        response.n += w * S;
-        response.m += (w * theta) * S;
-        if (wantTangent) {
-            response.tangent.topLeftCorner<3, 3>() += w * C;
-            response.tangent.topRightCorner<3, 3>() += (w * theta) * C;
-            response.tangent.bottomRightCorner<3, 3>() += (w * theta * theta) * C;
-        }
-    }
-    if (wantTangent)
-        response.tangent.bottomLeftCorner<3, 3>() = response.tangent.topRightCorner<3, 3>();
+    integrateShellLayers(
+        state, parameters.thickness_m, m_thicknessRule, wantTangent,
+        [&](const Eigen::Vector3d& G, const Eigen::Vector3d& g, double, double& psi,
+            Eigen::Vector3d& S,
+            Eigen::Matrix3d& C) { return calcLayer(G, g, wantTangent, psi, S, C); },
+        response);
 }
 
 }  // namespace shellmuscle

@@ -4,6 +4,7 @@
 
 #include <shellmuscle/Error.h>
 #include <shellmuscle/controllers/inverse/ActivationQpSolver.h>
+#include "support/RandomActivationQp.h"
 
 #include <gtest/gtest.h>
 
@@ -16,24 +17,9 @@ constexpr double kClosedFormTolerance = 1e-6;
 constexpr double kFdTolerance = 1e-6;
 constexpr double kKktTolerance = 1e-6;
 
-ActivationQpProblem makeProblem(int rows, int n, unsigned seed, double bound) {
-    std::mt19937 rng(seed);
-    std::uniform_real_distribution<double> u(-1, 1);
-    ActivationQpProblem p;
-    p.A = Eigen::MatrixXd::NullaryExpr(rows, n, [&]() { return 20 * u(rng); });
-    p.d = Eigen::VectorXd::NullaryExpr(rows, [&]() { return 10 * u(rng); });
-    p.rowWeights = Eigen::VectorXd::NullaryExpr(rows, [&]() { return 1.0 + 0.5 * u(rng); });
-    p.regularization = 1e-2;
-    p.smoothness = 0.3;
-    p.previous = Eigen::VectorXd::NullaryExpr(n, [&]() { return 0.5 + 0.4 * u(rng); });
-    p.lower = Eigen::VectorXd::Constant(n, -bound);
-    p.upper = Eigen::VectorXd::Constant(n, bound);
-    return p;
-}
-
 TEST(ActivationQpSolver, UnboundedSolutionEqualsClosedFormLeastSquares) {
     // Ipopt treats |bounds| >= 1e19 as infinite
-    const ActivationQpProblem p = makeProblem(9, 7, 1, 1e20);
+    const ActivationQpProblem p = test::makeRandomActivationQp(9, 7, 1, 1e20);
     ActivationQpSolver solver;
     const ActivationQpSolver::Result& r = solver.solve(p);
     ASSERT_TRUE(r.succeeded) << r.statusText;
@@ -42,7 +28,7 @@ TEST(ActivationQpSolver, UnboundedSolutionEqualsClosedFormLeastSquares) {
 }
 
 TEST(ActivationQpSolver, BoundedSolutionSatisfiesKkt) {
-    ActivationQpProblem p = makeProblem(6, 12, 2, 1.0);
+    ActivationQpProblem p = test::makeRandomActivationQp(6, 12, 2, 1.0);
     p.lower.setZero();
     ActivationQpSolver solver;
     const ActivationQpSolver::Result r = solver.solve(p);
@@ -68,7 +54,7 @@ TEST(ActivationQpSolver, BoundedSolutionSatisfiesKkt) {
 }
 
 TEST(ActivationQpSolver, GradientAndHessianMatchFiniteDifferences) {
-    const ActivationQpProblem p = makeProblem(6, 5, 3, 1.0);
+    const ActivationQpProblem p = test::makeRandomActivationQp(6, 5, 3, 1.0);
     ActivationQpSolver solver;
     const Eigen::VectorXd a = Eigen::VectorXd::LinSpaced(5, 0.1, 0.9);
     const Eigen::VectorXd g = solver.calcGradient(p, a);
@@ -89,7 +75,7 @@ TEST(ActivationQpSolver, GradientAndHessianMatchFiniteDifferences) {
 }
 
 TEST(ActivationQpSolver, WarmStartTakesFewerIterations) {
-    ActivationQpProblem p = makeProblem(6, 10, 4, 1.0);
+    ActivationQpProblem p = test::makeRandomActivationQp(6, 10, 4, 1.0);
     p.lower.setZero();
     ActivationQpSolver solver;
     const int cold = solver.solve(p).iterations;
@@ -101,7 +87,7 @@ TEST(ActivationQpSolver, WarmStartTakesFewerIterations) {
 }
 
 TEST(ActivationQpSolver, BadDataIsAnError) {
-    ActivationQpProblem p = makeProblem(3, 2, 5, 1.0);
+    ActivationQpProblem p = test::makeRandomActivationQp(3, 2, 5, 1.0);
     ActivationQpSolver solver;
     ActivationQpProblem nan = p;
     nan.d[0] = std::nan("");
@@ -128,7 +114,7 @@ TEST(ActivationQpSolver, PassesFurtherIpoptOptionsAndRejectsUnknownOnes) {
     options.ipoptOptions = {
         {"mehrotra_algorithm", "no"}, {"mumps_pivtol", "0"}, {"max_iter", "50"}};
     ActivationQpSolver solver(options);
-    ActivationQpProblem p = makeProblem(9, 7, 1, 1e20);
+    ActivationQpProblem p = test::makeRandomActivationQp(9, 7, 1, 1e20);
     const ActivationQpSolver::Result& r = solver.solve(p);
     ASSERT_TRUE(r.succeeded);
     const Eigen::VectorXd reference = ActivationQpSolver::solveUnconstrained(p);

@@ -1,5 +1,6 @@
 #include <shellmuscle/Error.h>
 #include <shellmuscle/fields/Texture.h>
+#include "support/TempDir.h"
 
 #include <gtest/gtest.h>
 
@@ -14,15 +15,7 @@ namespace {
 
 class TextureTest : public ::testing::Test {
 protected:
-    void SetUp() override {
-        m_dir = fs::temp_directory_path() /
-                ("shellmuscle_texture_" +
-                 std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
-                 ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::create_directories(m_dir);
-    }
-    void TearDown() override { fs::remove_all(m_dir); }
-    std::string path(const std::string& name) const { return (m_dir / name).string(); }
+    std::string path(const std::string& name) const { return m_dir.file(name); }
 
     // 2 x 2 gray image: top row 0, 1; bottom row 0.5, 0.25 (exact in 16 bit? no: tested with
     // tolerance)
@@ -34,7 +27,7 @@ protected:
         im.data = {0.0f, 1.0f, 0.5f, 0.25f};
         return im;
     }
-    fs::path m_dir;
+    test::TempDir m_dir;
 };
 
 }  // namespace

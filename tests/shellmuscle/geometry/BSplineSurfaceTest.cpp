@@ -1,5 +1,6 @@
 #include <shellmuscle/Error.h>
 #include <shellmuscle/geometry/BSplineSurface.h>
+#include "support/WavySurface.h"
 
 #include <gtest/gtest.h>
 #include <support/CountingOperatorNew.h>
@@ -24,19 +25,9 @@ constexpr double kExact = 1e-12;
 // A wavy rational surface of degree (3, 2) with non-uniform knots and a double interior knot,
 // so that every code path (rational quotient rule, repeated knots) is exercised.
 BSplineSurface makeWavyRationalSurface() {
-    KnotVector ku(3, {0, 0, 0, 0, 0.3, 0.5, 0.5, 1, 1, 1, 1});
-    KnotVector kv(2, {-1, -1, -1, 0.2, 1.5, 2, 2, 2});
-    const int nu = ku.getNumBasis(), nv = kv.getNumBasis();
-    Eigen::Matrix3Xd P(3, nu * nv);
-    Eigen::VectorXd w(nu * nv);
-    for (int j = 0; j < nv; ++j)
-        for (int i = 0; i < nu; ++i) {
-            const int k = i + nu * j;
-            P.col(k) << 0.3 * i + 0.05 * j * j, 0.4 * j - 0.02 * i * j,
-                0.2 * std::sin(1.3 * i + 0.7 * j);
-            w[k] = 1.0 + 0.4 * std::cos(0.9 * i - 1.7 * j);
-        }
-    return BSplineSurface(ku, kv, P, w);
+    return test::makeWavySurface(KnotVector(3, {0, 0, 0, 0, 0.3, 0.5, 0.5, 1, 1, 1, 1}),
+                                 KnotVector(2, {-1, -1, -1, 0.2, 1.5, 2, 2, 2}),
+                                 {0.3, 0.05, 0.4, 0.02, 0.2, 1.3, 0.7, 0.4, 0.9, 1.7});
 }
 
 BSplineSurface makeWavyPolynomialSurface() {

@@ -1,6 +1,7 @@
 #include <shellmuscle/geometry/BSplineSurface.h>
 #include <shellmuscle/material/ShellMaterial.h>
 #include <shellmuscle/shell/ShellKinematics.h>
+#include "support/WavySurface.h"
 
 #include <gtest/gtest.h>
 #include <Eigen/Geometry>
@@ -26,19 +27,9 @@ constexpr double kFdTolerance = 1e-7;
 
 // A doubly curved rational surface of degree (3, 2) with a non-uniform knot vector.
 BSplineSurface makeCurvedSurface() {
-    KnotVector ku(3, {0, 0, 0, 0, 0.4, 1, 1, 1, 1});
-    KnotVector kv(2, {0, 0, 0, 0.5, 1, 1, 1});
-    const int nu = ku.getNumBasis(), nv = kv.getNumBasis();
-    Eigen::Matrix3Xd P(3, nu * nv);
-    Eigen::VectorXd w(nu * nv);
-    for (int j = 0; j < nv; ++j)
-        for (int i = 0; i < nu; ++i) {
-            const int k = i + nu * j;
-            P.col(k) << 0.4 * i + 0.03 * j * j, 0.5 * j - 0.04 * i * j,
-                0.3 * std::sin(1.1 * i + 0.6 * j);
-            w[k] = 1.0 + 0.3 * std::cos(0.8 * i - 1.4 * j);
-        }
-    return BSplineSurface(ku, kv, P, w);
+    return test::makeWavySurface(KnotVector(3, {0, 0, 0, 0, 0.4, 1, 1, 1, 1}),
+                                 KnotVector(2, {0, 0, 0, 0.5, 1, 1, 1}),
+                                 {0.4, 0.03, 0.5, 0.04, 0.3, 1.1, 0.6, 0.3, 0.8, 1.4});
 }
 
 struct PointSetup {

@@ -14,9 +14,12 @@
 ///   m = [m^11, m^22, m^12] (N), so that the virtual work per reference area is
 ///   delta W = n . delta eps + m . delta kappa.
 
+#include <shellmuscle/geometry/GaussLegendreRule.h>
+
 #include <Eigen/Core>
 
 #include <array>
+#include <limits>
 #include <string>
 
 namespace shellmuscle {
@@ -92,6 +95,63 @@ public:
     /// Short name for messages, e.g. "St.Venant-Kirchhoff".
     virtual std::string getName() const = 0;
 };
+
+/// The section response of a law given per material layer: `layer(G, g, theta, psi, S, C)` returns
+/// the energy psi, stress S and (if wantTangent) tangent C per unit volume of the layer at height
+/// theta (m) from the mid-surface, whose reference and current metrics are G and g, or false where
+/// the layer has no valid state. A membrane (no bending) is `thickness_m` times the mid-surface
+/// layer (theta = 0); otherwise the layers of `rule` across the thickness are summed into n, m
+/// and the 6 x 6 tangent. An invalid layer makes the response invalid (energy +infinity,
+/// n = m = 0).
+template <class Layer>
+void integrateShellLayers(const ShellSectionState& state, double thickness_m,
+                          const GaussLegendreRule& rule, bool wantTangent, Layer&& layer,
+                          ShellSectionResponse& response) {
+    const double t = thickness_m;
+    response.valid = true;
+    response.m.setZero();
+    if (wantTangent)
+        response.tangent.setZero();
+    auto markInvalid = [&response]() {
+        response.valid = false;
+        response.energy = std::numeric_limits<double>::infinity();
+        response.n.setZero();
+        response.m.setZero();
+    };
+    double psi = 0;
+    Eigen::Vector3d S;
+    Eigen::Matrix3d C;
+    if (!state.hasBending) {
+        if (!layer(state.A, state.a, 0.0, psi, S, C))
+            return markInvalid();
+        response.energy = t * psi;
+        response.n = t * S;
+        if (wantTangent)
+            response.tangent.template topLeftCorner<3, 3>() = t * C;
+        return;
+    }
+    response.energy = 0;
+    response.n.setZero();
+    for (int i = 0; i < rule.getNumPoints(); ++i) {
+        const double theta = rule.getNode(i, -0.5 * t, 0.5 * t);
+        const double w = rule.getWeight(i, -0.5 * t, 0.5 * t);
+        const Eigen::Vector3d G = state.A - 2.0 * theta * state.B;
+        const Eigen::Vector3d g = state.a - 2.0 * theta * state.b;
+        if (!layer(G, g, theta, psi, S, C))
+            return markInvalid();
+        response.energy += w * psi;
+        response.n += w * S;
+        response.m += (w * theta) * S;
+        if (wantTangent) {
+            response.tangent.template topLeftCorner<3, 3>() += w * C;
+            response.tangent.template topRightCorner<3, 3>() += (w * theta) * C;
+            response.tangent.template bottomRightCorner<3, 3>() += (w * theta * theta) * C;
+        }
+    }
+    if (wantTangent)
+        response.tangent.template bottomLeftCorner<3, 3>() =
+            response.tangent.template topRightCorner<3, 3>();
+}
 
 /// Contravariant components [A^11, A^22, A^12] of a 2 x 2 metric given in Voigt form, and its
 /// determinant (det A = A11 A22 - A12^2).

@@ -23,6 +23,11 @@ struct Landmark {
     SimTK::Vec3 p_BL_m{0};
 };
 
+/// The landmark named `name` (the last of that name).
+/// @throws shellmuscle::Error naming `caller`, the name and every landmark if there is none
+const Landmark& findLandmark(const std::vector<Landmark>& landmarks, const std::string& name,
+                             const std::string& caller);
+
 /// A target position in ground over time with its first two derivatives (m, m/s, m/s^2).
 class TargetTrajectory {
 public:
