@@ -3,7 +3,6 @@
 #include <shellmuscle/simbody/SimbodyEigen.h>
 
 #include <map>
-#include <sstream>
 
 namespace shellmuscle {
 

@@ -84,7 +84,7 @@ void SurfaceVtpWriter::write(const std::string& path, const Eigen::Matrix3Xd& co
             points.col(i + m_numU * j) = x;
         }
     }
-    PolyDataVtpWriter file("SurfaceVtpWriter (writing " + path + ")");
+    PolyDataVtpWriter file("SurfaceVtpWriter");
     // 12 digits for points and 10 for fields: a plotted surface needs no exact round trip, and
     // the files stay smaller.
     file.setPrecision(12, 10).setPoints(points).setTriangles(calcGridTriangles(m_numU, m_numV));
