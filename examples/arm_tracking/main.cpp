@@ -6,6 +6,8 @@
 #include <shellmuscle/controllers/inverse/InverseController.h>
 #include "support/PlanarArmModel.h"
 
+#include "ExampleCommandLine.h"
+
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -24,84 +26,71 @@ struct Arguments {
     std::string excitations;
 };
 
-Arguments parse(int argc, char** argv) {
-    Arguments a;
-    for (int i = 1; i < argc; ++i) {
-        const std::string flag = argv[i];
-        if (i + 1 >= argc) {
-            throw shellmuscle::Error("arm_tracking: " + flag + " needs a value");
-        }
-        const std::string value = argv[++i];
-        if (flag == "--out") {
-            a.out = value;
-        } else if (flag == "--duration") {
-            a.duration_s = std::stod(value);
-        } else if (flag == "--period") {
-            a.period_s = std::stod(value);
-        } else if (flag == "--radius") {
-            a.radius_m = std::stod(value);
-        } else if (flag == "--muscles") {
-            a.muscles = std::stoi(value);
-        } else if (flag == "--rate") {
-            a.rate_Hz = std::stod(value);
-        } else if (flag == "--excitations") {
-            a.excitations = value;
-        } else {
-            throw shellmuscle::Error("arm_tracking: unknown flag " + flag);
-        }
+// The flags of README.md, with their defaults from Arguments.
+void addFlags(CLI::App& app, Arguments& a) {
+    app.add_option("--out", a.out, "output folder");
+    app.add_option("--duration", a.duration_s, "simulated time (s)");
+    app.add_option("--period", a.period_s, "circle period (s)");
+    app.add_option("--radius", a.radius_m, "circle radius (m)");
+    app.add_option("--muscles", a.muscles,
+                   "number of line muscles (the base set repeated with shifted attachments)");
+    app.add_option("--rate", a.rate_Hz, "control rate (Hz)");
+    app.add_option("--excitations", a.excitations,
+                   "instead of tracking, play this table (time,<muscle>,...) forward")
+        ->type_name("TABLE.csv");
+}
+
+// The program once its flags are parsed.
+int run(const Arguments& args) {
+    using namespace shellmuscle;
+    std::filesystem::create_directories(args.out);
+    PlanarArmModel::Options armOptions;
+    armOptions.numMuscles = args.muscles;
+    PlanarArmModel arm(armOptions);
+    SimTK::State state = arm.makeState();
+    const Eigen::Vector3d centre(0.30, 0.20, 0);
+    const double w = 2 * M_PI / args.period_s, r = args.radius_m;
+    auto circle = std::make_shared<FunctionTargetTrajectory>(
+        [=](double t, Eigen::Vector3d& p, Eigen::Vector3d& v, Eigen::Vector3d& a) {
+            p = centre + r * Eigen::Vector3d(std::cos(w * t), std::sin(w * t), 0);
+            v = r * w * Eigen::Vector3d(-std::sin(w * t), std::cos(w * t), 0);
+            a = -w * w * (p - centre);
+        });
+    Eigen::Vector3d p, v, a;
+    circle->calcTarget(0, p, v, a);
+    arm.setHandState(state, p, v);
+
+    ControlRunResult result;
+    if (!args.excitations.empty()) {
+        ForwardController controller(arm.getSystem(), arm.getActuators(),
+                                     ExcitationTable::readCsv(args.excitations),
+                                     {arm.getHandLandmark()}, args.rate_Hz);
+        result = controller.run(state, args.duration_s);
+    } else {
+        InverseController::Options options;
+        options.rate_Hz = args.rate_Hz;
+        InverseController controller(arm.getSystem(), arm.getActuators(),
+                                     {LandmarkTarget{arm.getHandLandmark(), circle, 1.0}}, options);
+        controller.initializeActivations(state);
+        result = controller.run(state, args.duration_s);
+        std::cout << "hand RMSE " << 1e3 * result.log.calcRmsError_m(0) << " mm, ";
     }
-    return a;
+    std::cout << result.steps << " steps, " << result.saturatedSteps << " saturated, "
+              << result.solverFailedSteps << " Ipopt failures, activations ["
+              << result.minActivation << ", " << result.maxActivation << "], wall "
+              << result.wallTime_s << " s (Ipopt " << result.solveWallTime_s << " s)\n";
+    result.log.writeCsv(args.out + "/tracking.csv");
+    result.log.writeSto(args.out + "/tracking.sto");
+    std::cout << "wrote " << args.out << "/tracking.csv and tracking.sto\n";
+    return 0;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-    using namespace shellmuscle;
-    try {
-        const Arguments args = parse(argc, argv);
-        std::filesystem::create_directories(args.out);
-        PlanarArmModel::Options armOptions;
-        armOptions.numMuscles = args.muscles;
-        PlanarArmModel arm(armOptions);
-        SimTK::State state = arm.makeState();
-        const Eigen::Vector3d centre(0.30, 0.20, 0);
-        const double w = 2 * M_PI / args.period_s, r = args.radius_m;
-        auto circle = std::make_shared<FunctionTargetTrajectory>(
-            [=](double t, Eigen::Vector3d& p, Eigen::Vector3d& v, Eigen::Vector3d& a) {
-                p = centre + r * Eigen::Vector3d(std::cos(w * t), std::sin(w * t), 0);
-                v = r * w * Eigen::Vector3d(-std::sin(w * t), std::cos(w * t), 0);
-                a = -w * w * (p - centre);
-            });
-        Eigen::Vector3d p, v, a;
-        circle->calcTarget(0, p, v, a);
-        arm.setHandState(state, p, v);
-
-        ControlRunResult result;
-        if (!args.excitations.empty()) {
-            ForwardController controller(arm.getSystem(), arm.getActuators(),
-                                         ExcitationTable::readCsv(args.excitations),
-                                         {arm.getHandLandmark()}, args.rate_Hz);
-            result = controller.run(state, args.duration_s);
-        } else {
-            InverseController::Options options;
-            options.rate_Hz = args.rate_Hz;
-            InverseController controller(arm.getSystem(), arm.getActuators(),
-                                         {LandmarkTarget{arm.getHandLandmark(), circle, 1.0}},
-                                         options);
-            controller.initializeActivations(state);
-            result = controller.run(state, args.duration_s);
-            std::cout << "hand RMSE " << 1e3 * result.log.calcRmsError_m(0) << " mm, ";
-        }
-        std::cout << result.steps << " steps, " << result.saturatedSteps << " saturated, "
-                  << result.solverFailedSteps << " Ipopt failures, activations ["
-                  << result.minActivation << ", " << result.maxActivation << "], wall "
-                  << result.wallTime_s << " s (Ipopt " << result.solveWallTime_s << " s)\n";
-        result.log.writeCsv(args.out + "/tracking.csv");
-        result.log.writeSto(args.out + "/tracking.sto");
-        std::cout << "wrote " << args.out << "/tracking.csv and tracking.sto\n";
-        return 0;
-    } catch (const std::exception& e) {
-        std::cerr << "arm_tracking: " << e.what() << "\n";
-        return 1;
-    }
+    return shellmuscle::examples::runProgram<Arguments>(
+        argc, argv, "arm_tracking",
+        "The inverse controller on a planar two-joint arm with line muscles: the hand "
+        "follows a circle, or an excitation table is played forward (see README.md).",
+        addFlags, run);
 }

@@ -8,28 +8,19 @@
 #include <shellmuscle/bodies/model/DefaultShoulderModel.h>
 #include <shellmuscle/bodies/model/MuscleDefinitionFile.h>
 #include <shellmuscle/generation/MuscleGenerator.h>
+#include <shellmuscle/io/PolyDataVtpWriter.h>
 #include <shellmuscle/io/SurfaceVtpWriter.h>
 
+#include "ExampleCommandLine.h"
+
 #include <cstdio>
-#include <cstdlib>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
+#include <sstream>
 #include <string>
 
 namespace {
 
 using namespace shellmuscle;
-
-void printUsage() {
-    std::printf(
-        "usage: shellmuscle-generate-muscles [--out DIR] [--no-cache] [--no-files] [--fit-only]\n"
-        "       [--contact-smoothing WIDTH_M] [--curvature-tangent]\n"
-        "  Generates the default model's muscles (assets/default_model/muscles.json) and writes\n"
-        "  DIR/<muscle>.vtp, DIR/bone_<bone>.vtp and DIR/straight_lines.vtp (default DIR:\n"
-        "  generated_muscles). --no-cache regenerates instead of reading the cache;\n"
-        "  --fit-only stops after the least-squares fit (no inflation and settling).\n");
-}
 
 // Straight lines between matching attachment points as VTK line cells, with the signed distance
 // to the nearest bone at every point (negative = inside bone).
@@ -53,72 +44,73 @@ void writeStraightLines(const std::string& path, const MuscleGenerator& generato
             }
     }
     const int numLines = static_cast<int>(points.size()) / (nL + 1);
-    std::ofstream f(path);
-    if (!f)
-        throw Error("cannot write '" + path + "'");
-    f << "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\">\n<PolyData>\n"
-      << "<Piece NumberOfPoints=\"" << points.size() << "\" NumberOfLines=\"" << numLines
-      << "\">\n<Points><DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
-    f.precision(9);
-    for (const auto& p : points)
-        f << p.x() << ' ' << p.y() << ' ' << p.z() << '\n';
-    f << "</DataArray></Points>\n<PointData Scalars=\"signedDistance_m\">\n"
-      << "<DataArray type=\"Float64\" Name=\"signedDistance_m\" format=\"ascii\">\n";
-    for (double d : distance)
-        f << d << '\n';
-    f << "</DataArray>\n<DataArray type=\"Float64\" Name=\"muscle\" format=\"ascii\">\n";
-    for (double m : muscleIndex)
-        f << m << '\n';
-    f << "</DataArray>\n</PointData>\n<Lines>\n"
-      << "<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
-    for (int l = 0; l < numLines; ++l) {
-        for (int k = 0; k <= nL; ++k)
-            f << l * (nL + 1) + k << ' ';
-        f << '\n';
-    }
-    f << "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
+    std::vector<int> connectivity(points.size()), offsets(numLines);
+    for (size_t k = 0; k < points.size(); ++k)
+        connectivity[k] = static_cast<int>(k);
     for (int l = 0; l < numLines; ++l)
-        f << (l + 1) * (nL + 1) << '\n';
-    f << "</DataArray>\n</Lines>\n</Piece>\n</PolyData>\n</VTKFile>\n";
+        offsets[l] = (l + 1) * (nL + 1);
+    Eigen::Matrix3Xd p(3, points.size());
+    for (size_t k = 0; k < points.size(); ++k)
+        p.col(k) = points[k];
+    PolyDataVtpWriter("straight lines")
+        .setPrecision(9, 9)
+        .setPoints(p)
+        .setLines(std::move(connectivity), std::move(offsets))
+        .addPointScalars("signedDistance_m", Eigen::Map<const Eigen::VectorXd>(
+                                                 distance.data(), Eigen::Index(distance.size())))
+        .addPointScalars("muscle", Eigen::Map<const Eigen::VectorXd>(
+                                       muscleIndex.data(), Eigen::Index(muscleIndex.size())))
+        .write(path);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
     std::string out = "generated_muscles";
-    bool useCache = true, writeFiles = true, fitOnly = false;
+    bool noCache = false, noFiles = false, fitOnly = false;
     double tautness = -1, pressure = -1, sheetThickness = -1, contactSmoothing = -1;
     bool lineSearch = false, curvatureTangent = false;
-    for (int i = 1; i < argc; ++i) {
-        if (!std::strcmp(argv[i], "-h") || !std::strcmp(argv[i], "--help")) {
-            printUsage();
-            return 0;
-        } else if (!std::strcmp(argv[i], "--out") && i + 1 < argc) {
-            out = argv[++i];
-        } else if (!std::strcmp(argv[i], "--no-cache")) {
-            useCache = false;
-        } else if (!std::strcmp(argv[i], "--tautness") && i + 1 < argc) {
-            tautness = std::atof(argv[++i]);
-        } else if (!std::strcmp(argv[i], "--pressure") && i + 1 < argc) {
-            pressure = std::atof(argv[++i]);
-        } else if (!std::strcmp(argv[i], "--sheet-thickness") && i + 1 < argc) {
-            sheetThickness = std::atof(argv[++i]);
-        } else if (!std::strcmp(argv[i], "--line-search")) {
-            lineSearch = true;
-        } else if (!std::strcmp(argv[i], "--contact-smoothing") && i + 1 < argc) {
-            contactSmoothing = std::atof(argv[++i]);
-        } else if (!std::strcmp(argv[i], "--curvature-tangent")) {
-            curvatureTangent = true;
-        } else if (!std::strcmp(argv[i], "--fit-only")) {
-            fitOnly = true;
-        } else if (!std::strcmp(argv[i], "--no-files")) {
-            writeFiles = false;
-        } else {
-            std::fprintf(stderr, "unknown option '%s'\n", argv[i]);
-            printUsage();
-            return 2;
-        }
-    }
+    // The overrides of generator options apply only when given; --help shows the generator's
+    // defaults.
+    const MuscleGeneratorOptions defaults = DefaultMuscleOptions().generator;
+    auto shown = [](double x) {
+        std::ostringstream text;
+        text << x;
+        return text.str();
+    };
+    auto addFlags = [&](CLI::App& app) {
+        app.add_option("--out", out, "output folder")->type_name("DIR");
+        app.add_flag("--no-cache", noCache, "regenerate instead of reading the cache");
+        app.add_flag("--no-files", noFiles, "print the table only, write no files");
+        app.add_flag("--fit-only", fitOnly,
+                     "stop after the least-squares fit (no inflation and settling)");
+        app.add_option("--tautness", tautness, "generator tautness")
+            ->check(examples::noLessThan(0))
+            ->default_str(shown(defaults.tautness));
+        app.add_option("--pressure", pressure, "generator inflation pressure scale")
+            ->check(examples::noLessThan(0))
+            ->default_str(shown(defaults.inflationPressureScale));
+        app.add_option("--sheet-thickness", sheetThickness,
+                       "generation sheet thickness (m), same membrane stiffness")
+            ->check(examples::greaterThan(0))
+            ->type_name("T_m")
+            ->default_str(shown(defaults.sheetThickness_m));
+        app.add_flag("--line-search", lineSearch, "backtracking line search in the generator");
+        app.add_option("--contact-smoothing", contactSmoothing, "contact smoothing width (m)")
+            ->check(examples::greaterThan(0))
+            ->type_name("WIDTH_M")
+            ->default_str(shown(defaults.contactSmoothingWidth_m));
+        app.add_flag("--curvature-tangent", curvatureTangent,
+                     "contact tangent with the obstacle's curvature");
+    };
+    const int status = examples::parseCommandLine(
+        argc, argv, "shellmuscle-generate-muscles",
+        "Generates the default model's muscles (assets/default_model/muscles.json) and writes "
+        "DIR/<muscle>.vtp, DIR/bone_<bone>.vtp and DIR/straight_lines.vtp (see README.md).",
+        addFlags);
+    if (status >= 0)
+        return status;
+    const bool useCache = !noCache, writeFiles = !noFiles;
     try {
         const ShoulderModelDescription model = loadDefaultShoulderModel();
         DefaultMuscleOptions options;

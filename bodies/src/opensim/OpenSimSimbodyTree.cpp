@@ -1,5 +1,6 @@
 #include <shellmuscle/Error.h>
 #include <shellmuscle/bodies/opensim/OpenSimSimbodyTree.h>
+#include <shellmuscle/simbody/SimbodyEigen.h>
 
 #include <Eigen/Eigenvalues>
 
@@ -11,30 +12,6 @@
 namespace shellmuscle {
 
 namespace {
-
-SimTK::Transform toSimTK(const Eigen::Isometry3d& X) {
-    SimTK::Mat33 R;
-    for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j)
-            R(i, j) = X.linear()(i, j);
-    return SimTK::Transform(
-        SimTK::Rotation(R, true),
-        SimTK::Vec3(X.translation().x(), X.translation().y(), X.translation().z()));
-}
-
-Eigen::Isometry3d toEigen(const SimTK::Transform& X) {
-    Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
-    for (int i = 0; i < 3; ++i) {
-        for (int j = 0; j < 3; ++j)
-            out.linear()(i, j) = X.R().asMat33()(i, j);
-        out.translation()(i) = X.p()[i];
-    }
-    return out;
-}
-
-SimTK::Vec3 toVec3(const Eigen::Vector3d& v) {
-    return SimTK::Vec3(v.x(), v.y(), v.z());
-}
 
 // An OpenSim function of 0 or 1 arguments as a SimTK::Function for FunctionBased mobilizers.
 class FunctionAdapter : public SimTK::Function {
@@ -112,9 +89,10 @@ OpenSimSimbodyTree::OpenSimSimbodyTree(const OpenSimModel& model) : m_model(mode
             parent = &m_matter->updMobilizedBody(m_bodies.at(parentBody));
             Eigen::Isometry3d X;
             kinematics.findBaseFrame(joint->parentFrame, X);
-            X_PF = toSimTK(X);
+            // OpenSim frames are rotations built from angles: orthonormal to machine precision
+            X_PF = toTransform(X, /*isOrthonormal=*/true);
             kinematics.findBaseFrame(joint->childFrame, X);
-            X_BM = toSimTK(X);
+            X_BM = toTransform(X, /*isOrthonormal=*/true);
         }
         const SimTK::Body::Rigid body = bodyInfo(bodyPath);
         const std::string where = joint ? m_model.where(joint->line) : m_model.sourcePath;
@@ -127,6 +105,12 @@ OpenSimSimbodyTree::OpenSimSimbodyTree(const OpenSimModel& model) : m_model(mode
                             std::to_string(n) + " coordinates");
         };
         SimTK::MobilizedBodyIndex index;
+        // The joint's mobilizer: its first n mobilities are the joint's first n coordinates.
+        const auto adopt = [&](const SimTK::MobilizedBody& mobod, int n) {
+            index = mobod.getMobilizedBodyIndex();
+            for (int i = 0; i < n; ++i)
+                slot(mobod, i, joint->coordinates[i]);
+        };
         const std::string type = joint ? joint->type : "FreeJoint(implicit)";
         if (!joint) {
             index =
@@ -134,7 +118,8 @@ OpenSimSimbodyTree::OpenSimSimbodyTree(const OpenSimModel& model) : m_model(mode
                     .getMobilizedBodyIndex();
         } else if (type == "WeldJoint" || (type == "CustomJoint" && joint->coordinates.empty())) {
             const Eigen::Isometry3d X_FM = kinematics.calcJointTransform(*joint, {});
-            index = SimTK::MobilizedBody::Weld(*parent, X_PF * toSimTK(X_FM), body, X_BM)
+            index = SimTK::MobilizedBody::Weld(
+                        *parent, X_PF * toTransform(X_FM, /*isOrthonormal=*/true), body, X_BM)
                         .getMobilizedBodyIndex();
         } else if (type == "CustomJoint") {
             std::vector<const SimTK::Function*> functions;
@@ -182,20 +167,17 @@ OpenSimSimbodyTree::OpenSimSimbodyTree(const OpenSimModel& model) : m_model(mode
                                         "' has parallel " + joint->spatialTransform[i].name +
                                         " and " + joint->spatialTransform[k].name + " axes");
                         }
-            const SimTK::MobilizedBody::FunctionBased mobod(
-                *parent, X_PF, body, X_BM, static_cast<int>(joint->coordinates.size()), functions,
-                arguments, axes);
-            index = mobod.getMobilizedBodyIndex();
-            for (std::size_t i = 0; i < joint->coordinates.size(); ++i)
-                slot(mobod, static_cast<int>(i), joint->coordinates[i]);
+            const int n = static_cast<int>(joint->coordinates.size());
+            adopt(SimTK::MobilizedBody::FunctionBased(*parent, X_PF, body, X_BM, n, functions,
+                                                      arguments, axes),
+                  n);
         } else if (type == "PinJoint" || type == "SliderJoint") {
             coords(1);
             SimTK::MobilizedBody mobod =
                 type == "PinJoint"
                     ? SimTK::MobilizedBody(SimTK::MobilizedBody::Pin(*parent, X_PF, body, X_BM))
                     : SimTK::MobilizedBody(SimTK::MobilizedBody::Slider(*parent, X_PF, body, X_BM));
-            index = mobod.getMobilizedBodyIndex();
-            slot(mobod, 0, joint->coordinates[0]);
+            adopt(mobod, 1);
         } else if (type == "BallJoint" || type == "GimbalJoint" || type == "EllipsoidJoint") {
             coords(3);
             SimTK::MobilizedBody mobod;
@@ -206,27 +188,16 @@ OpenSimSimbodyTree::OpenSimSimbodyTree(const OpenSimModel& model) : m_model(mode
             else
                 mobod = SimTK::MobilizedBody::Ellipsoid(*parent, X_PF, body, X_BM,
                                                         toVec3(joint->ellipsoidRadii_m));
-            index = mobod.getMobilizedBodyIndex();
-            for (int i = 0; i < 3; ++i)
-                slot(mobod, i, joint->coordinates[i]);
+            adopt(mobod, 3);
         } else if (type == "UniversalJoint") {
             coords(2);
-            const SimTK::MobilizedBody::Universal mobod(*parent, X_PF, body, X_BM);
-            index = mobod.getMobilizedBodyIndex();
-            for (int i = 0; i < 2; ++i)
-                slot(mobod, i, joint->coordinates[i]);
+            adopt(SimTK::MobilizedBody::Universal(*parent, X_PF, body, X_BM), 2);
         } else if (type == "FreeJoint") {
             coords(6);
-            const SimTK::MobilizedBody::Free mobod(*parent, X_PF, body, X_BM);
-            index = mobod.getMobilizedBodyIndex();
-            for (int i = 0; i < 6; ++i)
-                slot(mobod, i, joint->coordinates[i]);
+            adopt(SimTK::MobilizedBody::Free(*parent, X_PF, body, X_BM), 6);
         } else if (type == "PlanarJoint") {
             coords(3);
-            const SimTK::MobilizedBody::Planar mobod(*parent, X_PF, body, X_BM);
-            index = mobod.getMobilizedBodyIndex();
-            for (int i = 0; i < 3; ++i)
-                slot(mobod, i, joint->coordinates[i]);
+            adopt(SimTK::MobilizedBody::Planar(*parent, X_PF, body, X_BM), 3);
         } else if (type == "ScapulothoracicJoint") {
             coords(4);
             const SimTK::Rotation quarterTurn(SimTK::Pi / 2, SimTK::ZAxis);

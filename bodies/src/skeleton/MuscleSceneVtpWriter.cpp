@@ -1,9 +1,10 @@
 #include <shellmuscle/Error.h>
 #include <shellmuscle/bodies/mesh/VtpWriter.h>
 #include <shellmuscle/bodies/skeleton/MuscleSceneVtpWriter.h>
+#include <shellmuscle/io/SurfaceVtpWriter.h>
+#include <shellmuscle/simbody/SimbodyEigen.h>
 
 #include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <sstream>
 
@@ -19,10 +20,6 @@ std::string sanitize(const std::string& name) {
     return out;
 }
 
-Eigen::Vector3d toEigen(const SimTK::Vec3& v) {
-    return {v[0], v[1], v[2]};
-}
-
 }  // namespace
 
 MuscleSceneVtpWriter::MuscleSceneVtpWriter(const ShellMuscleSubsystem& muscles,
@@ -32,7 +29,8 @@ MuscleSceneVtpWriter::MuscleSceneVtpWriter(const ShellMuscleSubsystem& muscles,
       m_directory(std::move(directory)),
       m_prefix(std::move(prefix)),
       m_gridU(gridU),
-      m_gridV(gridV) {
+      m_gridV(gridV),
+      m_index("MuscleSceneVtpWriter") {
     if (gridU < 2 || gridV < 2)
         throw Error("MuscleSceneVtpWriter: grid needs at least 2 x 2 points, got " +
                     std::to_string(gridU) + " x " + std::to_string(gridV));
@@ -64,7 +62,6 @@ TriangleMesh MuscleSceneVtpWriter::calcMuscleMesh(
     TriangleMesh mesh;
     mesh.source = "muscle " + muscle.getName();
     mesh.vertices_m.resize(3, n);
-    mesh.triangles.resize(3, 2 * (m_gridU - 1) * (m_gridV - 1));
     Eigen::VectorXd activation(n), stretch(n), stress(n), pressure(n);
     const size_t numAttachments = muscle.getAttachments().size();
     for (int j = 0; j < m_gridV; ++j) {
@@ -72,8 +69,8 @@ TriangleMesh MuscleSceneVtpWriter::calcMuscleMesh(
             const int k = i + m_gridU * j;
             const double u = u0 + (u1 - u0) * i / (m_gridU - 1);
             const double v = v0 + (v1 - v0) * j / (m_gridV - 1);
-            const SurfaceDerivatives d0 = reference.evaluateDerivatives(u, v);
-            const SurfaceDerivatives d = reference.evaluateDerivatives(u, v, solution.x_G);
+            const SurfaceDerivatives d0 = reference.calcDerivatives(u, v);
+            const SurfaceDerivatives d = reference.calcDerivatives(u, v, solution.x_G);
             mesh.vertices_m.col(k) = d.x;
             ShellMaterialParameters p = muscle.getFields().calcParameters(reference, u, v);
             p.activation = solution.activation;
@@ -89,7 +86,7 @@ TriangleMesh MuscleSceneVtpWriter::calcMuscleMesh(
             double pk = 0;
             for (size_t c = 0; c < muscle.getContactBodies().size(); ++c) {
                 const SimTK::Transform& X_GB = solution.X_GB[numAttachments + c];
-                const SimTK::Vec3 p_B = ~X_GB * SimTK::Vec3(d.x[0], d.x[1], d.x[2]);
+                const SimTK::Vec3 p_B = ~X_GB * toVec3(d.x);
                 const ContactQuery q =
                     muscle.getContactBodies()[c].surface->findSignedDistance(toEigen(p_B));
                 pk += ShellContactTerm::calcPressure(q.distance_m - muscle.getContactOffset_m(),
@@ -99,14 +96,7 @@ TriangleMesh MuscleSceneVtpWriter::calcMuscleMesh(
             pressure[k] = pk;
         }
     }
-    int t = 0;
-    for (int j = 0; j + 1 < m_gridV; ++j) {
-        for (int i = 0; i + 1 < m_gridU; ++i) {
-            const int a = i + m_gridU * j, b = a + 1, c = a + m_gridU, e = c + 1;
-            mesh.triangles.col(t++) = Eigen::Vector3i(a, b, e);
-            mesh.triangles.col(t++) = Eigen::Vector3i(a, e, c);
-        }
-    }
+    mesh.triangles = SurfaceVtpWriter::calcGridTriangles(m_gridU, m_gridV);
     fields = {{"activation", activation},
               {"fibre_stretch", stretch},
               {"fibre_stress_Pa", stress},
@@ -127,7 +117,7 @@ void MuscleSceneVtpWriter::writeFrame(const SimTK::State& state) {
         const std::string file = m_prefix + "_" + sanitize(m_muscles.getMuscle(m).getName()) + "_" +
                                  frame.str() + ".vtp";
         writer.write((std::filesystem::path(m_directory) / file).string());
-        m_entries.push_back({state.getTime(), part, file});
+        m_index.addDataSet(state.getTime(), file, part);
     }
     const SimTK::SimbodyMatterSubsystem& matter =
         SimTK::MultibodySystem::downcast(m_muscles.getSystem()).getMatterSubsystem();
@@ -135,36 +125,18 @@ void MuscleSceneVtpWriter::writeFrame(const SimTK::State& state) {
         const SimTK::Transform& X_GB = matter.getMobilizedBody(bone.body).getBodyTransform(state);
         TriangleMesh mesh = bone.mesh;
         for (int k = 0; k < mesh.getNumVertices(); ++k) {
-            const Eigen::Vector3d p = mesh.vertices_m.col(k);
-            mesh.vertices_m.col(k) = toEigen(X_GB * SimTK::Vec3(p[0], p[1], p[2]));
+            mesh.vertices_m.col(k) = toEigen(X_GB * toVec3(mesh.vertices_m.col(k)));
         }
         const std::string file = m_prefix + "_" + sanitize(bone.name) + "_" + frame.str() + ".vtp";
         VtpWriter(mesh).write((std::filesystem::path(m_directory) / file).string());
-        m_entries.push_back({state.getTime(), part++, file});
+        m_index.addDataSet(state.getTime(), file, part++);
     }
     ++m_frame;
-    writeIndex();
+    m_index.write(getIndexPath());
 }
 
 std::string MuscleSceneVtpWriter::getIndexPath() const {
     return (std::filesystem::path(m_directory) / (m_prefix + ".pvd")).string();
-}
-
-void MuscleSceneVtpWriter::writeIndex() const {
-    const std::string path = getIndexPath();
-    std::ofstream out(path);
-    if (!out)
-        throw Error("MuscleSceneVtpWriter: cannot write '" + path + "'");
-    out << std::setprecision(17);
-    out << "<?xml version=\"1.0\"?>\n"
-        << "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
-        << "  <Collection>\n";
-    for (const Entry& e : m_entries)
-        out << "    <DataSet timestep=\"" << e.time << "\" group=\"\" part=\"" << e.part
-            << "\" file=\"" << e.file << "\"/>\n";
-    out << "  </Collection>\n</VTKFile>\n";
-    if (!out)
-        throw Error("MuscleSceneVtpWriter: cannot write '" + path + "'");
 }
 
 }  // namespace shellmuscle

@@ -7,17 +7,13 @@
 #include <shellmuscle/material/MuscleShellMaterial.h>
 #include <shellmuscle/simbody/ShellMuscle.h>
 
-#include "skeleton/SimbodyEigen.h"
+#include <shellmuscle/simbody/SimbodyEigen.h>
 
 #include <algorithm>
 #include <cmath>
 #include <set>
 
 namespace shellmuscle {
-
-using detail::toEigen;
-using detail::toTransform;
-using detail::toVec3;
 
 namespace {
 
@@ -36,7 +32,7 @@ SimTK::MassProperties makeMassProperties(const ShoulderModelDescription& d,
         throw Error(describe(d) + ": bone '" + b.name + "' has a non-finite inertia");
     const SimTK::Vec3 p_BCom = toVec3(b.p_BCom_m);
     try {
-        const SimTK::Inertia I_BCom(detail::toMat33(I));
+        const SimTK::Inertia I_BCom(toMat33(I));
         return SimTK::MassProperties(b.mass_kg, p_BCom,
                                      I_BCom.shiftFromMassCenter(p_BCom, b.mass_kg));
     } catch (const std::exception& e) {
@@ -55,7 +51,7 @@ double calcRestPenetration(const BSplineSurface& s, const ContactSurface& bone,
     const int n = 40;
     for (int i = 0; i <= n; ++i)
         for (int j = 0; j <= n; ++j) {
-            const Eigen::Vector3d p = s.evaluate(u0 + (u1 - u0) * i / n, v0 + (v1 - v0) * j / n);
+            const Eigen::Vector3d p = s.calcPoint(u0 + (u1 - u0) * i / n, v0 + (v1 - v0) * j / n);
             depth = std::max(depth, -bone.findSignedDistance(X_BG * p).distance_m);
         }
     return depth;
@@ -67,9 +63,9 @@ double calcInsertionWidth_m(const BSplineSurface& s) {
     const double u1 = s.getKnotsU().getDomainEnd();
     const double v0 = s.getKnotsV().getDomainStart(), v1 = s.getKnotsV().getDomainEnd();
     double width = 0;
-    Eigen::Vector3d previous = s.evaluate(u1, v0);
+    Eigen::Vector3d previous = s.calcPoint(u1, v0);
     for (int j = 1; j <= 32; ++j) {
-        const Eigen::Vector3d p = s.evaluate(u1, v0 + (v1 - v0) * j / 32);
+        const Eigen::Vector3d p = s.calcPoint(u1, v0 + (v1 - v0) * j / 32);
         width += (p - previous).norm();
         previous = p;
     }
@@ -124,7 +120,7 @@ ReducedShoulderModel::ReducedShoulderModel(ShoulderModelDescription description,
     const Eigen::Vector3d p_HCentre = d.humeralHead.p_HCentre_m;
     m_centre_G_m = humerus.X_TB * p_HCentre;
     const Eigen::Isometry3d X_ScH = scapula.X_TB.inverse() * humerus.X_TB;
-    const SimTK::Transform X_ScF(detail::toRotation(X_ScH.linear()),
+    const SimTK::Transform X_ScF(toRotation(X_ScH.linear()),
                                  toVec3(scapula.X_TB.inverse() * m_centre_G_m));
     SimTK::MobilizedBody::Ball ball(m_matter.updMobilizedBody(m_bodyIndex.at(bone::kScapula)),
                                     X_ScF, SimTK::Body::Rigid(makeMassProperties(d, humerus)),

@@ -1,8 +1,9 @@
 #include <shellmuscle/Error.h>
 #include <shellmuscle/controllers/motion/ShoulderAbduction.h>
 #include <shellmuscle/controllers/motion/TrcFile.h>
+#include <shellmuscle/simbody/SimbodyEigen.h>
 
-#include <Eigen/SVD>
+#include <Eigen/Geometry>
 
 #include <algorithm>
 #include <cmath>
@@ -14,24 +15,28 @@ namespace {
 
 Eigen::Vector3d restLandmark(const ReducedShoulderModel& model, const std::string& bone,
                              const std::string& name) {
-    const SimTK::Vec3 p = model.getLandmarkStation(bone, name);
-    return model.getDescription().getBone(bone).X_TB * Eigen::Vector3d(p[0], p[1], p[2]);
+    return model.getDescription().getBone(bone).X_TB *
+           toEigen(model.getLandmarkStation(bone, name));
 }
 
 Eigen::Matrix3d thoraxAxes_G(const ReducedShoulderModel& model) {
     return model.getDescription().getBone(bone::kThorax).X_TB.linear();
 }
 
-// Rotation R minimising sum |R a_i - b_i|^2 (Kabsch without translation, reflection fixed).
+// Rotation R minimising sum |R a_i - b_i|^2 (a rotation about the origin, no translation).
+// The points together with their mirror images through the origin have their centroid there,
+// so Umeyama's rotation about the centroids is the rotation about the origin.
 Eigen::Matrix3d fitRotation(const std::vector<Eigen::Vector3d>& a,
                             const std::vector<Eigen::Vector3d>& b) {
-    Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
-    for (size_t i = 0; i < a.size(); ++i)
-        H += a[i] * b[i].transpose();
-    Eigen::JacobiSVD<Eigen::Matrix3d> svd(H, Eigen::ComputeFullU | Eigen::ComputeFullV);
-    Eigen::Matrix3d D = Eigen::Matrix3d::Identity();
-    D(2, 2) = (svd.matrixV() * svd.matrixU().transpose()).determinant() < 0 ? -1 : 1;
-    return svd.matrixV() * D * svd.matrixU().transpose();
+    const Eigen::Index n = static_cast<Eigen::Index>(a.size());
+    Eigen::Matrix3Xd from(3, 2 * n), to(3, 2 * n);
+    for (Eigen::Index i = 0; i < n; ++i) {
+        from.col(2 * i) = a[i];
+        from.col(2 * i + 1) = -a[i];
+        to.col(2 * i) = b[i];
+        to.col(2 * i + 1) = -b[i];
+    }
+    return Eigen::umeyama(from, to, /*with_scaling=*/false).topLeftCorner<3, 3>();
 }
 
 double elevation_deg(const Eigen::Vector3d& arm_G, const Eigen::Vector3d& up_G) {
@@ -197,13 +202,9 @@ void setHumerusRotation(const ReducedShoulderModel& model, SimTK::State& state,
                         const Eigen::Matrix3d& R_G) {
     const Eigen::Matrix3d R_GH = model.getDescription().getBone(bone::kHumerus).X_TB.linear();
     const Eigen::Matrix3d R_FM = R_GH.transpose() * R_G * R_GH;
-    SimTK::Mat33 m;
-    for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j)
-            m(i, j) = R_FM(i, j);
     model.getMatterSubsystem()
         .getMobilizedBody(model.getHumerusIndex())
-        .setQToFitRotation(state, SimTK::Rotation(m));
+        .setQToFitRotation(state, toRotation(R_FM));
 }
 
 }  // namespace shellmuscle
