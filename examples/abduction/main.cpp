@@ -198,8 +198,8 @@ int run(const Arguments& args) {
     modelOptions.gravity = args.gravity;
     modelOptions.sigmaMax_Pa = args.sigmaMax_Pa;
     modelOptions.bending = args.bending;
-    modelOptions.scheme = args.quasiStatic ? ShellMuscleScheme::QuasiStatic
-                                           : ShellMuscleScheme::LinearizedImplicit;
+    modelOptions.scheme =
+        args.quasiStatic ? ShellMuscleScheme::QuasiStatic : ShellMuscleScheme::LinearizedImplicit;
     modelOptions.numThreads = args.threads;
     auto model = ReducedShoulderModel::makeDefault(modelOptions);
     SimTK::State state = model->initializeState();

@@ -30,6 +30,8 @@ struct Settings {
     double accuracy = 1e-4;
     int elementsU = 16, elementsV = 2;
     bool writeVtp = true;
+    bool quasiStatic = false;  // the reference scheme (any integrator) instead of the stepped one
+    double step_s = 0.005;     // muscle step of the stepped scheme
 };
 
 // The flags of README.md, with their defaults from Settings.
@@ -47,6 +49,11 @@ void addFlags(CLI::App& app, Settings& s) {
         ->check(examples::atLeast(2));
     app.add_option("--elements-v", s.elementsV, "elements across each muscle")
         ->check(examples::atLeast(1));
+    app.add_flag("--quasi-static", s.quasiStatic,
+                 "muscles in static equilibrium at every state (the reference scheme, solved "
+                 "inside the integrator) instead of stepped with their tissue mass");
+    app.add_option("--step", s.step_s, "muscle step of the stepped scheme (s)")
+        ->check(examples::greaterThan(0));
     app.add_flag("--no-vtp", "write the CSV only")->each([&s](const std::string&) {
         s.writeVtp = false;
     });
@@ -58,6 +65,8 @@ int run(const Settings& settings) {
     ArmSettings armSettings;
     armSettings.elementsU = settings.elementsU;
     armSettings.elementsV = settings.elementsV;
+    armSettings.scheme = settings.quasiStatic ? ShellMuscleScheme::QuasiStatic
+                                              : ShellMuscleScheme::LinearizedImplicit;
     SurfaceArm arm(armSettings);
     const ShellMuscleSubsystem& muscles = arm.getMuscles();
 
@@ -109,20 +118,56 @@ int run(const Settings& settings) {
     };
 
     const auto start = std::chrono::steady_clock::now();
-    record(integrator->getState());
     const int frames = static_cast<int>(std::round(settings.duration_s / settings.frameInterval_s));
-    for (int i = 1; i <= frames; ++i) {
-        stepper.stepTo(i * settings.frameInterval_s);
+    if (settings.quasiStatic) {
+        // the muscles are solved inside the integrator; the excitation handler sets the
+        // excitations every 5 ms
         record(integrator->getState());
+        for (int i = 1; i <= frames; ++i) {
+            stepper.stepTo(i * settings.frameInterval_s);
+            record(integrator->getState());
+        }
+    } else {
+        // The stepped scheme around the integrator: at each muscle step the excitations are set,
+        // the muscles prepare their step, the skeleton is integrated over it with the muscles'
+        // linear elements, and the muscles finish the step at the bones' actual poses.
+        record(state);
+        const auto integrate = [&](double tEnd) {
+            integrator->initialize(state);
+            while (integrator->getTime() < tEnd - 1e-12) {
+                integrator->stepTo(tEnd, tEnd);
+                if (integrator->isSimulationOver() &&
+                    integrator->getTerminationReason() != SimTK::Integrator::ReachedFinalTime)
+                    throw Error("surface_arm: the integrator stopped at t = " +
+                                std::to_string(integrator->getTime()) + " s: " +
+                                SimTK::Integrator::getTerminationReasonString(
+                                    integrator->getTerminationReason()));
+            }
+            state = integrator->getState();
+        };
+        for (int i = 1; i <= frames; ++i) {
+            const double frameEnd = i * settings.frameInterval_s;
+            while (state.getTime() < frameEnd - 1e-12) {
+                const double h = std::min(settings.step_s, frameEnd - state.getTime());
+                applyExcitations(arm, state);
+                muscles.prepareStep(state, h);
+                integrate(state.getTime() + h);
+                muscles.finishStep(state);
+            }
+            record(state);
+        }
     }
     const double wall_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::cout << "surface_arm: " << settings.duration_s << " s simulated with "
-              << settings.integrator << " in " << wall_s << " s wall ("
-              << integrator->getNumStepsTaken() << " steps, " << muscles.getNumSolves()
-              << " muscle solves, " << muscles.getNumNewtonIterations()
-              << " Newton iterations); final elbow angle "
-              << arm.getElbowAngle(integrator->getState()) << " rad\n"
+    const ShellMuscleStepStatistics steps = muscles.getStepStatistics();
+    std::cout << "surface_arm: " << settings.duration_s << " s simulated ("
+              << (settings.quasiStatic ? "quasi-static muscles, " : "stepped muscles, ")
+              << settings.integrator << ") in " << wall_s << " s wall (" << muscles.getNumSolves()
+              << " static muscle solves, " << muscles.getNumNewtonIterations()
+              << " Newton iterations; " << steps.steps << " muscle steps, " << steps.factorizations
+              << " factorisations); final elbow angle "
+              << arm.getElbowAngle(settings.quasiStatic ? integrator->getState() : state)
+              << " rad\n"
               << "wrote " << settings.outDir << "/surface_arm.csv"
               << (settings.writeVtp ? " and " + vtp.getIndexPath() : std::string()) << "\n";
     return 0;

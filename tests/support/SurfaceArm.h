@@ -27,6 +27,8 @@ struct ArmSettings {
     double olecranonRadius_m = 0.02;
     double jointStiffness_Nm_per_rad = 0.2;
     double jointDamping_Nms_per_rad = 0.02;
+    /// How the muscles advance (the quasi-static reference by default).
+    ShellMuscleScheme scheme = ShellMuscleScheme::QuasiStatic;
 };
 
 /// Sets the prescribed excitations (SurfaceArm::calcExcitation) every `interval` seconds: a
@@ -51,6 +53,7 @@ public:
         SimTK::MobilizedBody::Pin elbow(m_matter.Ground(), SimTK::Transform(), forearm,
                                         SimTK::Transform());
         m_forearm = elbow.getMobilizedBodyIndex();
+        m_muscles.setScheme(settings.scheme);
         SimTK::Force::MobilityLinearSpring(m_forces, elbow, 0, settings.jointStiffness_Nm_per_rad,
                                            0.0);
         SimTK::Force::MobilityLinearDamper(m_forces, elbow, 0, settings.jointDamping_Nms_per_rad);

@@ -406,7 +406,7 @@ void ShellContactTerm::calcBodyMotionDerivatives(const ShellModel& model,
     const int nE = model.getNumElementControlPoints();
     const double k = m_options.stiffness_Pa_per_m, w = m_options.smoothingWidth_m;
     checkShiftSize(model);
-    computeElementSpheres(model, x_G);
+    calcElementSpheres(model, x_G);
     prepareSidePoints(model);
     const auto cross = [](const Eigen::Vector3d& v) {
         Eigen::Matrix3d C;

@@ -33,7 +33,7 @@ SurfaceShape calcSurfaceShape(const BSplineSurface& s, int n) {
     double sumJ = 0;
     for (int j = 0; j <= n; ++j)
         for (int i = 0; i <= n; ++i) {
-            const SurfaceDerivatives d = s.evaluateDerivatives(double(i) / n, double(j) / n);
+            const SurfaceDerivatives d = s.calcDerivatives(double(i) / n, double(j) / n);
             const Eigen::Vector3d c = d.xu.cross(d.xv);
             const double J = c.norm();
             jac[i + (n + 1) * j] = J;
@@ -93,8 +93,8 @@ MuscleGenerationMetrics MuscleGenerationMetrics::calc(const GeneratedMuscle& mus
         const double v = double(j) / n;
         m.maxAttachmentError_m =
             std::max({m.maxAttachmentError_m,
-                      Polyline::calcDistance(s.evaluate(0.0, v), muscle.originCurve_G),
-                      Polyline::calcDistance(s.evaluate(1.0, v), muscle.insertionCurve_G)});
+                      Polyline::calcDistance(s.calcPoint(0.0, v), muscle.originCurve_G),
+                      Polyline::calcDistance(s.calcPoint(1.0, v), muscle.insertionCurve_G)});
     }
     for (int e = 0; e < 2; ++e) {
         const MuscleGeneratorBone& bone =
@@ -117,7 +117,7 @@ MuscleGenerationMetrics MuscleGenerationMetrics::calc(const GeneratedMuscle& mus
     m.maxCurvature_per_m = shape.maxCurvature_per_m;
     for (int j = 0; j <= n; ++j)
         for (int i = 0; i <= n; ++i) {
-            const Eigen::Vector3d x = s.evaluate(double(i) / n, double(j) / n);
+            const Eigen::Vector3d x = s.calcPoint(double(i) / n, double(j) / n);
             for (const auto& b : bones.getBones()) {
                 if (!b.surface)
                     continue;
@@ -164,7 +164,7 @@ double MuscleGenerationMetrics::calcMinDistanceNear(const GeneratedMuscle& muscl
     double best = 1e300;
     for (int j = 0; j <= n; ++j)
         for (int i = 0; i <= n; ++i) {
-            const Eigen::Vector3d x = s.evaluate(double(i) / n, double(j) / n);
+            const Eigen::Vector3d x = s.calcPoint(double(i) / n, double(j) / n);
             if ((x - centre_G).norm() > radius_m)
                 continue;
             best = std::min(

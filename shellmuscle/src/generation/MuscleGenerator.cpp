@@ -30,9 +30,9 @@ std::vector<double> calcRestFibreLengths(const BSplineSurface& rest, int nB) {
     for (int b = 0; b < nB; ++b) {
         const double v = double(b) / (nB - 1);
         double length = 0;
-        Eigen::Vector3d prev = rest.evaluate(0.0, v);
+        Eigen::Vector3d prev = rest.calcPoint(0.0, v);
         for (int k = 1; k <= kNumFibreLengthPoints; ++k) {
-            const Eigen::Vector3d x = rest.evaluate(double(k) / kNumFibreLengthPoints, v);
+            const Eigen::Vector3d x = rest.calcPoint(double(k) / kNumFibreLengthPoints, v);
             length += (x - prev).norm();
             prev = x;
         }

@@ -19,7 +19,7 @@ Eigen::Matrix3Xd fitCurve(const BSplineBasis& basis, const Eigen::Matrix3Xd& poi
     const int m = static_cast<int>(params.size());
     Eigen::MatrixXd N = Eigen::MatrixXd::Zero(m, n);
     for (int r = 0; r < m; ++r) {
-        const std::vector<double> values = basis.evaluateAll(params[r], 0);
+        const std::vector<double> values = basis.calcAll(params[r], 0);
         for (int c = 0; c < n; ++c)
             N(r, c) = values[c];
     }
@@ -48,7 +48,7 @@ std::vector<double> calcCurveFitErrors(const BSplineBasis& basis, const Eigen::M
     for (size_t e = 0; e + 1 < breaks.size(); ++e)
         for (int k = 0; k <= 16; ++k) {
             const double v = breaks[e] + (breaks[e + 1] - breaks[e]) * k / 16.0;
-            const std::vector<double> values = basis.evaluateAll(v, 0);
+            const std::vector<double> values = basis.calcAll(v, 0);
             Eigen::Vector3d x = Eigen::Vector3d::Zero();
             for (int j = 0; j < basis.getNumBasis(); ++j)
                 x += values[j] * row.col(j);
@@ -131,7 +131,7 @@ MuscleSurfaceFit::MuscleSurfaceFit(const MuscleBoneSet& bones,
     double sum = 0;
     for (int b = 0; b < nB; ++b)
         for (int a = 1; a + 1 < nA; ++a) {
-            const SurfaceDerivatives d = m_surface.evaluateDerivatives(m_paramsU[a], m_paramsV[b]);
+            const SurfaceDerivatives d = m_surface.calcDerivatives(m_paramsU[a], m_paramsV[b]);
             Eigen::Vector3d n;
             if (bones.findSignedDistance(d.x, contactBones, &n) < 1e299)
                 sum += d.xu.cross(d.xv).normalized().dot(n);
@@ -181,12 +181,12 @@ Eigen::Matrix3Xd MuscleSurfaceFit::fitWithEdges(const Eigen::Matrix3Xd& points) 
     const int nU = fitted.getNumU(), nV = fitted.getNumV();
     Eigen::MatrixXd Nu(nA, nU), Nv = Eigen::MatrixXd::Zero(nB + nV - 2, nV);
     for (int a = 0; a < nA; ++a) {
-        const std::vector<double> values = fitted.getBasisU().evaluateAll(m_paramsU[a], 0);
+        const std::vector<double> values = fitted.getBasisU().calcAll(m_paramsU[a], 0);
         for (int i = 0; i < nU; ++i)
             Nu(a, i) = values[i];
     }
     for (int b = 0; b < nB; ++b) {
-        const std::vector<double> values = fitted.getBasisV().evaluateAll(m_paramsV[b], 0);
+        const std::vector<double> values = fitted.getBasisV().calcAll(m_paramsV[b], 0);
         for (int j = 0; j < nV; ++j)
             Nv(b, j) = values[j];
     }
@@ -293,7 +293,7 @@ Eigen::Matrix3Xd MuscleSurfaceFit::fitCurveWithinTolerance(const BSplineBasis& b
     // normal equations of the data term (mean squared distance) ...
     Eigen::MatrixXd N = Eigen::MatrixXd::Zero(m, n);
     for (int r = 0; r < m; ++r) {
-        const std::vector<double> values = basis.evaluateAll(params[r], 0);
+        const std::vector<double> values = basis.calcAll(params[r], 0);
         for (int c = 0; c < n; ++c)
             N(r, c) = values[c];
     }
@@ -306,7 +306,7 @@ Eigen::Matrix3Xd MuscleSurfaceFit::fitCurveWithinTolerance(const BSplineBasis& b
     for (size_t e = 0; e + 1 < breaks.size(); ++e) {
         const double h = breaks[e + 1] - breaks[e];
         for (const double xi : {0.5 - gauss, 0.5 + gauss}) {
-            const std::vector<double> d2 = basis.evaluateAll(breaks[e] + xi * h, 2);
+            const std::vector<double> d2 = basis.calcAll(breaks[e] + xi * h, 2);
             const Eigen::Map<const Eigen::VectorXd> g(d2.data(), n);
             B += 0.5 * h * g * g.transpose();
         }
@@ -316,7 +316,7 @@ Eigen::Matrix3Xd MuscleSurfaceFit::fitCurveWithinTolerance(const BSplineBasis& b
         for (size_t e = 0; e + 1 < breaks.size(); ++e)
             for (int k = 0; k <= 16; ++k) {
                 const std::vector<double> values =
-                    basis.evaluateAll(breaks[e] + (breaks[e + 1] - breaks[e]) * k / 16.0, 0);
+                    basis.calcAll(breaks[e] + (breaks[e + 1] - breaks[e]) * k / 16.0, 0);
                 Eigen::Vector3d x = Eigen::Vector3d::Zero();
                 for (int j = 0; j < n; ++j)
                     x += values[j] * row.col(j);

@@ -60,7 +60,7 @@ TEST(MuscleSurfaceFit, FitsAFlatPathWithTheNormalAwayFromTheBone) {
         const BSplineSurface& surface = fit.getSurface();
         EXPECT_LT((surface.getControlPoints().row(2).array() - kHeight_m).abs().maxCoeff(),
                   kTolerance_m);
-        const SurfaceDerivatives d = surface.evaluateDerivatives(0.5, 0.5);
+        const SurfaceDerivatives d = surface.calcDerivatives(0.5, 0.5);
         EXPECT_GT(d.xu.cross(d.xv).z(), 0.0) << reversed;
         // the attachment rows are the edges u = 0 and u = 1
         ASSERT_EQ(fit.getOriginControlPoints().size(), static_cast<size_t>(surface.getNumV()));
