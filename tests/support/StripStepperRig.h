@@ -162,6 +162,80 @@ inline Eigen::Isometry3d moveBone(const Eigen::Isometry3d& X, const Eigen::Vecto
     return moved;
 }
 
+/// Velocities of the control points that are neither zero nor uniform (m/s), for a step from a
+/// moving state.
+inline void setVaryingVelocities(MuscleShellState& state) {
+    for (int k = 0; k < state.v_G.cols(); ++k)
+        state.v_G.col(k) = Eigen::Vector3d(0.01 * std::sin(k), 0.02 * std::cos(2.0 * k), 0.03);
+}
+
+/// The rest poses moved: both ends turned and shifted; with three bones the cylinder (bone 2)
+/// raised into the strip, with two the end bone (which then carries the cylinder) raised too.
+inline BonePoses makeMovedPoses(const BonePoses& rest) {
+    BonePoses X = rest;
+    X[0] = moveBone(rest[0], Eigen::Vector3d(0.02, -0.03, 0.01), Eigen::Vector3d(0, 0, 1e-3));
+    const double raise = X.size() > 2 ? 0.0 : 5e-3;
+    X[1] =
+        moveBone(rest[1], Eigen::Vector3d(-0.01, 0.05, 0.02), Eigen::Vector3d(-2e-3, 1e-3, raise));
+    if (X.size() > 2)
+        X[2] = moveBone(rest[2], Eigen::Vector3d(0, 0.01, 0), Eigen::Vector3d(0, 0, 3e-3));
+    return X;
+}
+
+/// The balance of one step of a strip on two moving bones pressed onto a cylinder on a third, from
+/// a moving state, with gravity, Newton iterated to convergence: the forces and moments (about
+/// the origin) the shell applies to its bones (attachments and contact) plus its inertial force
+/// and weight.
+struct StepBalance {
+    Eigen::Vector3d force_N = Eigen::Vector3d::Zero(), moment_Nm = Eigen::Vector3d::Zero();
+    double forceScale_N = 0;  ///< sum of |force| on the bones
+    double length_m = 0;      ///< the strip's length
+    double contactForce_N = 0;
+    MuscleStepReport report;
+};
+
+inline StepBalance calcConvergedStepBalance(double h_s = 0.005) {
+    StripSetup setup;
+    setup.cylinderRadius_m = 0.02;
+    setup.contactStiffness_Pa_per_m = 1e6;
+    setup.contactSmoothing_m = 1e-4;
+    setup.step.maxIterations = 50;
+    setup.step.residualTolerance = 1e-13;
+    setup.step.gravity_G = Eigen::Vector3d(0, 0, -9.81);
+    StripRig rig(setup);
+    MuscleShellState state = rig.makeRestState();
+    setVaryingVelocities(state);
+    const BonePoses rest = rig.makeRestPoses();
+    const BonePoses X = makeMovedPoses(rest);
+    MuscleBoneElement element;
+    MuscleShellState next;
+    StepBalance balance;
+    rig.updStepper().prepare(state, rest, X, 0.3, h_s, 0.0, element);
+    rig.updStepper().finish(X, 0.3, next, balance.report);
+    const Eigen::Matrix3Xd& g = rig.updStepper().getEndGradient();
+    const Eigen::VectorXd& m = rig.updStepper().getMasses();
+    for (const MuscleBoneAttachment& att : rig.getAttachments())
+        for (int k : att.controlPoints) {
+            balance.force_N -= g.col(k);  // on the bone
+            balance.moment_Nm += next.x_G.col(k).cross(-g.col(k));
+            balance.forceScale_N += g.col(k).norm();
+        }
+    const ShellContactBodyResult& contact = rig.getContact()->getBodyResult(0);
+    balance.force_N += contact.force_G_N;
+    balance.moment_Nm += contact.moment_G_Nm + X[2].translation().cross(contact.force_G_N);
+    balance.forceScale_N += contact.force_G_N.norm();
+    balance.contactForce_N = contact.force_G_N.norm();
+    for (int k = 0; k < next.x_G.cols(); ++k) {
+        // inertial force m a and weight m g of control point k
+        const Eigen::Vector3d inertiaAndWeight =
+            m[k] * ((next.v_G.col(k) - state.v_G.col(k)) / h_s - setup.step.gravity_G);
+        balance.force_N += inertiaAndWeight;
+        balance.moment_Nm += next.x_G.col(k).cross(inertiaAndWeight);
+    }
+    balance.length_m = setup.length_m;
+    return balance;
+}
+
 /// A strip hanging from a pin line (its end u = 0, the y axis), released at rest from angle
 /// `angle_rad` off the vertical (gravity along +x) and stepped with step h_s for duration_s.
 struct HangingStripRun {

@@ -72,6 +72,7 @@ public:
     const SimTK::MultibodySystem& getSystem() const { return m_system; }
     const SimTK::SimbodyMatterSubsystem& getMatter() const { return m_matter; }
     const ShellMuscleSubsystem& getMuscles() const { return m_muscles; }
+    ShellMuscleSubsystem& updMuscles() { return m_muscles; }
     SimTK::MobilizedBodyIndex getForearm() const { return m_forearm; }
     const std::shared_ptr<const CylinderContactSurface>& getOlecranon() const {
         return m_olecranon;

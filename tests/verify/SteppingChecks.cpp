@@ -151,60 +151,19 @@ std::vector<Row> dynamicsChecks(const Options&) {
 
 std::vector<Row> balanceChecks(const Options&) {
     std::vector<Row> rows;
-    stepping::StripSetup setup;
-    setup.cylinderRadius_m = 0.02;
-    setup.contactStiffness_Pa_per_m = 1e6;
-    setup.contactSmoothing_m = 1e-4;
-    setup.step.maxIterations = 50;
-    setup.step.residualTolerance = 1e-13;
-    setup.step.gravity_G = Eigen::Vector3d(0, 0, -9.81);
-    stepping::StripRig rig(setup);
-    MuscleShellState state = rig.makeRestState();
-    for (int k = 0; k < state.v_G.cols(); ++k)
-        state.v_G.col(k) = Eigen::Vector3d(0.01 * std::sin(k), 0.02 * std::cos(2.0 * k), 0.03);
-    const BonePoses rest = rig.makeRestPoses();
-    BonePoses X = rest;
-    X[1] = stepping::moveBone(rest[1], Eigen::Vector3d(-0.01, 0.05, 0.02),
-                              Eigen::Vector3d(-2e-3, 1e-3, 0));
-    X[2] = stepping::moveBone(rest[2], Eigen::Vector3d(0, 0.01, 0), Eigen::Vector3d(0, 0, 3e-3));
-    const double h = 0.005;
-    MuscleBoneElement element;
-    MuscleStepReport report;
-    MuscleShellState next;
-    rig.updStepper().prepare(state, rest, X, 0.3, h, 0.0, element);
-    rig.updStepper().finish(X, 0.3, next, report);
-    const Eigen::Matrix3Xd& g = rig.updStepper().getEndGradient();
-    const Eigen::VectorXd& m = rig.updStepper().getMasses();
-    Eigen::Vector3d force = Eigen::Vector3d::Zero(), moment = Eigen::Vector3d::Zero();
-    double scale = 0;
-    for (const MuscleBoneAttachment& att : rig.getAttachments())
-        for (int k : att.controlPoints) {
-            force -= g.col(k);
-            moment += next.x_G.col(k).cross(-g.col(k));
-            scale += g.col(k).norm();
-        }
-    const ShellContactBodyResult& contact = rig.getContact()->getBodyResult(0);
-    force += contact.force_G_N;
-    moment += contact.moment_G_Nm + X[2].translation().cross(contact.force_G_N);
-    scale += contact.force_G_N.norm();
-    for (int k = 0; k < next.x_G.cols(); ++k) {
-        const Eigen::Vector3d inertiaAndWeight =
-            m[k] * ((next.v_G.col(k) - state.v_G.col(k)) / h - setup.step.gravity_G);
-        force += inertiaAndWeight;
-        moment += next.x_G.col(k).cross(inertiaAndWeight);
-    }
-    std::cerr << "[stepping] balance: " << report.factorizations << " factorisations, residual "
-              << report.residualNorm_N << " N of " << report.forceScale_N << " N, force "
-              << force.norm() << " N, moment " << moment.norm() << " N m (scale " << scale
-              << " N)\n";
+    const stepping::StepBalance b = stepping::calcConvergedStepBalance();
+    std::cerr << "[stepping] balance: " << b.report.factorizations << " factorisations, residual "
+              << b.report.residualNorm_N << " N of " << b.report.forceScale_N << " N, force "
+              << b.force_N.norm() << " N, moment " << b.moment_Nm.norm() << " N m (scale "
+              << b.forceScale_N << " N)\n";
     rows.push_back(
         bound("balance of a converged step (strip on two bones over a third, gravity): "
               "|forces on the bones + inertial force + weight| / sum of |forces|",
-              1e-9, force.norm() / scale));
+              1e-9, b.force_N.norm() / b.forceScale_N));
     rows.push_back(
         bound("balance of a converged step: |moments on the bones + moment of inertial "
               "force and weight| / (sum of |forces| * strip length)",
-              1e-9, moment.norm() / (scale * setup.length_m)));
+              1e-9, b.moment_Nm.norm() / (b.forceScale_N * b.length_m)));
     return rows;
 }
 

@@ -3,6 +3,7 @@
 #include <shellmuscle/bodies/model/DefaultShoulderModel.h>
 #include <shellmuscle/bodies/model/MuscleDefinitionFile.h>
 #include <shellmuscle/bodies/skeleton/ReducedShoulderModel.h>
+#include <shellmuscle/fields/LaplaceFibreField.h>
 #include <shellmuscle/fields/MuscleFields.h>
 #include <shellmuscle/material/MuscleShellMaterial.h>
 #include <shellmuscle/simbody/ShellMuscle.h>
@@ -186,13 +187,18 @@ ReducedShoulderModel::ReducedShoulderModel(ShoulderModelDescription description,
         MuscleFields fields;
         fields.setThickness_m(thickness_m);
         fields.setSigmaMax_Pa(options.sigmaMax_Pa);
-        if (g.fibreField)
-            fields.setFibreDirectionField(g.fibreField);
-        ShellModelOptions shell = ShellMuscle::makeDefaultShellOptions();
-        shell.bending = options.bending;
         const BSplineSurface surface = options.refinementU > 1
                                            ? g.restSurface->refine(options.refinementU, 1)
                                            : *g.restSurface;
+        // the generator's fibre field lives on the generated surface; a refined sheet gets the
+        // same Laplace problem (origin edge to insertion edge) solved on its own surface
+        if (options.refinementU > 1)
+            fields.setFibreDirectionField(std::make_shared<const LaplaceFibreField>(
+                surface, ShellEdge::UMin, ShellEdge::UMax));
+        else if (g.fibreField)
+            fields.setFibreDirectionField(g.fibreField);
+        ShellModelOptions shell = ShellMuscle::makeDefaultShellOptions();
+        shell.bending = options.bending;
         ShellMuscle muscle(g.name, surface, std::make_shared<MuscleShellMaterial>(), fields, shell);
         if (options.refinementU > 1) {
             // the generator attaches the edge rows u = 0 and u = 1, which refinement keeps

@@ -2,6 +2,7 @@
 
 #include <shellmuscle/Error.h>
 #include <shellmuscle/fields/FibreStretchTracker.h>
+#include <shellmuscle/simbody/SimbodyEigen.h>
 
 #include <Eigen/Geometry>
 
@@ -20,31 +21,6 @@ using SimTK::Transform;
 using SimTK::Value;
 using SimTK::Vec3;
 using SimTK::Vector;
-
-namespace {
-
-Eigen::Vector3d toEigen(const Vec3& v) {
-    return {v[0], v[1], v[2]};
-}
-Vec3 toVec3(const Eigen::Vector3d& v) {
-    return {v[0], v[1], v[2]};
-}
-Eigen::Matrix3d toEigen(const SimTK::Rotation& R) {
-    Eigen::Matrix3d M;
-    for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 3; ++c)
-            M(r, c) = R.asMat33()(r, c);
-    return M;
-}
-
-Eigen::Isometry3d toIsometry(const Transform& X) {
-    Eigen::Isometry3d Y = Eigen::Isometry3d::Identity();
-    Y.linear() = toEigen(X.R());
-    Y.translation() = toEigen(X.p());
-    return Y;
-}
-
-}  // namespace
 
 // ---------------------------------------------------------------------------------------------
 // Impl
@@ -139,7 +115,7 @@ void ShellMuscleSubsystem::Impl::buildRuntime() const {
         for (const ShellMuscleAttachment& a : muscle.getAttachments()) {
             MuscleBoneAttachment attachment;
             attachment.bone = boneOf(a.body);
-            runtime.X_GB_rest[attachment.bone] = toIsometry(a.X_GB_rest);
+            runtime.X_GB_rest[attachment.bone] = toEigen(a.X_GB_rest);
             attachment.controlPoints = a.controlPoints;
             for (const Vec3& p : a.stations_B)
                 attachment.p_BQ.push_back(toEigen(p));
@@ -185,9 +161,9 @@ MuscleWarmStart ShellMuscleSubsystem::Impl::makeWarmStart(int m,
     warm.X_GB.assign(shell.getNumBones(), Eigen::Isometry3d::Identity());
     const size_t numAttachments = shell.getAttachments().size();
     for (size_t i = 0; i < numAttachments; ++i)
-        warm.X_GB[shell.getAttachments()[i].bone] = toIsometry(s.X_GB[i]);
+        warm.X_GB[shell.getAttachments()[i].bone] = toEigen(s.X_GB[i]);
     for (size_t c = 0; c < shell.getContacts().size(); ++c)
-        warm.X_GB[shell.getContacts()[c].bone] = toIsometry(s.X_GB[numAttachments + c]);
+        warm.X_GB[shell.getContacts()[c].bone] = toEigen(s.X_GB[numAttachments + c]);
     warm.haveContactPoses = true;
     warm.isReference = false;
     return warm;
@@ -361,10 +337,7 @@ void ShellMuscleSubsystem::Impl::findBonePoses(const State& state, int m, BonePo
     const std::vector<SimTK::MobilizedBodyIndex>& bones = m_runtime[m].bones;
     X_GB.resize(bones.size());
     for (size_t j = 0; j < bones.size(); ++j) {
-        const Transform& X = matter.getMobilizedBody(bones[j]).getBodyTransform(state);
-        X_GB[j].linear() = toEigen(X.R());
-        X_GB[j].translation() = toEigen(X.p());
-        X_GB[j].makeAffine();
+        X_GB[j] = toEigen(matter.getMobilizedBody(bones[j]).getBodyTransform(state));
     }
 }
 

@@ -10,6 +10,7 @@
 namespace shellmuscle {
 namespace {
 
+using stepping::makeMovedPoses;
 using stepping::moveBone;
 using stepping::StripRig;
 using stepping::StripSetup;
@@ -24,32 +25,12 @@ StripSetup makeWrappedSetup() {
     return setup;
 }
 
-// Bones moved off the rest poses (end bone turned and shifted, cylinder raised into the strip).
-BonePoses makeMovedPoses(const BonePoses& rest) {
-    BonePoses X = rest;
-    X[0] = moveBone(rest[0], Eigen::Vector3d(0.02, -0.03, 0.01), Eigen::Vector3d(0, 0, 1e-3));
-    // with the cylinder on it (2 bones), the end bone is also raised so that the cylinder presses
-    const double raise = X.size() > 2 ? 0.0 : 5e-3;
-    X[1] =
-        moveBone(rest[1], Eigen::Vector3d(-0.01, 0.05, 0.02), Eigen::Vector3d(-2e-3, 1e-3, raise));
-    if (X.size() > 2)
-        X[2] = moveBone(rest[2], Eigen::Vector3d(0, 0.01, 0), Eigen::Vector3d(0, 0, 3e-3));
-    return X;
-}
-
 // At rest in static equilibrium at poses X: the step there is zero, so the element is the exact
 // linearisation of the step (away from equilibrium the element leaves out terms of the order of
 // the step times the change of the tangent).
 MuscleShellState makeEquilibriumState(StripRig& rig, const BonePoses& X, double a) {
     MuscleShellState state = rig.makeRestState();
     state.x_G = rig.solveStatic(X, state.x_G, a);
-    return state;
-}
-
-MuscleShellState makeMovingState(StripRig& rig) {
-    MuscleShellState state = rig.makeRestState();
-    for (int k = 0; k < state.v_G.cols(); ++k)
-        state.v_G.col(k) = Eigen::Vector3d(0.01 * std::sin(k), 0.02 * std::cos(2.0 * k), 0.03);
     return state;
 }
 
@@ -154,49 +135,12 @@ TEST(MuscleShellStepper, FinishAtOtherPosesIsTheLinearisedStep) {
 TEST(MuscleShellStepper, ConvergedStepBalancesForcesAndMoments) {
     // With Newton iterated to convergence, the forces and moments the shell applies to its bones
     // (attachments and contact) plus its inertial force and weight sum to zero.
-    StripSetup setup = makeWrappedSetup();
-    setup.step.maxIterations = 50;
-    setup.step.residualTolerance = 1e-13;
-    setup.step.gravity_G = Eigen::Vector3d(0, 0, -9.81);
-    StripRig rig(setup);
-    MuscleShellState state = makeMovingState(rig);
-    const BonePoses rest = rig.makeRestPoses();
-    const BonePoses X = makeMovedPoses(rest);
-    const double h = 0.005;
-    MuscleBoneElement element;
-    MuscleStepReport report;
-    MuscleShellState next;
-    rig.updStepper().prepare(state, rest, X, 0.3, h, 0.0, element);
-    rig.updStepper().finish(X, 0.3, next, report);
-    EXPECT_GT(report.factorizations, 1);
-    EXPECT_LE(report.residualNorm_N, 1e-12 * report.forceScale_N);
-
-    const Eigen::Matrix3Xd& g = rig.updStepper().getEndGradient();
-    const Eigen::VectorXd& m = rig.updStepper().getMasses();
-    Eigen::Vector3d force = Eigen::Vector3d::Zero(), moment = Eigen::Vector3d::Zero();
-    double scale = 0;
-    for (const MuscleBoneAttachment& att : rig.getAttachments())
-        for (int k : att.controlPoints) {
-            force += -g.col(k);  // on the bone
-            moment += next.x_G.col(k).cross(-g.col(k));
-            scale += g.col(k).norm();
-        }
-    const ShellContactBodyResult& contact = rig.getContact()->getBodyResult(0);
-    force += contact.force_G_N;
-    moment += contact.moment_G_Nm + X[2].translation().cross(contact.force_G_N);
-    scale += contact.force_G_N.norm();
-    EXPECT_GT(contact.force_G_N.norm(), 0.1);
-    for (int k = 0; k < next.x_G.cols(); ++k) {
-        if (m[k] == 0)
-            continue;
-        // inertial force m a and weight m g of control point k
-        const Eigen::Vector3d inertia = m[k] * (next.v_G.col(k) - state.v_G.col(k)) / h;
-        const Eigen::Vector3d weight = m[k] * setup.step.gravity_G;
-        force += inertia - weight;
-        moment += next.x_G.col(k).cross(inertia - weight);
-    }
-    EXPECT_LE(force.norm(), 1e-9 * scale);
-    EXPECT_LE(moment.norm(), 1e-9 * scale * setup.length_m);
+    const stepping::StepBalance balance = stepping::calcConvergedStepBalance();
+    EXPECT_GT(balance.report.factorizations, 1);
+    EXPECT_LE(balance.report.residualNorm_N, 1e-12 * balance.report.forceScale_N);
+    EXPECT_GT(balance.contactForce_N, 0.1);
+    EXPECT_LE(balance.force_N.norm(), 1e-9 * balance.forceScale_N);
+    EXPECT_LE(balance.moment_Nm.norm(), 1e-9 * balance.forceScale_N * balance.length_m);
 }
 
 TEST(MuscleShellStepper, SlowMotionApproachesStaticEquilibrium) {

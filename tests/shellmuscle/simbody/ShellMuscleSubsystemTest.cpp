@@ -1,4 +1,5 @@
 #include "support/MuscleSubsystemRigs.h"
+#include "support/SurfaceArm.h"
 
 #include <shellmuscle/Error.h>
 
@@ -277,4 +278,43 @@ TEST(ShellMuscleSubsystem, StripOverSphereStaysOnTop) {
 }
 
 }  // namespace
+// The stepped scheme on the four-muscle arm (two strips wrap a cylinder): 0.2 s of steps of 5 ms
+// with the skeleton integrated between them give bit-identical shells and elbow angles on one
+// and on two threads, and the arm moves.
+TEST(ShellMuscleSubsystemStepping, ResultsDoNotDependOnTheNumberOfThreads) {
+    std::vector<Eigen::Matrix3Xd> shapes[2];
+    double angle[2];
+    for (int run = 0; run < 2; ++run) {
+        surface_arm::ArmSettings settings;
+        settings.elementsU = 8;
+        settings.elementsV = 1;
+        settings.scheme = ShellMuscleScheme::LinearizedImplicit;
+        surface_arm::SurfaceArm arm(settings);
+        arm.updMuscles().setNumThreads(run + 1);
+        SimTK::State state = arm.updSystem().realizeTopology();
+        SimTK::RungeKuttaMersonIntegrator integrator(arm.getSystem());
+        integrator.setAccuracy(1e-6);
+        const double h = 0.005;
+        for (int k = 0; k < 40; ++k) {
+            surface_arm::applyExcitations(arm, state);
+            arm.getMuscles().prepareStep(state, h);
+            integrator.initialize(state);
+            const double tEnd = (k + 1) * h;
+            while (integrator.getTime() < tEnd - 1e-12)
+                integrator.stepTo(tEnd, tEnd);
+            state = integrator.getState();
+            arm.getMuscles().finishStep(state);
+        }
+        for (int m = 0; m < arm.getMuscles().getNumMuscles(); ++m)
+            shapes[run].push_back(arm.getMuscles().getSolution(state, m).x_G);
+        angle[run] = arm.getElbowAngle(state);
+        EXPECT_EQ(arm.getMuscles().getStepStatistics().steps, 40);
+    }
+    EXPECT_GT(std::abs(angle[0]), 1e-3);
+    EXPECT_EQ(angle[0], angle[1]);
+    ASSERT_EQ(shapes[0].size(), 4u);
+    for (size_t m = 0; m < shapes[0].size(); ++m)
+        EXPECT_EQ(shapes[0][m], shapes[1][m]) << "muscle " << m;
+}
+
 }  // namespace shellmuscle
