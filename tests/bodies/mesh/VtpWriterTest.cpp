@@ -7,10 +7,7 @@
 #include <shellmuscle/bodies/mesh/MeshPrimitives.h>
 #include <shellmuscle/bodies/mesh/VtpWriter.h>
 
-#if __has_include(<shellmuscle/bodies/VtpReader.h>)
 #include <shellmuscle/bodies/mesh/MeshLoader.h>
-#define SHELLMUSCLE_TEST_VTP_READER 1
-#endif
 
 #include <gtest/gtest.h>
 
@@ -106,11 +103,9 @@ TEST(VtpWriter, WritesFilesAndCollections) {
         << text.str();
     std::ifstream vtp(dir.file("scapula_1.vtp"));
     EXPECT_TRUE(vtp.good());
-#ifdef SHELLMUSCLE_TEST_VTP_READER
-    // Round trip through the importer's reader when it is in the build.
+    // round trip through the mesh reader
     const TriangleMesh back = MeshLoader::load(dir.file("scapula_1.vtp"));
     EXPECT_EQ(back.getNumTriangles(), mesh.getNumTriangles());
-#endif
     EXPECT_THROW(VtpWriter(mesh).write(dir.file("no_such_dir/x.vtp")), Error);
 }
 
