@@ -3,10 +3,7 @@
 #include <shellmuscle/Error.h>
 #include <shellmuscle/bodies/mesh/MeshLoader.h>
 
-#if __has_include(<shellmuscle/bodies/VtpReader.h>)
 #include <shellmuscle/bodies/mesh/VtpReader.h>
-#define SHELLMUSCLE_HAVE_VTP_READER 1
-#endif
 
 #include <assimp/scene.h>
 #include <assimp/Importer.hpp>
@@ -112,12 +109,8 @@ TriangleMesh MeshLoader::load(const std::string& path, const MeshLoadOptions& op
     if (extension == ".ply") {
         mesh = readPlyFile(path);
     } else if (extension == ".vtp") {
-#ifdef SHELLMUSCLE_HAVE_VTP_READER
         mesh = readVtpPolyData(path);
         mesh.source = path;
-#else
-        throw Error("Mesh file '" + path + "': .vtp reading is not available in this build");
-#endif
     } else {
         mesh = readWithAssimp(path);
     }
