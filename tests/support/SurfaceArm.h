@@ -27,6 +27,10 @@ struct ArmSettings {
     double olecranonRadius_m = 0.02;
     double jointStiffness_Nm_per_rad = 0.2;
     double jointDamping_Nms_per_rad = 0.02;
+    /// Tendon ratio of the whole strip (0 muscle, 1 tendon: stiff, passive).
+    double tendonRatio = 0;
+    /// Mass of the forearm (kg); its inertia scales with it.
+    double forearmMass_kg = 1.0;
     /// How the muscles advance (the quasi-static reference by default).
     ShellMuscleScheme scheme = ShellMuscleScheme::QuasiStatic;
 };
@@ -48,8 +52,8 @@ public:
     static constexpr double kLength_m = 0.2;
 
     explicit SurfaceArm(const ArmSettings& settings = {}) : m_settings(settings) {
-        SimTK::Body::Rigid forearm(SimTK::MassProperties(1.0, SimTK::Vec3(0.1, 0, 0),
-                                                         SimTK::UnitInertia(0.01, 0.02, 0.02)));
+        SimTK::Body::Rigid forearm(SimTK::MassProperties(
+            settings.forearmMass_kg, SimTK::Vec3(0.1, 0, 0), SimTK::UnitInertia(0.01, 0.02, 0.02)));
         SimTK::MobilizedBody::Pin elbow(m_matter.Ground(), SimTK::Transform(), forearm,
                                         SimTK::Transform());
         m_forearm = elbow.getMobilizedBodyIndex();
@@ -100,6 +104,7 @@ private:
         MuscleFields fields;
         fields.setThickness_m(s.thickness_m);
         fields.setSigmaMax_Pa(s.sigmaMax_Pa);
+        fields.setTendonRatio(s.tendonRatio);
         ShellMuscle muscle(name, strip, std::make_shared<MuscleShellMaterial>(), fields);
         muscle.attachEdge(ShellEdge::UMin, 1, SimTK::GroundIndex, SimTK::Transform());
         muscle.attachEdge(ShellEdge::UMax, 1, m_forearm, SimTK::Transform());

@@ -106,6 +106,7 @@ ReducedShoulderModel::ReducedShoulderModel(ShoulderModelDescription description,
         throw Error(describe(d) + ": refinementU and copies must be >= 1");
     m_muscles.setScheme(options.scheme);
     m_muscles.setNumThreads(options.numThreads);
+    m_muscles.setCondensedCoupling(options.condensedCoupling);
 
     // girdle welded to ground at the rest posture (G = thorax frame T at rest)
     for (const char* name : {bone::kThorax, bone::kClavicle, bone::kScapula}) {

@@ -31,7 +31,8 @@ ShellMuscleSubsystem::Impl::Impl(const Impl& other)
     : SimTK::ForceSubsystem::Guts(other),
       m_muscles(other.m_muscles),
       m_scheme(other.m_scheme),
-      m_numThreads(other.m_numThreads) {}
+      m_numThreads(other.m_numThreads),
+      m_condensedCoupling(other.m_condensedCoupling) {}
 
 void ShellMuscleSubsystem::Impl::setScheme(ShellMuscleScheme scheme) {
     m_scheme = scheme;
@@ -356,7 +357,18 @@ void ShellMuscleSubsystem::Impl::addSteppedForces(const State& state, int m,
     thread_local BonePoses X;
     thread_local Eigen::VectorXd wrenches;
     findBonePoses(state, m, X);
-    step.element.calcWrenches(X, getZ(state)[m_z0 + m], wrenches);
+    const double a = getZ(state)[m_z0 + m];
+    if (m_condensedCoupling) {
+        step.element.calcWrenches(X, a, wrenches);
+    } else {
+        // the wrench at the predicted poses, its moments taken about the current origins
+        const MuscleBoneElement& e = step.element;
+        wrenches = e.wrench + (a - e.activation) * e.wrenchPerActivation;
+        for (size_t j = 0; j < X.size(); ++j)
+            wrenches.segment<3>(6 * j) +=
+                (e.X_GB[j].translation() - X[j].translation())
+                    .cross(Eigen::Vector3d(wrenches.segment<3>(6 * j + 3)));
+    }
     const std::vector<SimTK::MobilizedBodyIndex>& bones = m_runtime[m].bones;
     for (size_t j = 0; j < bones.size(); ++j)
         forces[bones[j]] +=
@@ -703,6 +715,12 @@ void ShellMuscleSubsystem::setScheme(ShellMuscleScheme scheme) {
 }
 ShellMuscleScheme ShellMuscleSubsystem::getScheme() const {
     return getImpl().getScheme();
+}
+void ShellMuscleSubsystem::setCondensedCoupling(bool condensed) {
+    updImpl().setCondensedCoupling(condensed);
+}
+bool ShellMuscleSubsystem::getCondensedCoupling() const {
+    return getImpl().getCondensedCoupling();
 }
 void ShellMuscleSubsystem::setNumThreads(int numThreads) {
     updImpl().setNumThreads(numThreads);

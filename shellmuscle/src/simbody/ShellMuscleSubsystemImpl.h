@@ -43,6 +43,8 @@ public:
     int addMuscle(const ShellMuscle& muscle);
     void setScheme(ShellMuscleScheme scheme);
     ShellMuscleScheme getScheme() const { return m_scheme; }
+    void setCondensedCoupling(bool condensed) { m_condensedCoupling = condensed; }
+    bool getCondensedCoupling() const { return m_condensedCoupling; }
     void setNumThreads(int numThreads);
     int getNumThreads() const { return m_numThreads; }
     void prepareStep(SimTK::State& state, double h_s) const;
@@ -137,6 +139,7 @@ private:
     std::vector<ShellMuscle> m_muscles;
     ShellMuscleScheme m_scheme = ShellMuscleScheme::QuasiStatic;
     int m_numThreads = 1;
+    bool m_condensedCoupling = true;
 
     // Topology-stage indices (written in realizeTopology, hence mutable).
     mutable SimTK::ZIndex m_z0;

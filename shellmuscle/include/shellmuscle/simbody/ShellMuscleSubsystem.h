@@ -123,6 +123,13 @@ public:
     /// Chooses the time scheme; invalidates the topology (call before initializing states).
     void setScheme(ShellMuscleScheme scheme);
     ShellMuscleScheme getScheme() const;
+    /// How the skeleton sees a stepped muscle inside a step: true (the default), its element with
+    /// the condensed stiffness, so that the muscle resists the bones' motion within the step as
+    /// it will at the step's end; false, the element's wrench at the predicted poses held over
+    /// the step (an explicit coupling: cheaper to integrate, but a light body pulled by a stiff
+    /// muscle overshoots). Changing it invalidates Dynamics of existing states.
+    void setCondensedCoupling(bool condensed);
+    bool getCondensedCoupling() const;
     /// Threads for the per-muscle work of prepareStep() / finishStep() (>= 1; default 1). The
     /// muscles are independent given their bones' poses, so results are identical for any count.
     /// @throws shellmuscle::Error if not positive

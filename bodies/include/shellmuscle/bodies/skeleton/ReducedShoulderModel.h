@@ -78,6 +78,9 @@ struct ReducedShoulderOptions {
     ShellMuscleScheme scheme = ShellMuscleScheme::LinearizedImplicit;
     /// Time stepping of each muscle under the stepped scheme (density, solves per step, ...).
     MuscleStepOptions step;
+    /// The skeleton sees the stepped muscles' condensed stiffness within a step
+    /// (ShellMuscleSubsystem::setCondensedCoupling).
+    bool condensedCoupling = true;
     /// Threads for the muscles' per-step work (>= 1); results do not depend on it.
     int numThreads = 1;
     /// Knot spans of each muscle surface split into this many along u, the fibre direction
