@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <sstream>
 
 namespace shellmuscle {
 
@@ -132,7 +133,27 @@ void closestOnEllipsoid(const std::array<double, 3>& e, const std::array<double,
     }
 }
 
+// Beyond this many largest radii from the centre a query is answered by the support point (see
+// findFar): it is the closest point to double precision there, while the root finding would
+// overflow (it squares the coordinates).
+constexpr double kFarRatio = 1e8;
+
 }  // namespace
+
+ContactQuery EllipsoidContactSurface::findFar(const Eigen::Vector3d& p_EQ, double largest) const {
+    // The point of the surface farthest along u = Q / |Q|, r^2 u / |r u| (the one whose normal
+    // is u), is the closest to within r^2 / (2 (|Q| - r)) (as for any convex body).
+    const Eigen::Vector3d u = (p_EQ / largest).normalized();
+    const Eigen::Vector3d p_EClosest =
+        m_radii_m.cwiseProduct(m_radii_m).cwiseProduct(u) / m_radii_m.cwiseProduct(u).norm();
+    const Eigen::Vector3d diff = p_EQ - p_EClosest;
+    const double scale = diff.cwiseAbs().maxCoeff();
+    ContactQuery query;
+    query.distance_m = scale * (diff / scale).norm();
+    query.n_B = m_X_BE.linear() * (diff / scale).normalized();
+    query.p_BClosest = m_X_BE * p_EClosest;
+    return query;
+}
 
 EllipsoidContactSurface::EllipsoidContactSurface(const Eigen::Vector3d& radii_m,
                                                  const Eigen::Isometry3d& X_BE)
@@ -144,7 +165,16 @@ EllipsoidContactSurface::EllipsoidContactSurface(const Eigen::Vector3d& radii_m,
 }
 
 ContactQuery EllipsoidContactSurface::findSignedDistance(const Eigen::Vector3d& p_BQ) const {
+    if (!p_BQ.allFinite()) {
+        std::ostringstream msg;
+        msg << "EllipsoidContactSurface: the query point (" << p_BQ[0] << ", " << p_BQ[1] << ", "
+            << p_BQ[2] << ") m is not finite";
+        throw Error(msg.str());
+    }
     const Eigen::Vector3d p_EQ = m_X_BE.inverse() * p_BQ;
+    const double largest = p_EQ.cwiseAbs().maxCoeff();
+    if (largest > kFarRatio * m_radii_m.maxCoeff())
+        return findFar(p_EQ, largest);
     // Sort the axes by decreasing radius and fold the point into the first octant.
     std::array<int, 3> order = {0, 1, 2};
     std::sort(order.begin(), order.end(),

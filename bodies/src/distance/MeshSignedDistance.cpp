@@ -5,7 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <numeric>
+#include <sstream>
 
 namespace shellmuscle {
 
@@ -16,6 +18,11 @@ constexpr int kStackSize = 128;  // the median split keeps the depth near log2(n
 // Relative barycentric distance below which a closest point counts as lying on an edge or a
 // vertex, so that the sign uses that feature's pseudo-normal (see Baerentzen & Aanaes 2005).
 constexpr double kFeatureSnap = 1e-10;
+// Beyond this many bounding radii from the mesh's centre a query is answered by the support
+// vertex (see findFar): there |Q - support| equals the distance to double precision (relative
+// error below r^2 / (2 (R - r)^2) < 1e-16), while the triangle tests would lose the closest
+// point in round-off (they subtract products of the size R^2).
+constexpr double kFarRatio = 1e8;
 
 // Region codes of the closest point on a triangle.
 enum Region { kFace = 0, kVertexA, kVertexB, kVertexC, kEdgeAB, kEdgeBC, kEdgeCA };
@@ -138,6 +145,10 @@ MeshSignedDistance::MeshSignedDistance(const TriangleMesh& mesh) : m_source(mesh
     m_box_B.setEmpty();
     for (int k = 0; k < nv; ++k)
         m_box_B.extend(V.col(k));
+    m_vertices_B = V;
+    m_centre_B = m_box_B.center();
+    m_farDistance_m =
+        kFarRatio * std::max(0.5 * m_box_B.diagonal().norm(), std::numeric_limits<double>::min());
 
     // Face normals and angle-weighted vertex pseudo-normals.
     std::vector<Eigen::Vector3d> faceNormal(nt);
@@ -347,7 +358,9 @@ ContactQuery MeshSignedDistance::finish(const Eigen::Vector3d& p_BQ, const Close
     result.p_BClosest = Eigen::Vector3d(best.p[0], best.p[1], best.p[2]);
     const Eigen::Vector3d diff = p_BQ - result.p_BClosest;
     const Eigen::Vector3d N(pseudo[0], pseudo[1], pseudo[2]);
-    const double sign = diff.dot(N) >= 0 ? 1.0 : -1.0;
+    // A closed mesh lies inside its bounding box, so every point outside the box is outside;
+    // the pseudo-normal decides only inside it, where its dot product is well conditioned.
+    const double sign = !m_box_B.contains(p_BQ) || diff.dot(N) >= 0 ? 1.0 : -1.0;
     const double distance = std::sqrt(best.distanceSq);
     result.distance_m = sign * distance;
     // On a face the gradient is the face normal; elsewhere the direction to the query point,
@@ -363,7 +376,45 @@ ContactQuery MeshSignedDistance::finish(const Eigen::Vector3d& p_BQ, const Close
     return result;
 }
 
+void MeshSignedDistance::requireFinite(const Eigen::Vector3d& p_BQ) const {
+    if (p_BQ.allFinite())
+        return;
+    std::ostringstream msg;
+    msg << "signed distance to '" << m_source << "': the query point (" << p_BQ[0] << ", "
+        << p_BQ[1] << ", " << p_BQ[2] << ") m is not finite";
+    throw Error(msg.str());
+}
+
+bool MeshSignedDistance::isFar(const Eigen::Vector3d& p_BQ) const {
+    // the largest coordinate difference first, so that the norm cannot overflow
+    const Eigen::Vector3d d = p_BQ - m_centre_B;
+    return d.cwiseAbs().maxCoeff() > m_farDistance_m || d.norm() > m_farDistance_m;
+}
+
+ContactQuery MeshSignedDistance::findFar(const Eigen::Vector3d& p_BQ) const {
+    // The closest point of a far query is, to double precision, the support vertex: the vertex
+    // farthest along the direction u from the mesh's centre to Q. Every mesh point x has
+    // |Q - x| >= u . (Q - x), which the support vertex minimises, and it is itself within
+    // r^2 / (2 (R - r)) of that bound (r the bounding radius, R = |Q - centre|).
+    const Eigen::Vector3d d = p_BQ - m_centre_B;
+    const Eigen::Vector3d u = d / d.cwiseAbs().maxCoeff();  // scaled against overflow
+    Eigen::Index support = 0;
+    (u.transpose() * m_vertices_B).maxCoeff(&support);
+    ContactQuery result;
+    result.p_BClosest = m_vertices_B.col(support);
+    const Eigen::Vector3d diff = p_BQ - result.p_BClosest;
+    const double scale = diff.cwiseAbs().maxCoeff();
+    const Eigen::Vector3d scaled = diff / scale;
+    const double norm = scaled.norm();
+    result.distance_m = scale * norm;
+    result.n_B = scaled / norm;
+    return result;
+}
+
 ContactQuery MeshSignedDistance::findSignedDistance(const Eigen::Vector3d& p_BQ) const {
+    requireFinite(p_BQ);
+    if (isFar(p_BQ))
+        return findFar(p_BQ);
     Closest best;
     const double q[3] = {p_BQ[0], p_BQ[1], p_BQ[2]};
     searchTree(q, best);
@@ -372,6 +423,9 @@ ContactQuery MeshSignedDistance::findSignedDistance(const Eigen::Vector3d& p_BQ)
 
 ContactQuery MeshSignedDistance::findSignedDistance(const Eigen::Vector3d& p_BQ,
                                                     int& triangleHint) const {
+    requireFinite(p_BQ);
+    if (isFar(p_BQ))
+        return findFar(p_BQ);
     Closest best;
     const double q[3] = {p_BQ[0], p_BQ[1], p_BQ[2]};
     if (triangleHint >= 0 && triangleHint < getNumTriangles())
@@ -383,6 +437,14 @@ ContactQuery MeshSignedDistance::findSignedDistance(const Eigen::Vector3d& p_BQ,
 
 bool MeshSignedDistance::findSignedDistanceWithin(const Eigen::Vector3d& p_BQ, double maxDistance_m,
                                                   ContactQuery& result) const {
+    requireFinite(p_BQ);
+    if (isFar(p_BQ)) {
+        const ContactQuery far = findFar(p_BQ);
+        if (!(far.distance_m <= maxDistance_m))
+            return false;
+        result = far;
+        return true;
+    }
     Closest best;
     // Slightly above the bound so that a surface point exactly at maxDistance_m is found.
     best.distanceSq = maxDistance_m * maxDistance_m * (1 + 1e-12);
@@ -395,6 +457,9 @@ bool MeshSignedDistance::findSignedDistanceWithin(const Eigen::Vector3d& p_BQ, d
 }
 
 ContactQuery MeshSignedDistance::calcSignedDistanceBruteForce(const Eigen::Vector3d& p_BQ) const {
+    requireFinite(p_BQ);
+    if (isFar(p_BQ))
+        return findFar(p_BQ);
     Closest best;
     const double q[3] = {p_BQ[0], p_BQ[1], p_BQ[2]};
     for (int s = 0; s < getNumTriangles(); ++s)

@@ -413,13 +413,17 @@ ContactQuery SignedDistanceGrid::findOutsideBand(const Eigen::Vector3d& p_BQ, in
         return m_exact->findSignedDistance(p_BQ);
     ContactQuery result;
     if (block < 0) {
-        // Outside the grid: the distance to the mesh's bounding box is a lower bound.
+        if (!p_BQ.allFinite())
+            return m_exact->findSignedDistance(p_BQ);  // the Error that names the mesh
+        // Outside the grid: the distance to the mesh's bounding box is a lower bound (its norm
+        // scaled first, so that a far point cannot overflow it).
         const Eigen::AlignedBox3d& box = m_exact->getBoundingBox_B();
         const Eigen::Vector3d onBox = p_BQ.cwiseMax(box.min()).cwiseMin(box.max());
         const Eigen::Vector3d away = p_BQ - onBox;
-        const double distance = away.norm();
-        result.distance_m = distance;
-        result.n_B = distance > 0 ? Eigen::Vector3d(away / distance) : Eigen::Vector3d::UnitZ();
+        const double scale = away.cwiseAbs().maxCoeff();
+        const double norm = scale > 0 ? (away / scale).norm() : 0.0;
+        result.distance_m = scale * norm;
+        result.n_B = scale > 0 ? Eigen::Vector3d(away / scale / norm) : Eigen::Vector3d::UnitZ();
         result.p_BClosest = onBox;
         return result;
     }

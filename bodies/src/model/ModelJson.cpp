@@ -248,7 +248,7 @@ ShoulderModelDescription ModelJson::parse(const std::string& text, const std::st
     Json root;
     try {
         root = Json::parse(text);
-    } catch (const Json::parse_error& e) {
+    } catch (const Json::exception& e) {  // malformed, or a number beyond double's range
         throw Error(sourceName + ": malformed JSON: " + e.what());
     }
     const Reader r(sourceName);

@@ -18,6 +18,12 @@ namespace {
 
 using nlohmann::json;
 
+// Physical ranges of the definitions: an attachment point given more than this far from its
+// bone's surface (before it is projected onto it), or a sheet thicker than this, is a mistake
+// (an offset in millimetres, a wrong landmark weight) rather than anatomy.
+constexpr double kMaxDistanceFromBone_m = 0.1;
+constexpr double kMaxThickness_m = 0.1;
+
 struct Context {
     std::string source;
     const ShoulderModelDescription& model;
@@ -104,6 +110,16 @@ MuscleAttachmentCurve readCurve(const json& j, const std::string& path, Context&
             p +=
                 length * readVector(q["offset_humerusLengths"], qp + "/offset_humerusLengths", ctx);
         }
+        if (!p.allFinite())
+            ctx.fail(qp, "the point is not finite");
+        const double fromBone_m = std::abs(distance.findSignedDistance(p).distance_m);
+        if (fromBone_m > kMaxDistanceFromBone_m) {
+            std::ostringstream msg;
+            msg << "the point lies " << fromBone_m << " m from bone '" << curve.bone
+                << "' (at most " << kMaxDistanceFromBone_m
+                << " m before it is projected onto the bone; an offset in the wrong unit?)";
+            ctx.fail(qp, msg.str());
+        }
         points.push_back(project(distance, p));
     }
     // Catmull-Rom through the projected points, each sample projected again
@@ -148,7 +164,7 @@ std::vector<MuscleSegmentDefinition> MuscleDefinitionFile::parse(
     json root;
     try {
         root = json::parse(text);
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) {  // malformed, or a number beyond double's range
         throw Error(sourceName + ": invalid JSON: " + e.what());
     }
     if (!root.is_object() || root.value("format", "") != "shellmuscle-muscle-definitions")
@@ -173,8 +189,10 @@ std::vector<MuscleSegmentDefinition> MuscleDefinitionFile::parse(
             ctx.fail(path + "/shape", e.what());
         }
         if (j.contains("thickness_m")) {
-            if (!j["thickness_m"].is_number() || !(j["thickness_m"].get<double>() > 0))
-                ctx.fail(path + "/thickness_m", "expected a positive number");
+            if (!j["thickness_m"].is_number() || !(j["thickness_m"].get<double>() > 0) ||
+                !(j["thickness_m"].get<double>() <= kMaxThickness_m))
+                ctx.fail(path + "/thickness_m",
+                         "expected a number in (0, " + json(kMaxThickness_m).dump() + "] (m)");
             def.thickness_m = j["thickness_m"].get<double>();
         }
         if (j.contains("contactBones")) {

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 namespace shellmuscle {
@@ -127,6 +128,24 @@ TEST_F(EllipsoidQueries, PointsOnSymmetryPlanesAndCentre) {
     }
     // from the centre the nearest surface point is the end of the shortest axis (x, 0.10 m)
     EXPECT_NEAR(surface_->findSignedDistance(X_BE_.translation()).distance_m, -0.10, kTolerance);
+}
+
+TEST_F(EllipsoidQueries, AnyFinitePointAndNoOtherIsAQuery) {
+    // far points: outside, between |p - centre| minus the largest and the smallest radius, the
+    // normal along p - centre
+    for (const double far : {1e3, 1e7, 1e9, 1e100, 1e200, 1e300}) {
+        const Eigen::Vector3d u = Eigen::Vector3d(0.3, -1, 0.5).normalized();
+        const Eigen::Vector3d p = X_BE_.translation() + far * u;
+        const ContactQuery q = surface_->findSignedDistance(p);
+        EXPECT_GE(q.distance_m, far * (1 - 1e-15) - radii_.maxCoeff()) << "at " << p.transpose();
+        EXPECT_LE(q.distance_m, far * (1 + 1e-15) - radii_.minCoeff()) << "at " << p.transpose();
+        EXPECT_NEAR(q.n_B.norm(), 1.0, 1e-12);
+        EXPECT_LE((q.n_B - u).norm(), 1e-3);
+    }
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const double inf = std::numeric_limits<double>::infinity();
+    for (const Eigen::Vector3d& p : {Eigen::Vector3d(nan, 0, 0), Eigen::Vector3d(0, -inf, 0)})
+        EXPECT_THROW(surface_->findSignedDistance(p), Error);
 }
 
 TEST(EllipsoidContactSurface, RejectsBadRadii) {

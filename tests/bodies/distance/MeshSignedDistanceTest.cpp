@@ -1,6 +1,7 @@
 // MeshSignedDistance: exact against an analytic box (no faceting), within the faceting bound of
 // an inscribed sphere mesh, identical to brute force, the sign right at edges, vertices and
-// concave features, the normal equal to the gradient, and concurrent queries safe.
+// concave features, the normal equal to the gradient, concurrent queries safe, far points (up to
+// the largest double) outside at the right distance, and a non-finite point an Error.
 
 #include "support/MeshTestUtilities.h"
 
@@ -11,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 #include <thread>
 
@@ -89,6 +91,75 @@ TEST_F(BoxDistance, SignOnFaceDiagonalsAndAtCentre) {
     const ContactQuery corner = query.findSignedDistance(half);
     EXPECT_NEAR(corner.distance_m, 0.0, kExact);
     EXPECT_LE((corner.n_B - Eigen::Vector3d::Ones().normalized()).norm(), 1e-12);
+}
+
+// The distance from p to the box [-half, half] without overflow, for any finite p outside it.
+double farBoxDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& half) {
+    const Eigen::Vector3d diff = p - p.cwiseMax(-half).cwiseMin(half);
+    const double scale = diff.cwiseAbs().maxCoeff();
+    return scale * (diff / scale).norm();
+}
+
+TEST_F(BoxDistance, FarPointsAreOutsideAtTheirDistance) {
+    // The distance to double precision (a few ulps), the closest point on the box and the
+    // normal along Q - closest, from just outside to distances near the largest double, by every
+    // query.
+    constexpr double kUlps = 4 * std::numeric_limits<double>::epsilon();
+    std::mt19937 rng(8);
+    std::normal_distribution<double> g(0, 1);
+    for (const double radius : {0.1, 10.0, 1e3, 1e6, 1e7, 1e9, 1e12, 1e50, 1e100, 1e154, 1e200,
+                                1e300, 0.5 * std::numeric_limits<double>::max()}) {
+        for (int i = 0; i < 50; ++i) {
+            Eigen::Vector3d direction(g(rng), g(rng), g(rng));
+            if (i < 3)
+                direction = Eigen::Vector3d::Unit(i);  // straight over a face
+            const Eigen::Vector3d p = radius * (direction / direction.cwiseAbs().maxCoeff());
+            const double expected = farBoxDistance(p, half);
+            int hint = i % 2 ? 0 : -1;
+            ContactQuery within;
+            ASSERT_TRUE(query.findSignedDistanceWithin(p, 2 * expected, within));
+            EXPECT_FALSE(query.findSignedDistanceWithin(p, 0.5 * expected, within));
+            for (const ContactQuery& q :
+                 {query.findSignedDistance(p), query.findSignedDistance(p, hint), within,
+                  query.calcSignedDistanceBruteForce(p)}) {
+                ASSERT_GT(q.distance_m, 0) << "at " << p.transpose();
+                EXPECT_LE(std::abs(q.distance_m - expected), kUlps * expected)
+                    << "at " << p.transpose();
+                EXPECT_NEAR(boxSignedDistance(q.p_BClosest, half), 0.0, kExact)
+                    << "at " << p.transpose();
+                EXPECT_NEAR(q.n_B.norm(), 1.0, 1e-12);
+                const Eigen::Vector3d away = p - q.p_BClosest;
+                const double scale = away.cwiseAbs().maxCoeff();
+                EXPECT_LE((q.n_B - (away / scale).normalized()).norm(), 1e-12)
+                    << "at " << p.transpose();
+            }
+        }
+    }
+}
+
+TEST(MeshSignedDistance, NonFinitePointIsAnError) {
+    TriangleMesh mesh = MeshPrimitives::makeIcosphere(0.02, 1);
+    mesh.source = "humerus.stl";
+    const MeshSignedDistance query(mesh);
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const double inf = std::numeric_limits<double>::infinity();
+    for (const Eigen::Vector3d& p :
+         {Eigen::Vector3d(nan, 0, 0), Eigen::Vector3d(0, 0, nan), Eigen::Vector3d(inf, 0, 0),
+          Eigen::Vector3d(0, -inf, 0), Eigen::Vector3d(nan, inf, -inf)}) {
+        int hint = 0;
+        ContactQuery result;
+        try {
+            query.findSignedDistance(p);
+            ADD_FAILURE() << "no error at " << p.transpose();
+        } catch (const Error& e) {
+            const std::string message = e.what();
+            EXPECT_NE(message.find("humerus.stl"), std::string::npos) << message;
+            EXPECT_NE(message.find("not finite"), std::string::npos) << message;
+        }
+        EXPECT_THROW(query.findSignedDistance(p, hint), Error);
+        EXPECT_THROW(query.findSignedDistanceWithin(p, 1.0, result), Error);
+        EXPECT_THROW(query.calcSignedDistanceBruteForce(p), Error);
+    }
 }
 
 TEST(MeshSignedDistance, SphereWithinFacetingBound) {

@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <random>
 
@@ -182,6 +183,37 @@ TEST_F(SphereGrid, BoundOnlyOutsideForContact) {
     }
     EXPECT_GT(bounded, 500);      // the bound is in use far outside
     EXPECT_GT(exactInside, 300);  // and deep inside the answers stay exact (about 425)
+}
+
+TEST_F(SphereGrid, AnyFinitePointAndNoOtherIsAQuery) {
+    // Far points, exact and bounded, by every query: positive, the bounded one a lower bound;
+    // a non-finite point is an Error.
+    SignedDistanceGridOptions options;
+    options.spacing_m = kSpacing;
+    options.bandWidth_m = kBand;
+    options.exactOutsideBand = false;
+    options.cellTolerance_h = 0;
+    const SignedDistanceGrid bounded(exact, options);
+    for (const double far : {1.0, 1e100, 1e200, 1e300}) {
+        const Eigen::Vector3d p = far * Eigen::Vector3d(0.3, -1, 0.5);
+        const double d = exact->findSignedDistance(p).distance_m;
+        EXPECT_GT(d, 0);
+        EXPECT_EQ(grid->findSignedDistance(p).distance_m, d);
+        for (const ContactQuery& q :
+             {bounded.findSignedDistance(p), grid->findSignedDistanceBoundedOutside(p)}) {
+            EXPECT_GT(q.distance_m, 0) << "at " << p.transpose();
+            EXPECT_LE(q.distance_m, d) << "at " << p.transpose();
+            EXPECT_NEAR(q.n_B.norm(), 1.0, 1e-12);
+        }
+    }
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const double inf = std::numeric_limits<double>::infinity();
+    for (const Eigen::Vector3d& p : {Eigen::Vector3d(nan, 0, 0), Eigen::Vector3d(0, inf, 0)}) {
+        EXPECT_THROW(grid->findSignedDistance(p), Error);
+        EXPECT_THROW(grid->findSignedDistanceBoundedOutside(p), Error);
+        EXPECT_THROW(bounded.findSignedDistance(p), Error);
+        EXPECT_FALSE(grid->isInterpolated(p));
+    }
 }
 
 TEST(OutsideBoundedGridView, RejectsANullGrid) {

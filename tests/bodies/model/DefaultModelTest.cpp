@@ -830,6 +830,8 @@ TEST(ModelJsonReader, ReportsMissingAndMalformedFieldsWithTheirPath) {
     expectError(replaceFirst(text, "\"formatVersion\": 1", "\"formatVersion\": 2"),
                 "/formatVersion");
     expectError(text.substr(0, text.size() / 2), "malformed JSON");
+    // a number beyond double's range (the JSON library throws out_of_range, not parse_error)
+    expectError(replaceFirst(text, "\"radius_m\": 0.024", "\"radius_m\": 1e400"), "malformed JSON");
     // a rotation that is not one
     const size_t r = text.find("\"R_TB\"");
     ASSERT_NE(r, std::string::npos);

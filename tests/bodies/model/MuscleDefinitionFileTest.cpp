@@ -62,3 +62,36 @@ TEST(MuscleDefinitionFile, ReportsBadInput) {
     bad.replace(bad.find("\"humerus\""), 9, "\"femur\"");
     EXPECT_THROW(MuscleDefinitionFile::parse(head + bad + "]}", "t.json", model), Error);
 }
+
+TEST(MuscleDefinitionFile, RejectsAbsurdValues) {
+    // Parseable values beyond any anatomy: the error names the file and the JSON path.
+    const ShoulderModelDescription model = loadDefaultShoulderModel();
+    const std::string head =
+        R"({"format": "shellmuscle-muscle-definitions", "formatVersion": 1, "muscles": [)";
+    const std::string good =
+        R"({"name": "m", "shape": "narrowToNarrow", "thickness_m": 0.01,
+           "origin": {"bone": "scapula", "points": [{"landmarks": {"TS": 1.0}}]},
+           "insertion": {"bone": "humerus", "points": [{"landmarks": {"GH": 1.0},
+                          "offset_m": [0, 0.02, 0]}]}})";
+    EXPECT_NO_THROW(MuscleDefinitionFile::parse(head + good + "]}", "t.json", model));
+    const auto expectError = [&](const std::string& from, const std::string& to,
+                                 const std::string& where) {
+        std::string bad = good;
+        bad.replace(bad.find(from), from.size(), to);
+        try {
+            MuscleDefinitionFile::parse(head + bad + "]}", "t.json", model);
+            ADD_FAILURE() << "no error for " << to;
+        } catch (const Error& e) {
+            const std::string message = e.what();
+            EXPECT_NE(message.find("t.json: " + where), std::string::npos) << message;
+        }
+    };
+    // an offset of 1e300 m (it used to end on an arbitrary bone vertex), of 0.5 m; 1e400 is
+    // beyond double's range (the JSON library's out_of_range, which used to escape as such)
+    expectError("[0, 0.02, 0]", "[1e300, 0, 0]", "/muscles/0/insertion/points/0");
+    expectError("[0, 0.02, 0]", "[0, 0.5, 0]", "/muscles/0/insertion/points/0");
+    expectError("[0, 0.02, 0]", "[0, 1e400, 0]", "invalid JSON");
+    // landmark weights that sum to 1 but put the point a kilometre away
+    expectError(R"({"TS": 1.0})", R"({"TS": 1e4, "AI": -9999})", "/muscles/0/origin/points/0");
+    expectError("0.01", "1e300", "/muscles/0/thickness_m");
+}

@@ -21,12 +21,16 @@ public:
     explicit EllipsoidContactSurface(const Eigen::Vector3d& radii_m,
                                      const Eigen::Isometry3d& X_BE = Eigen::Isometry3d::Identity());
 
+    /// Any finite point (beyond 1e8 largest radii from the centre, the support point is the
+    /// closest to double precision and answers).
+    /// @throws shellmuscle::Error for a non-finite point.
     ContactQuery findSignedDistance(const Eigen::Vector3d& p_BQ) const override;
 
     const Eigen::Vector3d& getRadii_m() const { return m_radii_m; }
     const Eigen::Isometry3d& getPose() const { return m_X_BE; }
 
 private:
+    ContactQuery findFar(const Eigen::Vector3d& p_EQ, double largestCoordinate_m) const;
     Eigen::Vector3d m_radii_m;
     Eigen::Isometry3d m_X_BE;
 };

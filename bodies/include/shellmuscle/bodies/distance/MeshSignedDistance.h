@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -24,7 +25,11 @@ namespace shellmuscle {
 ///
 /// Queries are const, allocate nothing and are safe to run concurrently. The returned normal is
 /// the gradient of the signed distance, (Q - closest) / |Q - closest| times the sign; on the
-/// surface itself it is the feature's pseudo-normal.
+/// surface itself it is the feature's pseudo-normal. Every finite point is a valid query: points
+/// outside the mesh's bounding box are outside, and points more than 1e8 bounding radii away
+/// are answered by the support vertex (the closest point to double precision there), so the
+/// distance is right up to the largest double. Every query throws shellmuscle::Error, naming the
+/// mesh source, for a non-finite point.
 class MeshSignedDistance : public ContactSurface {
 public:
     /// Builds the hierarchy (O(n log n)); the mesh is copied.
@@ -38,7 +43,8 @@ public:
 
     /// As findSignedDistance, warm-started from a triangle index (of the input mesh) that was
     /// closest to a nearby earlier query; triangleHint is updated to the closest triangle. Any
-    /// value (including -1) is valid input; a good hint only makes the search faster.
+    /// value (including -1) is valid input; a good hint only makes the search faster. A far
+    /// query (see the class) leaves the hint as it is.
     ContactQuery findSignedDistance(const Eigen::Vector3d& p_BQ, int& triangleHint) const;
 
     /// Searches only within maxDistance_m (m) of p_BQ: returns false, leaving `result` untouched,
@@ -75,7 +81,7 @@ private:
         int vertex[3];      // vertex indices of a, b, c (into m_vertexNormals)
     };
     struct Closest {
-        double distanceSq = 1e300;
+        double distanceSq = std::numeric_limits<double>::infinity();
         int slot = -1;  // triangle slot in tree order
         int region = 0;
         double p[3] = {0, 0, 0};
@@ -86,9 +92,15 @@ private:
     void searchTree(const double q[3], Closest& best) const;
     void testTriangle(const double q[3], int slot, Closest& best) const;
     ContactQuery finish(const Eigen::Vector3d& p_BQ, const Closest& best) const;
+    void requireFinite(const Eigen::Vector3d& p_BQ) const;
+    bool isFar(const Eigen::Vector3d& p_BQ) const;
+    ContactQuery findFar(const Eigen::Vector3d& p_BQ) const;
 
     std::string m_source;
     Eigen::AlignedBox3d m_box_B;
+    Eigen::Vector3d m_centre_B = Eigen::Vector3d::Zero();  // of the box
+    double m_farDistance_m = 0;  // from the centre, beyond which findFar answers
+    Eigen::Matrix3Xd m_vertices_B;
     double m_maxEdgeLength_m = 0;
     std::vector<Node> m_nodes;
     std::vector<Triangle> m_triangles;
