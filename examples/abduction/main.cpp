@@ -8,6 +8,7 @@
 #include <shellmuscle/controllers/actuators/ShellMuscleActuatorModel.h>
 #include <shellmuscle/controllers/inverse/InverseController.h>
 #include <shellmuscle/controllers/motion/ShoulderAbduction.h>
+#include <shellmuscle/controllers/motion/TrcFile.h>
 
 #include "ExampleCommandLine.h"
 
@@ -22,6 +23,9 @@
 namespace {
 
 using namespace shellmuscle;
+
+// The longest simulated time a flag accepts (s).
+constexpr double kMaxTime_s = 3600;
 
 struct Arguments {
     std::string out = "abduction_output";
@@ -48,29 +52,31 @@ struct Arguments {
 void addFlags(CLI::App& app, Arguments& a) {
     app.add_option("--out", a.out, "output folder");
     app.add_option("--duration", a.duration_s, "duration of the 0 -> angle rotation (s)")
-        ->check(examples::greaterThan(0));
-    app.add_option("--angle", a.angle_deg, "abduction angle (deg)");
-    app.add_option("--end", a.end_s, "simulated time (s)")->default_str("the duration");
+        ->check(examples::above(0, kMaxTime_s));
+    app.add_option("--angle", a.angle_deg, "abduction angle (deg)")
+        ->check(examples::between(-180, 180));
+    app.add_option("--end", a.end_s, "simulated time (s)")
+        ->default_str("the duration")
+        ->check(examples::above(0, kMaxTime_s));
     app.add_option("--vtp-frames", a.vtpFrames,
                    ".vtp frames after t = 0 (evenly spaced; the run is split there)")
-        ->check(examples::atLeast(0));
-    app.add_option("--trc", a.trc, "trial (.trc marker file)");
+        ->check(examples::integerBetween(0, 1000));
+    // a given trial must exist; only the default one is skipped when missing
+    app.add_option("--trc", a.trc, "trial (.trc marker file)")->check(CLI::ExistingFile);
     app.add_flag("--no-trc", "skip the trial")->each([&a](const std::string&) {
         a.runTrc = false;
     });
-    app.add_option("--trc-start", a.trcStart_s, "start of the trial's window (s)");
-    app.add_option("--trc-end", a.trcEnd_s, "end of the trial's window (s)");
+    app.add_option("--trc-start", a.trcStart_s, "start of the trial's window (s)")
+        ->check(examples::between(0, kMaxTime_s));
+    app.add_option("--trc-end", a.trcEnd_s, "end of the trial's window (s)")
+        ->check(examples::above(0, kMaxTime_s));
     app.add_flag("--trc-raw", a.trcRaw,
                  "registered markers as they are (no GH re-centring, no scaling)");
     app.add_flag("--trc-model-landmarks", a.trcModelLandmarks,
                  "targets = the model's own EM, EL rotated by the subject's humerus rotation");
     app.add_option_function<std::string>(
            "--muscles",
-           [&a](const std::string& list) {
-               std::stringstream names(list);
-               for (std::string name; std::getline(names, name, ',');)
-                   a.muscles.push_back(name);
-           },
+           [&a](const std::string& list) { a.muscles = examples::splitNames("--muscles", list); },
            "keep only these muscles (comma-separated)")
         ->type_name("NAME,NAME,...")
         ->default_str("all");
@@ -79,16 +85,17 @@ void addFlags(CLI::App& app, Arguments& a) {
     });
     app.add_flag("--strength", a.strength,
                  "print each muscle's insertion force at activation 1 in the rest posture");
-    app.add_option("--sigma-max", a.sigmaMax_Pa, "maximum isometric stress of every muscle (Pa)");
+    app.add_option("--sigma-max", a.sigmaMax_Pa, "maximum isometric stress of every muscle (Pa)")
+        ->check(examples::above(0, 1e7));
     app.add_option("--accuracy", a.accuracy, "RK-Merson accuracy of the controller's integration")
-        ->check(examples::greaterThan(0));
+        ->check(examples::strictlyBetween(0, 1));
     app.add_flag("--bending", a.bending,
                  "Kirchhoff-Love bending of the muscle sheets (default: membranes)");
     app.add_flag("--quasi-static", a.quasiStatic,
                  "muscles in static equilibrium at every state (the reference scheme; slow) "
                  "instead of stepped with their tissue mass");
     app.add_option("--threads", a.threads, "threads for the muscles' per-step work")
-        ->check(examples::atLeast(1));
+        ->check(examples::integerBetween(1, 256));
 }
 
 // Runs the controller to endTime_s in vtp.getNumFrames() pieces, writing a .vtp frame at the
@@ -191,7 +198,24 @@ void report(const std::string& name, const ControlRunResult& r,
 
 // The program once its flags are parsed.
 int run(const Arguments& args) {
-    std::filesystem::create_directories(args.out);
+    // every input checked before the work: the flags that depend on each other, the output
+    // folder, then (once the model is built) the trial's file
+    if (args.runTrc && !(args.trcEnd_s > args.trcStart_s)) {
+        std::ostringstream msg;
+        msg << "--trc-end (" << args.trcEnd_s << " s) must be later than --trc-start ("
+            << args.trcStart_s << " s)";
+        throw Error(msg.str());
+    }
+    examples::prepareOutputFolder("--out", args.out);
+    bool runTrial = args.runTrc;
+    if (runTrial && !std::filesystem::exists(args.trc)) {
+        // only the default path can be missing here (a given --trc must exist): the shared data
+        // is not beside the checkout
+        std::cout << "note: trial " << args.trc << " not found (no ../shared/data), skipped\n";
+        runTrial = false;
+    }
+    if (runTrial)
+        readTrcFile(args.trc);  // its errors (file and line) before the model is built
     const auto build0 = std::chrono::steady_clock::now();
     ReducedShoulderOptions modelOptions;
     modelOptions.muscleNames = args.muscles;
@@ -232,6 +256,18 @@ int run(const Arguments& args) {
     options.integratorAccuracy = args.accuracy;
     options.warn = [](const std::string& m) { std::cerr << "abduction: " << m << "\n"; };
 
+    // the trial is read and checked before any simulation
+    MarkerAbduction trial;
+    if (runTrial) {
+        MarkerAbductionOptions mo;
+        mo.start_s = args.trcStart_s;
+        mo.end_s = args.trcEnd_s;
+        mo.relativeToGlenohumeral = !args.trcRaw;
+        mo.scaleToModel = !args.trcRaw;
+        mo.modelLandmarks = args.trcModelLandmarks;
+        trial = makeMarkerAbduction(*model, args.trc, mo);
+    }
+
     bool incomplete = false;  // a run that stopped early makes the exit status 2
 
     // 1. scapular-plane abduction
@@ -260,18 +296,7 @@ int run(const Arguments& args) {
     }
 
     // 2. the ABD01 trial
-    if (args.runTrc) {
-        if (!std::filesystem::exists(args.trc)) {
-            std::cout << "trial: " << args.trc << " not found, skipped\n";
-            return incomplete ? 2 : 0;
-        }
-        MarkerAbductionOptions mo;
-        mo.start_s = args.trcStart_s;
-        mo.end_s = args.trcEnd_s;
-        mo.relativeToGlenohumeral = !args.trcRaw;
-        mo.scaleToModel = !args.trcRaw;
-        mo.modelLandmarks = args.trcModelLandmarks;
-        const MarkerAbduction trial = makeMarkerAbduction(*model, args.trc, mo);
+    if (runTrial) {
         std::cout << "trial " << args.trc << " [" << args.trcStart_s << ", " << args.trcEnd_s
                   << "] s: thorax registration RMS " << 1e3 * trial.registration.rmsResidual_m
                   << " mm, scale " << trial.scale << ", elevation " << trial.startElevation_deg

@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <string>
 
 namespace {
@@ -28,22 +29,30 @@ struct Arguments {
 
 // The flags of README.md, with their defaults from Arguments.
 void addFlags(CLI::App& app, Arguments& a) {
+    using namespace shellmuscle;
     app.add_option("--out", a.out, "output folder");
-    app.add_option("--duration", a.duration_s, "simulated time (s)");
-    app.add_option("--period", a.period_s, "circle period (s)");
-    app.add_option("--radius", a.radius_m, "circle radius (m)");
+    app.add_option("--duration", a.duration_s, "simulated time (s)")
+        ->check(examples::above(0, 3600));
+    app.add_option("--period", a.period_s, "circle period (s)")->check(examples::above(0, 3600));
+    app.add_option("--radius", a.radius_m, "circle radius (m)")->check(examples::between(0, 1));
     app.add_option("--muscles", a.muscles,
-                   "number of line muscles (the base set repeated with shifted attachments)");
-    app.add_option("--rate", a.rate_Hz, "control rate (Hz)");
+                   "number of line muscles (the base set repeated with shifted attachments)")
+        ->check(examples::integerBetween(1, 600));
+    app.add_option("--rate", a.rate_Hz, "control rate (Hz)")->check(examples::between(1, 1e4));
     app.add_option("--excitations", a.excitations,
                    "instead of tracking, play this table (time,<muscle>,...) forward")
-        ->type_name("TABLE.csv");
+        ->type_name("TABLE.csv")
+        ->check(CLI::ExistingFile);
 }
 
 // The program once its flags are parsed.
 int run(const Arguments& args) {
     using namespace shellmuscle;
-    std::filesystem::create_directories(args.out);
+    examples::prepareOutputFolder("--out", args.out);
+    // the table is read and checked before the model is built
+    std::optional<ExcitationTable> table;
+    if (!args.excitations.empty())
+        table = ExcitationTable::readCsv(args.excitations);
     PlanarArmModel::Options armOptions;
     armOptions.numMuscles = args.muscles;
     PlanarArmModel arm(armOptions);
@@ -61,9 +70,8 @@ int run(const Arguments& args) {
     arm.setHandState(state, p, v);
 
     ControlRunResult result;
-    if (!args.excitations.empty()) {
-        ForwardController controller(arm.getSystem(), arm.getActuators(),
-                                     ExcitationTable::readCsv(args.excitations),
+    if (table) {
+        ForwardController controller(arm.getSystem(), arm.getActuators(), *table,
                                      {arm.getHandLandmark()}, args.rate_Hz);
         result = controller.run(state, args.duration_s);
     } else {
@@ -79,10 +87,14 @@ int run(const Arguments& args) {
               << result.solverFailedSteps << " Ipopt failures, activations ["
               << result.minActivation << ", " << result.maxActivation << "], wall "
               << result.wallTime_s << " s (Ipopt " << result.solveWallTime_s << " s)\n";
-    result.log.writeCsv(args.out + "/tracking.csv");
-    result.log.writeSto(args.out + "/tracking.sto");
-    std::cout << "wrote " << args.out << "/tracking.csv and tracking.sto\n";
-    return 0;
+    // a run that stopped early writes tracking_partial.* and exits with 2, so that its log is
+    // never taken for a complete one
+    const std::string base = args.out + (result.completed ? "/tracking" : "/tracking_partial");
+    result.log.writeCsv(base + ".csv");
+    result.log.writeSto(base + ".sto");
+    std::cout << "wrote " << base << ".csv and .sto"
+              << (result.completed ? "" : " (INCOMPLETE run: " + result.stopReason + ")") << "\n";
+    return result.completed ? 0 : 2;
 }
 
 }  // namespace

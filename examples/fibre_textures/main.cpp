@@ -53,14 +53,17 @@ constexpr double kSigmaMax_Pa = 3e5;
 void addFlags(CLI::App& app, Settings& s) {
     app.add_option("--out", s.outDir, "output folder (created)");
     app.add_option("--elements-u", s.elementsU, "elements along the muscle")
-        ->check(examples::atLeast(2));
+        ->check(examples::integerBetween(2, 256));
     app.add_option("--elements-v", s.elementsV, "elements across the muscle")
-        ->check(examples::atLeast(1));
+        ->check(examples::integerBetween(1, 64));
     app.add_option("--activation", s.activation, "final activation")
         ->check(examples::between(0, 1));
-    app.add_option("--steps", s.steps, "activation increments")->check(examples::atLeast(1));
-    app.add_option("--grid-u", s.gridU, "written grid points along u")->check(examples::atLeast(2));
-    app.add_option("--grid-v", s.gridV, "written grid points along v")->check(examples::atLeast(2));
+    app.add_option("--steps", s.steps, "activation increments")
+        ->check(examples::integerBetween(1, 1000));
+    app.add_option("--grid-u", s.gridU, "written grid points along u")
+        ->check(examples::integerBetween(2, 1001));
+    app.add_option("--grid-v", s.gridV, "written grid points along v")
+        ->check(examples::integerBetween(2, 1001));
 }
 
 // A flat fusiform sheet in the z = 0 plane: a refined rectangle whose control columns are
@@ -257,7 +260,7 @@ void writeForces(const std::string& path, const std::vector<CaseResult>& results
 
 // The program once its flags are parsed.
 int run(const Settings& settings) {
-    fs::create_directories(settings.outDir);
+    examples::prepareOutputFolder("--out", settings.outDir);
 
     // Textures: written as PNG and read back, as a user's painted textures would be.
     const std::string tendonPath = (fs::path(settings.outDir) / "tendon_ratio.png").string();

@@ -25,7 +25,8 @@ int main(int argc, char** argv) {
         });
     if (status >= 0)
         return status;
-    try {
+    return shellmuscle::examples::runGuarded("shellmuscle-generate-default-model", [&] {
+        shellmuscle::examples::prepareOutputFolder("directory", directory);
         const auto start = std::chrono::steady_clock::now();
         const shellmuscle::DefaultModelGenerator generator;
         const shellmuscle::ShoulderModelDescription model = generator.calcDescription();
@@ -43,9 +44,6 @@ int main(int argc, char** argv) {
         for (const auto& l : model.ligaments)
             std::printf("ligament %-10s rest length %.1f mm, stiffness %.0f N/mm\n", l.name.c_str(),
                         1e3 * l.restLength_m, 1e-3 * l.stiffness_Npm);
-    } catch (const shellmuscle::Error& e) {
-        std::fprintf(stderr, "error: %s\n", e.what());
-        return 1;
-    }
-    return 0;
+        return 0;
+    });
 }

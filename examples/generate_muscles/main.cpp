@@ -85,19 +85,19 @@ int main(int argc, char** argv) {
         app.add_flag("--fit-only", fitOnly,
                      "stop after the least-squares fit (no inflation and settling)");
         app.add_option("--tautness", tautness, "generator tautness")
-            ->check(examples::noLessThan(0))
+            ->check(examples::above(0, 1))
             ->default_str(shown(defaults.tautness));
         app.add_option("--pressure", pressure, "generator inflation pressure scale")
-            ->check(examples::noLessThan(0))
+            ->check(examples::between(0, 100))
             ->default_str(shown(defaults.inflationPressureScale));
         app.add_option("--sheet-thickness", sheetThickness,
                        "generation sheet thickness (m), same membrane stiffness")
-            ->check(examples::greaterThan(0))
+            ->check(examples::above(0, 0.1))
             ->type_name("T_m")
             ->default_str(shown(defaults.sheetThickness_m));
         app.add_flag("--line-search", lineSearch, "backtracking line search in the generator");
         app.add_option("--contact-smoothing", contactSmoothing, "contact smoothing width (m)")
-            ->check(examples::greaterThan(0))
+            ->check(examples::above(0, 0.1))
             ->type_name("WIDTH_M")
             ->default_str(shown(defaults.contactSmoothingWidth_m));
         app.add_flag("--curvature-tangent", curvatureTangent,
@@ -111,7 +111,9 @@ int main(int argc, char** argv) {
     if (status >= 0)
         return status;
     const bool useCache = !noCache, writeFiles = !noFiles;
-    try {
+    return examples::runGuarded("shellmuscle-generate-muscles", [&] {
+        if (writeFiles)
+            examples::prepareOutputFolder("--out", out);
         const ShoulderModelDescription model = loadDefaultShoulderModel();
         DefaultMuscleOptions options;
         options.useCache = useCache;
@@ -150,7 +152,6 @@ int main(int argc, char** argv) {
         }
         if (!writeFiles)
             return 0;
-        std::filesystem::create_directories(out);
         for (const auto& m : muscles) {
             SurfaceVtpWriter writer(*m.restSurface, 41, 21);
             auto field = m.fibreField;
@@ -171,9 +172,6 @@ int main(int argc, char** argv) {
                            muscles);
         std::printf("wrote %zu muscles, the bones and straight_lines.vtp to %s\n", muscles.size(),
                     std::filesystem::absolute(out).string().c_str());
-    } catch (const shellmuscle::Error& e) {
-        std::fprintf(stderr, "error: %s\n", e.what());
-        return 1;
-    }
-    return 0;
+        return 0;
+    });
 }

@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 #include <string>
 
 using namespace shellmuscle;
@@ -38,22 +39,22 @@ struct Settings {
 void addFlags(CLI::App& app, Settings& s) {
     app.add_option("--out", s.outDir, "output folder")->type_name("DIR");
     app.add_option("--duration", s.duration_s, "simulated time (s)")
-        ->check(examples::greaterThan(0));
+        ->check(examples::above(0, 3600));
     app.add_option("--frame-interval", s.frameInterval_s, "output interval (s)")
-        ->check(examples::greaterThan(0));
+        ->check(examples::between(1e-4, 3600));
     app.add_option("--integrator", s.integrator, "integrator")
         ->check(CLI::IsMember({"rk-merson", "cpodes"}));
     app.add_option("--accuracy", s.accuracy, "integrator accuracy")
-        ->check(examples::greaterThan(0));
+        ->check(examples::strictlyBetween(0, 1));
     app.add_option("--elements-u", s.elementsU, "elements along each muscle")
-        ->check(examples::atLeast(2));
+        ->check(examples::integerBetween(2, 256));
     app.add_option("--elements-v", s.elementsV, "elements across each muscle")
-        ->check(examples::atLeast(1));
+        ->check(examples::integerBetween(1, 64));
     app.add_flag("--quasi-static", s.quasiStatic,
                  "muscles in static equilibrium at every state (the reference scheme, solved "
                  "inside the integrator) instead of stepped with their tissue mass");
     app.add_option("--step", s.step_s, "muscle step of the stepped scheme (s)")
-        ->check(examples::greaterThan(0));
+        ->check(examples::between(1e-6, 0.1));
     app.add_flag("--no-vtp", "write the CSV only")->each([&s](const std::string&) {
         s.writeVtp = false;
     });
@@ -61,7 +62,25 @@ void addFlags(CLI::App& app, Settings& s) {
 
 // The program once its flags are parsed.
 int run(const Settings& settings) {
-    std::filesystem::create_directories(settings.outDir);
+    if (settings.frameInterval_s > settings.duration_s) {
+        std::ostringstream msg;
+        msg << "--frame-interval (" << settings.frameInterval_s
+            << " s) must not exceed --duration (" << settings.duration_s << " s)";
+        throw Error(msg.str());
+    }
+    // at most 1e5 frames and 1e7 muscle steps: beyond that a run is a mistyped flag, not a study
+    const double frameCount = std::round(settings.duration_s / settings.frameInterval_s);
+    const double stepCount = std::ceil(settings.duration_s / settings.step_s);
+    if (frameCount > 1e5 || (!settings.quasiStatic && stepCount > 1e7)) {
+        std::ostringstream msg;
+        msg << "--duration " << settings.duration_s << " s would take " << frameCount
+            << " frames of --frame-interval " << settings.frameInterval_s << " s (at most 1e5)";
+        if (!settings.quasiStatic)
+            msg << " and " << stepCount << " muscle steps of --step " << settings.step_s
+                << " s (at most 1e7)";
+        throw Error(msg.str());
+    }
+    examples::prepareOutputFolder("--out", settings.outDir);
     ArmSettings armSettings;
     armSettings.elementsU = settings.elementsU;
     armSettings.elementsV = settings.elementsV;
@@ -118,7 +137,7 @@ int run(const Settings& settings) {
     };
 
     const auto start = std::chrono::steady_clock::now();
-    const int frames = static_cast<int>(std::round(settings.duration_s / settings.frameInterval_s));
+    const int frames = static_cast<int>(frameCount);
     if (settings.quasiStatic) {
         // the muscles are solved inside the integrator; the excitation handler sets the
         // excitations every 5 ms

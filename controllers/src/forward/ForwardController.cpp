@@ -67,13 +67,20 @@ ExcitationTable ExcitationTable::readCsv(const std::string& path) {
             throw Error(path + ":" + std::to_string(lineNumber) + ": " + std::to_string(f.size()) +
                         " fields, expected " + std::to_string(header.size()));
         }
+        const std::string where = path + ":" + std::to_string(lineNumber) + ": ";
         std::vector<double> row;
-        for (const std::string& field : f) {
+        for (size_t c = 0; c < f.size(); ++c) {
+            const std::string& field = f[c];
             char* end = nullptr;
             const double v = std::strtod(field.c_str(), &end);
-            if (field.empty() || *end != '\0') {
-                throw Error(path + ":" + std::to_string(lineNumber) + ": cannot read '" + field +
-                            "'");
+            if (field.empty() || *end != '\0' || !std::isfinite(v)) {
+                throw Error(where + "cannot read a finite number from '" + field + "' (column " +
+                            header[c] + ")");
+            }
+            // an excitation is a fraction of full excitation; a time beyond 1e7 s is corrupt
+            if (c == 0 ? !(std::abs(v) <= 1e7) : !(v >= 0 && v <= 1)) {
+                throw Error(where + header[c] + " " + field + " is out of range (" +
+                            (c == 0 ? "|time| <= 1e7 s" : "an excitation lies in [0, 1]") + ")");
             }
             row.push_back(v);
         }
@@ -120,9 +127,7 @@ ForwardController::ForwardController(const SimTK::MultibodySystem& system,
       m_landmarks(std::move(recordedLandmarks)),
       m_rate_Hz(rate_Hz),
       m_accuracy(integratorAccuracy) {
-    if (!(rate_Hz > 0)) {
-        throw Error("ForwardController: the rate must be > 0");
-    }
+    ControlLoop::checkSettings("ForwardController", rate_Hz, integratorAccuracy);
     for (size_t c = 0; c < m_table.getNames().size(); ++c) {
         bool found = false;
         for (int i = 0; i < actuators.getNumActuators(); ++i) {

@@ -76,13 +76,29 @@ InverseController::InverseController(const SimTK::MultibodySystem& system,
                         "' needs a target trajectory and a weight >= 0");
         }
     }
-    if (!(options.rate_Hz > 0) || !(options.naturalFrequency_radps > 0) ||
-        !(options.dampingRatio >= 0) || !(options.regularization >= 0) ||
-        !(options.smoothness >= 0)) {
-        throw Error(
-            "InverseController: rate, natural frequency must be > 0 and damping ratio, "
-            "regularization, smoothness >= 0");
-    }
+    ControlLoop::checkSettings("InverseController", options.rate_Hz, options.integratorAccuracy);
+    const auto require = [](bool valid, const char* name, double value, const char* range) {
+        if (!valid) {
+            std::ostringstream msg;
+            msg << "InverseController: Options::" << name << " must be " << range << ", got "
+                << value;
+            throw Error(msg.str());
+        }
+    };
+    const auto finite = [](double x) { return std::isfinite(x); };
+    require(options.naturalFrequency_radps > 0 && finite(options.naturalFrequency_radps),
+            "naturalFrequency_radps", options.naturalFrequency_radps, "finite and > 0");
+    require(options.dampingRatio >= 0 && finite(options.dampingRatio), "dampingRatio",
+            options.dampingRatio, "finite and >= 0");
+    require(finite(options.lookAhead_s), "lookAhead_s", options.lookAhead_s, "finite");
+    require(options.maxPositionError_m > 0, "maxPositionError_m", options.maxPositionError_m,
+            "> 0");
+    require(options.regularization >= 0 && finite(options.regularization), "regularization",
+            options.regularization, "finite and >= 0");
+    require(options.smoothness >= 0 && finite(options.smoothness), "smoothness", options.smoothness,
+            "finite and >= 0");
+    require(options.saturationResidual_mps2 >= 0, "saturationResidual_mps2",
+            options.saturationResidual_mps2, ">= 0");
     if (actuators.getNumActuators() < 1) {
         throw Error("InverseController: the actuator model has no actuators");
     }

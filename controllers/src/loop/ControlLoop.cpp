@@ -1,11 +1,32 @@
 #include "loop/ControlLoop.h"
 
+#include <shellmuscle/Error.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <sstream>
 
 namespace shellmuscle {
+
+ControlLoop::ControlLoop(const SimTK::MultibodySystem& system, const ActuatorModel& actuators,
+                         double rate_Hz, double accuracy)
+    : m_system(system), m_actuators(actuators), m_rate_Hz(rate_Hz), m_accuracy(accuracy) {
+    checkSettings("ControlLoop", rate_Hz, accuracy);
+}
+
+void ControlLoop::checkSettings(const std::string& owner, double rate_Hz, double accuracy) {
+    if (!(rate_Hz > 0) || !std::isfinite(rate_Hz)) {
+        std::ostringstream msg;
+        msg << owner << ": the control rate must be finite and > 0 Hz, got " << rate_Hz;
+        throw Error(msg.str());
+    }
+    if (!(accuracy > 0 && accuracy < 1)) {
+        std::ostringstream msg;
+        msg << owner << ": the integrator accuracy must lie in (0, 1), got " << accuracy;
+        throw Error(msg.str());
+    }
+}
 
 ControlRunResult ControlLoop::run(
     SimTK::State& state, double endTime_s, std::vector<std::string> landmarkNames,
@@ -20,9 +41,23 @@ ControlRunResult ControlLoop::run(
     result.log = TrackingLog(std::move(landmarkNames), std::move(actuatorNames));
     const double t0 = state.getTime();
     const double h = 1.0 / m_rate_Hz;
+    if (!std::isfinite(t0) || !std::isfinite(endTime_s) || !(endTime_s > t0)) {
+        std::ostringstream msg;
+        msg << "controller: the run must end at a finite time after its start (t = " << t0
+            << " s), got an end time of " << endTime_s << " s";
+        throw Error(msg.str());
+    }
     // the last step is shorter when the duration is not a multiple of the control period
-    const int steps = std::max(0, static_cast<int>(std::ceil((endTime_s - t0) / h - 1e-9)));
-    result.log.reserve(steps);
+    const double stepCount = std::max(1.0, std::ceil((endTime_s - t0) / h - 1e-9));
+    if (!(stepCount <= kMaxSteps)) {
+        std::ostringstream msg;
+        msg << "controller: the run from t = " << t0 << " s to " << endTime_s << " s at "
+            << m_rate_Hz << " Hz would take " << stepCount << " control steps (at most "
+            << kMaxSteps << ")";
+        throw Error(msg.str());
+    }
+    const int steps = static_cast<int>(stepCount);
+    result.log.reserve(std::min(steps, 100000));  // a longer log grows as it goes
     result.minActivation = 1e300;
     result.maxActivation = -1e300;
     Eigen::VectorXd a;

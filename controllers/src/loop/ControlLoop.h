@@ -9,19 +9,32 @@
 #include <shellmuscle/controllers/inverse/InverseController.h>
 
 #include <functional>
+#include <string>
 
 namespace shellmuscle {
 
 class ControlLoop {
 public:
+    /// @throws shellmuscle::Error as checkSettings.
     ControlLoop(const SimTK::MultibodySystem& system, const ActuatorModel& actuators,
-                double rate_Hz, double accuracy)
-        : m_system(system), m_actuators(actuators), m_rate_Hz(rate_Hz), m_accuracy(accuracy) {}
+                double rate_Hz, double accuracy);
+
+    /// The controllers check their settings with this when they are made: the rate finite and
+    /// > 0 (Hz), the integrator accuracy in (0, 1) (RK-Merson's relative accuracy).
+    /// @throws shellmuscle::Error naming `owner` and the setting.
+    static void checkSettings(const std::string& owner, double rate_Hz, double accuracy);
+
+    /// Runs from state.getTime() to endTime_s (see the file's comment).
+    /// @throws shellmuscle::Error unless the start time is finite and the end time finite and
+    /// later, and the run takes at most kMaxSteps control steps.
 
     ControlRunResult run(SimTK::State& state, double endTime_s,
                          std::vector<std::string> landmarkNames,
                          const std::function<TrackingStep(SimTK::State&, double)>& step,
                          const std::function<void(const ControlEvent&, int)>& report) const;
+
+    /// The longest run, in control steps (at 100 Hz, about 28 hours of simulated time).
+    static constexpr double kMaxSteps = 1e7;
 
 private:
     const SimTK::MultibodySystem& m_system;

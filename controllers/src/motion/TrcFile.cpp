@@ -14,6 +14,10 @@ namespace shellmuscle {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+// Physical ranges of marker data: a marker farther than this from the laboratory's origin, or a
+// time beyond this, is a corrupt value or a file whose units are not what its header says.
+constexpr double kMaxCoordinate_m = 100;
+constexpr double kMaxTime_s = 1e7;
 
 std::string trim(const std::string& s) {
     const size_t b = s.find_first_not_of(" \r\n");
@@ -53,7 +57,44 @@ double parseNumber(const std::string& field, const std::string& path, int line,
     if (end == field.c_str() || *end != '\0' || errno == ERANGE) {
         fail(path, line, "cannot read " + what + " from '" + field + "'");
     }
+    if (!std::isfinite(v)) {
+        fail(path, line,
+             "cannot read " + what + " from '" + field +
+                 "' (not a finite number; a missing sample is an empty field)");
+    }
     return v;
+}
+
+// A coordinate in file units, scaled to metres and checked against the physical range.
+double parseCoordinate(const std::string& field, double scale_m, const std::string& path,
+                       int line) {
+    const double v = parseNumber(field, path, line, "a coordinate");
+    if (std::abs(scale_m * v) > kMaxCoordinate_m) {
+        std::ostringstream msg;
+        msg << "coordinate " << field << " is " << scale_m * v << " m from the origin (at most "
+            << kMaxCoordinate_m << " m: a corrupt value, or units other than the file declares?)";
+        fail(path, line, msg.str());
+    }
+    return v;
+}
+
+// A time in s, finite and within the physical range (an empty field is missing: NaN).
+double parseTime(const std::string& field, const std::string& path, int line) {
+    const double t = parseNumber(field, path, line, "time");
+    if (std::abs(t) > kMaxTime_s) {
+        fail(path, line, "time " + field + " s is beyond the range of a recording");
+    }
+    return t;
+}
+
+// A count of the header (NumFrames, NumMarkers): an integer from 0 to a billion.
+int parseCount(const std::string& field, const std::string& path, int line,
+               const std::string& what) {
+    const double v = parseNumber(field, path, line, what);
+    if (!(v >= 0 && v <= 1e9) || v != std::floor(v)) {
+        fail(path, line, what + " must be an integer from 0 to 1e9, got '" + field + "'");
+    }
+    return static_cast<int>(v);
 }
 
 double unitScale(const std::string& units, const std::string& path, int line) {
@@ -121,9 +162,9 @@ MarkerTrajectories readTrcFile(const std::string& path, TrcHeader* headerOut) {
         } else if (key == "CameraRate") {
             header.cameraRate_Hz = parseNumber(values[i], path, 3, "CameraRate");
         } else if (key == "NumFrames") {
-            header.numFrames = static_cast<int>(parseNumber(values[i], path, 3, "NumFrames"));
+            header.numFrames = parseCount(values[i], path, 3, "NumFrames");
         } else if (key == "NumMarkers") {
-            header.numMarkers = static_cast<int>(parseNumber(values[i], path, 3, "NumMarkers"));
+            header.numMarkers = parseCount(values[i], path, 3, "NumMarkers");
         } else if (key == "Units") {
             header.units = values[i];
             haveUnits = true;
@@ -172,13 +213,13 @@ MarkerTrajectories readTrcFile(const std::string& path, TrcHeader* headerOut) {
                  std::to_string(fields.size()) + " fields for " + std::to_string(names.size()) +
                      " markers (at most " + std::to_string(width) + ")");
         }
-        const double t = parseNumber(fields.size() > 1 ? fields[1] : "", path, lineNumber, "time");
+        const double t = parseTime(fields.size() > 1 ? fields[1] : "", path, lineNumber);
         if (!std::isfinite(t)) {
             fail(path, lineNumber, "missing time");
         }
         std::vector<double> row(3 * names.size(), kNaN);
         for (size_t i = 2; i < fields.size(); ++i) {
-            row[i - 2] = parseNumber(fields[i], path, lineNumber, "a coordinate");
+            row[i - 2] = parseCoordinate(fields[i], scale, path, lineNumber);
         }
         if (!table.times.empty() && !(t > table.times.back())) {
             fail(path, lineNumber, "time " + fields[1] + " s does not increase");
@@ -237,13 +278,13 @@ MarkerTrajectories readMarkerCsvFile(const std::string& path, double unitScale_m
                  std::to_string(fields.size()) + " fields, expected " +
                      std::to_string(columns.size()));
         }
-        const double t = parseNumber(fields[0], path, lineNumber, "time");
+        const double t = parseTime(fields[0], path, lineNumber);
         if (!std::isfinite(t) || (!table.times.empty() && !(t > table.times.back()))) {
             fail(path, lineNumber, "missing or non-increasing time");
         }
         std::vector<double> row(fields.size() - 1);
         for (size_t i = 1; i < fields.size(); ++i) {
-            row[i - 1] = parseNumber(fields[i], path, lineNumber, "a coordinate");
+            row[i - 1] = parseCoordinate(fields[i], unitScale_m, path, lineNumber);
         }
         table.times.push_back(t);
         table.coordinates.push_back(std::move(row));

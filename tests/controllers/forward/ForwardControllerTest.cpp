@@ -10,6 +10,8 @@
 #include <cmath>
 #include <fstream>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 namespace shellmuscle {
 namespace {
@@ -42,6 +44,24 @@ TEST(ExcitationTable, ReadsCsvAndNamesBadLines) {
         FAIL();
     } catch (const Error& e) {
         EXPECT_NE(std::string(e.what()).find(bad + ":3:"), std::string::npos) << e.what();
+    }
+    // non-finite or absurd values name the line and the column
+    const std::vector<std::pair<std::string, std::string>> rows = {{"1,nan", "'nan' (column a)"},
+                                                                   {"1,1e300", "a 1e300"},
+                                                                   {"1,-0.5", "a -0.5"},
+                                                                   {"inf,0.5", "(column time)"},
+                                                                   {"1e300,0.5", "time 1e300"}};
+    for (const auto& [row, culprit] : rows) {
+        const std::string absurd = ::testing::TempDir() + "shellmuscle_excitations_absurd.csv";
+        std::ofstream(absurd) << "time,a\n0,0\n" << row << "\n";
+        try {
+            ExcitationTable::readCsv(absurd);
+            ADD_FAILURE() << "no error for " << row;
+        } catch (const Error& e) {
+            const std::string message = e.what();
+            EXPECT_NE(message.find(absurd + ":3: "), std::string::npos) << message;
+            EXPECT_NE(message.find(culprit), std::string::npos) << message;
+        }
     }
 }
 
@@ -79,6 +99,16 @@ TEST(ForwardController, ActivationsFollowSampledExcitations) {
     EXPECT_THROW(ForwardController(arm.getSystem(), arm.getActuators(),
                                    ExcitationTable({"nobody"}, t, v.topRows(1))),
                  Error);
+    // rate and accuracy out of range, end times that cannot be run
+    for (const double accuracy : {0.0, 1.0, std::nan("")})
+        EXPECT_THROW(
+            ForwardController(arm.getSystem(), arm.getActuators(), table, {}, 100, accuracy),
+            Error);
+    for (const double rate : {0.0, HUGE_VAL})
+        EXPECT_THROW(ForwardController(arm.getSystem(), arm.getActuators(), table, {}, rate),
+                     Error);
+    for (const double end : {state.getTime(), HUGE_VAL, std::nan(""), 1e7})
+        EXPECT_THROW(controller.run(state, end), Error);
 }
 
 // A force that fails once the time passes failAfter_s, as a muscle solve without equilibrium does.

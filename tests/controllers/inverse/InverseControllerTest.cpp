@@ -228,6 +228,61 @@ TEST(InverseController, BadSetupIsAnError) {
     EXPECT_THROW(InverseController(arm.getSystem(), arm.getActuators(), {target}, options), Error);
 }
 
+// Settings out of range are an Error naming the setting and the value, before any work.
+void expectOptionError(const InverseController::Options& options, const std::string& fragment) {
+    PlanarArmModel arm;
+    LandmarkTarget target{arm.getHandLandmark(), circle(kCentre_m, kRadius_m), 1.0};
+    try {
+        InverseController(arm.getSystem(), arm.getActuators(), {target}, options);
+        ADD_FAILURE() << "no error for " << fragment;
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+    }
+}
+
+TEST(InverseController, OptionsOutOfRangeAreAnError) {
+    const double nan = std::nan("");
+    for (const double accuracy : {0.0, 1.0, 10.0, -1e-4, nan, HUGE_VAL}) {
+        InverseController::Options options;
+        options.integratorAccuracy = accuracy;  // SimTK asserted (and aborted) for these
+        expectOptionError(options, "integrator accuracy must lie in (0, 1)");
+    }
+    for (const double rate : {0.0, -100.0, nan, HUGE_VAL}) {
+        InverseController::Options options;
+        options.rate_Hz = rate;
+        expectOptionError(options, "control rate");
+    }
+    InverseController::Options options;
+    options.naturalFrequency_radps = nan;
+    expectOptionError(options, "naturalFrequency_radps");
+    options = InverseController::Options();
+    options.smoothness = HUGE_VAL;
+    expectOptionError(options, "smoothness");
+    options = InverseController::Options();
+    options.maxPositionError_m = 0;
+    expectOptionError(options, "maxPositionError_m");
+}
+
+TEST(InverseController, EndTimeMustBeFiniteLaterAndWithinTheStepLimit) {
+    // an end time that used to give 0 steps (int overflow, NaN or the past) and a "completed"
+    // run with an empty log
+    PlanarArmModel arm;
+    SimTK::State state = arm.makeState();
+    LandmarkTarget target{arm.getHandLandmark(), circle(kCentre_m, kRadius_m), 1.0};
+    InverseController controller(arm.getSystem(), arm.getActuators(), {target});
+    for (const double end : {0.0, -1.0, std::nan(""), HUGE_VAL, 1e9}) {
+        try {
+            controller.run(state, end);
+            ADD_FAILURE() << "no error for an end time of " << end;
+        } catch (const Error& e) {
+            EXPECT_NE(std::string(e.what()).find(end == 1e9 ? "control steps" : "end time"),
+                      std::string::npos)
+                << e.what();
+        }
+        EXPECT_EQ(state.getTime(), 0.0);
+    }
+}
+
 }  // namespace
 }  // namespace shellmuscle
 

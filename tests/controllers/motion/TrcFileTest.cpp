@@ -111,6 +111,34 @@ TEST(TrcFile, MalformedFilesNameFileAndLine) {
     expectErrorMentioning("/nonexistent/file.trc", "/nonexistent/file.trc");
 }
 
+TEST(TrcFile, NonFiniteAndAbsurdValuesNameFileAndLine) {
+    // parseable values that used to pass: one 1e300 sample made every later Ipopt step fail
+    const auto withRow2 = [](const std::string& name, const std::string& row) {
+        return writeFile(name, std::string(kHeader) + "1\t0\t1\t2\t3\t4\t5\t6\n" + row);
+    };
+    for (const std::string& value : {"1e300", "nan", "NaN", "inf", "-inf", "200000"}) {
+        const std::string path = withRow2(
+            "shellmuscle_trc_" + std::to_string(value.size()) + value.substr(0, 1) + ".trc",
+            "2\t0.02\t1\t2\t" + value + "\t4\t5\t6\n");
+        expectErrorMentioning(path, path + ":8:");
+    }
+    const std::string time = withRow2("shellmuscle_trc_time_nan.trc", "2\tnan\t1\t2\t3\n");
+    expectErrorMentioning(time, time + ":8:");
+    const std::string late = withRow2("shellmuscle_trc_time_far.trc", "2\t1e300\t1\t2\t3\n");
+    expectErrorMentioning(late, late + ":8:");
+    // metres declared for millimetre data: the elbow 1.2 km from the origin
+    std::string metres = kHeader;
+    metres.replace(metres.find("\tmm\t"), 4, "\tm\t");
+    const std::string wrongUnits =
+        writeFile("shellmuscle_trc_units_m.trc", metres + "1\t0\t1200\t250\t30\n");
+    expectErrorMentioning(wrongUnits, wrongUnits + ":7: coordinate 1200 is 1200 m");
+    // a frame count beyond int
+    std::string frames = kHeader;
+    frames.replace(frames.find("50\t50\t3\t"), 8, "50\t50\t1e300\t");
+    const std::string count = writeFile("shellmuscle_trc_count.trc", frames + "1\t0\t1\t2\t3\n");
+    expectErrorMentioning(count, count + ":3: NumFrames");
+}
+
 TEST(MarkerCsvFile, ReadsNamedColumnsAndReportsBadRows) {
     const std::string path = writeFile("shellmuscle_markers.csv",
                                        "time,EM_x,EM_y,EM_z,EL_x,EL_y,EL_z\n"
@@ -131,6 +159,16 @@ TEST(MarkerCsvFile, ReadsNamedColumnsAndReportsBadRows) {
     }
     const std::string header = writeFile("shellmuscle_markers_header.csv", "time,EM_x,EM_q,EM_z\n");
     EXPECT_THROW(readMarkerCsvFile(header), Error);
+    for (const std::string& row : {"0.01,1,nan,3\n", "0.01,1,2,1e300\n", "inf,1,2,3\n"}) {
+        const std::string absurd =
+            writeFile("shellmuscle_markers_absurd.csv", "time,EM_x,EM_y,EM_z\n0,1,2,3\n" + row);
+        try {
+            readMarkerCsvFile(absurd, 1e-3);
+            ADD_FAILURE() << "no error for " << row;
+        } catch (const Error& e) {
+            EXPECT_NE(std::string(e.what()).find(absurd + ":3:"), std::string::npos) << e.what();
+        }
+    }
 }
 
 }  // namespace

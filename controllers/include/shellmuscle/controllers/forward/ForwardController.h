@@ -41,11 +41,17 @@ private:
 /// zero excitation. Records landmark positions (no targets) like the inverse controller.
 class ForwardController {
 public:
-    /// @throws shellmuscle::Error when a table column names no actuator of the model.
+    /// @param rate_Hz control rate (Hz), finite and > 0
+    /// @param integratorAccuracy RK-Merson relative accuracy, in (0, 1)
+    /// @throws shellmuscle::Error when a table column names no actuator of the model, or for a
+    /// rate or accuracy out of range.
     ForwardController(const SimTK::MultibodySystem& system, const ActuatorModel& actuators,
                       ExcitationTable table, std::vector<Landmark> recordedLandmarks = {},
                       double rate_Hz = 100, double integratorAccuracy = 1e-6);
 
+    /// Runs from state.getTime() to endTime_s (see InverseController::run).
+    /// @throws shellmuscle::Error, before any step, unless endTime_s is finite and later than
+    /// state.getTime() and the run takes at most 1e7 control steps.
     ControlRunResult run(SimTK::State& state, double endTime_s);
 
 private:

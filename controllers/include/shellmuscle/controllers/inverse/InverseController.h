@@ -81,7 +81,7 @@ public:
         double smoothness = 0;         ///< s, weight of |a - a_prev|^2 ((m/s^2)^2)
         /// RMS acceleration residual above which a step is reported as saturated (m/s^2)
         double saturationResidual_mps2 = 0.05;
-        double integratorAccuracy = 1e-6;  ///< RK-Merson relative accuracy
+        double integratorAccuracy = 1e-6;  ///< RK-Merson relative accuracy, in (0, 1)
         ActivationQpSolver::Options solver;
         /// Receives warnings (saturated or failed steps); default prints to std::cerr.
         /// At most maxWarnings are passed on; all are counted in the result.
@@ -90,15 +90,18 @@ public:
     };
 
     /// `system` must be realized to Topology; `actuators` belong to it.
-    /// @throws shellmuscle::Error for no targets, non-positive rate or gains, negative weights.
+    /// @throws shellmuscle::Error for no targets, a rate or gain that is not finite and > 0, an
+    /// integrator accuracy outside (0, 1), negative or non-finite weights (naming the option).
     InverseController(const SimTK::MultibodySystem& system, const ActuatorModel& actuators,
                       std::vector<LandmarkTarget> targets, const Options& options);
     InverseController(const SimTK::MultibodySystem& system, const ActuatorModel& actuators,
                       std::vector<LandmarkTarget> targets);
     ~InverseController();
 
-    /// Runs from state.getTime() to endTime_s; `state` ends as the final state.
-    /// @throws shellmuscle::Error when the integrator fails (naming the time).
+    /// Runs from state.getTime() to endTime_s; `state` ends as the final state, or the last
+    /// valid one when the run stops early (ControlRunResult::completed).
+    /// @throws shellmuscle::Error, before any step, unless endTime_s is finite and later than
+    /// state.getTime() and the run takes at most 1e7 control steps.
     ControlRunResult run(SimTK::State& state, double endTime_s);
 
     /// One control step at `state` (time t_k): chooses and sets the excitations in `state` for

@@ -23,13 +23,16 @@ struct TrcHeader {
 /// rows may be shorter than the header (trailing markers missing). The frame count and rate of
 /// the result come from the data rows themselves, not from the header, so the two can be compared.
 /// @throws shellmuscle::Error naming the file and line for unreadable files, unknown units,
-/// malformed numbers, rows with too many fields, or a header without marker names.
+/// malformed or non-finite numbers ("NaN", "inf"), a marker more than 100 m from the origin or a
+/// time beyond 1e7 s (corrupt values, or wrong units), rows with too many fields, or a header
+/// without marker names.
 MarkerTrajectories readTrcFile(const std::string& path, TrcHeader* header = nullptr);
 
 /// Reads a CSV marker file: a header `time,<name>_x,<name>_y,<name>_z,...` (any number of markers,
 /// columns per marker in x, y, z order), then one row per frame with times in s and positions in
 /// `unitScale_m` metres per file unit (1 for m, 1e-3 for mm). Empty fields are missing samples.
-/// @throws shellmuscle::Error naming the file and line for malformed content.
+/// @throws shellmuscle::Error naming the file and line for malformed content, non-finite or
+/// physically absurd values (as readTrcFile).
 MarkerTrajectories readMarkerCsvFile(const std::string& path, double unitScale_m = 1.0);
 
 }  // namespace shellmuscle
