@@ -25,6 +25,7 @@ struct Arguments {
     int muscles = 6;
     double rate_Hz = 100;
     std::string excitations;
+    double nanTargetAfter_s = -1;  // off
 };
 
 // The flags of README.md, with their defaults from Arguments.
@@ -43,6 +44,11 @@ void addFlags(CLI::App& app, Arguments& a) {
                    "instead of tracking, play this table (time,<muscle>,...) forward")
         ->type_name("TABLE.csv")
         ->check(CLI::ExistingFile);
+    app.add_option("--nan-target-after", a.nanTargetAfter_s,
+                   "test of the run's guards: the target is NaN after this time (s), so the run "
+                   "stops there, writes tracking_partial.* and exits with 2")
+        ->check(examples::between(0, 3600))
+        ->default_str("off");
 }
 
 // The program once its flags are parsed.
@@ -60,8 +66,10 @@ int run(const Arguments& args) {
     const Eigen::Vector3d centre(0.30, 0.20, 0);
     const double w = 2 * M_PI / args.period_s, r = args.radius_m;
     auto circle = std::make_shared<FunctionTargetTrajectory>(
-        [=](double t, Eigen::Vector3d& p, Eigen::Vector3d& v, Eigen::Vector3d& a) {
-            p = centre + r * Eigen::Vector3d(std::cos(w * t), std::sin(w * t), 0);
+        [=, nanAfter_s = args.nanTargetAfter_s](double t, Eigen::Vector3d& p, Eigen::Vector3d& v,
+                                                Eigen::Vector3d& a) {
+            const double broken = nanAfter_s >= 0 && t > nanAfter_s ? std::nan("") : 0.0;
+            p = centre + r * Eigen::Vector3d(std::cos(w * t) + broken, std::sin(w * t), 0);
             v = r * w * Eigen::Vector3d(-std::sin(w * t), std::cos(w * t), 0);
             a = -w * w * (p - centre);
         });

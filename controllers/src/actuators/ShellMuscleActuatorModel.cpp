@@ -137,4 +137,22 @@ void ShellMuscleActuatorModel::endInterval(SimTK::State& state) const {
         m_muscles.finishStep(state);
 }
 
+std::string ShellMuscleActuatorModel::findNonFiniteValue(const SimTK::State& state) const {
+    std::string found = ActuatorModel::findNonFiniteValue(state);
+    if (!found.empty() || state.getSystemStage() < SimTK::Stage::Dynamics)
+        return found;
+    const auto finite = [](const SimTK::Vec3& v) { return v.isFinite(); };
+    for (int i = 0; i < getNumActuators(); ++i) {
+        const ShellMuscleSolution& solution = m_muscles.getSolution(state, i);
+        if (!solution.x_G.allFinite())
+            return "shell (control points) of muscle '" + m_names[i] + "'";
+        for (const auto* loads : {&solution.attachmentLoads, &solution.contactLoads})
+            for (const ShellMuscleBodyLoad& load : *loads)
+                if (!finite(load.force_G_N) || !finite(load.moment_G_Nm))
+                    return "load of muscle '" + m_names[i] + "' on mobilized body " +
+                           std::to_string(static_cast<int>(load.body));
+    }
+    return {};
+}
+
 }  // namespace shellmuscle

@@ -28,6 +28,43 @@ void ControlLoop::checkSettings(const std::string& owner, double rate_Hz, double
     }
 }
 
+std::string ControlLoop::findNonFiniteValue(const SimTK::State& state, double time_s) const {
+    const auto finite = [](const SimTK::Vector& v) {
+        for (int i = 0; i < v.size(); ++i)
+            if (!std::isfinite(v[i]))
+                return false;
+        return true;
+    };
+    std::ostringstream msg;
+    msg << "a non-finite value at t = " << time_s << " s: ";
+    const SimTK::SimbodyMatterSubsystem& matter = m_system.getMatterSubsystem();
+    const bool haveAccelerations = state.getSystemStage() >= SimTK::Stage::Acceleration;
+    for (SimTK::MobilizedBodyIndex b(0); b < matter.getNumBodies(); ++b) {
+        const SimTK::MobilizedBody& body = matter.getMobilizedBody(b);
+        const char* what = nullptr;
+        if (!finite(body.getQAsVector(state)))
+            what = "coordinates (q)";
+        else if (!finite(body.getUAsVector(state)))
+            what = "speeds (u)";
+        else if (haveAccelerations && !finite(body.getUDotAsVector(state)))
+            what = "accelerations (udot, from the forces on it)";
+        if (what) {
+            msg << what << " of mobilized body " << static_cast<int>(b);
+            return msg.str();
+        }
+    }
+    std::string actuator = m_actuators.findNonFiniteValue(state);
+    if (!actuator.empty()) {
+        msg << actuator;
+        return msg.str();
+    }
+    if (!finite(state.getZ())) {
+        msg << "an auxiliary state variable (z)";
+        return msg.str();
+    }
+    return {};
+}
+
 ControlRunResult ControlLoop::run(
     SimTK::State& state, double endTime_s, std::vector<std::string> landmarkNames,
     const std::function<TrackingStep(SimTK::State&, double)>& step,
@@ -138,7 +175,12 @@ ControlRunResult ControlLoop::run(
                 std::chrono::duration<double>(integrationEnd - integrationStart).count();
             if (failure.empty()) {
                 m_next = integrator.getState();
+                // the forces of the interval are checked before the actuators finish it
+                failure = findNonFiniteValue(m_next, tNext);
+            }
+            if (failure.empty()) {
                 m_actuators.endInterval(m_next);
+                failure = findNonFiniteValue(m_next, tNext);
                 result.intervalWallTime_s +=
                     std::chrono::duration<double>(std::chrono::steady_clock::now() - integrationEnd)
                         .count();

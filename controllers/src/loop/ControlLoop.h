@@ -33,6 +33,11 @@ public:
                          const std::function<TrackingStep(SimTK::State&, double)>& step,
                          const std::function<void(const ControlEvent&, int)>& report) const;
 
+    /// Empty if every value of `state` at time_s is finite, else which is not: coordinates, speeds
+    /// or (once realized to Acceleration) accelerations of a mobilized body, a muscle's value
+    /// (ActuatorModel::findNonFiniteValue), another auxiliary state variable. Realizes nothing.
+    std::string findNonFiniteValue(const SimTK::State& state, double time_s) const;
+
     /// The longest run, in control steps (at 100 Hz, about 28 hours of simulated time).
     static constexpr double kMaxSteps = 1e7;
 

@@ -149,5 +149,47 @@ TEST(ForwardController, IntegratorFailureStopsAtTheLastValidStateWithTheReason) 
     EXPECT_NE(result.stopReason.find("t = 0.05"), std::string::npos) << result.stopReason;
 }
 
+// A force that turns into NaN once the time passes nanAfter_s, as a broken muscle state would.
+class NanForce : public SimTK::Force::Custom::Implementation {
+public:
+    explicit NanForce(double nanAfter_s) : m_nanAfter_s(nanAfter_s) {}
+    void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>&,
+                   SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector& mobilityForces) const override {
+        if (state.getTime() > m_nanAfter_s)
+            mobilityForces[0] += std::nan("");
+    }
+    SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
+
+private:
+    double m_nanAfter_s;
+};
+
+TEST(ForwardController, NonFiniteForceStopsAtTheLastValidStateNamingBodyAndTime) {
+    PlanarArmModel arm;
+    SimTK::Force::Custom(arm.updForces(), new NanForce(0.055));
+    SimTK::State state = arm.makeState();
+    Eigen::VectorXd t(2);
+    t << 0.0, 0.3;
+    Eigen::MatrixXd v(1, 2);
+    v << 0.2, 0.2;
+    ExcitationTable table({"shoulder_flexor"}, t, v);
+    ForwardController controller(arm.getSystem(), arm.getActuators(), table,
+                                 {arm.getHandLandmark()}, 100, 1e-6);
+    const ControlRunResult result = controller.run(state, 0.3);
+    EXPECT_FALSE(result.completed);
+    EXPECT_EQ(result.steps, 5);
+    EXPECT_NEAR(state.getTime(), 0.05, 1e-12);
+    for (int i = 0; i < state.getNQ(); ++i)
+        EXPECT_TRUE(std::isfinite(state.getQ()[i]) && std::isfinite(state.getU()[i]));
+    // no logged row holds a non-finite value
+    for (const TrackingStep& step : result.log.getSteps()) {
+        EXPECT_TRUE(step.landmarks_G_m.allFinite()) << step.time_s;
+        EXPECT_TRUE(step.activations.allFinite() && step.excitations.allFinite()) << step.time_s;
+    }
+    EXPECT_NE(result.stopReason.find("non-finite value at t = 0.06 s"), std::string::npos)
+        << result.stopReason;
+    EXPECT_NE(result.stopReason.find("mobilized body"), std::string::npos) << result.stopReason;
+}
+
 }  // namespace
 }  // namespace shellmuscle

@@ -69,6 +69,11 @@ public:
     /// equilibrium inside an integrator step, which the integrator reports only as a failed
     /// step); empty if none failed or the model does not record it.
     virtual std::string getLastFailure() const { return {}; }
+    /// The first value of the actuators in `state` that is not finite, as "<what> of muscle
+    /// '<name>'" (activation, excitation; surface muscles also their shell's control points and
+    /// loads, which need Stage::Dynamics), or empty if every value is finite. The control loop
+    /// checks this after every interval so that a run stops at the first non-finite value.
+    virtual std::string findNonFiniteValue(const SimTK::State& state) const;
 };
 
 }  // namespace shellmuscle

@@ -71,6 +71,9 @@ public:
     void endInterval(SimTK::State& state) const override;
     /// ShellMuscleSubsystem::getLastSolveFailure().
     std::string getLastFailure() const override { return m_muscles.getLastSolveFailure(); }
+    /// ActuatorModel's check, then, if `state` is realized to Stage::Dynamics, each muscle's shell
+    /// (control points) and the loads on its bones.
+    std::string findNonFiniteValue(const SimTK::State& state) const override;
 
 private:
     void checkSize(const char* what, const Eigen::VectorXd& values) const;
