@@ -20,6 +20,7 @@ option(SHELLMUSCLE_BUILD_EXAMPLES "Build the example programs" ON)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(GNUInstallDirs)
 include(ShellMuscleDependencies)
+include(ShellMuscleSanitizers)
 include(ShellMuscleTargets)
 
 # Before any add_subdirectory: tests declared in examples/ (verify suites, example smoke runs)

@@ -84,6 +84,7 @@ foreach(layer actuators motion inverse forward)
 endforeach()
 
 add_subdirectory(verify)
+add_subdirectory(fuzz)
 
 add_test(NAME style.clang_format
          COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format.sh ${PROJECT_SOURCE_DIR})

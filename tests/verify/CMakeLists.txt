@@ -5,7 +5,8 @@ target_link_libraries(shellmuscle-verify PRIVATE ShellMuscle::opensim ShellMuscl
                                                  shellmuscle_support shellmuscle_example_cli)
 target_compile_definitions(shellmuscle-verify PRIVATE
     SHELLMUSCLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    SHELLMUSCLE_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+    SHELLMUSCLE_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
+    SHELLMUSCLE_FUZZ_SEED_DIR="${PROJECT_BINARY_DIR}/tests/fuzz/seeds")
 install(TARGETS shellmuscle-verify RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 if(SHELLMUSCLE_BUILD_TESTS)
@@ -45,4 +46,16 @@ if(SHELLMUSCLE_BUILD_TESTS)
              COMMAND shellmuscle-verify --quick --check thoracoscapular_muscles generation)
     set_tests_properties(verify.generation_thoracoscapular PROPERTIES TIMEOUT 900
         LABELS "data;slow" ENVIRONMENT "SHELLMUSCLE_CACHE_DIR=${CMAKE_BINARY_DIR}/muscle_cache")
+    # The robustness suite: a ctest per class of bad input (the programs of this build are run
+    # with it), the NaN mid-run, the fuzz replays; the 60 s run on the default muscles is slow.
+    foreach(check bad_flag_type bad_flag_range non_finite_flag missing_file unwritable_output
+                  malformed_file absurd_value help nan_mid_run fuzz_replay)
+        add_test(NAME verify.robustness_${check}
+                 COMMAND shellmuscle-verify --check ${check} robustness)
+        set_tests_properties(verify.robustness_${check} PROPERTIES TIMEOUT 300 LABELS verify)
+    endforeach()
+    add_test(NAME verify.robustness_long_run COMMAND shellmuscle-verify --check long_run robustness)
+    set_tests_properties(verify.robustness_long_run PROPERTIES TIMEOUT 900 LABELS slow
+        ENVIRONMENT "SHELLMUSCLE_CACHE_DIR=${CMAKE_BINARY_DIR}/muscle_cache"
+        FIXTURES_REQUIRED default_muscle_cache)
 endif()
