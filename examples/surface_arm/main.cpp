@@ -8,6 +8,8 @@
 #include <shellmuscle/bodies/mesh/MeshPrimitives.h>
 #include <shellmuscle/bodies/skeleton/MuscleSceneVtpWriter.h>
 
+#include <shellmuscle/controllers/loop/StateCheck.h>
+
 #include "ExampleCommandLine.h"
 
 #include <chrono>
@@ -138,43 +140,70 @@ int run(const Settings& settings) {
 
     const auto start = std::chrono::steady_clock::now();
     const int frames = static_cast<int>(frameCount);
-    if (settings.quasiStatic) {
-        // the muscles are solved inside the integrator; the excitation handler sets the
-        // excitations every 5 ms
-        record(integrator->getState());
-        for (int i = 1; i <= frames; ++i) {
-            stepper.stepTo(i * settings.frameInterval_s);
+    // a failed step or a non-finite value stops the run at the last recorded frame; its CSV is
+    // then renamed surface_arm_partial.csv and the exit status is 2
+    std::string stopReason;
+    const auto checkFinite = [&](const SimTK::State& s) {
+        const std::string found = findNonFiniteStateValue(arm.getSystem(), s);
+        if (!found.empty()) {
+            std::ostringstream msg;
+            msg << "surface_arm: a non-finite value at t = " << s.getTime() << " s: " << found;
+            throw Error(msg.str());
+        }
+    };
+    try {
+        if (settings.quasiStatic) {
+            // the muscles are solved inside the integrator; the excitation handler sets the
+            // excitations every 5 ms
             record(integrator->getState());
-        }
-    } else {
-        // The stepped scheme around the integrator: at each muscle step the excitations are set,
-        // the muscles prepare their step, the skeleton is integrated over it with the muscles'
-        // linear elements, and the muscles finish the step at the bones' actual poses.
-        record(state);
-        const auto integrate = [&](double tEnd) {
-            integrator->initialize(state);
-            while (integrator->getTime() < tEnd - 1e-12) {
-                integrator->stepTo(tEnd, tEnd);
-                if (integrator->isSimulationOver() &&
-                    integrator->getTerminationReason() != SimTK::Integrator::ReachedFinalTime)
-                    throw Error("surface_arm: the integrator stopped at t = " +
-                                std::to_string(integrator->getTime()) + " s: " +
-                                SimTK::Integrator::getTerminationReasonString(
-                                    integrator->getTerminationReason()));
+            for (int i = 1; i <= frames; ++i) {
+                stepper.stepTo(i * settings.frameInterval_s);
+                checkFinite(integrator->getState());
+                record(integrator->getState());
             }
-            state = integrator->getState();
-        };
-        for (int i = 1; i <= frames; ++i) {
-            const double frameEnd = i * settings.frameInterval_s;
-            while (state.getTime() < frameEnd - 1e-12) {
-                const double h = std::min(settings.step_s, frameEnd - state.getTime());
-                applyExcitations(arm, state);
-                muscles.prepareStep(state, h);
-                integrate(state.getTime() + h);
-                muscles.finishStep(state);
-            }
+        } else {
+            // The stepped scheme around the integrator: at each muscle step the excitations are
+            // set, the muscles prepare their step, the skeleton is integrated over it with the
+            // muscles' linear elements, and the muscles finish the step at the bones' actual
+            // poses.
             record(state);
+            const auto integrate = [&](double tEnd) {
+                integrator->initialize(state);
+                while (integrator->getTime() < tEnd - 1e-12) {
+                    integrator->stepTo(tEnd, tEnd);
+                    if (integrator->isSimulationOver() &&
+                        integrator->getTerminationReason() != SimTK::Integrator::ReachedFinalTime)
+                        throw Error("surface_arm: the integrator stopped at t = " +
+                                    std::to_string(integrator->getTime()) + " s: " +
+                                    SimTK::Integrator::getTerminationReasonString(
+                                        integrator->getTerminationReason()));
+                }
+                checkFinite(integrator->getState());
+                state = integrator->getState();
+            };
+            for (int i = 1; i <= frames; ++i) {
+                const double frameEnd = i * settings.frameInterval_s;
+                while (state.getTime() < frameEnd - 1e-12) {
+                    const double h = std::min(settings.step_s, frameEnd - state.getTime());
+                    applyExcitations(arm, state);
+                    muscles.prepareStep(state, h);
+                    integrate(state.getTime() + h);
+                    muscles.finishStep(state);
+                    checkFinite(state);
+                }
+                record(state);
+            }
         }
+    } catch (const std::exception& e) {
+        stopReason = e.what();
+    }
+    if (!stopReason.empty()) {
+        csv.close();
+        const std::string partial = settings.outDir + "/surface_arm_partial.csv";
+        std::filesystem::rename(settings.outDir + "/surface_arm.csv", partial);
+        std::cerr << stopReason << "\nsurface_arm: INCOMPLETE run, the frames before it are in "
+                  << partial << "\n";
+        return 2;
     }
     const double wall_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -1,5 +1,7 @@
 #include "loop/ControlLoop.h"
 
+#include <shellmuscle/controllers/loop/StateCheck.h>
+
 #include <shellmuscle/Error.h>
 
 #include <algorithm>
@@ -29,40 +31,15 @@ void ControlLoop::checkSettings(const std::string& owner, double rate_Hz, double
 }
 
 std::string ControlLoop::findNonFiniteValue(const SimTK::State& state, double time_s) const {
-    const auto finite = [](const SimTK::Vector& v) {
-        for (int i = 0; i < v.size(); ++i)
-            if (!std::isfinite(v[i]))
-                return false;
-        return true;
-    };
+    // the actuators first: a muscle's value names the muscle, the state check only its body
+    std::string found = m_actuators.findNonFiniteValue(state);
+    if (found.empty())
+        found = findNonFiniteStateValue(m_system, state);
+    if (found.empty())
+        return {};
     std::ostringstream msg;
-    msg << "a non-finite value at t = " << time_s << " s: ";
-    const SimTK::SimbodyMatterSubsystem& matter = m_system.getMatterSubsystem();
-    const bool haveAccelerations = state.getSystemStage() >= SimTK::Stage::Acceleration;
-    for (SimTK::MobilizedBodyIndex b(0); b < matter.getNumBodies(); ++b) {
-        const SimTK::MobilizedBody& body = matter.getMobilizedBody(b);
-        const char* what = nullptr;
-        if (!finite(body.getQAsVector(state)))
-            what = "coordinates (q)";
-        else if (!finite(body.getUAsVector(state)))
-            what = "speeds (u)";
-        else if (haveAccelerations && !finite(body.getUDotAsVector(state)))
-            what = "accelerations (udot, from the forces on it)";
-        if (what) {
-            msg << what << " of mobilized body " << static_cast<int>(b);
-            return msg.str();
-        }
-    }
-    std::string actuator = m_actuators.findNonFiniteValue(state);
-    if (!actuator.empty()) {
-        msg << actuator;
-        return msg.str();
-    }
-    if (!finite(state.getZ())) {
-        msg << "an auxiliary state variable (z)";
-        return msg.str();
-    }
-    return {};
+    msg << "a non-finite value at t = " << time_s << " s: " << found;
+    return msg.str();
 }
 
 ControlRunResult ControlLoop::run(

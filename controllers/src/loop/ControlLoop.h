@@ -33,9 +33,8 @@ public:
                          const std::function<TrackingStep(SimTK::State&, double)>& step,
                          const std::function<void(const ControlEvent&, int)>& report) const;
 
-    /// Empty if every value of `state` at time_s is finite, else which is not: coordinates, speeds
-    /// or (once realized to Acceleration) accelerations of a mobilized body, a muscle's value
-    /// (ActuatorModel::findNonFiniteValue), another auxiliary state variable. Realizes nothing.
+    /// Empty if every value of `state` at time_s is finite, else which is not: a muscle's value
+    /// (ActuatorModel::findNonFiniteValue), then the state's (findNonFiniteStateValue).
     std::string findNonFiniteValue(const SimTK::State& state, double time_s) const;
 
     /// The longest run, in control steps (at 100 Hz, about 28 hours of simulated time).
