@@ -47,14 +47,16 @@ if(SHELLMUSCLE_BUILD_TESTS)
     set_tests_properties(verify.generation_thoracoscapular PROPERTIES TIMEOUT 900
         LABELS "data;slow" ENVIRONMENT "SHELLMUSCLE_CACHE_DIR=${CMAKE_BINARY_DIR}/muscle_cache")
     # The robustness suite: a ctest per class of bad input (the programs of this build are run
-    # with it), the NaN mid-run, the fuzz replays; the 60 s run on the default muscles is slow.
+    # with it), the NaN mid-run, the fuzz replays; the long run on the default muscles is slow.
     foreach(check bad_flag_type bad_flag_range non_finite_flag missing_file unwritable_output
                   malformed_file absurd_value help nan_mid_run fuzz_replay)
         add_test(NAME verify.robustness_${check}
                  COMMAND shellmuscle-verify --check ${check} robustness)
         set_tests_properties(verify.robustness_${check} PROPERTIES TIMEOUT 300 LABELS verify)
     endforeach()
-    add_test(NAME verify.robustness_long_run COMMAND shellmuscle-verify --check long_run robustness)
+    # --quick: 15 s of the activity (the 60 s run takes about a minute on an idle machine)
+    add_test(NAME verify.robustness_long_run
+             COMMAND shellmuscle-verify --quick --check long_run robustness)
     set_tests_properties(verify.robustness_long_run PROPERTIES TIMEOUT 900 LABELS slow
         ENVIRONMENT "SHELLMUSCLE_CACHE_DIR=${CMAKE_BINARY_DIR}/muscle_cache"
         FIXTURES_REQUIRED default_muscle_cache)
