@@ -26,11 +26,21 @@ set(fuzz_png_globs)
 set(fuzz_max_seed_bytes 120000)
 set(fuzz_osim_max_seed_bytes 400000)
 
+# the library each reader is in, the least each target links
+set(fuzz_png_library ShellMuscle::shellmuscle)
+foreach(name vtp ply obj model_json muscle_json)
+    set(fuzz_${name}_library ShellMuscle::bodies)
+endforeach()
+set(fuzz_osim_library ShellMuscle::opensim)
+foreach(name trc marker_csv excitation_csv)
+    set(fuzz_${name}_library ShellMuscle::controllers)
+endforeach()
+
 set(fuzz_targets trc marker_csv excitation_csv osim vtp ply obj model_json muscle_json png)
 foreach(name ${fuzz_targets})
     set(replay fuzz_replay_${name})
     add_executable(${replay} ${name}.cpp ReplayMain.cpp)
-    target_link_libraries(${replay} PRIVATE ShellMuscle::opensim ShellMuscle::controllers)
+    target_link_libraries(${replay} PRIVATE ${fuzz_${name}_library})
     # obj.cpp reads the bodies library's private OBJ reader
     target_include_directories(${replay} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
                                                  ${PROJECT_SOURCE_DIR}/bodies/src)
@@ -69,7 +79,7 @@ foreach(name ${fuzz_targets})
 
     set(target fuzz_${name})
     add_executable(${target} ${name}.cpp)
-    target_link_libraries(${target} PRIVATE ShellMuscle::opensim ShellMuscle::controllers)
+    target_link_libraries(${target} PRIVATE ${fuzz_${name}_library})
     target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
                                                  ${PROJECT_SOURCE_DIR}/bodies/src)
     target_link_options(${target} PRIVATE -fsanitize=fuzzer)
