@@ -29,8 +29,28 @@ PlanarArmModel::PlanarArmModel(const Options& options)
     if (options.gravity) {
         SimTK::Force::Gravity(m_forces, m_matter, SimTK::Vec3(0, -9.81, 0));
     }
-    SimTK::MobilizedBody::Pin upper(m_matter.Ground(), SimTK::Transform(),
-                                    rod(options.upperArmMass_kg, L1), SimTK::Transform());
+    if (!(options.shoulderTranslationStiffness_Npm >= 0) ||
+        !(options.shoulderTranslationDamping_Nspm >= 0)) {
+        throw Error("PlanarArmModel: shoulder stiffness and damping must be >= 0");
+    }
+    SimTK::MobilizedBody upper;
+    if (options.shoulderTranslationStiffness_Npm > 0) {
+        // q = (angle, x, y): Simbody's Planar mobilizer turns about z and slides in x-y
+        SimTK::MobilizedBody::Planar planar(m_matter.Ground(), SimTK::Transform(),
+                                            rod(options.upperArmMass_kg, L1), SimTK::Transform());
+        for (int k = 1; k <= 2; ++k) {
+            SimTK::Force::MobilityLinearSpring(m_forces, planar, SimTK::MobilizerQIndex(k),
+                                               options.shoulderTranslationStiffness_Npm, 0);
+            if (options.shoulderTranslationDamping_Nspm > 0)
+                SimTK::Force::MobilityLinearDamper(m_forces, planar, SimTK::MobilizerUIndex(k),
+                                                   options.shoulderTranslationDamping_Nspm);
+        }
+        upper = planar;
+        m_elbowQ = 3;
+    } else {
+        upper = SimTK::MobilizedBody::Pin(m_matter.Ground(), SimTK::Transform(),
+                                          rod(options.upperArmMass_kg, L1), SimTK::Transform());
+    }
     SimTK::MobilizedBody::Pin fore(upper, SimTK::Transform(SimTK::Vec3(L1, 0, 0)),
                                    rod(options.forearmMass_kg, L2), SimTK::Transform());
     m_upperArm = upper.getMobilizedBodyIndex();
@@ -112,9 +132,15 @@ void PlanarArmModel::setHandState(SimTK::State& state, const Eigen::Vector3d& p,
         L1 * std::cos(q1) + L2 * std::cos(q1 + q2), L2 * std::cos(q1 + q2);
     const Eigen::Vector2d qdot = J.partialPivLu().solve(v.head<2>());
     state.updQ()[0] = q1;
-    state.updQ()[1] = q2;
+    state.updQ()[m_elbowQ] = q2;
     state.updU()[0] = qdot[0];
-    state.updU()[1] = qdot[1];
+    state.updU()[m_elbowQ] = qdot[1];
+}
+
+Eigen::Vector3d PlanarArmModel::findShoulderTranslation(const SimTK::State& state) const {
+    if (m_elbowQ == 1)
+        return Eigen::Vector3d::Zero();
+    return Eigen::Vector3d(state.getQ()[1], state.getQ()[2], 0);
 }
 
 Eigen::Vector3d PlanarArmModel::findHandLocation(const SimTK::State& state) const {

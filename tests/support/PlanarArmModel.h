@@ -31,6 +31,11 @@ public:
         double forearmMass_kg = 1.5;
         double maxForceScale = 1.0;  ///< multiplies the base maximum forces (800, 600, 700 N)
         ActivationDynamicsParameters activation;  ///< of every muscle
+        /// > 0: the shoulder is soft, a pin on a planar translation held by a linear spring of
+        /// this stiffness (N/m) along x and y of ground with shoulderTranslationDamping_Nspm
+        /// (like a glenohumeral joint whose head translates); 0: a plain pin.
+        double shoulderTranslationStiffness_Npm = 0;
+        double shoulderTranslationDamping_Nspm = 0;
     };
 
     PlanarArmModel() : PlanarArmModel(Options()) {}
@@ -50,11 +55,14 @@ public:
     SimTK::State makeState() const;
     /// Sets shoulder and elbow angles and rates so that the hand is at p_G (m) with velocity
     /// v_G (m/s), elbow bent with positive angle. @throws shellmuscle::Error when p_G is out of
-    /// reach or at the shoulder.
+    /// reach or at the shoulder. A soft shoulder is taken at its rest point (its translation in
+    /// the state is left as it is).
     void setHandState(SimTK::State& state, const Eigen::Vector3d& p_G_m,
                       const Eigen::Vector3d& v_G_mps) const;
     /// Hand position in ground (m). Needs Stage::Position.
     Eigen::Vector3d findHandLocation(const SimTK::State& state) const;
+    /// Translation of the soft shoulder from its rest point (m, ground); zero for a pin.
+    Eigen::Vector3d findShoulderTranslation(const SimTK::State& state) const;
 
 private:
     Options m_options;
@@ -63,6 +71,7 @@ private:
     SimTK::GeneralForceSubsystem m_forces;
     std::unique_ptr<LineMuscleActuatorModel> m_actuators;
     SimTK::MobilizedBodyIndex m_upperArm, m_forearm;
+    int m_elbowQ = 1;  // q index of the elbow angle (3 behind a soft shoulder's x, y)
 };
 
 }  // namespace shellmuscle

@@ -4,6 +4,8 @@
 
 #include "loop/ControlLoop.h"
 
+#include <Eigen/LU>
+
 #include <chrono>
 #include <cmath>
 #include <iostream>
@@ -42,6 +44,83 @@ public:
         haveActivationHistory = false;
     }
 
+    // Generalized applied forces minus the velocity-dependent inertial forces at `s`:
+    // f = M udot when nothing is constrained.
+    void calcAppliedForces(const SimTK::State& s, Eigen::VectorXd& f) {
+        system.realize(s, SimTK::Stage::Dynamics);
+        matter.calcResidualForceIgnoringConstraints(
+            s, system.getMobilityForces(s, SimTK::Stage::Dynamics),
+            system.getRigidBodyForces(s, SimTK::Stage::Dynamics), zeroUdot, residual);
+        f.resize(s.getNU());
+        for (int j = 0; j < s.getNU(); ++j)
+            f[j] = -residual[j];
+    }
+
+    // Prediction::ImplicitStep: MinvT = A^-1 T and delta0 = -h A^-1 (C udot + K (u + h udot))
+    // on the free mobilities (zero rows for prescribed ones), A = M + h C + h^2 K.
+    void calcImplicitStep(const SimTK::State& state, double h) {
+        const int nu = state.getNU();
+        freeU.clear();
+        for (SimTK::MobilizedBodyIndex b(1); b < matter.getNumBodies(); ++b) {
+            const SimTK::MobilizedBody& body = matter.getMobilizedBody(b);
+            if (body.getUDotMotionMethod(state) != SimTK::Motion::Free)
+                continue;
+            for (int k = 0; k < body.getNumU(state); ++k)
+                freeU.push_back(body.getFirstUIndex(state) + k);
+        }
+        const int nf = static_cast<int>(freeU.size());
+        zeroUdot.resize(nu);
+        zeroUdot = 0;
+        calcAppliedForces(state, f0);
+        matter.calcM(state, M);
+        K.resize(nu, nf);
+        C.resize(nu, nf);
+        work = state;
+        unit.resize(nu);
+        dq.resize(state.getNQ());
+        const double eps = options.differenceStep;
+        for (int c = 0; c < nf; ++c) {
+            const int j = freeU[c];
+            unit = 0;
+            unit[j] = 1;
+            matter.multiplyByN(state, false, unit, dq);
+            work.updQ() = state.getQ() + eps * dq;
+            calcAppliedForces(work, fj);
+            K.col(c) = -(fj - f0) / eps;
+            work.updQ() = state.getQ();
+            work.updU()[j] = state.getU()[j] + eps;
+            calcAppliedForces(work, fj);
+            C.col(c) = -(fj - f0) / eps;
+            work.updU()[j] = state.getU()[j];
+        }
+        A.resize(nf, nf);
+        Eigen::VectorXd rhs(nf);
+        const SimTK::Vector& u = state.getU();
+        const SimTK::Vector& udot = state.getUDot();
+        for (int r = 0; r < nf; ++r) {
+            double sum = 0;
+            for (int c = 0; c < nf; ++c) {
+                const int i = freeU[r], j = freeU[c];
+                A(r, c) = M(i, j) + h * C(i, c) + h * h * K(i, c);
+                sum += C(i, c) * udot[j] + K(i, c) * (u[j] + h * udot[j]);
+            }
+            rhs[r] = -h * sum;
+        }
+        lu.compute(A);
+        const Eigen::VectorXd d = lu.solve(rhs);
+        delta0 = Eigen::VectorXd::Zero(nu);
+        for (int r = 0; r < nf; ++r)
+            delta0[freeU[r]] = d[r];
+        const int n = actuators.getNumActuators();
+        Eigen::MatrixXd Tf(nf, n);
+        for (int r = 0; r < nf; ++r)
+            Tf.row(r) = T.row(freeU[r]);
+        const Eigen::MatrixXd X = lu.solve(Tf);
+        MinvT.setZero(nu, n);
+        for (int r = 0; r < nf; ++r)
+            MinvT.row(freeU[r]) = X.row(r);
+    }
+
     const SimTK::MultibodySystem& system;
     const SimTK::SimbodyMatterSubsystem& matter;
     const ActuatorModel& actuators;
@@ -54,6 +133,15 @@ public:
     SimTK::Vector column, MinvColumn;
     SimTK::Matrix JS;
     Eigen::VectorXd aNow, ePrevious, eNext, accNow;
+    AccelerationModel model;
+    // Prediction::ImplicitStep
+    std::vector<int> freeU;
+    SimTK::State work;
+    SimTK::Matrix M;
+    SimTK::Vector zeroUdot, residual, unit, dq;
+    Eigen::MatrixXd K, C, A;
+    Eigen::VectorXd f0, fj, delta0;
+    Eigen::PartialPivLU<Eigen::MatrixXd> lu;
     bool haveActivationHistory = false;
     int warningsIssued = 0;
 };
@@ -104,34 +192,79 @@ TrackingStep InverseController::initializeActivations(SimTK::State& state) {
     return solveStep(state, true, 1.0 / m_options.rate_Hz);
 }
 
-TrackingStep InverseController::solveStep(SimTK::State& state, bool initial, double h) {
+void InverseController::buildAccelerationModel(SimTK::State& state, double h) {
     Impl& c = *m_impl;
-    const Options& o = m_options;
     const int n = c.actuators.getNumActuators();
     const int nu = state.getNU();
     const int L = static_cast<int>(c.targets.size());
     c.resize(nu);
     c.system.realize(state, SimTK::Stage::Acceleration);
+    c.actuators.getActivations(state, c.aNow);
+
+    // actuator accelerations M^-1 T (or the interval's A^-1 T), one column per actuator
+    c.actuators.calcGeneralizedForcesPerUnitActivation(state, c.T);
+    const bool implicit = m_options.prediction == Prediction::ImplicitStep;
+    if (implicit) {
+        c.calcImplicitStep(state, h);
+    } else {
+        for (int i = 0; i < n; ++i) {
+            for (int j = 0; j < nu; ++j) {
+                c.column[j] = c.T(j, i);
+            }
+            c.matter.multiplyByMInv(state, c.column, c.MinvColumn);
+            for (int j = 0; j < nu; ++j) {
+                c.MinvT(j, i) = c.MinvColumn[j];
+            }
+        }
+    }
+    c.model.A.resize(3 * L, n);
+    c.model.b.resize(3 * L);
+    for (int l = 0; l < L; ++l) {
+        const LandmarkTarget& t = c.targets[l];
+        const SimTK::MobilizedBody& body = c.matter.getMobilizedBody(t.landmark.body);
+        const SimTK::Vec3 acc = body.findStationAccelerationInGround(state, t.landmark.p_BL_m);
+        c.matter.calcStationJacobian(state, t.landmark.body, t.landmark.p_BL_m, c.JS);
+        for (int r = 0; r < 3; ++r) {
+            // the (interval's mean) acceleration at the current activations
+            double accelNow = acc[r];
+            if (implicit)
+                for (int j = 0; j < nu; ++j)
+                    accelNow += c.JS(r, j) * c.delta0[j];
+            double dot = 0;
+            for (int i = 0; i < n; ++i) {
+                double s = 0;
+                for (int j = 0; j < nu; ++j) {
+                    s += c.JS(r, j) * c.MinvT(j, i);
+                }
+                c.model.A(3 * l + r, i) = s;
+                dot += s * c.aNow[i];
+            }
+            c.model.b[3 * l + r] = accelNow - dot;
+        }
+    }
+}
+
+InverseController::AccelerationModel InverseController::calcAccelerationModel(SimTK::State& state,
+                                                                              double h_s) {
+    if (!(h_s > 0))
+        throw Error("InverseController::calcAccelerationModel: the interval must be > 0 s");
+    buildAccelerationModel(state, h_s);
+    return m_impl->model;
+}
+
+TrackingStep InverseController::solveStep(SimTK::State& state, bool initial, double h) {
+    Impl& c = *m_impl;
+    const Options& o = m_options;
+    const int n = c.actuators.getNumActuators();
+    const int L = static_cast<int>(c.targets.size());
+    buildAccelerationModel(state, h);
 
     TrackingStep step;
     step.time_s = state.getTime();
     step.landmarks_G_m.resize(3 * L);
     step.targets_G_m.resize(3 * L);
-    c.actuators.getActivations(state, c.aNow);
     c.actuators.getExcitations(state, c.ePrevious);
     step.activations = c.aNow;
-
-    // actuator accelerations M^-1 T, one column per actuator
-    c.actuators.calcGeneralizedForcesPerUnitActivation(state, c.T);
-    for (int i = 0; i < n; ++i) {
-        for (int j = 0; j < nu; ++j) {
-            c.column[j] = c.T(j, i);
-        }
-        c.matter.multiplyByMInv(state, c.column, c.MinvColumn);
-        for (int j = 0; j < nu; ++j) {
-            c.MinvT(j, i) = c.MinvColumn[j];
-        }
-    }
 
     const double kp = o.naturalFrequency_radps * o.naturalFrequency_radps;
     const double kv = 2.0 * o.dampingRatio * o.naturalFrequency_radps;
@@ -140,7 +273,6 @@ TrackingStep InverseController::solveStep(SimTK::State& state, bool initial, dou
         const SimTK::MobilizedBody& body = c.matter.getMobilizedBody(t.landmark.body);
         const SimTK::Vec3 p = body.findStationLocationInGround(state, t.landmark.p_BL_m);
         const SimTK::Vec3 v = body.findStationVelocityInGround(state, t.landmark.p_BL_m);
-        const SimTK::Vec3 acc = body.findStationAccelerationInGround(state, t.landmark.p_BL_m);
         Eigen::Vector3d pT, vT, aT;
         t.target->calcTarget(step.time_s + o.lookAhead_s, pT, vT, aT);
         if (!pT.allFinite() || !vT.allFinite() || !aT.allFinite()) {
@@ -149,7 +281,6 @@ TrackingStep InverseController::solveStep(SimTK::State& state, bool initial, dou
                 << "' is not finite at t = " << step.time_s << " s";
             throw Error(msg.str());
         }
-        c.matter.calcStationJacobian(state, t.landmark.body, t.landmark.p_BL_m, c.JS);
         Eigen::Vector3d positionError = pT - toEigen(p);
         const double errorNorm = positionError.norm();
         if (errorNorm > o.maxPositionError_m) {
@@ -159,17 +290,8 @@ TrackingStep InverseController::solveStep(SimTK::State& state, bool initial, dou
             step.landmarks_G_m[3 * l + r] = p[r];
             step.targets_G_m[3 * l + r] = pT[r];
             const double wanted = aT[r] + kv * (vT[r] - v[r]) + kp * positionError[r];
-            double dot = 0;
-            for (int i = 0; i < n; ++i) {
-                double s = 0;
-                for (int j = 0; j < nu; ++j) {
-                    s += c.JS(r, j) * c.MinvT(j, i);
-                }
-                c.problem.A(3 * l + r, i) = s;
-                dot += s * c.aNow[i];
-            }
-            // d = wanted - (acc_now - A a_now)
-            c.problem.d[3 * l + r] = wanted - (acc[r] - dot);
+            c.problem.A.row(3 * l + r) = c.model.A.row(3 * l + r);
+            c.problem.d[3 * l + r] = wanted - c.model.b[3 * l + r];
             c.problem.rowWeights[3 * l + r] = t.weight;
         }
     }

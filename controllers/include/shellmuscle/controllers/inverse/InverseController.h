@@ -9,6 +9,7 @@
 #include <shellmuscle/controllers/motion/LandmarkTarget.h>
 
 #include <Simbody.h>
+#include <Eigen/Core>
 
 #include <functional>
 #include <memory>
@@ -55,7 +56,8 @@ struct ControlRunResult {
 ///    activation, so acc_l(a) = acc_l,now + J_l M^-1 T (a - a_now) (J_l from calcStationJacobian,
 ///    acc_l,now from the realized state, which contains the bias J_l-dot u, gravity, passive forces
 ///    and the current activations). This assumes no constraints (M^-1 is the unconstrained
-///    inverse);
+///    inverse). Options::prediction = ImplicitStep predicts the interval's mean acceleration
+///    instead, for skeletons with stiff passive elements (see Prediction);
 /// 3. min sum_l w_l |acc_l(a) - acc_wanted,l|^2 + eps |a|^2 + s |a - a_(k-1)|^2 over the
 ///    activations reachable at t_(k+1) with excitations in [0, 1] (the bounds of the activation
 ///    dynamics over one step, inside [0, 1]), by Ipopt (ActivationQpSolver, warm-started);
@@ -69,6 +71,24 @@ struct ControlRunResult {
 /// stretch). Both are reported (time, status) and the run goes on.
 class InverseController {
 public:
+    /// How step 2 predicts the landmark accelerations from the activations.
+    enum class Prediction {
+        /// The instantaneous acceleration at t_k, M^-1 T: exact at t_k, and a good prediction of
+        /// the coming interval when every passive element is soft on the interval's scale.
+        Instantaneous,
+        /// The mean acceleration over the coming interval h of a linearised backward-Euler step
+        /// of the skeleton: ubar = (M + h C + h^2 K)^-1 (M udot_now - h K u + T (a - a_now)),
+        /// with K = -(df/dq) N and C = -df/du of all applied generalized forces f (gravity,
+        /// joints, ligaments, contact, the muscles' forces on the bones) taken by forward
+        /// differences at t_k (2 n realizations to Dynamics for n free mobilities). A stiff
+        /// passive element (a soft glenohumeral joint, the scapula's contact with the thorax)
+        /// answers a change of muscle force within a few milliseconds: M^-1 alone credits the
+        /// muscles with accelerating the humeral head along the joint's spring, which the spring
+        /// stops long before the interval ends. Prescribed mobilities keep their prescribed
+        /// accelerations.
+        ImplicitStep
+    };
+
     struct Options {
         double rate_Hz = 100;                ///< control rate (Hz); default 100
         double naturalFrequency_radps = 30;  ///< PD chase omega (rad/s): kp = omega^2
@@ -82,6 +102,10 @@ public:
         /// RMS acceleration residual above which a step is reported as saturated (m/s^2)
         double saturationResidual_mps2 = 0.05;
         double integratorAccuracy = 1e-6;  ///< RK-Merson relative accuracy
+        Prediction prediction = Prediction::Instantaneous;
+        /// Step of the forward differences of Prediction::ImplicitStep, in q (rad, m: along
+        /// N e_j for mobility j) and u (rad/s, m/s).
+        double differenceStep = 1e-6;
         ActivationQpSolver::Options solver;
         /// Receives warnings (saturated or failed steps); default prints to std::cerr.
         /// At most maxWarnings are passed on; all are counted in the result.
@@ -111,9 +135,21 @@ public:
     /// Returns the record of that solve.
     TrackingStep initializeActivations(SimTK::State& state);
 
+    /// The affine model of step 2: the landmarks' accelerations (m/s^2, ground; 3 rows per
+    /// target in target order) as acc = A a + b for activations a, at `state` for an interval of
+    /// h_s (used by Prediction::ImplicitStep). For inspection and tests; solving a step builds it
+    /// itself. Realizes `state` to Acceleration.
+    struct AccelerationModel {
+        Eigen::MatrixXd A;
+        Eigen::VectorXd b;
+    };
+    /// @throws shellmuscle::Error for h_s <= 0
+    AccelerationModel calcAccelerationModel(SimTK::State& state, double h_s);
+
     const Options& getOptions() const { return m_options; }
 
 private:
+    void buildAccelerationModel(SimTK::State& state, double h_s);
     TrackingStep solveStep(SimTK::State& state, bool initial, double step_s);
     class Impl;
     std::unique_ptr<Impl> m_impl;
