@@ -73,6 +73,14 @@ Image Image::readPng(const std::string& path) {
     bitDepth = png_get_bit_depth(png, info);
     const int channels = png_get_channels(png, info);
     const size_t rowBytes = png_get_rowbytes(png, info);
+    // a header's size is checked before the memory for it is taken: a few bytes can claim 1e12
+    // pixels
+    if (static_cast<double>(width) * height * channels > static_cast<double>(kMaxSamples)) {
+        message = std::to_string(width) + " x " + std::to_string(height) + " pixels of " +
+                  std::to_string(channels) + " channels are more than the " +
+                  std::to_string(kMaxSamples) + " samples an image may have";
+        png_longjmp(png, 1);
+    }
     buffer.resize(rowBytes * height);
     rows.resize(height);
     for (png_uint_32 y = 0; y < height; ++y)

@@ -1,4 +1,5 @@
 #include <shellmuscle/Error.h>
+#include <shellmuscle/fields/Image.h>
 #include <shellmuscle/fields/Texture.h>
 #include "support/TempDir.h"
 
@@ -124,6 +125,27 @@ TEST_F(TextureTest, TruncatedPngIsAClearError) {
     std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     std::ofstream(path("cut.png"), std::ios::binary) << bytes.substr(0, bytes.size() / 2);
     EXPECT_THROW(Texture::fromPngFile(path("cut.png")), Error);
+}
+
+TEST_F(TextureTest, HeaderClaimingTooManyPixelsIsAClearError) {
+    // 69 bytes that claim 1e6 x 1e6 RGBA pixels (valid chunk CRCs): the reader took 16 TB for
+    // them before it checked anything (the fuzz input tests/fuzz/regressions/png/)
+    const std::string bytes(
+        "\x89\x50\x4e\x47\x0d\x0a\x1a\x0a\x00\x00\x00\x0d\x49\x48\x44\x52"
+        "\x00\x0f\x42\x40\x00\x0f\x42\x40\x08\x06\x00\x00\x00\x5c\x6d\x38"
+        "\x7d\x00\x00\x00\x0c\x49\x44\x41\x54\x78\x9c\x63\x60\xa0\x3d\x00"
+        "\x00\x00\x64\x00\x01\x86\x64\x3c\x35\x00\x00\x00\x00\x49\x45\x4e"
+        "\x44\xae\x42\x60\x82",
+        69);
+    std::ofstream(path("huge.png"), std::ios::binary) << bytes;
+    try {
+        Image::readPng(path("huge.png"));
+        FAIL() << "no exception";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("1000000 x 1000000 pixels"), std::string::npos)
+            << e.what();
+        EXPECT_NE(std::string(e.what()).find(path("huge.png")), std::string::npos) << e.what();
+    }
 }
 
 TEST_F(TextureTest, WrongChannelsOrSizeAreClearErrors) {

@@ -25,7 +25,12 @@ struct Image {
         return data[(static_cast<size_t>(y) * width + x) * channels + c];
     }
 
-    /// @throws shellmuscle::Error naming the file if it is missing, not a PNG, or corrupt
+    /// The most samples (width x height x channels) readPng() accepts: 2^26, e.g. 8192 x 8192
+    /// gray or 4096 x 4096 RGBA (256 MB as floats), far more than a muscle's texture needs.
+    static constexpr long long kMaxSamples = 1LL << 26;
+
+    /// @throws shellmuscle::Error naming the file if it is missing, not a PNG, corrupt, or larger
+    /// than kMaxSamples
     static Image readPng(const std::string& path);
     /// Writes 8-bit (bits = 8) or 16-bit PNG; values are clamped to [0, 1].
     /// @throws shellmuscle::Error if the file cannot be written or the image is empty
