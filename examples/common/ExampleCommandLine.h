@@ -73,6 +73,17 @@ inline CLI::Validator integerBetween(long long lower, long long upper) {
         "in " + range);
 }
 
+// A value that is not a long flag: "--out --help" is a forgotten value, not a folder "--help".
+// Every option with a value gets this check (parseCommandLine).
+inline CLI::Validator notAFlag() {
+    return CLI::Validator(
+        [](std::string& text) -> std::string {
+            return text.rfind("--", 0) == 0 ? "needs a value, got the flag '" + text + "'"
+                                            : std::string();
+        },
+        "");
+}
+
 // The names of a comma-separated list ("a,b,c"), surrounding spaces removed. Throws
 // CLI::ValidationError naming `flag` for an empty list or an empty name ("a,,b").
 inline std::vector<std::string> splitNames(const std::string& flag, const std::string& list) {
@@ -124,6 +135,10 @@ int parseCommandLine(int argc, char** argv, const std::string& name, const std::
     app.option_defaults()->always_capture_default();
     app.set_help_flag("-h,--help", "print the flags with their defaults and exit");
     addFlags(app);
+    // "--out --help" would otherwise make a folder named --help and run
+    for (CLI::Option* option : app.get_options())
+        if (option->get_items_expected_max() > 0)
+            option->check(notAFlag());
     try {
         app.parse(argc, argv);
         return -1;

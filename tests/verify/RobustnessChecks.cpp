@@ -166,6 +166,7 @@ std::vector<Row> flagTypeChecks(const Options&) {
                        {"arm_tracking", {"--muscles", "six", "--out", out()}, "--muscles"},
                        {"fibre_textures", {"--steps", "1.5", "--out", out()}, "--steps"},
                        {"abduction", {"--out"}, "--out"},
+                       {"abduction", {"--out", "--help"}, "--out"},
                        {"abduction", {"--no-such-flag"}, "--no-such-flag"}});
 }
 
