@@ -16,3 +16,6 @@ find_package(ZLIB REQUIRED)
 find_package(Threads REQUIRED)
 # Command lines of the examples and of shellmuscle-verify (header-only).
 find_package(CLI11 2.1 REQUIRED CONFIG)
+# Plots and pictures of the shellmuscle command (PLplot with its cairo drivers: pngcairo,
+# svgcairo).
+pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)

@@ -9,4 +9,6 @@ $SUDO apt-get install -y -qq --no-install-recommends \
     build-essential cmake pkg-config git clang-format \
     libeigen3-dev libsimbody-dev libccd-dev libassimp-dev coinor-libipopt-dev \
     libtinyxml2-dev libpng-dev zlib1g-dev nlohmann-json3-dev libcli11-dev \
-    libgtest-dev libgmock-dev libbenchmark-dev
+    libgtest-dev libgmock-dev libbenchmark-dev \
+    libplplot-dev plplot-driver-cairo fonts-dejavu-core \
+    pybind11-dev python3-dev python3-numpy python3-pytest

@@ -23,9 +23,7 @@ GlenohumeralJointForce::GlenohumeralJointForce(const SimTK::SimbodyMatterSubsyst
       m_humerus(humerus),
       m_p_ScSocket(p_ScSocket_m),
       m_p_HHead(p_HHead_m),
-      m_p_ScGlenoidCentre(toVec3(glenoid.p_ScCentre_m)),
-      m_rimSuperiorInferior_m(glenoid.rimRadiusSuperiorInferior_m),
-      m_rimAnteriorPosterior_m(glenoid.rimRadiusAnteriorPosterior_m),
+      m_glenoid(glenoid),
       m_parameters(parameters),
       m_matter(&matter) {
     if (!(parameters.stiffness_Npm > 0) || !(parameters.damping_Nspm >= 0))
@@ -43,9 +41,6 @@ GlenohumeralJointForce::GlenohumeralJointForce(const SimTK::SimbodyMatterSubsyst
             ", n.s = " + std::to_string(n.dot(s)) + ")");
     if (!(glenoid.rimRadiusSuperiorInferior_m > 0) || !(glenoid.rimRadiusAnteriorPosterior_m > 0))
         throw Error("Glenohumeral joint: the glenoid rim radii must be > 0");
-    m_n_Sc = SimTK::UnitVec3(toVec3(n));
-    m_s_Sc = SimTK::UnitVec3(toVec3(s));
-    m_a_Sc = SimTK::UnitVec3(SimTK::cross(m_s_Sc, m_n_Sc));
 }
 
 SimTK::Vec3 GlenohumeralJointForce::calcForceOnHumerus_G(const SimTK::State& state,
@@ -71,31 +66,9 @@ GlenohumeralForce GlenohumeralJointForce::calcGlenohumeralForce(const SimTK::Sta
     const SimTK::Vec3 f_G = calcForceOnHumerus_G(state, p_GHead);
     const auto& scapula = m_matter->getMobilizedBody(m_scapula);
     const SimTK::Transform& X_GSc = scapula.getBodyTransform(state);
-    const SimTK::Vec3 f_Sc = ~X_GSc.R() * f_G;
-    const SimTK::Vec3 p_ScHead = ~X_GSc * p_GHead;
-
-    GlenohumeralForce out;
+    GlenohumeralForce out = calcGlenohumeralForceInGlenoid(
+        toEigen(~X_GSc.R() * f_G), toEigen(~X_GSc * p_GHead), toEigen(m_p_ScSocket), m_glenoid);
     out.f_G_N = toEigen(f_G);
-    out.compression_N = ~f_Sc * m_n_Sc;
-    out.shearSuperior_N = ~f_Sc * m_s_Sc;
-    out.shearAnterior_N = ~f_Sc * m_a_Sc;
-    out.deviation_rad = std::atan2(out.getShearMagnitude_N(), std::abs(out.compression_N));
-    const SimTK::Vec3 r_Sc = p_ScHead - m_p_ScSocket;
-    out.displacement_m = Eigen::Vector3d(~r_Sc * m_n_Sc, ~r_Sc * m_s_Sc, ~r_Sc * m_a_Sc);
-
-    if (out.compression_N <= 0) {
-        out.rimRatio = std::numeric_limits<double>::infinity();
-    } else {
-        // The humerus pushes on the glenoid with -F through the head centre; follow that line to
-        // the glenoid plane n . (p - centre) = 0.
-        const SimTK::Vec3 h_Sc = p_ScHead - m_p_ScGlenoidCentre;
-        const double t = (~h_Sc * m_n_Sc) / out.compression_N;
-        const SimTK::Vec3 hit_Sc = h_Sc - t * f_Sc;
-        const double s = (~hit_Sc * m_s_Sc) / m_rimSuperiorInferior_m;
-        const double a = (~hit_Sc * m_a_Sc) / m_rimAnteriorPosterior_m;
-        out.rimRatio = std::hypot(s, a);
-    }
-    out.outsideRim = out.rimRatio > 1;
     return out;
 }
 

@@ -18,6 +18,7 @@ ControlRunResult ControlLoop::run(
     }
     ControlRunResult result;
     result.log = TrackingLog(std::move(landmarkNames), std::move(actuatorNames));
+    result.log.setExtraColumnNames(m_extraColumnNames);
     const double t0 = state.getTime();
     const double h = 1.0 / m_rate_Hz;
     // the last step is shorter when the duration is not a multiple of the control period
@@ -79,6 +80,8 @@ ControlRunResult ControlLoop::run(
             report(e, static_cast<int>(result.events.size()));
         }
         result.solveWallTime_s += 1e-3 * record.solveTime_ms;
+        if (m_observer)
+            m_observer(state, record);
         result.log.append(std::move(record));
         // excitations are discrete state: a fresh start of the integrator at every control time
         // is the simplest exact treatment of the discontinuity

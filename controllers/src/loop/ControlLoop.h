@@ -23,11 +23,21 @@ public:
                          const std::function<TrackingStep(SimTK::State&, double)>& step,
                          const std::function<void(const ControlEvent&, int)>& report) const;
 
+    // Called with the state at each control time and the step's record before it is logged;
+    // the log gets the extra columns named here.
+    void setObserver(std::function<void(const SimTK::State&, TrackingStep&)> observer,
+                     std::vector<std::string> extraColumnNames) {
+        m_observer = std::move(observer);
+        m_extraColumnNames = std::move(extraColumnNames);
+    }
+
 private:
     const SimTK::MultibodySystem& m_system;
     const ActuatorModel& m_actuators;
     double m_rate_Hz;
     double m_accuracy;
+    std::function<void(const SimTK::State&, TrackingStep&)> m_observer;
+    std::vector<std::string> m_extraColumnNames;
     // the state at the end of an interval, before it is accepted
     mutable SimTK::State m_next;
 };

@@ -61,6 +61,7 @@ std::vector<std::string> TrackingLog::columnNames() const {
     for (const std::string& n : m_actuatorNames) {
         c.push_back("activation_" + n);
     }
+    c.insert(c.end(), m_extraNames.begin(), m_extraNames.end());
     c.insert(c.end(), {"status", "ipopt_iterations", "solve_ms", "residual_mps2"});
     return c;
 }
@@ -81,6 +82,10 @@ std::vector<double> TrackingLog::row(const TrackingStep& s) const {
     }
     for (Eigen::Index i = 0; i < s.activations.size(); ++i) {
         r.push_back(s.activations[i]);
+    }
+    for (size_t i = 0; i < m_extraNames.size(); ++i) {
+        const Eigen::Index j = static_cast<Eigen::Index>(i);
+        r.push_back(j < s.extraValues.size() ? s.extraValues[j] : std::nan(""));
     }
     r.push_back(static_cast<double>(static_cast<int>(s.status)));
     r.push_back(s.ipoptIterations);

@@ -123,7 +123,12 @@ ScapularPlaneAbduction makeScapularPlaneAbduction(const ReducedShoulderModel& mo
 
 MarkerAbduction makeMarkerAbduction(const ReducedShoulderModel& model, const std::string& trcPath,
                                     const MarkerAbductionOptions& options) {
-    MarkerTrajectories markers = readTrcFile(trcPath);
+    return makeMarkerAbduction(model, readTrcFile(trcPath), trcPath, options);
+}
+
+MarkerAbduction makeMarkerAbduction(const ReducedShoulderModel& model, MarkerTrajectories markers,
+                                    const std::string& trcPath,
+                                    const MarkerAbductionOptions& options) {
     markers.fillGaps();
     if (options.cutoff_Hz > 0)
         markers.lowPassFilter(options.cutoff_Hz);

@@ -2,6 +2,8 @@
 /// @file
 /// The glenohumeral joint force on the humerus, resolved in the glenoid frame.
 
+#include <shellmuscle/bodies/model/ShoulderModelDescription.h>
+
 #include <Eigen/Core>
 
 #include <string>
@@ -41,5 +43,13 @@ struct GlenohumeralForce {
     /// displacement_anterior_mm.
     std::vector<double> getCsvValues() const;
 };
+
+/// Resolves the force f_Sc_N (N, in the scapula frame Sc) that the scapula applies to the
+/// humerus at the head centre p_ScHead_m (m, in Sc) along the glenoid's axes, as described above;
+/// the displacement is that of the head centre from p_ScSocket_m. f_G_N is left zero.
+GlenohumeralForce calcGlenohumeralForceInGlenoid(const Eigen::Vector3d& f_Sc_N,
+                                                 const Eigen::Vector3d& p_ScHead_m,
+                                                 const Eigen::Vector3d& p_ScSocket_m,
+                                                 const GlenoidDescription& glenoid);
 
 }  // namespace shellmuscle

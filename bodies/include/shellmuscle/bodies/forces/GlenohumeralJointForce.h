@@ -47,10 +47,8 @@ private:
 
     SimTK::MobilizedBodyIndex m_scapula, m_humerus;
     SimTK::Vec3 m_p_ScSocket, m_p_HHead;
-    // Glenoid axes and rim in Sc.
-    SimTK::Vec3 m_p_ScGlenoidCentre;
-    SimTK::UnitVec3 m_n_Sc, m_s_Sc, m_a_Sc;
-    double m_rimSuperiorInferior_m, m_rimAnteriorPosterior_m;
+    // Glenoid face and rim in Sc (for reporting the force).
+    GlenoidDescription m_glenoid;
     GlenohumeralTranslationParameters m_parameters;
     const SimTK::SimbodyMatterSubsystem* m_matter;
 };

@@ -87,6 +87,13 @@ public:
         /// At most maxWarnings are passed on; all are counted in the result.
         std::function<void(const std::string&)> warn;
         int maxWarnings = 20;
+        /// Called at every control step with the state at the step's time (realized to
+        /// Dynamics) and the step's record before it is logged, e.g. to fill
+        /// TrackingStep::extraValues for the columns named in extraColumnNames or to show the
+        /// run's progress. It must not change the state's variables. Empty: none.
+        std::function<void(const SimTK::State&, TrackingStep&)> observeStep;
+        /// Extra columns of the run's log (TrackingLog::setExtraColumnNames).
+        std::vector<std::string> extraColumnNames;
     };
 
     /// `system` must be realized to Topology; `actuators` belong to it.

@@ -31,6 +31,9 @@ struct TrackingStep {
     int ipoptIterations = 0;
     double solveTime_ms = 0;               ///< wall time of the Ipopt solve (ms)
     double accelerationResidual_mps2 = 0;  ///< RMS over landmarks of |acc(a) - acc_wanted|
+    /// Values of the log's extra columns (TrackingLog::setExtraColumnNames), in their order;
+    /// missing entries are written as NaN (an empty CSV field).
+    Eigen::VectorXd extraValues;
 };
 
 /// All steps of a run plus the column names.
@@ -44,6 +47,10 @@ public:
     const std::vector<TrackingStep>& getSteps() const { return m_steps; }
     const std::vector<std::string>& getLandmarkNames() const { return m_landmarkNames; }
     const std::vector<std::string>& getActuatorNames() const { return m_actuatorNames; }
+    /// Columns a caller adds to every step (e.g. joint forces and angles with their units in the
+    /// name), written after the activations; each step's TrackingStep::extraValues fills them.
+    void setExtraColumnNames(std::vector<std::string> names) { m_extraNames = std::move(names); }
+    const std::vector<std::string>& getExtraColumnNames() const { return m_extraNames; }
 
     /// Distance of landmark l from its target at step k (m).
     double calcError_m(size_t k, int l) const;
@@ -52,8 +59,9 @@ public:
     double calcRmsError_m(int l, size_t firstStep = 0) const;
 
     /// Writes a CSV table: time, per landmark <name>_x/_y/_z, <name>_target_x/_y/_z, <name>_error
-    /// (m), per actuator excitation_<name> and activation_<name>, then status, ipopt_iterations,
-    /// solve_ms, residual_mps2. @throws shellmuscle::Error when the file cannot be written.
+    /// (m), per actuator excitation_<name> and activation_<name>, the extra columns, then status,
+    /// ipopt_iterations, solve_ms, residual_mps2. @throws shellmuscle::Error when the file cannot
+    /// be written.
     void writeCsv(const std::string& path) const;
     /// Writes the same numeric columns as an OpenSim storage file (version 1, tab-separated,
     /// inDegrees=no; the status column as its numeric code 0..3).
@@ -64,6 +72,7 @@ private:
     std::vector<double> row(const TrackingStep& s) const;
     std::vector<std::string> m_landmarkNames;
     std::vector<std::string> m_actuatorNames;
+    std::vector<std::string> m_extraNames;
     std::vector<TrackingStep> m_steps;
 };
 

@@ -114,6 +114,13 @@ struct MarkerAbduction {
 MarkerAbduction makeMarkerAbduction(const ReducedShoulderModel& model, const std::string& trcPath,
                                     const MarkerAbductionOptions& options = {});
 
+/// The same from marker trajectories already read (e.g. model markers computed from a `.mot`
+/// file by forward kinematics); `source` names them in messages.
+/// @throws shellmuscle::Error for a missing marker, or a window without frames
+MarkerAbduction makeMarkerAbduction(const ReducedShoulderModel& model, MarkerTrajectories markers,
+                                    const std::string& source,
+                                    const MarkerAbductionOptions& options = {});
+
 /// Sets the humerus' ball so that the humerus is rotated by R_G (about the GH centre, ground)
 /// from its rest orientation. Invalidates Position.
 void setHumerusRotation(const ReducedShoulderModel& model, SimTK::State& state,

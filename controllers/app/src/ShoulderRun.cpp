@@ -1,0 +1,464 @@
+#include <shellmuscle/Error.h>
+#include <shellmuscle/app/MotMarkers.h>
+#include <shellmuscle/app/RunPlots.h>
+#include <shellmuscle/app/ShoulderPicture.h>
+#include <shellmuscle/app/ShoulderRun.h>
+#include <shellmuscle/bodies/forces/GlenohumeralForce.h>
+#include <shellmuscle/bodies/opensim/OpenSimModelReader.h>
+#include <shellmuscle/bodies/skeleton/MuscleSceneVtpWriter.h>
+#include <shellmuscle/bodies/skeleton/ReducedShoulderModel.h>
+#include <shellmuscle/controllers/activities/ActivityTargets.h>
+#include <shellmuscle/controllers/activities/IsbJointAngles.h>
+#include <shellmuscle/controllers/actuators/ShellMuscleActuatorModel.h>
+#include <shellmuscle/controllers/motion/ShoulderAbduction.h>
+#include <shellmuscle/simbody/SimbodyEigen.h>
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace shellmuscle::app {
+
+namespace {
+
+constexpr double kDegPerRad = 180 / M_PI;
+const char* const kBones[] = {"thorax", "clavicle", "scapula", "humerus", "forearm"};
+
+bool endsWith(const std::string& s, const std::string& tail) {
+    return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+std::string lowerExtension(const std::string& path) {
+    std::string e = std::filesystem::path(path).extension().string();
+    std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return std::tolower(c); });
+    return e;
+}
+
+void validate(const RunOptions& o) {
+    if (!(o.handLoad_kg >= 0))
+        throw Error("--hand-load-kg must be >= 0 kg (got " + std::to_string(o.handLoad_kg) + ")");
+    if (!(o.duration_s >= 0))
+        throw Error("--duration must be >= 0 s (got " + std::to_string(o.duration_s) + ")");
+    if (!(o.amplitude > 0 && o.amplitude <= 1.5))
+        throw Error("--amplitude must be in (0, 1.5] (got " + std::to_string(o.amplitude) + ")");
+    if (o.threads < 1)
+        throw Error("--threads must be >= 1 (got " + std::to_string(o.threads) + ")");
+    if (o.vtpFrames < 0 || o.pictures < 0)
+        throw Error("--vtp-frames and --pictures must be >= 0");
+    if (o.model != "default") {
+        if (!std::filesystem::exists(o.model))
+            throw Error("--model " + o.model +
+                        ": no such file (use 'default' or an OpenSim .osim file)");
+        if (lowerExtension(o.model) != ".osim")
+            throw Error("--model " + o.model + ": expected 'default' or an .osim file");
+        throw Error("--model " + o.model +
+                    ": runs on imported models need the free-girdle full shoulder, which "
+                    "'run' does not drive yet; the girdle-welded reduced shoulder is built on "
+                    "the default model only (use --model default; 'shellmuscle info " +
+                    o.model + "' describes the file)");
+    }
+}
+
+// The per-step values of makeRunColumnNames at a state (realized to Dynamics).
+class StepColumns {
+public:
+    explicit StepColumns(const ReducedShoulderModel& model)
+        : m_model(model), m_left(isLeftShoulder(model)) {
+        const ShoulderModelDescription& d = model.getDescription();
+        m_glenoid = d.glenoid;
+        const Eigen::Isometry3d X_GSc = d.getBone(bone::kScapula).X_TB;
+        m_p_ScSocket = X_GSc.inverse() * model.getGlenohumeralCentre_G_m();
+    }
+
+    Eigen::VectorXd calc(const SimTK::State& state) const {
+        const SimTK::MultibodySystem& system = m_model.getSystem();
+        const SimTK::SimbodyMatterSubsystem& matter = m_model.getMatterSubsystem();
+        const ShellMuscleSubsystem& muscles = m_model.getMuscles();
+        system.realize(state, SimTK::Stage::Acceleration);
+        SimTK::Vector_<SimTK::SpatialVec> reactions;
+        matter.calcMobilizerReactionForces(state, reactions);
+        // the ball's reaction: the force of the scapula on the humerus at the head centre
+        const SimTK::MobilizedBodyIndex humerus = m_model.getHumerusIndex();
+        const SimTK::MobilizedBodyIndex scapula = m_model.getBodyIndex(bone::kScapula);
+        const SimTK::Transform& X_GSc = matter.getMobilizedBody(scapula).getBodyTransform(state);
+        const SimTK::Transform& X_GH = matter.getMobilizedBody(humerus).getBodyTransform(state);
+        const SimTK::Vec3 p_GHead = X_GH * toVec3(m_model.getDescription().humeralHead.p_HCentre_m);
+        const GlenohumeralForce gh =
+            calcGlenohumeralForceInGlenoid(toEigen(~X_GSc.R() * reactions[humerus][1]),
+                                           toEigen(~X_GSc * p_GHead), m_p_ScSocket, m_glenoid);
+        Eigen::Matrix3d R_TH = toEigen(X_GH.R());
+        Eigen::Matrix3d R_TSc = toEigen(X_GSc.R());
+        if (m_left) {
+            R_TH = mirrorToRightShoulder(R_TH);
+            R_TSc = mirrorToRightShoulder(R_TSc);
+        }
+        const HumerothoracicAngles ht = calcHumerothoracicAngles(R_TH);
+        const ScapulothoracicAngles st = calcScapulothoracicAngles(R_TSc);
+        std::vector<double> v = {gh.getMagnitude_N(),
+                                 gh.compression_N,
+                                 gh.shearSuperior_N,
+                                 gh.shearAnterior_N,
+                                 gh.deviation_rad * kDegPerRad,
+                                 gh.rimRatio,
+                                 gh.outsideRim ? 1.0 : 0.0,
+                                 ht.planeOfElevation_rad * kDegPerRad,
+                                 ht.elevation_rad * kDegPerRad,
+                                 ht.axialRotation_rad * kDegPerRad,
+                                 st.protraction_rad * kDegPerRad,
+                                 st.lateralRotation_rad * kDegPerRad,
+                                 st.tilt_rad * kDegPerRad};
+        for (int m = 0; m < muscles.getNumMuscles(); ++m)
+            v.push_back(muscles.getInsertionLoad(state, m).force_G_N.norm());
+        return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
+    }
+
+private:
+    const ReducedShoulderModel& m_model;
+    bool m_left;
+    GlenoidDescription m_glenoid;
+    Eigen::Vector3d m_p_ScSocket;
+};
+
+ShoulderScene captureScene(const ReducedShoulderModel& model, const MuscleSceneVtpWriter& writer,
+                           const SimTK::State& state) {
+    ShoulderScene scene;
+    scene.time_s = state.getTime();
+    const SimTK::SimbodyMatterSubsystem& matter = model.getMatterSubsystem();
+    for (const char* b : kBones) {
+        TriangleMesh mesh = model.getDescription().getBone(b).mesh;
+        const SimTK::Transform& X =
+            matter.getMobilizedBody(model.getBodyIndex(b)).getBodyTransform(state);
+        const Eigen::Matrix3d R = toEigen(X.R());
+        const Eigen::Vector3d p = toEigen(X.p());
+        mesh.vertices_m = (R * mesh.vertices_m).colwise() + p;
+        scene.bones.push_back(std::move(mesh));
+    }
+    const ShellMuscleSubsystem& muscles = model.getMuscles();
+    for (int m = 0; m < muscles.getNumMuscles(); ++m) {
+        std::vector<std::pair<std::string, Eigen::VectorXd>> fields;
+        scene.muscles.push_back(writer.calcMuscleMesh(state, m, fields));
+        Eigen::VectorXd value = Eigen::VectorXd::Zero(scene.muscles.back().getNumVertices());
+        for (const auto& f : fields)
+            if (f.first == "activation")
+                value = f.second;
+        scene.muscleValues.push_back(value);
+        scene.muscleNames.push_back(muscles.getMuscle(m).getName());
+    }
+    return scene;
+}
+
+// what the run follows: targets, duration, the initial humerus rotation, notes
+struct RunTargets {
+    std::vector<LandmarkTarget> targets;
+    double duration_s = 0;
+    Eigen::Matrix3d R_initial = Eigen::Matrix3d::Identity();
+    std::vector<std::string> notes;
+};
+
+RunTargets makeTargets(const RunOptions& o, const ReducedShoulderModel& model) {
+    RunTargets out;
+    const std::string ext = lowerExtension(o.input);
+    if (ext == ".trc" || ext == ".mot") {
+        if (!std::filesystem::exists(o.input))
+            throw Error(o.input + ": no such file");
+        MarkerAbductionOptions mo;
+        mo.start_s = o.trialStart_s;
+        mo.end_s = o.duration_s > 0 ? o.trialStart_s + o.duration_s : 1e300;
+        MarkerAbduction trial;
+        if (ext == ".trc") {
+            trial = makeMarkerAbduction(model, o.input, mo);
+        } else {
+            std::string osim = o.motionModel;
+            if (osim.empty() && lowerExtension(o.model) == ".osim")
+                osim = o.model;
+            if (osim.empty())
+                throw Error(o.input +
+                            ": a .mot holds an OpenSim model's coordinates; name that model "
+                            "with --motion-model FILE.osim");
+            if (!std::filesystem::exists(osim))
+                throw Error("--motion-model " + osim + ": no such file");
+            const OpenSimModel opensim = readOpenSimModel(osim);
+            const MarkerTrajectories markers =
+                calcMotMarkerTrajectories(opensim, readMotFile(o.input), &out.notes);
+            // a rigid humerus of the model's own geometry follows the subject's orientation
+            mo.modelLandmarks = true;
+            trial = makeMarkerAbduction(model, markers, o.input, mo);
+        }
+        std::ostringstream note;
+        note << o.input << ": thorax registration RMS " << 1e3 * trial.registration.rmsResidual_m
+             << " mm, scale " << trial.scale << ", elevation " << trial.startElevation_deg
+             << " -> max " << trial.maxElevation_deg << " deg; the girdle is welded, so the "
+             << "humerus landmarks are taken about the subject's GH centre";
+        out.notes.push_back(note.str());
+        out.targets = trial.targets;
+        out.duration_s = trial.duration_s;
+        out.R_initial = trial.R_initial;
+        return out;
+    }
+    const ShoulderActivityDefinition& d = findBuiltInActivity(o.input);
+    const ShoulderActivity activity(d, o.duration_s > 0 ? o.duration_s : d.defaultDuration_s,
+                                    o.amplitude);
+    out.targets = makeActivityTargets(model, activity, &out.notes);
+    out.duration_s = activity.getDuration_s();
+    return out;
+}
+
+void writeSummary(const RunSummary& s, const std::string& path) {
+    nlohmann::json j;
+    j["input"] = s.input;
+    j["model"] = s.model;
+    j["completed"] = s.completed;
+    j["stop_reason"] = s.stopReason;
+    j["steps"] = s.steps;
+    j["saturated_steps"] = s.saturatedSteps;
+    j["failed_steps"] = s.failedSteps;
+    for (size_t l = 0; l < s.landmarks.size(); ++l) {
+        j["rmse_mm"][s.landmarks[l]] = s.rmse_mm[l];
+        j["max_error_mm"][s.landmarks[l]] = s.maxError_mm[l];
+    }
+    for (size_t m = 0; m < s.muscles.size(); ++m)
+        j["peak_activation"][s.muscles[m]] = s.peakActivation[m];
+    j["gh_force_peak_N"] = s.peakGhForce_N;
+    j["gh_force_mean_N"] = s.meanGhForce_N;
+    j["simulated_s"] = s.simulated_s;
+    j["wall_s"] = s.wall_s;
+    j["build_wall_s"] = s.buildWall_s;
+    j["real_time_factor"] = s.realTimeFactor;
+    j["notes"] = s.notes;
+    j["files"] = s.files;
+    std::ofstream out(path);
+    out << j.dump(2) << "\n";
+    if (!out)
+        throw Error(path + ": cannot write the summary");
+}
+
+}  // namespace
+
+std::vector<std::string> makeRunColumnNames(const std::vector<std::string>& muscles) {
+    std::vector<std::string> c = {"gh_force_N",
+                                  "gh_compression_N",
+                                  "gh_shear_superior_N",
+                                  "gh_shear_anterior_N",
+                                  "gh_angle_deg",
+                                  "gh_rim_ratio",
+                                  "gh_outside_rim",
+                                  "humerus_plane_of_elevation_deg",
+                                  "humerus_elevation_deg",
+                                  "humerus_axial_rotation_deg",
+                                  "scapula_protraction_deg",
+                                  "scapula_lateral_rotation_deg",
+                                  "scapula_tilt_deg"};
+    for (const std::string& m : muscles)
+        c.push_back("force_" + m + "_N");
+    return c;
+}
+
+RunOutcome runShoulder(const RunOptions& o, const RunCallbacks& callbacks) {
+    validate(o);
+    auto say = [&callbacks](const std::string& m) {
+        if (callbacks.message)
+            callbacks.message(m);
+    };
+    const auto build0 = std::chrono::steady_clock::now();
+    // the input is checked before the (long) model build
+    const std::string ext = lowerExtension(o.input);
+    if (ext != ".trc" && ext != ".mot")
+        findBuiltInActivity(o.input);
+    else if (!std::filesystem::exists(o.input))
+        throw Error(o.input + ": no such file");
+
+    ReducedShoulderOptions modelOptions;
+    modelOptions.muscleNames = o.muscles;
+    modelOptions.numThreads = o.threads;
+    auto model = ReducedShoulderModel::makeDefault(modelOptions);
+    if (o.handLoad_kg > 0) {
+        const ShoulderModelDescription& d = model->getDescription();
+        const SimTK::MobilizedBody& forearm =
+            model->getMatterSubsystem().getMobilizedBody(model->getBodyIndex(bone::kForearm));
+        Eigen::Vector3d g = model->getGravity_G_mps2();
+        if (g.norm() == 0)
+            g = d.getBone(bone::kThorax).X_TB.linear() * d.gravity_T_mps2;
+        SimTK::Force::ConstantForce(model->updForceSubsystem(), forearm,
+                                    toVec3(d.elbow.p_ForearmHand_m), toVec3(o.handLoad_kg * g));
+    }
+    SimTK::State state = model->initializeState();
+    const ShellMuscleSubsystem& muscles = model->getMuscles();
+    RunTargets targets = makeTargets(o, *model);
+    if (!targets.R_initial.isIdentity(0)) {
+        setHumerusRotation(*model, state, targets.R_initial);
+        model->getSystem().realize(state, SimTK::Stage::Position);
+    }
+
+    RunOutcome outcome;
+    RunSummary& summary = outcome.summary;
+    summary.input = o.input;
+    summary.model = o.model;
+    summary.notes = model->getNotes();
+    summary.notes.insert(summary.notes.end(), targets.notes.begin(), targets.notes.end());
+    if (o.handLoad_kg > 0)
+        summary.notes.push_back("hand load " + std::to_string(o.handLoad_kg) + " kg");
+    for (const std::string& n : summary.notes)
+        say("note: " + n);
+    for (int m = 0; m < muscles.getNumMuscles(); ++m)
+        summary.muscles.push_back(muscles.getMuscle(m).getName());
+
+    const bool writing = !o.out.empty();
+    if (writing)
+        std::filesystem::create_directories(o.out);
+    std::unique_ptr<MuscleSceneVtpWriter> vtp;
+    if (writing) {
+        vtp = std::make_unique<MuscleSceneVtpWriter>(muscles, o.out, "run", 21, 9);
+        for (const char* b : kBones)
+            vtp->addBone(b, model->getBodyIndex(b), model->getDescription().getBone(b).mesh);
+    }
+    std::vector<ShoulderScene> scenes;
+    const double T = targets.duration_s;
+    auto frameTime = [T](int i, int n) { return n > 0 ? T * i / n : 1e300; };
+    int nextFrame = 0, nextPicture = 0;
+    const int pictureIntervals = std::max(1, o.pictures - 1);
+    auto record = [&](const SimTK::State& s) {
+        if (!writing)
+            return;
+        const double t = s.getTime() + 1e-9;
+        if (nextFrame <= o.vtpFrames && t >= frameTime(nextFrame, o.vtpFrames)) {
+            vtp->writeFrame(s);
+            ++nextFrame;
+        }
+        if (nextPicture < o.pictures && t >= frameTime(nextPicture, pictureIntervals)) {
+            scenes.push_back(captureScene(*model, *vtp, s));
+            ++nextPicture;
+        }
+    };
+
+    ShellMuscleActuatorModel::Options actuatorOptions;
+    actuatorOptions.activationStep = 2e-3;  // the muscles solve to 5e-4 relative
+    ShellMuscleActuatorModel actuators(muscles, actuatorOptions);
+    const StepColumns columns(*model);
+    int saturated = 0;
+    InverseController::Options options;
+    options.warn = [&say](const std::string& m) { say(m); };
+    options.maxWarnings = 5;
+    options.extraColumnNames = makeRunColumnNames(summary.muscles);
+    options.observeStep = [&](const SimTK::State& s, TrackingStep& step) {
+        step.extraValues = columns.calc(s);
+        if (step.status == StepStatus::Saturated)
+            ++saturated;
+        record(s);
+        if (callbacks.progress)
+            callbacks.progress(s.getTime(), saturated);
+    };
+    InverseController controller(model->getSystem(), actuators, targets.targets, options);
+    controller.initializeActivations(state);
+    summary.buildWall_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - build0).count();
+    if (callbacks.start)
+        callbacks.start(T);
+    outcome.control = controller.run(state, T);
+    const ControlRunResult& r = outcome.control;
+    if (callbacks.finish)
+        callbacks.finish(state.getTime(), r.saturatedSteps, r.completed);
+    // the end state: the last frame and picture
+    model->getSystem().realize(state, SimTK::Stage::Dynamics);
+    if (writing) {
+        if (nextFrame <= o.vtpFrames)
+            vtp->writeFrame(state);
+        if (nextPicture < o.pictures)
+            scenes.push_back(captureScene(*model, *vtp, state));
+    }
+
+    const TrackingLog& log = r.log;
+    summary.completed = r.completed;
+    summary.stopReason = r.stopReason;
+    summary.steps = static_cast<int>(log.getSteps().size());
+    summary.saturatedSteps = r.saturatedSteps;
+    summary.failedSteps = r.solverFailedSteps;
+    summary.simulated_s = state.getTime();
+    summary.wall_s = r.wallTime_s;
+    summary.realTimeFactor = r.wallTime_s > 0 ? summary.simulated_s / r.wallTime_s : 0;
+    summary.landmarks = log.getLandmarkNames();
+    for (size_t l = 0; l < summary.landmarks.size(); ++l) {
+        summary.rmse_mm.push_back(1e3 * log.calcRmsError_m(static_cast<int>(l)));
+        double maxError = 0;
+        for (size_t k = 0; k < log.getSteps().size(); ++k) {
+            const double e = log.calcError_m(k, static_cast<int>(l));
+            if (std::isfinite(e))
+                maxError = std::max(maxError, e);
+        }
+        summary.maxError_mm.push_back(1e3 * maxError);
+    }
+    summary.peakActivation.assign(summary.muscles.size(), 0.0);
+    double ghSum = 0;
+    for (const TrackingStep& s : log.getSteps()) {
+        for (Eigen::Index m = 0; m < s.activations.size(); ++m)
+            summary.peakActivation[m] = std::max(summary.peakActivation[m], s.activations[m]);
+        if (s.extraValues.size() > 0) {
+            summary.peakGhForce_N = std::max(summary.peakGhForce_N, s.extraValues[0]);
+            ghSum += s.extraValues[0];
+        }
+    }
+    summary.meanGhForce_N = log.getSteps().empty() ? 0 : ghSum / log.getSteps().size();
+
+    if (writing) {
+        const std::string base = o.out + "/run";
+        log.writeCsv(base + ".csv");
+        log.writeSto(base + ".sto", "run");
+        summary.files = {"run.csv", "run.sto", "run.pvd"};
+        if (o.plots) {
+            const std::vector<std::string> plots = writeRunPlots(log, o.out + "/plots");
+            for (const std::string& p : plots)
+                summary.files.push_back("plots/" + p);
+        }
+        if (!scenes.empty()) {
+            std::filesystem::create_directories(o.out + "/pictures");
+            for (size_t i = 0; i < scenes.size(); ++i)
+                for (const PictureView& v : makeShoulderViews(isLeftShoulder(*model))) {
+                    std::ostringstream name;
+                    name << "pictures/shoulder_" << i << "_" << v.name << ".png";
+                    writeShoulderPicture(scenes[i], v, o.out + "/" + name.str());
+                    summary.files.push_back(name.str());
+                }
+        }
+        summary.files.push_back("summary.json");
+        writeSummary(summary, o.out + "/summary.json");
+    }
+    return outcome;
+}
+
+double calcCsvRmsError_m(const std::string& csvPath, const std::string& landmark) {
+    std::ifstream in(csvPath);
+    if (!in)
+        throw Error(csvPath + ": cannot open");
+    std::string line;
+    std::getline(in, line);
+    std::vector<std::string> names;
+    {
+        std::stringstream header(line);
+        for (std::string n; std::getline(header, n, ',');)
+            names.push_back(n);
+    }
+    const auto it = std::find(names.begin(), names.end(), landmark + "_error");
+    if (it == names.end())
+        throw Error(csvPath + ": no column " + landmark + "_error");
+    const size_t column = static_cast<size_t>(it - names.begin());
+    double sum = 0;
+    int count = 0;
+    while (std::getline(in, line)) {
+        std::stringstream row(line);
+        std::string field;
+        for (size_t i = 0; i <= column && std::getline(row, field, ','); ++i) {
+        }
+        if (!field.empty()) {
+            const double e = std::stod(field);
+            sum += e * e;
+            ++count;
+        }
+    }
+    return count ? std::sqrt(sum / count) : std::nan("");
+}
+
+}  // namespace shellmuscle::app
