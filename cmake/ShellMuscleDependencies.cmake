@@ -19,3 +19,11 @@ find_package(CLI11 2.1 REQUIRED CONFIG)
 # Plots and pictures of the shellmuscle command (PLplot with its cairo drivers: pngcairo,
 # svgcairo).
 pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
+# The Python module of the shellmuscle command's library (pybind11) and its pytest suite.
+# Debian's interpreter by default: its python3-numpy and python3-pytest are the ones the module
+# and its tests use (a python3 earlier on PATH, e.g. pyenv's, may lack them).
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python3 COMPONENTS Interpreter Development REQUIRED)
+find_package(pybind11 2.6 CONFIG REQUIRED)

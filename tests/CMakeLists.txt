@@ -31,8 +31,14 @@ set(shellmuscle_data_tests_controllers_motion_ShoulderAbductionTest
 set(shellmuscle_data_tests_controllers_motion_ShoulderLandmarksTest
     "ShoulderLandmarksFixture.RegistersAbd01ThoraxMarkers")
 set(shellmuscle_data_tests_controllers_motion_TrcFileTest "TrcFile.Abd01*")
+set(shellmuscle_data_tests_controllers_app_MotMarkersTest "*")
 # Test executables whose data tests are also slow (each generates muscles for tens of seconds).
 set(SHELLMUSCLE_SLOW_DATA_TESTS bodies_opensim_ThoracoscapularGenerationTest)
+
+# Test executables that build the default model: they read the muscles the fixture generated into
+# the build's cache.
+set(SHELLMUSCLE_MUSCLE_CACHE_TESTS controllers_app_ShellmuscleCommandTest
+    controllers_app_MotMarkersTest)
 
 # One executable per test file (tests/<folder>/<layer>/<Name>Test.cpp), so that a test file can be
 # built and run on its own; ctest names are <folder>.<layer>.<Suite>.<Test>.
@@ -67,6 +73,17 @@ function(shellmuscle_add_tests folder layer)
                                      PROPERTIES LABELS unit TIMEOUT ${SHELLMUSCLE_UNIT_TIMEOUT})
             endif()
         endif()
+        if(target IN_LIST SHELLMUSCLE_MUSCLE_CACHE_TESTS)
+            # like the labels above, through a script that ctest includes after the discovery
+            set(script ${CMAKE_CURRENT_BINARY_DIR}/${target}_cache.cmake)
+            file(WRITE ${script}
+                 "foreach(t IN LISTS ${target}_TESTS ${target}_DATA_TESTS)\n"
+                 "  set_tests_properties(\${t} PROPERTIES ENVIRONMENT "
+                 "\"SHELLMUSCLE_CACHE_DIR=${CMAKE_BINARY_DIR}/muscle_cache\" "
+                 "FIXTURES_REQUIRED default_muscle_cache)\n"
+                 "endforeach()\n")
+            set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${script})
+        endif()
     endforeach()
 endfunction()
 
@@ -79,9 +96,27 @@ foreach(layer mesh distance model forces skeleton)
     shellmuscle_add_tests(bodies ${layer} ShellMuscle::opensim shellmuscle_support)
 endforeach()
 shellmuscle_add_tests(bodies opensim ShellMuscle::opensim shellmuscle_support)
-foreach(layer actuators motion inverse forward)
+foreach(layer actuators motion inverse forward activities)
     shellmuscle_add_tests(controllers ${layer} ShellMuscle::controllers shellmuscle_support)
 endforeach()
+
+# The shellmuscle command's library (controllers/app), built with the examples.
+if(TARGET shellmuscle_app)
+    shellmuscle_add_tests(controllers app shellmuscle_app shellmuscle_support PNG::PNG
+                          nlohmann_json::nlohmann_json)
+    target_compile_definitions(controllers_app_ShellmuscleCommandTest PRIVATE
+                               SHELLMUSCLE_COMMAND="$<TARGET_FILE:shellmuscle_command>")
+    add_dependencies(controllers_app_ShellmuscleCommandTest shellmuscle_command)
+endif()
+# The Python module's pytest suite (tests/python), on the module in build/python.
+if(TARGET shellmuscle_python)
+    add_test(NAME python.shellmuscle
+             COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                     ${CMAKE_CURRENT_SOURCE_DIR}/python)
+    set_tests_properties(python.shellmuscle PROPERTIES LABELS unit TIMEOUT 300
+        ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;SHELLMUSCLE_CACHE_DIR=${CMAKE_BINARY_DIR}/muscle_cache"
+        FIXTURES_REQUIRED default_muscle_cache)
+endif()
 
 add_subdirectory(verify)
 

@@ -13,3 +13,9 @@ add_executable(shellmuscle_command main.cpp)
 set_target_properties(shellmuscle_command PROPERTIES OUTPUT_NAME shellmuscle)
 target_link_libraries(shellmuscle_command PRIVATE shellmuscle_app shellmuscle_example_cli)
 install(TARGETS shellmuscle_command RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# The Python module (pybind11): build/python/shellmuscle*.so; its pytest suite runs in ctest.
+pybind11_add_module(shellmuscle_python python/module.cpp)
+set_target_properties(shellmuscle_python PROPERTIES OUTPUT_NAME shellmuscle
+                      LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
+target_link_libraries(shellmuscle_python PRIVATE shellmuscle_app)

@@ -17,6 +17,7 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <set>
 #include <sstream>
 
 using namespace shellmuscle;
@@ -222,6 +223,13 @@ int main(int argc, char** argv) {
         "Arguments are passed to shellmuscle-verify; it prints one CSV row per check and exits "
         "non-zero if a row fails.");
 
+    // CLI11 would only say that a subcommand is required
+    const std::set<std::string> subcommands = {"run", "info", "generate", "verify"};
+    if (argc > 1 && argv[1][0] != '-' && !subcommands.count(argv[1])) {
+        std::cerr << "shellmuscle: unknown subcommand '" << argv[1]
+                  << "' (run, info, generate, verify; see shellmuscle --help)\n";
+        return kBadInput;
+    }
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

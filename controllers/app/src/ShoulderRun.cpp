@@ -152,6 +152,20 @@ ShoulderScene captureScene(const ReducedShoulderModel& model, const MuscleSceneV
     return scene;
 }
 
+// the OpenSim model whose coordinates a .mot input holds
+std::string findMotionModel(const RunOptions& o) {
+    std::string osim = o.motionModel;
+    if (osim.empty() && lowerExtension(o.model) == ".osim")
+        osim = o.model;
+    if (osim.empty())
+        throw Error(o.input +
+                    ": a .mot holds an OpenSim model's coordinates; name that model with "
+                    "--motion-model FILE.osim");
+    if (!std::filesystem::exists(osim))
+        throw Error("--motion-model " + osim + ": no such file");
+    return osim;
+}
+
 // what the run follows: targets, duration, the initial humerus rotation, notes
 struct RunTargets {
     std::vector<LandmarkTarget> targets;
@@ -169,20 +183,14 @@ RunTargets makeTargets(const RunOptions& o, const ReducedShoulderModel& model) {
         MarkerAbductionOptions mo;
         mo.start_s = o.trialStart_s;
         mo.end_s = o.duration_s > 0 ? o.trialStart_s + o.duration_s : 1e300;
+        // the reduced model's thorax is ground: the humerus is followed relative to the
+        // subject's thorax of each frame
+        mo.thoraxPerFrame = true;
         MarkerAbduction trial;
         if (ext == ".trc") {
             trial = makeMarkerAbduction(model, o.input, mo);
         } else {
-            std::string osim = o.motionModel;
-            if (osim.empty() && lowerExtension(o.model) == ".osim")
-                osim = o.model;
-            if (osim.empty())
-                throw Error(o.input +
-                            ": a .mot holds an OpenSim model's coordinates; name that model "
-                            "with --motion-model FILE.osim");
-            if (!std::filesystem::exists(osim))
-                throw Error("--motion-model " + osim + ": no such file");
-            const OpenSimModel opensim = readOpenSimModel(osim);
+            const OpenSimModel opensim = readOpenSimModel(findMotionModel(o));
             const MarkerTrajectories markers =
                 calcMotMarkerTrajectories(opensim, readMotFile(o.input), &out.notes);
             // a rigid humerus of the model's own geometry follows the subject's orientation
@@ -271,6 +279,8 @@ RunOutcome runShoulder(const RunOptions& o, const RunCallbacks& callbacks) {
         findBuiltInActivity(o.input);
     else if (!std::filesystem::exists(o.input))
         throw Error(o.input + ": no such file");
+    if (ext == ".mot")
+        findMotionModel(o);
 
     ReducedShoulderOptions modelOptions;
     modelOptions.muscleNames = o.muscles;

@@ -146,6 +146,12 @@ MarkerAbduction makeMarkerAbduction(const ReducedShoulderModel& model, MarkerTra
         markers.getPositions_m(markers.getMarkerIndex(options.elbowCentre));
     const Eigen::Matrix3Xd& epl =
         markers.getPositions_m(markers.getMarkerIndex(options.lateralEpicondyle));
+    const Eigen::Matrix3Xd& ijMarker = markers.getPositions_m(markers.getMarkerIndex(options.ij));
+    const Eigen::Matrix3Xd& ijc7Marker =
+        markers.getPositions_m(markers.getMarkerIndex(options.ijc7));
+    const Eigen::Matrix3Xd& pxt8Marker =
+        markers.getPositions_m(markers.getMarkerIndex(options.pxt8));
+    const std::vector<Eigen::Vector3d> thoraxModel = {ij, 0.5 * (ij + c7), 0.5 * (px + t8)};
     const Eigen::Vector3d c = model.getGlenohumeralCentre_G_m();
     const Eigen::Vector3d em0 = restLandmark(model, bone::kHumerus, "EM");
     const Eigen::Vector3d el0 = restLandmark(model, bone::kHumerus, "EL");
@@ -172,9 +178,17 @@ MarkerAbduction makeMarkerAbduction(const ReducedShoulderModel& model, MarkerTra
     for (int i = 0; i < F; ++i) {
         const int k = frames[i];
         t[i] = times[k] - times[frames[0]];
-        const Eigen::Vector3d pem = 2 * ce.col(k) - epl.col(k);
-        const Eigen::Vector3d pel = epl.col(k);
-        const Eigen::Vector3d origin = options.relativeToGlenohumeral ? gu.col(k) : c;
+        Eigen::Vector3d pem = 2 * ce.col(k) - epl.col(k);
+        Eigen::Vector3d pel = epl.col(k);
+        Eigen::Vector3d pgu = gu.col(k);
+        if (options.thoraxPerFrame) {
+            const RigidTransform X = calcRigidRegistration(
+                {ijMarker.col(k), ijc7Marker.col(k), pxt8Marker.col(k)}, thoraxModel);
+            pem = X.R * pem + X.p_offset_m;
+            pel = X.R * pel + X.p_offset_m;
+            pgu = X.R * pgu + X.p_offset_m;
+        }
+        const Eigen::Vector3d origin = options.relativeToGlenohumeral ? pgu : c;
         em.col(i) = c + out.scale * (pem - origin);
         el.col(i) = c + out.scale * (pel - origin);
         if (options.modelLandmarks) {

@@ -87,6 +87,11 @@ struct MarkerAbductionOptions {
     /// follow the subject's humerus orientation on the model's geometry (reachable by a rigid
     /// humerus). False: the markers themselves (mapped as above).
     bool modelLandmarks = false;
+    /// True: each frame's humerus markers are taken in that frame's thorax (its own thorax
+    /// markers registered onto the model's, after the registration of the whole trial), so that
+    /// the subject's trunk motion does not become humerus motion on a model whose thorax is
+    /// ground. False: the one registration of the first frames for the whole trial.
+    bool thoraxPerFrame = false;
     /// Time window of the trial to track (s); the targets are shifted to start at 0.
     double start_s = 0, end_s = 1e300;
 };
