@@ -31,6 +31,9 @@ struct Arguments {
     bool passive = false;
     double excitation = 0;
     double rhythm = 1.0 / 3;
+    double hold_s = 0;
+    bool explicitCoupling = false;
+    double rate_Hz = 100;
     bool girdleLines = true;
     bool muscles = true;
 };
@@ -45,6 +48,9 @@ void addFlags(CLI::App& app, Arguments& a) {
     app.add_flag("--passive", a.passive);
     app.add_option("--excitation", a.excitation);
     app.add_option("--rhythm", a.rhythm);
+    app.add_flag("--explicit-coupling", a.explicitCoupling);
+    app.add_option("--rate", a.rate_Hz, "control rate (Hz)");
+    app.add_option("--hold", a.hold_s, "time the targets stay at rest before the motion (s)");
     app.add_flag("--no-girdle-lines", "")->each([&a](const std::string&) {
         a.girdleLines = false;
     });
@@ -60,6 +66,7 @@ int run(const Arguments& args) {
     auto t0 = std::chrono::steady_clock::now();
     FullShoulderOptions options;
     options.surfaceMuscles = args.muscles;
+    options.condensedCoupling = !args.explicitCoupling;
     auto model = FullShoulderModel::makeDefault(options);
     // line-muscle stand-ins of the scapulothoracic muscles
     std::unique_ptr<LineMuscleActuatorModel> lines;
@@ -124,6 +131,7 @@ int run(const Arguments& args) {
     MinimumJerkAngle angle;
     angle.amplitude_rad = args.angle_deg * M_PI / 180;
     angle.duration_s = args.duration_s;
+    angle.start_s = args.hold_s;
     // the scapula turns by `rhythm` of the elevation about the plane's normal through AC, the
     // humerus by the rest about its centre carried with the scapula
     const Eigen::Vector3d ac = model->findLandmarkLocationInGround(state, "scapula", "AC");
@@ -214,8 +222,8 @@ int run(const Arguments& args) {
         ExcitationTable table(
             names, Eigen::VectorXd::Zero(1),
             Eigen::MatrixXd::Constant(static_cast<int>(names.size()), 1, args.excitation));
-        ForwardController forward(model->getSystem(), passiveActuators, table, recorded, 100,
-                                  args.accuracy);
+        ForwardController forward(model->getSystem(), passiveActuators, table, recorded,
+                                  args.rate_Hz, args.accuracy);
         t0 = std::chrono::steady_clock::now();
         const ControlRunResult r = forward.run(state, args.end_s);
         std::cout << "passive: completed " << r.completed << " " << r.stopReason << " wall "
@@ -242,10 +250,28 @@ int run(const Arguments& args) {
     CompositeActuatorModel actuators(parts);
     InverseController::Options co;
     co.integratorAccuracy = args.accuracy;
+    co.rate_Hz = args.rate_Hz;
     co.prediction = args.instantaneous ? InverseController::Prediction::Instantaneous
                                        : InverseController::Prediction::ImplicitStep;
     co.warn = [](const std::string& m) { std::cerr << "  " << m << "\n"; };
     co.maxWarnings = 5;
+    const auto runStart = std::chrono::steady_clock::now();
+    co.observeStep = [&](const SimTK::State& st, TrackingStep& step) {
+        const GlenohumeralForce gh = model->calcGlenohumeralForce(st);
+        std::cout << "step t " << step.time_s << " wall " << seconds(runStart) << " status "
+                  << static_cast<int>(step.status) << " it " << step.ipoptIterations << " res "
+                  << step.accelerationResidual_mps2 << " GH " << gh.compression_N << " amax "
+                  << step.activations.maxCoeff() << " err";
+        for (size_t l = 0; l < targets.size(); ++l)
+            std::cout << " "
+                      << 1e3 * (step.landmarks_G_m.segment<3>(3 * l) -
+                                step.targets_G_m.segment<3>(3 * l))
+                                   .norm();
+        std::cout << " a";
+        for (int i = 0; i < step.activations.size(); ++i)
+            std::cout << " " << std::round(100 * step.activations[i]);
+        std::cout << std::endl;
+    };
     InverseController controller(model->getSystem(), actuators, targets, co);
     t0 = std::chrono::steady_clock::now();
     controller.initializeActivations(state);
