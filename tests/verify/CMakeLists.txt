@@ -1,6 +1,7 @@
 # shellmuscle-verify: the verification program. Every *Checks.cpp here registers checks of a suite.
 file(GLOB check_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*Checks.cpp)
-add_executable(shellmuscle-verify main.cpp VerifyRegistry.cpp ${check_sources})
+add_executable(shellmuscle-verify main.cpp VerifyRegistry.cpp ThoracoscapularMuscles.cpp
+                                  ${check_sources})
 target_link_libraries(shellmuscle-verify PRIVATE ShellMuscle::opensim ShellMuscle::controllers
                                                  shellmuscle_support shellmuscle_example_cli)
 target_compile_definitions(shellmuscle-verify PRIVATE

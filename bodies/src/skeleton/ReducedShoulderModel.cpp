@@ -161,6 +161,14 @@ ReducedShoulderModel::ReducedShoulderModel(ShoulderModelDescription description,
         if (kept(g))
             touched.insert(g.contactBones.begin(), g.contactBones.end());
     for (const std::string& name : touched) {
+        if (const auto given = options.contactSurfaces.find(name);
+            given != options.contactSurfaces.end()) {
+            if (!given->second)
+                throw Error(describe(d) + ": the contact surface given for bone '" + name +
+                            "' is null");
+            m_surfaces[name] = given->second;
+            continue;
+        }
         if (!d.hasBone(name) || d.getBone(name).mesh.getNumTriangles() == 0)
             continue;
         SignedDistanceGridOptions grid;

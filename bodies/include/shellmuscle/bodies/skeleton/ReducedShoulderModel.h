@@ -36,6 +36,12 @@ struct ReducedShoulderOptions {
     /// survives.
     ShellContactOptions contact = makeDefaultContactOptions();
     double contactOffset_m = 0;
+    /// Contact surfaces (in the bone's frame) of bones whose meshes cannot give one, by bone
+    /// name: these replace the 1 mm grids made from the description's meshes. An imported
+    /// model's meshes are open, so its muscles touch the surfaces they were generated on
+    /// (MuscleGeneratorBone::getContactSurface() of makeImportedMuscleGeneratorBones). Empty =
+    /// every contact bone gets a grid of its mesh.
+    std::map<std::string, std::shared_ptr<const ContactSurface>> contactSurfaces;
     /// A contact bone that a muscle's rest mid-surface already cuts into deeper than this (m) is
     /// left out of that muscle's contact (and noted in getNotes()): the penalty would push the
     /// sheet out through its own attachments, and the rest state has no equilibrium with it.
