@@ -38,6 +38,7 @@ struct Arguments {
     bool gravity = true;
     bool strength = false;
     double sigmaMax_Pa = 1e6;
+    bool physiological = false;
     double accuracy = 1e-4;  // RK-Merson; the controller's 1e-6 costs 8.5x the solves
     bool bending = false;
     bool quasiStatic = false;  // the reference scheme instead of the stepped one
@@ -80,6 +81,9 @@ void addFlags(CLI::App& app, Arguments& a) {
     app.add_flag("--strength", a.strength,
                  "print each muscle's insertion force at activation 1 in the rest posture");
     app.add_option("--sigma-max", a.sigmaMax_Pa, "maximum isometric stress of every muscle (Pa)");
+    app.add_flag("--physiological", a.physiological,
+                 "each muscle's maximum isometric force is its PCSA times sigma_max (thickness "
+                 "texture with a tendon; use with --sigma-max 3.5e5)");
     app.add_option("--accuracy", a.accuracy, "RK-Merson accuracy of the controller's integration")
         ->check(examples::greaterThan(0));
     app.add_flag("--bending", a.bending,
@@ -197,6 +201,7 @@ int run(const Arguments& args) {
     modelOptions.muscleNames = args.muscles;
     modelOptions.gravity = args.gravity;
     modelOptions.sigmaMax_Pa = args.sigmaMax_Pa;
+    modelOptions.physiologicalStrength = args.physiological;
     modelOptions.bending = args.bending;
     modelOptions.scheme =
         args.quasiStatic ? ShellMuscleScheme::QuasiStatic : ShellMuscleScheme::LinearizedImplicit;

@@ -120,8 +120,12 @@ MusclePoseResult MuscleSweepRig::solvePose(const ReducedShoulderModel& model,
     };
     for (const ShellMuscleBodyLoad& l : s.attachmentLoads)
         addMoment(l);
-    for (const ShellMuscleBodyLoad& l : s.contactLoads)
+    Eigen::Vector3d contact_G_N = Eigen::Vector3d::Zero();
+    for (const ShellMuscleBodyLoad& l : s.contactLoads) {
         addMoment(l);
+        contact_G_N += toEigen(l.force_G_N);
+    }
+    out.contactForce_N = contact_G_N.norm();
     // penetration of the solved surface into every bone at its current pose
     BSplineSurface surface = muscles.getShellModel(0).getReferenceSurface();
     surface.setControlPoints(s.x_G);

@@ -50,6 +50,8 @@ struct MusclePoseResult {
     /// Moment about the GH centre on the arm (N m, G) and the tension (N).
     Eigen::Vector3d moment_G_Nm = Eigen::Vector3d::Zero();
     double tension_N = 0;
+    /// Magnitude of the resultant contact force of the bones on the sheet (N, G).
+    double contactForce_N = 0;
     /// Deepest point of the solved mid-surface inside any bone (m, > 0 inside; 0 if none) and
     /// that bone.
     double penetration_m = 0;
@@ -79,8 +81,15 @@ struct MuscleSweepOptions {
                                           ElevationPlane::Flexion};
     /// Parameter samples per direction of the penetration measure (n x n).
     int penetrationSamples = 41;
-    /// The reduced shoulder of every muscle (the scheme is set to QuasiStatic).
-    ReducedShoulderOptions model;
+    /// The reduced shoulder of every muscle (the scheme is set to QuasiStatic); physiological
+    /// strength at 0.35 MPa, one sigma_max for all muscles.
+    ReducedShoulderOptions model = makePhysiologicalOptions();
+    static ReducedShoulderOptions makePhysiologicalOptions() {
+        ReducedShoulderOptions o;
+        o.sigmaMax_Pa = kPhysiologicalSigmaMax_Pa;
+        o.physiologicalStrength = true;
+        return o;
+    }
 };
 
 /// The rig over a set of generated muscles on one model.

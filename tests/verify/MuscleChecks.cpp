@@ -5,7 +5,8 @@
 // Rows per model (prefix default. or tsm.):
 //   <muscle>.max_isometric_force_N   insertion tension at activation 1 in the rest posture
 //                                    against the reference (the imported model's
-//                                    max_isometric_force), within 10 %
+//                                    max_isometric_force; the default definitions' PCSA times
+//                                    the sheets' sigma_max), within 10 %
 //   <muscle>.penetration_m           deepest point of the solved sheet in any bone over every
 //                                    pose of the sweeps (<= 1 mm)
 //   <muscle>.failed_solves           solves without equilibrium in the sweeps (0)
@@ -109,7 +110,7 @@ double extreme(const MuscleElevationSweep& s, double from_deg, double to_deg, bo
     return value;
 }
 
-std::vector<Row> checkModel(const ModelMuscles& m) {
+std::vector<Row> checkModel(const ModelMuscles& m, bool strength, bool motion) {
     std::vector<Row> rows;
     test::MuscleSweepOptions options;
     options.model.contactSurfaces = m.contactSurfaces;
@@ -122,17 +123,21 @@ std::vector<Row> checkModel(const ModelMuscles& m) {
     for (int k = 0; k < static_cast<int>(m.muscles.size()); ++k) {
         const GeneratedMuscle& g = m.muscles[k];
         const std::string p = m.prefix + g.name + ".";
-        // strength
-        const MusclePoseResult full = rig.calcRestPose(k, 1.0);
-        const auto ref = m.referenceForce_N.find(g.name);
-        std::fprintf(stderr, "%s%-26s strength: %8.1f N at activation 1 (reference %s N)%s\n",
-                     m.prefix.c_str(), g.name.c_str(), full.solved ? full.tension_N : NAN,
-                     ref != m.referenceForce_N.end() ? std::to_string(ref->second).c_str() : "-",
-                     full.solved ? "" : (" not solved: " + full.failure).c_str());
-        if (ref != m.referenceForce_N.end())
-            rows.push_back(match(p + "max_isometric_force_N", ref->second,
-                                 full.solved ? full.tension_N : NAN, kStrengthTolerance));
-        if (!rig.crossesGlenohumeral(k))
+        if (strength) {
+            const MusclePoseResult full = rig.calcRestPose(k, 1.0);
+            const auto ref = m.referenceForce_N.find(g.name);
+            std::fprintf(
+                stderr,
+                "%s%-26s strength: %8.1f N at activation 1 (reference %s N; bone contact %.1f "
+                "N)%s\n",
+                m.prefix.c_str(), g.name.c_str(), full.solved ? full.tension_N : NAN,
+                ref != m.referenceForce_N.end() ? std::to_string(ref->second).c_str() : "-",
+                full.contactForce_N, full.solved ? "" : (" not solved: " + full.failure).c_str());
+            if (ref != m.referenceForce_N.end())
+                rows.push_back(match(p + "max_isometric_force_N", ref->second,
+                                     full.solved ? full.tension_N : NAN, kStrengthTolerance));
+        }
+        if (!motion || !rig.crossesGlenohumeral(k))
             continue;
         const std::vector<MuscleElevationSweep> sweeps = rig.calcSweeps(k);
         int failed = 0;
@@ -210,7 +215,7 @@ std::vector<Row> checkModel(const ModelMuscles& m) {
     return rows;
 }
 
-std::vector<Row> checkDefaultModel(const Options& options) {
+std::vector<Row> checkDefaultModel(bool strength, bool motion) {
     ModelMuscles m;
     m.prefix = "default.";
     m.model = loadDefaultShoulderModel();
@@ -218,17 +223,20 @@ std::vector<Row> checkDefaultModel(const Options& options) {
     muscleOptions.useCache = true;
     m.muscles = loadDefaultMuscles(m.model, muscleOptions);
     m.definitions = MuscleDefinitionFile::read(findDefaultMuscleDefinitionFile(), m.model);
+    // the definition's PCSA at the sheets' sigma_max
+    const double sigmaMax_Pa = test::MuscleSweepOptions().model.sigmaMax_Pa;
+    for (const MuscleSegmentDefinition& d : m.definitions)
+        if (d.pcsa_m2 > 0)
+            m.referenceForce_N[d.name] = d.pcsa_m2 * sigmaMax_Pa;
     for (const MuscleGeneratorBone& b : makeMuscleGeneratorBones(m.model))
         m.bones.push_back({b.name, b.exactSurface ? b.exactSurface : b.surface});
-    (void)options;
-    return checkModel(m);
+    return checkModel(m, strength, motion);
 }
 
-std::vector<Row> checkThoracoscapularModel(const Options& options) {
+std::vector<Row> checkThoracoscapularModel(bool strength, bool motion) {
     if (std::vector<Row> missing; !hasSharedData(getThoracoscapularModelFile(),
                                                  "thoracoscapular model: muscle rows", missing))
         return missing;
-    (void)options;
     const std::vector<std::string> names = {"Supraspinatus_A",
                                             "Supraspinatus_P",
                                             "Infraspinatus_S",
@@ -272,14 +280,20 @@ std::vector<Row> checkThoracoscapularModel(const Options& options) {
     for (const MuscleGeneratorBone& b : tsm.bones)
         if (b.surface)
             m.contactSurfaces[b.name] = b.contactSurface ? b.contactSurface : b.surface;
-    const std::vector<Row> more = checkModel(m);
+    const std::vector<Row> more = checkModel(m, strength, motion);
     rows.insert(rows.end(), more.begin(), more.end());
     return rows;
 }
 
 }  // namespace
 
-SHELLMUSCLE_VERIFY_CHECK("muscles", "default_model", checkDefaultModel);
-SHELLMUSCLE_VERIFY_CHECK("muscles", "thoracoscapular_model", checkThoracoscapularModel);
+SHELLMUSCLE_VERIFY_CHECK("muscles", "default_strength",
+                         [](const Options&) { return checkDefaultModel(true, false); });
+SHELLMUSCLE_VERIFY_CHECK("muscles", "default_motion",
+                         [](const Options&) { return checkDefaultModel(false, true); });
+SHELLMUSCLE_VERIFY_CHECK("muscles", "thoracoscapular_strength",
+                         [](const Options&) { return checkThoracoscapularModel(true, false); });
+SHELLMUSCLE_VERIFY_CHECK("muscles", "thoracoscapular_motion",
+                         [](const Options&) { return checkThoracoscapularModel(false, true); });
 
 }  // namespace shellmuscle::verify

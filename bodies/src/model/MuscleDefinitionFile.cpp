@@ -177,6 +177,17 @@ std::vector<MuscleSegmentDefinition> MuscleDefinitionFile::parse(
                 ctx.fail(path + "/thickness_m", "expected a positive number");
             def.thickness_m = j["thickness_m"].get<double>();
         }
+        if (j.contains("pcsa_m2")) {
+            if (!j["pcsa_m2"].is_number() || !(j["pcsa_m2"].get<double>() > 0))
+                ctx.fail(path + "/pcsa_m2", "expected a positive number");
+            def.pcsa_m2 = j["pcsa_m2"].get<double>();
+        }
+        if (j.contains("tendonFraction")) {
+            if (!j["tendonFraction"].is_number() || !(j["tendonFraction"].get<double>() >= 0) ||
+                !(j["tendonFraction"].get<double>() <= 0.8))
+                ctx.fail(path + "/tendonFraction", "expected a number in [0, 0.8]");
+            def.tendonFraction = j["tendonFraction"].get<double>();
+        }
         if (j.contains("contactBones")) {
             if (!j["contactBones"].is_array())
                 ctx.fail(path + "/contactBones", "expected an array");

@@ -97,6 +97,9 @@ OpenSimMuscleAttachmentRule::OpenSimMuscleAttachmentRule(const ShoulderModelDesc
             "OpenSimMuscleAttachmentRule: tension, aspect, widths, ratio, projection "
             "distance, thickness and normal turn must be positive, the curve smoothing width "
             ">= 0 (maxWidth_m >= minWidth_m)");
+    if (!(o.maxTendonFraction >= 0 && o.maxTendonFraction <= 0.8))
+        throw Error("OpenSimMuscleAttachmentRule: maxTendonFraction must be in [0, 0.8], got " +
+                    std::to_string(o.maxTendonFraction));
     if (o.numCurvePoints < 3 || o.numCurvePoints % 2 == 0)
         throw Error("OpenSimMuscleAttachmentRule: numCurvePoints must be odd and >= 3, got " +
                     std::to_string(o.numCurvePoints));
@@ -294,6 +297,13 @@ OpenSimMuscleAttachments OpenSimMuscleAttachmentRule::spread(
     MuscleSegmentDefinition& def = out.definition;
     def.name = name;
     def.thickness_m = o.thickness_m;
+    def.pcsa_m2 = out.pcsa_m2;
+    // the tendon's share of the musculotendon length at optimal fibre length (step 4b)
+    const double fibre_m = path.optimalFiberLength_m * std::cos(path.pennationAngle_rad);
+    if (path.tendonSlackLength_m >= 0 && fibre_m > 0)
+        def.tendonFraction =
+            std::clamp(path.tendonSlackLength_m / (path.tendonSlackLength_m + fibre_m), 0.0,
+                       o.maxTendonFraction);
     def.origin.bone = points.front().bone;
     double spread_m = 0;
     def.origin.p_B_m = spreadEnd(name, def.origin.bone, points.front().p_B_m, out.originDirection_G,

@@ -189,16 +189,21 @@ ReducedShoulderModel::ReducedShoulderModel(ShoulderModelDescription description,
             continue;
         if (!g.restSurface)
             throw Error(describe(d) + ": muscle '" + g.name + "' has no rest surface");
-        double thickness_m = 5e-3;
-        for (const MuscleSegmentDefinition& def : definitions)
-            if (def.name == g.name)
-                thickness_m = def.thickness_m;
+        const MuscleSegmentDefinition* def = nullptr;
+        for (const MuscleSegmentDefinition& candidate : definitions)
+            if (candidate.name == g.name)
+                def = &candidate;
+        const double thickness_m = def ? def->thickness_m : 5e-3;
         MuscleFields fields;
         fields.setThickness_m(thickness_m);
         fields.setSigmaMax_Pa(options.sigmaMax_Pa);
         const BSplineSurface surface = options.refinementU > 1
                                            ? g.restSurface->refine(options.refinementU, 1)
                                            : *g.restSurface;
+        const auto material = std::make_shared<MuscleShellMaterial>();
+        // the muscle's capacity, the force scale of its Newton tolerance
+        double capacity_N =
+            options.sigmaMax_Pa * thickness_m * calcInsertionWidth_m(*g.restSurface);
         // the generator's fibre field lives on the generated surface; a refined sheet gets the
         // same Laplace problem (origin edge to insertion edge) solved on its own surface
         if (options.refinementU > 1)
@@ -206,9 +211,17 @@ ReducedShoulderModel::ReducedShoulderModel(ShoulderModelDescription description,
                 surface, ShellEdge::UMin, ShellEdge::UMax));
         else if (g.fibreField)
             fields.setFibreDirectionField(g.fibreField);
+        if (options.physiologicalStrength && def && def->pcsa_m2 > 0 && options.sigmaMax_Pa > 0) {
+            MuscleStrengthOptions strength = options.strength;
+            strength.maxIsometricForce_N = def->pcsa_m2 * options.sigmaMax_Pa;
+            strength.sigmaMax_Pa = options.sigmaMax_Pa;
+            strength.tendonFraction = def->tendonFraction;
+            MuscleStrengthProfile::calc(surface, *material, strength, &fields).applyTo(fields);
+            capacity_N = strength.maxIsometricForce_N;
+        }
         ShellModelOptions shell = ShellMuscle::makeDefaultShellOptions();
         shell.bending = options.bending;
-        ShellMuscle muscle(g.name, surface, std::make_shared<MuscleShellMaterial>(), fields, shell);
+        ShellMuscle muscle(g.name, surface, material, fields, shell);
         if (options.refinementU > 1) {
             // the generator attaches the edge rows u = 0 and u = 1, which refinement keeps
             if (static_cast<int>(g.originControlPoints.size()) != g.restSurface->getNumV() ||
@@ -241,8 +254,7 @@ ReducedShoulderModel::ReducedShoulderModel(ShoulderModelDescription description,
         muscle.setContactOptions(options.contact, options.contactOffset_m);
         ShellNewtonOptions newton = ShellMuscle::makeDefaultNewtonOptions();
         newton.residualTolerance = options.newtonResidualTolerance;
-        newton.minForceScale_N =
-            options.sigmaMax_Pa * thickness_m * calcInsertionWidth_m(*g.restSurface);
+        newton.minForceScale_N = capacity_N;
         newton.maxIterations = options.newtonMaxIterations;
         newton.incrementTolerance = options.newtonIncrementTolerance;
         newton.lineSearch = ShellLineSearch::Backtracking;

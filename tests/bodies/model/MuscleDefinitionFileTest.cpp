@@ -58,6 +58,24 @@ TEST(MuscleDefinitionFile, ReportsBadInput) {
     bad = good;
     bad.replace(bad.find("narrowToNarrow"), 14, "round");
     EXPECT_THROW(MuscleDefinitionFile::parse(head + bad + "]}", "t.json", model), Error);
+    // strength fields: optional, PCSA positive, tendon fraction in [0, 0.8]
+    const std::string strong = R"({"name": "m", "shape": "narrowToNarrow", "pcsa_m2": 0.0005,
+           "tendonFraction": 0.3,)" +
+                               good.substr(good.find("\"origin\""));
+    const auto parsed = MuscleDefinitionFile::parse(head + strong + "]}", "t.json", model);
+    ASSERT_EQ(parsed.size(), 1u);
+    EXPECT_DOUBLE_EQ(parsed[0].pcsa_m2, 0.0005);
+    EXPECT_DOUBLE_EQ(parsed[0].tendonFraction, 0.3);
+    const auto plain = MuscleDefinitionFile::parse(head + good + "]}", "t.json", model);
+    EXPECT_DOUBLE_EQ(plain[0].pcsa_m2, 0.0);
+    EXPECT_DOUBLE_EQ(plain[0].tendonFraction, 0.2);
+    for (const char* wrong : {"\"pcsa_m2\": 0.0005,", "\"tendonFraction\": 0.3,"}) {
+        std::string b = strong;
+        const std::string w = wrong;
+        b.replace(b.find(w), w.size(),
+                  w[1] == 'p' ? "\"pcsa_m2\": -1," : "\"tendonFraction\": 0.9,");
+        EXPECT_THROW(MuscleDefinitionFile::parse(head + b + "]}", "t.json", model), Error) << b;
+    }
     bad = good;
     bad.replace(bad.find("\"humerus\""), 9, "\"femur\"");
     EXPECT_THROW(MuscleDefinitionFile::parse(head + bad + "]}", "t.json", model), Error);

@@ -101,6 +101,7 @@ TEST(OpenSimMuscleAttachments, OriginCurveLiesOnTheFlatBoneWithThePcsaWidthAcros
     const double width = 0.03;  // sqrt(PCSA) with PCSA = 9 cm^2
     const OpenSimMuscleAttachments a = rule.spread(makePath(model, width * width * kTension));
     EXPECT_NEAR(a.pcsa_m2, width * width, 1e-15);
+    EXPECT_NEAR(a.definition.pcsa_m2, width * width, 1e-15);
     EXPECT_NEAR(a.originWidth_m, width, 1e-12);
     EXPECT_FALSE(a.widthClamped);
     const Eigen::Matrix3Xd& c = a.definition.origin.p_B_m;
@@ -120,6 +121,28 @@ TEST(OpenSimMuscleAttachments, OriginCurveLiesOnTheFlatBoneWithThePcsaWidthAcros
     EXPECT_LT((a.originDirection_G - line).norm(), 1e-12);
     EXPECT_LT((a.insertionDirection_G + line).norm(), 1e-12);
     EXPECT_NEAR(a.originProjection_m, 0.0, 1e-12);
+}
+
+TEST(OpenSimMuscleAttachments, StrengthIsThePcsaAndTheTendonShareOfTheLength) {
+    const ShoulderModelDescription model = makeModel();
+    const OpenSimMuscleAttachmentRule rule = makeRule(model);
+    MusclePathDescription path = makePath(model, 0.03 * 0.03 * kTension);
+    // no fibre length: the definition's default tendon fraction
+    EXPECT_DOUBLE_EQ(rule.spread(path).definition.tendonFraction, 0.2);
+    // L_ts / (L_ts + L_opt cos alpha) = 0.05 / (0.05 + 0.2 cos 60 deg) = 1/3
+    path.tendonSlackLength_m = 0.05;
+    path.optimalFiberLength_m = 0.2;
+    path.pennationAngle_rad = M_PI / 3;
+    const MuscleSegmentDefinition d = rule.spread(path).definition;
+    EXPECT_NEAR(d.tendonFraction, 1.0 / 3.0, 1e-12);
+    EXPECT_NEAR(d.pcsa_m2, 0.03 * 0.03, 1e-15);
+    // a long tendon is bounded by maxTendonFraction
+    path.tendonSlackLength_m = 2.0;
+    EXPECT_DOUBLE_EQ(rule.spread(path).definition.tendonFraction,
+                     rule.getOptions().maxTendonFraction);
+    OpenSimAttachmentOptions wrong;
+    wrong.maxTendonFraction = 0.9;
+    EXPECT_THROW(makeRule(model, wrong), Error);
 }
 
 TEST(OpenSimMuscleAttachments, InsertionCurveFollowsTheCurvedBone) {

@@ -36,6 +36,14 @@ struct MuscleSegmentDefinition {
     /// Muscle thickness (m), > 0 (kept for the muscle's material; the generation solve uses
     /// MuscleGeneratorOptions::sheetThickness_m).
     double thickness_m = 5e-3;
+    /// Physiological cross-section area (m^2), >= 0; 0 = not known. Not used by the generation:
+    /// a muscle built from the result that is given a sigma_max gets the maximum isometric force
+    /// pcsa_m2 * sigma_max through a thickness texture (MuscleStrengthProfile) instead of the
+    /// uniform thickness_m.
+    double pcsa_m2 = 0;
+    /// Fraction of the muscle's length, from the insertion, that is tendon (in [0, 0.8]); used with
+    /// pcsa_m2 (MuscleStrengthOptions::tendonFraction). Default 0.2.
+    double tendonFraction = 0.2;
 };
 
 }  // namespace shellmuscle

@@ -16,7 +16,9 @@ namespace shellmuscle {
 ///
 /// Format (`"format": "shellmuscle-muscle-definitions"`, formatVersion 1): `muscles` is a list of
 /// objects with `name`, `shape` (broadToBroad, broadToNarrow, narrowToNarrow), optional
-/// `thickness_m` (default 5e-3), optional `contactBones` (bone names; default all), and `origin`
+/// `thickness_m` (default 5e-3), optional `pcsa_m2` (physiological cross-section area, > 0) and
+/// `tendonFraction` (in [0, 0.8], default 0.2; MuscleSegmentDefinition), optional
+/// `contactBones` (bone names; default all), and `origin`
 /// and `insertion`, each `{"bone": name, "points": [...]}`. A point is
 ///   p = sum_i w_i L_i + offset_m + R offset_headRadii + L offset_humerusLengths
 /// (all in the bone frame), with `landmarks` {name: weight} of that bone (weights summing to 1),

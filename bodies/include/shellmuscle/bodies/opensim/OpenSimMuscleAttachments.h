@@ -64,6 +64,8 @@ struct OpenSimAttachmentOptions {
     bool originAlongBoneToVia = true;
     /// Muscle thickness given to the definitions (m; MuscleSegmentDefinition::thickness_m).
     double thickness_m = 5e-3;
+    /// Largest tendon fraction given to a definition (step 4b), in [0, 0.8].
+    double maxTendonFraction = 0.7;
 };
 
 /// The surface-muscle definition made from one muscle path, and what the rule did.
@@ -104,6 +106,11 @@ struct OpenSimMuscleAttachments {
 ///     bounded to [minWidth_m, maxWidth_m], insertion width insertionWidthRatio times that (at
 ///     least minWidth_m). Shape: BroadToBroad if both ends are at least broadWidth_m wide,
 ///     BroadToNarrow if only the origin is, NarrowToNarrow otherwise.
+///  4b. Strength: the definition's pcsa_m2 is that PCSA and its tendonFraction the tendon's
+///     share of the musculotendon length at optimal fibre length, L_ts / (L_ts + L_opt cos
+///     alpha) (tendon slack length, optimal fibre length, pennation angle of the path), at most
+///     maxTendonFraction. A sheet built with sigma_max = specificTension_Pa then has the path's
+///     maximum isometric force, and its belly is as long as the line model's fibres.
 ///  5. Spreading: the line of action d at an end is the unit vector towards the next path point
 ///     (origin) or the previous one (insertion) that lies more than 1 mm away. From the
 ///     projected point the curve is marched along the bone in both directions a = n x d (n the

@@ -6,6 +6,7 @@
 #include <shellmuscle/bodies/model/DefaultMuscles.h>
 #include <shellmuscle/bodies/model/ShoulderModelDescription.h>
 #include <shellmuscle/contact/ShellContactTerm.h>
+#include <shellmuscle/fields/MuscleStrengthProfile.h>
 #include <shellmuscle/generation/MuscleGenerator.h>
 #include <shellmuscle/simbody/ShellMuscleSubsystem.h>
 
@@ -20,6 +21,10 @@
 namespace shellmuscle {
 
 /// Settings of ReducedShoulderModel.
+/// The common specific tension of skeletal muscle (Pa), the one OpenSimMuscleAttachmentRule turns
+/// an imported model's maximum isometric force into a PCSA with (models use 0.3-1.0 MPa).
+inline constexpr double kPhysiologicalSigmaMax_Pa = 0.35e6;
+
 struct ReducedShoulderOptions {
     /// Gravity (the description's gravity_T_mps2) on or off.
     bool gravity = true;
@@ -46,11 +51,21 @@ struct ReducedShoulderOptions {
     /// left out of that muscle's contact (and noted in getNotes()): the penalty would push the
     /// sheet out through its own attachments, and the rest state has no equilibrium with it.
     double maxRestPenetration_m = 1e-3;
-    /// Maximum isometric stress of every muscle (Pa). 1 MPa, the top of the 0.3-1.0 MPa that
-    /// musculoskeletal models use: the generated sheets have a uniform thickness, so a muscle's
-    /// force is sigma_max t w with w its narrow insertion width (6 mm for a point attachment),
-    /// far below its PCSA; at lower stresses the arm cannot be lifted against gravity.
+    /// Maximum isometric stress of every muscle's belly (Pa), one value for all muscles. 1 MPa,
+    /// the top of the 0.3-1.0 MPa that musculoskeletal models use: a uniform sheet's force is
+    /// sigma_max t w with w its narrowest section (6 mm for a point attachment), far below its
+    /// PCSA, and at lower stresses the arm cannot be lifted against gravity. With
+    /// physiologicalStrength, 0.35 MPa (kPhysiologicalSigmaMax_Pa) is the usual choice.
     double sigmaMax_Pa = 1e6;
+    /// When true, a muscle whose definition gives a PCSA (MuscleSegmentDefinition::pcsa_m2) gets
+    /// the maximum isometric force PCSA * sigmaMax_Pa: a thickness texture whose belly section is
+    /// the PCSA and a tendon at the insertion that carries that force (MuscleStrengthProfile; the
+    /// definition's tendonFraction). Otherwise the sheet has the uniform thickness of its
+    /// definition. False by default: the tracking controllers are tuned to the uniform sheets.
+    bool physiologicalStrength = false;
+    /// The belly-tendon blend and the tendon strain of the strength profile (its force, sigma_max
+    /// and tendon fraction come from the muscle's definition and sigmaMax_Pa).
+    MuscleStrengthOptions strength;
     /// Newton settings of the muscles' solves (ShellNewtonOptions; full Newton, backtracking line
     /// search). Residual 5e-4 relative (of the largest force in the shell): the muscle default
     /// 1e-10 is out of reach on the interpolated bone grids (C1 distance), where Newton
@@ -110,14 +125,16 @@ struct ReducedShoulderOptions {
 /// - gravity (optional) and the generated muscles in a ShellMuscleSubsystem: reference surface =
 ///   the generated rest surface, origin and insertion control points attached to their bones,
 ///   contact with the muscle's contact bones (the generator's 1 mm signed-distance grids), fibre
-///   direction from the generated Laplace field, thickness from the muscle's definition (a
+///   direction from the generated Laplace field, thickness from the muscle's definition: a
+///   strength profile from its PCSA (physiologicalStrength), else its uniform thickness (a
 ///   contact bone the rest surface already cuts into is left out, see maxRestPenetration_m).
 /// No Simbody constraints, so the unconstrained M^-1 the inverse controller uses is exact.
 /// Neither copyable nor movable (Simbody subsystems refer to their system).
 class ReducedShoulderModel {
 public:
     /// @param muscles      generated muscles (e.g. loadDefaultMuscles()) in the rest posture
-    /// @param definitions  their definitions (for the thickness; a muscle without one gets 5 mm)
+    /// @param definitions  their definitions (PCSA, tendon fraction and thickness; a muscle
+    ///                     without one gets a uniform 5 mm)
     /// @throws shellmuscle::Error for a missing bone, a muscle on an unknown bone, an unknown
     ///         name in options.muscleNames, a non-positive mass or invalid options
     ReducedShoulderModel(ShoulderModelDescription description,
