@@ -139,6 +139,35 @@ std::vector<Row> checkModel(const ModelMuscles& m, bool strength, bool motion) {
         }
         if (!motion || !rig.crossesGlenohumeral(k))
             continue;
+        // the straight lines between the attachment curves (fibre i from origin sample i to
+        // insertion sample i, the curves resampled to the same count), for telling the
+        // attachments' share of a moment arm from the sheet's path
+        {
+            const int n = 9;
+            const auto sample = [](const Eigen::Matrix3Xd& c, double t) {
+                const double x = t * (c.cols() - 1);
+                const int i = std::min(static_cast<int>(x), static_cast<int>(c.cols()) - 2);
+                return Eigen::Vector3d((1 - (x - i)) * c.col(i) + (x - i) * c.col(i + 1));
+            };
+            std::fprintf(stderr, "%s%-26s straight lines at rest (mm):", m.prefix.c_str(),
+                         g.name.c_str());
+            for (const ElevationPlane plane :
+                 {ElevationPlane::Coronal, ElevationPlane::Scapular, ElevationPlane::Flexion}) {
+                const Eigen::Vector3d axis = rig.getElevationAxis(plane);
+                double sum = 0;
+                for (int i = 0; i < n; ++i) {
+                    const double t = static_cast<double>(i) / (n - 1);
+                    const bool originOnArm = g.originBone == "humerus" || g.originBone == "forearm";
+                    const Eigen::Vector3d arm =
+                        sample(originOnArm ? g.originCurve_G : g.insertionCurve_G, t);
+                    const Eigen::Vector3d other =
+                        sample(originOnArm ? g.insertionCurve_G : g.originCurve_G, t);
+                    sum += (arm - rig.getCentre_G()).cross((other - arm).normalized()).dot(axis);
+                }
+                std::fprintf(stderr, " %s %.1f", test::getElevationPlaneName(plane), 1e3 * sum / n);
+            }
+            std::fprintf(stderr, "\n");
+        }
         const std::vector<MuscleElevationSweep> sweeps = rig.calcSweeps(k);
         int failed = 0;
         double depth = 0;
@@ -237,25 +266,18 @@ std::vector<Row> checkThoracoscapularModel(bool strength, bool motion) {
     if (std::vector<Row> missing; !hasSharedData(getThoracoscapularModelFile(),
                                                  "thoracoscapular model: muscle rows", missing))
         return missing;
-    const std::vector<std::string> names = {"Supraspinatus_A",
-                                            "Supraspinatus_P",
-                                            "Infraspinatus_S",
-                                            "Infraspinatus_I",
-                                            "TeresMinor",
-                                            "Subscapularis_S",
-                                            "Subscapularis_M",
-                                            "Subscapularis_I",
-                                            "DeltoideusClavicle_A",
-                                            "DeltoideusScapula_M",
-                                            "DeltoideusScapula_P",
-                                            "TeresMajor",
-                                            "Coracobrachialis",
-                                            "PectoralisMajorClavicle_S",
-                                            "PectoralisMajorThorax_I",
-                                            "PectoralisMajorThorax_M",
-                                            "LatissimusDorsi_S",
-                                            "LatissimusDorsi_M",
-                                            "LatissimusDorsi_I"};
+    const std::vector<std::string> names = {
+        "Supraspinatus_A", "Supraspinatus_P", "Infraspinatus_S", "Infraspinatus_I", "TeresMinor",
+        "Subscapularis_S", "Subscapularis_M", "Subscapularis_I", "DeltoideusClavicle_A",
+        "DeltoideusScapula_M", "DeltoideusScapula_P", "TeresMajor", "Coracobrachialis",
+        "PectoralisMajorClavicle_S", "PectoralisMajorThorax_I", "PectoralisMajorThorax_M",
+        "LatissimusDorsi_S", "LatissimusDorsi_M", "LatissimusDorsi_I",
+        // scapulothoracic
+        "TrapeziusScapula_S", "TrapeziusScapula_M", "TrapeziusScapula_I", "TrapeziusClavicle_S",
+        "SerratusAnterior_S", "SerratusAnterior_M", "SerratusAnterior_I", "Rhomboideus_S",
+        "Rhomboideus_I", "LevatorScapulae", "PectoralisMinor",
+        // biarticular
+        "TRIlong", "BIC_long", "BIC_brevis"};
     DefaultMuscleOptions muscleOptions;
     muscleOptions.useCache = true;
     ThoracoscapularMuscles tsm = loadThoracoscapularMuscles(names, muscleOptions);
