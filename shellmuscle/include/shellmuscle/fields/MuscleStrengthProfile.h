@@ -26,7 +26,7 @@ struct MuscleStrengthOptions {
     /// (0, 0.5]: a C1 basis cannot carry a jump of the tendon ratio (MuscleFields).
     double transitionFraction = 0.1;
     /// Tendon strain at the maximum isometric force (dimensionless), > 0. Default 0.033, the
-    /// usual Hill-model value (3-5 % in /work/shared/REFERENCES.md).
+    /// usual Hill-model value (3-5 % in ../shared/REFERENCES.md).
     double tendonStrainAtMaxForce = 0.033;
     /// Sections across the sheet (iso-u curves) sampled along u (>= 2).
     int numSamples = 65;
