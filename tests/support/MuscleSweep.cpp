@@ -52,6 +52,7 @@ MuscleSweepRig::MuscleSweepRig(ShoulderModelDescription description,
         for (const std::string& b : g.contactBones)
             if (auto s = all.findContactSurface(b))
                 m_options.model.contactSurfaces[b] = s;
+    m_notes = all.getNotes();
     m_centre_G = all.getGlenohumeralCentre_G_m();
     const Eigen::Matrix3d R_GT = m_description.getBone(bone::kThorax).X_TB.linear();
     const Eigen::Vector3d x_T = R_GT.col(0), z_T = R_GT.col(2);

@@ -102,6 +102,9 @@ public:
                    std::vector<MuscleSweepBone> measureBones, const MuscleSweepOptions& options);
 
     const std::vector<GeneratedMuscle>& getMuscles() const { return m_muscles; }
+    /// What the reduced shoulder left out or changed (ReducedShoulderModel::getNotes(), e.g. a
+    /// contact bone a rest surface cuts into).
+    const std::vector<std::string>& getNotes() const { return m_notes; }
     /// True when the muscle crosses the glenohumeral joint (one end on the girdle or thorax, the
     /// other on the humerus or the forearm).
     bool crossesGlenohumeral(int muscle) const;
@@ -127,6 +130,7 @@ private:
     Eigen::Vector3d m_centre_G = Eigen::Vector3d::Zero();
     Eigen::Vector3d m_coronal = Eigen::Vector3d::Zero(), m_scapular = Eigen::Vector3d::Zero(),
                     m_flexion = Eigen::Vector3d::Zero();
+    std::vector<std::string> m_notes;
     Eigen::Vector3d m_distal_H = Eigen::Vector3d::Zero();  ///< humerus frame, unit
     double m_side = 1;                                     ///< +1 right arm, -1 left
 };

@@ -115,6 +115,8 @@ std::vector<Row> checkModel(const ModelMuscles& m, bool strength, bool motion) {
     test::MuscleSweepOptions options;
     options.model.contactSurfaces = m.contactSurfaces;
     const MuscleSweepRig rig(m.model, m.muscles, m.definitions, m.bones, options);
+    for (const std::string& note : rig.getNotes())
+        std::fprintf(stderr, "%snote: %s\n", m.prefix.c_str(), note.c_str());
     std::fprintf(stderr, "%smoment arms (mm) at activation %.2f about the elevation axis, angles",
                  m.prefix.c_str(), options.activation);
     for (double a : options.angles_deg)
