@@ -1,7 +1,7 @@
 # Bones, meshes, distance queries, joints and ligaments, model descriptions and files, the Simbody
 # shoulder skeletons.
 shellmuscle_add_library(bodies
-    LAYERS mesh distance model forces skeleton
+    LAYERS mesh distance model forces skeleton scenario
     PUBLIC_DEPENDS ShellMuscle::simbody Eigen3::Eigen SimTKsimbody SimTKmath SimTKcommon
     PRIVATE_DEPENDS assimp::assimp ccd ZLIB::ZLIB nlohmann_json::nlohmann_json tinyxml2::tinyxml2
     INSTALL_HEADERS)

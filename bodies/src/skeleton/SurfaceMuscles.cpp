@@ -87,6 +87,11 @@ std::vector<std::string> addSurfaceMuscles(
         if (std::none_of(muscles.begin(), muscles.end(),
                          [&](const GeneratedMuscle& m) { return m.name == name; }))
             throw Error(describe(d) + ": no generated muscle named '" + name + "'");
+    for (const auto& texture : options.activationScaleTextures)
+        if (std::none_of(muscles.begin(), muscles.end(),
+                         [&](const GeneratedMuscle& m) { return m.name == texture.first; }))
+            throw Error(describe(d) + ": activation-scale texture for '" + texture.first +
+                        "', which is no generated muscle");
     auto kept = [&](const GeneratedMuscle& g) {
         return wanted.empty() || wanted.count(g.name) > 0;
     };
@@ -135,6 +140,9 @@ std::vector<std::string> addSurfaceMuscles(
         MuscleFields fields;
         fields.setThickness_m(thickness_m);
         fields.setSigmaMax_Pa(options.sigmaMax_Pa);
+        if (const auto texture = options.activationScaleTextures.find(g.name);
+            texture != options.activationScaleTextures.end())
+            fields.setActivationScaleTexture(texture->second);
         const BSplineSurface surface = options.refinementU > 1
                                            ? g.restSurface->refine(options.refinementU, 1)
                                            : *g.restSurface;

@@ -6,6 +6,7 @@
 #include <shellmuscle/bodies/model/ShoulderModelDescription.h>
 #include <shellmuscle/contact/ContactSurface.h>
 #include <shellmuscle/contact/ShellContactTerm.h>
+#include <shellmuscle/fields/Texture.h>
 #include <shellmuscle/generation/MuscleGenerator.h>
 #include <shellmuscle/simbody/ShellMuscleSubsystem.h>
 
@@ -82,6 +83,10 @@ struct SurfaceMuscleOptions {
     /// Each kept muscle is added this many times (>= 1; copies named "<name>#2", ...), e.g. to
     /// measure how the cost grows with the number of muscles.
     int copies = 1;
+    /// Activation-scale textures by muscle name (MuscleFields::setActivationScaleTexture: 1
+    /// intact, 0 paralysed), e.g. ScenarioModel::activationScaleTextures; muscles not listed are
+    /// intact. A name that is no generated muscle is an error.
+    std::map<std::string, Texture> activationScaleTextures;
 
     static ShellContactOptions makeDefaultContactOptions();
 };
