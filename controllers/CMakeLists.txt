@@ -1,7 +1,7 @@
 # Actuator models and activation dynamics, motion input and targets, the Ipopt tracking
 # controller, forward controllers and the control loop they share.
 shellmuscle_add_library(controllers
-    LAYERS actuators motion inverse forward loop
+    LAYERS actuators motion inverse forward loop study
     PUBLIC_DEPENDS ShellMuscle::bodies
     PRIVATE_DEPENDS PkgConfig::IPOPT
     INSTALL_HEADERS)

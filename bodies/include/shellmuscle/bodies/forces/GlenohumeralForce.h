@@ -2,6 +2,8 @@
 /// @file
 /// The glenohumeral joint force on the humerus, resolved in the glenoid frame.
 
+#include <shellmuscle/bodies/model/ShoulderModelDescription.h>
+
 #include <Eigen/Core>
 
 #include <string>
@@ -41,5 +43,13 @@ struct GlenohumeralForce {
     /// displacement_anterior_mm.
     std::vector<double> getCsvValues() const;
 };
+
+/// The force f_Sc_N (N, scapula frame) that the scapula exerts on the humerus through the head
+/// centre p_ScHead_m (m, scapula frame), resolved as GlenohumeralForce says along the axes of
+/// `glenoid`, with its rim test; for joints whose reaction is not a spring (a ball joint's
+/// reaction, e.g. ReducedShoulderModel's), so displacement_m is zero and f_G_N is left zero.
+GlenohumeralForce resolveGlenohumeralForce(const Eigen::Vector3d& f_Sc_N,
+                                           const Eigen::Vector3d& p_ScHead_m,
+                                           const GlenoidDescription& glenoid);
 
 }  // namespace shellmuscle
