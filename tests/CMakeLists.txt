@@ -79,7 +79,7 @@ foreach(layer mesh distance model forces skeleton scenario)
     shellmuscle_add_tests(bodies ${layer} ShellMuscle::opensim shellmuscle_support)
 endforeach()
 shellmuscle_add_tests(bodies opensim ShellMuscle::opensim shellmuscle_support)
-foreach(layer actuators motion inverse forward)
+foreach(layer actuators motion inverse forward study)
     shellmuscle_add_tests(controllers ${layer} ShellMuscle::controllers shellmuscle_support)
 endforeach()
 
