@@ -40,6 +40,8 @@ struct Sample {
     std::string status = "tracked";
     double elevation_deg = 0;
     Eigen::Vector3d em = Eigen::Vector3d::Zero(), el = Eigen::Vector3d::Zero();
+    /// Distance of EM and EL from their targets (m).
+    double emError_m = 0, elError_m = 0;
     std::vector<double> activations;
     GlenohumeralForce gh;
 };
@@ -214,7 +216,7 @@ std::vector<LandmarkTarget> makeActivityTargets(const ReducedShoulderModel& mode
 }
 
 Sample takeSample(const ReducedShoulderModel& model, SimTK::State& state,
-                  const std::string& status) {
+                  const std::vector<LandmarkTarget>& targets, const std::string& status) {
     model.getSystem().realize(state, SimTK::Stage::Acceleration);
     Sample out;
     out.time_s = state.getTime();
@@ -222,6 +224,14 @@ Sample takeSample(const ReducedShoulderModel& model, SimTK::State& state,
     out.em = model.findLandmarkLocationInGround(state, "humerus", "EM");
     out.el = model.findLandmarkLocationInGround(state, "humerus", "EL");
     out.elevation_deg = calcElevation_deg(out.em, out.el, model.getGlenohumeralCentre_G_m());
+    for (const LandmarkTarget& t : targets) {
+        Eigen::Vector3d p, v, a;
+        t.target->calcTarget(out.time_s, p, v, a);
+        if (t.landmark.name == "EM")
+            out.emError_m = (p - out.em).norm();
+        if (t.landmark.name == "EL")
+            out.elError_m = (p - out.el).norm();
+    }
     const ShellMuscleSubsystem& muscles = model.getMuscles();
     for (int m = 0; m < muscles.getNumMuscles(); ++m)
         out.activations.push_back(muscles.getActivation(state, m));
@@ -241,8 +251,9 @@ Sample takeSample(const ReducedShoulderModel& model, SimTK::State& state,
 
 void writeSamples(const std::string& path, const std::vector<std::string>& muscles,
                   const std::vector<Sample>& samples) {
-    std::vector<std::string> header = {"time_s", "status", "elevation_deg", "EM_x_m", "EM_y_m",
-                                       "EM_z_m", "EL_x_m", "EL_y_m",        "EL_z_m"};
+    std::vector<std::string> header = {"time_s", "status",      "elevation_deg", "EM_x_m",
+                                       "EM_y_m", "EM_z_m",      "EL_x_m",        "EL_y_m",
+                                       "EL_z_m", "EM_error_mm", "EL_error_mm"};
     for (const std::string& m : muscles)
         header.push_back("activation_" + m);
     for (const std::string& c : {"compression_N", "shear_superior_N", "shear_anterior_N",
@@ -255,6 +266,8 @@ void writeSamples(const std::string& path, const std::vector<std::string>& muscl
         for (const Eigen::Vector3d* p : {&s.em, &s.el})
             for (int i = 0; i < 3; ++i)
                 f.push_back(formatNumber((*p)[i]));
+        f.push_back(formatNumber(1e3 * s.emError_m));
+        f.push_back(formatNumber(1e3 * s.elError_m));
         for (double a : s.activations)
             f.push_back(formatNumber(a));
         for (double v :
@@ -282,6 +295,12 @@ void writeSummary(const std::string& path, const StudyCaseResult& r) {
 std::string StudyCase::getId() const {
     return sanitise(scenario) + "__" + sanitise(fs::path(activity).stem().string()) + "__" +
            sanitise(model);
+}
+
+std::vector<double> readStudyCaseColumn(const StudyCase& studyCase, const StudySettings& settings,
+                                        const std::string& column) {
+    return readCsv((getCaseDirectory(settings, studyCase) / "samples.csv").string())
+        .getColumn(column);
 }
 
 std::vector<StudyCase> makeStudyCases(const StudySettings& settings) {
@@ -350,9 +369,8 @@ StudyCaseResult runStudyCase(const StudyCase& c, const StudySettings& settings) 
         // one control step per piece, so that every step has its joint reaction
         const double h = 1.0 / options.rate_Hz;
         const int steps = static_cast<int>(std::floor(end_s / h + 1e-9));
-        std::vector<Sample> samples{takeSample(model, state, "tracked")};
+        std::vector<Sample> samples{takeSample(model, state, targets, "tracked")};
         TrackingLog log;
-        bool saturatedYet = false;
         r.rangeOfMotion_deg = samples[0].elevation_deg;
         r.completed = true;
         for (int k = 1; k <= steps; ++k) {
@@ -374,15 +392,15 @@ StudyCaseResult runStudyCase(const StudyCase& c, const StudySettings& settings) 
                     status = toString(s.status);
             r.steps += piece.steps;
             r.saturatedSteps += piece.saturatedSteps + piece.solverFailedSteps;
-            saturatedYet = saturatedYet || status != "tracked";
             if (!piece.completed) {
                 r.completed = false;
                 r.stopReason = piece.stopReason;
                 break;
             }
-            samples.push_back(takeSample(model, state, status));
-            if (!saturatedYet)
-                r.rangeOfMotion_deg = std::max(r.rangeOfMotion_deg, samples.back().elevation_deg);
+            samples.push_back(takeSample(model, state, targets, status));
+            const Sample& last = samples.back();
+            if (std::max(last.emError_m, last.elError_m) <= settings.romTolerance_m)
+                r.rangeOfMotion_deg = std::max(r.rangeOfMotion_deg, last.elevation_deg);
         }
         writeSamples((dir / "samples.csv").string(), names, samples);
         log.writeCsv((dir / "tracking.csv").string());

@@ -45,6 +45,9 @@ struct StudySettings {
     double integratorAccuracy = 1e-4;
     double sigmaMax_Pa = 1e6;
     int threads = 1;
+    /// Range of motion: the highest elevation reached at a control step where EM and EL are
+    /// both within this distance (m) of their targets.
+    double romTolerance_m = 5e-3;
     /// Activation threshold of "active" (co-activation tables).
     double activeThreshold = 0.01;
     /// A scenario role the muscle set lacks is a note instead of an error.
@@ -58,8 +61,9 @@ struct StudyCaseResult {
     bool completed = false;
     std::string stopReason;
     int steps = 0, saturatedSteps = 0;
-    /// Highest thoracohumeral elevation (deg) reached before the first saturated or failed
-    /// control step, and the highest elevation of the targets.
+    /// Highest thoracohumeral elevation (deg, of the COR -> epicondyle midpoint from the
+    /// thorax's -y axis) reached while tracked (StudySettings::romTolerance_m), and the highest
+    /// elevation of the targets.
     double rangeOfMotion_deg = 0, targetMaxElevation_deg = 0;
     double wallTime_s = 0;
     std::vector<std::string> notes;
@@ -75,6 +79,12 @@ std::vector<StudyCase> makeStudyCases(const StudySettings& settings);
 /// the ball's reaction) and summary.csv. A case that cannot be built or stops early is written
 /// with completed = 0 and the reason, not thrown.
 StudyCaseResult runStudyCase(const StudyCase& studyCase, const StudySettings& settings);
+
+/// A column of cases/<id>/samples.csv of a case that ran (e.g. "gh_compression_N",
+/// "activation_supraspinatus"); empty if the case has no such column.
+/// @throws shellmuscle::Error when the file cannot be read
+std::vector<double> readStudyCaseColumn(const StudyCase& studyCase, const StudySettings& settings,
+                                        const std::string& column);
 
 /// Writes <out>/jobs.txt (one shell command line per case: `commandPrefix --case <scenario>
 /// --case-activity <activity> --case-model <model>`, its output to cases/<id>/log.txt),
