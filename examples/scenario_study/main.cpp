@@ -72,6 +72,10 @@ void addFlags(CLI::App& app, Arguments& a) {
     app.add_option("--sigma-max", s.sigmaMax_Pa, "maximum isometric stress of every muscle (Pa)");
     app.add_option("--threads", s.threads, "threads per case for the muscles' per-step work")
         ->check(examples::atLeast(1));
+    app.add_option("--rom-tolerance", s.romTolerance_m,
+                   "range of motion: highest elevation with EM and EL this close to their "
+                   "targets (m)")
+        ->check(examples::greaterThan(0));
     app.add_flag("--allow-missing", s.allowMissingMuscles,
                  "a muscle a scenario needs and the model lacks is a note, not an error");
     app.add_option("--jobs", a.jobs, "cases run at the same time (local processes)")
