@@ -11,7 +11,8 @@
 //   at 30, 60 and 90 deg is longer with the reverse arthroplasty;
 // - reduced_study: 90 deg anterior flexion in 3 s tracked by the InverseController for the
 //   healthy shoulder, the cuff tears, the reverse arthroplasty with and without tears, and the
-//   SSC tear: RSA raises the mean GH compression, each tear (SSP, SSP+ISP, SSP+SSC, massive)
+//   SSC tear: RSA raises the mean GH compression (over healthy, and with an intact cuff over a
+//   massive tear), each tear (SSP, SSP+ISP, SSP+SSC, massive)
 //   lowers the range of flexion reached (ScenarioStudy's rule: EM and EL within 5 mm), the
 //   prosthesis restores part of it (SSP, massive), an SSC tear raises the mean SSP activation and
 //   lowers the ISP's; the means are over the control steps at which both cases track. About ten
@@ -226,6 +227,16 @@ std::vector<Row> studyChecks(const Options&) {
         rows.push_back(exceeds(
             "flexion, while both track: mean GH compression (N), reverse arthroplasty > healthy",
             healthy, rsa));
+    }
+    {
+        // the dissertation's chapter 4 finding: with the prosthesis, an intact cuff loads the
+        // joint more than a massive tear
+        const auto [massive, intact] =
+            calcMeansWhileBothTrack("rsa_tear_massive", "rsa", "gh_compression_N");
+        rows.push_back(
+            exceeds("flexion, while both track: mean GH compression (N), rsa > "
+                    "rsa_tear_massive",
+                    massive, intact));
     }
     const double healthyRom = runCase("healthy").rangeOfMotion_deg;
     for (const char* tear : {"tear_ssp", "tear_ssp_isp", "tear_ssp_ssc", "tear_massive"})

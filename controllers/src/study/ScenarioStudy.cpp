@@ -565,7 +565,7 @@ int mergeStudy(const StudySettings& settings) {
     const std::vector<std::string> components = {
         "compression_N", "shear_superior_N", "shear_anterior_N", "magnitude_N", "deviation_deg"};
     CsvWriter gh((tablesDir / "gh_force.csv").string(),
-                 {"activity", "scenario", "component", "mean", "sd", "max", "samples"});
+                 {"activity", "scenario", "window", "component", "mean", "sd", "max", "samples"});
     CsvWriter ghDiff((tablesDir / "gh_force_difference.csv").string(),
                      {"activity", "scenario", "reference", "component", "mean", "sd"});
     CsvWriter rim((tablesDir / "gh_outside_rim.csv").string(),
@@ -588,11 +588,25 @@ int mergeStudy(const StudySettings& settings) {
         ++merged;
         if (!c.hasSamples)
             continue;
-        for (const std::string& comp : components) {
-            const MeanSdMax m = calcMeanSdMax(c.samples.getColumn("gh_" + comp));
-            gh.row({c.activity, c.scenario, comp, formatNumber(m.mean), formatNumber(m.sd),
-                    formatNumber(m.max), std::to_string(m.count)});
-        }
+        // every control step, and only those at which EM and EL are tracked (after the
+        // controller loses the target the arm swings and the reaction is no longer the task's)
+        const std::vector<double> emError = c.samples.getColumn("EM_error_mm");
+        const std::vector<double> elError = c.samples.getColumn("EL_error_mm");
+        for (const std::string& comp : components)
+            for (const bool tracked : {false, true}) {
+                std::vector<double> values = c.samples.getColumn("gh_" + comp);
+                if (tracked) {
+                    std::vector<double> kept;
+                    for (size_t i = 0; i < values.size() && i < emError.size(); ++i)
+                        if (std::max(emError[i], elError[i]) <= 1e3 * settings.romTolerance_m)
+                            kept.push_back(values[i]);
+                    values = kept;
+                }
+                const MeanSdMax m = calcMeanSdMax(values);
+                gh.row({c.activity, c.scenario, tracked ? "tracked" : "all", comp,
+                        formatNumber(m.mean), formatNumber(m.sd), formatNumber(m.max),
+                        std::to_string(m.count)});
+            }
         {
             const std::vector<double> t = c.samples.getColumn("time_s");
             const std::vector<double> out = c.samples.getColumn("gh_outside_rim");

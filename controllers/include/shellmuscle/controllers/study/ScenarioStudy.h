@@ -99,7 +99,8 @@ std::string writeStudyJobs(const std::vector<StudyCase>& cases, const StudySetti
 int runStudyJobs(const std::string& jobsPath, int jobs);
 
 /// Gathers <out>/cases/*/ into <out>/tables/: range_of_motion.csv (Table 4.1),
-/// gh_force.csv and gh_force_difference.csv (Tables 4.2, 5.10), gh_outside_rim.csv,
+/// gh_force.csv (over every control step and over those tracked within romTolerance_m) and
+/// gh_force_difference.csv (Tables 4.2, 5.10), gh_outside_rim.csv,
 /// landmark_distance.csv (5.3), activation_difference.csv (5.5, 5.6; against the reference and,
 /// when the study has it, the SSC tear), spearman_muscles.csv, spearman_vs_reference.csv (5.8,
 /// 5.9), coactivation.csv (5.7). Returns the number of cases merged.
