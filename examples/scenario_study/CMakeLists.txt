@@ -9,13 +9,13 @@ if(SHELLMUSCLE_BUILD_TESTS)
     # Two tiny cases (3 control steps of flexion, healthy and a paralysed infraspinatus): once as
     # local processes (--jobs 2) with the merge, once through the job list run by a shell loop and
     # the separate merge step, as a cluster would run it; both must write the comparison tables.
-    set(study_flags healthy paralysis_isp --trial flexion --end 0.03 --jobs 2)
     set(local_out ${CMAKE_CURRENT_BINARY_DIR}/smoke_study_local)
     set(jobs_out ${CMAKE_CURRENT_BINARY_DIR}/smoke_study_jobs)
     add_test(NAME example.scenario_study_local
              COMMAND sh -c "rm -rf '${local_out}' && '$<TARGET_FILE:scenario_study>' healthy paralysis_isp --trial flexion --end 0.03 --jobs 2 --out '${local_out}' && grep -q '^flexion,paralysis_isp,healthy,infraspinatus,' '${local_out}/tables/activation_difference.csv' && grep -q '^flexion,paralysis_isp,healthy,EM,' '${local_out}/tables/landmark_distance.csv'")
     add_test(NAME example.scenario_study_jobs
-             COMMAND sh -c "rm -rf '${jobs_out}' && '$<TARGET_FILE:scenario_study>' healthy paralysis_isp --trial flexion --end 0.03 --out '${jobs_out}' --write-jobs && test -x '${jobs_out}/study.sbatch' && while IFS= read -r line\; do sh -c \"$line\" || exit 1\; done < '${jobs_out}/jobs.txt' && sh '${jobs_out}/merge.sh' && grep -q '^flexion,paralysis_isp,' '${jobs_out}/tables/range_of_motion.csv' && grep -q '^flexion,paralysis_isp,healthy,' '${jobs_out}/tables/spearman_vs_reference.csv'")
+             COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/smoke_jobs.sh $<TARGET_FILE:scenario_study>
+                     ${jobs_out})
     set_tests_properties(example.scenario_study_local example.scenario_study_jobs PROPERTIES
         TIMEOUT 600 LABELS slow
         ENVIRONMENT "SHELLMUSCLE_CACHE_DIR=${CMAKE_BINARY_DIR}/muscle_cache"

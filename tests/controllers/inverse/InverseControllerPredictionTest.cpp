@@ -28,9 +28,9 @@ std::shared_ptr<const TargetTrajectory> fixedTarget(const Eigen::Vector3d& p0) {
 Eigen::Vector3d realizedAcceleration(const SimTK::MultibodySystem& system, const SimTK::State& s,
                                      const Landmark& l) {
     system.realize(s, SimTK::Stage::Acceleration);
-    const SimTK::Vec3 a = system.getMatterSubsystem()
-                              .getMobilizedBody(l.body)
-                              .findStationAccelerationInGround(s, l.p_BL_m);
+    const SimTK::Vec3 a =
+        system.getMatterSubsystem().getMobilizedBody(l.body).findStationAccelerationInGround(
+            s, l.p_BL_m);
     return Eigen::Vector3d(a[0], a[1], a[2]);
 }
 
@@ -160,8 +160,8 @@ struct TwoBodyRig {
     explicit TwoBodyRig(bool prescribedPin) {
         SimTK::Force::Gravity(forces, matter, SimTK::Vec3(0, -9.81, 0));
         const SimTK::Vec3 com(0.1, 0, 0);
-        const SimTK::Body::Rigid body(SimTK::MassProperties(
-            1.5, com, SimTK::Inertia(0.01).shiftFromMassCenter(com, 1.5)));
+        const SimTK::Body::Rigid body(
+            SimTK::MassProperties(1.5, com, SimTK::Inertia(0.01).shiftFromMassCenter(com, 1.5)));
         SimTK::MobilizedBody::Slider base(matter.Ground(), SimTK::Transform(), body,
                                           SimTK::Transform());
         SimTK::Force::MobilityLinearSpring(forces, base, SimTK::MobilizerQIndex(0), 5e4, 0);
