@@ -67,6 +67,10 @@ void addFlags(CLI::App& app, Arguments& a) {
     app.add_option("--trial-end", s.trialEnd_s, "end of a trial's window (s)")
         ->default_str("the trial's end");
     app.add_option("--trial-dir", s.trialDirectory, "folder of the named trials");
+    app.add_flag("--trial-markers",
+                 "trials: the registered markers as targets instead of the "
+                 "model's EM and EL rotated as the subject's humerus")
+        ->each([&s](const std::string&) { s.trialModelLandmarks = false; });
     app.add_option("--accuracy", s.integratorAccuracy, "RK-Merson accuracy of the controller")
         ->check(examples::greaterThan(0));
     app.add_option("--sigma-max", s.sigmaMax_Pa, "maximum isometric stress of every muscle (Pa)");
@@ -112,9 +116,11 @@ std::string makeSharedFlags(const Arguments& a) {
              format(s.trialStart_s) + " --trial-end " + format(s.trialEnd_s) + " --trial-dir " +
              q(s.trialDirectory) + " --accuracy " + format(s.integratorAccuracy) + " --sigma-max " +
              format(s.sigmaMax_Pa) + " --threads " + std::to_string(s.threads) + " --model " +
-             q(s.model);
+             q(s.model) + " --rom-tolerance " + format(s.romTolerance_m);
     if (s.allowMissingMuscles)
         flags += " --allow-missing";
+    if (!s.trialModelLandmarks)
+        flags += " --trial-markers";
     return flags;
 }
 

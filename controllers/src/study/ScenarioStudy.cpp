@@ -208,6 +208,7 @@ std::vector<LandmarkTarget> makeActivityTargets(const ReducedShoulderModel& mode
     MarkerAbductionOptions mo;
     mo.start_s = s.trialStart_s;
     mo.end_s = s.trialEnd_s;
+    mo.modelLandmarks = s.trialModelLandmarks;
     const MarkerAbduction trial = makeMarkerAbduction(model, findTrialPath(s, activity), mo);
     setHumerusRotation(model, state, trial.R_initial);
     model.getSystem().realize(state, SimTK::Stage::Position);

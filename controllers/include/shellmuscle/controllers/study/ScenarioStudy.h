@@ -41,6 +41,10 @@ struct StudySettings {
     /// Trials: window (s) and the folder of the named trials.
     double trialStart_s = 0, trialEnd_s = 1e300;
     std::string trialDirectory;
+    /// Trials: targets = the model's own EM and EL rotated by the subject's humerus rotation
+    /// (MarkerAbductionOptions::modelLandmarks), reachable by the rigid humerus of every scenario
+    /// (the RSA's lowered one too); false: the registered markers themselves.
+    bool trialModelLandmarks = true;
     /// Controller and model settings (see examples/abduction).
     double integratorAccuracy = 1e-4;
     double sigmaMax_Pa = 1e6;
