@@ -1,5 +1,9 @@
 #include <shellmuscle/bodies/forces/GlenohumeralForce.h>
 
+#include <shellmuscle/simbody/SimbodyEigen.h>
+
+#include <Simbody.h>
+
 #include <cmath>
 #include <limits>
 
@@ -41,26 +45,33 @@ std::vector<double> GlenohumeralForce::getCsvValues() const {
             1e3 * displacement_m.z()};
 }
 
-GlenohumeralForce resolveGlenohumeralForce(const Eigen::Vector3d& f_Sc_N,
-                                           const Eigen::Vector3d& p_ScHead_m,
-                                           const GlenoidDescription& glenoid) {
-    const Eigen::Vector3d n = glenoid.n_ScNormal.normalized();
-    const Eigen::Vector3d s = glenoid.e_ScSuperior.normalized();
-    const Eigen::Vector3d a = s.cross(n);
+GlenohumeralForce calcGlenohumeralForceInGlenoid(const Eigen::Vector3d& f_Sc_N,
+                                                 const Eigen::Vector3d& p_ScHead_m,
+                                                 const Eigen::Vector3d& p_ScSocket_m,
+                                                 const GlenoidDescription& glenoid) {
+    const SimTK::UnitVec3 n(toVec3(glenoid.n_ScNormal));
+    const SimTK::UnitVec3 sup(toVec3(glenoid.e_ScSuperior));
+    const SimTK::UnitVec3 ant(SimTK::cross(sup, n));
+    const SimTK::Vec3 f_Sc = toVec3(f_Sc_N);
+    const SimTK::Vec3 p_ScHead = toVec3(p_ScHead_m);
     GlenohumeralForce out;
-    out.compression_N = f_Sc_N.dot(n);
-    out.shearSuperior_N = f_Sc_N.dot(s);
-    out.shearAnterior_N = f_Sc_N.dot(a);
+    out.compression_N = ~f_Sc * n;
+    out.shearSuperior_N = ~f_Sc * sup;
+    out.shearAnterior_N = ~f_Sc * ant;
     out.deviation_rad = std::atan2(out.getShearMagnitude_N(), std::abs(out.compression_N));
+    const SimTK::Vec3 r_Sc = p_ScHead - toVec3(p_ScSocket_m);
+    out.displacement_m = Eigen::Vector3d(~r_Sc * n, ~r_Sc * sup, ~r_Sc * ant);
     if (out.compression_N <= 0) {
         out.rimRatio = std::numeric_limits<double>::infinity();
     } else {
-        // the humerus pushes on the glenoid with -F through the head centre: where that line
-        // meets the glenoid plane
-        const Eigen::Vector3d h = p_ScHead_m - glenoid.p_ScCentre_m;
-        const Eigen::Vector3d hit = h - (h.dot(n) / out.compression_N) * f_Sc_N;
-        out.rimRatio = std::hypot(hit.dot(s) / glenoid.rimRadiusSuperiorInferior_m,
-                                  hit.dot(a) / glenoid.rimRadiusAnteriorPosterior_m);
+        // The humerus pushes on the glenoid with -F through the head centre; follow that line to
+        // the glenoid plane n . (p - centre) = 0.
+        const SimTK::Vec3 h_Sc = p_ScHead - toVec3(glenoid.p_ScCentre_m);
+        const double t = (~h_Sc * n) / out.compression_N;
+        const SimTK::Vec3 hit_Sc = h_Sc - t * f_Sc;
+        const double s = (~hit_Sc * sup) / glenoid.rimRadiusSuperiorInferior_m;
+        const double a = (~hit_Sc * ant) / glenoid.rimRadiusAnteriorPosterior_m;
+        out.rimRatio = std::hypot(s, a);
     }
     out.outsideRim = out.rimRatio > 1;
     return out;

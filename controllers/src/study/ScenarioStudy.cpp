@@ -243,9 +243,9 @@ Sample takeSample(const ReducedShoulderModel& model, SimTK::State& state,
         model.getMatterSubsystem().getMobilizedBody(model.getBodyIndex("scapula"));
     const SimTK::Transform& X_GSc = scapula.getBodyTransform(state);
     const ShoulderModelDescription& d = model.getDescription();
-    out.gh = resolveGlenohumeralForce(toEigen(~X_GSc.R() * f_G),
-                                      toEigen(~X_GSc * toVec3(model.getGlenohumeralCentre_G_m())),
-                                      d.glenoid);
+    const Eigen::Vector3d p_ScCentre = toEigen(~X_GSc * toVec3(model.getGlenohumeralCentre_G_m()));
+    out.gh = calcGlenohumeralForceInGlenoid(toEigen(~X_GSc.R() * f_G), p_ScCentre, p_ScCentre,
+                                            d.glenoid);
     out.gh.f_G_N = toEigen(f_G);
     return out;
 }

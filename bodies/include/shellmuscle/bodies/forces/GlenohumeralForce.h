@@ -44,12 +44,12 @@ struct GlenohumeralForce {
     std::vector<double> getCsvValues() const;
 };
 
-/// The force f_Sc_N (N, scapula frame) that the scapula exerts on the humerus through the head
-/// centre p_ScHead_m (m, scapula frame), resolved as GlenohumeralForce says along the axes of
-/// `glenoid`, with its rim test; for joints whose reaction is not a spring (a ball joint's
-/// reaction, e.g. ReducedShoulderModel's), so displacement_m is zero and f_G_N is left zero.
-GlenohumeralForce resolveGlenohumeralForce(const Eigen::Vector3d& f_Sc_N,
-                                           const Eigen::Vector3d& p_ScHead_m,
-                                           const GlenoidDescription& glenoid);
+/// Resolves the force f_Sc_N (N, in the scapula frame Sc) that the scapula applies to the
+/// humerus at the head centre p_ScHead_m (m, in Sc) along the glenoid's axes, as described above;
+/// the displacement is that of the head centre from p_ScSocket_m. f_G_N is left zero.
+GlenohumeralForce calcGlenohumeralForceInGlenoid(const Eigen::Vector3d& f_Sc_N,
+                                                 const Eigen::Vector3d& p_ScHead_m,
+                                                 const Eigen::Vector3d& p_ScSocket_m,
+                                                 const GlenoidDescription& glenoid);
 
 }  // namespace shellmuscle

@@ -87,6 +87,11 @@ struct MarkerAbductionOptions {
     /// follow the subject's humerus orientation on the model's geometry (reachable by a rigid
     /// humerus). False: the markers themselves (mapped as above).
     bool modelLandmarks = false;
+    /// True: each frame's humerus markers are taken in that frame's thorax (its own thorax
+    /// markers registered onto the model's, after the registration of the whole trial), so that
+    /// the subject's trunk motion does not become humerus motion on a model whose thorax is
+    /// ground. False: the one registration of the first frames for the whole trial.
+    bool thoraxPerFrame = false;
     /// Time window of the trial to track (s); the targets are shifted to start at 0.
     double start_s = 0, end_s = 1e300;
 };
@@ -112,6 +117,13 @@ struct MarkerAbduction {
 /// options say and returns spline targets over [start_s, end_s] shifted to time 0.
 /// @throws shellmuscle::Error for a missing file or marker, or a window without frames
 MarkerAbduction makeMarkerAbduction(const ReducedShoulderModel& model, const std::string& trcPath,
+                                    const MarkerAbductionOptions& options = {});
+
+/// The same from marker trajectories already read (e.g. model markers computed from a `.mot`
+/// file by forward kinematics); `source` names them in messages.
+/// @throws shellmuscle::Error for a missing marker, or a window without frames
+MarkerAbduction makeMarkerAbduction(const ReducedShoulderModel& model, MarkerTrajectories markers,
+                                    const std::string& source,
                                     const MarkerAbductionOptions& options = {});
 
 /// Sets the humerus' ball so that the humerus is rotated by R_G (about the GH centre, ground)
