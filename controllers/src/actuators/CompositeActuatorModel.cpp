@@ -114,4 +114,13 @@ std::string CompositeActuatorModel::getLastFailure() const {
     return {};
 }
 
+std::string CompositeActuatorModel::findNonFiniteValue(const SimTK::State& state) const {
+    for (const ActuatorModel* p : m_parts) {
+        std::string value = p->findNonFiniteValue(state);
+        if (!value.empty())
+            return value;
+    }
+    return {};
+}
+
 }  // namespace shellmuscle

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <memory>
 
 namespace shellmuscle {
@@ -96,6 +97,17 @@ TEST(CompositeActuatorModel, ForwardsEverySliceToItsPart) {
     composite.calcPassiveGeneralizedForces(state, passive);
     EXPECT_EQ(passive, Eigen::VectorXd::Zero(3));
     EXPECT_EQ(&composite.getActivationDynamics(4), &models.second->getActivationDynamics(1));
+}
+
+TEST(CompositeActuatorModel, NamesTheNonFiniteValueOfAnyPart) {
+    TwoModels models;
+    CompositeActuatorModel composite({models.first.get(), models.second.get()});
+    SimTK::State state = models.system.realizeTopology();
+    EXPECT_EQ(composite.findNonFiniteValue(state), "");
+    Eigen::VectorXd a = Eigen::VectorXd::Constant(2, 0.1);
+    a[1] = std::nan("");
+    models.second->setActivations(state, a);
+    EXPECT_EQ(composite.findNonFiniteValue(state), "activation of muscle 'm4'");
 }
 
 TEST(CompositeActuatorModel, IntervalHooksReachEveryPart) {
