@@ -1,6 +1,7 @@
 # shellmuscle-verify: the verification program. Every *Checks.cpp here registers checks of a suite.
 file(GLOB check_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*Checks.cpp)
-add_executable(shellmuscle-verify main.cpp VerifyRegistry.cpp ${check_sources})
+add_executable(shellmuscle-verify main.cpp VerifyRegistry.cpp ThoracoscapularMuscles.cpp
+                                  ${check_sources})
 target_link_libraries(shellmuscle-verify PRIVATE ShellMuscle::opensim ShellMuscle::controllers
                                                  shellmuscle_support shellmuscle_example_cli)
 target_compile_definitions(shellmuscle-verify PRIVATE
@@ -58,6 +59,15 @@ if(SHELLMUSCLE_BUILD_TESTS)
     add_test(NAME verify.robustness_long_run
              COMMAND shellmuscle-verify --quick --check long_run robustness)
     set_tests_properties(verify.robustness_long_run PROPERTIES TIMEOUT 900 LABELS slow
+        ENVIRONMENT "SHELLMUSCLE_CACHE_DIR=${CMAKE_BINARY_DIR}/muscle_cache"
+        FIXTURES_REQUIRED default_muscle_cache)
+    # The scenario suite's bookkeeping and moment-arm rows on the default muscles (the reverse
+    # arthroplasty's seven regenerated muscles go into the same cache: a few minutes on a fresh
+    # cache). Its study rows (reduced_study, about ten minutes) and the rows that need a
+    # pectoralis major or the free scapula (pending) run with `shellmuscle-verify scenarios`.
+    add_test(NAME verify.scenarios
+             COMMAND shellmuscle-verify --check bookkeeping --check rsa_moment_arm scenarios)
+    set_tests_properties(verify.scenarios PROPERTIES TIMEOUT 1200 LABELS "verify;slow"
         ENVIRONMENT "SHELLMUSCLE_CACHE_DIR=${CMAKE_BINARY_DIR}/muscle_cache"
         FIXTURES_REQUIRED default_muscle_cache)
 endif()

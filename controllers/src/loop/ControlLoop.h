@@ -33,6 +33,14 @@ public:
                          const std::function<TrackingStep(SimTK::State&, double)>& step,
                          const std::function<void(const ControlEvent&, int)>& report) const;
 
+    // Called with the state at each control time and the step's record before it is logged;
+    // the log gets the extra columns named here.
+    void setObserver(std::function<void(const SimTK::State&, TrackingStep&)> observer,
+                     std::vector<std::string> extraColumnNames) {
+        m_observer = std::move(observer);
+        m_extraColumnNames = std::move(extraColumnNames);
+    }
+
     /// Empty if every value of `state` at time_s is finite, else which is not: a muscle's value
     /// (ActuatorModel::findNonFiniteValue), then the state's (findNonFiniteStateValue).
     std::string findNonFiniteValue(const SimTK::State& state, double time_s) const;
@@ -45,6 +53,8 @@ private:
     const ActuatorModel& m_actuators;
     double m_rate_Hz;
     double m_accuracy;
+    std::function<void(const SimTK::State&, TrackingStep&)> m_observer;
+    std::vector<std::string> m_extraColumnNames;
     // the state at the end of an interval, before it is accepted
     mutable SimTK::State m_next;
 };

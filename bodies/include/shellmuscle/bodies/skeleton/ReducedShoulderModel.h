@@ -29,6 +29,12 @@ struct ReducedShoulderOptions : SurfaceMuscleOptions {
     /// Linear damping of each of the ball joint's three angular speeds (N m s/rad, >= 0), a
     /// stand-in for the capsule's damping (the full model's GH capsule uses 0.5).
     double jointDamping_Nms_per_rad = 0.05;
+    /// Contact surfaces (in the bone's frame) of bones whose meshes cannot give one, by bone
+    /// name: these replace the 1 mm grids made from the description's meshes. An imported
+    /// model's meshes are open, so its muscles touch the surfaces they were generated on
+    /// (MuscleGeneratorBone::getContactSurface() of makeImportedMuscleGeneratorBones). Empty =
+    /// every contact bone gets a grid of its mesh.
+    std::map<std::string, std::shared_ptr<const ContactSurface>> contactSurfaces;
     /// False: the skeleton without surface muscles, for actuators of the caller's own (line
     /// muscles through updForceSubsystem(), say).
     bool surfaceMuscles = true;
@@ -42,14 +48,16 @@ struct ReducedShoulderOptions : SurfaceMuscleOptions {
 /// - gravity (optional) and the generated muscles in a ShellMuscleSubsystem: reference surface =
 ///   the generated rest surface, origin and insertion control points attached to their bones,
 ///   contact with the muscle's contact bones (the generator's 1 mm signed-distance grids), fibre
-///   direction from the generated Laplace field, thickness from the muscle's definition (a
+///   direction from the generated Laplace field, thickness from the muscle's definition: a
+///   strength profile from its PCSA (physiologicalStrength), else its uniform thickness (a
 ///   contact bone the rest surface already cuts into is left out, see maxRestPenetration_m).
 /// No Simbody constraints, so the unconstrained M^-1 the inverse controller uses is exact.
 /// Neither copyable nor movable (Simbody subsystems refer to their system).
 class ReducedShoulderModel {
 public:
     /// @param muscles      generated muscles (e.g. loadDefaultMuscles()) in the rest posture
-    /// @param definitions  their definitions (for the thickness; a muscle without one gets 5 mm)
+    /// @param definitions  their definitions (PCSA, tendon fraction and thickness; a muscle
+    ///                     without one gets a uniform 5 mm)
     /// @throws shellmuscle::Error for a missing bone, a muscle on an unknown bone, an unknown
     ///         name in options.muscleNames, a non-positive mass or invalid options
     ReducedShoulderModel(ShoulderModelDescription description,
