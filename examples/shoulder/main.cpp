@@ -39,18 +39,26 @@ struct Arguments {
 };
 
 void addFlags(CLI::App& app, Arguments& a) {
-    app.add_option("--end", a.end_s);
-    app.add_option("--angle", a.angle_deg);
-    app.add_option("--duration", a.duration_s);
+    app.add_option("--end", a.end_s, "simulated time (s)")->check(examples::above(0, 3600));
+    app.add_option("--angle", a.angle_deg, "elevation of the motion (deg)")
+        ->check(examples::between(-180, 180));
+    app.add_option("--duration", a.duration_s, "duration of the motion (s)")
+        ->check(examples::above(0, 3600));
     app.add_flag("--instantaneous", a.instantaneous);
-    app.add_option("--accuracy", a.accuracy);
-    app.add_option("--scapula-weight", a.scapulaWeight);
+    app.add_option("--accuracy", a.accuracy, "integrator accuracy")
+        ->check(examples::strictlyBetween(0, 1));
+    app.add_option("--scapula-weight", a.scapulaWeight, "weight of the scapula landmarks' targets")
+        ->check(examples::between(0, 1e6));
     app.add_flag("--passive", a.passive);
-    app.add_option("--excitation", a.excitation);
-    app.add_option("--rhythm", a.rhythm);
+    app.add_option("--excitation", a.excitation,
+                   "the constant excitation of the forward run's table")
+        ->check(examples::between(0, 1));
+    app.add_option("--rhythm", a.rhythm, "share of the elevation taken by the scapula")
+        ->check(examples::between(0, 1));
     app.add_flag("--explicit-coupling", a.explicitCoupling);
-    app.add_option("--rate", a.rate_Hz, "control rate (Hz)");
-    app.add_option("--hold", a.hold_s, "time the targets stay at rest before the motion (s)");
+    app.add_option("--rate", a.rate_Hz, "control rate (Hz)")->check(examples::between(1, 1e4));
+    app.add_option("--hold", a.hold_s, "time the targets stay at rest before the motion (s)")
+        ->check(examples::between(0, 3600));
     app.add_flag("--no-girdle-lines", "")->each([&a](const std::string&) {
         a.girdleLines = false;
     });

@@ -181,6 +181,8 @@ std::vector<Row> flagRangeChecks(const Options&) {
          {"arm_tracking", {"--duration", "0", "--out", out()}, "--duration"},
          {"arm_tracking", {"--duration", "-1", "--out", out()}, "--duration"},
          {"abduction", {"--angle", "1e9", "--out", out()}, "--angle"},
+         {"shoulder", {"--accuracy", "0"}, "--accuracy"},
+         {"shoulder", {"--end", "inf"}, "--end"},
          {"abduction", {"--sigma-max", "0", "--out", out()}, "--sigma-max"},
          {"abduction", {"--muscles", "", "--out", out()}, "--muscles"},
          {"abduction", {"--muscles", "a,,b", "--out", out()}, "--muscles"},
@@ -263,9 +265,10 @@ std::vector<Row> absurdValueChecks(const Options&) {
 
 std::vector<Row> helpChecks(const Options&) {
     std::vector<Case> cases;
-    for (const char* program : {"abduction", "arm_tracking", "surface_arm", "fibre_textures",
-                                "shellmuscle-generate-muscles",
-                                "shellmuscle-generate-default-model", "shellmuscle-verify"})
+    for (const char* program :
+         {"abduction", "arm_tracking", "surface_arm", "fibre_textures", "shoulder",
+          "scenario_study", "shellmuscle", "shellmuscle-generate-muscles",
+          "shellmuscle-generate-default-model", "shellmuscle-verify"})
         cases.push_back({program, {"--help"}, "--help", 0});
     return checkCases(cases);
 }
