@@ -34,6 +34,9 @@ struct Arguments {
     double hold_s = 0;
     bool explicitCoupling = false;
     double rate_Hz = 100;
+    double dampingScale = 10;
+    bool physiological = false;
+    double lineStrengthScale = 1;
     bool girdleLines = true;
     bool muscles = true;
 };
@@ -50,6 +53,13 @@ void addFlags(CLI::App& app, Arguments& a) {
     app.add_option("--rhythm", a.rhythm);
     app.add_flag("--explicit-coupling", a.explicitCoupling);
     app.add_option("--rate", a.rate_Hz, "control rate (Hz)");
+    app.add_flag("--physiological", a.physiological,
+                 "each surface muscle's strength from its PCSA (sigma_max 0.35 MPa)");
+    app.add_option("--line-strength-scale", a.lineStrengthScale,
+                   "factor on the line stand-ins' maximum forces");
+    app.add_option("--damping-scale", a.dampingScale,
+                   "factor on every passive stabiliser's damping (capsules, GH translation, "
+                   "scapulothoracic contact)");
     app.add_option("--hold", a.hold_s, "time the targets stay at rest before the motion (s)");
     app.add_flag("--no-girdle-lines", "")->each([&a](const std::string&) {
         a.girdleLines = false;
@@ -67,6 +77,16 @@ int run(const Arguments& args) {
     FullShoulderOptions options;
     options.surfaceMuscles = args.muscles;
     options.condensedCoupling = !args.explicitCoupling;
+    if (args.physiological) {
+        options.physiologicalStrength = true;
+        options.sigmaMax_Pa = kPhysiologicalSigmaMax_Pa;
+    }
+    PassiveStabilizerParameters& passive = options.skeleton.passive;
+    passive.sternoclavicular.damping_Nmsprad *= args.dampingScale;
+    passive.acromioclavicular.damping_Nmsprad *= args.dampingScale;
+    passive.glenohumeral.damping_Nmsprad *= args.dampingScale;
+    passive.glenohumeralTranslation.damping_Nspm *= args.dampingScale;
+    passive.scapulothoracicContact.dissipation_spm *= args.dampingScale;
     auto model = FullShoulderModel::makeDefault(options);
     // line-muscle stand-ins of the scapulothoracic muscles
     std::unique_ptr<LineMuscleActuatorModel> lines;
@@ -81,7 +101,7 @@ int run(const Arguments& args) {
             m.p_AO_m = toVec3(path.pathPoints.front().p_B_m);
             m.insertionBody = model->getBodyIndex(path.pathPoints.back().bone);
             m.p_BI_m = toVec3(path.pathPoints.back().p_B_m);
-            m.maxForce_N = path.maxIsometricForce_N;
+            m.maxForce_N = args.lineStrengthScale * path.maxIsometricForce_N;
             lines->addMuscle(m);
         }
     }
