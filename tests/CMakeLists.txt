@@ -119,6 +119,7 @@ if(TARGET shellmuscle_python)
 endif()
 
 add_subdirectory(verify)
+add_subdirectory(fuzz)
 
 add_test(NAME style.clang_format
          COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format.sh ${PROJECT_SOURCE_DIR})

@@ -8,6 +8,8 @@
 #include <shellmuscle/bodies/mesh/MeshPrimitives.h>
 #include <shellmuscle/bodies/skeleton/MuscleSceneVtpWriter.h>
 
+#include <shellmuscle/controllers/loop/StateCheck.h>
+
 #include "ExampleCommandLine.h"
 
 #include <chrono>
@@ -15,6 +17,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 #include <string>
 
 using namespace shellmuscle;
@@ -38,22 +41,22 @@ struct Settings {
 void addFlags(CLI::App& app, Settings& s) {
     app.add_option("--out", s.outDir, "output folder")->type_name("DIR");
     app.add_option("--duration", s.duration_s, "simulated time (s)")
-        ->check(examples::greaterThan(0));
+        ->check(examples::above(0, 3600));
     app.add_option("--frame-interval", s.frameInterval_s, "output interval (s)")
-        ->check(examples::greaterThan(0));
+        ->check(examples::between(1e-4, 3600));
     app.add_option("--integrator", s.integrator, "integrator")
         ->check(CLI::IsMember({"rk-merson", "cpodes"}));
     app.add_option("--accuracy", s.accuracy, "integrator accuracy")
-        ->check(examples::greaterThan(0));
+        ->check(examples::strictlyBetween(0, 1));
     app.add_option("--elements-u", s.elementsU, "elements along each muscle")
-        ->check(examples::atLeast(2));
+        ->check(examples::integerBetween(2, 256));
     app.add_option("--elements-v", s.elementsV, "elements across each muscle")
-        ->check(examples::atLeast(1));
+        ->check(examples::integerBetween(1, 64));
     app.add_flag("--quasi-static", s.quasiStatic,
                  "muscles in static equilibrium at every state (the reference scheme, solved "
                  "inside the integrator) instead of stepped with their tissue mass");
     app.add_option("--step", s.step_s, "muscle step of the stepped scheme (s)")
-        ->check(examples::greaterThan(0));
+        ->check(examples::between(1e-6, 0.1));
     app.add_flag("--no-vtp", "write the CSV only")->each([&s](const std::string&) {
         s.writeVtp = false;
     });
@@ -61,7 +64,25 @@ void addFlags(CLI::App& app, Settings& s) {
 
 // The program once its flags are parsed.
 int run(const Settings& settings) {
-    std::filesystem::create_directories(settings.outDir);
+    if (settings.frameInterval_s > settings.duration_s) {
+        std::ostringstream msg;
+        msg << "--frame-interval (" << settings.frameInterval_s
+            << " s) must not exceed --duration (" << settings.duration_s << " s)";
+        throw Error(msg.str());
+    }
+    // at most 1e5 frames and 1e7 muscle steps: beyond that a run is a mistyped flag, not a study
+    const double frameCount = std::round(settings.duration_s / settings.frameInterval_s);
+    const double stepCount = std::ceil(settings.duration_s / settings.step_s);
+    if (frameCount > 1e5 || (!settings.quasiStatic && stepCount > 1e7)) {
+        std::ostringstream msg;
+        msg << "--duration " << settings.duration_s << " s would take " << frameCount
+            << " frames of --frame-interval " << settings.frameInterval_s << " s (at most 1e5)";
+        if (!settings.quasiStatic)
+            msg << " and " << stepCount << " muscle steps of --step " << settings.step_s
+                << " s (at most 1e7)";
+        throw Error(msg.str());
+    }
+    examples::prepareOutputFolder("--out", settings.outDir);
     ArmSettings armSettings;
     armSettings.elementsU = settings.elementsU;
     armSettings.elementsV = settings.elementsV;
@@ -118,44 +139,71 @@ int run(const Settings& settings) {
     };
 
     const auto start = std::chrono::steady_clock::now();
-    const int frames = static_cast<int>(std::round(settings.duration_s / settings.frameInterval_s));
-    if (settings.quasiStatic) {
-        // the muscles are solved inside the integrator; the excitation handler sets the
-        // excitations every 5 ms
-        record(integrator->getState());
-        for (int i = 1; i <= frames; ++i) {
-            stepper.stepTo(i * settings.frameInterval_s);
+    const int frames = static_cast<int>(frameCount);
+    // a failed step or a non-finite value stops the run at the last recorded frame; its CSV is
+    // then renamed surface_arm_partial.csv and the exit status is 2
+    std::string stopReason;
+    const auto checkFinite = [&](const SimTK::State& s) {
+        const std::string found = findNonFiniteStateValue(arm.getSystem(), s);
+        if (!found.empty()) {
+            std::ostringstream msg;
+            msg << "surface_arm: a non-finite value at t = " << s.getTime() << " s: " << found;
+            throw Error(msg.str());
+        }
+    };
+    try {
+        if (settings.quasiStatic) {
+            // the muscles are solved inside the integrator; the excitation handler sets the
+            // excitations every 5 ms
             record(integrator->getState());
-        }
-    } else {
-        // The stepped scheme around the integrator: at each muscle step the excitations are set,
-        // the muscles prepare their step, the skeleton is integrated over it with the muscles'
-        // linear elements, and the muscles finish the step at the bones' actual poses.
-        record(state);
-        const auto integrate = [&](double tEnd) {
-            integrator->initialize(state);
-            while (integrator->getTime() < tEnd - 1e-12) {
-                integrator->stepTo(tEnd, tEnd);
-                if (integrator->isSimulationOver() &&
-                    integrator->getTerminationReason() != SimTK::Integrator::ReachedFinalTime)
-                    throw Error("surface_arm: the integrator stopped at t = " +
-                                std::to_string(integrator->getTime()) + " s: " +
-                                SimTK::Integrator::getTerminationReasonString(
-                                    integrator->getTerminationReason()));
+            for (int i = 1; i <= frames; ++i) {
+                stepper.stepTo(i * settings.frameInterval_s);
+                checkFinite(integrator->getState());
+                record(integrator->getState());
             }
-            state = integrator->getState();
-        };
-        for (int i = 1; i <= frames; ++i) {
-            const double frameEnd = i * settings.frameInterval_s;
-            while (state.getTime() < frameEnd - 1e-12) {
-                const double h = std::min(settings.step_s, frameEnd - state.getTime());
-                applyExcitations(arm, state);
-                muscles.prepareStep(state, h);
-                integrate(state.getTime() + h);
-                muscles.finishStep(state);
-            }
+        } else {
+            // The stepped scheme around the integrator: at each muscle step the excitations are
+            // set, the muscles prepare their step, the skeleton is integrated over it with the
+            // muscles' linear elements, and the muscles finish the step at the bones' actual
+            // poses.
             record(state);
+            const auto integrate = [&](double tEnd) {
+                integrator->initialize(state);
+                while (integrator->getTime() < tEnd - 1e-12) {
+                    integrator->stepTo(tEnd, tEnd);
+                    if (integrator->isSimulationOver() &&
+                        integrator->getTerminationReason() != SimTK::Integrator::ReachedFinalTime)
+                        throw Error("surface_arm: the integrator stopped at t = " +
+                                    std::to_string(integrator->getTime()) + " s: " +
+                                    SimTK::Integrator::getTerminationReasonString(
+                                        integrator->getTerminationReason()));
+                }
+                checkFinite(integrator->getState());
+                state = integrator->getState();
+            };
+            for (int i = 1; i <= frames; ++i) {
+                const double frameEnd = i * settings.frameInterval_s;
+                while (state.getTime() < frameEnd - 1e-12) {
+                    const double h = std::min(settings.step_s, frameEnd - state.getTime());
+                    applyExcitations(arm, state);
+                    muscles.prepareStep(state, h);
+                    integrate(state.getTime() + h);
+                    muscles.finishStep(state);
+                    checkFinite(state);
+                }
+                record(state);
+            }
         }
+    } catch (const std::exception& e) {
+        stopReason = e.what();
+    }
+    if (!stopReason.empty()) {
+        csv.close();
+        const std::string partial = settings.outDir + "/surface_arm_partial.csv";
+        std::filesystem::rename(settings.outDir + "/surface_arm.csv", partial);
+        std::cerr << stopReason << "\nsurface_arm: INCOMPLETE run, the frames before it are in "
+                  << partial << "\n";
+        return 2;
     }
     const double wall_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -86,6 +86,12 @@ ReducedShoulderModel::ReducedShoulderModel(ShoulderModelDescription description,
     if (options.gravity && g_G.norm() > 0)
         SimTK::Force::Gravity(m_forces, m_matter, SimTK::UnitVec3(toVec3(g_G)), g_G.norm());
 
+    for (const auto& [name, surface] : options.contactSurfaces) {
+        if (!surface)
+            throw Error(describe(d) + ": the contact surface given for bone '" + name +
+                        "' is null");
+        m_surfaces[name] = surface;
+    }
     if (options.surfaceMuscles)
         m_notes = addSurfaceMuscles(m_muscles, d, muscles, definitions, options.muscleNames,
                                     options, m_bodyIndex, m_surfaces);

@@ -10,6 +10,8 @@
 #include <cmath>
 #include <fstream>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 namespace shellmuscle {
 namespace {
@@ -42,6 +44,24 @@ TEST(ExcitationTable, ReadsCsvAndNamesBadLines) {
         FAIL();
     } catch (const Error& e) {
         EXPECT_NE(std::string(e.what()).find(bad + ":3:"), std::string::npos) << e.what();
+    }
+    // non-finite or absurd values name the line and the column
+    const std::vector<std::pair<std::string, std::string>> rows = {{"1,nan", "'nan' (column a)"},
+                                                                   {"1,1e300", "a 1e300"},
+                                                                   {"1,-0.5", "a -0.5"},
+                                                                   {"inf,0.5", "(column time)"},
+                                                                   {"1e300,0.5", "time 1e300"}};
+    for (const auto& [row, culprit] : rows) {
+        const std::string absurd = ::testing::TempDir() + "shellmuscle_excitations_absurd.csv";
+        std::ofstream(absurd) << "time,a\n0,0\n" << row << "\n";
+        try {
+            ExcitationTable::readCsv(absurd);
+            ADD_FAILURE() << "no error for " << row;
+        } catch (const Error& e) {
+            const std::string message = e.what();
+            EXPECT_NE(message.find(absurd + ":3: "), std::string::npos) << message;
+            EXPECT_NE(message.find(culprit), std::string::npos) << message;
+        }
     }
 }
 
@@ -79,6 +99,16 @@ TEST(ForwardController, ActivationsFollowSampledExcitations) {
     EXPECT_THROW(ForwardController(arm.getSystem(), arm.getActuators(),
                                    ExcitationTable({"nobody"}, t, v.topRows(1))),
                  Error);
+    // rate and accuracy out of range, end times that cannot be run
+    for (const double accuracy : {0.0, 1.0, std::nan("")})
+        EXPECT_THROW(
+            ForwardController(arm.getSystem(), arm.getActuators(), table, {}, 100, accuracy),
+            Error);
+    for (const double rate : {0.0, HUGE_VAL})
+        EXPECT_THROW(ForwardController(arm.getSystem(), arm.getActuators(), table, {}, rate),
+                     Error);
+    for (const double end : {state.getTime(), HUGE_VAL, std::nan(""), 1e7})
+        EXPECT_THROW(controller.run(state, end), Error);
 }
 
 // A force that fails once the time passes failAfter_s, as a muscle solve without equilibrium does.
@@ -117,6 +147,48 @@ TEST(ForwardController, IntegratorFailureStopsAtTheLastValidStateWithTheReason) 
         EXPECT_TRUE(std::isfinite(state.getQ()[i]));
     EXPECT_NE(result.stopReason.find("integrator failed"), std::string::npos) << result.stopReason;
     EXPECT_NE(result.stopReason.find("t = 0.05"), std::string::npos) << result.stopReason;
+}
+
+// A force that turns into NaN once the time passes nanAfter_s, as a broken muscle state would.
+class NanForce : public SimTK::Force::Custom::Implementation {
+public:
+    explicit NanForce(double nanAfter_s) : m_nanAfter_s(nanAfter_s) {}
+    void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>&,
+                   SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector& mobilityForces) const override {
+        if (state.getTime() > m_nanAfter_s)
+            mobilityForces[0] += std::nan("");
+    }
+    SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
+
+private:
+    double m_nanAfter_s;
+};
+
+TEST(ForwardController, NonFiniteForceStopsAtTheLastValidStateNamingBodyAndTime) {
+    PlanarArmModel arm;
+    SimTK::Force::Custom(arm.updForces(), new NanForce(0.055));
+    SimTK::State state = arm.makeState();
+    Eigen::VectorXd t(2);
+    t << 0.0, 0.3;
+    Eigen::MatrixXd v(1, 2);
+    v << 0.2, 0.2;
+    ExcitationTable table({"shoulder_flexor"}, t, v);
+    ForwardController controller(arm.getSystem(), arm.getActuators(), table,
+                                 {arm.getHandLandmark()}, 100, 1e-6);
+    const ControlRunResult result = controller.run(state, 0.3);
+    EXPECT_FALSE(result.completed);
+    EXPECT_EQ(result.steps, 5);
+    EXPECT_NEAR(state.getTime(), 0.05, 1e-12);
+    for (int i = 0; i < state.getNQ(); ++i)
+        EXPECT_TRUE(std::isfinite(state.getQ()[i]) && std::isfinite(state.getU()[i]));
+    // no logged row holds a non-finite value
+    for (const TrackingStep& step : result.log.getSteps()) {
+        EXPECT_TRUE(step.landmarks_G_m.allFinite()) << step.time_s;
+        EXPECT_TRUE(step.activations.allFinite() && step.excitations.allFinite()) << step.time_s;
+    }
+    EXPECT_NE(result.stopReason.find("non-finite value at t = 0.06 s"), std::string::npos)
+        << result.stopReason;
+    EXPECT_NE(result.stopReason.find("mobilized body"), std::string::npos) << result.stopReason;
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <shellmuscle/bodies/model/ShoulderModelDescription.h>
 #include <shellmuscle/contact/ContactSurface.h>
 #include <shellmuscle/contact/ShellContactTerm.h>
+#include <shellmuscle/fields/MuscleStrengthProfile.h>
 #include <shellmuscle/fields/Texture.h>
 #include <shellmuscle/generation/MuscleGenerator.h>
 #include <shellmuscle/simbody/ShellMuscleSubsystem.h>
@@ -18,6 +19,10 @@
 #include <vector>
 
 namespace shellmuscle {
+
+/// The common specific tension of skeletal muscle (Pa), the one OpenSimMuscleAttachmentRule turns
+/// an imported model's maximum isometric force into a PCSA with (models use 0.3-1.0 MPa).
+inline constexpr double kPhysiologicalSigmaMax_Pa = 0.35e6;
 
 /// How generated muscles become ShellMuscles: contact, strength, the Newton settings of their
 /// static solves and how they advance in time.
@@ -34,11 +39,21 @@ struct SurfaceMuscleOptions {
     /// left out of that muscle's contact (and noted in getNotes()): the penalty would push the
     /// sheet out through its own attachments, and the rest state has no equilibrium with it.
     double maxRestPenetration_m = 1e-3;
-    /// Maximum isometric stress of every muscle (Pa). 1 MPa, the top of the 0.3-1.0 MPa that
-    /// musculoskeletal models use: the generated sheets have a uniform thickness, so a muscle's
-    /// force is sigma_max t w with w its narrow insertion width (6 mm for a point attachment),
-    /// far below its PCSA; at lower stresses the arm cannot be lifted against gravity.
+    /// Maximum isometric stress of every muscle's belly (Pa), one value for all muscles. 1 MPa,
+    /// the top of the 0.3-1.0 MPa that musculoskeletal models use: a uniform sheet's force is
+    /// sigma_max t w with w its narrowest section (6 mm for a point attachment), far below its
+    /// PCSA, and at lower stresses the arm cannot be lifted against gravity. With
+    /// physiologicalStrength, 0.35 MPa (kPhysiologicalSigmaMax_Pa) is the usual choice.
     double sigmaMax_Pa = 1e6;
+    /// When true, a muscle whose definition gives a PCSA (MuscleSegmentDefinition::pcsa_m2) gets
+    /// the maximum isometric force PCSA * sigmaMax_Pa: a thickness texture whose belly section is
+    /// the PCSA and a tendon at the insertion that carries that force (MuscleStrengthProfile; the
+    /// definition's tendonFraction). Otherwise the sheet has the uniform thickness of its
+    /// definition. False by default: the tracking controllers are tuned to the uniform sheets.
+    bool physiologicalStrength = false;
+    /// The belly-tendon blend and the tendon strain of the strength profile (its force, sigma_max
+    /// and tendon fraction come from the muscle's definition and sigmaMax_Pa).
+    MuscleStrengthOptions strength;
     /// Newton settings of the muscles' solves (ShellNewtonOptions; full Newton, backtracking line
     /// search). Residual 5e-4 relative (of the largest force in the shell): the muscle default
     /// 1e-10 is out of reach on the interpolated bone grids (C1 distance), where Newton
@@ -95,7 +110,8 @@ struct SurfaceMuscleOptions {
 /// reference surface = the generated rest surface (refined along u when options.refinementU > 1),
 /// origin and insertion control points attached to their bones at their rest poses X_TB, contact
 /// with the muscle's contact bones, fibre direction from the generated Laplace field, thickness
-/// from the muscle's definition (5 mm without one), sigma_max and the Newton and step settings of
+/// from the muscle's definition (5 mm without one; with options.physiologicalStrength and a PCSA
+/// in the definition, a MuscleStrengthProfile), sigma_max and the Newton and step settings of
 /// `options`. Contact bones get 1 mm interpolated signed-distance grids (the generator's), made
 /// once per bone and kept in `contactSurfaces` (bones already there are reused). A contact bone
 /// that a muscle's rest surface already cuts into deeper than options.maxRestPenetration_m is left

@@ -101,10 +101,10 @@ public:
         double smoothness = 0;         ///< s, weight of |a - a_prev|^2 ((m/s^2)^2)
         /// RMS acceleration residual above which a step is reported as saturated (m/s^2)
         double saturationResidual_mps2 = 0.05;
-        double integratorAccuracy = 1e-6;  ///< RK-Merson relative accuracy
+        double integratorAccuracy = 1e-6;  ///< RK-Merson relative accuracy, in (0, 1)
         Prediction prediction = Prediction::Instantaneous;
         /// Step of the forward differences of Prediction::ImplicitStep, in q (rad, m: along
-        /// N e_j for mobility j) and u (rad/s, m/s).
+        /// N e_j for mobility j) and u (rad/s, m/s), finite and > 0.
         double differenceStep = 1e-6;
         ActivationQpSolver::Options solver;
         /// Receives warnings (saturated or failed steps); default prints to std::cerr.
@@ -121,15 +121,18 @@ public:
     };
 
     /// `system` must be realized to Topology; `actuators` belong to it.
-    /// @throws shellmuscle::Error for no targets, non-positive rate or gains, negative weights.
+    /// @throws shellmuscle::Error for no targets, a rate or gain that is not finite and > 0, an
+    /// integrator accuracy outside (0, 1), negative or non-finite weights (naming the option).
     InverseController(const SimTK::MultibodySystem& system, const ActuatorModel& actuators,
                       std::vector<LandmarkTarget> targets, const Options& options);
     InverseController(const SimTK::MultibodySystem& system, const ActuatorModel& actuators,
                       std::vector<LandmarkTarget> targets);
     ~InverseController();
 
-    /// Runs from state.getTime() to endTime_s; `state` ends as the final state.
-    /// @throws shellmuscle::Error when the integrator fails (naming the time).
+    /// Runs from state.getTime() to endTime_s; `state` ends as the final state, or the last
+    /// valid one when the run stops early (ControlRunResult::completed).
+    /// @throws shellmuscle::Error, before any step, unless endTime_s is finite and later than
+    /// state.getTime() and the run takes at most 1e7 control steps.
     ControlRunResult run(SimTK::State& state, double endTime_s);
 
     /// One control step at `state` (time t_k): chooses and sets the excitations in `state` for
