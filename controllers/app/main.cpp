@@ -166,7 +166,7 @@ int main(int argc, char** argv) {
     runApp->add_option("--amplitude", run.amplitude, "scale of an activity's joint angles")
         ->check(examples::between(0.05, 1.5));
     runApp->add_option("--trial-start", run.trialStart_s, "start of a trial's window (s)")
-        ->check(examples::between(0, 3600));
+        ->check(examples::between(0, 1e5));
     runApp->add_option("--threads", run.threads, "threads for the muscles' per-step work")
         ->check(examples::integerBetween(1, 256));
     runApp
@@ -182,7 +182,7 @@ int main(int argc, char** argv) {
         ->default_str("all");
     runApp->add_option("--out", run.out, "output folder");
     runApp->add_option("--vtp-frames", run.vtpFrames, ".vtp frames after t = 0")
-        ->check(examples::integerBetween(0, 1000));
+        ->check(examples::integerBetween(0, 100000));
     runApp->add_option("--pictures", run.pictures, "pictures of the shoulder (frames)")
         ->check(examples::integerBetween(0, 1000));
     runApp->add_flag("--no-plots", "skip the PNG/SVG plots")->each([&run](const std::string&) {
