@@ -157,18 +157,18 @@ int main(int argc, char** argv) {
     runApp->add_option("--motion-model", run.motionModel,
                        "the OpenSim .osim model whose coordinates a .mot holds");
     runApp->add_option("--hand-load-kg", run.handLoad_kg, "mass held in the hand (kg)")
-        ->check(examples::noLessThan(0));
+        ->check(examples::between(0, 100));
     runApp
         ->add_option("--duration", run.duration_s,
                      "simulated time (s): an activity's duration, a trial's window")
-        ->check(examples::noLessThan(0))
+        ->check(examples::between(0, 3600))
         ->default_str("the activity's default or the whole trial");
     runApp->add_option("--amplitude", run.amplitude, "scale of an activity's joint angles")
         ->check(examples::between(0.05, 1.5));
     runApp->add_option("--trial-start", run.trialStart_s, "start of a trial's window (s)")
-        ->check(examples::noLessThan(0));
+        ->check(examples::between(0, 3600));
     runApp->add_option("--threads", run.threads, "threads for the muscles' per-step work")
-        ->check(examples::atLeast(1));
+        ->check(examples::integerBetween(1, 256));
     runApp
         ->add_option_function<std::string>(
             "--muscles",
@@ -182,9 +182,9 @@ int main(int argc, char** argv) {
         ->default_str("all");
     runApp->add_option("--out", run.out, "output folder");
     runApp->add_option("--vtp-frames", run.vtpFrames, ".vtp frames after t = 0")
-        ->check(examples::atLeast(0));
+        ->check(examples::integerBetween(0, 1000));
     runApp->add_option("--pictures", run.pictures, "pictures of the shoulder (frames)")
-        ->check(examples::atLeast(0));
+        ->check(examples::integerBetween(0, 1000));
     runApp->add_flag("--no-plots", "skip the PNG/SVG plots")->each([&run](const std::string&) {
         run.plots = false;
     });

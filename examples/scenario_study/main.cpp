@@ -61,7 +61,7 @@ void addFlags(CLI::App& app, Arguments& a) {
     app.add_option("--reference", s.reference, "reference case of the comparisons");
     app.add_option("--angle", s.angle_deg, "synthetic activities: elevation angle (deg)");
     app.add_option("--duration", s.duration_s, "synthetic activities: duration (s)")
-        ->check(examples::greaterThan(0));
+        ->check(examples::above(0, 3600));
     app.add_option("--end", s.end_s, "simulated time (s)")->default_str("the activity's duration");
     app.add_option("--trial-start", s.trialStart_s, "start of a trial's window (s)");
     app.add_option("--trial-end", s.trialEnd_s, "end of a trial's window (s)")
@@ -72,18 +72,18 @@ void addFlags(CLI::App& app, Arguments& a) {
                  "model's EM and EL rotated as the subject's humerus")
         ->each([&s](const std::string&) { s.trialModelLandmarks = false; });
     app.add_option("--accuracy", s.integratorAccuracy, "RK-Merson accuracy of the controller")
-        ->check(examples::greaterThan(0));
+        ->check(examples::strictlyBetween(0, 1));
     app.add_option("--sigma-max", s.sigmaMax_Pa, "maximum isometric stress of every muscle (Pa)");
     app.add_option("--threads", s.threads, "threads per case for the muscles' per-step work")
-        ->check(examples::atLeast(1));
+        ->check(examples::integerBetween(1, 256));
     app.add_option("--rom-tolerance", s.romTolerance_m,
                    "range of motion: highest elevation with EM and EL this close to their "
                    "targets (m)")
-        ->check(examples::greaterThan(0));
+        ->check(examples::above(0, 1));
     app.add_flag("--allow-missing", s.allowMissingMuscles,
                  "a muscle a scenario needs and the model lacks is a note, not an error");
     app.add_option("--jobs", a.jobs, "cases run at the same time (local processes)")
-        ->check(examples::atLeast(1));
+        ->check(examples::integerBetween(1, 256));
     app.add_flag("--write-jobs", a.writeJobs,
                  "only write jobs.txt, study.sbatch, run_parallel.sh and merge.sh");
     app.add_flag("--merge", a.merge, "only merge the cases in --out into tables/");
