@@ -83,7 +83,7 @@ void addFlags(CLI::App& app, Arguments& a) {
     app.add_flag("--allow-missing", s.allowMissingMuscles,
                  "a muscle a scenario needs and the model lacks is a note, not an error");
     app.add_option("--jobs", a.jobs, "cases run at the same time (local processes)")
-        ->check(examples::integerBetween(1, 256));
+        ->check(examples::integerBetween(1, 1024));
     app.add_flag("--write-jobs", a.writeJobs,
                  "only write jobs.txt, study.sbatch, run_parallel.sh and merge.sh");
     app.add_flag("--merge", a.merge, "only merge the cases in --out into tables/");
