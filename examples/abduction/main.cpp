@@ -280,25 +280,28 @@ int run(const Arguments& args) {
         makeScapularPlaneAbduction(*model, args.angle_deg * M_PI / 180, args.duration_s);
     std::cout << "scapular plane " << task.planeAngleFromFrontal_deg
               << " deg anterior of the frontal plane, axis (" << task.axis_G.transpose() << ")\n";
-    {
-        MuscleSceneVtpWriter vtp(muscles, args.out, "abduction", 21, 9);
+    // One controlled phase: frames, log and report under `name`.
+    auto runPhase = [&](const std::string& name, const std::string& title,
+                        const std::vector<LandmarkTarget>& targets, SimTK::State& st,
+                        double end_s) {
+        MuscleSceneVtpWriter vtp(muscles, args.out, name, 21, 9);
         for (const std::string& b : {"thorax", "clavicle", "scapula", "humerus", "forearm"})
             vtp.addBone(b, model->getBodyIndex(b), model->getDescription().getBone(b).mesh);
-        InverseController controller(model->getSystem(), actuators, task.targets, options);
+        InverseController controller(model->getSystem(), actuators, targets, options);
         const double d0 = actuators.getDerivativeWallTime_s();
         const long long ds0 = actuators.getNumDerivativeSolves(),
                         dn0 = actuators.getNumDerivativeNewtonIterations(),
                         s0 = muscles.getNumSolves(), n0 = muscles.getNumNewtonIterations();
-        controller.initializeActivations(state);
-        const double end = args.end_s > 0 ? args.end_s : args.duration_s;
+        controller.initializeActivations(st);
         const ControlRunResult r =
-            runWithFrames(controller, *model, state, end, args.vtpFrames, vtp);
-        writeLog(r, args.out, "abduction");
+            runWithFrames(controller, *model, st, end_s, args.vtpFrames, vtp);
+        writeLog(r, args.out, name);
         std::cout << "  wrote " << vtp.getIndexPath() << "\n";
-        report("scapular-plane abduction", r, actuators, muscles, d0, ds0, s0, n0, dn0,
-               state.getTime());
+        report(title, r, actuators, muscles, d0, ds0, s0, n0, dn0, st.getTime());
         incomplete = incomplete || !r.completed;
-    }
+    };
+    runPhase("abduction", "scapular-plane abduction", task.targets, state,
+             args.end_s > 0 ? args.end_s : args.duration_s);
 
     // 2. the ABD01 trial
     if (runTrial) {
@@ -310,21 +313,7 @@ int run(const Arguments& args) {
         SimTK::State s = model->initializeState();
         setHumerusRotation(*model, s, trial.R_initial);
         model->getSystem().realize(s, SimTK::Stage::Position);
-        MuscleSceneVtpWriter vtp(muscles, args.out, "trial", 21, 9);
-        for (const std::string& b : {"thorax", "clavicle", "scapula", "humerus", "forearm"})
-            vtp.addBone(b, model->getBodyIndex(b), model->getDescription().getBone(b).mesh);
-        InverseController controller(model->getSystem(), actuators, trial.targets, options);
-        const double d0 = actuators.getDerivativeWallTime_s();
-        const long long ds0 = actuators.getNumDerivativeSolves(),
-                        dn0 = actuators.getNumDerivativeNewtonIterations(),
-                        s0 = muscles.getNumSolves(), n0 = muscles.getNumNewtonIterations();
-        controller.initializeActivations(s);
-        const ControlRunResult r =
-            runWithFrames(controller, *model, s, trial.duration_s, args.vtpFrames, vtp);
-        writeLog(r, args.out, "trial");
-        std::cout << "  wrote " << vtp.getIndexPath() << "\n";
-        report("trial", r, actuators, muscles, d0, ds0, s0, n0, dn0, s.getTime());
-        incomplete = incomplete || !r.completed;
+        runPhase("trial", "trial", trial.targets, s, trial.duration_s);
     }
     return incomplete ? 2 : 0;
 }
