@@ -99,9 +99,35 @@ double calcActiveForce_N(ReducedShoulderModel& model, const std::string& muscle)
     throw Error("no muscle '" + muscle + "' in the model");
 }
 
+// The muscle's insertion force at the rest pose and activation 0.01 (N): its passive tension.
+double calcPassiveForce_N(ReducedShoulderModel& model, const std::string& muscle) {
+    SimTK::State state = model.initializeState();
+    const ShellMuscleSubsystem& muscles = model.getMuscles();
+    for (int m = 0; m < muscles.getNumMuscles(); ++m) {
+        if (muscles.getMuscle(m).getName() != muscle)
+            continue;
+        muscles.setActivation(state, m, 0.01);
+        model.getSystem().realize(state, SimTK::Stage::Dynamics);
+        return toEigen(muscles.getInsertionLoad(state, m).force_G_N).norm();
+    }
+    throw Error("no muscle '" + muscle + "' in the model");
+}
+
+double calcMeanRestFibreLength_m(const ScenarioModel& m, const std::string& muscle) {
+    for (const GeneratedMuscle& g : m.muscles)
+        if (g.name == muscle && !g.restFibreLength_m.empty()) {
+            double sum = 0;
+            for (double l : g.restFibreLength_m)
+                sum += l;
+            return sum / g.restFibreLength_m.size();
+        }
+    throw Error("no rest fibre lengths of '" + muscle + "'");
+}
+
 std::unique_ptr<ReducedShoulderModel> makeModel(const ScenarioModel& m) {
     ReducedShoulderOptions o;
     o.activationScaleTextures = m.activationScaleTextures;
+    o.optimalFibreStretch = m.optimalFibreStretch;
     return std::make_unique<ReducedShoulderModel>(m.description, m.muscles, m.definitions, o);
 }
 
@@ -138,6 +164,27 @@ std::vector<Row> bookkeepingChecks(const Options&) {
                 bound("reverse arthroplasty: " + g.name + " regenerated, largest penetration (m)",
                       kMaxRegeneratedPenetration_m,
                       MuscleGenerationMetrics::calc(g, bones).maxPenetration_m));
+        // the lowered humerus lengthens the deltoid, which keeps its healthy optimal length
+        const ScenarioModel healthy = applyScenario(Scenario::makePredefined("healthy"), in);
+        const auto healthyModel = makeModel(healthy);
+        const auto rsaModel = makeModel(rsa);
+        for (const char* part : {"deltoid_anterior", "deltoid_middle", "deltoid_posterior"}) {
+            const double lengthening_m =
+                calcMeanRestFibreLength_m(rsa, part) - calcMeanRestFibreLength_m(healthy, part);
+            rows.push_back(exceeds(std::string("reverse arthroplasty: ") + part +
+                                       " mean rest fibre lengthening (m) > 0",
+                                   0, lengthening_m));
+            const auto it = rsa.optimalFibreStretch.find(part);
+            rows.push_back(match(
+                std::string("reverse arthroplasty: ") + part +
+                    " optimal fibre stretch = healthy / regenerated fibre length",
+                calcMeanRestFibreLength_m(healthy, part) / calcMeanRestFibreLength_m(rsa, part),
+                it == rsa.optimalFibreStretch.end() ? NAN : it->second, 1e-12));
+            rows.push_back(exceeds(std::string("reverse arthroplasty: ") + part +
+                                       " passive insertion force at rest (N) > healthy",
+                                   calcPassiveForce_N(*healthyModel, part),
+                                   calcPassiveForce_N(*rsaModel, part)));
+        }
     }
     return rows;
 }

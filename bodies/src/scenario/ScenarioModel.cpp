@@ -61,6 +61,14 @@ Texture makeActivationScaleTexture(const std::string& muscle,
 }
 
 // The state of the modifications while they are applied.
+// mean of a generated muscle's rest fibre lengths across its width (m); 0 if it has none
+double calcMeanRestFibreLength_m(const GeneratedMuscle& g) {
+    double sum = 0;
+    for (double l : g.restFibreLength_m)
+        sum += l;
+    return g.restFibreLength_m.empty() ? 0.0 : sum / g.restFibreLength_m.size();
+}
+
 struct Application {
     const Scenario& scenario;
     const ScenarioInputs& inputs;
@@ -287,6 +295,18 @@ ScenarioModel applyScenario(const Scenario& scenario, const ScenarioInputs& inpu
             options.muscles);
         out.muscles.push_back(generated.at(0));
         out.regeneratedMuscles.push_back(g.name);
+        if (options.keepFibreLengths && a.changedDefinitions.count(g.name) == 0) {
+            const double healthy_m = calcMeanRestFibreLength_m(g);
+            const double now_m = calcMeanRestFibreLength_m(generated.at(0));
+            if (healthy_m > 0 && now_m > 0) {
+                out.optimalFibreStretch[g.name] = healthy_m / now_m;
+                out.notes.push_back(
+                    "muscle '" + g.name + "' " + (now_m >= healthy_m ? "lengthened" : "shortened") +
+                    " by " + format(1e3 * std::abs(now_m - healthy_m)) + " mm (mean rest " +
+                    "fibre " + format(1e3 * healthy_m) + " -> " + format(1e3 * now_m) +
+                    " mm): optimal fibre stretch " + format(healthy_m / now_m));
+            }
+        }
         if (!generated.at(0).mechanicsConverged)
             out.notes.push_back("regenerated muscle '" + g.name +
                                 "' did not settle: " + generated.at(0).mechanicsMessage);

@@ -92,6 +92,15 @@ std::vector<std::string> addSurfaceMuscles(
                          [&](const GeneratedMuscle& m) { return m.name == texture.first; }))
             throw Error(describe(d) + ": activation-scale texture for '" + texture.first +
                         "', which is no generated muscle");
+    for (const auto& [name, stretch] : options.optimalFibreStretch) {
+        if (std::none_of(muscles.begin(), muscles.end(),
+                         [&](const GeneratedMuscle& m) { return m.name == name; }))
+            throw Error(describe(d) + ": optimal fibre stretch for '" + name +
+                        "', which is no generated muscle");
+        if (!(stretch > 0) || !std::isfinite(stretch))
+            throw Error(describe(d) + ": optimal fibre stretch of '" + name + "' is " +
+                        std::to_string(stretch) + "; it must be finite and > 0");
+    }
     auto kept = [&](const GeneratedMuscle& g) {
         return wanted.empty() || wanted.count(g.name) > 0;
     };
@@ -154,7 +163,11 @@ std::vector<std::string> addSurfaceMuscles(
                 surface, ShellEdge::UMin, ShellEdge::UMax));
         else if (g.fibreField)
             fields.setFibreDirectionField(g.fibreField);
-        const auto material = std::make_shared<MuscleShellMaterial>();
+        MuscleMaterialProperties properties;
+        if (const auto it = options.optimalFibreStretch.find(g.name);
+            it != options.optimalFibreStretch.end())
+            properties.optimalFibreStretch = it->second;
+        const auto material = std::make_shared<MuscleShellMaterial>(properties);
         // the muscle's capacity, the force scale of its Newton tolerance
         double capacity_N =
             options.sigmaMax_Pa * thickness_m * calcInsertionWidth_m(*g.restSurface);

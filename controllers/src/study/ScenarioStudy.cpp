@@ -334,6 +334,7 @@ StudyCaseResult runStudyCase(const StudyCase& c, const StudySettings& settings) 
         mo.sigmaMax_Pa = settings.sigmaMax_Pa;
         mo.numThreads = settings.threads;
         mo.activationScaleTextures = sm.activationScaleTextures;
+        mo.optimalFibreStretch = sm.optimalFibreStretch;
         ReducedShoulderModel model(sm.description, sm.muscles, sm.definitions, mo);
         for (const std::string& n : model.getNotes())
             r.notes.push_back(n);

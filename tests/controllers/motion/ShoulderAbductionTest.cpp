@@ -60,6 +60,19 @@ TEST(ReducedShoulderModel, RejectsUnknownMuscleNames) {
     EXPECT_THROW(ReducedShoulderModel(loadDefaultShoulderModel(), {}, {}, options), Error);
 }
 
+TEST(ReducedShoulderModel, RejectsOptimalFibreStretchOfUnknownMuscle) {
+    ReducedShoulderOptions options;
+    options.optimalFibreStretch["deltoid_middle"] = 0.9;
+    try {
+        ReducedShoulderModel(loadDefaultShoulderModel(), {}, {}, options);
+        FAIL() << "no error";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("optimal fibre stretch for 'deltoid_middle'"),
+                  std::string::npos)
+            << e.what();
+    }
+}
+
 TEST(ShoulderAbduction, MinimumJerkEndsAtRestAndDerivativesMatch) {
     const MinimumJerkAngle m{M_PI / 2, 0.5, 3.0};
     double th, w, al;

@@ -44,6 +44,11 @@ struct ScenarioOptions {
     /// False: the muscles that would be regenerated keep their healthy rest state (listed in
     /// ScenarioModel::staleMuscles), for a quick look at the changed description and definitions.
     bool regenerate = true;
+    /// True (default): a muscle regenerated because a bone it attaches to moved keeps its healthy
+    /// fibre length as its optimal length (ScenarioModel::optimalFibreStretch), so that the
+    /// surgery stretches or slackens it. False: every regenerated muscle peaks at its new rest
+    /// length, as if the tissue had remodelled to the new geometry.
+    bool keepFibreLengths = true;
 };
 
 /// The result of applyScenario.
@@ -55,6 +60,12 @@ struct ScenarioModel {
     std::vector<GeneratedMuscle> muscles;
     /// Activation-scale textures by muscle name (SurfaceMuscleOptions::activationScaleTextures).
     std::map<std::string, Texture> activationScaleTextures;
+    /// Optimal fibre stretch by muscle name (SurfaceMuscleOptions::optimalFibreStretch): for a
+    /// muscle regenerated because a bone moved, its healthy mean rest fibre length over the
+    /// regenerated one (< 1 for a muscle the surgery lengthened, so that at its new rest length
+    /// it works beyond its optimum and carries passive tension). Muscles whose definition
+    /// changed (transfers, which the surgeon tensions at the new site) are not listed.
+    std::map<std::string, double> optimalFibreStretch;
     std::vector<std::string> paralysedMuscles, removedMuscles, regeneratedMuscles,
         transferredMuscles, staleMuscles;
     /// Reverse arthroplasty: the COR's and the humerus' translations in the thorax frame (m),
@@ -76,7 +87,8 @@ struct ScenarioModel {
 ///   footprint (from the input definitions, so also after an SSC tear).
 /// Then every kept muscle whose definition changed or that is attached to or touches a moved
 /// bone is regenerated against the changed bones (MuscleGenerator, cached per muscle under a key
-/// of keyText, the scenario's geometry and the definition).
+/// of keyText, the scenario's geometry and the definition). A muscle regenerated only because a
+/// bone moved keeps its healthy fibre length as its optimal length (options.keepFibreLengths).
 /// @throws shellmuscle::Error naming the scenario, the model and the role for a role without
 ///         muscles (unless options.allowMissingMuscles), invalid parameters, or a muscle of the
 ///         inputs without a definition

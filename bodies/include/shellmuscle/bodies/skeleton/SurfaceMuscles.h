@@ -102,6 +102,11 @@ struct SurfaceMuscleOptions {
     /// intact, 0 paralysed), e.g. ScenarioModel::activationScaleTextures; muscles not listed are
     /// intact. A name that is no generated muscle is an error.
     std::map<std::string, Texture> activationScaleTextures;
+    /// Fibre stretch at which each listed muscle's active force peaks, relative to its rest
+    /// surface (MuscleMaterialProperties::optimalFibreStretch, > 0), e.g.
+    /// ScenarioModel::optimalFibreStretch of a muscle a surgery lengthened; muscles not listed
+    /// peak at their rest length (1). A name that is no generated muscle is an error.
+    std::map<std::string, double> optimalFibreStretch;
 
     static ShellContactOptions makeDefaultContactOptions();
 };
