@@ -4,9 +4,11 @@
 #include <shellmuscle/bodies/scenario/ScenarioModel.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <memory>
 #include <set>
 #include <sstream>
@@ -62,6 +64,13 @@ Texture makeActivationScaleTexture(const std::string& muscle,
 
 // The state of the modifications while they are applied.
 // mean of a generated muscle's rest fibre lengths across its width (m); 0 if it has none
+// a length in mm with 0.1 mm resolution, for notes
+std::string formatMm(double x_m) {
+    std::ostringstream out;
+    out << std::fixed << std::setprecision(1) << 1e3 * x_m;
+    return out.str();
+}
+
 double calcMeanRestFibreLength_m(const GeneratedMuscle& g) {
     double sum = 0;
     for (double l : g.restFibreLength_m)
@@ -169,10 +178,9 @@ struct Application {
         movedBones.insert(bone::kForearm);
         out.reverseArthroplasty = true;
         out.notes.push_back(
-            "reverse arthroplasty: COR " + format(1e3 * medial) + " mm medial, " +
-            format(1e3 * inferior) + " mm inferior of the native head centre; humerus " +
-            format(1e3 * r.humerusMedialOffset_m) + " mm medial, " +
-            format(1e3 * r.humerusInferiorOffset_m) +
+            "reverse arthroplasty: COR " + formatMm(medial) + " mm medial, " + formatMm(inferior) +
+            " mm inferior of the native head centre; humerus " + formatMm(r.humerusMedialOffset_m) +
+            " mm medial, " + formatMm(r.humerusInferiorOffset_m) +
             " mm lower; bone meshes not resected (the head mesh moves with the humerus)");
         geometryKey += "rsa " + format(medial) + " " + format(inferior) + " " +
                        format(r.humerusMedialOffset_m) + " " + format(r.humerusInferiorOffset_m) +
@@ -300,11 +308,13 @@ ScenarioModel applyScenario(const Scenario& scenario, const ScenarioInputs& inpu
             const double now_m = calcMeanRestFibreLength_m(generated.at(0));
             if (healthy_m > 0 && now_m > 0) {
                 out.optimalFibreStretch[g.name] = healthy_m / now_m;
+                std::ostringstream stretch;
+                stretch << std::setprecision(3) << healthy_m / now_m;
                 out.notes.push_back(
                     "muscle '" + g.name + "' " + (now_m >= healthy_m ? "lengthened" : "shortened") +
-                    " by " + format(1e3 * std::abs(now_m - healthy_m)) + " mm (mean rest " +
-                    "fibre " + format(1e3 * healthy_m) + " -> " + format(1e3 * now_m) +
-                    " mm): optimal fibre stretch " + format(healthy_m / now_m));
+                    " by " + formatMm(std::abs(now_m - healthy_m)) + " mm (mean rest fibre " +
+                    formatMm(healthy_m) + " -> " + formatMm(now_m) +
+                    " mm): optimal fibre stretch " + stretch.str());
             }
         }
         if (!generated.at(0).mechanicsConverged)
