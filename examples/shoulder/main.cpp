@@ -26,11 +26,15 @@ struct Arguments {
     double duration_s = 3;
     bool instantaneous = false;
     bool settle = true;
+    double settleTime_s = 0;
+    double settlePassive_s = 0;
+    double settleTolerance = 1e-6;
     double accuracy = 1e-4;
     double scapulaWeight = 0;
     bool passive = false;
     double excitation = 0;
     double rhythm = 1.0 / 3;
+    bool clavicleRhythm = false;
     double hold_s = 0;
     bool explicitCoupling = false;
     double rate_Hz = 100;
@@ -58,6 +62,10 @@ void addFlags(CLI::App& app, Arguments& a) {
         ->check(examples::between(0, 1));
     app.add_option("--rhythm", a.rhythm, "share of the elevation taken by the scapula")
         ->check(examples::between(0, 1));
+    app.add_flag("--clavicle-rhythm", a.clavicleRhythm,
+                 "the girdle's targets turn the clavicle about SC (Ludewig et al. 2009's "
+                 "scapular-plane means) with the scapula riding on it, instead of the scapula "
+                 "about AC by --rhythm of the elevation");
     app.add_flag("--explicit-coupling", a.explicitCoupling);
     app.add_option("--rate", a.rate_Hz, "control rate (Hz)")->check(examples::between(1, 1e4));
     app.add_flag("--physiological", a.physiological,
@@ -75,6 +83,16 @@ void addFlags(CLI::App& app, Arguments& a) {
         a.girdleLines = false;
     });
     app.add_flag("--no-muscles", "")->each([&a](const std::string&) { a.muscles = false; });
+    app.add_option("--settle-time", a.settleTime_s,
+                   "damped passive integration before the equilibrium Newton (s)")
+        ->check(examples::between(0, 100));
+    app.add_option("--settle-tolerance", a.settleTolerance,
+                   "equilibrium tolerance on the generalized forces (N or N m)")
+        ->check(examples::strictlyBetween(0, 1e3));
+    app.add_option("--settle-passive", a.settlePassive_s,
+                   "instead of the equilibrium Newton: a passive stepped run of this length at "
+                   "minimum excitation (s); the motion then starts from where it left the girdle")
+        ->check(examples::between(0, 100));
     app.add_flag("--no-settle", "")->each([&a](const std::string&) { a.settle = false; });
 }
 
@@ -131,9 +149,33 @@ int run(const Arguments& args) {
                   << " mm; |udot| " << state.getUDot().normRMS() << "\n";
     };
     report("rest");
-    if (args.settle) {
+    if (args.settlePassive_s > 0) {
         t0 = std::chrono::steady_clock::now();
-        const StaticEquilibriumSolver::Result r = model->settle(state);
+        ShellMuscleActuatorModel::Options so;
+        ShellMuscleActuatorModel settleShells(model->getMuscles(), so);
+        std::vector<const ActuatorModel*> settleParts{&settleShells};
+        if (lines)
+            settleParts.push_back(lines.get());
+        CompositeActuatorModel settleActuators(settleParts);
+        std::vector<std::string> names;
+        for (int i = 0; i < settleActuators.getNumActuators(); ++i)
+            names.push_back(settleActuators.getActuatorName(i));
+        ExcitationTable table(names, Eigen::VectorXd::Zero(1),
+                              Eigen::MatrixXd::Zero(static_cast<int>(names.size()), 1));
+        ForwardController forward(model->getSystem(), settleActuators, table, {}, args.rate_Hz,
+                                  args.accuracy);
+        const ControlRunResult r = forward.run(state, args.settlePassive_s);
+        if (!r.completed)
+            throw Error("the passive settling run stopped: " + r.stopReason);
+        std::cout << "settled passively for " << args.settlePassive_s << " s in " << seconds(t0)
+                  << " s of wall time\n";
+        report("settled");
+    } else if (args.settle) {
+        t0 = std::chrono::steady_clock::now();
+        StaticEquilibriumSolver::Options so;
+        so.settleTime_s = args.settleTime_s;
+        so.tolerance = args.settleTolerance;
+        const StaticEquilibriumSolver::Result r = model->settle(state, so);
         std::cout << "settled in " << seconds(t0) << " s, " << r.iterations
                   << " iterations, residual " << r.initialResidualNorm << " -> " << r.residualNorm
                   << "\n";
@@ -161,7 +203,9 @@ int run(const Arguments& args) {
     MinimumJerkAngle angle;
     angle.amplitude_rad = args.angle_deg * M_PI / 180;
     angle.duration_s = args.duration_s;
-    angle.start_s = args.hold_s;
+    // the motion starts after the settling run, if any
+    const double start_s = state.getTime();
+    angle.start_s = start_s + args.hold_s;
     // the scapula turns by `rhythm` of the elevation about the plane's normal through AC, the
     // humerus by the rest about its centre carried with the scapula
     const Eigen::Vector3d ac = model->findLandmarkLocationInGround(state, "scapula", "AC");
@@ -188,19 +232,77 @@ int run(const Arguments& args) {
     };
     const double rs = args.rhythm;
     std::vector<LandmarkTarget> targets;
-    for (const char* name : {"EM", "EL"}) {
-        const Eigen::Vector3d p = model->findLandmarkLocationInGround(state, "humerus", name);
-        targets.push_back({Landmark{name, humerus.getMobilizedBodyIndex(),
-                                    model->getLandmarkStation("humerus", name)},
-                           makeTarget(ac, {{c - ac, rs}, {p - c, 1.0}}), 1.0});
-    }
-    if (args.scapulaWeight > 0)
-        for (const char* name : {"AA", "TS", "AI"}) {
-            const Eigen::Vector3d p = model->findLandmarkLocationInGround(state, "scapula", name);
-            targets.push_back({Landmark{name, scapula.getMobilizedBodyIndex(),
-                                        model->getLandmarkStation("scapula", name)},
-                               makeTarget(ac, {{p - ac, rs}}), args.scapulaWeight});
+    if (args.clavicleRhythm) {
+        // The clavicle turns about SC, the scapula rides on it (AC and the coracoclavicular
+        // ligaments as at rest), the humerus keeps its centre on the scapula and turns by the
+        // whole elevation about the plane's normal. Shares of the humerothoracic elevation from
+        // the bone-pin means of Ludewig et al. 2009 (J Bone Joint Surg Am 91:378) in the
+        // scapular plane between 30 and 120 deg: SC retraction 11.7, elevation 5.4 and posterior
+        // axial rotation 22.4 deg over those 90 deg.
+        const double kRetraction = 11.7 / 90, kElevation = 5.4 / 90, kPosteriorRotation = 22.4 / 90;
+        const Eigen::Vector3d sc = model->findLandmarkLocationInGround(state, "clavicle", "SC");
+        const Eigen::Vector3d acC = model->findLandmarkLocationInGround(state, "clavicle", "AC");
+        const Eigen::Vector3d z_c = (acC - sc).normalized();
+        const Eigen::Vector3d x_c =
+            (Eigen::Vector3d::UnitX() - Eigen::Vector3d::UnitX().dot(z_c) * z_c).normalized();
+        const Eigen::Vector3d y_T = Eigen::Vector3d::UnitY();
+        // signs: retraction moves AC backwards, elevation moves it up, posterior rotation turns
+        // the clavicle's front upwards
+        const double sRetraction = y_T.cross(acC - sc).x() > 0 ? -1 : 1;
+        const double sElevation = x_c.cross(acC - sc).y() > 0 ? 1 : -1;
+        const double sRotation = z_c.cross(x_c).y() > 0 ? 1 : -1;
+        auto clavicleRotation = [=](double th) {
+            return Eigen::Matrix3d(Eigen::AngleAxisd(sRetraction * kRetraction * th, y_T) *
+                                   Eigen::AngleAxisd(sElevation * kElevation * th, x_c) *
+                                   Eigen::AngleAxisd(sRotation * kPosteriorRotation * th, z_c));
+        };
+        auto makeGirdleTarget = [&](Eigen::Vector3d onScapula, Eigen::Vector3d fromCentre) {
+            const auto position = [=](double t) {
+                double th, thd, thdd;
+                angle.calc(t, th, thd, thdd);
+                return Eigen::Vector3d(sc + clavicleRotation(th) * (onScapula - sc) +
+                                       Eigen::AngleAxisd(th, axis) * fromCentre);
+            };
+            return std::make_shared<FunctionTargetTrajectory>(
+                [=](double t, Eigen::Vector3d& p, Eigen::Vector3d& v, Eigen::Vector3d& a) {
+                    const double h = 1e-4;
+                    p = position(t);
+                    const Eigen::Vector3d pp = position(t + h), pm = position(t - h);
+                    v = (pp - pm) / (2 * h);
+                    a = (pp - 2 * p + pm) / (h * h);
+                });
+        };
+        for (const char* name : {"EM", "EL"}) {
+            const Eigen::Vector3d p = model->findLandmarkLocationInGround(state, "humerus", name);
+            targets.push_back({Landmark{name, humerus.getMobilizedBodyIndex(),
+                                        model->getLandmarkStation("humerus", name)},
+                               makeGirdleTarget(c, p - c), 1.0});
         }
+        if (args.scapulaWeight > 0)
+            for (const char* name : {"AA", "TS", "AI"}) {
+                const Eigen::Vector3d p =
+                    model->findLandmarkLocationInGround(state, "scapula", name);
+                targets.push_back({Landmark{name, scapula.getMobilizedBodyIndex(),
+                                            model->getLandmarkStation("scapula", name)},
+                                   makeGirdleTarget(p, Eigen::Vector3d::Zero()),
+                                   args.scapulaWeight});
+            }
+    } else {
+        for (const char* name : {"EM", "EL"}) {
+            const Eigen::Vector3d p = model->findLandmarkLocationInGround(state, "humerus", name);
+            targets.push_back({Landmark{name, humerus.getMobilizedBodyIndex(),
+                                        model->getLandmarkStation("humerus", name)},
+                               makeTarget(ac, {{c - ac, rs}, {p - c, 1.0}}), 1.0});
+        }
+        if (args.scapulaWeight > 0)
+            for (const char* name : {"AA", "TS", "AI"}) {
+                const Eigen::Vector3d p =
+                    model->findLandmarkLocationInGround(state, "scapula", name);
+                targets.push_back({Landmark{name, scapula.getMobilizedBodyIndex(),
+                                            model->getLandmarkStation("scapula", name)},
+                                   makeTarget(ac, {{p - ac, rs}}), args.scapulaWeight});
+            }
+    }
     if (args.passive) {
         std::vector<Landmark> recorded;
         for (const auto& t : targets)
@@ -306,7 +408,7 @@ int run(const Arguments& args) {
     t0 = std::chrono::steady_clock::now();
     controller.initializeActivations(state);
     std::cout << "initial activations in " << seconds(t0) << " s\n";
-    const ControlRunResult r = controller.run(state, args.end_s);
+    const ControlRunResult r = controller.run(state, start_s + args.end_s);
     std::cout << "run: completed " << r.completed << " " << r.stopReason << "; steps " << r.steps
               << ", saturated " << r.saturatedSteps << ", wall " << r.wallTime_s << " s (Ipopt "
               << r.solveWallTime_s << ", integrator " << r.integratorWallTime_s << ", interval "
