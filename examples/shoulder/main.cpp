@@ -35,6 +35,7 @@ struct Arguments {
     double excitation = 0;
     double rhythm = 1.0 / 3;
     bool clavicleRhythm = false;
+    bool diagnose = false;
     double hold_s = 0;
     bool explicitCoupling = false;
     double rate_Hz = 100;
@@ -66,6 +67,10 @@ void addFlags(CLI::App& app, Arguments& a) {
                  "the girdle's targets turn the clavicle about SC (Ludewig et al. 2009's "
                  "scapular-plane means) with the scapula riding on it, instead of the scapula "
                  "about AC by --rhythm of the elevation");
+    app.add_flag("--diagnose", a.diagnose,
+                 "print how far the muscles can produce the motion's wanted landmark "
+                 "accelerations at its start (non-negative least squares on the controller's "
+                 "acceleration model) and stop");
     app.add_flag("--explicit-coupling", a.explicitCoupling);
     app.add_option("--rate", a.rate_Hz, "control rate (Hz)")->check(examples::between(1, 1e4));
     app.add_flag("--physiological", a.physiological,
@@ -98,6 +103,96 @@ void addFlags(CLI::App& app, Arguments& a) {
 
 double seconds(std::chrono::steady_clock::time_point t0) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// Non-negative least squares min |A x - d| over x >= 0 (Lawson and Hanson's active set).
+Eigen::VectorXd solveNonNegativeLeastSquares(const Eigen::MatrixXd& A, const Eigen::VectorXd& d) {
+    const int n = static_cast<int>(A.cols());
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(n);
+    std::vector<bool> passive(n, false);
+    for (int outer = 0; outer < 3 * n; ++outer) {
+        const Eigen::VectorXd w = A.transpose() * (d - A * x);
+        int best = -1;
+        for (int j = 0; j < n; ++j)
+            if (!passive[j] && w[j] > 1e-12 && (best < 0 || w[j] > w[best]))
+                best = j;
+        if (best < 0)
+            break;
+        passive[best] = true;
+        for (int inner = 0; inner < 3 * n; ++inner) {
+            std::vector<int> P;
+            for (int j = 0; j < n; ++j)
+                if (passive[j])
+                    P.push_back(j);
+            Eigen::MatrixXd Ap(A.rows(), P.size());
+            for (size_t k = 0; k < P.size(); ++k)
+                Ap.col(k) = A.col(P[k]);
+            const Eigen::VectorXd z = Ap.colPivHouseholderQr().solve(d);
+            if (z.minCoeff() > 0) {
+                x.setZero();
+                for (size_t k = 0; k < P.size(); ++k)
+                    x[P[k]] = z[k];
+                break;
+            }
+            double alpha = 1;
+            for (size_t k = 0; k < P.size(); ++k)
+                if (z[k] <= 0)
+                    alpha = std::min(alpha, x[P[k]] / (x[P[k]] - z[k]));
+            for (size_t k = 0; k < P.size(); ++k)
+                x[P[k]] += alpha * (z[k] - x[P[k]]);
+            for (size_t k = 0; k < P.size(); ++k)
+                if (x[P[k]] <= 1e-14) {
+                    x[P[k]] = 0;
+                    passive[P[k]] = false;
+                }
+        }
+    }
+    return x;
+}
+
+// How far activations above the current ones can produce the wanted landmark accelerations of
+// the targets at time t_s (their accelerations there; the landmarks start at rest on them).
+void diagnose(InverseController& controller, const ActuatorModel& actuators,
+              const std::vector<LandmarkTarget>& targets, SimTK::State& state, double t_s,
+              double h_s) {
+    actuators.beginInterval(state, h_s);  // the stepped muscles take their forces from a step
+    const InverseController::AccelerationModel m = controller.calcAccelerationModel(state, h_s);
+    const int nl = static_cast<int>(targets.size());
+    Eigen::VectorXd d(3 * nl), sqrtW(3 * nl);
+    for (int l = 0; l < nl; ++l) {
+        Eigen::Vector3d p, v, a;
+        targets[l].target->calcTarget(t_s, p, v, a);
+        d.segment<3>(3 * l) = a;
+        sqrtW.segment<3>(3 * l).setConstant(std::sqrt(targets[l].weight));
+    }
+    // the wanted change of acceleration from the current one, weighted as the controller does
+    const Eigen::VectorXd wanted = sqrtW.asDiagonal() * (d - m.b);
+    const Eigen::MatrixXd A = sqrtW.asDiagonal() * m.A;
+    const Eigen::VectorXd x = solveNonNegativeLeastSquares(A, wanted);
+    const Eigen::VectorXd r = A * x - wanted;
+    Eigen::JacobiSVD<Eigen::MatrixXd> svd(A);
+    std::cout << "diagnosis at t = " << t_s << " s: |wanted| " << wanted.norm()
+              << " m/s^2 (weighted), non-negative fit leaves " << r.norm() << " ("
+              << 100 * r.norm() / wanted.norm() << " %)\n  singular values of the map:";
+    for (int i = 0; i < svd.singularValues().size(); ++i)
+        std::cout << " " << svd.singularValues()[i];
+    std::cout << "\n  activation increments of the fit:";
+    for (int j = 0; j < x.size(); ++j)
+        if (x[j] > 1e-6)
+            std::cout << " " << actuators.getActuatorName(j) << " " << x[j];
+    std::cout << "\n  per landmark: wanted / residual (m/s^2, weighted, ground x y z)\n";
+    for (int l = 0; l < nl; ++l)
+        std::cout << "    " << targets[l].landmark.name << " "
+                  << wanted.segment<3>(3 * l).transpose() << " / "
+                  << r.segment<3>(3 * l).transpose() << "\n";
+    std::cout << "  each actuator at +1 activation: landmark accelerations (m/s^2)\n";
+    for (int j = 0; j < A.cols(); ++j) {
+        std::cout << "    " << actuators.getActuatorName(j);
+        for (int l = 0; l < nl; ++l)
+            std::cout << " " << targets[l].landmark.name << " "
+                      << m.A.block<3, 1>(3 * l, j).transpose();
+        std::cout << "\n";
+    }
 }
 
 int run(const Arguments& args) {
@@ -405,6 +500,11 @@ int run(const Arguments& args) {
         std::cout << std::endl;
     };
     InverseController controller(model->getSystem(), actuators, targets, co);
+    if (args.diagnose) {
+        diagnose(controller, actuators, targets, state, angle.start_s + 0.21 * angle.duration_s,
+                 1 / args.rate_Hz);
+        return 0;
+    }
     t0 = std::chrono::steady_clock::now();
     controller.initializeActivations(state);
     std::cout << "initial activations in " << seconds(t0) << " s\n";
