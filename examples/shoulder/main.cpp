@@ -36,6 +36,9 @@ struct Arguments {
     double rhythm = 1.0 / 3;
     bool clavicleRhythm = false;
     bool diagnose = false;
+    double diagnoseAfter_s = 0;
+    double smoothness = 0;
+    double pdFrequency_radps = 30;
     double hold_s = 0;
     bool explicitCoupling = false;
     double rate_Hz = 100;
@@ -71,6 +74,17 @@ void addFlags(CLI::App& app, Arguments& a) {
                  "print how far the muscles can produce the motion's wanted landmark "
                  "accelerations at its start (non-negative least squares on the controller's "
                  "acceleration model) and stop");
+    app.add_option("--diagnose-after", a.diagnoseAfter_s,
+                   "with --diagnose: track this long into the motion first, then diagnose the "
+                   "targets' accelerations there (s)")
+        ->check(examples::between(0, 3600));
+    app.add_option("--smoothness", a.smoothness,
+                   "weight of the activation change between steps in the controller's cost "
+                   "((m/s^2)^2)")
+        ->check(examples::between(0, 1e6));
+    app.add_option("--pd-frequency", a.pdFrequency_radps,
+                   "natural frequency of the controller's critically damped chase (rad/s)")
+        ->check(examples::between(0.1, 1e4));
     app.add_flag("--explicit-coupling", a.explicitCoupling);
     app.add_option("--rate", a.rate_Hz, "control rate (Hz)")->check(examples::between(1, 1e4));
     app.add_flag("--physiological", a.physiological,
@@ -478,6 +492,8 @@ int run(const Arguments& args) {
     InverseController::Options co;
     co.integratorAccuracy = args.accuracy;
     co.rate_Hz = args.rate_Hz;
+    co.smoothness = args.smoothness;
+    co.naturalFrequency_radps = args.pdFrequency_radps;
     co.prediction = args.instantaneous ? InverseController::Prediction::Instantaneous
                                        : InverseController::Prediction::ImplicitStep;
     co.warn = [](const std::string& m) { std::cerr << "  " << m << "\n"; };
@@ -501,8 +517,15 @@ int run(const Arguments& args) {
     };
     InverseController controller(model->getSystem(), actuators, targets, co);
     if (args.diagnose) {
-        diagnose(controller, actuators, targets, state, angle.start_s + 0.21 * angle.duration_s,
-                 1 / args.rate_Hz);
+        double at_s = angle.start_s + 0.21 * angle.duration_s;
+        if (args.diagnoseAfter_s > 0) {
+            at_s = angle.start_s + args.diagnoseAfter_s;
+            controller.initializeActivations(state);
+            const ControlRunResult r = controller.run(state, at_s);
+            std::cout << "tracked to " << at_s << " s: " << r.saturatedSteps
+                      << " saturated steps\n";
+        }
+        diagnose(controller, actuators, targets, state, at_s, 1 / args.rate_Hz);
         return 0;
     }
     t0 = std::chrono::steady_clock::now();
