@@ -145,8 +145,31 @@ MusclePoseResult MuscleSweepRig::solvePose(const ReducedShoulderModel& model,
                 if (depth > out.penetration_m) {
                     out.penetration_m = depth;
                     out.penetrationBone = b.name;
+                    out.penetrationU = double(i) / n;
+                    out.penetrationV = double(j) / n;
                 }
             }
+    }
+    const auto findBone = [&](const char* name) -> const MuscleSweepBone* {
+        for (const MuscleSweepBone& b : m_bones)
+            if (b.name == name)
+                return &b;
+        return nullptr;
+    };
+    if (const MuscleSweepBone* scapula = findBone(bone::kScapula)) {
+        const Eigen::Isometry3d X_GH = toEigen(
+            matter.getMobilizedBody(model.getBodyIndex(bone::kHumerus)).getBodyTransform(state));
+        const Eigen::Isometry3d X_SG =
+            toEigen(
+                matter.getMobilizedBody(model.getBodyIndex(bone::kScapula)).getBodyTransform(state))
+                .inverse();
+        const Eigen::Matrix3Xd& v = m_description.getBone(bone::kHumerus).mesh.vertices_m;
+        for (int k = 0; k < v.cols(); ++k) {
+            const double depth =
+                -scapula->surface->findSignedDistance(X_SG * (X_GH * Eigen::Vector3d(v.col(k))))
+                     .distance_m;
+            out.humerusInScapula_m = std::max(out.humerusInScapula_m, depth);
+        }
     }
     muscles.acceptSolution(state);
     return out;

@@ -56,6 +56,12 @@ struct MusclePoseResult {
     /// that bone.
     double penetration_m = 0;
     std::string penetrationBone;
+    /// Where the deepest point is, as fractions of the surface's parameter domain (u runs from
+    /// the origin to the insertion).
+    double penetrationU = 0, penetrationV = 0;
+    /// Deepest humerus mesh vertex inside the scapula (m, > 0 inside; 0 if none): the bones' own
+    /// overlap at this pose, which no sheet between them can avoid.
+    double humerusInScapula_m = 0;
     int iterations = 0;
     /// Unit axes at this pose (G): the plane's elevation axis and the humerus' axial-rotation axis.
     Eigen::Vector3d elevationAxis_G = Eigen::Vector3d::Zero();

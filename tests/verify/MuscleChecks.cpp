@@ -169,6 +169,24 @@ std::vector<Row> checkModel(const ModelMuscles& m, bool strength, bool motion) {
                 std::fprintf(stderr, " %s %.1f", test::getElevationPlaneName(plane), 1e3 * sum / n);
             }
             std::fprintf(stderr, "\n");
+            // where each straight line passes the GH centre (mm, G): closest point - centre
+            std::fprintf(stderr, "%s%-26s lines' closest approach to GH (mm, G x y z | d):",
+                         m.prefix.c_str(), g.name.c_str());
+            for (int i = 0; i < n; i += 2) {
+                const double t = static_cast<double>(i) / (n - 1);
+                const Eigen::Vector3d a = sample(g.originCurve_G, t);
+                const Eigen::Vector3d b = sample(g.insertionCurve_G, t);
+                const Eigen::Vector3d c = rig.getCentre_G();
+                const double s01 = std::clamp((c - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
+                const Eigen::Vector3d q = a + s01 * (b - a) - c;
+                std::fprintf(stderr, "  %.0f %.0f %.0f | %.1f", 1e3 * q.x(), 1e3 * q.y(),
+                             1e3 * q.z(), 1e3 * q.norm());
+            }
+            const Eigen::Vector3d o = g.originCurve_G.rowwise().mean() - rig.getCentre_G();
+            const Eigen::Vector3d e = g.insertionCurve_G.rowwise().mean() - rig.getCentre_G();
+            std::fprintf(stderr, "; origin mid %.0f %.0f %.0f, insertion mid %.0f %.0f %.0f\n",
+                         1e3 * o.x(), 1e3 * o.y(), 1e3 * o.z(), 1e3 * e.x(), 1e3 * e.y(),
+                         1e3 * e.z());
         }
         const std::vector<MuscleElevationSweep> sweeps = rig.calcSweeps(k);
         int failed = 0;
@@ -183,10 +201,17 @@ std::vector<Row> checkModel(const ModelMuscles& m, bool strength, bool motion) {
                 if (r.penetration_m > depth) {
                     depth = r.penetration_m;
                     deepest = r.penetrationBone + " at " + test::getElevationPlaneName(s.plane) +
-                              " " + std::to_string(static_cast<int>(s.angles_deg[a]));
+                              " " + std::to_string(static_cast<int>(s.angles_deg[a])) + " (u " +
+                              std::to_string(r.penetrationU).substr(0, 4) + ", v " +
+                              std::to_string(r.penetrationV).substr(0, 4) + ")";
                 }
                 std::fprintf(stderr, " %6.1f", 1e3 * r.calcMomentArm_m(r.elevationAxis_G));
             }
+            std::fprintf(stderr, "\n%s%-26s %-9s", m.prefix.c_str(), "  deepest / bone overlap",
+                         "(mm)");
+            for (const MusclePoseResult& r : s.poses)
+                std::fprintf(stderr, " %4.1f/%-4.1f", 1e3 * r.penetration_m,
+                             1e3 * r.humerusInScapula_m);
             std::fprintf(stderr, "\n");
         }
         const MuscleElevationSweep* coronal = nullptr;
