@@ -257,9 +257,9 @@ void writeSamples(const std::string& path, const std::vector<std::string>& muscl
                                        "EL_z_m", "EM_error_mm", "EL_error_mm"};
     for (const std::string& m : muscles)
         header.push_back("activation_" + m);
-    for (const std::string& c : {"compression_N", "shear_superior_N", "shear_anterior_N",
-                                 "magnitude_N", "deviation_deg", "rim_ratio", "outside_rim"})
-        header.push_back("gh_" + c);
+    for (const char* c : {"compression_N", "shear_superior_N", "shear_anterior_N", "magnitude_N",
+                          "deviation_deg", "rim_ratio", "outside_rim"})
+        header.push_back(std::string("gh_") + c);
     CsvWriter out(path, header);
     for (const Sample& s : samples) {
         std::vector<std::string> f = {formatNumber(s.time_s), s.status,
@@ -639,7 +639,7 @@ int mergeStudy(const StudySettings& settings) {
             if (!ref || ref == &c)
                 continue;
             const size_t n = std::min(ref->samples.rows.size(), c.samples.rows.size());
-            for (const std::string& comp : {"compression_N", "magnitude_N", "deviation_deg"}) {
+            for (const char* comp : {"compression_N", "magnitude_N", "deviation_deg"}) {
                 const std::vector<double> x =
                     head(c.samples.getColumn(std::string("gh_") + comp), n);
                 const std::vector<double> y =
