@@ -14,6 +14,12 @@ set(SHELLMUSCLE_TEST_DEFINES
 # and a TIMEOUT (s). E.g. `ctest -L unit`, `ctest -LE slow`, `ctest -L data`.
 set(SHELLMUSCLE_UNIT_TIMEOUT 300)
 set(SHELLMUSCLE_DATA_TIMEOUT 900)
+# the instrumented build (ASan + UBSan) runs the tests several times slower: it gets more time, so
+# that a slow test there is not counted as a failure
+if(SHELLMUSCLE_SANITIZE)
+    set(SHELLMUSCLE_UNIT_TIMEOUT 1800)
+    set(SHELLMUSCLE_DATA_TIMEOUT 3600)
+endif()
 
 # GoogleTest tests that read ../shared/data, as a gtest filter per test executable ("*": all of
 # them); they are labelled data, the others of the executable unit.
