@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Usage: scripts/fuzz.sh TARGET SECONDS [libFuzzer flags...]
-# Builds the libFuzzer target fuzz_TARGET (TARGET: trc marker_csv excitation_csv osim vtp ply obj
+# Builds the libFuzzer target fuzz_TARGET (TARGET: trc marker_csv excitation_csv mot osim vtp ply obj
 # model_json muscle_json png) in the instrumented build folder build-sanitize (clang, ASan +
 # UBSan, see cmake/ShellMuscleSanitizers.cmake) and fuzzes it for SECONDS, starting from its
 # seeds and growing its corpus in build-sanitize/tests/fuzz/corpus/TARGET. A crash, leak, hang

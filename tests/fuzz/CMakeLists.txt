@@ -21,22 +21,28 @@ set(fuzz_obj_globs ${model}/*.obj)
 set(fuzz_model_json_globs ${model}/model.json)
 set(fuzz_muscle_json_globs ${model}/muscles.json)
 set(fuzz_png_globs)
+set(fuzz_mot_globs ${shared}/*.mot ${shared}/*.sto)
+# MeshLoader's assimp path: the project's OBJ seeds and the model's bones, and STL seeds of its own
+set(fuzz_mesh_obj_globs ${CMAKE_CURRENT_SOURCE_DIR}/seeds/obj/*.obj ${model}/*.obj)
+set(fuzz_mesh_stl_globs)
 # larger files make slow inputs; the readers' paths are all reached from the smaller ones (the
 # OpenSim models are all about 330 kB)
 set(fuzz_max_seed_bytes 120000)
 set(fuzz_osim_max_seed_bytes 400000)
+set(fuzz_mot_max_seed_bytes 400000)
 
 # the library each reader is in, the least each target links
 set(fuzz_png_library ShellMuscle::shellmuscle)
-foreach(name vtp ply obj model_json muscle_json)
+foreach(name vtp ply obj mesh_obj mesh_stl model_json muscle_json)
     set(fuzz_${name}_library ShellMuscle::bodies)
 endforeach()
 set(fuzz_osim_library ShellMuscle::opensim)
-foreach(name trc marker_csv excitation_csv)
+foreach(name trc marker_csv excitation_csv mot)
     set(fuzz_${name}_library ShellMuscle::controllers)
 endforeach()
 
-set(fuzz_targets trc marker_csv excitation_csv osim vtp ply obj model_json muscle_json png)
+set(fuzz_targets trc marker_csv excitation_csv mot osim vtp ply obj mesh_obj mesh_stl model_json
+                 muscle_json png)
 foreach(name ${fuzz_targets})
     set(replay fuzz_replay_${name})
     add_executable(${replay} ${name}.cpp ReplayMain.cpp)

@@ -312,8 +312,8 @@ std::vector<Row> nanMidRunChecks(const Options&) {
 std::vector<Row> fuzzReplayChecks(const Options&) {
     const fs::path fuzz = fs::path(SHELLMUSCLE_SOURCE_DIR) / "tests" / "fuzz";
     std::vector<Row> rows;
-    for (const char* reader : {"trc", "marker_csv", "excitation_csv", "osim", "vtp", "ply", "obj",
-                               "model_json", "muscle_json", "png"}) {
+    for (const char* reader : {"trc", "marker_csv", "excitation_csv", "mot", "osim", "vtp", "ply",
+                               "obj", "mesh_obj", "mesh_stl", "model_json", "muscle_json", "png"}) {
         std::vector<std::string> args{(fs::path(SHELLMUSCLE_FUZZ_SEED_DIR) / reader).string()};
         if (fs::exists(fuzz / "regressions" / reader))
             args.push_back((fuzz / "regressions" / reader).string());

@@ -35,9 +35,15 @@ void collectNode(const aiScene& scene, const aiNode& node, const aiMatrix4x4& pa
                  std::vector<Eigen::Vector3d>& vertices, std::vector<Eigen::Vector3i>& triangles) {
     const aiMatrix4x4 transform = parentTransform * node.mTransformation;
     for (unsigned m = 0; m < node.mNumMeshes; ++m) {
+        // assimp checks its scene only with aiProcess_ValidateDataStructure, which is not used
+        // (see readWithAssimp): the references are checked here
+        if (node.mMeshes[m] >= scene.mNumMeshes || scene.mMeshes[node.mMeshes[m]] == nullptr)
+            throw Error("corrupt data: mesh index out of range");
         const aiMesh& mesh = *scene.mMeshes[node.mMeshes[m]];
         if (!(mesh.mPrimitiveTypes & (aiPrimitiveType_TRIANGLE | aiPrimitiveType_POLYGON)))
             continue;
+        if (mesh.mNumVertices > 0 && mesh.mVertices == nullptr)
+            throw Error("corrupt data: a mesh without vertex coordinates");
         const int offset = static_cast<int>(vertices.size());
         for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
             const aiVector3D p = transform * mesh.mVertices[v];
@@ -59,7 +65,8 @@ void collectNode(const aiScene& scene, const aiNode& node, const aiMatrix4x4& pa
         }
     }
     for (unsigned c = 0; c < node.mNumChildren; ++c)
-        collectNode(scene, *node.mChildren[c], transform, vertices, triangles);
+        if (node.mChildren[c] != nullptr)
+            collectNode(scene, *node.mChildren[c], transform, vertices, triangles);
 }
 
 TriangleMesh readWithAssimp(const std::string& path) {

@@ -3,12 +3,16 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
 namespace shellmuscle {
 
 namespace {
+
+// Times beyond this are corrupt values (the limit of the .trc and excitation readers, 116 days).
+constexpr double kMaxTime_s = 1e7;
 
 std::vector<std::string> splitFields(const std::string& line) {
     std::vector<std::string> fields;
@@ -84,7 +88,15 @@ MotTable readMotFile(const std::string& path) {
             if (used != fields[i].size())
                 throw Error(path + ":" + std::to_string(lineNumber) + ": '" + fields[i] +
                             "' in column '" + labels[i] + "' is not a number");
+            // a coordinate or time that is NaN or infinite would make every target of the run
+            // non-finite; a storage file has no notation for a missing sample
+            if (!std::isfinite(row[i]))
+                throw Error(path + ":" + std::to_string(lineNumber) + ": '" + fields[i] +
+                            "' in column '" + labels[i] + "' is not a finite number");
         }
+        if (std::abs(row[0]) > kMaxTime_s)
+            throw Error(path + ":" + std::to_string(lineNumber) + ": time " + fields[0] +
+                        " s is beyond the range of a recording (1e7 s)");
         if (!rows.empty() && row[0] < rows.back()[0])
             throw Error(path + ":" + std::to_string(lineNumber) + ": time " + fields[0] +
                         " s is before the previous row's");

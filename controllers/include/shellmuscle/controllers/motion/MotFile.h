@@ -27,7 +27,7 @@ struct MotTable {
 /// `endheader` (version, nRows, nColumns, inDegrees, free text). The first label must be `time`.
 /// @throws shellmuscle::Error naming the file and line for an unreadable file, a missing
 ///         `endheader` or label row, a row whose field count differs from the labels', a malformed
-///         number, or times that decrease.
+///         or non-finite number, a time beyond 1e7 s, or times that decrease.
 MotTable readMotFile(const std::string& path);
 
 }  // namespace shellmuscle
