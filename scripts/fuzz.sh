@@ -23,6 +23,8 @@ cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=cla
 cmake --build build-sanitize --target "fuzz_$target" -j "$(nproc)"
 fuzz=build-sanitize/tests/fuzz
 mkdir -p "$fuzz/corpus/$target"
+# leaks inside Debian's libraries that are not ours to fix (each with its reason)
+export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/tests/sanitizers/lsan.supp}
 exec "build-sanitize/bin/fuzz_$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
     -print_final_stats=1 -artifact_prefix="$fuzz/fuzz_$target-" "$@" \
     "$fuzz/corpus/$target" "$fuzz/seeds/$target"

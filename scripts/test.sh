@@ -16,6 +16,8 @@ if [ "${1:-}" = "--sanitize" ]; then
     # the test like one of ours
     export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=0:strict_string_checks=1}
     export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+    # leaks inside Debian's libraries that are not ours to fix (each with its reason)
+    export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/tests/sanitizers/lsan.supp}
     ctest --test-dir build-sanitize --output-on-failure -j "$(nproc)" -L unit
     ctest --test-dir build-sanitize --output-on-failure -j "$(nproc)" -L fuzz
     exit 0

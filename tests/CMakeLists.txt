@@ -102,7 +102,7 @@ foreach(layer mesh distance model forces skeleton scenario)
     shellmuscle_add_tests(bodies ${layer} ShellMuscle::opensim shellmuscle_support)
 endforeach()
 shellmuscle_add_tests(bodies opensim ShellMuscle::opensim shellmuscle_support)
-foreach(layer actuators motion inverse forward activities study)
+foreach(layer actuators motion inverse forward loop activities study)
     shellmuscle_add_tests(controllers ${layer} ShellMuscle::controllers shellmuscle_support)
 endforeach()
 

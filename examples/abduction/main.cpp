@@ -260,6 +260,7 @@ int run(const Arguments& args) {
     InverseController::Options options;
     options.integratorAccuracy = args.accuracy;
     options.warn = [](const std::string& m) { std::cerr << "abduction: " << m << "\n"; };
+    options.bodyNames = model->getBodyNames();
 
     // the trial is read and checked before any simulation
     MarkerAbduction trial;

@@ -81,10 +81,12 @@ int run(const Arguments& args) {
     if (table) {
         ForwardController controller(arm.getSystem(), arm.getActuators(), *table,
                                      {arm.getHandLandmark()}, args.rate_Hz);
+        controller.setBodyNames(arm.getBodyNames());
         result = controller.run(state, args.duration_s);
     } else {
         InverseController::Options options;
         options.rate_Hz = args.rate_Hz;
+        options.bodyNames = arm.getBodyNames();
         InverseController controller(arm.getSystem(), arm.getActuators(),
                                      {LandmarkTarget{arm.getHandLandmark(), circle, 1.0}}, options);
         controller.initializeActivations(state);

@@ -285,6 +285,7 @@ int run(const Arguments& args) {
                                        : InverseController::Prediction::ImplicitStep;
     co.warn = [](const std::string& m) { std::cerr << "  " << m << "\n"; };
     co.maxWarnings = 5;
+    co.bodyNames = model->getBodyNames();
     const auto runStart = std::chrono::steady_clock::now();
     co.observeStep = [&](const SimTK::State& st, TrackingStep& step) {
         const GlenohumeralForce gh = model->calcGlenohumeralForce(st);

@@ -144,7 +144,8 @@ int run(const Settings& settings) {
     // then renamed surface_arm_partial.csv and the exit status is 2
     std::string stopReason;
     const auto checkFinite = [&](const SimTK::State& s) {
-        const std::string found = findNonFiniteStateValue(arm.getSystem(), s);
+        const std::string found =
+            findNonFiniteStateValue(arm.getSystem(), s, {{arm.getForearm(), "forearm"}});
         if (!found.empty()) {
             std::ostringstream msg;
             msg << "surface_arm: a non-finite value at t = " << s.getTime() << " s: " << found;

@@ -97,6 +97,6 @@ foreach(name ${fuzz_targets})
                      -rss_limit_mb=2048 -print_final_stats=1
                      -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/${target}-
                      ${CMAKE_CURRENT_BINARY_DIR}/corpus/${name} ${seeds})
-    set_tests_properties(fuzz.${name} PROPERTIES LABELS fuzz
-                         TIMEOUT 300)
+    set_tests_properties(fuzz.${name} PROPERTIES LABELS fuzz TIMEOUT 300 ENVIRONMENT
+        "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/sanitizers/lsan.supp")
 endforeach()

@@ -8,7 +8,9 @@
 
 #include <Simbody.h>
 
+#include <map>
 #include <memory>
+#include <string>
 
 namespace shellmuscle {
 
@@ -50,6 +52,10 @@ public:
     const Options& getOptions() const { return m_options; }
     /// The hand landmark "HAND" at the end of the forearm.
     Landmark getHandLandmark() const;
+    /// The bodies by name, "upper_arm" and "forearm" (for the controllers' messages).
+    std::map<SimTK::MobilizedBodyIndex, std::string> getBodyNames() const {
+        return {{m_upperArm, "upper_arm"}, {m_forearm, "forearm"}};
+    }
 
     /// A default state (realized to Topology) with minimum activations.
     SimTK::State makeState() const;

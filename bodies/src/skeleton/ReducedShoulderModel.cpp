@@ -117,6 +117,13 @@ SimTK::State ReducedShoulderModel::initializeState() {
     return state;
 }
 
+std::map<SimTK::MobilizedBodyIndex, std::string> ReducedShoulderModel::getBodyNames() const {
+    std::map<SimTK::MobilizedBodyIndex, std::string> names;
+    for (const auto& [name, index] : m_bodyIndex)
+        names[index] = name;
+    return names;
+}
+
 SimTK::MobilizedBodyIndex ReducedShoulderModel::getBodyIndex(const std::string& bone) const {
     const auto it = m_bodyIndex.find(bone);
     if (it == m_bodyIndex.end())

@@ -304,6 +304,13 @@ std::vector<std::string> ShoulderModel::getBoneNames() const {
     return names;
 }
 
+std::map<SimTK::MobilizedBodyIndex, std::string> ShoulderModel::getBodyNames() const {
+    std::map<SimTK::MobilizedBodyIndex, std::string> names;
+    for (const auto& [name, index] : m_bodyIndex)
+        names[index] = name;
+    return names;
+}
+
 SimTK::MobilizedBodyIndex ShoulderModel::getBodyIndex(const std::string& bone) const {
     const auto it = m_bodyIndex.find(bone);
     if (it == m_bodyIndex.end())

@@ -177,6 +177,7 @@ ControlRunResult ForwardController::run(SimTK::State& state, double endTime_s) {
         return r;
     };
     ControlLoop loop(m_system, m_actuators, m_rate_Hz, m_accuracy);
+    loop.setBodyNames(m_bodyNames);
     return loop.run(state, endTime_s, std::move(names), step, [](const ControlEvent&, int) {});
 }
 

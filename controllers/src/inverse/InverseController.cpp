@@ -378,6 +378,7 @@ ControlRunResult InverseController::run(SimTK::State& state, double endTime_s) {
     ControlLoop loop(m_impl->system, m_impl->actuators, m_options.rate_Hz,
                      m_options.integratorAccuracy);
     loop.setObserver(m_options.observeStep, m_options.extraColumnNames);
+    loop.setBodyNames(m_options.bodyNames);
     ControlRunResult result = loop.run(
         state, endTime_s, std::move(landmarkNames),
         [this](SimTK::State& s, double h) { return solveStep(s, false, h); },

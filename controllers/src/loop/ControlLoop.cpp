@@ -34,7 +34,7 @@ std::string ControlLoop::findNonFiniteValue(const SimTK::State& state, double ti
     // the actuators first: a muscle's value names the muscle, the state check only its body
     std::string found = m_actuators.findNonFiniteValue(state);
     if (found.empty())
-        found = findNonFiniteStateValue(m_system, state);
+        found = findNonFiniteStateValue(m_system, state, m_bodyNames);
     if (found.empty())
         return {};
     std::ostringstream msg;

@@ -7,6 +7,7 @@
 
 #include <shellmuscle/controllers/actuators/ActuatorModel.h>
 #include <shellmuscle/controllers/inverse/InverseController.h>
+#include <shellmuscle/controllers/loop/StateCheck.h>
 
 #include <functional>
 #include <string>
@@ -41,6 +42,9 @@ public:
         m_extraColumnNames = std::move(extraColumnNames);
     }
 
+    /// Names of the bodies in the messages of findNonFiniteValue (findNonFiniteStateValue).
+    void setBodyNames(BodyNames bodyNames) { m_bodyNames = std::move(bodyNames); }
+
     /// Empty if every value of `state` at time_s is finite, else which is not: a muscle's value
     /// (ActuatorModel::findNonFiniteValue), then the state's (findNonFiniteStateValue).
     std::string findNonFiniteValue(const SimTK::State& state, double time_s) const;
@@ -55,6 +59,7 @@ private:
     double m_accuracy;
     std::function<void(const SimTK::State&, TrackingStep&)> m_observer;
     std::vector<std::string> m_extraColumnNames;
+    BodyNames m_bodyNames;
     // the state at the end of an interval, before it is accepted
     mutable SimTK::State m_next;
 };

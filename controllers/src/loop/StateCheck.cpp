@@ -5,33 +5,40 @@
 namespace shellmuscle {
 namespace {
 
-bool isFinite(const SimTK::Vector& v) {
+// The index of the first non-finite entry of v, or -1.
+int findNonFinite(const SimTK::Vector& v) {
     for (int i = 0; i < v.size(); ++i)
         if (!std::isfinite(v[i]))
-            return false;
-    return true;
+            return i;
+    return -1;
 }
 
 }  // namespace
 
-std::string findNonFiniteStateValue(const SimTK::MultibodySystem& system,
-                                    const SimTK::State& state) {
+std::string findNonFiniteStateValue(const SimTK::MultibodySystem& system, const SimTK::State& state,
+                                    const BodyNames& bodyNames) {
     const SimTK::SimbodyMatterSubsystem& matter = system.getMatterSubsystem();
     const bool haveAccelerations = state.getSystemStage() >= SimTK::Stage::Acceleration;
     for (SimTK::MobilizedBodyIndex b(0); b < matter.getNumBodies(); ++b) {
         const SimTK::MobilizedBody& body = matter.getMobilizedBody(b);
-        const char* what = nullptr;
-        if (!isFinite(body.getQAsVector(state)))
-            what = "coordinates (q)";
-        else if (!isFinite(body.getUAsVector(state)))
-            what = "speeds (u)";
-        else if (haveAccelerations && !isFinite(body.getUDotAsVector(state)))
-            what = "accelerations (udot, from the forces on it)";
-        if (what)
-            return std::string(what) + " of mobilized body " + std::to_string(static_cast<int>(b));
+        std::string what;
+        int i = -1;
+        if ((i = findNonFinite(body.getQAsVector(state))) >= 0)
+            what = "coordinate q[" + std::to_string(i) + "]";
+        else if ((i = findNonFinite(body.getUAsVector(state))) >= 0)
+            what = "speed u[" + std::to_string(i) + "]";
+        else if (haveAccelerations && (i = findNonFinite(body.getUDotAsVector(state))) >= 0)
+            what = "acceleration udot[" + std::to_string(i) + "] (from the forces on it)";
+        if (what.empty())
+            continue;
+        const std::string index = "mobilized body " + std::to_string(static_cast<int>(b));
+        const auto name = bodyNames.find(b);
+        if (name == bodyNames.end())
+            return what + " of " + index;
+        return what + " of body '" + name->second + "' (" + index + ")";
     }
-    if (!isFinite(state.getZ()))
-        return "an auxiliary state variable (z)";
+    if (const int i = findNonFinite(state.getZ()); i >= 0)
+        return "an auxiliary state variable z[" + std::to_string(i) + "]";
     return {};
 }
 

@@ -361,6 +361,7 @@ StudyCaseResult runStudyCase(const StudyCase& c, const StudySettings& settings) 
         InverseController::Options options;
         options.integratorAccuracy = settings.integratorAccuracy;
         options.warn = [](const std::string&) {};
+        options.bodyNames = model.getBodyNames();
         InverseController controller(model.getSystem(), actuators, targets, options);
         controller.initializeActivations(state);
         std::vector<std::string> names;

@@ -175,6 +175,7 @@ TEST(ForwardController, NonFiniteForceStopsAtTheLastValidStateNamingBodyAndTime)
     ExcitationTable table({"shoulder_flexor"}, t, v);
     ForwardController controller(arm.getSystem(), arm.getActuators(), table,
                                  {arm.getHandLandmark()}, 100, 1e-6);
+    controller.setBodyNames(arm.getBodyNames());
     const ControlRunResult result = controller.run(state, 0.3);
     EXPECT_FALSE(result.completed);
     EXPECT_EQ(result.steps, 5);
@@ -188,7 +189,9 @@ TEST(ForwardController, NonFiniteForceStopsAtTheLastValidStateNamingBodyAndTime)
     }
     EXPECT_NE(result.stopReason.find("non-finite value at t = 0.06 s"), std::string::npos)
         << result.stopReason;
-    EXPECT_NE(result.stopReason.find("mobilized body"), std::string::npos) << result.stopReason;
+    // the NaN mobility force is on the shoulder, the upper arm's only mobility
+    EXPECT_NE(result.stopReason.find("of body 'upper_arm' (mobilized body 1)"), std::string::npos)
+        << result.stopReason;
 }
 
 }  // namespace

@@ -88,6 +88,10 @@ public:
     SimTK::MobilizedBodyIndex getBodyIndex(const std::string& bone) const {
         return m_skeleton->getBodyIndex(bone);
     }
+    /// The bone of each mobilized body (a controller's messages name bodies with it).
+    std::map<SimTK::MobilizedBodyIndex, std::string> getBodyNames() const {
+        return m_skeleton->getBodyNames();
+    }
     /// Station of landmark `name` in the frame of `bone` (m).
     /// @throws shellmuscle::Error for an unknown bone or landmark
     SimTK::Vec3 getLandmarkStation(const std::string& bone, const std::string& name) const;

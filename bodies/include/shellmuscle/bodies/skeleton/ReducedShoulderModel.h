@@ -88,6 +88,8 @@ public:
 
     /// @throws shellmuscle::Error for an unknown bone
     SimTK::MobilizedBodyIndex getBodyIndex(const std::string& bone) const;
+    /// The bone of each mobilized body (a controller's messages name bodies with it).
+    std::map<SimTK::MobilizedBodyIndex, std::string> getBodyNames() const;
     SimTK::MobilizedBodyIndex getHumerusIndex() const { return getBodyIndex(bone::kHumerus); }
     /// Station of landmark `name` in the frame of `bone` (m).
     /// @throws shellmuscle::Error for an unknown bone or landmark

@@ -77,6 +77,8 @@ public:
     std::vector<std::string> getBoneNames() const;
     /// @throws shellmuscle::Error for an unknown bone name.
     SimTK::MobilizedBodyIndex getBodyIndex(const std::string& bone) const;
+    /// The bone of each mobilized body (a controller's messages name bodies with it).
+    std::map<SimTK::MobilizedBodyIndex, std::string> getBodyNames() const;
     const SimTK::MobilizedBody& getMobilizedBody(const std::string& bone) const;
     /// The elbow Pin (its angle is prescribed).
     SimTK::MobilizedBodyIndex getElbowIndex() const { return getBodyIndex(bone::kForearm); }

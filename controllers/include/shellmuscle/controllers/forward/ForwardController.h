@@ -54,6 +54,10 @@ public:
     /// state.getTime() and the run takes at most 1e7 control steps.
     ControlRunResult run(SimTK::State& state, double endTime_s);
 
+    /// Names of the bodies (a model's bones) for a run stopped by a non-finite value (see
+    /// InverseController::Options::bodyNames).
+    void setBodyNames(BodyNames bodyNames) { m_bodyNames = std::move(bodyNames); }
+
 private:
     const SimTK::MultibodySystem& m_system;
     const ActuatorModel& m_actuators;
@@ -62,6 +66,7 @@ private:
     std::vector<Landmark> m_landmarks;
     double m_rate_Hz;
     double m_accuracy;
+    BodyNames m_bodyNames;
 };
 
 }  // namespace shellmuscle

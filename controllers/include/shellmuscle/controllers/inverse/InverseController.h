@@ -5,6 +5,7 @@
 
 #include <shellmuscle/controllers/actuators/ActuatorModel.h>
 #include <shellmuscle/controllers/inverse/ActivationQpSolver.h>
+#include <shellmuscle/controllers/loop/StateCheck.h>
 #include <shellmuscle/controllers/loop/TrackingLog.h>
 #include <shellmuscle/controllers/motion/LandmarkTarget.h>
 
@@ -118,6 +119,9 @@ public:
         std::function<void(const SimTK::State&, TrackingStep&)> observeStep;
         /// Extra columns of the run's log (TrackingLog::setExtraColumnNames).
         std::vector<std::string> extraColumnNames;
+        /// Names of the bodies (a model's bones), so that a run stopped by a non-finite value
+        /// names the body (findNonFiniteStateValue); a body without one is named by its index.
+        BodyNames bodyNames;
     };
 
     /// `system` must be realized to Topology; `actuators` belong to it.

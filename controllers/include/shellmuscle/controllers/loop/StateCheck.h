@@ -6,15 +6,22 @@
 
 #include <Simbody.h>
 
+#include <map>
 #include <string>
 
 namespace shellmuscle {
 
-/// Empty if every value of `state` is finite, else which is not, as "<what> of mobilized body
-/// <index>": coordinates (q), speeds (u) or, when `state` is realized to Stage::Acceleration,
-/// accelerations (udot, from the forces on the body); then "an auxiliary state variable (z)"
-/// (activations, muscle states). Realizes nothing.
-std::string findNonFiniteStateValue(const SimTK::MultibodySystem& system,
-                                    const SimTK::State& state);
+/// Names of mobilized bodies for messages (the bones of a model, e.g. "humerus"); a body
+/// without a name is named by its index.
+using BodyNames = std::map<SimTK::MobilizedBodyIndex, std::string>;
+
+/// Empty if every value of `state` is finite, else the first that is not, as "<value> of body
+/// '<name>' (mobilized body <index>)" (or "of mobilized body <index>" for a body `bodyNames`
+/// does not name): a coordinate q[i], a speed u[i] or, when `state` is realized to
+/// Stage::Acceleration, an acceleration udot[i] (from the forces on the body), i counting the
+/// body's own entries from 0; then "an auxiliary state variable z[i]" (activations, muscle
+/// states). Realizes nothing.
+std::string findNonFiniteStateValue(const SimTK::MultibodySystem& system, const SimTK::State& state,
+                                    const BodyNames& bodyNames = {});
 
 }  // namespace shellmuscle
