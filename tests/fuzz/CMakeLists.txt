@@ -78,7 +78,10 @@ foreach(name ${fuzz_targets})
         list(APPEND replayed ${regressions})
     endif()
     add_test(NAME fuzz_replay.${name} COMMAND ${replay} ${replayed})
-    set_tests_properties(fuzz_replay.${name} PROPERTIES LABELS unit TIMEOUT 300)
+    # the suppressions of leaks in Debian's libraries, for the instrumented build
+    set(fuzz_environment "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/sanitizers/lsan.supp")
+    set_tests_properties(fuzz_replay.${name} PROPERTIES LABELS unit TIMEOUT 300
+                         ENVIRONMENT "${fuzz_environment}")
     if(NOT SHELLMUSCLE_BUILD_FUZZERS)
         continue()
     endif()
@@ -97,6 +100,6 @@ foreach(name ${fuzz_targets})
                      -rss_limit_mb=2048 -print_final_stats=1
                      -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/${target}-
                      ${CMAKE_CURRENT_BINARY_DIR}/corpus/${name} ${seeds})
-    set_tests_properties(fuzz.${name} PROPERTIES LABELS fuzz TIMEOUT 300 ENVIRONMENT
-        "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/sanitizers/lsan.supp")
+    set_tests_properties(fuzz.${name} PROPERTIES LABELS fuzz TIMEOUT 300
+                         ENVIRONMENT "${fuzz_environment}")
 endforeach()
