@@ -55,6 +55,10 @@ if(SHELLMUSCLE_BUILD_TESTS)
                  COMMAND shellmuscle-verify --check ${check} robustness)
         set_tests_properties(verify.robustness_${check} PROPERTIES TIMEOUT 300 LABELS verify)
     endforeach()
+    # the shellmuscle command's run stopped by a NaN runs on the default muscles' cache
+    set_tests_properties(verify.robustness_nan_mid_run PROPERTIES
+        ENVIRONMENT "SHELLMUSCLE_CACHE_DIR=${CMAKE_BINARY_DIR}/muscle_cache"
+        FIXTURES_REQUIRED default_muscle_cache)
     # --quick: 15 s of the activity (the 60 s run takes about a minute on an idle machine)
     add_test(NAME verify.robustness_long_run
              COMMAND shellmuscle-verify --quick --check long_run robustness)

@@ -5,9 +5,10 @@
 //                                  shellmuscle-verify) run with the bad input exits with 1 and
 //                                  its message names the culprit (flag, file and line)
 //   help                           --help of every program exits with 0
-//   nan_mid_run                    arm_tracking --nan-target-after 0.2: exit 2, the reason names
-//                                  the landmark and the time, tracking_partial.csv holds the
-//                                  steps before it, all finite, and no tracking.csv is written
+//   nan_mid_run                    arm_tracking --nan-target-after 0.2 and shellmuscle run
+//                                  --nan-target-after 0.1: exit 2, the reason names the landmark
+//                                  and the time, tracking_partial.csv / run_partial.csv holds the
+//                                  steps before it, all finite, and no complete log is written
 //   fuzz_replay                    each reader's fuzz target (fuzz_replay_<reader>) on its seeds
 //                                  (tests/fuzz/CMakeLists.txt) and the inputs of past crashes
 //                                  (tests/fuzz/regressions/<reader>): no crash
@@ -159,6 +160,9 @@ const char* const kTrcHeader =
     "\n"
     "1\t0\t10\t20\t30\n";
 
+// A .mot of one coordinate to line 4; a row at line 5 follows.
+const char* const kMot = "Coordinates\nendheader\ntime\tshoulder_elv\n0\t10\n";
+
 std::vector<Row> flagTypeChecks(const Options&) {
     return checkCases({{"abduction", {"--accuracy", "abc", "--out", out()}, "--accuracy"},
                        {"shellmuscle-generate-muscles", {"--tautness", "abc"}, "--tautness"},
@@ -167,7 +171,8 @@ std::vector<Row> flagTypeChecks(const Options&) {
                        {"fibre_textures", {"--steps", "1.5", "--out", out()}, "--steps"},
                        {"abduction", {"--out"}, "--out"},
                        {"abduction", {"--out", "--help"}, "--out"},
-                       {"abduction", {"--no-such-flag"}, "--no-such-flag"}});
+                       {"abduction", {"--no-such-flag"}, "--no-such-flag"},
+                       {"shellmuscle", {"run", "abduction", "--threads", "two"}, "--threads"}});
 }
 
 std::vector<Row> flagRangeChecks(const Options&) {
@@ -186,7 +191,10 @@ std::vector<Row> flagRangeChecks(const Options&) {
          {"abduction", {"--sigma-max", "0", "--out", out()}, "--sigma-max"},
          {"abduction", {"--muscles", "", "--out", out()}, "--muscles"},
          {"abduction", {"--muscles", "a,,b", "--out", out()}, "--muscles"},
-         {"abduction", {"--trc-start", "2", "--trc-end", "1", "--out", out()}, "--trc-end"}});
+         {"abduction", {"--trc-start", "2", "--trc-end", "1", "--out", out()}, "--trc-end"},
+         {"shellmuscle", {"run", "abduction", "--amplitude", "5"}, "--amplitude"},
+         {"shellmuscle", {"run", "abduction", "--muscles", "a,,b"}, "--muscles"},
+         {"shellmuscle", {"run", "abduction", "--out", "--help"}, "--out"}});
 }
 
 std::vector<Row> nonFiniteFlagChecks(const Options&) {
@@ -194,14 +202,20 @@ std::vector<Row> nonFiniteFlagChecks(const Options&) {
                        {"arm_tracking", {"--duration", "inf", "--out", out()}, "--duration"},
                        {"arm_tracking", {"--radius", "nan", "--out", out()}, "--radius"},
                        {"surface_arm", {"--duration", "inf", "--out", out()}, "--duration"},
-                       {"abduction", {"--end", "-inf", "--out", out()}, "--end"}});
+                       {"abduction", {"--end", "-inf", "--out", out()}, "--end"},
+                       {"shellmuscle", {"run", "abduction", "--duration", "nan"}, "--duration"}});
 }
 
 std::vector<Row> missingFileChecks(const Options&) {
+    const std::string mot = writeFile("good.mot", kMot + std::string("0.01\t11\n"));
     return checkCases({{"abduction", {"--trc", "/nonexistent/ABD01.trc", "--out", out()}, "--trc"},
                        {"arm_tracking",
                         {"--excitations", "/nonexistent/excitations.csv", "--out", out()},
-                        "--excitations"}});
+                        "--excitations"},
+                       {"shellmuscle", {"run", "/nonexistent/ABD01.trc"}, "/nonexistent/ABD01.trc"},
+                       {"shellmuscle",
+                        {"run", mot, "--motion-model", "/nonexistent/model.osim"},
+                        "--motion-model"}});
 }
 
 std::vector<Row> unwritableOutputChecks(const Options&) {
@@ -211,15 +225,20 @@ std::vector<Row> unwritableOutputChecks(const Options&) {
                        {"surface_arm", {"--out", "/proc/shellmuscle_output"}, "--out"},
                        {"abduction", {"--out", file, "--no-trc"}, "--out"},
                        {"fibre_textures", {"--out", file}, "--out"},
-                       {"shellmuscle-generate-default-model", {file}, file}});
+                       {"shellmuscle-generate-default-model", {file}, file},
+                       {"shellmuscle", {"run", "abduction", "--out", file}, "--out"},
+                       {"shellmuscle", {"generate", "--out", file}, "--out"}});
 }
 
 std::vector<Row> malformedFileChecks(const Options&) {
     const std::string trc =
         writeFile("malformed.trc", std::string(kTrcHeader) + "2\t0.01\t1\tx\t3\n");
     const std::string csv = writeFile("malformed.csv", "time,shoulder_flexor\n0,0.1\n0.1\n");
+    const std::string mot = writeFile("malformed.mot", kMot + std::string("0.01\tx\n"));
     return checkCases({{"abduction", {"--trc", trc, "--out", out()}, trc + ":8:"},
-                       {"arm_tracking", {"--excitations", csv, "--out", out()}, csv + ":3:"}});
+                       {"arm_tracking", {"--excitations", csv, "--out", out()}, csv + ":3:"},
+                       {"shellmuscle", {"run", trc}, trc + ":8:"},
+                       {"shellmuscle", {"run", mot}, mot + ":5:"}});
 }
 
 std::vector<Row> absurdValueChecks(const Options&) {
@@ -230,11 +249,14 @@ std::vector<Row> absurdValueChecks(const Options&) {
     metresHeader.replace(metresHeader.find("\tmm\t"), 4, "\tm\t");
     const std::string metres = writeFile("metres.trc", metresHeader + "2\t0.01\t1200\t250\t30\n");
     const std::string csv = writeFile("absurd.csv", "time,shoulder_flexor\n0,0.1\n0.1,1e300\n");
+    const std::string nanMot = writeFile("nan.mot", kMot + std::string("0.01\tnan\n"));
     std::vector<Row> rows = checkCases(
         {{"abduction", {"--trc", far, "--out", out()}, far + ":8:"},
          {"abduction", {"--trc", nan, "--out", out()}, nan + ":8:"},
          {"abduction", {"--trc", metres, "--out", out()}, metres + ":8: coordinate 1200"},
-         {"arm_tracking", {"--excitations", csv, "--out", out()}, csv + ":3:"}});
+         {"arm_tracking", {"--excitations", csv, "--out", out()}, csv + ":3:"},
+         {"shellmuscle", {"run", far}, far + ":8:"},
+         {"shellmuscle", {"run", nanMot}, nanMot + ":5:"}});
     // a muscle attachment offset of 1e300 m (it crashed the abduction): the reader's error
     // names the file and the JSON path; the programs read muscles.json through it
     std::string message;
@@ -273,16 +295,11 @@ std::vector<Row> helpChecks(const Options&) {
     return checkCases(cases);
 }
 
-std::vector<Row> nanMidRunChecks(const Options&) {
-    const fs::path folder = getScratchFolder() / "nan_mid_run";
-    std::vector<Row> rows;
-    rows.push_back(
-        checkCase({"arm_tracking",
-                   {"--duration", "0.5", "--nan-target-after", "0.2", "--out", folder.string()},
-                   "landmark 'HAND' is not finite at t = 0.21 s",
-                   2}));
-    // the partial log: the steps up to 0.2 s, every value finite, and no complete log
-    std::ifstream in(folder / "tracking_partial.csv");
+// The rows of a partial log `csv` (a run stopped at lastTime_s): its steps, its last time, every
+// value finite; and no complete log `complete` beside it.
+void checkPartialLog(const std::string& label, const fs::path& csv, const fs::path& complete,
+                     int steps_wanted, double lastTime_s, std::vector<Row>& rows) {
+    std::ifstream in(csv);
     int steps = 0;
     bool finite = static_cast<bool>(in);
     double lastTime = NAN;
@@ -301,11 +318,38 @@ std::vector<Row> nanMidRunChecks(const Options&) {
         }
         ++steps;
     }
-    rows.push_back(match("nan_mid_run: tracking_partial.csv steps (0 to 0.2 s)", 21, steps, 0));
-    rows.push_back(match("nan_mid_run: tracking_partial.csv last time (s)", 0.2, lastTime, 1e-9));
-    rows.push_back(match("nan_mid_run: tracking_partial.csv all finite", 1, finite ? 1 : 0, 0));
-    rows.push_back(match("nan_mid_run: no tracking.csv", 0,
-                         fs::exists(folder / "tracking.csv") ? 1 : 0, 0, 1));
+    const std::string name = label + ": " + csv.filename().string();
+    std::ostringstream window;
+    window << " steps (0 to " << lastTime_s << " s)";
+    rows.push_back(match(name + window.str(), steps_wanted, steps, 0));
+    rows.push_back(match(name + " last time (s)", lastTime_s, lastTime, 1e-9));
+    rows.push_back(match(name + " all finite", 1, finite ? 1 : 0, 0));
+    rows.push_back(match(label + ": no " + complete.filename().string(), 0,
+                         fs::exists(complete) ? 1 : 0, 0, 1));
+}
+
+std::vector<Row> nanMidRunChecks(const Options&) {
+    const fs::path folder = getScratchFolder() / "nan_mid_run";
+    std::vector<Row> rows;
+    rows.push_back(
+        checkCase({"arm_tracking",
+                   {"--duration", "0.5", "--nan-target-after", "0.2", "--out", folder.string()},
+                   "landmark 'HAND' is not finite at t = 0.21 s",
+                   2}));
+    // the partial log: the steps up to 0.2 s, every value finite, and no complete log
+    checkPartialLog("nan_mid_run", folder / "tracking_partial.csv", folder / "tracking.csv", 21,
+                    0.2, rows);
+    // the shellmuscle command on one muscle of the default model (its cache, the ctest's
+    // SHELLMUSCLE_CACHE_DIR): the steps to 0.1 s in run_partial.csv, exit 2
+    const fs::path command = getScratchFolder() / "nan_mid_run_command";
+    rows.push_back(checkCase({"shellmuscle",
+                              {"run", "abduction", "--duration", "0.3", "--nan-target-after", "0.1",
+                               "--muscles", "deltoid_middle", "--out", command.string(), "--quiet",
+                               "--no-plots", "--pictures", "0", "--vtp-frames", "0"},
+                              "landmark 'EM' is not finite at t = 0.11 s",
+                              2}));
+    checkPartialLog("nan_mid_run: shellmuscle run", command / "run_partial.csv",
+                    command / "run.csv", 11, 0.1, rows);
     return rows;
 }
 

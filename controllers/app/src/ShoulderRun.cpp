@@ -11,6 +11,7 @@
 #include <shellmuscle/controllers/activities/IsbJointAngles.h>
 #include <shellmuscle/controllers/actuators/ShellMuscleActuatorModel.h>
 #include <shellmuscle/controllers/motion/ShoulderAbduction.h>
+#include <shellmuscle/controllers/motion/TrcFile.h>
 #include <shellmuscle/simbody/SimbodyEigen.h>
 
 #include <nlohmann/json.hpp>
@@ -50,6 +51,8 @@ void validate(const RunOptions& o) {
         throw Error("--threads must be >= 1 (got " + std::to_string(o.threads) + ")");
     if (o.vtpFrames < 0 || o.pictures < 0)
         throw Error("--vtp-frames and --pictures must be >= 0");
+    if (std::isnan(o.nanTargetAfter_s))
+        throw Error("--nan-target-after must be a number (< 0: off)");
     if (o.model != "default") {
         if (!std::filesystem::exists(o.model))
             throw Error("--model " + o.model +
@@ -279,8 +282,13 @@ RunOutcome runShoulder(const RunOptions& o, const RunCallbacks& callbacks) {
         findBuiltInActivity(o.input);
     else if (!std::filesystem::exists(o.input))
         throw Error(o.input + ": no such file");
-    if (ext == ".mot")
-        findMotionModel(o);
+    // a malformed or absurd file is an error naming its line now, not after the build
+    if (ext == ".trc")
+        readTrcFile(o.input);
+    if (ext == ".mot") {
+        readMotFile(o.input);
+        readOpenSimModel(findMotionModel(o));
+    }
 
     ReducedShoulderOptions modelOptions;
     modelOptions.muscleNames = o.muscles;
@@ -299,6 +307,16 @@ RunOutcome runShoulder(const RunOptions& o, const RunCallbacks& callbacks) {
     SimTK::State state = model->initializeState();
     const ShellMuscleSubsystem& muscles = model->getMuscles();
     RunTargets targets = makeTargets(o, *model);
+    if (o.nanTargetAfter_s >= 0 && !targets.targets.empty()) {
+        const std::shared_ptr<const TargetTrajectory> target = targets.targets.front().target;
+        targets.targets.front().target = std::make_shared<FunctionTargetTrajectory>(
+            [target, after_s = o.nanTargetAfter_s](double t, Eigen::Vector3d& p, Eigen::Vector3d& v,
+                                                   Eigen::Vector3d& a) {
+                target->calcTarget(t, p, v, a);
+                if (t > after_s)
+                    p.x() = std::nan("");
+            });
+    }
     if (!targets.R_initial.isIdentity(0)) {
         setHumerusRotation(*model, state, targets.R_initial);
         model->getSystem().realize(state, SimTK::Stage::Position);
@@ -354,6 +372,7 @@ RunOutcome runShoulder(const RunOptions& o, const RunCallbacks& callbacks) {
     options.warn = [&say](const std::string& m) { say(m); };
     options.maxWarnings = 5;
     options.extraColumnNames = makeRunColumnNames(summary.muscles);
+    options.bodyNames = model->getBodyNames();
     options.observeStep = [&](const SimTK::State& s, TrackingStep& step) {
         step.extraValues = columns.calc(s);
         if (step.status == StepStatus::Saturated)
@@ -414,10 +433,13 @@ RunOutcome runShoulder(const RunOptions& o, const RunCallbacks& callbacks) {
     summary.meanGhForce_N = log.getSteps().empty() ? 0 : ghSum / log.getSteps().size();
 
     if (writing) {
-        const std::string base = o.out + "/run";
-        log.writeCsv(base + ".csv");
-        log.writeSto(base + ".sto", "run");
-        summary.files = {"run.csv", "run.sto", "run.pvd"};
+        const std::string name = r.completed ? "run" : "run_partial";
+        // the folder holds this run's log only: an earlier run's complete or partial log goes
+        std::filesystem::remove(o.out + (r.completed ? "/run_partial" : "/run") + ".csv");
+        std::filesystem::remove(o.out + (r.completed ? "/run_partial" : "/run") + ".sto");
+        log.writeCsv(o.out + "/" + name + ".csv");
+        log.writeSto(o.out + "/" + name + ".sto", name);
+        summary.files = {name + ".csv", name + ".sto", "run.pvd"};
         if (o.plots) {
             const std::vector<std::string> plots = writeRunPlots(log, o.out + "/plots");
             for (const std::string& p : plots)

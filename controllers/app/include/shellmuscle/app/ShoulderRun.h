@@ -40,6 +40,8 @@ struct RunOptions {
     int vtpFrames = 10;  ///< .vtp frames after t = 0, evenly spaced (>= 0)
     int pictures = 3;    ///< pictures of the shoulder (frames evenly spaced, >= 0)
     bool plots = true;   ///< PNG and SVG plots
+    /// A test of the run's guards: the first target is NaN after this time (s); < 0: off.
+    double nanTargetAfter_s = -1;
 };
 
 /// Figures of a run (summary.json).
@@ -82,10 +84,12 @@ std::vector<std::string> makeRunColumnNames(const std::vector<std::string>& musc
 
 /// Builds the model, the targets and the inverse controller and runs it, writing (when
 /// options.out is set) run.csv, run.sto, run.pvd with its .vtp frames, summary.json, the plots
-/// and the pictures. A run that stops early is written as far as it went and flagged
-/// (summary.completed false).
+/// and the pictures. A run that stops early (a failed step, a non-finite value) is written as
+/// far as it went as run_partial.csv and run_partial.sto, so that its log is never taken for a
+/// complete one, and flagged (summary.completed false, summary.stopReason).
 /// @throws shellmuscle::Error for bad input: an unknown activity or model, a file that cannot
-///         be read, a marker the model lacks, bad option values
+///         be read or is malformed (the .trc or .mot and its model are read before the model is
+///         built), a marker the model lacks, bad option values
 RunOutcome runShoulder(const RunOptions& options, const RunCallbacks& callbacks = {});
 
 /// RMS of the `<landmark>_error` column of a run.csv (m), for checks of the summary.
