@@ -21,6 +21,12 @@ class GlenohumeralFixture : public ::testing::Test {
 protected:
     void SetUp() override { build(0.0); }
     void build(double damping_Nspm) {
+        // a second build replaces the first: the subsystems go before the system that owns
+        // them (assigning the new system first destroyed the old one under its subsystems'
+        // handles, which a clang build with ASan ends in a SimTK assertion)
+        forces_.reset();
+        matter_.reset();
+        system_.reset();
         system_ = std::make_unique<SimTK::MultibodySystem>();
         matter_ = std::make_unique<SimTK::SimbodyMatterSubsystem>(*system_);
         forces_ = std::make_unique<SimTK::GeneralForceSubsystem>(*system_);
