@@ -20,8 +20,13 @@ endif()
 
 if(SHELLMUSCLE_SANITIZE)
     # line tables give stack traces with file and line at a small cost in build time
-    set(shellmuscle_sanitizer_flags -fsanitize=address,undefined -fno-sanitize-recover=all
-                                    -fno-omit-frame-pointer)
+    # UBSan's object-size check is off: Simbody's matrices hand out their rows as references to
+    # strided Row objects laid over the matrix's storage (Mat::row, Rotation::operator[]), which
+    # the check reports in every use (Mat.h, and at each call site of ours) although no access
+    # leaves the matrix; ASan checks the accesses themselves. The check cannot be suppressed at
+    # run time under -fno-sanitize-recover.
+    set(shellmuscle_sanitizer_flags -fsanitize=address,undefined -fno-sanitize=object-size
+                                    -fno-sanitize-recover=all -fno-omit-frame-pointer)
     if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
         list(APPEND shellmuscle_sanitizer_flags -gline-tables-only)
     else()
