@@ -35,3 +35,12 @@ if(SHELLMUSCLE_SANITIZE)
     add_compile_options(${shellmuscle_sanitizer_flags})
     add_link_options(-fsanitize=address,undefined)
 endif()
+
+# The time limits (s) of the example runs in ctest: the instrumented build runs them several
+# times slower (a 120 s limit is about four times a run under load on 2 cores).
+set(SHELLMUSCLE_EXAMPLE_TIMEOUT 120)
+set(SHELLMUSCLE_SLOW_EXAMPLE_TIMEOUT 300)
+if(SHELLMUSCLE_SANITIZE)
+    set(SHELLMUSCLE_EXAMPLE_TIMEOUT 1200)
+    set(SHELLMUSCLE_SLOW_EXAMPLE_TIMEOUT 3000)
+endif()

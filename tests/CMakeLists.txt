@@ -119,7 +119,7 @@ if(TARGET shellmuscle_python)
     add_test(NAME python.shellmuscle
              COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
                      ${CMAKE_CURRENT_SOURCE_DIR}/python)
-    set_tests_properties(python.shellmuscle PROPERTIES LABELS unit TIMEOUT 300
+    set_tests_properties(python.shellmuscle PROPERTIES LABELS unit TIMEOUT ${SHELLMUSCLE_UNIT_TIMEOUT}
         ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;SHELLMUSCLE_CACHE_DIR=${CMAKE_BINARY_DIR}/muscle_cache"
         FIXTURES_REQUIRED default_muscle_cache)
 endif()
@@ -129,7 +129,7 @@ add_subdirectory(fuzz)
 
 add_test(NAME style.clang_format
          COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format.sh ${PROJECT_SOURCE_DIR})
-set_tests_properties(style.clang_format PROPERTIES LABELS unit TIMEOUT 300)
+set_tests_properties(style.clang_format PROPERTIES LABELS unit TIMEOUT ${SHELLMUSCLE_UNIT_TIMEOUT})
 # each installs the build tree and configures and builds a small project against it
 add_test(NAME install.consumer_project
          COMMAND ${PROJECT_SOURCE_DIR}/scripts/test-consumer.sh ${PROJECT_BINARY_DIR}

@@ -11,7 +11,7 @@ if(SHELLMUSCLE_BUILD_TESTS)
     add_test(NAME example.abduction
              COMMAND abduction --end 0.1 --vtp-frames 1 --no-trc
                      --out ${CMAKE_CURRENT_BINARY_DIR}/smoke_abduction)
-    set_tests_properties(example.abduction PROPERTIES TIMEOUT 300 LABELS slow
+    set_tests_properties(example.abduction PROPERTIES TIMEOUT ${SHELLMUSCLE_SLOW_EXAMPLE_TIMEOUT} LABELS slow
         ENVIRONMENT "SHELLMUSCLE_CACHE_DIR=${CMAKE_BINARY_DIR}/muscle_cache"
         FIXTURES_REQUIRED default_muscle_cache)
 endif()

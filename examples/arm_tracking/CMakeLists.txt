@@ -6,5 +6,5 @@ target_link_libraries(arm_tracking PRIVATE ShellMuscle::controllers shellmuscle_
 if(SHELLMUSCLE_BUILD_TESTS)
     add_test(NAME example.arm_tracking
              COMMAND arm_tracking --out ${CMAKE_CURRENT_BINARY_DIR}/smoke_output --duration 0.2)
-    set_tests_properties(example.arm_tracking PROPERTIES TIMEOUT 120 LABELS unit)
+    set_tests_properties(example.arm_tracking PROPERTIES TIMEOUT ${SHELLMUSCLE_EXAMPLE_TIMEOUT} LABELS unit)
 endif()

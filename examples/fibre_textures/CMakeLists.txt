@@ -7,5 +7,5 @@ if(SHELLMUSCLE_BUILD_TESTS)
     add_test(NAME example.fibre_textures
              COMMAND fibre_textures --out ${CMAKE_CURRENT_BINARY_DIR}/smoke_output
                      --elements-u 8 --elements-v 3 --steps 2 --grid-u 17 --grid-v 5)
-    set_tests_properties(example.fibre_textures PROPERTIES TIMEOUT 120 LABELS unit)
+    set_tests_properties(example.fibre_textures PROPERTIES TIMEOUT ${SHELLMUSCLE_EXAMPLE_TIMEOUT} LABELS unit)
 endif()

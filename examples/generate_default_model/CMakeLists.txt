@@ -6,5 +6,5 @@ install(TARGETS shellmuscle-generate-default-model RUNTIME DESTINATION ${CMAKE_I
 if(SHELLMUSCLE_BUILD_TESTS)
     add_test(NAME example.generate_default_model
              COMMAND shellmuscle-generate-default-model ${CMAKE_CURRENT_BINARY_DIR}/smoke_default_model)
-    set_tests_properties(example.generate_default_model PROPERTIES TIMEOUT 120 LABELS unit)
+    set_tests_properties(example.generate_default_model PROPERTIES TIMEOUT ${SHELLMUSCLE_EXAMPLE_TIMEOUT} LABELS unit)
 endif()

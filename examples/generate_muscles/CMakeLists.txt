@@ -8,7 +8,7 @@ if(SHELLMUSCLE_BUILD_TESTS)
              COMMAND shellmuscle-generate-muscles --out ${CMAKE_CURRENT_BINARY_DIR}/smoke_muscles)
     # Fills the build's muscle cache once; the tests that load the default muscles from it
     # require this fixture, so they neither generate them again nor race for the cache file.
-    set_tests_properties(example.generate_muscles PROPERTIES TIMEOUT 300 LABELS slow
+    set_tests_properties(example.generate_muscles PROPERTIES TIMEOUT ${SHELLMUSCLE_SLOW_EXAMPLE_TIMEOUT} LABELS slow
         ENVIRONMENT "SHELLMUSCLE_CACHE_DIR=${CMAKE_BINARY_DIR}/muscle_cache"
         FIXTURES_SETUP default_muscle_cache)
 endif()

@@ -7,5 +7,5 @@ if(SHELLMUSCLE_BUILD_TESTS)
     add_test(NAME example.surface_arm
              COMMAND surface_arm --out ${CMAKE_CURRENT_BINARY_DIR}/smoke_output --duration 0.1
                      --frame-interval 0.05 --elements-u 8 --elements-v 1)
-    set_tests_properties(example.surface_arm PROPERTIES TIMEOUT 120 LABELS unit)
+    set_tests_properties(example.surface_arm PROPERTIES TIMEOUT ${SHELLMUSCLE_EXAMPLE_TIMEOUT} LABELS unit)
 endif()

@@ -80,7 +80,7 @@ foreach(name ${fuzz_targets})
     add_test(NAME fuzz_replay.${name} COMMAND ${replay} ${replayed})
     # the suppressions of leaks in Debian's libraries, for the instrumented build
     set(fuzz_environment "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/sanitizers/lsan.supp")
-    set_tests_properties(fuzz_replay.${name} PROPERTIES LABELS unit TIMEOUT 300
+    set_tests_properties(fuzz_replay.${name} PROPERTIES LABELS unit TIMEOUT ${SHELLMUSCLE_UNIT_TIMEOUT}
                          ENVIRONMENT "${fuzz_environment}")
     if(NOT SHELLMUSCLE_BUILD_FUZZERS)
         continue()
