@@ -226,6 +226,14 @@ TriangleMesh readPlyFile(const std::string& path) {
     }
     if (!haveFormat || !haveEnd)
         throw Error(where + "header without " + std::string(haveFormat ? "end_header" : "format"));
+    // every item of an element with properties takes at least a byte of the file: a larger count
+    // is a corrupt header, refused before any memory is taken for it
+    const long long bytesLeft = static_cast<long long>(data.size() - pos);
+    for (const Element& e : elements)
+        if (!e.properties.empty() && e.count > bytesLeft)
+            throw Error(where + "element '" + e.name + "' claims " + std::to_string(e.count) +
+                        " items, more than the " + std::to_string(bytesLeft) +
+                        " bytes after the header can hold");
 
     DataReader reader(data, pos, ascii, bigEndian, path);
     std::vector<double> coordinates;

@@ -200,6 +200,16 @@ TEST_F(MeshLoaderTest, PlyWithBadIndexIsAnError) {
     expectErrorMentioning(path, {}, "out of range");
 }
 
+TEST_F(MeshLoaderTest, PlyClaimingMoreItemsThanItsBytesIsAnError) {
+    // found by fuzz_ply: a count of 5.6e18 vertices ended in std::length_error from reserve
+    const std::string path = dir.file("huge_count.ply");
+    meshtest::writeText(path,
+                        "ply\nformat binary_big_endian 1.0\nelement vertex 5555555555555555554\n"
+                        "property double x\nproperty double y\nproperty double z\n"
+                        "end_header\n0000");
+    expectErrorMentioning(path, {}, "element 'vertex' claims 5555555555555555554 items");
+}
+
 TEST_F(MeshLoaderTest, MassPropertiesOfLoadedMeshScale) {
     const std::string path = dir.file("cube_mm.ply");
     meshtest::writeAsciiPly(path, cube, 1000.0);
