@@ -26,11 +26,19 @@ struct Arguments {
     double duration_s = 3;
     bool instantaneous = false;
     bool settle = true;
+    double settleTime_s = 0;
+    double settlePassive_s = 0;
+    double settleTolerance = 1e-6;
     double accuracy = 1e-4;
     double scapulaWeight = 0;
     bool passive = false;
     double excitation = 0;
     double rhythm = 1.0 / 3;
+    bool clavicleRhythm = false;
+    bool diagnose = false;
+    double diagnoseAfter_s = 0;
+    double smoothness = 0;
+    double pdFrequency_radps = 30;
     double hold_s = 0;
     bool explicitCoupling = false;
     double rate_Hz = 100;
@@ -58,6 +66,25 @@ void addFlags(CLI::App& app, Arguments& a) {
         ->check(examples::between(0, 1));
     app.add_option("--rhythm", a.rhythm, "share of the elevation taken by the scapula")
         ->check(examples::between(0, 1));
+    app.add_flag("--clavicle-rhythm", a.clavicleRhythm,
+                 "the girdle's targets turn the clavicle about SC (Ludewig et al. 2009's "
+                 "scapular-plane means) with the scapula riding on it, instead of the scapula "
+                 "about AC by --rhythm of the elevation");
+    app.add_flag("--diagnose", a.diagnose,
+                 "print how far the muscles can produce the motion's wanted landmark "
+                 "accelerations at its start (non-negative least squares on the controller's "
+                 "acceleration model) and stop");
+    app.add_option("--diagnose-after", a.diagnoseAfter_s,
+                   "with --diagnose: track this long into the motion first, then diagnose the "
+                   "targets' accelerations there (s)")
+        ->check(examples::between(0, 3600));
+    app.add_option("--smoothness", a.smoothness,
+                   "weight of the activation change between steps in the controller's cost "
+                   "((m/s^2)^2)")
+        ->check(examples::between(0, 1e6));
+    app.add_option("--pd-frequency", a.pdFrequency_radps,
+                   "natural frequency of the controller's critically damped chase (rad/s)")
+        ->check(examples::between(0.1, 1e4));
     app.add_flag("--explicit-coupling", a.explicitCoupling);
     app.add_option("--rate", a.rate_Hz, "control rate (Hz)")->check(examples::between(1, 1e4));
     app.add_flag("--physiological", a.physiological,
@@ -75,11 +102,111 @@ void addFlags(CLI::App& app, Arguments& a) {
         a.girdleLines = false;
     });
     app.add_flag("--no-muscles", "")->each([&a](const std::string&) { a.muscles = false; });
+    app.add_option("--settle-time", a.settleTime_s,
+                   "damped passive integration before the equilibrium Newton (s)")
+        ->check(examples::between(0, 100));
+    app.add_option("--settle-tolerance", a.settleTolerance,
+                   "equilibrium tolerance on the generalized forces (N or N m)")
+        ->check(examples::strictlyBetween(0, 1e3));
+    app.add_option("--settle-passive", a.settlePassive_s,
+                   "instead of the equilibrium Newton: a passive stepped run of this length at "
+                   "minimum excitation (s); the motion then starts from where it left the girdle")
+        ->check(examples::between(0, 100));
     app.add_flag("--no-settle", "")->each([&a](const std::string&) { a.settle = false; });
 }
 
 double seconds(std::chrono::steady_clock::time_point t0) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// Non-negative least squares min |A x - d| over x >= 0 (Lawson and Hanson's active set).
+Eigen::VectorXd solveNonNegativeLeastSquares(const Eigen::MatrixXd& A, const Eigen::VectorXd& d) {
+    const int n = static_cast<int>(A.cols());
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(n);
+    std::vector<bool> passive(n, false);
+    for (int outer = 0; outer < 3 * n; ++outer) {
+        const Eigen::VectorXd w = A.transpose() * (d - A * x);
+        int best = -1;
+        for (int j = 0; j < n; ++j)
+            if (!passive[j] && w[j] > 1e-12 && (best < 0 || w[j] > w[best]))
+                best = j;
+        if (best < 0)
+            break;
+        passive[best] = true;
+        for (int inner = 0; inner < 3 * n; ++inner) {
+            std::vector<int> P;
+            for (int j = 0; j < n; ++j)
+                if (passive[j])
+                    P.push_back(j);
+            Eigen::MatrixXd Ap(A.rows(), P.size());
+            for (size_t k = 0; k < P.size(); ++k)
+                Ap.col(k) = A.col(P[k]);
+            const Eigen::VectorXd z = Ap.colPivHouseholderQr().solve(d);
+            if (z.minCoeff() > 0) {
+                x.setZero();
+                for (size_t k = 0; k < P.size(); ++k)
+                    x[P[k]] = z[k];
+                break;
+            }
+            double alpha = 1;
+            for (size_t k = 0; k < P.size(); ++k)
+                if (z[k] <= 0)
+                    alpha = std::min(alpha, x[P[k]] / (x[P[k]] - z[k]));
+            for (size_t k = 0; k < P.size(); ++k)
+                x[P[k]] += alpha * (z[k] - x[P[k]]);
+            for (size_t k = 0; k < P.size(); ++k)
+                if (x[P[k]] <= 1e-14) {
+                    x[P[k]] = 0;
+                    passive[P[k]] = false;
+                }
+        }
+    }
+    return x;
+}
+
+// How far activations above the current ones can produce the wanted landmark accelerations of
+// the targets at time t_s (their accelerations there; the landmarks start at rest on them).
+void diagnose(InverseController& controller, const ActuatorModel& actuators,
+              const std::vector<LandmarkTarget>& targets, SimTK::State& state, double t_s,
+              double h_s) {
+    actuators.beginInterval(state, h_s);  // the stepped muscles take their forces from a step
+    const InverseController::AccelerationModel m = controller.calcAccelerationModel(state, h_s);
+    const int nl = static_cast<int>(targets.size());
+    Eigen::VectorXd d(3 * nl), sqrtW(3 * nl);
+    for (int l = 0; l < nl; ++l) {
+        Eigen::Vector3d p, v, a;
+        targets[l].target->calcTarget(t_s, p, v, a);
+        d.segment<3>(3 * l) = a;
+        sqrtW.segment<3>(3 * l).setConstant(std::sqrt(targets[l].weight));
+    }
+    // the wanted change of acceleration from the current one, weighted as the controller does
+    const Eigen::VectorXd wanted = sqrtW.asDiagonal() * (d - m.b);
+    const Eigen::MatrixXd A = sqrtW.asDiagonal() * m.A;
+    const Eigen::VectorXd x = solveNonNegativeLeastSquares(A, wanted);
+    const Eigen::VectorXd r = A * x - wanted;
+    Eigen::JacobiSVD<Eigen::MatrixXd> svd(A);
+    std::cout << "diagnosis at t = " << t_s << " s: |wanted| " << wanted.norm()
+              << " m/s^2 (weighted), non-negative fit leaves " << r.norm() << " ("
+              << 100 * r.norm() / wanted.norm() << " %)\n  singular values of the map:";
+    for (int i = 0; i < svd.singularValues().size(); ++i)
+        std::cout << " " << svd.singularValues()[i];
+    std::cout << "\n  activation increments of the fit:";
+    for (int j = 0; j < x.size(); ++j)
+        if (x[j] > 1e-6)
+            std::cout << " " << actuators.getActuatorName(j) << " " << x[j];
+    std::cout << "\n  per landmark: wanted / residual (m/s^2, weighted, ground x y z)\n";
+    for (int l = 0; l < nl; ++l)
+        std::cout << "    " << targets[l].landmark.name << " "
+                  << wanted.segment<3>(3 * l).transpose() << " / "
+                  << r.segment<3>(3 * l).transpose() << "\n";
+    std::cout << "  each actuator at +1 activation: landmark accelerations (m/s^2)\n";
+    for (int j = 0; j < A.cols(); ++j) {
+        std::cout << "    " << actuators.getActuatorName(j);
+        for (int l = 0; l < nl; ++l)
+            std::cout << " " << targets[l].landmark.name << " "
+                      << m.A.block<3, 1>(3 * l, j).transpose();
+        std::cout << "\n";
+    }
 }
 
 int run(const Arguments& args) {
@@ -131,9 +258,33 @@ int run(const Arguments& args) {
                   << " mm; |udot| " << state.getUDot().normRMS() << "\n";
     };
     report("rest");
-    if (args.settle) {
+    if (args.settlePassive_s > 0) {
         t0 = std::chrono::steady_clock::now();
-        const StaticEquilibriumSolver::Result r = model->settle(state);
+        ShellMuscleActuatorModel::Options so;
+        ShellMuscleActuatorModel settleShells(model->getMuscles(), so);
+        std::vector<const ActuatorModel*> settleParts{&settleShells};
+        if (lines)
+            settleParts.push_back(lines.get());
+        CompositeActuatorModel settleActuators(settleParts);
+        std::vector<std::string> names;
+        for (int i = 0; i < settleActuators.getNumActuators(); ++i)
+            names.push_back(settleActuators.getActuatorName(i));
+        ExcitationTable table(names, Eigen::VectorXd::Zero(1),
+                              Eigen::MatrixXd::Zero(static_cast<int>(names.size()), 1));
+        ForwardController forward(model->getSystem(), settleActuators, table, {}, args.rate_Hz,
+                                  args.accuracy);
+        const ControlRunResult r = forward.run(state, args.settlePassive_s);
+        if (!r.completed)
+            throw Error("the passive settling run stopped: " + r.stopReason);
+        std::cout << "settled passively for " << args.settlePassive_s << " s in " << seconds(t0)
+                  << " s of wall time\n";
+        report("settled");
+    } else if (args.settle) {
+        t0 = std::chrono::steady_clock::now();
+        StaticEquilibriumSolver::Options so;
+        so.settleTime_s = args.settleTime_s;
+        so.tolerance = args.settleTolerance;
+        const StaticEquilibriumSolver::Result r = model->settle(state, so);
         std::cout << "settled in " << seconds(t0) << " s, " << r.iterations
                   << " iterations, residual " << r.initialResidualNorm << " -> " << r.residualNorm
                   << "\n";
@@ -161,7 +312,9 @@ int run(const Arguments& args) {
     MinimumJerkAngle angle;
     angle.amplitude_rad = args.angle_deg * M_PI / 180;
     angle.duration_s = args.duration_s;
-    angle.start_s = args.hold_s;
+    // the motion starts after the settling run, if any
+    const double start_s = state.getTime();
+    angle.start_s = start_s + args.hold_s;
     // the scapula turns by `rhythm` of the elevation about the plane's normal through AC, the
     // humerus by the rest about its centre carried with the scapula
     const Eigen::Vector3d ac = model->findLandmarkLocationInGround(state, "scapula", "AC");
@@ -188,19 +341,77 @@ int run(const Arguments& args) {
     };
     const double rs = args.rhythm;
     std::vector<LandmarkTarget> targets;
-    for (const char* name : {"EM", "EL"}) {
-        const Eigen::Vector3d p = model->findLandmarkLocationInGround(state, "humerus", name);
-        targets.push_back({Landmark{name, humerus.getMobilizedBodyIndex(),
-                                    model->getLandmarkStation("humerus", name)},
-                           makeTarget(ac, {{c - ac, rs}, {p - c, 1.0}}), 1.0});
-    }
-    if (args.scapulaWeight > 0)
-        for (const char* name : {"AA", "TS", "AI"}) {
-            const Eigen::Vector3d p = model->findLandmarkLocationInGround(state, "scapula", name);
-            targets.push_back({Landmark{name, scapula.getMobilizedBodyIndex(),
-                                        model->getLandmarkStation("scapula", name)},
-                               makeTarget(ac, {{p - ac, rs}}), args.scapulaWeight});
+    if (args.clavicleRhythm) {
+        // The clavicle turns about SC, the scapula rides on it (AC and the coracoclavicular
+        // ligaments as at rest), the humerus keeps its centre on the scapula and turns by the
+        // whole elevation about the plane's normal. Shares of the humerothoracic elevation from
+        // the bone-pin means of Ludewig et al. 2009 (J Bone Joint Surg Am 91:378) in the
+        // scapular plane between 30 and 120 deg: SC retraction 11.7, elevation 5.4 and posterior
+        // axial rotation 22.4 deg over those 90 deg.
+        const double kRetraction = 11.7 / 90, kElevation = 5.4 / 90, kPosteriorRotation = 22.4 / 90;
+        const Eigen::Vector3d sc = model->findLandmarkLocationInGround(state, "clavicle", "SC");
+        const Eigen::Vector3d acC = model->findLandmarkLocationInGround(state, "clavicle", "AC");
+        const Eigen::Vector3d z_c = (acC - sc).normalized();
+        const Eigen::Vector3d x_c =
+            (Eigen::Vector3d::UnitX() - Eigen::Vector3d::UnitX().dot(z_c) * z_c).normalized();
+        const Eigen::Vector3d y_T = Eigen::Vector3d::UnitY();
+        // signs: retraction moves AC backwards, elevation moves it up, posterior rotation turns
+        // the clavicle's front upwards
+        const double sRetraction = y_T.cross(acC - sc).x() > 0 ? -1 : 1;
+        const double sElevation = x_c.cross(acC - sc).y() > 0 ? 1 : -1;
+        const double sRotation = z_c.cross(x_c).y() > 0 ? 1 : -1;
+        auto clavicleRotation = [=](double th) {
+            return Eigen::Matrix3d(Eigen::AngleAxisd(sRetraction * kRetraction * th, y_T) *
+                                   Eigen::AngleAxisd(sElevation * kElevation * th, x_c) *
+                                   Eigen::AngleAxisd(sRotation * kPosteriorRotation * th, z_c));
+        };
+        auto makeGirdleTarget = [&](Eigen::Vector3d onScapula, Eigen::Vector3d fromCentre) {
+            const auto position = [=](double t) {
+                double th, thd, thdd;
+                angle.calc(t, th, thd, thdd);
+                return Eigen::Vector3d(sc + clavicleRotation(th) * (onScapula - sc) +
+                                       Eigen::AngleAxisd(th, axis) * fromCentre);
+            };
+            return std::make_shared<FunctionTargetTrajectory>(
+                [=](double t, Eigen::Vector3d& p, Eigen::Vector3d& v, Eigen::Vector3d& a) {
+                    const double h = 1e-4;
+                    p = position(t);
+                    const Eigen::Vector3d pp = position(t + h), pm = position(t - h);
+                    v = (pp - pm) / (2 * h);
+                    a = (pp - 2 * p + pm) / (h * h);
+                });
+        };
+        for (const char* name : {"EM", "EL"}) {
+            const Eigen::Vector3d p = model->findLandmarkLocationInGround(state, "humerus", name);
+            targets.push_back({Landmark{name, humerus.getMobilizedBodyIndex(),
+                                        model->getLandmarkStation("humerus", name)},
+                               makeGirdleTarget(c, p - c), 1.0});
         }
+        if (args.scapulaWeight > 0)
+            for (const char* name : {"AA", "TS", "AI"}) {
+                const Eigen::Vector3d p =
+                    model->findLandmarkLocationInGround(state, "scapula", name);
+                targets.push_back({Landmark{name, scapula.getMobilizedBodyIndex(),
+                                            model->getLandmarkStation("scapula", name)},
+                                   makeGirdleTarget(p, Eigen::Vector3d::Zero()),
+                                   args.scapulaWeight});
+            }
+    } else {
+        for (const char* name : {"EM", "EL"}) {
+            const Eigen::Vector3d p = model->findLandmarkLocationInGround(state, "humerus", name);
+            targets.push_back({Landmark{name, humerus.getMobilizedBodyIndex(),
+                                        model->getLandmarkStation("humerus", name)},
+                               makeTarget(ac, {{c - ac, rs}, {p - c, 1.0}}), 1.0});
+        }
+        if (args.scapulaWeight > 0)
+            for (const char* name : {"AA", "TS", "AI"}) {
+                const Eigen::Vector3d p =
+                    model->findLandmarkLocationInGround(state, "scapula", name);
+                targets.push_back({Landmark{name, scapula.getMobilizedBodyIndex(),
+                                            model->getLandmarkStation("scapula", name)},
+                                   makeTarget(ac, {{p - ac, rs}}), args.scapulaWeight});
+            }
+    }
     if (args.passive) {
         std::vector<Landmark> recorded;
         for (const auto& t : targets)
@@ -281,6 +492,8 @@ int run(const Arguments& args) {
     InverseController::Options co;
     co.integratorAccuracy = args.accuracy;
     co.rate_Hz = args.rate_Hz;
+    co.smoothness = args.smoothness;
+    co.naturalFrequency_radps = args.pdFrequency_radps;
     co.prediction = args.instantaneous ? InverseController::Prediction::Instantaneous
                                        : InverseController::Prediction::ImplicitStep;
     co.warn = [](const std::string& m) { std::cerr << "  " << m << "\n"; };
@@ -304,10 +517,22 @@ int run(const Arguments& args) {
         std::cout << std::endl;
     };
     InverseController controller(model->getSystem(), actuators, targets, co);
+    if (args.diagnose) {
+        double at_s = angle.start_s + 0.21 * angle.duration_s;
+        if (args.diagnoseAfter_s > 0) {
+            at_s = angle.start_s + args.diagnoseAfter_s;
+            controller.initializeActivations(state);
+            const ControlRunResult r = controller.run(state, at_s);
+            std::cout << "tracked to " << at_s << " s: " << r.saturatedSteps
+                      << " saturated steps\n";
+        }
+        diagnose(controller, actuators, targets, state, at_s, 1 / args.rate_Hz);
+        return 0;
+    }
     t0 = std::chrono::steady_clock::now();
     controller.initializeActivations(state);
     std::cout << "initial activations in " << seconds(t0) << " s\n";
-    const ControlRunResult r = controller.run(state, args.end_s);
+    const ControlRunResult r = controller.run(state, start_s + args.end_s);
     std::cout << "run: completed " << r.completed << " " << r.stopReason << "; steps " << r.steps
               << ", saturated " << r.saturatedSteps << ", wall " << r.wallTime_s << " s (Ipopt "
               << r.solveWallTime_s << ", integrator " << r.integratorWallTime_s << ", interval "
