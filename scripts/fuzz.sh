@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Usage: scripts/fuzz.sh TARGET SECONDS [libFuzzer flags...]
-# Builds the libFuzzer target fuzz_TARGET (TARGET: trc marker_csv excitation_csv osim vtp ply obj
+# Builds the libFuzzer target fuzz_TARGET (TARGET: trc marker_csv excitation_csv mot osim vtp ply obj
 # model_json muscle_json png) in the instrumented build folder build-sanitize (clang, ASan +
 # UBSan, see cmake/ShellMuscleSanitizers.cmake) and fuzzes it for SECONDS, starting from its
 # seeds and growing its corpus in build-sanitize/tests/fuzz/corpus/TARGET. A crash, leak, hang
@@ -23,6 +23,8 @@ cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=cla
 cmake --build build-sanitize --target "fuzz_$target" -j "$(nproc)"
 fuzz=build-sanitize/tests/fuzz
 mkdir -p "$fuzz/corpus/$target"
+# leaks inside Debian's libraries that are not ours to fix (each with its reason)
+export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/tests/sanitizers/lsan.supp}
 exec "build-sanitize/bin/fuzz_$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
     -print_final_stats=1 -artifact_prefix="$fuzz/fuzz_$target-" "$@" \
     "$fuzz/corpus/$target" "$fuzz/seeds/$target"

@@ -14,6 +14,12 @@ set(SHELLMUSCLE_TEST_DEFINES
 # and a TIMEOUT (s). E.g. `ctest -L unit`, `ctest -LE slow`, `ctest -L data`.
 set(SHELLMUSCLE_UNIT_TIMEOUT 300)
 set(SHELLMUSCLE_DATA_TIMEOUT 900)
+# the instrumented build (ASan + UBSan) runs the tests several times slower: it gets more time, so
+# that a slow test there is not counted as a failure
+if(SHELLMUSCLE_SANITIZE)
+    set(SHELLMUSCLE_UNIT_TIMEOUT 1800)
+    set(SHELLMUSCLE_DATA_TIMEOUT 3600)
+endif()
 
 # GoogleTest tests that read ../shared/data, as a gtest filter per test executable ("*": all of
 # them); they are labelled data, the others of the executable unit.
@@ -96,7 +102,7 @@ foreach(layer mesh distance model forces skeleton scenario)
     shellmuscle_add_tests(bodies ${layer} ShellMuscle::opensim shellmuscle_support)
 endforeach()
 shellmuscle_add_tests(bodies opensim ShellMuscle::opensim shellmuscle_support)
-foreach(layer actuators motion inverse forward activities study)
+foreach(layer actuators motion inverse forward loop activities study)
     shellmuscle_add_tests(controllers ${layer} ShellMuscle::controllers shellmuscle_support)
 endforeach()
 
@@ -113,7 +119,7 @@ if(TARGET shellmuscle_python)
     add_test(NAME python.shellmuscle
              COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
                      ${CMAKE_CURRENT_SOURCE_DIR}/python)
-    set_tests_properties(python.shellmuscle PROPERTIES LABELS unit TIMEOUT 300
+    set_tests_properties(python.shellmuscle PROPERTIES LABELS unit TIMEOUT ${SHELLMUSCLE_UNIT_TIMEOUT}
         ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;SHELLMUSCLE_CACHE_DIR=${CMAKE_BINARY_DIR}/muscle_cache"
         FIXTURES_REQUIRED default_muscle_cache)
 endif()
@@ -123,7 +129,7 @@ add_subdirectory(fuzz)
 
 add_test(NAME style.clang_format
          COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format.sh ${PROJECT_SOURCE_DIR})
-set_tests_properties(style.clang_format PROPERTIES LABELS unit TIMEOUT 300)
+set_tests_properties(style.clang_format PROPERTIES LABELS unit TIMEOUT ${SHELLMUSCLE_UNIT_TIMEOUT})
 # each installs the build tree and configures and builds a small project against it
 add_test(NAME install.consumer_project
          COMMAND ${PROJECT_SOURCE_DIR}/scripts/test-consumer.sh ${PROJECT_BINARY_DIR}
