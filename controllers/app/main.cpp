@@ -4,6 +4,7 @@
 #include <shellmuscle/Error.h>
 #include <shellmuscle/app/ModelInfo.h>
 #include <shellmuscle/app/ProgressBar.h>
+#include <shellmuscle/app/ScenarioRun.h>
 #include <shellmuscle/app/ShoulderRun.h>
 #include <shellmuscle/bodies/skeleton/MuscleSceneVtpWriter.h>
 #include <shellmuscle/bodies/skeleton/ReducedShoulderModel.h>
@@ -13,6 +14,7 @@
 
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -37,15 +39,18 @@ std::string listActivities() {
     return o.str();
 }
 
-int runCommand(const app::RunOptions& options, bool quiet) {
-    std::unique_ptr<app::ProgressBar> bar;
+// messages on stderr and, unless quiet, a progress bar per run
+app::RunCallbacks makeCallbacks(std::unique_ptr<app::ProgressBar>& bar, const std::string& label,
+                                const std::string& subcommand, bool quiet) {
     app::RunCallbacks callbacks;
-    callbacks.message = [](const std::string& m) { std::cerr << "shellmuscle run: " << m << "\n"; };
+    callbacks.message = [subcommand](const std::string& m) {
+        std::cerr << "shellmuscle " << subcommand << ": " << m << "\n";
+    };
     if (!quiet) {
-        callbacks.start = [&bar, &options](double total_s) {
+        callbacks.start = [&bar, label](double total_s) {
             app::ProgressBar::Options o;
             o.terminal = app::isStderrTerminal();
-            bar = std::make_unique<app::ProgressBar>(std::cerr, options.input, total_s, o);
+            bar = std::make_unique<app::ProgressBar>(std::cerr, label, total_s, o);
         };
         callbacks.progress = [&bar](double t, int saturated) {
             if (bar)
@@ -56,6 +61,12 @@ int runCommand(const app::RunOptions& options, bool quiet) {
                 bar->finish(t, saturated, completed);
         };
     }
+    return callbacks;
+}
+
+int runCommand(const app::RunOptions& options, bool quiet) {
+    std::unique_ptr<app::ProgressBar> bar;
+    const app::RunCallbacks callbacks = makeCallbacks(bar, options.input, "run", quiet);
     std::cout << "shellmuscle run " << options.input << " on the " << options.model
               << " model (building the model; the first run generates the muscles, about a "
                  "minute)\n";
@@ -73,6 +84,54 @@ int runCommand(const app::RunOptions& options, bool quiet) {
                   << "/ (plots/*.png, pictures/*.png, run.pvd for ParaView, summary.json)\n";
     if (!s.completed) {
         std::cerr << "shellmuscle run: INCOMPLETE: " << s.stopReason << "\n";
+        return kIncompleteRun;
+    }
+    return kOk;
+}
+
+std::string formatNumber(double x) {
+    if (!std::isfinite(x))
+        return "-";
+    std::ostringstream o;
+    o << std::fixed << std::setprecision(std::fabs(x) < 10 ? 3 : 1) << x;
+    return o.str();
+}
+
+int scenarioCommand(app::ScenarioRunOptions& options, const std::string& name,
+                    const std::vector<std::string>& muscles, double activationScale, bool quiet) {
+    options.run.scenario = app::makeCommandScenario(name, muscles, activationScale);
+    std::unique_ptr<app::ProgressBar> bar;
+    const app::RunCallbacks callbacks = makeCallbacks(bar, options.run.input, "scenario", quiet);
+    std::cout << "shellmuscle scenario " << options.run.scenario.getName() << ": "
+              << options.run.input << " on the intact shoulder, then with\n"
+              << options.run.scenario.describe()
+              << "(a scenario that moves bones regenerates its muscles the first time, minutes)\n";
+    const app::ScenarioComparison c = app::runScenarioComparison(options, callbacks);
+    const app::RunSummary& a = c.intact.summary;
+    const app::RunSummary& b = c.changed.summary;
+    std::cout << std::left << std::setw(28) << "" << std::right << std::setw(12) << "intact"
+              << std::setw(14) << c.scenario.substr(0, 13) << std::setw(12) << "difference\n";
+    auto row = [](const std::string& label, double x, double y) {
+        std::cout << std::left << std::setw(28) << label << std::right << std::setw(12)
+                  << formatNumber(x) << std::setw(14) << formatNumber(y) << std::setw(12)
+                  << formatNumber(y - x) << "\n";
+    };
+    row("steps saturated", a.saturatedSteps, b.saturatedSteps);
+    row("range of motion (deg)", c.intact.rangeOfMotion_deg, c.changed.rangeOfMotion_deg);
+    row("GH force peak (N)", a.peakGhForce_N, b.peakGhForce_N);
+    row("GH force mean (N)", a.meanGhForce_N, b.meanGhForce_N);
+    row("GH force mean, both tracked", c.intactTrackedMeanGhForce_N,
+        c.scenarioTrackedMeanGhForce_N);
+    for (const app::MuscleComparison& m : c.muscles)
+        row("peak activation " + m.muscle.substr(0, 12), m.intactPeak, m.scenarioPeak);
+    if (!options.run.out.empty())
+        std::cout << "wrote " << options.run.out << "/summary.json (the differences), plots/, "
+                  << "intact/ and " << app::getScenarioRunFolderName(options.run.scenario)
+                  << "/ (each as 'shellmuscle run' writes)\n";
+    if (!c.completed) {
+        std::cerr << "shellmuscle scenario: INCOMPLETE:"
+                  << (a.completed ? "" : " intact: " + a.stopReason)
+                  << (b.completed ? "" : " " + c.scenario + ": " + b.stopReason) << "\n";
         return kIncompleteRun;
     }
     return kOk;
@@ -139,6 +198,7 @@ int main(int argc, char** argv) {
         "  shellmuscle run abduction --out results        the 3 s scapular-plane abduction\n"
         "  shellmuscle run comb_hair --duration 5 --hand-load-kg 0.5\n"
         "  shellmuscle run ABD01.mot --motion-model TSM_subject_noWeight.osim --duration 2\n"
+        "  shellmuscle scenario tear --muscle supraspinatus --activity abduction\n"
         "  shellmuscle info default                       bones, joints, muscles, strengths\n"
         "  shellmuscle verify shells tracking             the verification suites\n"
         "Exit status: 0 done, 1 bad input (the message names the flag or file), 2 a run that "
@@ -189,6 +249,12 @@ int main(int argc, char** argv) {
         run.plots = false;
     });
     runApp->add_flag("--quiet", quiet, "no progress bar");
+    runApp
+        ->add_option("--nan-target-after", run.nanTargetAfter_s,
+                     "test of the run's numerical guard: the targets are NaN after this time (s), "
+                     "so the run stops there, writes run_partial.csv/.sto and exits with 2")
+        ->check(examples::between(0, 3600))
+        ->default_str("off");
     runApp->footer("Built-in activities:\n" + listActivities() +
                    "Examples:\n"
                    "  shellmuscle run abduction --out results\n"
@@ -196,6 +262,86 @@ int main(int argc, char** argv) {
                    "  shellmuscle run trial.trc --trial-start 1 --duration 2\n"
                    "Writes run.csv, run.sto, run.pvd + .vtp, summary.json, plots/, pictures/ "
                    "to --out.");
+
+    app::ScenarioRunOptions scenario;
+    scenario.run.out = "scenario_results";
+    scenario.run.vtpFrames = 5;
+    scenario.run.pictures = 2;
+    std::string scenarioName;
+    std::vector<std::string> scenarioMuscles;
+    double activationScale = 0;
+    bool scenarioQuiet = false;
+    CLI::App* scenarioApp = app.add_subcommand(
+        "scenario",
+        "a clinical scenario against the intact shoulder: the same activity on both, then the "
+        "differences of activations, glenohumeral force and range of motion");
+    scenarioApp
+        ->add_option("scenario", scenarioName,
+                     "paralysis, tear, rsa, transfer (with --muscle), or a predefined name")
+        ->required();
+    scenarioApp
+        ->add_option_function<std::string>(
+            "--muscle",
+            [&scenarioMuscles](const std::string& list) {
+                std::stringstream names(list);
+                for (std::string name; std::getline(names, name, ',');)
+                    scenarioMuscles.push_back(name);
+            },
+            "the muscles of the scenario (comma-separated)")
+        ->type_name("NAME,...")
+        ->default_str(
+            "paralysis: infraspinatus, tear: supraspinatus, rsa: none, transfer: the "
+            "clavicular pectoralis major");
+    scenarioApp
+        ->add_option("--activation-scale", activationScale,
+                     "paralysis: the muscles' activation scale (0 = paralysed)")
+        ->check(examples::between(0, 1));
+    scenarioApp->add_option("--activity", scenario.run.input,
+                            "a built-in activity or a .trc trial (as 'run')");
+    scenarioApp
+        ->add_option("--duration", scenario.run.duration_s,
+                     "simulated time (s): an activity's duration, a trial's window")
+        ->check(examples::between(0, 3600))
+        ->default_str("the activity's default");
+    scenarioApp->add_option("--amplitude", scenario.run.amplitude, "scale of the activity's angles")
+        ->check(examples::between(0.05, 1.5));
+    scenarioApp
+        ->add_option("--hand-load-kg", scenario.run.handLoad_kg, "mass held in the hand (kg)")
+        ->check(examples::between(0, 100));
+    scenarioApp
+        ->add_option("--rom-tolerance", scenario.romTolerance_m,
+                     "range of motion: the highest elevation with every landmark this close to "
+                     "its target (m)")
+        ->check(examples::strictlyBetween(0, 1));
+    scenarioApp->add_option("--threads", scenario.run.threads, "threads for the muscles")
+        ->check(examples::integerBetween(1, 256));
+    scenarioApp->add_option("--out", scenario.run.out, "output folder");
+    scenarioApp->add_option("--vtp-frames", scenario.run.vtpFrames, ".vtp frames of each run")
+        ->check(examples::integerBetween(0, 100000));
+    scenarioApp->add_option("--pictures", scenario.run.pictures, "pictures of each run (frames)")
+        ->check(examples::integerBetween(0, 1000));
+    scenarioApp->add_flag("--no-plots", "skip the PNG/SVG plots")
+        ->each([&scenario](const std::string&) { scenario.run.plots = false; });
+    scenarioApp->add_flag("--quiet", scenarioQuiet, "no progress bar");
+    {
+        std::string predefined;
+        for (const std::string& n : Scenario::getPredefinedNames())
+            predefined += (predefined.empty() ? "" : ", ") + n;
+        scenarioApp->footer(
+            "Scenarios: paralysis (--muscle, --activation-scale), tear (--muscle: its tendon "
+            "torn, the muscle removed), rsa (reverse shoulder arthroplasty; --muscle adds a "
+            "tear), transfer (pectoralis major onto the subscapularis footprint; needs a model "
+            "with a pectoralis major), or a predefined one: " +
+            predefined +
+            ".\nExamples:\n"
+            "  shellmuscle scenario tear --muscle supraspinatus --activity abduction --out ssp\n"
+            "  shellmuscle scenario paralysis --muscle infraspinatus --activation-scale 0.2\n"
+            "  shellmuscle scenario rsa --activity abduction --duration 2\n"
+            "  shellmuscle scenario tear_massive --activity drink\n"
+            "Writes intact/ and <scenario>/ (each as 'run' writes), summary.json (scenario "
+            "minus intact: activations, GH force, range of motion) and plots/compare_*.png/.svg "
+            "to --out. Exit status 2 when a run stopped early.");
+    }
 
     std::string infoModel = "default";
     CLI::App* infoApp =
@@ -224,10 +370,10 @@ int main(int argc, char** argv) {
         "non-zero if a row fails.");
 
     // CLI11 would only say that a subcommand is required
-    const std::set<std::string> subcommands = {"run", "info", "generate", "verify"};
+    const std::set<std::string> subcommands = {"run", "scenario", "info", "generate", "verify"};
     if (argc > 1 && argv[1][0] != '-' && !subcommands.count(argv[1])) {
         std::cerr << "shellmuscle: unknown subcommand '" << argv[1]
-                  << "' (run, info, generate, verify; see shellmuscle --help)\n";
+                  << "' (run, scenario, info, generate, verify; see shellmuscle --help)\n";
         return kBadInput;
     }
     try {
@@ -238,6 +384,9 @@ int main(int argc, char** argv) {
     try {
         if (runApp->parsed())
             return runCommand(run, quiet);
+        if (scenarioApp->parsed())
+            return scenarioCommand(scenario, scenarioName, scenarioMuscles, activationScale,
+                                   scenarioQuiet);
         if (infoApp->parsed()) {
             app::printModelInfo(infoModel, std::cout);
             return kOk;

@@ -5,6 +5,7 @@
 #include <shellmuscle/app/ShoulderRun.h>
 #include <shellmuscle/bodies/forces/GlenohumeralForce.h>
 #include <shellmuscle/bodies/opensim/OpenSimModelReader.h>
+#include <shellmuscle/bodies/scenario/ScenarioModel.h>
 #include <shellmuscle/bodies/skeleton/MuscleSceneVtpWriter.h>
 #include <shellmuscle/bodies/skeleton/ReducedShoulderModel.h>
 #include <shellmuscle/controllers/activities/ActivityTargets.h>
@@ -50,6 +51,8 @@ void validate(const RunOptions& o) {
         throw Error("--threads must be >= 1 (got " + std::to_string(o.threads) + ")");
     if (o.vtpFrames < 0 || o.pictures < 0)
         throw Error("--vtp-frames and --pictures must be >= 0");
+    if (std::isnan(o.nanTargetAfter_s) || std::isinf(o.nanTargetAfter_s))
+        throw Error("--nan-target-after must be a finite time (s)");
     if (o.model != "default") {
         if (!std::filesystem::exists(o.model))
             throw Error("--model " + o.model +
@@ -63,6 +66,24 @@ void validate(const RunOptions& o) {
                     o.model + "' describes the file)");
     }
 }
+
+// A target that turns NaN after a given time, to see the control loop's numerical guard stop a
+// run (RunOptions::nanTargetAfter_s).
+class NanAfterTarget : public TargetTrajectory {
+public:
+    NanAfterTarget(std::shared_ptr<const TargetTrajectory> target, double after_s)
+        : m_target(std::move(target)), m_after_s(after_s) {}
+    void calcTarget(double time_s, Eigen::Vector3d& p_G_m, Eigen::Vector3d& v_G_mps,
+                    Eigen::Vector3d& a_G_mps2) const override {
+        m_target->calcTarget(time_s, p_G_m, v_G_mps, a_G_mps2);
+        if (time_s > m_after_s)
+            p_G_m.setConstant(std::nan(""));
+    }
+
+private:
+    std::shared_ptr<const TargetTrajectory> m_target;
+    double m_after_s;
+};
 
 // The per-step values of makeRunColumnNames at a state (realized to Dynamics).
 class StepColumns {
@@ -220,6 +241,7 @@ void writeSummary(const RunSummary& s, const std::string& path) {
     nlohmann::json j;
     j["input"] = s.input;
     j["model"] = s.model;
+    j["scenario"] = s.scenario;
     j["completed"] = s.completed;
     j["stop_reason"] = s.stopReason;
     j["steps"] = s.steps;
@@ -243,6 +265,32 @@ void writeSummary(const RunSummary& s, const std::string& path) {
     out << j.dump(2) << "\n";
     if (!out)
         throw Error(path + ": cannot write the summary");
+}
+
+// one line per kind of change, then the scenario's own notes
+std::vector<std::string> describeScenarioChanges(const ScenarioModel& m) {
+    std::vector<std::string> out;
+    auto list = [&out, &m](const char* what, const std::vector<std::string>& names) {
+        if (names.empty())
+            return;
+        std::string line = "scenario " + m.scenarioName + ": " + what + ":";
+        for (const std::string& n : names)
+            line += " " + n;
+        out.push_back(line);
+    };
+    list("paralysed", m.paralysedMuscles);
+    list("removed (torn)", m.removedMuscles);
+    list("transferred", m.transferredMuscles);
+    list("regenerated", m.regeneratedMuscles);
+    if (m.reverseArthroplasty) {
+        std::ostringstream line;
+        line << "scenario " << m.scenarioName << ": reverse arthroplasty, centre of rotation moved "
+             << 1e3 * m.centreShift_T_m.norm() << " mm, humerus " << 1e3 * m.humerusShift_T_m.norm()
+             << " mm";
+        out.push_back(line.str());
+    }
+    out.insert(out.end(), m.notes.begin(), m.notes.end());
+    return out;
 }
 
 }  // namespace
@@ -285,7 +333,17 @@ RunOutcome runShoulder(const RunOptions& o, const RunCallbacks& callbacks) {
     ReducedShoulderOptions modelOptions;
     modelOptions.muscleNames = o.muscles;
     modelOptions.numThreads = o.threads;
-    auto model = ReducedShoulderModel::makeDefault(modelOptions);
+    std::vector<std::string> scenarioNotes;
+    std::unique_ptr<ReducedShoulderModel> model;
+    if (o.scenario.isHealthy()) {
+        model = ReducedShoulderModel::makeDefault(modelOptions);
+    } else {
+        const ScenarioModel changed = applyScenario(o.scenario, makeDefaultScenarioInputs());
+        modelOptions.activationScaleTextures = changed.activationScaleTextures;
+        model = std::make_unique<ReducedShoulderModel>(changed.description, changed.muscles,
+                                                       changed.definitions, modelOptions);
+        scenarioNotes = describeScenarioChanges(changed);
+    }
     if (o.handLoad_kg > 0) {
         const ShoulderModelDescription& d = model->getDescription();
         const SimTK::MobilizedBody& forearm =
@@ -299,6 +357,9 @@ RunOutcome runShoulder(const RunOptions& o, const RunCallbacks& callbacks) {
     SimTK::State state = model->initializeState();
     const ShellMuscleSubsystem& muscles = model->getMuscles();
     RunTargets targets = makeTargets(o, *model);
+    if (o.nanTargetAfter_s >= 0)
+        for (LandmarkTarget& t : targets.targets)
+            t.target = std::make_shared<NanAfterTarget>(t.target, o.nanTargetAfter_s);
     if (!targets.R_initial.isIdentity(0)) {
         setHumerusRotation(*model, state, targets.R_initial);
         model->getSystem().realize(state, SimTK::Stage::Position);
@@ -308,7 +369,9 @@ RunOutcome runShoulder(const RunOptions& o, const RunCallbacks& callbacks) {
     RunSummary& summary = outcome.summary;
     summary.input = o.input;
     summary.model = o.model;
-    summary.notes = model->getNotes();
+    summary.scenario = o.scenario.getName();
+    summary.notes = scenarioNotes;
+    summary.notes.insert(summary.notes.end(), model->getNotes().begin(), model->getNotes().end());
     summary.notes.insert(summary.notes.end(), targets.notes.begin(), targets.notes.end());
     if (o.handLoad_kg > 0)
         summary.notes.push_back("hand load " + std::to_string(o.handLoad_kg) + " kg");
@@ -414,10 +477,14 @@ RunOutcome runShoulder(const RunOptions& o, const RunCallbacks& callbacks) {
     summary.meanGhForce_N = log.getSteps().empty() ? 0 : ghSum / log.getSteps().size();
 
     if (writing) {
-        const std::string base = o.out + "/run";
-        log.writeCsv(base + ".csv");
-        log.writeSto(base + ".sto", "run");
-        summary.files = {"run.csv", "run.sto", "run.pvd"};
+        // a run that stopped early is kept apart from a complete one by its name
+        const std::string name = r.completed ? "run" : "run_partial";
+        log.writeCsv(o.out + "/" + name + ".csv");
+        log.writeSto(o.out + "/" + name + ".sto", name);
+        summary.files = {name + ".csv", name + ".sto", "run.pvd"};
+        // the folder describes one run: the other kind's record of an earlier run goes
+        for (const char* ext : {".csv", ".sto"})
+            std::filesystem::remove(o.out + (r.completed ? "/run_partial" : "/run") + ext);
         if (o.plots) {
             const std::vector<std::string> plots = writeRunPlots(log, o.out + "/plots");
             for (const std::string& p : plots)

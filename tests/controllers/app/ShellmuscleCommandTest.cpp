@@ -13,6 +13,7 @@
 
 #include <sys/wait.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -221,4 +222,57 @@ TEST(ShellmuscleCommand, RunAbductionWritesEveryFile) {
     const std::string sto = readText(out / "run.sto");
     EXPECT_NE(sto.find("endheader"), std::string::npos);
     EXPECT_NE(sto.find("gh_force_N"), std::string::npos);
+}
+
+// A run that stops before its end (here the numerical guard on a target that turns NaN after
+// 0.2 s) exits with 2, names the culprit and the time, and writes its record as far as it went
+// under a _partial name.
+TEST(ShellmuscleCommand, RunStoppedMidWayExitsTwoWithPartialFiles) {
+    const test::TempDir dir;
+    const fs::path out = dir.getPath() / "results";
+    const CommandResult r = runCommand(
+        "run abduction --duration 1 --amplitude 0.3 --nan-target-after 0.2 --vtp-frames 1 "
+        "--pictures 0 --no-plots --out " +
+        out.string());
+    ASSERT_EQ(r.status, 2) << r.out << r.err;
+    const std::string culprit = "landmark 'EM' is not finite at t = 0.21 s";
+    EXPECT_NE(r.err.find("INCOMPLETE"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(culprit), std::string::npos) << r.err;
+
+    const nlohmann::json summary = nlohmann::json::parse(readText(out / "summary.json"));
+    EXPECT_FALSE(summary.at("completed").get<bool>());
+    EXPECT_NE(summary.at("stop_reason").get<std::string>().find(culprit), std::string::npos);
+    EXPECT_EQ(summary.at("steps").get<int>(), 21);
+    std::set<std::string> files;
+    for (const auto& f : summary.at("files"))
+        files.insert(f.get<std::string>());
+    for (const char* f : {"run_partial.csv", "run_partial.sto", "summary.json"}) {
+        EXPECT_TRUE(files.count(f)) << f;
+        EXPECT_TRUE(fs::exists(out / f)) << f;
+    }
+    EXPECT_FALSE(fs::exists(out / "run.csv"));
+    EXPECT_FALSE(fs::exists(out / "run.sto"));
+
+    // the steps from 0 to 0.2 s, every value finite
+    std::ifstream csv(out / "run_partial.csv");
+    std::string line;
+    std::getline(csv, line);
+    int rows = 0;
+    double lastTime = NAN;
+    while (std::getline(csv, line)) {
+        std::stringstream fields(line);
+        std::string field;
+        for (int c = 0; std::getline(fields, field, ','); ++c) {
+            if (field.empty())
+                continue;
+            const double v = std::strtod(field.c_str(), nullptr);
+            EXPECT_TRUE(std::isfinite(v) && field.find("nan") == std::string::npos)
+                << "row " << rows << " column " << c << ": " << field;
+            if (c == 0)
+                lastTime = v;
+        }
+        ++rows;
+    }
+    EXPECT_EQ(rows, 21);
+    EXPECT_NEAR(lastTime, 0.2, 1e-9);
 }

@@ -4,6 +4,7 @@
 /// do it: the model, the targets of an activity or a trial, the controller, the per-step record
 /// with the glenohumeral force, the frames, and the figures of the summary.
 
+#include <shellmuscle/bodies/scenario/Scenario.h>
 #include <shellmuscle/controllers/inverse/InverseController.h>
 
 #include <Eigen/Core>
@@ -26,6 +27,10 @@ struct RunOptions {
     /// The OpenSim model whose coordinates a `.mot` holds (its forward kinematics gives the
     /// targets); empty: --model when that is an `.osim` file.
     std::string motionModel;
+    /// A clinical scenario applied to the model before it is built (applyScenario: paralysed
+    /// regions, torn muscles removed, the reverse arthroplasty's moved joint with its muscles
+    /// regenerated, transfers); healthy by default.
+    Scenario scenario;
     double handLoad_kg = 0;  ///< mass held in the hand (kg, >= 0): a weight m g at the hand
     /// Simulated time (s): an activity's duration (0 = its default) or the length of a trial's
     /// window from trialStart_s (0 = to the trial's end).
@@ -40,11 +45,14 @@ struct RunOptions {
     int vtpFrames = 10;  ///< .vtp frames after t = 0, evenly spaced (>= 0)
     int pictures = 3;    ///< pictures of the shoulder (frames evenly spaced, >= 0)
     bool plots = true;   ///< PNG and SVG plots
+    /// A test of the run's numerical guard (s; < 0 = off): every target is NaN after this time,
+    /// so the run stops at the first control step after it and is written as a partial run.
+    double nanTargetAfter_s = -1;
 };
 
 /// Figures of a run (summary.json).
 struct RunSummary {
-    std::string input, model;
+    std::string input, model, scenario;
     std::vector<std::string> landmarks;
     std::vector<double> rmse_mm, maxError_mm;  ///< per landmark
     int steps = 0, saturatedSteps = 0, failedSteps = 0;
@@ -82,8 +90,9 @@ std::vector<std::string> makeRunColumnNames(const std::vector<std::string>& musc
 
 /// Builds the model, the targets and the inverse controller and runs it, writing (when
 /// options.out is set) run.csv, run.sto, run.pvd with its .vtp frames, summary.json, the plots
-/// and the pictures. A run that stops early is written as far as it went and flagged
-/// (summary.completed false).
+/// and the pictures. A run that stops early is written as far as it went, its per-step record
+/// as run_partial.csv and run_partial.sto (no run.csv), and flagged in summary.json
+/// (completed false, stop_reason naming the value and the time).
 /// @throws shellmuscle::Error for bad input: an unknown activity or model, a file that cannot
 ///         be read, a marker the model lacks, bad option values
 RunOutcome runShoulder(const RunOptions& options, const RunCallbacks& callbacks = {});
