@@ -107,6 +107,16 @@ if(TARGET shellmuscle_app)
     target_compile_definitions(controllers_app_ShellmuscleCommandTest PRIVATE
                                SHELLMUSCLE_COMMAND="$<TARGET_FILE:shellmuscle_command>")
     add_dependencies(controllers_app_ShellmuscleCommandTest shellmuscle_command)
+    # the reverse arthroplasty regenerates the seven default muscles on a cold cache (about 5
+    # minutes on 2 shared cores) before its two short runs
+    set(script ${CMAKE_CURRENT_BINARY_DIR}/controllers_app_ShellmuscleCommandTest_timeout.cmake)
+    file(WRITE ${script}
+         "foreach(t IN LISTS controllers_app_ShellmuscleCommandTest_TESTS)\n"
+         "  if(t MATCHES \"ScenarioRsa\")\n"
+         "    set_tests_properties(\${t} PROPERTIES TIMEOUT ${SHELLMUSCLE_DATA_TIMEOUT})\n"
+         "  endif()\n"
+         "endforeach()\n")
+    set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${script})
 endif()
 # The Python module's pytest suite (tests/python), on the module in build/python.
 if(TARGET shellmuscle_python)

@@ -96,3 +96,24 @@ def test_summary_dict_matches_the_table(short_abduction):
     assert summary["gh_force_peak_N"] == pytest.approx(force.max(), rel=1e-9)
     assert summary["simulated_s"] == pytest.approx(1.0)
     assert summary["real_time_factor"] > 0
+
+
+def test_run_scenario_returns_both_runs_and_their_differences():
+    # a supraspinatus tear on the 1 s, 27 deg abduction: the torn muscle is gone from the
+    # scenario's table, and the comparison's differences are those of the two runs
+    result = shellmuscle.run_scenario("tear", muscles=["supraspinatus"], activity="abduction",
+                                      duration_s=1.0, amplitude=0.3, out="")
+    intact, torn, comparison = result["intact"], result["scenario"], result["comparison"]
+    assert comparison["scenario"] == "tear_supraspinatus"
+    assert comparison["completed"] is True
+    assert "activation_supraspinatus" in intact["columns"]
+    assert "activation_supraspinatus" not in torn["columns"]
+    difference = comparison["difference"]
+    assert difference["gh_force_peak_N"] == pytest.approx(
+        torn["summary"]["gh_force_peak_N"] - intact["summary"]["gh_force_peak_N"], rel=1e-9)
+    assert difference["activation"]["supraspinatus"]["scenario_peak"] is None
+    middle = difference["activation"]["deltoid_middle"]
+    assert middle["scenario_peak"] == pytest.approx(
+        torn["summary"]["peak_activation"]["deltoid_middle"], rel=1e-12)
+    with pytest.raises(shellmuscle.Error, match="amputation"):
+        shellmuscle.run_scenario("amputation")

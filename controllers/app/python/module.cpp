@@ -3,6 +3,7 @@
 
 #include <shellmuscle/Error.h>
 #include <shellmuscle/app/ModelInfo.h>
+#include <shellmuscle/app/ScenarioRun.h>
 #include <shellmuscle/app/ShoulderRun.h>
 #include <shellmuscle/bodies/model/DefaultMuscles.h>
 #include <shellmuscle/bodies/model/DefaultShoulderModel.h>
@@ -179,6 +180,35 @@ py::dict run(const std::string& input, const std::string& model, const std::stri
     return runToPython(outcome);
 }
 
+py::dict runScenario(const std::string& scenario, const std::vector<std::string>& muscles,
+                     double activationScale, const std::string& activity, double duration_s,
+                     double amplitude, double handLoad_kg, int threads, double romTolerance_m,
+                     const std::string& out, int vtpFrames, int pictures, bool plots) {
+    app::ScenarioRunOptions o;
+    o.run.scenario = app::makeCommandScenario(scenario, muscles, activationScale);
+    o.run.input = activity;
+    o.run.duration_s = duration_s;
+    o.run.amplitude = amplitude;
+    o.run.handLoad_kg = handLoad_kg;
+    o.run.threads = threads;
+    o.run.out = out;
+    o.run.vtpFrames = vtpFrames;
+    o.run.pictures = pictures;
+    o.run.plots = plots;
+    o.romTolerance_m = romTolerance_m;
+    app::ScenarioComparison c;
+    {
+        py::gil_scoped_release release;
+        c = app::runScenarioComparison(o);
+    }
+    py::dict result;
+    result["intact"] = runToPython(c.intactRun);
+    result["scenario"] = runToPython(c.scenarioRun);
+    result["comparison"] =
+        py::module_::import("json").attr("loads")(app::formatScenarioComparisonJson(c));
+    return result;
+}
+
 }  // namespace
 
 PYBIND11_MODULE(shellmuscle, m) {
@@ -207,4 +237,14 @@ PYBIND11_MODULE(shellmuscle, m) {
           py::arg("vtp_frames") = 10, py::arg("pictures") = 3, py::arg("plots") = true,
           "Runs an activity, a .trc or a .mot (as `shellmuscle run`); out='' writes no files. "
           "Returns {'columns': [...], 'data': ndarray (steps x columns), 'summary': {...}}.");
+    m.def("run_scenario", &runScenario, py::arg("scenario"),
+          py::arg("muscles") = std::vector<std::string>{}, py::arg("activation_scale") = 0.0,
+          py::arg("activity") = "abduction", py::arg("duration_s") = 0.0,
+          py::arg("amplitude") = 1.0, py::arg("hand_load_kg") = 0.0, py::arg("threads") = 1,
+          py::arg("rom_tolerance_m") = 5e-3, py::arg("out") = "", py::arg("vtp_frames") = 5,
+          py::arg("pictures") = 2, py::arg("plots") = true,
+          "A clinical scenario against the intact shoulder (as `shellmuscle scenario`): "
+          "'paralysis', 'tear', 'rsa', 'transfer' with muscles, or a predefined name. Returns "
+          "{'intact': run, 'scenario': run, 'comparison': {...}} with each run as run() "
+          "returns it and the comparison as the command's summary.json.");
 }

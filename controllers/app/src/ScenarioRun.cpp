@@ -124,8 +124,10 @@ nlohmann::json toJson(const ScenarioRunFigures& f, const std::string& folder) {
     return j;
 }
 
-void writeComparisonSummary(const ScenarioComparison& c, const std::string& path,
-                            const std::string& scenarioFolder) {
+}  // namespace
+
+std::string formatScenarioComparisonJson(const ScenarioComparison& c) {
+    const std::string scenarioFolder = c.scenarioFolder;
     nlohmann::json j;
     j["scenario"] = c.scenario;
     j["scenario_description"] = c.scenarioDescription;
@@ -151,11 +153,10 @@ void writeComparisonSummary(const ScenarioComparison& c, const std::string& path
         a["spearman"] = toJson(m.spearman);
     }
     j["files"] = c.files;
-    std::ofstream out(path);
-    out << j.dump(2) << "\n";
-    if (!out)
-        throw Error(path + ": cannot write the comparison");
+    return j.dump(2);
 }
+
+namespace {
 
 // the two runs' curves of one column over the steps both have
 std::vector<std::string> writeComparisonPlots(const RunOutcome& intact, const RunOutcome& changed,
@@ -192,14 +193,20 @@ std::vector<std::string> writeComparisonPlots(const RunOutcome& intact, const Ru
     plot("compare_elevation", "Humerothoracic elevation: intact and " + scenario, "elevation (deg)",
          {{"intact", column(intact, "humerus_elevation_deg")},
           {scenario, column(changed, "humerus_elevation_deg")}});
-    std::vector<PlotSeries> activations;
+    // one curve per muscle: scenario minus intact (a removed muscle's whole activation lost)
+    std::vector<PlotSeries> differences;
     for (const MuscleComparison& m : muscles) {
-        activations.push_back({m.muscle + " intact", getActivations(intact, m.muscle, n)});
-        std::vector<double> s = getActivations(changed, m.muscle, n);
-        if (!s.empty())
-            activations.push_back({m.muscle + " " + scenario, s});
+        const std::vector<double> a = getActivations(intact, m.muscle, n);
+        std::vector<double> b = getActivations(changed, m.muscle, n);
+        if (b.empty())
+            b.assign(n, 0.0);
+        PlotSeries d{m.muscle, {}};
+        for (size_t k = 0; k < n; ++k)
+            d.y.push_back(b[k] - a[k]);
+        differences.push_back(d);
     }
-    plot("compare_activations", "Activations: intact and " + scenario, "activation", activations);
+    plot("compare_activations", "Activation, " + scenario + " minus intact",
+         "activation difference", differences);
     return files;
 }
 
@@ -311,17 +318,20 @@ ScenarioComparison runScenarioComparison(const ScenarioRunOptions& options,
     changedOptions.out = out.empty() ? "" : out + "/" + folder;
 
     say("the intact shoulder");
-    const RunOutcome intact = runShoulder(intactOptions, callbacks);
+    RunOutcome intact = runShoulder(intactOptions, callbacks);
     say("with the scenario " + scenario.getName());
-    const RunOutcome changed = runShoulder(changedOptions, callbacks);
+    RunOutcome changed = runShoulder(changedOptions, callbacks);
 
     ScenarioComparison c;
     c.scenario = scenario.getName();
+    c.scenarioFolder = folder;
     c.scenarioDescription = scenario.describe();
     c.activity = options.run.input;
     c.intact = calcFigures(intact, options.romTolerance_m);
     c.changed = calcFigures(changed, options.romTolerance_m);
     c.completed = intact.summary.completed && changed.summary.completed;
+    c.intactRun = intact;
+    c.scenarioRun = changed;
 
     const std::vector<TrackingStep>& a = intact.control.log.getSteps();
     const std::vector<TrackingStep>& b = changed.control.log.getSteps();
@@ -370,7 +380,10 @@ ScenarioComparison runScenarioComparison(const ScenarioRunOptions& options,
                  writeComparisonPlots(intact, changed, c.scenario, c.muscles, out + "/plots"))
                 c.files.push_back("plots/" + f);
         c.files.push_back("summary.json");
-        writeComparisonSummary(c, out + "/summary.json", folder);
+        std::ofstream summary(out + "/summary.json");
+        summary << formatScenarioComparisonJson(c) << "\n";
+        if (!summary)
+            throw Error(out + "/summary.json: cannot write the comparison");
     }
     return c;
 }

@@ -86,7 +86,7 @@ Image readPng(const std::string& path) {
 }  // namespace
 
 TEST(ShellmuscleCommand, EverySubcommandHasHelpWithExamples) {
-    for (const char* sub : {"", "run", "info", "generate", "verify"}) {
+    for (const char* sub : {"", "run", "scenario", "info", "generate", "verify"}) {
         const CommandResult r = runCommand(std::string(sub) + " --help");
         EXPECT_EQ(r.status, 0) << sub << ": " << r.err;
         EXPECT_NE(r.out.find("Usage"), std::string::npos) << sub;
@@ -275,4 +275,142 @@ TEST(ShellmuscleCommand, RunStoppedMidWayExitsTwoWithPartialFiles) {
     }
     EXPECT_EQ(rows, 21);
     EXPECT_NEAR(lastTime, 0.2, 1e-9);
+}
+
+namespace {
+
+// `scenario ... --duration 1 --amplitude 0.3` (27 deg of abduction in 1 s, tracked on the intact
+// shoulder) into `out`, then its comparison summary.json
+nlohmann::json runScenario(const std::string& scenario, const fs::path& out,
+                           const std::string& flags = "--no-plots --pictures 0 --vtp-frames 0") {
+    const CommandResult r =
+        runCommand("scenario " + scenario + " --activity abduction --duration 1 --amplitude 0.3 " +
+                   flags + " --quiet --out " + out.string());
+    EXPECT_EQ(r.status, 0) << r.out << r.err;
+    if (r.status != 0 || !fs::exists(out / "summary.json"))
+        return {};
+    return nlohmann::json::parse(readText(out / "summary.json"));
+}
+
+// the comparison's figures are those of the two runs' own summaries
+void expectComparisonOfTheRuns(const nlohmann::json& c, const fs::path& out) {
+    const std::string folder = c.at("with_scenario").at("folder").get<std::string>();
+    const nlohmann::json intact = nlohmann::json::parse(readText(out / "intact" / "summary.json"));
+    const nlohmann::json changed = nlohmann::json::parse(readText(out / folder / "summary.json"));
+    EXPECT_TRUE(intact.at("completed").get<bool>());
+    EXPECT_TRUE(changed.at("completed").get<bool>());
+    EXPECT_EQ(intact.at("scenario").get<std::string>(), "healthy");
+    EXPECT_EQ(changed.at("scenario").get<std::string>(), c.at("scenario").get<std::string>());
+    for (const char* f : {"gh_force_peak_N", "gh_force_mean_N"})
+        EXPECT_NEAR(c.at("difference").at(f).get<double>(),
+                    changed.at(f).get<double>() - intact.at(f).get<double>(), 1e-9)
+            << f;
+    for (const auto& [muscle, a] : c.at("difference").at("activation").items()) {
+        EXPECT_NEAR(a.at("intact_peak").get<double>(),
+                    intact.at("peak_activation").at(muscle).get<double>(), 1e-12)
+            << muscle;
+        if (changed.at("peak_activation").contains(muscle))
+            EXPECT_NEAR(a.at("scenario_peak").get<double>(),
+                        changed.at("peak_activation").at(muscle).get<double>(), 1e-12)
+                << muscle;
+        else
+            EXPECT_TRUE(a.at("scenario_peak").is_null()) << muscle << " was removed";
+    }
+    // the intact shoulder tracks the 27 deg: its range of motion is the targets' top
+    EXPECT_GT(c.at("intact").at("range_of_motion_deg").get<double>(), 25);
+    for (const auto& f : c.at("files"))
+        EXPECT_TRUE(fs::exists(out / f.get<std::string>())) << f;
+}
+
+bool notesMention(const nlohmann::json& run, const std::string& text) {
+    for (const auto& n : run.at("notes"))
+        if (n.get<std::string>().find(text) != std::string::npos)
+            return true;
+    return false;
+}
+
+}  // namespace
+
+// A supraspinatus tear: the muscle is removed, the comparison has both runs, the differences of
+// their summaries and the comparison plots.
+TEST(ShellmuscleCommand, ScenarioTearAgainstTheIntactShoulder) {
+    const test::TempDir dir;
+    const fs::path out = dir.getPath() / "tear";
+    const nlohmann::json c =
+        runScenario("tear --muscle supraspinatus", out, "--pictures 0 --vtp-frames 0");
+    ASSERT_FALSE(c.is_null());
+    EXPECT_EQ(c.at("scenario").get<std::string>(), "tear_supraspinatus");
+    EXPECT_TRUE(c.at("completed").get<bool>());
+    expectComparisonOfTheRuns(c, out);
+    const nlohmann::json& muscles = c.at("with_scenario").at("muscles");
+    EXPECT_EQ(muscles.size(), 6u);
+    for (const auto& m : muscles)
+        EXPECT_NE(m.get<std::string>(), "supraspinatus");
+    EXPECT_TRUE(notesMention(c.at("with_scenario"), "removed (torn): supraspinatus"));
+    // the other abductors make up for the torn one
+    EXPECT_GT(c.at("difference")
+                  .at("activation")
+                  .at("deltoid_middle")
+                  .at("peak_difference")
+                  .get<double>(),
+              0);
+    for (const char* plot : {"compare_gh_force", "compare_activations", "compare_elevation"})
+        for (const char* ext : {".png", ".svg"}) {
+            const fs::path p = out / "plots" / (std::string(plot) + ext);
+            EXPECT_TRUE(fs::exists(p)) << p;
+            if (fs::exists(p))
+                EXPECT_GT(fs::file_size(p), 1000u) << p;
+        }
+}
+
+// A paralysed infraspinatus keeps its place in the model but develops no active force.
+TEST(ShellmuscleCommand, ScenarioParalysisAgainstTheIntactShoulder) {
+    const test::TempDir dir;
+    const fs::path out = dir.getPath() / "paralysis";
+    const nlohmann::json c = runScenario("paralysis --muscle infraspinatus", out);
+    ASSERT_FALSE(c.is_null());
+    EXPECT_EQ(c.at("scenario").get<std::string>(), "paralysis_infraspinatus");
+    expectComparisonOfTheRuns(c, out);
+    EXPECT_EQ(c.at("with_scenario").at("muscles").size(), 7u);
+    EXPECT_TRUE(notesMention(c.at("with_scenario"), "paralysed: infraspinatus"));
+}
+
+// The reverse arthroplasty moves the joint and regenerates the muscles on the humerus (cached:
+// minutes the first time).
+TEST(ShellmuscleCommand, ScenarioRsaAgainstTheIntactShoulder) {
+    const test::TempDir dir;
+    const fs::path out = dir.getPath() / "rsa";
+    const nlohmann::json c = runScenario("rsa", out);
+    ASSERT_FALSE(c.is_null());
+    EXPECT_EQ(c.at("scenario").get<std::string>(), "rsa");
+    expectComparisonOfTheRuns(c, out);
+    EXPECT_TRUE(notesMention(c.at("with_scenario"), "reverse arthroplasty"));
+    EXPECT_TRUE(notesMention(c.at("with_scenario"), "regenerated:"));
+}
+
+// A transfer needs a pectoralis major, which the default model lacks; unknown scenarios and
+// muscles are refused before any run. Each exits 1 naming what is wrong.
+TEST(ShellmuscleCommand, ScenarioBadInputExitsOneNamingIt) {
+    const test::TempDir dir;
+    struct Case {
+        std::string arguments, named;
+    };
+    const std::vector<Case> cases = {
+        {"scenario amputation", "amputation"},
+        {"scenario paralysis --muscle nosuchmuscle", "nosuchmuscle"},
+        {"scenario tear --muscle biceps", "biceps"},
+        {"scenario tear_ssp --muscle infraspinatus", "takes no --muscle"},
+        {"scenario transfer", "no PMC muscle"},
+        {"scenario paralysis --activation-scale 2", "--activation-scale"},
+        {"scenario tear --activity juggling", "juggling"},
+        {"scenario", "scenario"},
+    };
+    for (const Case& c : cases) {
+        const CommandResult r = runCommand(c.arguments + " --out " + dir.file("out"));
+        EXPECT_EQ(r.status, 1) << c.arguments << "\n" << r.out << r.err;
+        EXPECT_NE((r.out + r.err).find(c.named), std::string::npos)
+            << c.arguments << ": the message must name " << c.named << "\n"
+            << r.err;
+    }
+    EXPECT_FALSE(fs::exists(dir.file("out") + "/intact")) << "nothing is run for bad input";
 }

@@ -58,6 +58,8 @@ struct MuscleComparison {
 /// The comparison (summary.json of the comparison folder).
 struct ScenarioComparison {
     std::string scenario, scenarioDescription, activity;
+    std::string scenarioFolder;         ///< getScenarioRunFolderName of the scenario
+    RunOutcome intactRun, scenarioRun;  ///< the two runs with their per-step logs
     ScenarioRunFigures intact, changed;
     std::vector<MuscleComparison> muscles;
     /// Mean glenohumeral force magnitude over the steps both runs tracked (N), and their count.
@@ -67,13 +69,21 @@ struct ScenarioComparison {
     std::vector<std::string> files;  ///< written, relative to the comparison folder
 };
 
+/// The comparison as summary.json holds it: the scenario, each run's figures ("intact",
+/// "with_scenario": completed, steps, saturated steps, range of motion, GH force peak and mean,
+/// RMSE, muscles, notes) and "difference" (scenario minus intact: range of motion, GH force
+/// peak, mean and mean over the steps both tracked, and per muscle the peak and mean activations
+/// with Spearman's rho; null where a muscle was removed).
+std::string formatScenarioComparisonJson(const ScenarioComparison& comparison);
+
 /// The folder name of a run of the comparison: "intact", or the scenario's name with path
 /// separators replaced.
 std::string getScenarioRunFolderName(const Scenario& scenario);
 
 /// Runs options.run on the intact shoulder and with options.run.scenario applied, writes each
 /// run's outputs (runShoulder) into <out>/intact/ and <out>/<scenario>/, and the comparison into
-/// <out>/summary.json and <out>/plots/ (compare_gh_force, compare_activations,
+/// <out>/summary.json and <out>/plots/ (compare_gh_force, compare_activations (the
+/// difference per muscle),
 /// compare_elevation, each .png and .svg). The scenario is checked against the model (its
 /// muscles and roles) before either run.
 /// @throws shellmuscle::Error for bad input (runShoulder's, an unknown muscle of the scenario,
