@@ -248,6 +248,9 @@ int main(int argc, char** argv) {
     runApp->add_flag("--no-plots", "skip the PNG/SVG plots")->each([&run](const std::string&) {
         run.plots = false;
     });
+    runApp->add_flag("--physiological", run.physiologicalStrength,
+                     "each muscle's strength from its PCSA at 0.35 MPa instead of uniform 1 MPa "
+                     "sheets");
     runApp->add_flag("--quiet", quiet, "no progress bar");
     runApp
         ->add_option("--nan-target-after", run.nanTargetAfter_s,

@@ -38,23 +38,6 @@
 namespace shellmuscle::verify {
 namespace {
 
-// The thoracoscapular paths generated: the rotator cuff and deltoid elements (humeral-head rows)
-// and the other paths that end on the humerus.
-const std::vector<std::string> kCuff = {"Supraspinatus_A", "Supraspinatus_P", "Infraspinatus_S",
-                                        "Infraspinatus_I", "TeresMinor",      "Subscapularis_S",
-                                        "Subscapularis_M", "Subscapularis_I"};
-const std::vector<std::string> kDeltoid = {"DeltoideusClavicle_A", "DeltoideusScapula_M",
-                                           "DeltoideusScapula_P"};
-// the other paths from the girdle or the thorax to the humerus (no humeral-head rows)
-const std::vector<std::string> kOthers = {"TeresMajor",
-                                          "Coracobrachialis",
-                                          "PectoralisMajorClavicle_S",
-                                          "PectoralisMajorThorax_I",
-                                          "PectoralisMajorThorax_M",
-                                          "LatissimusDorsi_S",
-                                          "LatissimusDorsi_M",
-                                          "LatissimusDorsi_I"};
-
 Row errorRow(const std::string& check, const std::string& message) {
     Row row;
     row.check = check;
@@ -67,9 +50,9 @@ std::vector<Row> checkThoracoscapularMuscles(const Options& options) {
     if (std::vector<Row> missing; !hasSharedData(getThoracoscapularModelFile(),
                                                  "thoracoscapular model: generation rows", missing))
         return missing;
-    std::vector<std::string> names = kCuff;
-    names.insert(names.end(), kDeltoid.begin(), kDeltoid.end());
-    names.insert(names.end(), kOthers.begin(), kOthers.end());
+    // the rotator cuff and deltoid elements (humeral-head rows), then the other paths from the
+    // girdle or the thorax to the humerus
+    const std::vector<std::string> names = getThoracoscapularHumerusMusclePaths();
     DefaultMuscleOptions muscleOptions;
     muscleOptions.useCache = options.quick;
     const ThoracoscapularMuscles tsm = loadThoracoscapularMuscles(names, muscleOptions);

@@ -6,10 +6,7 @@
 // (OpenSimMuscleAttachments.h) and generated, each cached as thoracoscapular_<muscle>-<key>.json
 // (key: a hash of its spread definition, the bone meshes and poses and the generator options).
 
-#include <shellmuscle/bodies/model/DefaultMuscles.h>
-#include <shellmuscle/bodies/model/ShoulderModelDescription.h>
-#include <shellmuscle/bodies/opensim/OpenSimMuscleAttachments.h>
-#include <shellmuscle/generation/MuscleGenerator.h>
+#include <shellmuscle/bodies/opensim/ImportedSurfaceMuscles.h>
 
 #include <filesystem>
 #include <string>
@@ -21,20 +18,7 @@ namespace shellmuscle::verify {
 std::filesystem::path getThoracoscapularModelFile();
 
 /// The generated muscles of one import, and what went wrong per path.
-struct ThoracoscapularMuscles {
-    ShoulderModelDescription model;
-    std::vector<MuscleGeneratorBone> bones;
-    std::vector<std::string> boneNotes;  ///< makeImportedMuscleGeneratorBones' notes
-    OpenSimAttachmentOptions ruleOptions;
-    /// Per generated muscle (same order): the rule's result and the generated muscle.
-    std::vector<OpenSimMuscleAttachments> spread;
-    std::vector<GeneratedMuscle> muscles;
-    /// Paths the rule rejected or the generator threw on: (path, "spread" or "generate", message).
-    struct Failure {
-        std::string path, stage, message;
-    };
-    std::vector<Failure> failures;
-};
+using ThoracoscapularMuscles = ImportedSurfaceMuscles;
 
 /// Imports the model, spreads the paths `names` (in that order) and generates them, from the
 /// cache when `options.useCache`. SHELLMUSCLE_TSM_MUSCLES=A,B,... (environment) keeps only those

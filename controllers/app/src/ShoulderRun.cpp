@@ -4,6 +4,7 @@
 #include <shellmuscle/app/ShoulderPicture.h>
 #include <shellmuscle/app/ShoulderRun.h>
 #include <shellmuscle/bodies/forces/GlenohumeralForce.h>
+#include <shellmuscle/bodies/opensim/ImportedSurfaceMuscles.h>
 #include <shellmuscle/bodies/opensim/OpenSimModelReader.h>
 #include <shellmuscle/bodies/scenario/ScenarioModel.h>
 #include <shellmuscle/bodies/skeleton/MuscleSceneVtpWriter.h>
@@ -59,11 +60,9 @@ void validate(const RunOptions& o) {
                         ": no such file (use 'default' or an OpenSim .osim file)");
         if (lowerExtension(o.model) != ".osim")
             throw Error("--model " + o.model + ": expected 'default' or an .osim file");
-        throw Error("--model " + o.model +
-                    ": runs on imported models need the free-girdle full shoulder, which "
-                    "'run' does not drive yet; the girdle-welded reduced shoulder is built on "
-                    "the default model only (use --model default; 'shellmuscle info " +
-                    o.model + "' describes the file)");
+        if (!o.scenario.isHealthy())
+            throw Error("--model " + o.model +
+                        ": scenarios run on the default model (its muscle roles and cache)");
     }
 }
 
@@ -267,6 +266,33 @@ void writeSummary(const RunSummary& s, const std::string& path) {
         throw Error(path + ": cannot write the summary");
 }
 
+// The reduced shoulder of an imported OpenSim model with its cuff and deltoid paths generated as
+// surface muscles (cached like the verification's thoracoscapular muscles); the muscles touch
+// the closed offset surfaces they were generated on, as the open meshes give no signed distance.
+std::unique_ptr<ReducedShoulderModel> makeImportedModel(const std::string& osim,
+                                                        ReducedShoulderOptions options,
+                                                        std::vector<std::string>& notes) {
+    OpenSimShoulderImportOptions importOptions;
+    // the generation's rest pose: the arm at 0 degrees of elevation (TSM's default is 18)
+    importOptions.coordinateOverrides["shoulder_elv"] = 0.0;
+    const ImportedSurfaceMuscles imported =
+        loadImportedSurfaceMuscles(osim, importOptions, getThoracoscapularCuffAndDeltoidPaths(),
+                                   DefaultMuscleOptions{}, "thoracoscapular");
+    for (const ImportedSurfaceMuscles::Failure& f : imported.failures)
+        notes.push_back(osim + ": path " + f.path + " not used (" + f.stage + ": " + f.message +
+                        ")");
+    if (imported.muscles.empty())
+        throw Error("--model " + osim +
+                    ": none of the rotator cuff and deltoid paths of the thoracoscapular models "
+                    "could be made into surface muscles (see 'shellmuscle info " +
+                    osim + "')");
+    for (const MuscleGeneratorBone& b : imported.bones)
+        if (b.surface)
+            options.contactSurfaces[b.name] = b.contactSurface ? b.contactSurface : b.surface;
+    return std::make_unique<ReducedShoulderModel>(imported.model, imported.muscles,
+                                                  imported.getDefinitions(), options);
+}
+
 // one line per kind of change, then the scenario's own notes
 std::vector<std::string> describeScenarioChanges(const ScenarioModel& m) {
     std::vector<std::string> out;
@@ -333,9 +359,15 @@ RunOutcome runShoulder(const RunOptions& o, const RunCallbacks& callbacks) {
     ReducedShoulderOptions modelOptions;
     modelOptions.muscleNames = o.muscles;
     modelOptions.numThreads = o.threads;
+    if (o.physiologicalStrength) {
+        modelOptions.physiologicalStrength = true;
+        modelOptions.sigmaMax_Pa = kPhysiologicalSigmaMax_Pa;
+    }
     std::vector<std::string> scenarioNotes;
     std::unique_ptr<ReducedShoulderModel> model;
-    if (o.scenario.isHealthy()) {
+    if (o.model != "default") {
+        model = makeImportedModel(o.model, modelOptions, scenarioNotes);
+    } else if (o.scenario.isHealthy()) {
         model = ReducedShoulderModel::makeDefault(modelOptions);
     } else {
         const ScenarioModel changed = applyScenario(o.scenario, makeDefaultScenarioInputs());

@@ -5,6 +5,7 @@
 
 #include <shellmuscle/app/ShoulderRun.h>
 
+#include <support/SharedData.h>
 #include <support/TempDir.h>
 
 #include <gtest/gtest.h>
@@ -117,6 +118,7 @@ TEST(ShellmuscleCommand, BadInputExitsOneNamingTheFlagOrFile) {
         {"run " + dir.file("missing.trc"), "missing.trc"},
         {"run " + dir.file("missing.mot"), "missing.mot"},
         {"run abduction --model " + dir.file("missing.osim"), "missing.osim"},
+        {"run abduction --model " + dir.file("a.txt"), "a.txt"},
         {"info " + dir.file("missing.osim"), "missing.osim"},
         {"generate --model " + dir.file("other.osim"), "other.osim"},
     };
@@ -413,4 +415,32 @@ TEST(ShellmuscleCommand, ScenarioBadInputExitsOneNamingIt) {
             << r.err;
     }
     EXPECT_FALSE(fs::exists(dir.file("out") + "/intact")) << "nothing is run for bad input";
+}
+
+// `run --model file.osim`: the reduced shoulder of the imported thoracoscapular subject model
+// (Seth et al. 2019) with its eleven rotator cuff and deltoid paths as surface muscles tracks
+// the short abduction as the default model does.
+TEST(ShellmuscleCommand, RunOnImportedOsimModel) {
+    const fs::path osim =
+        test::getSharedDataPath("thoracoscapular-seth2019/TSM_subject_noWeight.osim");
+    SHELLMUSCLE_REQUIRE_SHARED_DATA(osim);
+    const test::TempDir dir;
+    const fs::path out = dir.getPath() / "osim";
+    const CommandResult r =
+        runCommand("run abduction --duration 1 --amplitude 0.3 --model " + osim.string() +
+                   " --vtp-frames 1 --pictures 1 --out " + out.string());
+    ASSERT_EQ(r.status, 0) << r.out << r.err;
+    const nlohmann::json summary = nlohmann::json::parse(readText(out / "summary.json"));
+    EXPECT_EQ(summary.at("model").get<std::string>(), osim.string());
+    EXPECT_TRUE(summary.at("completed").get<bool>());
+    EXPECT_EQ(summary.at("saturated_steps").get<int>(), 0);
+    const nlohmann::json& peak = summary.at("peak_activation");
+    EXPECT_EQ(peak.size(), 11u);
+    for (const char* m : {"Supraspinatus_A", "Infraspinatus_S", "Subscapularis_M",
+                          "DeltoideusScapula_M", "TeresMinor"})
+        EXPECT_TRUE(peak.contains(m)) << m;
+    for (const char* landmark : {"EM", "EL"})
+        EXPECT_LT(summary.at("rmse_mm").at(landmark).get<double>(), 0.5) << landmark;
+    for (const auto& f : summary.at("files"))
+        EXPECT_TRUE(fs::exists(out / f.get<std::string>())) << f;
 }

@@ -38,6 +38,9 @@ struct RunOptions {
     double amplitude = 1;     ///< scales an activity's angles, in (0, 1.5]
     double trialStart_s = 0;  ///< start of a trial's window (s)
     int threads = 1;          ///< threads of the muscles' per-step work (>= 1)
+    /// Each muscle's strength from its PCSA at 0.35 MPa (SurfaceMuscleOptions::
+    /// physiologicalStrength, kPhysiologicalSigmaMax_Pa) instead of the uniform 1 MPa sheets.
+    bool physiologicalStrength = false;
     /// Muscles to keep, by name (empty = all of the model).
     std::vector<std::string> muscles;
     /// Output folder; empty: write nothing (the Python module's in-memory runs).
