@@ -32,6 +32,7 @@ set(shellmuscle_data_tests_controllers_motion_ShoulderLandmarksTest
     "ShoulderLandmarksFixture.RegistersAbd01ThoraxMarkers")
 set(shellmuscle_data_tests_controllers_motion_TrcFileTest "TrcFile.Abd01*")
 set(shellmuscle_data_tests_controllers_app_MotMarkersTest "*")
+set(shellmuscle_data_tests_controllers_activities_UeAdlJointAnglesTest "*")
 set(shellmuscle_data_tests_controllers_app_ShellmuscleCommandTest "ShellmuscleCommand.*Osim*")
 # Test executables whose data tests are also slow (each generates muscles for tens of seconds).
 set(SHELLMUSCLE_SLOW_DATA_TESTS bodies_opensim_ThoracoscapularGenerationTest)
