@@ -5,6 +5,7 @@
 #include <shellmuscle/app/MotMarkers.h>
 #include <shellmuscle/app/ShoulderRun.h>
 #include <shellmuscle/bodies/opensim/OpenSimModelReader.h>
+#include <shellmuscle/controllers/motion/MotFile.h>
 #include <shellmuscle/controllers/motion/TrcFile.h>
 
 #include <support/SharedData.h>
@@ -22,6 +23,11 @@ namespace {
 const std::string kTsm = "thoracoscapular-seth2019/TSM_subject_noWeight.osim";
 const std::string kAbd01Mot = "thoracoscapular-seth2019/ik/ABD01.mot";
 const std::string kAbd01Trc = "thoracoscapular-seth2019/markers/ABD01.trc";
+// A jump of the IK's axial rotation between two frames (deg), and how far from it the filtered
+// target's acceleration reaches (s): the 6 Hz zero-lag filter spreads a step over about 0.1 s on
+// either side.
+constexpr double kAxialJump_deg = 1;
+constexpr double kJumpReach_s = 0.12;
 
 }  // namespace
 
@@ -75,8 +81,12 @@ TEST(MotMarkers, Abd01ModelMarkersFollowTheMeasuredMarkers) {
 // humerus' elevation is the IK's: the angle of the IK model's elbow centre from its GH centre
 // (centelbow - gu) against the thorax' downward axis (centpxt8 - centijc7) of the same frame,
 // computed here from the markers alone. The simulated epicondyles are within 1 mm of their
-// targets at every sampled frame the controller tracks; at the lift-off (about 0.23 to 0.33 s)
-// the posterior deltoid is at full activation and the steps are saturated, where the error is
+// targets at every sampled frame the controller tracks. The saturated steps (the posterior deltoid
+// at its excitation bound, e.g. 0.23 to 0.33 s with the sampled frame at 0.3 s) come from the
+// IK, not from the model: its axial_rot holds for some frames and then jumps (9.25 deg between two
+// frames at 3.23 s, where the median change between frames is 0.014 deg), which the 6 Hz
+// filter turns into an angular acceleration no muscle of the reduced shoulder produces. Every
+// saturated step lies within 0.12 s of such a jump (> 1 deg between frames); there the error is
 // allowed up to 2 mm.
 TEST(MotMarkers, Abd01RunReproducesTheIkHumerusLandmarks) {
     SHELLMUSCLE_REQUIRE_SHARED_DATA(test::getSharedDataPath(kAbd01Mot));
@@ -127,6 +137,29 @@ TEST(MotMarkers, Abd01RunReproducesTheIkHumerusLandmarks) {
                   << 1e3 * error_m << " mm\n";
         ++sampled;
     }
+    // the IK's jumps of axial rotation (> 1 deg between two frames) in the window
+    const MotTable mot = readMotFile(test::getSharedDataPath(kAbd01Mot).string());
+    const int axial = mot.findColumn("axial_rot");
+    ASSERT_GE(axial, 0);
+    std::vector<double> jumps_s;
+    for (Eigen::Index r = 0; r + 1 < mot.times_s.size(); ++r) {
+        const double t = mot.times_s[r + 1] - options.trialStart_s;
+        if (t >= 0 && t <= options.duration_s &&
+            std::abs(mot.values(r + 1, axial) - mot.values(r, axial)) > kAxialJump_deg)
+            jumps_s.push_back(t);
+    }
+    int saturated = 0;
+    for (const TrackingStep& step : log.getSteps()) {
+        if (step.status == StepStatus::Tracked)
+            continue;
+        ++saturated;
+        double nearest = 1e300;
+        for (double j : jumps_s)
+            nearest = std::min(nearest, std::abs(step.time_s - j));
+        EXPECT_LE(nearest, kJumpReach_s) << "saturated step at " << step.time_s << " s";
+    }
+    std::cout << saturated << " saturated steps, " << jumps_s.size()
+              << " jumps of the IK's axial rotation\n";
     EXPECT_EQ(sampled, 20);
     EXPECT_GE(tracked, 15);  // three quarters of the sampled frames at least
     EXPECT_LT(worstTracked_m, 1e-3);
