@@ -209,6 +209,28 @@ void diagnose(InverseController& controller, const ActuatorModel& actuators,
     }
 }
 
+// A forward run of the surface muscles and the line stand-ins (if any) at one constant
+// excitation from the state's time to end_s, recording `recorded`.
+ControlRunResult runAtConstantExcitation(const FullShoulderModel& model,
+                                         const LineMuscleActuatorModel* lines, SimTK::State& state,
+                                         double excitation, double end_s,
+                                         const std::vector<Landmark>& recorded,
+                                         const Arguments& args) {
+    ShellMuscleActuatorModel shells(model.getMuscles(), ShellMuscleActuatorModel::Options());
+    std::vector<const ActuatorModel*> parts{&shells};
+    if (lines)
+        parts.push_back(lines);
+    CompositeActuatorModel actuators(parts);
+    std::vector<std::string> names;
+    for (int i = 0; i < actuators.getNumActuators(); ++i)
+        names.push_back(actuators.getActuatorName(i));
+    ExcitationTable table(names, Eigen::VectorXd::Zero(1),
+                          Eigen::MatrixXd::Constant(static_cast<int>(names.size()), 1, excitation));
+    ForwardController forward(model.getSystem(), actuators, table, recorded, args.rate_Hz,
+                              args.accuracy);
+    return forward.run(state, end_s);
+}
+
 int run(const Arguments& args) {
     auto t0 = std::chrono::steady_clock::now();
     FullShoulderOptions options;
@@ -260,20 +282,8 @@ int run(const Arguments& args) {
     report("rest");
     if (args.settlePassive_s > 0) {
         t0 = std::chrono::steady_clock::now();
-        ShellMuscleActuatorModel::Options so;
-        ShellMuscleActuatorModel settleShells(model->getMuscles(), so);
-        std::vector<const ActuatorModel*> settleParts{&settleShells};
-        if (lines)
-            settleParts.push_back(lines.get());
-        CompositeActuatorModel settleActuators(settleParts);
-        std::vector<std::string> names;
-        for (int i = 0; i < settleActuators.getNumActuators(); ++i)
-            names.push_back(settleActuators.getActuatorName(i));
-        ExcitationTable table(names, Eigen::VectorXd::Zero(1),
-                              Eigen::MatrixXd::Zero(static_cast<int>(names.size()), 1));
-        ForwardController forward(model->getSystem(), settleActuators, table, {}, args.rate_Hz,
-                                  args.accuracy);
-        const ControlRunResult r = forward.run(state, args.settlePassive_s);
+        const ControlRunResult r =
+            runAtConstantExcitation(*model, lines.get(), state, 0, args.settlePassive_s, {}, args);
         if (!r.completed)
             throw Error("the passive settling run stopped: " + r.stopReason);
         std::cout << "settled passively for " << args.settlePassive_s << " s in " << seconds(t0)
@@ -451,22 +461,9 @@ int run(const Arguments& args) {
             }
             return 0;
         }
-        ShellMuscleActuatorModel::Options pao;
-        ShellMuscleActuatorModel passiveShells(model->getMuscles(), pao);
-        std::vector<const ActuatorModel*> passiveParts{&passiveShells};
-        if (lines)
-            passiveParts.push_back(lines.get());
-        CompositeActuatorModel passiveActuators(passiveParts);
-        std::vector<std::string> names;
-        for (int i = 0; i < passiveActuators.getNumActuators(); ++i)
-            names.push_back(passiveActuators.getActuatorName(i));
-        ExcitationTable table(
-            names, Eigen::VectorXd::Zero(1),
-            Eigen::MatrixXd::Constant(static_cast<int>(names.size()), 1, args.excitation));
-        ForwardController forward(model->getSystem(), passiveActuators, table, recorded,
-                                  args.rate_Hz, args.accuracy);
         t0 = std::chrono::steady_clock::now();
-        const ControlRunResult r = forward.run(state, args.end_s);
+        const ControlRunResult r = runAtConstantExcitation(
+            *model, lines.get(), state, args.excitation, args.end_s, recorded, args);
         std::cout << "passive: completed " << r.completed << " " << r.stopReason << " wall "
                   << seconds(t0) << " s\n";
         model->getSystem().realize(state, SimTK::Stage::Velocity);
