@@ -46,6 +46,7 @@ struct Arguments {
     bool physiological = false;
     double lineStrengthScale = 1;
     bool girdleLines = true;
+    int girdleLinesPerMuscle = 1;
     bool muscles = true;
 };
 
@@ -101,6 +102,9 @@ void addFlags(CLI::App& app, Arguments& a) {
     app.add_flag("--no-girdle-lines", "")->each([&a](const std::string&) {
         a.girdleLines = false;
     });
+    app.add_option("--girdle-lines-per-muscle", a.girdleLinesPerMuscle,
+                   "lines per scapulothoracic stand-in, spread over its attachment areas")
+        ->check(examples::between(1, 16));
     app.add_flag("--no-muscles", "")->each([&a](const std::string&) { a.muscles = false; });
     app.add_option("--settle-time", a.settleTime_s,
                    "damped passive integration before the equilibrium Newton (s)")
@@ -253,7 +257,7 @@ int run(const Arguments& args) {
         lines = std::make_unique<LineMuscleActuatorModel>(model->getMatterSubsystem(),
                                                           model->updSkeleton().updForceSubsystem());
         for (const MusclePathDescription& path :
-             makeDefaultGirdleMusclePaths(model->getDescription())) {
+             makeDefaultGirdleMusclePaths(model->getDescription(), args.girdleLinesPerMuscle)) {
             LineMuscle m;
             m.name = path.name;
             m.originBody = model->getBodyIndex(path.pathPoints.front().bone);

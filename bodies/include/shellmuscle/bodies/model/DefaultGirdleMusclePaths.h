@@ -20,8 +20,17 @@ namespace shellmuscle {
 /// muscle wraps (serratus anterior under the scapula): their force directions at rest are those of
 /// the muscles' mean fibres, not their paths. Stand-ins, not a muscle model: the controllers treat
 /// them as line muscles (tension = activation times maximum force).
-/// @throws shellmuscle::Error if the description has no thorax, clavicle or scapula
+///
+/// With linesPerMuscle > 1 each muscle becomes a fan of that many paths named `<muscle>_1` ...
+/// `<muscle>_N`, spread evenly over its origin and insertion areas (first line from one end of
+/// the origin to the matching end of the insertion), each with 1/N of the muscle's force and its
+/// own excitation, so that a controller can pull the scapula with the parts of a muscle in the
+/// way the real muscle's fibres pull it: the upper and lower rhomboid fibres, or the ribs'
+/// digitations of the serratus, turn the scapula differently. One line is the area's centre, the
+/// paths above.
+/// @throws shellmuscle::Error if the description has no thorax, clavicle or scapula, or
+///         linesPerMuscle is outside [1, 16]
 std::vector<MusclePathDescription> makeDefaultGirdleMusclePaths(
-    const ShoulderModelDescription& model);
+    const ShoulderModelDescription& model, int linesPerMuscle = 1);
 
 }  // namespace shellmuscle
