@@ -537,7 +537,8 @@ int run(const Arguments& args) {
     std::cout << "run: completed " << r.completed << " " << r.stopReason << "; steps " << r.steps
               << ", saturated " << r.saturatedSteps << ", wall " << r.wallTime_s << " s (Ipopt "
               << r.solveWallTime_s << ", integrator " << r.integratorWallTime_s << ", interval "
-              << r.intervalWallTime_s << ")\n";
+              << r.intervalWallTime_s << "), integrator steps " << r.integratorSteps << " (at most "
+              << r.maxIntegratorStepsPerInterval << " in one interval)\n";
     for (size_t l = 0; l < targets.size(); ++l)
         std::cout << "  " << targets[l].landmark.name << " RMSE " << 1e3 * r.log.calcRmsError_m(l)
                   << " mm\n";

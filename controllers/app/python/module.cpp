@@ -145,6 +145,8 @@ py::dict runToPython(const app::RunOutcome& outcome) {
     summary["simulated_s"] = s.simulated_s;
     summary["wall_s"] = s.wall_s;
     summary["real_time_factor"] = s.realTimeFactor;
+    summary["integrator_steps"] = s.integratorSteps;
+    summary["max_integrator_steps_per_interval"] = s.maxIntegratorStepsPerInterval;
     summary["notes"] = s.notes;
     summary["files"] = s.files;
     py::dict result;

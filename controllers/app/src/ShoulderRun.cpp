@@ -259,6 +259,8 @@ void writeSummary(const RunSummary& s, const std::string& path) {
     j["wall_s"] = s.wall_s;
     j["build_wall_s"] = s.buildWall_s;
     j["real_time_factor"] = s.realTimeFactor;
+    j["integrator_steps"] = s.integratorSteps;
+    j["max_integrator_steps_per_interval"] = s.maxIntegratorStepsPerInterval;
     j["notes"] = s.notes;
     j["files"] = s.files;
     std::ofstream out(path);
@@ -493,6 +495,8 @@ RunOutcome runShoulder(const RunOptions& o, const RunCallbacks& callbacks) {
     summary.simulated_s = state.getTime();
     summary.wall_s = r.wallTime_s;
     summary.realTimeFactor = r.wallTime_s > 0 ? summary.simulated_s / r.wallTime_s : 0;
+    summary.integratorSteps = r.integratorSteps;
+    summary.maxIntegratorStepsPerInterval = r.maxIntegratorStepsPerInterval;
     summary.landmarks = log.getLandmarkNames();
     for (size_t l = 0; l < summary.landmarks.size(); ++l) {
         summary.rmse_mm.push_back(1e3 * log.calcRmsError_m(static_cast<int>(l)));

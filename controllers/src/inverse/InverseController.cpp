@@ -189,6 +189,8 @@ InverseController::InverseController(const SimTK::MultibodySystem& system,
             options.saturationResidual_mps2, ">= 0");
     require(options.differenceStep > 0 && finite(options.differenceStep), "differenceStep",
             options.differenceStep, "finite and > 0");
+    require(options.maxIntegratorStepsPerInterval >= 1, "maxIntegratorStepsPerInterval",
+            options.maxIntegratorStepsPerInterval, ">= 1");
     if (actuators.getNumActuators() < 1) {
         throw Error("InverseController: the actuator model has no actuators");
     }
@@ -379,6 +381,7 @@ ControlRunResult InverseController::run(SimTK::State& state, double endTime_s) {
                      m_options.integratorAccuracy);
     loop.setObserver(m_options.observeStep, m_options.extraColumnNames);
     loop.setBodyNames(m_options.bodyNames);
+    loop.setMaxIntegratorStepsPerInterval(m_options.maxIntegratorStepsPerInterval);
     ControlRunResult result = loop.run(
         state, endTime_s, std::move(landmarkNames),
         [this](SimTK::State& s, double h) { return solveStep(s, false, h); },

@@ -30,6 +30,13 @@ void ControlLoop::checkSettings(const std::string& owner, double rate_Hz, double
     }
 }
 
+void ControlLoop::setMaxIntegratorStepsPerInterval(int steps) {
+    if (steps < 1)
+        throw Error("controller: maxIntegratorStepsPerInterval must be at least 1, got " +
+                    std::to_string(steps));
+    m_maxIntegratorSteps = steps;
+}
+
 std::string ControlLoop::findNonFiniteValue(const SimTK::State& state, double time_s) const {
     // the actuators first: a muscle's value names the muscle, the state check only its body
     std::string found = m_actuators.findNonFiniteValue(state);
@@ -84,6 +91,8 @@ ControlRunResult ControlLoop::run(
 
     SimTK::RungeKuttaMersonIntegrator integrator(m_system);
     integrator.setAccuracy(m_accuracy);
+    // stepTo returns after this many internal steps, so that the loop below can stop the run
+    integrator.setInternalStepLimit(m_maxIntegratorSteps);
     const std::string failureBefore = m_actuators.getLastFailure();
     for (int k = 0; k < steps; ++k) {
         const double tNext = std::min(t0 + (k + 1) * h, endTime_s);
@@ -149,7 +158,24 @@ ControlRunResult ControlLoop::run(
                         integrator.getTerminationReason());
                     break;
                 }
+                if (integrator.getNumStepsTaken() >= m_maxIntegratorSteps &&
+                    integrator.getTime() < tNext - 1e-12 * std::max(1.0, std::abs(tNext))) {
+                    std::ostringstream msg;
+                    msg << "RK-Merson took " << integrator.getNumStepsTaken()
+                        << " internal steps (the limit, maxIntegratorStepsPerInterval) and reached "
+                           "only t = "
+                        << integrator.getTime() << " s, last step "
+                        << integrator.getPreviousStepSizeTaken()
+                        << " s: the model has diverged or become too stiff for the integrator at "
+                           "accuracy "
+                        << m_accuracy;
+                    failure = msg.str();
+                    break;
+                }
             } while (integrator.getTime() < tNext - 1e-12 * std::max(1.0, std::abs(tNext)));
+            result.integratorSteps += integrator.getNumStepsTaken();
+            result.maxIntegratorStepsPerInterval =
+                std::max(result.maxIntegratorStepsPerInterval, integrator.getNumStepsTaken());
             const auto integrationEnd = std::chrono::steady_clock::now();
             result.integratorWallTime_s +=
                 std::chrono::duration<double>(integrationEnd - integrationStart).count();

@@ -42,6 +42,10 @@ public:
         m_extraColumnNames = std::move(extraColumnNames);
     }
 
+    /// The most RK-Merson internal steps one interval may take before the run stops (at least 1).
+    /// @throws shellmuscle::Error for a limit below 1.
+    void setMaxIntegratorStepsPerInterval(int steps);
+
     /// Names of the bodies in the messages of findNonFiniteValue (findNonFiniteStateValue).
     void setBodyNames(BodyNames bodyNames) { m_bodyNames = std::move(bodyNames); }
 
@@ -57,6 +61,7 @@ private:
     const ActuatorModel& m_actuators;
     double m_rate_Hz;
     double m_accuracy;
+    int m_maxIntegratorSteps = ControlRunResult::kDefaultMaxIntegratorStepsPerInterval;
     std::function<void(const SimTK::State&, TrackingStep&)> m_observer;
     std::vector<std::string> m_extraColumnNames;
     BodyNames m_bodyNames;

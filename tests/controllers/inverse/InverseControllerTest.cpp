@@ -261,6 +261,52 @@ TEST(InverseController, OptionsOutOfRangeAreAnError) {
     options = InverseController::Options();
     options.maxPositionError_m = 0;
     expectOptionError(options, "maxPositionError_m");
+    options = InverseController::Options();
+    options.maxIntegratorStepsPerInterval = 0;
+    expectOptionError(options, "maxIntegratorStepsPerInterval");
+}
+
+// The integrator's step count per interval is recorded, and a run whose intervals need more
+// internal steps than the limit stops at the interval's start with the reason instead of
+// grinding on: here a limit below what the arm needs at a tight accuracy stands in for a model
+// that has diverged.
+TEST(InverseController, IntervalNeedingMoreIntegratorStepsThanTheLimitStopsTheRun) {
+    PlanarArmModel arm;
+    LandmarkTarget target{arm.getHandLandmark(), circle(kCentre_m, kRadius_m), 1.0};
+    Eigen::Vector3d p, v, a;
+    target.target->calcTarget(0, p, v, a);
+    InverseController::Options options;
+    options.integratorAccuracy = 1e-8;
+    options.warn = [](const std::string&) {};
+    SimTK::State state = arm.makeState();
+    arm.setHandState(state, p, v);
+    int needed = 0;
+    {
+        InverseController controller(arm.getSystem(), arm.getActuators(), {target}, options);
+        controller.initializeActivations(state);
+        const ControlRunResult free = controller.run(state, 0.2);
+        ASSERT_TRUE(free.completed) << free.stopReason;
+        needed = free.maxIntegratorStepsPerInterval;
+        EXPECT_GE(free.integratorSteps, free.steps);
+        EXPECT_LE(free.integratorSteps, static_cast<long long>(free.steps) * needed);
+        std::printf("%lld RK-Merson steps in %d intervals, at most %d in one\n",
+                    free.integratorSteps, free.steps, needed);
+    }
+    ASSERT_GE(needed, 2) << "the arm needs a single step per interval: no limit to go below";
+    options.maxIntegratorStepsPerInterval = needed - 1;
+    state = arm.makeState();
+    arm.setHandState(state, p, v);
+    InverseController controller(arm.getSystem(), arm.getActuators(), {target}, options);
+    controller.initializeActivations(state);
+    const ControlRunResult limited = controller.run(state, 0.2);
+    EXPECT_FALSE(limited.completed);
+    EXPECT_NE(limited.stopReason.find("maxIntegratorStepsPerInterval"), std::string::npos)
+        << limited.stopReason;
+    EXPECT_NE(limited.stopReason.find("diverged"), std::string::npos) << limited.stopReason;
+    EXPECT_LT(limited.steps, 20);
+    // the state is the last valid one: the start of the interval that needed too many steps
+    EXPECT_NEAR(state.getTime(), 0.01 * limited.steps, 1e-12);
+    EXPECT_LE(limited.maxIntegratorStepsPerInterval, needed - 1);
 }
 
 TEST(InverseController, EndTimeMustBeFiniteLaterAndWithinTheStepLimit) {

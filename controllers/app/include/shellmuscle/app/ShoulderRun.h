@@ -66,6 +66,9 @@ struct RunSummary {
     double peakGhForce_N = 0, meanGhForce_N = 0;
     double simulated_s = 0, wall_s = 0, buildWall_s = 0;
     double realTimeFactor = 0;  ///< simulated over wall time of the controlled run
+    /// RK-Merson's internal steps over the run and the most in one control interval
+    long long integratorSteps = 0;
+    int maxIntegratorStepsPerInterval = 0;
     std::vector<std::string> notes;
     std::vector<std::string> files;  ///< written, relative to the output folder
 };

@@ -28,6 +28,9 @@ struct ControlEvent {
 
 /// The outcome of InverseController::run() / ForwardController::run().
 struct ControlRunResult {
+    /// The default limit of RK-Merson's internal steps in one control interval (the controllers'
+    /// maxIntegratorStepsPerInterval).
+    static constexpr int kDefaultMaxIntegratorStepsPerInterval = 20000;
     TrackingLog log;
     int steps = 0;
     int saturatedSteps = 0;     ///< steps with StepStatus::Saturated
@@ -46,6 +49,9 @@ struct ControlRunResult {
     /// actuators' interval hooks (stepped muscles: prepare and finish their steps) (s).
     double integratorWallTime_s = 0;
     double intervalWallTime_s = 0;
+    /// RK-Merson's internal steps over the whole run, and the most in one control interval.
+    long long integratorSteps = 0;
+    int maxIntegratorStepsPerInterval = 0;
 };
 
 /// Per step k at t_k (every 1 / rate_Hz s), with the state realized at t_k:
@@ -103,6 +109,11 @@ public:
         /// RMS acceleration residual above which a step is reported as saturated (m/s^2)
         double saturationResidual_mps2 = 0.05;
         double integratorAccuracy = 1e-6;  ///< RK-Merson relative accuracy, in (0, 1)
+        /// The run stops (not completed, stopReason says where) when RK-Merson needs more
+        /// internal steps than this for one control interval: a model that has diverged, or has
+        /// become too stiff for an explicit integrator, would otherwise take hours per interval
+        /// with step sizes near round-off. At least 1.
+        int maxIntegratorStepsPerInterval = ControlRunResult::kDefaultMaxIntegratorStepsPerInterval;
         Prediction prediction = Prediction::Instantaneous;
         /// Step of the forward differences of Prediction::ImplicitStep, in q (rad, m: along
         /// N e_j for mobility j) and u (rad/s, m/s), finite and > 0.
