@@ -82,11 +82,13 @@ TEST(MotMarkers, Abd01ModelMarkersFollowTheMeasuredMarkers) {
 // (centelbow - gu) against the thorax' downward axis (centpxt8 - centijc7) of the same frame,
 // computed here from the markers alone. The simulated epicondyles are within 1 mm of their
 // targets at every sampled frame the controller tracks. The saturated steps (the posterior deltoid
-// at its excitation bound, e.g. 0.23 to 0.33 s with the sampled frame at 0.3 s) come from the
-// IK, not from the model: its axial_rot holds for some frames and then jumps (9.25 deg between two
-// frames at 3.23 s, where the median change between frames is 0.014 deg), which the 6 Hz
-// filter turns into an angular acceleration no muscle of the reduced shoulder produces. Every
-// saturated step lies within 0.12 s of such a jump (> 1 deg between frames); there the error is
+// at its excitation bound, e.g. 0.23 to 0.33 s with the sampled frame at 0.3 s) lie within 0.12 s
+// of a jump of the IK's axial_rot (> 1 deg between frames; it holds for some frames and then
+// jumps, 9.25 deg between two frames at 3.23 s where the median change is 0.014 deg, with smaller
+// jumps of plane_elv and shoulder_elv in the same frames), which the 6 Hz filter turns into an
+// angular acceleration that the default model's posterior deltoid (about 194 N at activation 1,
+// the subject model's 1324 N) cannot give the arm. Smoothing the axial_rot staircase alone does
+// not remove them (docs/results.md), and the test does not edit the data: there the error is
 // allowed up to 2 mm.
 TEST(MotMarkers, Abd01RunReproducesTheIkHumerusLandmarks) {
     SHELLMUSCLE_REQUIRE_SHARED_DATA(test::getSharedDataPath(kAbd01Mot));
