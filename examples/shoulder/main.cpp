@@ -2,6 +2,7 @@
 
 #include <shellmuscle/Error.h>
 #include <shellmuscle/bodies/model/DefaultGirdleMusclePaths.h>
+#include <shellmuscle/bodies/model/MuscleDefinitionFile.h>
 #include <shellmuscle/bodies/skeleton/FullShoulderModel.h>
 #include <shellmuscle/controllers/actuators/CompositeActuatorModel.h>
 #include <shellmuscle/controllers/actuators/LineMuscleActuatorModel.h>
@@ -49,6 +50,7 @@ struct Arguments {
     bool girdleLines = true;
     int girdleLinesPerMuscle = 1;
     bool muscles = true;
+    bool lineMuscles = false;
 };
 
 void addFlags(CLI::App& app, Arguments& a) {
@@ -110,6 +112,9 @@ void addFlags(CLI::App& app, Arguments& a) {
     app.add_option("--girdle-lines-per-muscle", a.girdleLinesPerMuscle,
                    "lines per scapulothoracic stand-in, spread over its attachment areas")
         ->check(examples::between(1, 16));
+    app.add_flag("--line-muscles", a.lineMuscles,
+                 "the seven muscles as straight lines between the centres of their attachment "
+                 "curves (maximum force PCSA x 0.35 MPa) instead of surface muscles");
     app.add_flag("--no-muscles", "")->each([&a](const std::string&) { a.muscles = false; });
     app.add_option("--settle-time", a.settleTime_s,
                    "damped passive integration before the equilibrium Newton (s)")
@@ -225,8 +230,13 @@ ControlRunResult runAtConstantExcitation(const FullShoulderModel& model,
                                          double excitation, double end_s,
                                          const std::vector<Landmark>& recorded,
                                          const Arguments& args) {
-    ShellMuscleActuatorModel shells(model.getMuscles(), ShellMuscleActuatorModel::Options());
-    std::vector<const ActuatorModel*> parts{&shells};
+    std::unique_ptr<ShellMuscleActuatorModel> shells;
+    std::vector<const ActuatorModel*> parts;
+    if (model.getMuscles().getNumMuscles() > 0) {
+        shells = std::make_unique<ShellMuscleActuatorModel>(model.getMuscles(),
+                                                            ShellMuscleActuatorModel::Options());
+        parts.push_back(shells.get());
+    }
     if (lines)
         parts.push_back(lines);
     CompositeActuatorModel actuators(parts);
@@ -352,7 +362,7 @@ ScapulaGlide fitScapulaGlide(const FullShoulderModel& model, const SimTK::State&
 int run(const Arguments& args) {
     auto t0 = std::chrono::steady_clock::now();
     FullShoulderOptions options;
-    options.surfaceMuscles = args.muscles;
+    options.surfaceMuscles = args.muscles && !args.lineMuscles;
     options.condensedCoupling = !args.explicitCoupling;
     if (args.physiological) {
         options.physiologicalStrength = true;
@@ -367,9 +377,29 @@ int run(const Arguments& args) {
     auto model = FullShoulderModel::makeDefault(options);
     // line-muscle stand-ins of the scapulothoracic muscles
     std::unique_ptr<LineMuscleActuatorModel> lines;
-    if (args.girdleLines) {
+    if (args.girdleLines || args.lineMuscles)
         lines = std::make_unique<LineMuscleActuatorModel>(model->getMatterSubsystem(),
                                                           model->updSkeleton().updForceSubsystem());
+    if (args.lineMuscles) {
+        const ShoulderModelDescription& description = model->getDescription();
+        const std::vector<MuscleSegmentDefinition> definitions =
+            MuscleDefinitionFile::read(findDefaultMuscleDefinitionFile(), description);
+        for (const GeneratedMuscle& g : loadDefaultMuscles(description)) {
+            LineMuscle m;
+            m.name = g.name;
+            m.originBody = model->getBodyIndex(g.originBone);
+            m.p_AO_m = toVec3(description.getBone(g.originBone).X_TB.inverse() *
+                              Eigen::Vector3d(g.originCurve_G.rowwise().mean()));
+            m.insertionBody = model->getBodyIndex(g.insertionBone);
+            m.p_BI_m = toVec3(description.getBone(g.insertionBone).X_TB.inverse() *
+                              Eigen::Vector3d(g.insertionCurve_G.rowwise().mean()));
+            for (const MuscleSegmentDefinition& d : definitions)
+                if (d.name == g.name)
+                    m.maxForce_N = d.pcsa_m2 * kPhysiologicalSigmaMax_Pa;
+            lines->addMuscle(m);
+        }
+    }
+    if (args.girdleLines) {
         for (const MusclePathDescription& path :
              makeDefaultGirdleMusclePaths(model->getDescription(), args.girdleLinesPerMuscle)) {
             LineMuscle m;
@@ -634,8 +664,12 @@ int run(const Arguments& args) {
     }
     ShellMuscleActuatorModel::Options ao;
     ao.activationStep = 2e-3;
-    ShellMuscleActuatorModel shells(model->getMuscles(), ao);
-    std::vector<const ActuatorModel*> parts{&shells};
+    std::unique_ptr<ShellMuscleActuatorModel> shells;
+    std::vector<const ActuatorModel*> parts;
+    if (model->getMuscles().getNumMuscles() > 0) {
+        shells = std::make_unique<ShellMuscleActuatorModel>(model->getMuscles(), ao);
+        parts.push_back(shells.get());
+    }
     if (lines)
         parts.push_back(lines.get());
     CompositeActuatorModel actuators(parts);
