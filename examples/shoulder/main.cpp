@@ -41,6 +41,9 @@ struct Arguments {
     double diagnoseAfter_s = 0;
     double smoothness = 0;
     double pdFrequency_radps = 30;
+    double regularization = 1e-4;
+    double girdleCapsuleScale = 1, girdleNeutralZone_deg = 0;
+    double lookAhead_s = 0;
     double hold_s = 0;
     bool explicitCoupling = false;
     double rate_Hz = 100;
@@ -90,6 +93,17 @@ void addFlags(CLI::App& app, Arguments& a) {
                    "weight of the activation change between steps in the controller's cost "
                    "((m/s^2)^2)")
         ->check(examples::between(0, 1e6));
+    app.add_option("--girdle-capsule-scale", a.girdleCapsuleScale,
+                   "factor on the SC and AC capsules' stiffness")
+        ->check(examples::between(0, 100));
+    app.add_option("--girdle-neutral-zone", a.girdleNeutralZone_deg,
+                   "neutral zone of the SC and AC capsules (deg): no capsule moment inside it")
+        ->check(examples::between(0, 90));
+    app.add_option("--regularization", a.regularization,
+                   "weight of the activations' squares in the controller's objective ((m/s^2)^2)")
+        ->check(examples::between(0, 1e6));
+    app.add_option("--look-ahead", a.lookAhead_s, "the targets are taken this far ahead (s)")
+        ->check(examples::between(0, 1));
     app.add_option("--pd-frequency", a.pdFrequency_radps,
                    "natural frequency of the controller's critically damped chase (rad/s)")
         ->check(examples::between(0.1, 1e4));
@@ -374,6 +388,10 @@ int run(const Arguments& args) {
     passive.glenohumeral.damping_Nmsprad *= args.dampingScale;
     passive.glenohumeralTranslation.damping_Nspm *= args.dampingScale;
     passive.scapulothoracicContact.dissipation_spm *= args.dampingScale;
+    passive.sternoclavicular.stiffness_Nmprad *= args.girdleCapsuleScale;
+    passive.acromioclavicular.stiffness_Nmprad *= args.girdleCapsuleScale;
+    passive.sternoclavicular.neutralZone_rad = args.girdleNeutralZone_deg * M_PI / 180;
+    passive.acromioclavicular.neutralZone_rad = args.girdleNeutralZone_deg * M_PI / 180;
     auto model = FullShoulderModel::makeDefault(options);
     // line-muscle stand-ins of the scapulothoracic muscles
     std::unique_ptr<LineMuscleActuatorModel> lines;
@@ -678,6 +696,8 @@ int run(const Arguments& args) {
     co.rate_Hz = args.rate_Hz;
     co.smoothness = args.smoothness;
     co.naturalFrequency_radps = args.pdFrequency_radps;
+    co.regularization = args.regularization;
+    co.lookAhead_s = args.lookAhead_s;
     co.prediction = args.instantaneous ? InverseController::Prediction::Instantaneous
                                        : InverseController::Prediction::ImplicitStep;
     co.warn = [](const std::string& m) { std::cerr << "  " << m << "\n"; };
