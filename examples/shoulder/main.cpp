@@ -42,7 +42,7 @@ struct Arguments {
     double smoothness = 0;
     double pdFrequency_radps = 30;
     double regularization = 1e-4;
-    double girdleCapsuleScale = 1, girdleNeutralZone_deg = 0;
+    double girdleCapsuleScale = 1, girdleNeutralZone_deg = 0, ghStiffnessScale = 1;
     double lookAhead_s = 0;
     double hold_s = 0;
     bool explicitCoupling = false;
@@ -93,6 +93,9 @@ void addFlags(CLI::App& app, Arguments& a) {
                    "weight of the activation change between steps in the controller's cost "
                    "((m/s^2)^2)")
         ->check(examples::between(0, 1e6));
+    app.add_option("--gh-stiffness-scale", a.ghStiffnessScale,
+                   "factor on the glenohumeral translation spring's stiffness")
+        ->check(examples::between(1e-3, 1e3));
     app.add_option("--girdle-capsule-scale", a.girdleCapsuleScale,
                    "factor on the SC and AC capsules' stiffness")
         ->check(examples::between(0, 100));
@@ -389,6 +392,7 @@ int run(const Arguments& args) {
     passive.glenohumeralTranslation.damping_Nspm *= args.dampingScale;
     passive.scapulothoracicContact.dissipation_spm *= args.dampingScale;
     passive.sternoclavicular.stiffness_Nmprad *= args.girdleCapsuleScale;
+    passive.glenohumeralTranslation.stiffness_Npm *= args.ghStiffnessScale;
     passive.acromioclavicular.stiffness_Nmprad *= args.girdleCapsuleScale;
     passive.sternoclavicular.neutralZone_rad = args.girdleNeutralZone_deg * M_PI / 180;
     passive.acromioclavicular.neutralZone_rad = args.girdleNeutralZone_deg * M_PI / 180;
