@@ -94,7 +94,8 @@ void addFlags(CLI::App& app, Arguments& a) {
                    "((m/s^2)^2)")
         ->check(examples::between(0, 1e6));
     app.add_option("--gh-stiffness-scale", a.ghStiffnessScale,
-                   "factor on the glenohumeral translation spring's stiffness")
+                   "factor on the glenohumeral translation spring's stiffness (its damping by the "
+                   "square root, keeping the damping ratio)")
         ->check(examples::between(1e-3, 1e3));
     app.add_option("--girdle-capsule-scale", a.girdleCapsuleScale,
                    "factor on the SC and AC capsules' stiffness")
@@ -392,7 +393,9 @@ int run(const Arguments& args) {
     passive.glenohumeralTranslation.damping_Nspm *= args.dampingScale;
     passive.scapulothoracicContact.dissipation_spm *= args.dampingScale;
     passive.sternoclavicular.stiffness_Nmprad *= args.girdleCapsuleScale;
+    // a stiffer spring keeps its damping ratio
     passive.glenohumeralTranslation.stiffness_Npm *= args.ghStiffnessScale;
+    passive.glenohumeralTranslation.damping_Nspm *= std::sqrt(args.ghStiffnessScale);
     passive.acromioclavicular.stiffness_Nmprad *= args.girdleCapsuleScale;
     passive.sternoclavicular.neutralZone_rad = args.girdleNeutralZone_deg * M_PI / 180;
     passive.acromioclavicular.neutralZone_rad = args.girdleNeutralZone_deg * M_PI / 180;
