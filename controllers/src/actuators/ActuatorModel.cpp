@@ -9,7 +9,8 @@ void ActuatorModel::calcPassiveGeneralizedForces(const SimTK::State& state,
     tauPassive.setZero(state.getNU());
 }
 
-std::string ActuatorModel::findNonFiniteValue(const SimTK::State& state) const {
+std::string ActuatorModel::findNonFiniteValue(const SimTK::State& state,
+                                              const BodyNames& /*bodyNames*/) const {
     Eigen::VectorXd values;
     getActivations(state, values);
     for (int i = 0; i < values.size(); ++i)

@@ -114,9 +114,10 @@ std::string CompositeActuatorModel::getLastFailure() const {
     return {};
 }
 
-std::string CompositeActuatorModel::findNonFiniteValue(const SimTK::State& state) const {
+std::string CompositeActuatorModel::findNonFiniteValue(const SimTK::State& state,
+                                                       const BodyNames& bodyNames) const {
     for (const ActuatorModel* p : m_parts) {
-        std::string value = p->findNonFiniteValue(state);
+        std::string value = p->findNonFiniteValue(state, bodyNames);
         if (!value.empty())
             return value;
     }

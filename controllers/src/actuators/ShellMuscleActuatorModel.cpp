@@ -137,8 +137,9 @@ void ShellMuscleActuatorModel::endInterval(SimTK::State& state) const {
         m_muscles.finishStep(state);
 }
 
-std::string ShellMuscleActuatorModel::findNonFiniteValue(const SimTK::State& state) const {
-    std::string found = ActuatorModel::findNonFiniteValue(state);
+std::string ShellMuscleActuatorModel::findNonFiniteValue(const SimTK::State& state,
+                                                         const BodyNames& bodyNames) const {
+    std::string found = ActuatorModel::findNonFiniteValue(state, bodyNames);
     if (!found.empty() || state.getSystemStage() < SimTK::Stage::Dynamics)
         return found;
     const auto finite = [](const SimTK::Vec3& v) { return v.isFinite(); };
@@ -149,8 +150,8 @@ std::string ShellMuscleActuatorModel::findNonFiniteValue(const SimTK::State& sta
         for (const auto* loads : {&solution.attachmentLoads, &solution.contactLoads})
             for (const ShellMuscleBodyLoad& load : *loads)
                 if (!finite(load.force_G_N) || !finite(load.moment_G_Nm))
-                    return "load of muscle '" + m_names[i] + "' on mobilized body " +
-                           std::to_string(static_cast<int>(load.body));
+                    return "load of muscle '" + m_names[i] + "' on " +
+                           describeBody(load.body, bodyNames);
     }
     return {};
 }

@@ -32,7 +32,7 @@ void ControlLoop::checkSettings(const std::string& owner, double rate_Hz, double
 
 std::string ControlLoop::findNonFiniteValue(const SimTK::State& state, double time_s) const {
     // the actuators first: a muscle's value names the muscle, the state check only its body
-    std::string found = m_actuators.findNonFiniteValue(state);
+    std::string found = m_actuators.findNonFiniteValue(state, m_bodyNames);
     if (found.empty())
         found = findNonFiniteStateValue(m_system, state, m_bodyNames);
     if (found.empty())

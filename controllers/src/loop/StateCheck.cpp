@@ -31,11 +31,7 @@ std::string findNonFiniteStateValue(const SimTK::MultibodySystem& system, const 
             what = "acceleration udot[" + std::to_string(i) + "] (from the forces on it)";
         if (what.empty())
             continue;
-        const std::string index = "mobilized body " + std::to_string(static_cast<int>(b));
-        const auto name = bodyNames.find(b);
-        if (name == bodyNames.end())
-            return what + " of " + index;
-        return what + " of body '" + name->second + "' (" + index + ")";
+        return what + " of " + describeBody(b, bodyNames);
     }
     if (const int i = findNonFinite(state.getZ()); i >= 0)
         return "an auxiliary state variable z[" + std::to_string(i) + "]";

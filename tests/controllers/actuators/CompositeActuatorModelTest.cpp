@@ -103,11 +103,11 @@ TEST(CompositeActuatorModel, NamesTheNonFiniteValueOfAnyPart) {
     TwoModels models;
     CompositeActuatorModel composite({models.first.get(), models.second.get()});
     SimTK::State state = models.system.realizeTopology();
-    EXPECT_EQ(composite.findNonFiniteValue(state), "");
+    EXPECT_EQ(composite.findNonFiniteValue(state, {}), "");
     Eigen::VectorXd a = Eigen::VectorXd::Constant(2, 0.1);
     a[1] = std::nan("");
     models.second->setActivations(state, a);
-    EXPECT_EQ(composite.findNonFiniteValue(state), "activation of muscle 'm4'");
+    EXPECT_EQ(composite.findNonFiniteValue(state, {}), "activation of muscle 'm4'");
 }
 
 TEST(CompositeActuatorModel, IntervalHooksReachEveryPart) {

@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+#include <memory>
 
 using namespace shellmuscle;
 using shellmuscle::rigs::PinStripRig;
@@ -27,6 +29,19 @@ double activationDifference(Rig& rig, double q, double a, double da) {
     };
     return (tauAt(a + da) - tauAt(a - da)) / (2 * da);
 }
+
+// A bone surface whose query has gone wrong: every point penetrates it along a normal that is not
+// a number.
+class NanNormalSurface : public ContactSurface {
+public:
+    ContactQuery findSignedDistance(const Eigen::Vector3d& p_BQ) const override {
+        ContactQuery query;
+        query.distance_m = -1e-3;
+        query.n_B = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+        query.p_BClosest = p_BQ;
+        return query;
+    }
+};
 
 }  // namespace
 
@@ -128,4 +143,35 @@ TEST(ShellMuscleActuatorModel, SubsystemActivationFollowsTheControllersLaw) {
                     law.calcActivationAfter(0.2, e, h), 1e-7)
             << "excitation " << e;
     }
+}
+
+TEST(ShellMuscleActuatorModel, NamesTheBodyOfANonFiniteLoad) {
+    // every control point attached (two rows at each end of a four-row strip), so the shell is
+    // its bones' stations and stays finite while the contact with a broken surface on the arm
+    // makes the contact load on the arm non-finite
+    SimTK::MultibodySystem system;
+    SimTK::SimbodyMatterSubsystem matter(system);
+    ShellMuscleSubsystem muscles(system);
+    SimTK::Body::Rigid body(
+        SimTK::MassProperties(1.0, SimTK::Vec3(0.1, 0, 0), SimTK::UnitInertia(0.01, 0.02, 0.02)));
+    SimTK::MobilizedBody::Pin pin(matter.Ground(), SimTK::Transform(), body, SimTK::Transform());
+    const SimTK::MobilizedBodyIndex arm = pin.getMobilizedBodyIndex();
+    BSplineSurface strip = makeRectangle(0.2, 0.01, 2, 2).refine(2, 1);
+    MuscleFields fields;
+    fields.setThickness_m(1e-3);
+    fields.setSigmaMax_Pa(3e5);
+    ShellMuscle muscle("strip", strip, std::make_shared<MuscleShellMaterial>(), fields);
+    muscle.attachEdge(ShellEdge::UMin, 2, arm, SimTK::Transform());
+    muscle.attachEdge(ShellEdge::UMax, 2, SimTK::GroundIndex, SimTK::Transform());
+    muscle.addContactBody(arm, std::make_shared<NanNormalSurface>(), "broken");
+    muscles.addMuscle(muscle);
+    ShellMuscleActuatorModel model(muscles);
+
+    SimTK::State state = system.realizeTopology();
+    system.realize(state, SimTK::Stage::Dynamics);
+    ASSERT_TRUE(muscles.getSolution(state, 0).x_G.allFinite());
+    const BodyNames names = {{SimTK::GroundIndex, "ground"}, {arm, "upper_arm"}};
+    EXPECT_EQ(model.findNonFiniteValue(state, names),
+              "load of muscle 'strip' on body 'upper_arm' (mobilized body 1)");
+    EXPECT_EQ(model.findNonFiniteValue(state, {}), "load of muscle 'strip' on mobilized body 1");
 }

@@ -5,6 +5,7 @@
 /// for tests and examples) and surface muscles (a ShellMuscleSubsystem adapter) are
 /// interchangeable.
 
+#include <shellmuscle/controllers/actuators/BodyNames.h>
 #include <shellmuscle/material/ActivationDynamics.h>
 
 #include <Simbody.h>
@@ -71,9 +72,11 @@ public:
     virtual std::string getLastFailure() const { return {}; }
     /// The first value of the actuators in `state` that is not finite, as "<what> of muscle
     /// '<name>'" (activation, excitation; surface muscles also their shell's control points and
-    /// loads, which need Stage::Dynamics), or empty if every value is finite. The control loop
-    /// checks this after every interval so that a run stops at the first non-finite value.
-    virtual std::string findNonFiniteValue(const SimTK::State& state) const;
+    /// loads, which need Stage::Dynamics, the bodies named by `bodyNames`), or empty if every
+    /// value is finite. The control loop checks this after every interval, with the model's
+    /// names of its bodies, so that a run stops at the first non-finite value.
+    virtual std::string findNonFiniteValue(const SimTK::State& state,
+                                           const BodyNames& bodyNames) const;
 };
 
 }  // namespace shellmuscle

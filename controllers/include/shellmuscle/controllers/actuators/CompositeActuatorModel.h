@@ -35,7 +35,8 @@ public:
     /// The first part's non-empty failure message, empty if none.
     std::string getLastFailure() const override;
     /// The first part's non-finite value (ActuatorModel::findNonFiniteValue), empty if none.
-    std::string findNonFiniteValue(const SimTK::State& state) const override;
+    std::string findNonFiniteValue(const SimTK::State& state,
+                                   const BodyNames& bodyNames) const override;
 
     /// The part that owns actuator i and i's index within it.
     std::pair<const ActuatorModel*, int> findPart(int i) const;

@@ -72,8 +72,10 @@ public:
     /// ShellMuscleSubsystem::getLastSolveFailure().
     std::string getLastFailure() const override { return m_muscles.getLastSolveFailure(); }
     /// ActuatorModel's check, then, if `state` is realized to Stage::Dynamics, each muscle's shell
-    /// (control points) and the loads on its bones.
-    std::string findNonFiniteValue(const SimTK::State& state) const override;
+    /// (control points) and the loads on its bones ("load of muscle 'm' on body 'humerus'
+    /// (mobilized body 3)", describeBody()).
+    std::string findNonFiniteValue(const SimTK::State& state,
+                                   const BodyNames& bodyNames) const override;
 
 private:
     void checkSize(const char* what, const Eigen::VectorXd& values) const;

@@ -4,16 +4,13 @@
 /// that a loop stops at the last valid state and says what went wrong where, instead of going on
 /// (an integrator's error test does not reject NaN) and writing NaN rows as if they were results.
 
+#include <shellmuscle/controllers/actuators/BodyNames.h>
+
 #include <Simbody.h>
 
-#include <map>
 #include <string>
 
 namespace shellmuscle {
-
-/// Names of mobilized bodies for messages (the bones of a model, e.g. "humerus"); a body
-/// without a name is named by its index.
-using BodyNames = std::map<SimTK::MobilizedBodyIndex, std::string>;
 
 /// Empty if every value of `state` is finite, else the first that is not, as "<value> of body
 /// '<name>' (mobilized body <index>)" (or "of mobilized body <index>" for a body `bodyNames`
