@@ -65,31 +65,60 @@ TEST_F(EllipsoidQueries, ClosestPointIsOnSurfaceAlongNormal) {
 }
 
 TEST_F(EllipsoidQueries, DistanceIsMinimumOverSampledSurface) {
-    // Brute force: the distance to a dense parametric sampling can only be larger than the
-    // exact distance, and must come close to it.
+    // Brute force, independent of the root finding: the nearest sample of a dense parametric
+    // sampling (about 1 mm apart) finds the basin of the closest point, a pattern search in the
+    // parameters (theta, phi) from there refines it to the minimum. The distance to any surface
+    // point can only be larger than the exact distance, and the refined one must equal it. The
+    // nearest sample alone is no bound on the error near the surface: its excess over the exact
+    // distance grows like spacing^2 / distance.
     const int nTheta = 400, nPhi = 800;
-    std::vector<Eigen::Vector3d> samples;
-    samples.reserve(nTheta * nPhi);
-    for (int i = 0; i <= nTheta; ++i) {
-        const double theta = M_PI * i / nTheta;
-        for (int j = 0; j < nPhi; ++j) {
-            const double phi = 2 * M_PI * j / nPhi;
-            const Eigen::Vector3d p_E(radii_.x() * std::sin(theta) * std::cos(phi),
-                                      radii_.y() * std::sin(theta) * std::sin(phi),
-                                      radii_.z() * std::cos(theta));
-            samples.push_back(X_BE_ * p_E);
-        }
-    }
+    const auto surfacePoint = [this](double theta, double phi) {
+        const Eigen::Vector3d p_E(radii_.x() * std::sin(theta) * std::cos(phi),
+                                  radii_.y() * std::sin(theta) * std::sin(phi),
+                                  radii_.z() * std::cos(theta));
+        return Eigen::Vector3d(X_BE_ * p_E);
+    };
     std::mt19937 rng(11);
     std::uniform_real_distribution<double> u(-0.3, 0.3);
     for (int k = 0; k < 30; ++k) {
-        const Eigen::Vector3d p = X_BE_.translation() + Eigen::Vector3d(u(rng), u(rng), u(rng));
-        double best = 1e300;
-        for (const auto& s : samples)
-            best = std::min(best, (s - p).norm());
+        // one draw per statement: the order in which a call's arguments are evaluated is
+        // unspecified (gcc and clang differ), and the points must not depend on the compiler
+        const double dx = u(rng), dy = u(rng), dz = u(rng);
+        const Eigen::Vector3d p = X_BE_.translation() + Eigen::Vector3d(dx, dy, dz);
+        double best = 1e300, bestTheta = 0, bestPhi = 0;
+        for (int i = 0; i <= nTheta; ++i) {
+            for (int j = 0; j < nPhi; ++j) {
+                const double theta = M_PI * i / nTheta, phi = 2 * M_PI * j / nPhi;
+                const double d = (surfacePoint(theta, phi) - p).norm();
+                if (d < best) {
+                    best = d;
+                    bestTheta = theta;
+                    bestPhi = phi;
+                }
+            }
+        }
         const double exact = std::abs(surface_->findSignedDistance(p).distance_m);
         EXPECT_LE(exact, best + 1e-12);
-        EXPECT_LE(best - exact, 1e-5);  // sample spacing about 1 mm; error is second order
+        double refined = best, step = 2 * M_PI / nPhi;
+        while (step > 1e-12) {
+            bool moved = false;
+            for (int a = -1; a <= 1; ++a) {
+                for (int b = -1; b <= 1; ++b) {
+                    const double theta = bestTheta + a * step, phi = bestPhi + b * step;
+                    const double d = (surfacePoint(theta, phi) - p).norm();
+                    if (d < refined) {
+                        refined = d;
+                        bestTheta = theta;
+                        bestPhi = phi;
+                        moved = true;
+                    }
+                }
+            }
+            if (!moved)
+                step *= 0.5;
+        }
+        EXPECT_LE(exact, refined + 1e-12) << "at " << p.transpose();
+        EXPECT_LE(refined - exact, 1e-12) << "at " << p.transpose();
     }
 }
 
