@@ -92,7 +92,10 @@ std::vector<std::string> addSurfaceMuscles(
                          [&](const GeneratedMuscle& m) { return m.name == texture.first; }))
             throw Error(describe(d) + ": activation-scale texture for '" + texture.first +
                         "', which is no generated muscle");
-    for (const auto& [name, stretch] : options.optimalFibreStretch) {
+    for (const auto& entry : options.optimalFibreStretch) {
+        // not a structured binding: C++17 lambdas cannot capture one (clang refuses it)
+        const std::string& name = entry.first;
+        const double stretch = entry.second;
         if (std::none_of(muscles.begin(), muscles.end(),
                          [&](const GeneratedMuscle& m) { return m.name == name; }))
             throw Error(describe(d) + ": optimal fibre stretch for '" + name +
