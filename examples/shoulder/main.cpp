@@ -43,6 +43,8 @@ struct Arguments {
     double pdFrequency_radps = 30;
     double regularization = 1e-4;
     double girdleCapsuleScale = 1, girdleNeutralZone_deg = 0, ghStiffnessScale = 1;
+    bool ghBall = false, lockGirdle = false;
+    double ghCapsuleScale = 1, ghCapsuleDampingScale = -1;
     double lookAhead_s = 0;
     double hold_s = 0;
     bool explicitCoupling = false;
@@ -97,6 +99,18 @@ void addFlags(CLI::App& app, Arguments& a) {
                    "factor on the glenohumeral translation spring's stiffness (its damping by the "
                    "square root, keeping the damping ratio)")
         ->check(examples::between(1e-3, 1e3));
+    app.add_flag("--lock-girdle", a.lockGirdle,
+                 "lock the clavicle and scapula where the settling leaves them (the controller "
+                 "moves only the humerus)");
+    app.add_flag("--gh-ball", a.ghBall,
+                 "the humerus on a rigid ball at the socket instead of the soft glenohumeral "
+                 "joint (no head translation)");
+    app.add_option("--gh-capsule-damping-scale", a.ghCapsuleDampingScale,
+                   "factor on the glenohumeral capsule's damping (default: --damping-scale)")
+        ->check(examples::between(0, 1e3));
+    app.add_option("--gh-capsule-scale", a.ghCapsuleScale,
+                   "factor on the glenohumeral capsule's rotational stiffness")
+        ->check(examples::between(0, 1e3));
     app.add_option("--girdle-capsule-scale", a.girdleCapsuleScale,
                    "factor on the SC and AC capsules' stiffness")
         ->check(examples::between(0, 100));
@@ -389,7 +403,8 @@ int run(const Arguments& args) {
     PassiveStabilizerParameters& passive = options.skeleton.passive;
     passive.sternoclavicular.damping_Nmsprad *= args.dampingScale;
     passive.acromioclavicular.damping_Nmsprad *= args.dampingScale;
-    passive.glenohumeral.damping_Nmsprad *= args.dampingScale;
+    passive.glenohumeral.damping_Nmsprad *=
+        args.ghCapsuleDampingScale >= 0 ? args.ghCapsuleDampingScale : args.dampingScale;
     passive.glenohumeralTranslation.damping_Nspm *= args.dampingScale;
     passive.scapulothoracicContact.dissipation_spm *= args.dampingScale;
     passive.sternoclavicular.stiffness_Nmprad *= args.girdleCapsuleScale;
@@ -397,8 +412,11 @@ int run(const Arguments& args) {
     passive.glenohumeralTranslation.stiffness_Npm *= args.ghStiffnessScale;
     passive.glenohumeralTranslation.damping_Nspm *= std::sqrt(args.ghStiffnessScale);
     passive.acromioclavicular.stiffness_Nmprad *= args.girdleCapsuleScale;
+    passive.glenohumeral.stiffness_Nmprad *= args.ghCapsuleScale;
     passive.sternoclavicular.neutralZone_rad = args.girdleNeutralZone_deg * M_PI / 180;
     passive.acromioclavicular.neutralZone_rad = args.girdleNeutralZone_deg * M_PI / 180;
+    if (args.ghBall)
+        options.skeleton.glenohumeralJoint = GlenohumeralJointType::Ball;
     auto model = FullShoulderModel::makeDefault(options);
     // line-muscle stand-ins of the scapulothoracic muscles
     std::unique_ptr<LineMuscleActuatorModel> lines;
@@ -472,6 +490,12 @@ int run(const Arguments& args) {
                   << " iterations, residual " << r.initialResidualNorm << " -> " << r.residualNorm
                   << "\n";
         report("settled");
+    }
+    if (args.lockGirdle) {
+        for (const char* bone : {"clavicle", "scapula"})
+            model->getMatterSubsystem().getMobilizedBody(model->getBodyIndex(bone)).lock(state);
+        model->getSystem().realize(state, SimTK::Stage::Acceleration);
+        report("girdle locked");
     }
     // targets: EM, EL rotated about the scapular-plane normal through the GH centre (ground, at
     // the settled state); scapula landmarks held where they are (weight scapulaWeight)
@@ -712,7 +736,10 @@ int run(const Arguments& args) {
     co.bodyNames = model->getBodyNames();
     const auto runStart = std::chrono::steady_clock::now();
     co.observeStep = [&](const SimTK::State& st, TrackingStep& step) {
-        const GlenohumeralForce gh = model->calcGlenohumeralForce(st);
+        // the Ball's joint force is a reaction: Acceleration stage
+        SimTK::State realized = st;
+        model->getSystem().realize(realized, SimTK::Stage::Acceleration);
+        const GlenohumeralForce gh = model->calcGlenohumeralForce(realized);
         std::cout << "step t " << step.time_s << " wall " << seconds(runStart) << " status "
                   << static_cast<int>(step.status) << " it " << step.ipoptIterations << " res "
                   << step.accelerationResidual_mps2 << " GH " << gh.compression_N << " amax "

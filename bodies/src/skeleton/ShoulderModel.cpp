@@ -187,7 +187,11 @@ void ShoulderModel::build() {
     const JointFrames gh = makeJointFrames(d, "glenohumeral", scapulaD, humerusD, p_ScSocket,
                                            d.humeralHead.p_HCentre_m, X_ScH.linear());
     SimTK::Body::Rigid humerusBody(makeMassProperties(d, humerusD, 0, Eigen::Vector3d::Zero()));
-    SimTK::MobilizedBody::Free humerus(scapula, gh.X_PF, humerusBody, gh.X_CM);
+    const bool ballJoint = m_options.glenohumeralJoint == GlenohumeralJointType::Ball;
+    SimTK::MobilizedBody humerus = ballJoint ? SimTK::MobilizedBody(SimTK::MobilizedBody::Ball(
+                                                   scapula, gh.X_PF, humerusBody, gh.X_CM))
+                                             : SimTK::MobilizedBody(SimTK::MobilizedBody::Free(
+                                                   scapula, gh.X_PF, humerusBody, gh.X_CM));
 
     // forearm + hand on the elbow pin (Simbody's Pin turns about Z of F and M)
     const Eigen::Vector3d axis_H = d.elbow.axis_H;
@@ -251,12 +255,15 @@ void ShoulderModel::build() {
             m_ligaments.push_back(impl);
         }
 
-        auto* ghImpl = new GlenohumeralJointForce(
-            m_matter, scapula.getMobilizedBodyIndex(), toVec3(p_ScSocket),
-            humerus.getMobilizedBodyIndex(), toVec3(d.humeralHead.p_HCentre_m), d.glenoid,
-            passive.glenohumeralTranslation);
-        SimTK::Force::Custom(m_forces, ghImpl);
-        m_glenohumeral = ghImpl;
+        m_p_ScSocket = p_ScSocket;
+        if (!ballJoint) {
+            auto* ghImpl = new GlenohumeralJointForce(
+                m_matter, scapula.getMobilizedBodyIndex(), toVec3(p_ScSocket),
+                humerus.getMobilizedBodyIndex(), toVec3(d.humeralHead.p_HCentre_m), d.glenoid,
+                passive.glenohumeralTranslation);
+            SimTK::Force::Custom(m_forces, ghImpl);
+            m_glenohumeral = ghImpl;
+        }
 
         if (!d.scapulothoracic.p_ScPoints_m.empty()) {
             std::shared_ptr<const ContactSurface> thoraxSurface = findContactSurface(bone::kThorax);
@@ -340,7 +347,28 @@ Eigen::Vector3d ShoulderModel::findLandmarkLocationInGround(const SimTK::State& 
 }
 
 GlenohumeralForce ShoulderModel::calcGlenohumeralForce(const SimTK::State& state) const {
-    return m_glenohumeral->calcGlenohumeralForce(state);
+    if (m_glenohumeral)
+        return m_glenohumeral->calcGlenohumeralForce(state);
+    // the Ball's reaction on the humerus at its M frame, the head centre
+    SimTK::Vector_<SimTK::SpatialVec> reactions_G;
+    m_matter.calcMobilizerReactionForces(state, reactions_G);
+    const SimTK::MobilizedBody& scapula = getMobilizedBody(bone::kScapula);
+    const SimTK::MobilizedBody& humerus = getMobilizedBody(bone::kHumerus);
+    const SimTK::Vec3 f_G = reactions_G[humerus.getMobilizedBodyIndex()][1];
+    const SimTK::Transform& X_GSc = scapula.getBodyTransform(state);
+    const SimTK::Vec3 p_GHead =
+        humerus.findStationLocationInGround(state, toVec3(m_description.humeralHead.p_HCentre_m));
+    GlenohumeralForce out = calcGlenohumeralForceInGlenoid(
+        toEigen(~X_GSc.R() * f_G), toEigen(~X_GSc * p_GHead), m_p_ScSocket, m_description.glenoid);
+    out.f_G_N = toEigen(f_G);
+    return out;
+}
+
+const GlenohumeralJointForce& ShoulderModel::getGlenohumeralJoint() const {
+    if (!m_glenohumeral)
+        throw Error(describe(m_description) +
+                    ": the glenohumeral joint is a Ball, it has no spring force element");
+    return *m_glenohumeral;
 }
 
 double ShoulderModel::calcMaxScapulothoracicPenetration_m(const SimTK::State& state) const {

@@ -296,6 +296,48 @@ TEST(ShoulderModel, HangingArmGlenohumeralForceCarriesTheWeight) {
     }
 }
 
+// The rigid ball option: three mobilities fewer, no translation, and the joint force is the
+// mobilizer's reaction: it carries the hanging arm's weight in equilibrium and, in motion, balances
+// the momentum of the arm (humerus and forearm) with gravity, the only other external force on it
+// (the GH capsule acts as a pure moment).
+TEST(ShoulderModel, BallGlenohumeralJointForceIsTheReaction) {
+    ShoulderModelOptions options;
+    options.glenohumeralJoint = GlenohumeralJointType::Ball;
+    options.handLoad_kg = 2.0;
+    ShoulderModel model(makePrimitiveShoulderDescription(), makePrimitiveShoulderContactSurfaces(),
+                        options);
+    SimTK::State state = model.initializeState();
+    EXPECT_EQ(state.getNU(), 3 + 3 + 3 + 1);
+    EXPECT_THROW(model.getGlenohumeralJoint(), Error);
+    StaticEquilibriumSolver::Options solverOptions;
+    solverOptions.tolerance = 1e-9;
+    StaticEquilibriumSolver(model.getSystem(), solverOptions).solve(state);
+    model.getSystem().realize(state, SimTK::Stage::Acceleration);
+    const double weight_N = kG * model.getMassBelowGlenohumeral_kg();
+    GlenohumeralForce f = model.calcGlenohumeralForce(state);
+    EXPECT_NEAR((f.f_G_N - Eigen::Vector3d(0, weight_N, 0)).norm() / weight_N, 0, 1e-9);
+    EXPECT_LT(f.displacement_m.norm(), 1e-12);
+
+    // moving: the reaction plus gravity is the arm's rate of momentum
+    model.getMobilizedBody(bone::kHumerus).setUToFitAngularVelocity(state, SimTK::Vec3(1, -0.5, 2));
+    model.getMobilizedBody(bone::kScapula).setUToFitAngularVelocity(state, SimTK::Vec3(0.3, 0, 0));
+    model.getSystem().realize(state, SimTK::Stage::Acceleration);
+    f = model.calcGlenohumeralForce(state);
+    Eigen::Vector3d momentumRate = Eigen::Vector3d::Zero();
+    double mass = 0;
+    for (const char* bone : {bone::kHumerus, bone::kForearm}) {
+        const SimTK::MobilizedBody& b = model.getMobilizedBody(bone);
+        const SimTK::Vec3 a =
+            b.findStationAccelerationInGround(state, b.getBodyMassCenterStation(state));
+        momentumRate += b.getBodyMass(state) * toEigen(a);
+        mass += b.getBodyMass(state);
+    }
+    const Eigen::Vector3d expected = momentumRate - mass * model.getGravity_G_mps2();
+    ASSERT_GT((expected - Eigen::Vector3d(0, weight_N, 0)).norm(), 1.0);  // it did change
+    EXPECT_LE((f.f_G_N - expected).norm(), 1e-9 * expected.norm())
+        << f.f_G_N.transpose() << " vs " << expected.transpose();
+}
+
 TEST(ShoulderModel, PrescribedThoraxMotionCarriesTheShoulder) {
     // trunk rotating about its vertical axis and swaying forward
     ShoulderModelOptions options;

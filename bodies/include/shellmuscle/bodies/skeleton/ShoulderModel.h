@@ -92,7 +92,8 @@ public:
     Eigen::Vector3d findLandmarkLocationInGround(const SimTK::State& state, const std::string& bone,
                                                  const std::string& name) const;
 
-    /// Glenohumeral joint force on the humerus in the glenoid frame; Velocity stage.
+    /// Glenohumeral joint force on the humerus in the glenoid frame: Velocity stage for the soft
+    /// joint, Acceleration stage for the Ball (ShoulderModelOptions::glenohumeralJoint).
     GlenohumeralForce calcGlenohumeralForce(const SimTK::State& state) const;
     /// Largest penetration of a scapular contact point into the thorax (m, >= 0); Position stage.
     double calcMaxScapulothoracicPenetration_m(const SimTK::State& state) const;
@@ -104,7 +105,8 @@ public:
     double getMassBelowGlenohumeral_kg() const;
 
     /// The force elements, for inspection (owned by the force subsystem).
-    const GlenohumeralJointForce& getGlenohumeralJoint() const { return *m_glenohumeral; }
+    /// @throws shellmuscle::Error with a Ball glenohumeral joint (it has no force element).
+    const GlenohumeralJointForce& getGlenohumeralJoint() const;
     /// Null when the description has no scapulothoracic contact points.
     const ScapulothoracicContactForce* findScapulothoracicContact() const { return m_contact; }
     const std::vector<const TensionOnlyLigament*>& getLigaments() const { return m_ligaments; }
@@ -123,7 +125,8 @@ private:
     SimTK::GeneralForceSubsystem m_forces;
 
     std::map<std::string, SimTK::MobilizedBodyIndex> m_bodyIndex;
-    const GlenohumeralJointForce* m_glenohumeral = nullptr;
+    const GlenohumeralJointForce* m_glenohumeral = nullptr;  // null for the Ball
+    Eigen::Vector3d m_p_ScSocket = Eigen::Vector3d::Zero();
     const ScapulothoracicContactForce* m_contact = nullptr;
     std::vector<const TensionOnlyLigament*> m_ligaments;
     std::vector<const JointCapsuleSpring*> m_capsules;

@@ -13,6 +13,16 @@
 
 namespace shellmuscle {
 
+/// How the humerus is held on the scapula.
+enum class GlenohumeralJointType {
+    /// A Free mobilizer held at its socket by GlenohumeralTranslationParameters' spring-damper:
+    /// the head translates, the joint force is the spring's.
+    Soft,
+    /// A Ball mobilizer at the socket: the head centre stays on it, the joint force is the
+    /// mobilizer's reaction (Acceleration stage).
+    Ball,
+};
+
 /// How ShoulderModel builds the multibody system from a ShoulderModelDescription.
 struct ShoulderModelOptions {
     /// Mass held in the hand (kg), >= 0: a point mass at the description's elbow.p_ForearmHand_m
@@ -30,6 +40,9 @@ struct ShoulderModelOptions {
     /// +-90 deg). Gravity stays along -Y of ground.
     std::vector<std::shared_ptr<const SimTK::Function>> thoraxMotion;
     PassiveStabilizerParameters passive;
+    /// Soft (default) or rigid ball glenohumeral joint; with Ball the translation parameters of
+    /// `passive` are unused.
+    GlenohumeralJointType glenohumeralJoint = GlenohumeralJointType::Soft;
 };
 
 }  // namespace shellmuscle
