@@ -261,6 +261,10 @@ TriangleMesh readPlyFile(const std::string& path) {
             coordinates.reserve(3 * static_cast<size_t>(e.count));
         }
         haveFaces = haveFaces || isFace;
+        // an element without properties holds no data, whatever its count (found by fuzz_ply:
+        // a count of 7.8e10 made an empty loop that ran for minutes)
+        if (e.properties.empty())
+            continue;
         double xyz[3] = {0, 0, 0};
         for (long long i = 0; i < e.count; ++i) {
             for (size_t k = 0; k < e.properties.size(); ++k) {

@@ -210,6 +210,20 @@ TEST_F(MeshLoaderTest, PlyClaimingMoreItemsThanItsBytesIsAnError) {
     expectErrorMentioning(path, {}, "element 'vertex' claims 5555555555555555554 items");
 }
 
+TEST_F(MeshLoaderTest, PlyElementWithoutPropertiesHoldsNoData) {
+    // found by fuzz_ply: an element with no properties and a count of 7.8e10 hung the reader in
+    // an empty loop; such an element takes no bytes, so the mesh after it is read as usual
+    const std::string path = dir.file("empty_element.ply");
+    meshtest::writeText(path,
+                        "ply\nformat ascii 1.0\nelement note 77777777777\nelement vertex 3\n"
+                        "property float x\nproperty float y\nproperty float z\nelement face 1\n"
+                        "property list uchar int vertex_indices\nend_header\n"
+                        "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+    const TriangleMesh mesh = MeshLoader::load(path);
+    EXPECT_EQ(mesh.vertices_m.cols(), 3);
+    EXPECT_EQ(mesh.triangles.cols(), 1);
+}
+
 TEST_F(MeshLoaderTest, MassPropertiesOfLoadedMeshScale) {
     const std::string path = dir.file("cube_mm.ply");
     meshtest::writeAsciiPly(path, cube, 1000.0);
