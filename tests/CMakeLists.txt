@@ -131,8 +131,26 @@ if(TARGET shellmuscle_python)
     add_test(NAME python.shellmuscle
              COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
                      ${CMAKE_CURRENT_SOURCE_DIR}/python)
+    set(python_environment
+        "PYTHONPATH=${PROJECT_BINARY_DIR}/python;SHELLMUSCLE_CACHE_DIR=${CMAKE_BINARY_DIR}/muscle_cache")
+    if(SHELLMUSCLE_SANITIZE)
+        # The instrumented module loads into Debian's uninstrumented python3 only with the
+        # sanitizer runtime first in the process. LeakSanitizer is off for this test: CPython,
+        # NumPy and pytest's shell do not free their state at exit, and a suppression by module
+        # would also hide a leak of ours reached from Python (the C++ tests check our code for
+        # leaks); ASan's access checks and UBSan stay on.
+        if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+            set(asan_runtime_name libclang_rt.asan-x86_64.so)
+        else()
+            set(asan_runtime_name libasan.so)
+        endif()
+        execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=${asan_runtime_name}
+                        OUTPUT_VARIABLE asan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+        list(APPEND python_environment "LD_PRELOAD=${asan_runtime}"
+             "ASAN_OPTIONS=detect_leaks=0:abort_on_error=0:strict_string_checks=1")
+    endif()
     set_tests_properties(python.shellmuscle PROPERTIES LABELS unit TIMEOUT ${SHELLMUSCLE_UNIT_TIMEOUT}
-        ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;SHELLMUSCLE_CACHE_DIR=${CMAKE_BINARY_DIR}/muscle_cache"
+        ENVIRONMENT "${python_environment}"
         FIXTURES_REQUIRED default_muscle_cache)
 endif()
 

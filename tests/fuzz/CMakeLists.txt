@@ -103,3 +103,8 @@ foreach(name ${fuzz_targets})
     set_tests_properties(fuzz.${name} PROPERTIES LABELS fuzz TIMEOUT 300
                          ENVIRONMENT "${fuzz_environment}")
 endforeach()
+# every fuzz target and nothing else (scripts/test.sh --fuzz-smoke builds only these)
+if(SHELLMUSCLE_BUILD_FUZZERS)
+    list(TRANSFORM fuzz_targets PREPEND fuzz_ OUTPUT_VARIABLE fuzz_target_names)
+    add_custom_target(fuzz_targets DEPENDS ${fuzz_target_names})
+endif()
