@@ -46,7 +46,7 @@ set(SHELLMUSCLE_SLOW_DATA_TESTS bodies_opensim_ThoracoscapularGenerationTest)
 # Test executables that build the default model: they read the muscles the fixture generated into
 # the build's cache.
 set(SHELLMUSCLE_MUSCLE_CACHE_TESTS controllers_app_ShellmuscleCommandTest
-    controllers_app_MotMarkersTest)
+    controllers_app_MotMarkersTest controllers_inverse_FullShoulderJointTest)
 
 # One executable per test file (tests/<folder>/<layer>/<Name>Test.cpp), so that a test file can be
 # built and run on its own; ctest names are <folder>.<layer>.<Suite>.<Test>.
