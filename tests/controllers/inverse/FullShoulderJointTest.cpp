@@ -55,23 +55,13 @@ ElevationRun raiseWithLockedGirdle(GlenohumeralJointType joint) {
     angle.duration_s = 3;
     angle.start_s = 0.3;
     std::vector<LandmarkTarget> targets;
-    for (const char* name : {"EM", "EL"}) {
-        const Eigen::Vector3d r = model->findLandmarkLocationInGround(state, "humerus", name) - c;
+    for (const char* name : {"EM", "EL"})
         targets.push_back(
             {Landmark{name, humerus.getMobilizedBodyIndex(),
                       model->getLandmarkStation("humerus", name)},
-             std::make_shared<FunctionTargetTrajectory>(
-                 [=](double t, Eigen::Vector3d& p, Eigen::Vector3d& v, Eigen::Vector3d& a) {
-                     double th, thd, thdd;
-                     angle.calc(t, th, thd, thdd);
-                     const Eigen::Vector3d q = Eigen::AngleAxisd(th, axis) * r;
-                     const Eigen::Vector3d w = axis.cross(q);
-                     p = c + q;
-                     v = thd * w;
-                     a = thdd * w + thd * thd * axis.cross(w);
-                 }),
+             std::make_shared<RotatedPointTarget>(
+                 c, axis, model->findLandmarkLocationInGround(state, "humerus", name), angle),
              1.0});
-    }
     ShellMuscleActuatorModel::Options shellOptions;
     shellOptions.activationStep = 2e-3;
     const ShellMuscleActuatorModel actuators(model->getMuscles(), shellOptions);
