@@ -736,10 +736,15 @@ int run(const Arguments& args) {
     co.bodyNames = model->getBodyNames();
     const auto runStart = std::chrono::steady_clock::now();
     co.observeStep = [&](const SimTK::State& st, TrackingStep& step) {
-        // the Ball's joint force is a reaction: Acceleration stage
-        SimTK::State realized = st;
-        model->getSystem().realize(realized, SimTK::Stage::Acceleration);
-        const GlenohumeralForce gh = model->calcGlenohumeralForce(realized);
+        // the Ball's joint force is a reaction (Acceleration stage): only then a realized copy
+        GlenohumeralForce gh;
+        if (args.ghBall) {
+            SimTK::State realized = st;
+            model->getSystem().realize(realized, SimTK::Stage::Acceleration);
+            gh = model->calcGlenohumeralForce(realized);
+        } else {
+            gh = model->calcGlenohumeralForce(st);
+        }
         std::cout << "step t " << step.time_s << " wall " << seconds(runStart) << " status "
                   << static_cast<int>(step.status) << " it " << step.ipoptIterations << " res "
                   << step.accelerationResidual_mps2 << " GH " << gh.compression_N << " amax "
