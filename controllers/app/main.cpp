@@ -237,6 +237,11 @@ int main(int argc, char** argv) {
     runApp->add_option("--threads", run.threads, "threads for the muscles' per-step work")
         ->check(examples::integerBetween(1, 256));
     runApp
+        ->add_option("--control-rate", run.controlRate_Hz,
+                     "inverse-control rate (Hz); a trial with abrupt frame-to-frame changes is "
+                     "tracked closer at 200")
+        ->check(examples::between(10, 1000));
+    runApp
         ->add_option_function<std::string>(
             "--muscles",
             [&run](const std::string& list) {

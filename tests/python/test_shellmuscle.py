@@ -50,6 +50,8 @@ def test_bad_input_raises_an_error_naming_it():
         shellmuscle.run("no_such_activity", out="")
     with pytest.raises(shellmuscle.Error, match="--amplitude"):
         shellmuscle.run("abduction", amplitude=3.0, out="")
+    with pytest.raises(shellmuscle.Error, match="--control-rate"):
+        shellmuscle.run("abduction", control_rate_hz=1e5, out="")
     with pytest.raises(shellmuscle.Error, match="missing.osim"):
         shellmuscle.describe_model("missing.osim")
 

@@ -159,7 +159,7 @@ py::dict runToPython(const app::RunOutcome& outcome) {
 py::dict run(const std::string& input, const std::string& model, const std::string& motionModel,
              double duration_s, double amplitude, double handLoad_kg, double trialStart_s,
              int threads, const std::vector<std::string>& muscles, const std::string& out,
-             int vtpFrames, int pictures, bool plots) {
+             int vtpFrames, int pictures, bool plots, double controlRate_Hz) {
     app::RunOptions o;
     o.input = input;
     o.model = model;
@@ -174,6 +174,7 @@ py::dict run(const std::string& input, const std::string& model, const std::stri
     o.vtpFrames = vtpFrames;
     o.pictures = pictures;
     o.plots = plots;
+    o.controlRate_Hz = controlRate_Hz;
     app::RunOutcome outcome;
     {
         py::gil_scoped_release release;
@@ -237,6 +238,7 @@ PYBIND11_MODULE(shellmuscle, m) {
           py::arg("hand_load_kg") = 0.0, py::arg("trial_start_s") = 0.0, py::arg("threads") = 1,
           py::arg("muscles") = std::vector<std::string>{}, py::arg("out") = "",
           py::arg("vtp_frames") = 10, py::arg("pictures") = 3, py::arg("plots") = true,
+          py::arg("control_rate_hz") = 100.0,
           "Runs an activity, a .trc or a .mot (as `shellmuscle run`); out='' writes no files. "
           "Returns {'columns': [...], 'data': ndarray (steps x columns), 'summary': {...}}.");
     m.def("run_scenario", &runScenario, py::arg("scenario"),

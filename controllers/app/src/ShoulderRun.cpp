@@ -32,10 +32,6 @@ namespace {
 constexpr double kDegPerRad = 180 / M_PI;
 const char* const kBones[] = {"thorax", "clavicle", "scapula", "humerus", "forearm"};
 
-bool endsWith(const std::string& s, const std::string& tail) {
-    return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
-}
-
 std::string lowerExtension(const std::string& path) {
     std::string e = std::filesystem::path(path).extension().string();
     std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return std::tolower(c); });
@@ -51,6 +47,9 @@ void validate(const RunOptions& o) {
         throw Error("--amplitude must be in (0, 1.5] (got " + std::to_string(o.amplitude) + ")");
     if (o.threads < 1)
         throw Error("--threads must be >= 1 (got " + std::to_string(o.threads) + ")");
+    if (!(o.controlRate_Hz >= 10 && o.controlRate_Hz <= 1000))
+        throw Error("--control-rate must be in [10, 1000] Hz (got " +
+                    std::to_string(o.controlRate_Hz) + ")");
     if (o.vtpFrames < 0 || o.pictures < 0)
         throw Error("--vtp-frames and --pictures must be >= 0");
     if (std::isnan(o.nanTargetAfter_s) || std::isinf(o.nanTargetAfter_s))
@@ -457,6 +456,7 @@ RunOutcome runShoulder(const RunOptions& o, const RunCallbacks& callbacks) {
     InverseController::Options options;
     options.warn = [&say](const std::string& m) { say(m); };
     options.maxWarnings = 5;
+    options.rate_Hz = o.controlRate_Hz;
     options.extraColumnNames = makeRunColumnNames(summary.muscles);
     options.bodyNames = model->getBodyNames();
     options.observeStep = [&](const SimTK::State& s, TrackingStep& step) {

@@ -75,21 +75,21 @@ TEST(MotMarkers, Abd01ModelMarkersFollowTheMeasuredMarkers) {
     }
 }
 
-// `shellmuscle run ABD01.mot`: the reduced shoulder (girdle welded) follows the humerus of the IK
-// from 3 s to 5 s of the trial, where the arm rises from rest at about 15 deg to 96 deg of
-// elevation. At the sampled frames (every tenth frame of the .mot, 0.1 s apart) the simulated
-// humerus' elevation is the IK's: the angle of the IK model's elbow centre from its GH centre
-// (centelbow - gu) against the thorax' downward axis (centpxt8 - centijc7) of the same frame,
-// computed here from the markers alone. The simulated epicondyles are within 1 mm of their
-// targets at every sampled frame the controller tracks. The saturated steps (the posterior deltoid
-// at its excitation bound, e.g. 0.23 to 0.33 s with the sampled frame at 0.3 s) lie within 0.12 s
-// of a jump of the IK's axial_rot (> 1 deg between frames; it holds for some frames and then
-// jumps, 9.25 deg between two frames at 3.23 s where the median change is 0.014 deg, with smaller
-// jumps of plane_elv and shoulder_elv in the same frames), which the 6 Hz filter turns into an
-// angular acceleration that the default model's posterior deltoid (about 194 N at activation 1,
-// the subject model's 1324 N) cannot give the arm. Smoothing the axial_rot staircase alone does
-// not remove them (docs/results.md), and the test does not edit the data: there the error is
-// allowed up to 2 mm.
+// `shellmuscle run ABD01.mot --control-rate 200`: the reduced shoulder (girdle welded) follows the
+// humerus of the IK from 3 s to 5 s of the trial, where the arm rises from rest at about 15 deg to
+// 96 deg of elevation. At the sampled frames (every tenth frame of the .mot, 0.1 s apart) the
+// simulated humerus' elevation is the IK's: the angle of the IK model's elbow centre from its GH
+// centre (centelbow - gu) against the thorax' downward axis (centpxt8 - centijc7) of the same
+// frame, computed here from the markers alone, and the simulated epicondyles are within 1 mm of
+// their targets, tracked or saturated. The saturated steps (the posterior deltoid at its
+// excitation bound, e.g. around the lift-off at 0.25 to 0.33 s) lie within 0.12 s of a jump of the
+// IK's axial_rot (> 1 deg between frames; it holds for some frames and then jumps, 9.25 deg
+// between two frames at 3.23 s where the median change is 0.014 deg, with smaller jumps of
+// plane_elv and shoulder_elv in the same frames), which the 6 Hz filter turns into an angular
+// acceleration that the default model's posterior deltoid (about 194 N at activation 1, the
+// subject model's 1324 N) cannot give the arm. The rate is 200 Hz: the activation follows the
+// command one control step late, and at the default 100 Hz the frame at 0.3 s is 1.08 mm off
+// (docs/results.md); the test does not edit the data.
 TEST(MotMarkers, Abd01RunReproducesTheIkHumerusLandmarks) {
     SHELLMUSCLE_REQUIRE_SHARED_DATA(test::getSharedDataPath(kAbd01Mot));
     app::RunOptions options;
@@ -97,6 +97,7 @@ TEST(MotMarkers, Abd01RunReproducesTheIkHumerusLandmarks) {
     options.motionModel = test::getSharedDataPath(kTsm).string();
     options.trialStart_s = 3;
     options.duration_s = 2;
+    options.controlRate_Hz = 200;
     options.out = "";
     const app::RunOutcome outcome = app::runShoulder(options);
     ASSERT_TRUE(outcome.summary.completed) << outcome.summary.stopReason;
@@ -115,7 +116,8 @@ TEST(MotMarkers, Abd01RunReproducesTheIkHumerusLandmarks) {
     const Eigen::VectorXd& times = fk.getTimes_s();
     int sampled = 0, tracked = 0;
     double worstTracked_m = 0, worstSaturated_m = 0, worstElevation_deg = 0;
-    for (size_t k = 0; k < log.getSteps().size(); k += 10) {
+    const size_t stepsPerFrame = 20;  // 0.1 s at 200 Hz
+    for (size_t k = 0; k < log.getSteps().size(); k += stepsPerFrame) {
         const TrackingStep& step = log.getSteps()[k];
         const double error_m = std::max(log.calcError_m(k, 0), log.calcError_m(k, 1));
         if (step.status == StepStatus::Tracked) {
@@ -165,6 +167,6 @@ TEST(MotMarkers, Abd01RunReproducesTheIkHumerusLandmarks) {
     EXPECT_EQ(sampled, 20);
     EXPECT_GE(tracked, 15);  // three quarters of the sampled frames at least
     EXPECT_LT(worstTracked_m, 1e-3);
-    EXPECT_LT(worstSaturated_m, 2e-3);
+    EXPECT_LT(worstSaturated_m, 1e-3);
     EXPECT_LT(worstElevation_deg, 1.5);
 }

@@ -114,6 +114,7 @@ TEST(ShellmuscleCommand, BadInputExitsOneNamingTheFlagOrFile) {
         {"run abduction --amplitude 4 --out " + dir.file("a"), "--amplitude"},
         {"run abduction --hand-load-kg -1 --out " + dir.file("a"), "--hand-load-kg"},
         {"run abduction --threads 0 --out " + dir.file("a"), "--threads"},
+        {"run abduction --control-rate 5 --out " + dir.file("a"), "--control-rate"},
         {"run abduction --no-such-flag", "--no-such-flag"},
         {"run " + dir.file("missing.trc"), "missing.trc"},
         {"run " + dir.file("missing.mot"), "missing.mot"},

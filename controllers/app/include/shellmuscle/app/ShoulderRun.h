@@ -38,6 +38,11 @@ struct RunOptions {
     double amplitude = 1;     ///< scales an activity's angles, in (0, 1.5]
     double trialStart_s = 0;  ///< start of a trial's window (s)
     int threads = 1;          ///< threads of the muscles' per-step work (>= 1)
+    /// Inverse-control rate (Hz, in [10, 1000]; InverseController::Options::rate_Hz). The
+    /// activation follows the controller's command one control step late, so a trial whose
+    /// coordinates change abruptly between frames (an IK solution's jumps) is tracked closer at
+    /// a higher rate, at proportionally more wall time.
+    double controlRate_Hz = 100;
     /// Each muscle's strength from its PCSA at 0.35 MPa (SurfaceMuscleOptions::
     /// physiologicalStrength, kPhysiologicalSigmaMax_Pa) instead of the uniform 1 MPa sheets.
     bool physiologicalStrength = false;
