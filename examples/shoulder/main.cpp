@@ -9,6 +9,7 @@
 #include <shellmuscle/controllers/actuators/ShellMuscleActuatorModel.h>
 #include <shellmuscle/controllers/forward/ForwardController.h>
 #include <shellmuscle/controllers/inverse/InverseController.h>
+#include <shellmuscle/controllers/motion/FullShoulderElevation.h>
 #include <shellmuscle/controllers/motion/ShoulderAbduction.h>
 #include <shellmuscle/simbody/SimbodyEigen.h>
 
@@ -282,115 +283,6 @@ ControlRunResult runAtConstantExcitation(const FullShoulderModel& model,
     return forward.run(state, end_s);
 }
 
-// The scapula's upward rotation with the tilt that keeps it on the thorax. A rotation in the
-// scapular plane about AC alone presses the upper medial border into the ribs and lifts the
-// inferior angle off them (the thorax curves away from the plane), a pose the contact does not
-// allow. Here, at each upward rotation theta about `axis` through the AC ball's centre o, the two
-// rotations about the axes normal to it (alpha about e1, beta about e2, applied after the upward
-// rotation, all in ground) are those that keep the scapula's contact points at their distances
-// from the thorax in `state` (Gauss-Newton on a grid of theta, warm-started), fitted by
-// polynomials of degree 4 in theta so that the targets have smooth accelerations.
-struct ScapulaGlide {
-    Eigen::Vector3d o_G, axis_G, e1_G, e2_G;
-    Eigen::VectorXd alphaCoefficients, betaCoefficients;  // in powers of theta (rad)
-    double worstFitError_rad = 0, worstDistanceChange_m = 0, worstPlaneDistanceChange_m = 0;
-
-    Eigen::Matrix3d calcRotation(double theta) const {
-        double alpha = 0, beta = 0, power = 1;
-        for (int k = 0; k < alphaCoefficients.size(); ++k, power *= theta) {
-            alpha += alphaCoefficients[k] * power;
-            beta += betaCoefficients[k] * power;
-        }
-        return Eigen::Matrix3d(Eigen::AngleAxisd(alpha, e1_G) * Eigen::AngleAxisd(beta, e2_G) *
-                               Eigen::AngleAxisd(theta, axis_G));
-    }
-    // where a scapula point (ground, at rest) goes
-    Eigen::Vector3d move(double theta, const Eigen::Vector3d& p_G) const {
-        return o_G + calcRotation(theta) * (p_G - o_G);
-    }
-};
-
-ScapulaGlide fitScapulaGlide(const FullShoulderModel& model, const SimTK::State& state,
-                             const Eigen::Vector3d& axis_G, double maxTheta_rad) {
-    const ShoulderModel& skeleton = model.getSkeleton();
-    const ScapulothoracicContactForce* contact = skeleton.findScapulothoracicContact();
-    if (!contact)
-        throw Error("--scapula-glide: the model has no scapulothoracic contact points");
-    const SimTK::SimbodyMatterSubsystem& matter = model.getMatterSubsystem();
-    const SimTK::MobilizedBody& scapula = matter.getMobilizedBody(model.getBodyIndex("scapula"));
-    const SimTK::MobilizedBody& clavicle = matter.getMobilizedBody(model.getBodyIndex("clavicle"));
-    ScapulaGlide glide;
-    const SimTK::Transform X_GF = clavicle.getBodyTransform(state) * scapula.getInboardFrame(state);
-    glide.o_G = toEigen(X_GF.p());
-    glide.axis_G = axis_G.normalized();
-    glide.e1_G = glide.axis_G.unitOrthogonal();
-    glide.e2_G = glide.axis_G.cross(glide.e1_G);
-    const SimTK::Rotation R_GS0 = scapula.getBodyRotation(state);
-    const SimTK::Rotation R_GF = X_GF.R();
-    const SimTK::Rotation R_SM = scapula.getOutboardFrame(state).R();
-    SimTK::State probe = state;
-    const int n = contact->getNumPoints();
-    Eigen::VectorXd d0(n);
-    for (int i = 0; i < n; ++i)
-        d0[i] = contact->calcSignedDistance_m(state, i);
-    // distances of the contact points at (theta, alpha, beta) minus their start
-    auto distances = [&](double theta, double alpha, double beta) {
-        const Eigen::Matrix3d R = Eigen::Matrix3d(Eigen::AngleAxisd(alpha, glide.e1_G) *
-                                                  Eigen::AngleAxisd(beta, glide.e2_G) *
-                                                  Eigen::AngleAxisd(theta, glide.axis_G));
-        SimTK::Rotation R_G;
-        R_G.setRotationFromApproximateMat33(toMat33(R));
-        const SimTK::Rotation R_GS = R_G * R_GS0;
-        scapula.setQToFitRotation(probe, ~R_GF * R_GS * R_SM);
-        model.getSystem().realize(probe, SimTK::Stage::Position);
-        Eigen::VectorXd d(n);
-        for (int i = 0; i < n; ++i)
-            d[i] = contact->calcSignedDistance_m(probe, i) - d0[i];
-        return d;
-    };
-    const int grid = std::max(8, static_cast<int>(std::ceil(maxTheta_rad / (0.5 * M_PI / 180))));
-    Eigen::VectorXd thetas(grid + 1), alphas(grid + 1), betas(grid + 1);
-    double alpha = 0, beta = 0;
-    for (int g = 0; g <= grid; ++g) {
-        const double theta = maxTheta_rad * g / grid;
-        const double h = 1e-6;
-        for (int it = 0; it < 20; ++it) {
-            const Eigen::VectorXd r = distances(theta, alpha, beta);
-            Eigen::MatrixXd J(n, 2);
-            J.col(0) = (distances(theta, alpha + h, beta) - r) / h;
-            J.col(1) = (distances(theta, alpha, beta + h) - r) / h;
-            const Eigen::Vector2d step = J.colPivHouseholderQr().solve(-r);
-            alpha += step[0];
-            beta += step[1];
-            if (step.norm() < 1e-9)
-                break;
-        }
-        thetas[g] = theta;
-        alphas[g] = alpha;
-        betas[g] = beta;
-        glide.worstDistanceChange_m = std::max(glide.worstDistanceChange_m,
-                                               distances(theta, alpha, beta).cwiseAbs().maxCoeff());
-        glide.worstPlaneDistanceChange_m = std::max(glide.worstPlaneDistanceChange_m,
-                                                    distances(theta, 0, 0).cwiseAbs().maxCoeff());
-    }
-    const int degree = 4;
-    Eigen::MatrixXd V(grid + 1, degree + 1);
-    for (int g = 0; g <= grid; ++g)
-        for (int k = 0; k <= degree; ++k)
-            V(g, k) = std::pow(thetas[g], k);
-    glide.alphaCoefficients = V.colPivHouseholderQr().solve(alphas);
-    glide.betaCoefficients = V.colPivHouseholderQr().solve(betas);
-    glide.worstFitError_rad = std::max((V * glide.alphaCoefficients - alphas).cwiseAbs().maxCoeff(),
-                                       (V * glide.betaCoefficients - betas).cwiseAbs().maxCoeff());
-    std::cout << "scapula glide over " << maxTheta_rad * 180 / M_PI
-              << " deg of upward rotation: tilt " << alphas[grid] * 180 / M_PI << " deg, rotation "
-              << betas[grid] * 180 / M_PI << " deg at the end; contact distances change by at most "
-              << 1e3 * glide.worstDistanceChange_m << " mm (in the scapular plane alone "
-              << 1e3 * glide.worstPlaneDistanceChange_m << " mm); polynomial fit within "
-              << glide.worstFitError_rad * 180 / M_PI << " deg\n";
-    return glide;
-}
-
 int run(const Arguments& args) {
     auto t0 = std::chrono::steady_clock::now();
     FullShoulderOptions options;
@@ -502,20 +394,9 @@ int run(const Arguments& args) {
     const SimTK::SimbodyMatterSubsystem& matter = model->getMatterSubsystem();
     const SimTK::MobilizedBody& humerus = matter.getMobilizedBody(model->getBodyIndex("humerus"));
     const SimTK::MobilizedBody& scapula = matter.getMobilizedBody(model->getBodyIndex("scapula"));
-    const Eigen::Vector3d c = toEigen(humerus.findStationLocationInGround(
-        state, toVec3(model->getDescription().humeralHead.p_HCentre_m)));
-    const Eigen::Vector3d AA = model->findLandmarkLocationInGround(state, "scapula", "AA");
-    const Eigen::Vector3d TS = model->findLandmarkLocationInGround(state, "scapula", "TS");
-    const Eigen::Vector3d AI = model->findLandmarkLocationInGround(state, "scapula", "AI");
-    Eigen::Vector3d axis = (TS - AA).cross(AI - AA).normalized();
-    const Eigen::Vector3d EM = model->findLandmarkLocationInGround(state, "humerus", "EM");
-    const Eigen::Vector3d EL = model->findLandmarkLocationInGround(state, "humerus", "EL");
-    const Eigen::Vector3d mid = 0.5 * (EM + EL);
-    // lift the elbow laterally: the rotation's velocity at mid points away from the midline
-    const Eigen::Vector3d lateral = c - Eigen::Vector3d(0, c.y(), 0) - Eigen::Vector3d(c.x(), 0, 0);
-    if (axis.cross(mid - c).dot(Eigen::Vector3d(0, 0, c.z() > 0 ? 1 : -1)) < 0)
-        axis = -axis;
-    (void)lateral;
+    const FullShoulderScapularPlane plane = calcFullShoulderScapularPlane(*model, state);
+    const Eigen::Vector3d c = plane.centre_G_m;
+    const Eigen::Vector3d axis = plane.axis_G;
     MinimumJerkAngle angle;
     angle.amplitude_rad = args.angle_deg * M_PI / 180;
     angle.duration_s = args.duration_s;
@@ -604,40 +485,22 @@ int run(const Arguments& args) {
                                    args.scapulaWeight});
             }
     } else if (args.scapulaGlide) {
-        const auto glide = std::make_shared<ScapulaGlide>(
-            fitScapulaGlide(*model, state, axis, rs * angle.amplitude_rad));
-        // a point moved with the scapula (onScapula) plus one turned by the whole elevation
-        auto makeGlideTarget = [&](Eigen::Vector3d onScapula, Eigen::Vector3d fromCentre) {
-            const auto position = [=](double t) {
-                double th, thd, thdd;
-                angle.calc(t, th, thd, thdd);
-                return Eigen::Vector3d(glide->move(rs * th, onScapula) +
-                                       Eigen::AngleAxisd(th, axis) * fromCentre);
-            };
-            return std::make_shared<FunctionTargetTrajectory>(
-                [=](double t, Eigen::Vector3d& p, Eigen::Vector3d& v, Eigen::Vector3d& a) {
-                    const double h = 1e-4;
-                    p = position(t);
-                    const Eigen::Vector3d pp = position(t + h), pm = position(t - h);
-                    v = (pp - pm) / (2 * h);
-                    a = (pp - 2 * p + pm) / (h * h);
-                });
-        };
-        for (const char* name : {"EM", "EL"}) {
-            const Eigen::Vector3d p = model->findLandmarkLocationInGround(state, "humerus", name);
-            targets.push_back({Landmark{name, humerus.getMobilizedBodyIndex(),
-                                        model->getLandmarkStation("humerus", name)},
-                               makeGlideTarget(c, p - c), 1.0});
-        }
-        if (args.scapulaWeight > 0)
-            for (const char* name : {"AA", "TS", "AI"}) {
-                const Eigen::Vector3d p =
-                    model->findLandmarkLocationInGround(state, "scapula", name);
-                targets.push_back({Landmark{name, scapula.getMobilizedBodyIndex(),
-                                            model->getLandmarkStation("scapula", name)},
-                                   makeGlideTarget(p, Eigen::Vector3d::Zero()),
-                                   args.scapulaWeight});
-            }
+        FullShoulderElevationOptions eo;
+        eo.angle_rad = angle.amplitude_rad;
+        eo.duration_s = angle.duration_s;
+        eo.start_s = angle.start_s;
+        eo.scapulaShare = rs;
+        eo.scapulaWeight = args.scapulaWeight;
+        const FullShoulderElevation elevation = makeFullShoulderElevation(*model, state, eo);
+        const ScapulaGlide& glide = *elevation.glide;
+        std::cout << "scapula glide over " << rs * args.angle_deg
+                  << " deg of upward rotation: tilt " << glide.getFinalTilt_rad() * 180 / M_PI
+                  << " deg, rotation " << glide.getFinalRotation_rad() * 180 / M_PI
+                  << " deg at the end; contact distances change by at most "
+                  << 1e3 * glide.getWorstDistanceChange_m() << " mm (in the scapular plane alone "
+                  << 1e3 * glide.getWorstPlaneDistanceChange_m() << " mm); polynomial fit within "
+                  << glide.getWorstFitError_rad() * 180 / M_PI << " deg\n";
+        targets = elevation.targets;
     } else {
         for (const char* name : {"EM", "EL"}) {
             const Eigen::Vector3d p = model->findLandmarkLocationInGround(state, "humerus", name);
