@@ -147,8 +147,8 @@ Eigen::Vector3d GlidingPointTarget::calcPosition(double time_s) const {
            Eigen::AngleAxisd(th, m_axis) * m_offset;
 }
 
-void GlidingPointTarget::calcTarget(double time_s, Eigen::Vector3d& p_G_m,
-                                    Eigen::Vector3d& v_G_mps, Eigen::Vector3d& a_G_mps2) const {
+void GlidingPointTarget::calcTarget(double time_s, Eigen::Vector3d& p_G_m, Eigen::Vector3d& v_G_mps,
+                                    Eigen::Vector3d& a_G_mps2) const {
     const double h = 1e-4;
     p_G_m = calcPosition(time_s);
     const Eigen::Vector3d pp = calcPosition(time_s + h), pm = calcPosition(time_s - h);
@@ -161,32 +161,32 @@ FullShoulderElevation makeFullShoulderElevation(const FullShoulderModel& model,
                                                 const FullShoulderElevationOptions& options) {
     if (!std::isfinite(options.angle_rad) || !(options.duration_s > 0) ||
         !std::isfinite(options.duration_s) || !std::isfinite(options.start_s))
-        throw Error("full-shoulder elevation: the angle and start must be finite and the "
-                    "duration finite and > 0");
+        throw Error(
+            "full-shoulder elevation: the angle and start must be finite and the "
+            "duration finite and > 0");
     if (!(options.scapulaShare >= 0 && options.scapulaShare < 1))
         throw Error("full-shoulder elevation: the scapula's share must be in [0, 1), got " +
                     std::to_string(options.scapulaShare));
     if (!(options.scapulaWeight >= 0) || !std::isfinite(options.scapulaWeight))
-        throw Error("full-shoulder elevation: the scapula targets' weight must be finite and "
-                    ">= 0");
+        throw Error(
+            "full-shoulder elevation: the scapula targets' weight must be finite and "
+            ">= 0");
     FullShoulderElevation out;
     out.plane = calcFullShoulderScapularPlane(model, state);
     out.angle = MinimumJerkAngle{options.angle_rad, options.start_s, options.duration_s};
     // a glide over at least a degree, so that its fit is defined for a share of 0 too
-    const double maxTheta = std::max(options.scapulaShare * std::abs(options.angle_rad),
-                                     M_PI / 180);
-    out.glide = std::make_shared<ScapulaGlide>(model, state, out.plane.axis_G,
-                                               maxTheta);
+    const double maxTheta =
+        std::max(options.scapulaShare * std::abs(options.angle_rad), M_PI / 180);
+    out.glide = std::make_shared<ScapulaGlide>(model, state, out.plane.axis_G, maxTheta);
     const SimTK::MobilizedBodyIndex humerus = model.getBodyIndex("humerus");
     const SimTK::MobilizedBodyIndex scapula = model.getBodyIndex("scapula");
     for (const char* name : {"EM", "EL"}) {
         const Eigen::Vector3d p = model.findLandmarkLocationInGround(state, "humerus", name);
-        out.targets.push_back(
-            {Landmark{name, humerus, model.getLandmarkStation("humerus", name)},
-             std::make_shared<GlidingPointTarget>(out.glide, out.plane.axis_G, out.plane.centre_G_m,
-                                                  p - out.plane.centre_G_m, out.angle,
-                                                  options.scapulaShare),
-             1.0});
+        out.targets.push_back({Landmark{name, humerus, model.getLandmarkStation("humerus", name)},
+                               std::make_shared<GlidingPointTarget>(
+                                   out.glide, out.plane.axis_G, out.plane.centre_G_m,
+                                   p - out.plane.centre_G_m, out.angle, options.scapulaShare),
+                               1.0});
     }
     if (options.scapulaWeight > 0)
         for (const char* name : {"AA", "TS", "AI"}) {
