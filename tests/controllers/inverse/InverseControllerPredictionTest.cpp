@@ -217,8 +217,9 @@ TEST(InverseControllerPrediction, ImplicitStepTreatsPrescribedMobilityAsWeld) {
 }
 
 // The circle of InverseControllerTest on an arm whose shoulder translates on a stiff spring
-// (2e5 N/m, 300 N s/m: the default glenohumeral joint). The instantaneous model credits the
-// shoulder muscles with translating the arm along the spring; the implicit step does not.
+// (2e5 N/m, 300 N s/m: a soft glenohumeral joint, a tenth of the default stiffness). The
+// instantaneous model credits the shoulder muscles with translating the arm along the spring; the
+// implicit step does not.
 double trackSoftShoulderCircle(InverseController::Prediction prediction, int& saturated,
                                double& translation_m) {
     PlanarArmModel::Options armOptions;

@@ -30,10 +30,16 @@ struct JointCapsuleParameters {
 /// humeral head centre (on the humerus) and its socket location on the scapula (where the head
 /// centre sits in the rest posture). Force on the humerus: -k r - c r_dot with r the head centre
 /// minus the socket location and r_dot its rate in the scapula frame.
+/// The stiffness stands for the two cartilage layers between head and glenoid, each a millimetre
+/// or two thick and compressed by a few percent under joint forces of the order of body weight:
+/// the head moves by tenths of a millimetre, not millimetres. A softer spring lets the head
+/// translate by the joint force over k (3.5 mm at 700 N for 2e5 N/m), which absolute humerus
+/// targets cannot follow by turning the arm, and which on the free girdle makes the
+/// inverse-controlled closed loop diverge (docs/results.md, "Full shoulder").
 struct GlenohumeralTranslationParameters {
-    double stiffness_Npm = 2e5;  ///< k (N/m), > 0: 0.28 mm head translation under 55 N
-    /// c (N s/m), >= 0: damping ratio 0.14-0.18 for an arm of 5.7-3.7 kg (30-37 Hz).
-    double damping_Nspm = 300;
+    double stiffness_Npm = 2e6;  ///< k (N/m), > 0: 0.35 mm head translation under 700 N
+    /// c (N s/m), >= 0: damping ratio 0.14-0.18 for an arm of 5.7-3.7 kg (95-117 Hz).
+    double damping_Nspm = 950;
 };
 
 /// Compliant, frictionless scapulothoracic contact, per contact point of the scapula (Hunt and
