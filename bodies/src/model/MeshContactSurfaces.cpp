@@ -20,4 +20,16 @@ std::map<std::string, std::shared_ptr<const ContactSurface>> makeMeshContactSurf
     return surfaces;
 }
 
+std::map<std::string, std::shared_ptr<const ContactSurface>> makeSkeletonContactSurfaces(
+    const ShoulderModelDescription& description, const SignedDistanceGridOptions& thoraxGrid) {
+    std::map<std::string, std::shared_ptr<const ContactSurface>> surfaces =
+        makeMeshContactSurfaces(description);
+    const auto it = surfaces.find(bone::kThorax);
+    if (it != surfaces.end()) {
+        auto exact = std::dynamic_pointer_cast<const MeshSignedDistance>(it->second);
+        it->second = std::make_shared<SignedDistanceGrid>(exact, thoraxGrid);
+    }
+    return surfaces;
+}
+
 }  // namespace shellmuscle

@@ -43,7 +43,7 @@ std::unique_ptr<FullShoulderModel> FullShoulderModel::makeDefault(
     const std::vector<GeneratedMuscle> generated = loadDefaultMuscles(d, muscles);
     const std::vector<MuscleSegmentDefinition> definitions =
         MuscleDefinitionFile::read(findDefaultMuscleDefinitionFile(), d);
-    ShoulderModel::ContactSurfaceMap surfaces = makeMeshContactSurfaces(d);
+    ShoulderModel::ContactSurfaceMap surfaces = makeSkeletonContactSurfaces(d);
     return std::make_unique<FullShoulderModel>(std::move(d), std::move(surfaces), generated,
                                                definitions, options);
 }

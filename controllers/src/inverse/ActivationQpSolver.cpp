@@ -141,28 +141,42 @@ const ActivationQpSolver::Result& ActivationQpSolver::solve(const ActivationQpPr
     nlp.setProblem(problem);
     const int n = nlp.getN();
     const bool warm = s.options.warmStart && s.haveSolution && previousN == n;
-    if (warm) {
-        // the previous solution clamped into the new bounds (they move with the state)
-        nlp.start = nlp.solution.cwiseMax(problem.lower).cwiseMin(problem.upper);
-        nlp.startZL = nlp.solutionZL;
-        nlp.startZU = nlp.solutionZU;
-        nlp.useStartMultipliers = true;
-    } else {
-        nlp.start = 0.5 * (problem.lower + problem.upper);
-        nlp.useStartMultipliers = false;
-    }
-    s.setWarm(warm);
-    const Ipopt::ApplicationReturnStatus status = (previousN == n && s.haveSolution)
-                                                      ? s.app->ReOptimizeTNLP(s.nlp)
-                                                      : s.app->OptimizeTNLP(s.nlp);
+    const auto attempt = [&](bool fromWarm) {
+        if (fromWarm) {
+            // the previous solution clamped into the new bounds (they move with the state)
+            nlp.start = nlp.solution.cwiseMax(problem.lower).cwiseMin(problem.upper);
+            nlp.startZL = nlp.solutionZL;
+            nlp.startZU = nlp.solutionZU;
+            nlp.useStartMultipliers = true;
+        } else {
+            nlp.start = 0.5 * (problem.lower + problem.upper);
+            nlp.useStartMultipliers = false;
+        }
+        s.setWarm(fromWarm);
+        return (previousN == n && s.haveSolution) ? s.app->ReOptimizeTNLP(s.nlp)
+                                                  : s.app->OptimizeTNLP(s.nlp);
+    };
+    const auto solved = [](Ipopt::ApplicationReturnStatus st) {
+        return st == Ipopt::Solve_Succeeded || st == Ipopt::Solved_To_Acceptable_Level;
+    };
+    Ipopt::ApplicationReturnStatus status = attempt(warm);
     Result& r = s.result;
-    r.ipoptStatus = static_cast<int>(status);
-    r.statusText = statusName(status);
-    r.succeeded = status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
     r.iterations = 0;
     if (Ipopt::IsValid(s.app->Statistics())) {
         r.iterations = s.app->Statistics()->IterationCount();
     }
+    // A warm start from the previous step's solution and multipliers, with a small barrier
+    // parameter, can stall when the active bounds change a lot between steps; the same QP from
+    // the middle of the box is then solved afresh.
+    if (warm && !solved(status)) {
+        status = attempt(false);
+        if (Ipopt::IsValid(s.app->Statistics())) {
+            r.iterations += s.app->Statistics()->IterationCount();
+        }
+    }
+    r.ipoptStatus = static_cast<int>(status);
+    r.statusText = statusName(status);
+    r.succeeded = solved(status);
     if (nlp.solution.size() == n && nlp.solution.allFinite()) {
         r.activations = nlp.solution.cwiseMax(problem.lower).cwiseMin(problem.upper);
         r.objective = nlp.solutionObjective;

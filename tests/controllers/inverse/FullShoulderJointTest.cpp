@@ -4,9 +4,18 @@
 //   glenohumeral ball it tracks like the reduced shoulder; on the default soft joint it tracks
 //   as well, its error the head's translation on the joint's spring (which turning the arm
 //   cannot take out along the humerus).
+// - Free girdle (clavicle and scapula on their capsules, ligaments and thorax contact), the
+//   eight line stand-ins of the scapulothoracic muscles, physiological muscle strength, the
+//   scapula gliding on the thorax by a third of the elevation: the humerus and the scapula
+//   follow their targets within the full-shoulder issue's trial bounds.
 
+#include <shellmuscle/bodies/model/DefaultGirdleMusclePaths.h>
 #include <shellmuscle/bodies/skeleton/FullShoulderModel.h>
+#include <shellmuscle/bodies/skeleton/SurfaceMuscles.h>
+#include <shellmuscle/controllers/actuators/CompositeActuatorModel.h>
+#include <shellmuscle/controllers/actuators/LineMuscleActuatorModel.h>
 #include <shellmuscle/controllers/actuators/ShellMuscleActuatorModel.h>
+#include <shellmuscle/controllers/forward/ForwardController.h>
 #include <shellmuscle/controllers/inverse/InverseController.h>
 #include <shellmuscle/controllers/motion/FullShoulderElevation.h>
 #include <shellmuscle/controllers/motion/ShoulderAbduction.h>
@@ -98,6 +107,99 @@ TEST(FullShoulderJoint, LockedGirdleTracksSixtyDegreesOnTheBallAndOnTheSoftJoint
     EXPECT_LT(soft.maxError_m, 1e-3);
     // what is left is the head's translation, not a lost arm
     EXPECT_LE(soft.finalError_m, soft.finalTranslation_m + ball.maxError_m);
+}
+
+// The configuration of `examples/shoulder --settle-passive 1 --hold 0.3 --end 4.6 --angle 60
+// --duration 3 --scapula-glide --scapula-weight 0.3 --physiological` (docs/results.md, "Full
+// shoulder"): every damping of the passive stabilisers ten times its default (the example's
+// --damping-scale, for the girdle's fast modes), a passive settling of 1 s, then 60 deg in 3 s
+// and a 1.3 s hold at the top.
+TEST(FullShoulderJoint, FreeGirdleWithPhysiologicalMusclesTracksSixtyDegrees) {
+    FullShoulderOptions options;
+    options.physiologicalStrength = true;
+    options.sigmaMax_Pa = kPhysiologicalSigmaMax_Pa;
+    PassiveStabilizerParameters& passive = options.skeleton.passive;
+    passive.sternoclavicular.damping_Nmsprad *= 10;
+    passive.acromioclavicular.damping_Nmsprad *= 10;
+    passive.glenohumeral.damping_Nmsprad *= 10;
+    passive.glenohumeralTranslation.damping_Nspm *= 10;
+    passive.scapulothoracicContact.dissipation_spm *= 10;
+    auto model = FullShoulderModel::makeDefault(options);
+    LineMuscleActuatorModel lines(model->getMatterSubsystem(),
+                                  model->updSkeleton().updForceSubsystem());
+    for (const MusclePathDescription& path :
+         makeDefaultGirdleMusclePaths(model->getDescription(), 1)) {
+        LineMuscle m;
+        m.name = path.name;
+        m.originBody = model->getBodyIndex(path.pathPoints.front().bone);
+        m.p_AO_m = toVec3(path.pathPoints.front().p_B_m);
+        m.insertionBody = model->getBodyIndex(path.pathPoints.back().bone);
+        m.p_BI_m = toVec3(path.pathPoints.back().p_B_m);
+        m.maxForce_N = path.maxIsometricForce_N;
+        lines.addMuscle(m);
+    }
+    SimTK::State state = model->initializeState();
+    {
+        // passive settling: every excitation 0 for 1 s
+        const ShellMuscleActuatorModel shells(model->getMuscles(),
+                                              ShellMuscleActuatorModel::Options());
+        const CompositeActuatorModel actuators({&shells, &lines});
+        std::vector<std::string> names;
+        for (int i = 0; i < actuators.getNumActuators(); ++i)
+            names.push_back(actuators.getActuatorName(i));
+        const ExcitationTable table(names, Eigen::VectorXd::Zero(1),
+                                    Eigen::MatrixXd::Zero(static_cast<int>(names.size()), 1));
+        ForwardController settle(model->getSystem(), actuators, table, {}, 100, 1e-4);
+        ASSERT_TRUE(settle.run(state, 1.0).completed);
+    }
+    model->getSystem().realize(state, SimTK::Stage::Velocity);
+    FullShoulderElevationOptions eo;
+    eo.angle_rad = 60 * M_PI / 180;
+    eo.duration_s = 3;
+    eo.start_s = state.getTime() + 0.3;
+    eo.scapulaWeight = 0.3;
+    const FullShoulderElevation elevation = makeFullShoulderElevation(*model, state, eo);
+
+    ShellMuscleActuatorModel::Options shellOptions;
+    shellOptions.activationStep = 2e-3;
+    const ShellMuscleActuatorModel shells(model->getMuscles(), shellOptions);
+    const CompositeActuatorModel actuators({&shells, &lines});
+    InverseController::Options co;
+    co.integratorAccuracy = 1e-4;
+    co.prediction = InverseController::Prediction::ImplicitStep;
+    co.warn = [](const std::string&) {};
+    co.bodyNames = model->getBodyNames();
+    InverseController controller(model->getSystem(), actuators, elevation.targets, co);
+    controller.initializeActivations(state);
+    const ControlRunResult r = controller.run(state, state.getTime() + 4.6);
+    ASSERT_TRUE(r.completed) << r.stopReason;
+    for (const ControlEvent& e : r.events)
+        if (e.status == StepStatus::SolverFailed)
+            std::printf("t = %.3f s: %s\n", e.time_s, e.message.c_str());
+    EXPECT_EQ(r.solverFailedSteps, 0);
+    const TrackingLog& log = r.log;
+    ASSERT_EQ(log.getLandmarkNames().size(), 5u);
+    double worst = 0;
+    std::vector<double> rms(5);
+    for (int l = 0; l < 5; ++l) {
+        rms[l] = log.calcRmsError_m(l);
+        double worstOfLandmark = 0;
+        for (size_t k = 0; k < log.getSteps().size(); ++k)
+            worstOfLandmark = std::max(worstOfLandmark, log.calcError_m(k, l));
+        worst = std::max(worst, worstOfLandmark);
+        std::printf("%s: RMSE %.4g mm, max %.4g mm\n", log.getLandmarkNames()[l].c_str(),
+                    1e3 * rms[l], 1e3 * worstOfLandmark);
+    }
+    std::printf("%d of %d steps above the residual threshold\n", r.saturatedSteps, r.steps);
+    // the full-shoulder issue's trial bounds: humerus 2 mm, scapula 4 mm RMSE
+    EXPECT_LE(rms[0], 2e-3);  // EM
+    EXPECT_LE(rms[1], 2e-3);  // EL
+    for (int l = 2; l < 5; ++l)
+        EXPECT_LE(rms[l], 4e-3) << log.getLandmarkNames()[l];
+    // no landmark is ever lost, and the humerus reaches the top and stays there
+    EXPECT_LE(worst, 2e-3);
+    const size_t last = log.getSteps().size() - 1;
+    EXPECT_LE(std::max(log.calcError_m(last, 0), log.calcError_m(last, 1)), 1e-3);
 }
 
 }  // namespace
