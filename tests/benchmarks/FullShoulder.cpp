@@ -18,6 +18,7 @@
 #include <shellmuscle/controllers/actuators/ShellMuscleActuatorModel.h>
 #include <shellmuscle/controllers/forward/ForwardController.h>
 #include <shellmuscle/controllers/inverse/InverseController.h>
+#include <shellmuscle/controllers/motion/FullShoulderElevation.h>
 #include <shellmuscle/controllers/motion/ShoulderAbduction.h>
 #include <shellmuscle/simbody/SimbodyEigen.h>
 
@@ -112,28 +113,19 @@ HoldRun runFullShoulder(bool surface) {
     const SimTK::SimbodyMatterSubsystem& matter = model->getMatterSubsystem();
     const SimTK::MobilizedBody& humerus = matter.getMobilizedBody(model->getBodyIndex("humerus"));
     const SimTK::MobilizedBody& scapula = matter.getMobilizedBody(model->getBodyIndex("scapula"));
-    const Eigen::Vector3d c = toEigen(
-        humerus.findStationLocationInGround(state, toVec3(description.humeralHead.p_HCentre_m)));
-    const Eigen::Vector3d AA = model->findLandmarkLocationInGround(state, "scapula", "AA");
-    const Eigen::Vector3d TS = model->findLandmarkLocationInGround(state, "scapula", "TS");
-    const Eigen::Vector3d AI = model->findLandmarkLocationInGround(state, "scapula", "AI");
-    Eigen::Vector3d axis = (TS - AA).cross(AI - AA).normalized();
-    const Eigen::Vector3d EM = model->findLandmarkLocationInGround(state, "humerus", "EM");
-    const Eigen::Vector3d EL = model->findLandmarkLocationInGround(state, "humerus", "EL");
-    if (axis.cross(0.5 * (EM + EL) - c).z() < 0)  // right side: the elbow rises laterally
-        axis = -axis;
+    const FullShoulderScapularPlane plane = calcFullShoulderScapularPlane(*model, state);
     MinimumJerkAngle angle;
     angle.amplitude_rad = kAngle_deg * M_PI / 180;
     angle.duration_s = kMotion_s;
     angle.start_s = state.getTime();
     std::vector<LandmarkTarget> targets;
     for (const char* name : {"EM", "EL"})
-        targets.push_back(
-            {Landmark{name, humerus.getMobilizedBodyIndex(),
-                      model->getLandmarkStation("humerus", name)},
-             std::make_shared<RotatedPointTarget>(
-                 c, axis, model->findLandmarkLocationInGround(state, "humerus", name), angle),
-             1.0});
+        targets.push_back({Landmark{name, humerus.getMobilizedBodyIndex(),
+                                    model->getLandmarkStation("humerus", name)},
+                           std::make_shared<RotatedPointTarget>(
+                               plane.centre_G_m, plane.axis_G,
+                               model->findLandmarkLocationInGround(state, "humerus", name), angle),
+                           1.0});
     for (const char* name : {"AA", "TS", "AI"}) {
         const Eigen::Vector3d p = model->findLandmarkLocationInGround(state, "scapula", name);
         targets.push_back(
