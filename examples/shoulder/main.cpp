@@ -4,6 +4,7 @@
 #include <shellmuscle/bodies/model/DefaultGirdleMusclePaths.h>
 #include <shellmuscle/bodies/model/MuscleDefinitionFile.h>
 #include <shellmuscle/bodies/skeleton/FullShoulderModel.h>
+#include <shellmuscle/controllers/activities/FullShoulderOutputs.h>
 #include <shellmuscle/controllers/actuators/CompositeActuatorModel.h>
 #include <shellmuscle/controllers/actuators/LineMuscleActuatorModel.h>
 #include <shellmuscle/controllers/actuators/ShellMuscleActuatorModel.h>
@@ -17,6 +18,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <iostream>
 
 namespace {
@@ -51,6 +53,7 @@ struct Arguments {
     bool explicitCoupling = false;
     double rate_Hz = 100;
     double dampingScale = 10;
+    std::string csv;
     bool physiological = false;
     double lineStrengthScale = 1;
     bool girdleLines = true;
@@ -103,6 +106,10 @@ void addFlags(CLI::App& app, Arguments& a) {
     app.add_flag("--lock-girdle", a.lockGirdle,
                  "lock the clavicle and scapula where the settling leaves them (the controller "
                  "moves only the humerus)");
+    app.add_option("--csv", a.csv,
+                   "write the run's per-step table here (landmarks, targets, excitations, "
+                   "activations, the glenohumeral force, ISB angles of humerus, scapula and "
+                   "clavicle, muscle forces; FullShoulderOutputs)");
     app.add_flag("--gh-ball", a.ghBall,
                  "the humerus on a rigid ball at the socket instead of the soft glenohumeral "
                  "joint (no head translation)");
@@ -598,7 +605,16 @@ int run(const Arguments& args) {
     co.maxWarnings = 5;
     co.bodyNames = model->getBodyNames();
     const auto runStart = std::chrono::steady_clock::now();
+    const FullShoulderOutputs outputs(*model);
+    co.extraColumnNames = outputs.getColumnNames();
     co.observeStep = [&](const SimTK::State& st, TrackingStep& step) {
+        if (args.ghBall) {
+            SimTK::State realized = st;
+            model->getSystem().realize(realized, SimTK::Stage::Acceleration);
+            step.extraValues = outputs.calc(realized);
+        } else {
+            step.extraValues = outputs.calc(st);
+        }
         // the Ball's joint force is a reaction (Acceleration stage): only then a realized copy
         GlenohumeralForce gh;
         if (args.ghBall) {
@@ -648,6 +664,15 @@ int run(const Arguments& args) {
         std::cout << "  " << targets[l].landmark.name << " RMSE " << 1e3 * r.log.calcRmsError_m(l)
                   << " mm\n";
     report("end");
+    if (!args.csv.empty()) {
+        // a run stopped early is written under its own name, never as a complete one
+        const std::string path =
+            r.completed
+                ? args.csv
+                : std::filesystem::path(args.csv).replace_extension("").string() + "_partial.csv";
+        r.log.writeCsv(path);
+        std::cout << "wrote " << path << "\n";
+    }
     return r.completed ? 0 : 2;
 }
 }  // namespace

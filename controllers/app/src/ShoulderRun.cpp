@@ -10,6 +10,7 @@
 #include <shellmuscle/bodies/skeleton/MuscleSceneVtpWriter.h>
 #include <shellmuscle/bodies/skeleton/ReducedShoulderModel.h>
 #include <shellmuscle/controllers/activities/ActivityTargets.h>
+#include <shellmuscle/controllers/activities/FullShoulderOutputs.h>
 #include <shellmuscle/controllers/activities/IsbJointAngles.h>
 #include <shellmuscle/controllers/actuators/ShellMuscleActuatorModel.h>
 #include <shellmuscle/controllers/motion/ShoulderAbduction.h>
@@ -29,7 +30,6 @@ namespace shellmuscle::app {
 
 namespace {
 
-constexpr double kDegPerRad = 180 / M_PI;
 const char* const kBones[] = {"thorax", "clavicle", "scapula", "humerus", "forearm"};
 
 std::string lowerExtension(const std::string& path) {
@@ -119,19 +119,8 @@ public:
         }
         const HumerothoracicAngles ht = calcHumerothoracicAngles(R_TH);
         const ScapulothoracicAngles st = calcScapulothoracicAngles(R_TSc);
-        std::vector<double> v = {gh.getMagnitude_N(),
-                                 gh.compression_N,
-                                 gh.shearSuperior_N,
-                                 gh.shearAnterior_N,
-                                 gh.deviation_rad * kDegPerRad,
-                                 gh.rimRatio,
-                                 gh.outsideRim ? 1.0 : 0.0,
-                                 ht.planeOfElevation_rad * kDegPerRad,
-                                 ht.elevation_rad * kDegPerRad,
-                                 ht.axialRotation_rad * kDegPerRad,
-                                 st.protraction_rad * kDegPerRad,
-                                 st.lateralRotation_rad * kDegPerRad,
-                                 st.tilt_rad * kDegPerRad};
+        std::vector<double> v;
+        appendShoulderJointValues(gh, ht, st, v);
         for (int m = 0; m < muscles.getNumMuscles(); ++m)
             v.push_back(muscles.getInsertionLoad(state, m).force_G_N.norm());
         return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
@@ -324,19 +313,7 @@ std::vector<std::string> describeScenarioChanges(const ScenarioModel& m) {
 }  // namespace
 
 std::vector<std::string> makeRunColumnNames(const std::vector<std::string>& muscles) {
-    std::vector<std::string> c = {"gh_force_N",
-                                  "gh_compression_N",
-                                  "gh_shear_superior_N",
-                                  "gh_shear_anterior_N",
-                                  "gh_angle_deg",
-                                  "gh_rim_ratio",
-                                  "gh_outside_rim",
-                                  "humerus_plane_of_elevation_deg",
-                                  "humerus_elevation_deg",
-                                  "humerus_axial_rotation_deg",
-                                  "scapula_protraction_deg",
-                                  "scapula_lateral_rotation_deg",
-                                  "scapula_tilt_deg"};
+    std::vector<std::string> c = getShoulderJointColumnNames();
     for (const std::string& m : muscles)
         c.push_back("force_" + m + "_N");
     return c;

@@ -12,6 +12,7 @@
 #include <shellmuscle/bodies/model/DefaultGirdleMusclePaths.h>
 #include <shellmuscle/bodies/skeleton/FullShoulderModel.h>
 #include <shellmuscle/bodies/skeleton/SurfaceMuscles.h>
+#include <shellmuscle/controllers/activities/FullShoulderOutputs.h>
 #include <shellmuscle/controllers/actuators/CompositeActuatorModel.h>
 #include <shellmuscle/controllers/actuators/LineMuscleActuatorModel.h>
 #include <shellmuscle/controllers/actuators/ShellMuscleActuatorModel.h>
@@ -23,6 +24,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -164,11 +166,16 @@ TEST(FullShoulderJoint, FreeGirdleWithPhysiologicalMusclesTracksSixtyDegrees) {
     shellOptions.activationStep = 2e-3;
     const ShellMuscleActuatorModel shells(model->getMuscles(), shellOptions);
     const CompositeActuatorModel actuators({&shells, &lines});
+    const FullShoulderOutputs outputs(*model);
     InverseController::Options co;
     co.integratorAccuracy = 1e-4;
     co.prediction = InverseController::Prediction::ImplicitStep;
     co.warn = [](const std::string&) {};
     co.bodyNames = model->getBodyNames();
+    co.extraColumnNames = outputs.getColumnNames();
+    co.observeStep = [&outputs](const SimTK::State& s, TrackingStep& step) {
+        step.extraValues = outputs.calc(s);
+    };
     InverseController controller(model->getSystem(), actuators, elevation.targets, co);
     controller.initializeActivations(state);
     const ControlRunResult r = controller.run(state, state.getTime() + 4.6);
@@ -200,6 +207,79 @@ TEST(FullShoulderJoint, FreeGirdleWithPhysiologicalMusclesTracksSixtyDegrees) {
     EXPECT_LE(worst, 2e-3);
     const size_t last = log.getSteps().size() - 1;
     EXPECT_LE(std::max(log.calcError_m(last, 0), log.calcError_m(last, 1)), 1e-3);
+
+    // the per-step outputs: the humerus rises by the 60 deg, the scapula turns upward by about
+    // the third the targets give it, the joint is compressed throughout
+    const std::vector<std::string>& names = log.getExtraColumnNames();
+    auto column = [&](const char* name) {
+        const auto it = std::find(names.begin(), names.end(), name);
+        EXPECT_NE(it, names.end()) << name;
+        return static_cast<Eigen::Index>(it - names.begin());
+    };
+    const Eigen::Index elevation_c = column("humerus_elevation_deg");
+    const Eigen::Index upward_c = column("scapula_lateral_rotation_deg");
+    const Eigen::Index compression_c = column("gh_compression_N");
+    const Eigen::Index clavicle_c = column("clavicle_elevation_deg");
+    const TrackingStep& first = log.getSteps().front();
+    const TrackingStep& end = log.getSteps().back();
+    const double rise_deg = end.extraValues[elevation_c] - first.extraValues[elevation_c];
+    const double upward_deg = std::abs(end.extraValues[upward_c] - first.extraValues[upward_c]);
+    std::printf(
+        "humerothoracic elevation +%.2f deg, scapular upward rotation %.2f deg, clavicle "
+        "elevation %+.2f deg\n",
+        rise_deg, upward_deg, end.extraValues[clavicle_c] - first.extraValues[clavicle_c]);
+    EXPECT_NEAR(rise_deg, 60, 3);
+    EXPECT_NEAR(upward_deg, 20, 4);
+    double leastCompression_N = 1e300;
+    for (const TrackingStep& step : log.getSteps()) {
+        ASSERT_EQ(step.extraValues.size(), static_cast<Eigen::Index>(names.size()));
+        ASSERT_TRUE(step.extraValues.allFinite()) << "t = " << step.time_s;
+        leastCompression_N = std::min(leastCompression_N, step.extraValues[compression_c]);
+    }
+    EXPECT_GT(leastCompression_N, 0);
+}
+
+// The clavicle's ISB angles of FullShoulderOutputs take their documented signs: lifting the
+// lateral end about the SC joint raises clavicle_elevation_deg, moving it forward raises
+// clavicle_protraction_deg.
+TEST(FullShoulderOutputs, ClavicleAnglesTakeTheirSigns) {
+    FullShoulderOptions options;
+    options.surfaceMuscles = false;
+    auto model = FullShoulderModel::makeDefault(options);
+    SimTK::State state = model->initializeState();
+    model->getSystem().realize(state, SimTK::Stage::Dynamics);
+    const FullShoulderOutputs outputs(*model);
+    const std::vector<std::string>& names = outputs.getColumnNames();
+    const auto index = [&](const char* name) {
+        return std::find(names.begin(), names.end(), name) - names.begin();
+    };
+    const Eigen::VectorXd rest = outputs.calc(state);
+    const SimTK::MobilizedBody& clavicle =
+        model->getMatterSubsystem().getMobilizedBody(model->getBodyIndex("clavicle"));
+    const SimTK::Rotation R_GC0 = clavicle.getBodyRotation(state);
+    // the SC ball's parent frame is the thorax (ground at rest): turn the clavicle in ground
+    const SimTK::Rotation R_GF = clavicle.getInboardFrame(state).R();
+    const SimTK::Rotation R_CM = clavicle.getOutboardFrame(state).R();
+    const auto turned = [&](const SimTK::Rotation& R_G) {
+        SimTK::State s = state;
+        clavicle.setQToFitRotation(s, ~R_GF * (R_G * R_GC0) * R_CM);
+        model->getSystem().realize(s, SimTK::Stage::Dynamics);
+        return Eigen::VectorXd(outputs.calc(s));
+    };
+    // the lateral end (the clavicle's z) up: about the thorax' x for a right shoulder
+    const Eigen::Vector3d z_G = toEigen(R_GC0.z());
+    const double sideSign = z_G.z() > 0 ? 1 : -1;
+    const SimTK::Rotation up(-sideSign * 0.1, SimTK::XAxis);
+    const SimTK::Rotation forward(sideSign * 0.1, SimTK::YAxis);
+    const Eigen::VectorXd lifted = turned(up);
+    const Eigen::VectorXd protracted = turned(forward);
+    std::printf("clavicle: elevation %.3f -> %.3f deg, protraction %.3f -> %.3f deg\n",
+                rest[index("clavicle_elevation_deg")], lifted[index("clavicle_elevation_deg")],
+                rest[index("clavicle_protraction_deg")],
+                protracted[index("clavicle_protraction_deg")]);
+    EXPECT_GT(lifted[index("clavicle_elevation_deg")], rest[index("clavicle_elevation_deg")] + 4);
+    EXPECT_GT(protracted[index("clavicle_protraction_deg")],
+              rest[index("clavicle_protraction_deg")] + 4);
 }
 
 }  // namespace
