@@ -1,11 +1,11 @@
 // shoulder: prototype of the full shoulder under inverse control.
 
 #include <shellmuscle/Error.h>
-#include <shellmuscle/bodies/model/DefaultGirdleMusclePaths.h>
 #include <shellmuscle/bodies/model/MuscleDefinitionFile.h>
 #include <shellmuscle/bodies/skeleton/FullShoulderModel.h>
 #include <shellmuscle/controllers/activities/FullShoulderOutputs.h>
 #include <shellmuscle/controllers/actuators/CompositeActuatorModel.h>
+#include <shellmuscle/controllers/actuators/GirdleStandIns.h>
 #include <shellmuscle/controllers/actuators/LineMuscleActuatorModel.h>
 #include <shellmuscle/controllers/actuators/ShellMuscleActuatorModel.h>
 #include <shellmuscle/controllers/forward/ForwardController.h>
@@ -300,12 +300,11 @@ int run(const Arguments& args) {
         options.sigmaMax_Pa = kPhysiologicalSigmaMax_Pa;
     }
     PassiveStabilizerParameters& passive = options.skeleton.passive;
-    passive.sternoclavicular.damping_Nmsprad *= args.dampingScale;
-    passive.acromioclavicular.damping_Nmsprad *= args.dampingScale;
-    passive.glenohumeral.damping_Nmsprad *=
-        args.ghCapsuleDampingScale >= 0 ? args.ghCapsuleDampingScale : args.dampingScale;
-    passive.glenohumeralTranslation.damping_Nspm *= args.dampingScale;
-    passive.scapulothoracicContact.dissipation_spm *= args.dampingScale;
+    const double ghCapsuleDamping_Nmsprad = passive.glenohumeral.damping_Nmsprad;
+    passive = passive.withDampingScaledBy(args.dampingScale);
+    if (args.ghCapsuleDampingScale >= 0)
+        passive.glenohumeral.damping_Nmsprad =
+            args.ghCapsuleDampingScale * ghCapsuleDamping_Nmsprad;
     passive.sternoclavicular.stiffness_Nmprad *= args.girdleCapsuleScale;
     // a stiffer spring keeps its damping ratio
     passive.glenohumeralTranslation.stiffness_Npm *= args.ghStiffnessScale;
@@ -341,19 +340,8 @@ int run(const Arguments& args) {
             lines->addMuscle(m);
         }
     }
-    if (args.girdleLines) {
-        for (const MusclePathDescription& path :
-             makeDefaultGirdleMusclePaths(model->getDescription(), args.girdleLinesPerMuscle)) {
-            LineMuscle m;
-            m.name = path.name;
-            m.originBody = model->getBodyIndex(path.pathPoints.front().bone);
-            m.p_AO_m = toVec3(path.pathPoints.front().p_B_m);
-            m.insertionBody = model->getBodyIndex(path.pathPoints.back().bone);
-            m.p_BI_m = toVec3(path.pathPoints.back().p_B_m);
-            m.maxForce_N = args.lineStrengthScale * path.maxIsometricForce_N;
-            lines->addMuscle(m);
-        }
-    }
+    if (args.girdleLines)
+        addDefaultGirdleStandIns(*model, *lines, args.girdleLinesPerMuscle, args.lineStrengthScale);
     SimTK::State state = model->initializeState();
     std::cout << "built in " << seconds(t0) << " s, " << model->getMuscles().getNumMuscles()
               << " muscles, nq " << state.getNQ() << " nu " << state.getNU() << "\n";

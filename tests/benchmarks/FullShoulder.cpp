@@ -9,11 +9,11 @@
 // the two costs. The passive dampings are those of examples/shoulder (x10).
 // Run: SHELLMUSCLE_CACHE_DIR=build/muscle_cache build/bin/bench_FullShoulder
 
-#include <shellmuscle/bodies/model/DefaultGirdleMusclePaths.h>
 #include <shellmuscle/bodies/model/DefaultMuscles.h>
 #include <shellmuscle/bodies/model/MuscleDefinitionFile.h>
 #include <shellmuscle/bodies/skeleton/FullShoulderModel.h>
 #include <shellmuscle/controllers/actuators/CompositeActuatorModel.h>
+#include <shellmuscle/controllers/actuators/GirdleStandIns.h>
 #include <shellmuscle/controllers/actuators/LineMuscleActuatorModel.h>
 #include <shellmuscle/controllers/actuators/ShellMuscleActuatorModel.h>
 #include <shellmuscle/controllers/forward/ForwardController.h>
@@ -45,12 +45,7 @@ struct HoldRun {
 HoldRun runFullShoulder(bool surface) {
     FullShoulderOptions options;
     options.surfaceMuscles = surface;
-    PassiveStabilizerParameters& passive = options.skeleton.passive;
-    passive.sternoclavicular.damping_Nmsprad *= 10;
-    passive.acromioclavicular.damping_Nmsprad *= 10;
-    passive.glenohumeral.damping_Nmsprad *= 10;
-    passive.glenohumeralTranslation.damping_Nspm *= 10;
-    passive.scapulothoracicContact.dissipation_spm *= 10;
+    options.skeleton.passive = options.skeleton.passive.withDampingScaledBy(10);
     auto model = FullShoulderModel::makeDefault(options);
     const ShoulderModelDescription& description = model->getDescription();
     LineMuscleActuatorModel lines(model->getMatterSubsystem(),
@@ -67,10 +62,7 @@ HoldRun runFullShoulder(bool surface) {
         m.maxForce_N = force_N;
         lines.addMuscle(m);
     };
-    for (const MusclePathDescription& path : makeDefaultGirdleMusclePaths(description))
-        addLine(path.name, path.pathPoints.front().bone, path.pathPoints.front().p_B_m,
-                path.pathPoints.back().bone, path.pathPoints.back().p_B_m,
-                path.maxIsometricForce_N);
+    addDefaultGirdleStandIns(*model, lines);
     if (!surface) {
         const std::vector<GeneratedMuscle> muscles = loadDefaultMuscles(description);
         const std::vector<MuscleSegmentDefinition> definitions =

@@ -9,11 +9,11 @@
 //   scapula gliding on the thorax by a third of the elevation: the humerus and the scapula
 //   follow their targets within the full-shoulder issue's trial bounds.
 
-#include <shellmuscle/bodies/model/DefaultGirdleMusclePaths.h>
 #include <shellmuscle/bodies/skeleton/FullShoulderModel.h>
 #include <shellmuscle/bodies/skeleton/SurfaceMuscles.h>
 #include <shellmuscle/controllers/activities/FullShoulderOutputs.h>
 #include <shellmuscle/controllers/actuators/CompositeActuatorModel.h>
+#include <shellmuscle/controllers/actuators/GirdleStandIns.h>
 #include <shellmuscle/controllers/actuators/LineMuscleActuatorModel.h>
 #include <shellmuscle/controllers/actuators/ShellMuscleActuatorModel.h>
 #include <shellmuscle/controllers/forward/ForwardController.h>
@@ -120,26 +120,11 @@ TEST(FullShoulderJoint, FreeGirdleWithPhysiologicalMusclesTracksSixtyDegrees) {
     FullShoulderOptions options;
     options.physiologicalStrength = true;
     options.sigmaMax_Pa = kPhysiologicalSigmaMax_Pa;
-    PassiveStabilizerParameters& passive = options.skeleton.passive;
-    passive.sternoclavicular.damping_Nmsprad *= 10;
-    passive.acromioclavicular.damping_Nmsprad *= 10;
-    passive.glenohumeral.damping_Nmsprad *= 10;
-    passive.glenohumeralTranslation.damping_Nspm *= 10;
-    passive.scapulothoracicContact.dissipation_spm *= 10;
+    options.skeleton.passive = options.skeleton.passive.withDampingScaledBy(10);
     auto model = FullShoulderModel::makeDefault(options);
     LineMuscleActuatorModel lines(model->getMatterSubsystem(),
                                   model->updSkeleton().updForceSubsystem());
-    for (const MusclePathDescription& path :
-         makeDefaultGirdleMusclePaths(model->getDescription(), 1)) {
-        LineMuscle m;
-        m.name = path.name;
-        m.originBody = model->getBodyIndex(path.pathPoints.front().bone);
-        m.p_AO_m = toVec3(path.pathPoints.front().p_B_m);
-        m.insertionBody = model->getBodyIndex(path.pathPoints.back().bone);
-        m.p_BI_m = toVec3(path.pathPoints.back().p_B_m);
-        m.maxForce_N = path.maxIsometricForce_N;
-        lines.addMuscle(m);
-    }
+    addDefaultGirdleStandIns(*model, lines);
     SimTK::State state = model->initializeState();
     {
         // passive settling: every excitation 0 for 1 s

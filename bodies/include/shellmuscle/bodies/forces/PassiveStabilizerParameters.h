@@ -67,17 +67,19 @@ struct PassiveStabilizerParameters {
     GlenohumeralTranslationParameters glenohumeralTranslation;
     ScapulothoracicContactParameters scapulothoracicContact;
 
-    /// The same stiffnesses with every damping coefficient set to zero (capsules, GH spring,
-    /// contact). Ligament damping lives in the model description.
-    PassiveStabilizerParameters withoutDamping() const {
+    /// The same stiffnesses with every damping coefficient (capsules, GH spring, contact)
+    /// multiplied by `factor` (>= 0). Ligament damping lives in the model description.
+    PassiveStabilizerParameters withDampingScaledBy(double factor) const {
         PassiveStabilizerParameters p = *this;
-        p.sternoclavicular.damping_Nmsprad = 0;
-        p.acromioclavicular.damping_Nmsprad = 0;
-        p.glenohumeral.damping_Nmsprad = 0;
-        p.glenohumeralTranslation.damping_Nspm = 0;
-        p.scapulothoracicContact.dissipation_spm = 0;
+        p.sternoclavicular.damping_Nmsprad *= factor;
+        p.acromioclavicular.damping_Nmsprad *= factor;
+        p.glenohumeral.damping_Nmsprad *= factor;
+        p.glenohumeralTranslation.damping_Nspm *= factor;
+        p.scapulothoracicContact.dissipation_spm *= factor;
         return p;
     }
+    /// The same stiffnesses with every damping coefficient set to zero.
+    PassiveStabilizerParameters withoutDamping() const { return withDampingScaledBy(0); }
 };
 
 }  // namespace shellmuscle
