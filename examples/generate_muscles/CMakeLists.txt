@@ -1,6 +1,6 @@
 # shellmuscle-generate-muscles: generates the default model's surface muscles and writes .vtp files.
 add_executable(shellmuscle-generate-muscles main.cpp)
-target_link_libraries(shellmuscle-generate-muscles PRIVATE ShellMuscle::bodies shellmuscle_example_cli)
+target_link_libraries(shellmuscle-generate-muscles PRIVATE ShellMuscle::bodies shellmuscle_app shellmuscle_example_cli)
 install(TARGETS shellmuscle-generate-muscles RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 if(SHELLMUSCLE_BUILD_TESTS)

@@ -3,6 +3,7 @@
 // deep they cut through bone. See README.md.
 
 #include <shellmuscle/Error.h>
+#include <shellmuscle/app/ShoulderPicture.h>
 #include <shellmuscle/bodies/mesh/VtpWriter.h>
 #include <shellmuscle/bodies/model/DefaultMuscles.h>
 #include <shellmuscle/bodies/model/DefaultShoulderModel.h>
@@ -63,13 +64,64 @@ void writeStraightLines(const std::string& path, const MuscleGenerator& generato
         .write(path);
 }
 
+// The rest surface as a triangle grid of n x m points.
+TriangleMesh tessellate(const BSplineSurface& s, int n, int m) {
+    const std::vector<double>& ku = s.getKnotsU().getKnots();
+    const std::vector<double>& kv = s.getKnotsV().getKnots();
+    TriangleMesh mesh;
+    mesh.vertices_m.resize(3, n * m);
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < m; ++j)
+            mesh.vertices_m.col(i * m + j) =
+                s.calcPoint(ku.front() + (ku.back() - ku.front()) * i / (n - 1),
+                            kv.front() + (kv.back() - kv.front()) * j / (m - 1));
+    mesh.triangles.resize(3, 2 * (n - 1) * (m - 1));
+    int t = 0;
+    for (int i = 0; i + 1 < n; ++i)
+        for (int j = 0; j + 1 < m; ++j) {
+            const int a = i * m + j, b = a + m;
+            mesh.triangles.col(t++) << a, b, b + 1;
+            mesh.triangles.col(t++) << a, b + 1, a + 1;
+        }
+    return mesh;
+}
+
+// Front, side, back and top pictures of the bones and the rest surfaces, each muscle in its own
+// colour of the activation scale (by its place in the list).
+void writePictures(const std::string& folder, const ShoulderModelDescription& model,
+                   const std::vector<GeneratedMuscle>& muscles) {
+    app::ShoulderScene scene;
+    for (const auto& b : model.bones) {
+        if (b.mesh.getNumTriangles() == 0)
+            continue;
+        TriangleMesh mesh = b.mesh;
+        mesh.vertices_m = (b.X_TB.linear() * mesh.vertices_m).colwise() + b.X_TB.translation();
+        scene.bones.push_back(std::move(mesh));
+    }
+    for (size_t k = 0; k < muscles.size(); ++k) {
+        scene.muscles.push_back(tessellate(*muscles[k].restSurface, 41, 21));
+        scene.muscleValues.push_back(Eigen::VectorXd::Constant(
+            scene.muscles.back().getNumVertices(),
+            muscles.size() > 1 ? double(k) / double(muscles.size() - 1) : 0.5));
+        scene.muscleNames.push_back(muscles[k].name);
+    }
+    std::vector<app::PictureView> views = app::makeShoulderViews(false);
+    views.push_back({"back", Eigen::Vector3d(-1, 0, 0.35).normalized(), Eigen::Vector3d::UnitY()});
+    views.push_back({"top", Eigen::Vector3d(0, 1, 0), -Eigen::Vector3d::UnitX()});
+    std::filesystem::create_directories(folder);
+    for (const auto& view : views)
+        app::writeShoulderPicture(scene, view,
+                                  (std::filesystem::path(folder) / (view.name + ".png")).string());
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
     std::string out = "generated_muscles";
     bool noCache = false, noFiles = false, fitOnly = false;
     double tautness = -1, pressure = -1, sheetThickness = -1, contactSmoothing = -1;
-    bool lineSearch = false, curvatureTangent = false;
+    bool lineSearch = false, curvatureTangent = false, pictures = false;
+    std::vector<std::string> names;
     // The overrides of generator options apply only when given; --help shows the generator's
     // defaults.
     const MuscleGeneratorOptions defaults = DefaultMuscleOptions().generator;
@@ -102,6 +154,10 @@ int main(int argc, char** argv) {
             ->default_str(shown(defaults.contactSmoothingWidth_m));
         app.add_flag("--curvature-tangent", curvatureTangent,
                      "contact tangent with the obstacle's curvature");
+        app.add_option("--muscle", names, "generate only this muscle (repeatable)")
+            ->type_name("NAME");
+        app.add_flag("--pictures", pictures,
+                     "also write DIR/pictures/{front,side,back,top}.png of the bones and sheets");
     };
     const int status = examples::parseCommandLine(
         argc, argv, "shellmuscle-generate-muscles",
@@ -134,6 +190,7 @@ int main(int argc, char** argv) {
             options.generator.contactCurvatureTangent = true;
         if (lineSearch)
             options.generator.backtracking = true;
+        options.muscleNames = names;
         const std::vector<GeneratedMuscle> muscles = loadDefaultMuscles(model, options);
         const MuscleGenerator generator(makeMuscleGeneratorBones(model), options.generator);
         std::printf("%-18s %5s %8s %9s %9s %8s %9s %9s %7s %6s\n", "muscle", "ctrl", "attach_mm",
@@ -147,6 +204,8 @@ int main(int argc, char** argv) {
                         q.maxCurvature_per_m, 1e3 * q.straightLineMaxDepth_m,
                         1e3 * m.restFibreLength_m[m.restFibreLength_m.size() / 2], m.totalTime_s,
                         m.releasedLoadFactor);
+            if (q.maxPenetration_m > 5e-4)
+                std::printf("  deepest in %s\n", q.deepestBone.c_str());
             if (!m.mechanicsConverged && !m.mechanicsMessage.empty())
                 std::printf("  %s\n", m.mechanicsMessage.c_str());
         }
@@ -170,6 +229,8 @@ int main(int argc, char** argv) {
         }
         writeStraightLines((std::filesystem::path(out) / "straight_lines.vtp").string(), generator,
                            muscles);
+        if (pictures)
+            writePictures((std::filesystem::path(out) / "pictures").string(), model, muscles);
         std::printf("wrote %zu muscles, the bones and straight_lines.vtp to %s\n", muscles.size(),
                     std::filesystem::absolute(out).string().c_str());
         return 0;

@@ -74,6 +74,11 @@ void addFlags(CLI::App& app, Arguments& a) {
     app.add_option("--accuracy", s.integratorAccuracy, "RK-Merson accuracy of the controller")
         ->check(examples::strictlyBetween(0, 1));
     app.add_option("--sigma-max", s.sigmaMax_Pa, "maximum isometric stress of every muscle (Pa)");
+    app.add_option("--muscles", s.muscles.muscleNames,
+                   "default model: the muscles of every case (comma-separated; default the "
+                   "rotator cuff and deltoid; the transfers need the pectoralis major's parts)")
+        ->delimiter(',')
+        ->type_name("NAMES");
     app.add_option("--threads", s.threads, "threads per case for the muscles' per-step work")
         ->check(examples::integerBetween(1, 256));
     app.add_option("--rom-tolerance", s.romTolerance_m,
@@ -117,6 +122,12 @@ std::string makeSharedFlags(const Arguments& a) {
              q(s.trialDirectory) + " --accuracy " + format(s.integratorAccuracy) + " --sigma-max " +
              format(s.sigmaMax_Pa) + " --threads " + std::to_string(s.threads) + " --model " +
              q(s.model) + " --rom-tolerance " + format(s.romTolerance_m);
+    if (!s.muscles.muscleNames.empty()) {
+        std::string names;
+        for (const std::string& n : s.muscles.muscleNames)
+            names += (names.empty() ? "" : ",") + n;
+        flags += " --muscles " + q(names);
+    }
     if (s.allowMissingMuscles)
         flags += " --allow-missing";
     if (!s.trialModelLandmarks)

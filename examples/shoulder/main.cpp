@@ -16,6 +16,7 @@
 
 #include "ExampleCommandLine.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -58,6 +59,7 @@ struct Arguments {
     double lineStrengthScale = 1;
     bool girdleLines = true;
     int girdleLinesPerMuscle = 1;
+    std::vector<std::string> surfaceGirdle;
     bool muscles = true;
     bool lineMuscles = false;
 };
@@ -152,6 +154,12 @@ void addFlags(CLI::App& app, Arguments& a) {
     app.add_option("--girdle-lines-per-muscle", a.girdleLinesPerMuscle,
                    "lines per scapulothoracic stand-in, spread over its attachment areas")
         ->check(examples::between(1, 16));
+    app.add_option("--surface-girdle", a.surfaceGirdle,
+                   "these girdle stand-ins (serratus_anterior_upper, serratus_anterior_lower, "
+                   "rhomboids, pectoralis_minor; 'all' for the four) replaced by their surface "
+                   "sheets (the trapezius and levator stay lines)")
+        ->delimiter(',')
+        ->type_name("STAND_INS");
     app.add_flag("--line-muscles", a.lineMuscles,
                  "the seven muscles as straight lines between the centres of their attachment "
                  "curves (maximum force PCSA x 0.35 MPa) instead of surface muscles");
@@ -315,6 +323,21 @@ int run(const Arguments& args) {
     passive.acromioclavicular.neutralZone_rad = args.girdleNeutralZone_deg * M_PI / 180;
     if (args.ghBall)
         options.skeleton.glenohumeralJoint = GlenohumeralJointType::Ball;
+    std::vector<std::string> omittedStandIns;
+    if (!args.surfaceGirdle.empty()) {
+        options.muscleNames = getDefaultCuffAndDeltoidMuscleNames();
+        const bool all = args.surfaceGirdle == std::vector<std::string>{"all"};
+        for (const auto& [standIn, sheets] : getDefaultGirdleSheetsReplacing())
+            if (all || std::find(args.surfaceGirdle.begin(), args.surfaceGirdle.end(), standIn) !=
+                           args.surfaceGirdle.end()) {
+                omittedStandIns.push_back(standIn);
+                options.muscleNames.insert(options.muscleNames.end(), sheets.begin(), sheets.end());
+            }
+        if (!all && omittedStandIns.size() != args.surfaceGirdle.size())
+            throw Error(
+                "--surface-girdle: a name is not one of serratus_anterior_upper, "
+                "serratus_anterior_lower, rhomboids, pectoralis_minor, all");
+    }
     auto model = FullShoulderModel::makeDefault(options);
     // line-muscle stand-ins of the scapulothoracic muscles
     std::unique_ptr<LineMuscleActuatorModel> lines;
@@ -325,7 +348,10 @@ int run(const Arguments& args) {
         const ShoulderModelDescription& description = model->getDescription();
         const std::vector<MuscleSegmentDefinition> definitions =
             MuscleDefinitionFile::read(findDefaultMuscleDefinitionFile(), description);
-        for (const GeneratedMuscle& g : loadDefaultMuscles(description)) {
+        DefaultMuscleOptions selected;
+        selected.muscleNames = options.muscleNames.empty() ? getDefaultCuffAndDeltoidMuscleNames()
+                                                           : options.muscleNames;
+        for (const GeneratedMuscle& g : loadDefaultMuscles(description, selected)) {
             LineMuscle m;
             m.name = g.name;
             m.originBody = model->getBodyIndex(g.originBone);
@@ -341,7 +367,8 @@ int run(const Arguments& args) {
         }
     }
     if (args.girdleLines)
-        addDefaultGirdleStandIns(*model, *lines, args.girdleLinesPerMuscle, args.lineStrengthScale);
+        addDefaultGirdleStandIns(*model, *lines, args.girdleLinesPerMuscle, args.lineStrengthScale,
+                                 omittedStandIns);
     SimTK::State state = model->initializeState();
     std::cout << "built in " << seconds(t0) << " s, " << model->getMuscles().getNumMuscles()
               << " muscles, nq " << state.getNQ() << " nu " << state.getNU() << "\n";

@@ -64,7 +64,9 @@ HoldRun runFullShoulder(bool surface) {
     };
     addDefaultGirdleStandIns(*model, lines);
     if (!surface) {
-        const std::vector<GeneratedMuscle> muscles = loadDefaultMuscles(description);
+        DefaultMuscleOptions selected;
+        selected.muscleNames = getDefaultCuffAndDeltoidMuscleNames();
+        const std::vector<GeneratedMuscle> muscles = loadDefaultMuscles(description, selected);
         const std::vector<MuscleSegmentDefinition> definitions =
             MuscleDefinitionFile::read(findDefaultMuscleDefinitionFile(), description);
         for (const GeneratedMuscle& g : muscles) {

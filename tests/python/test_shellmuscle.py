@@ -12,6 +12,7 @@ import shellmuscle
 BUILT_IN = ["abduction", "frontal_abduction", "forward_flexion", "external_rotation",
             "internal_rotation", "comb_hair", "drink", "reach_forward", "reach_across",
             "back_pocket"]
+# the muscles of a run on the default model (getDefaultCuffAndDeltoidMuscleNames)
 DEFAULT_MUSCLES = ["supraspinatus", "infraspinatus", "teres_minor", "subscapularis",
                    "deltoid_anterior", "deltoid_middle", "deltoid_posterior"]
 # the anatomical ranges every activity stays within (ShoulderActivity.h)
@@ -37,7 +38,9 @@ def test_activities_are_the_built_in_library_within_anatomical_ranges():
 
 def test_default_model_lists_muscles_and_humerus_landmarks():
     model = shellmuscle.describe_model("default")
-    assert model["muscles"] == DEFAULT_MUSCLES
+    assert model["run_muscles"] == DEFAULT_MUSCLES
+    assert set(DEFAULT_MUSCLES) < set(model["muscles"])
+    assert {"serratus_anterior_inferior", "latissimus_dorsi_middle"} <= set(model["muscles"])
     assert {"thorax", "clavicle", "scapula", "humerus", "forearm"} <= set(model["bones"])
     assert {"EM", "EL"} <= set(model["landmarks"]["humerus"])
     text = shellmuscle.model_info("default")

@@ -5,7 +5,9 @@
 // - bookkeeping: a paralysed infraspinatus adds no active force (insertion force at activation 1
 //   minus at the minimum, rest posture), a torn supraspinatus is not in the muscle subsystem
 //   (applies no force on the humerus), the muscles regenerated for the reverse arthroplasty
-//   penetrate the moved bones by <= 0.5 mm;
+//   penetrate the moved bones by <= 0.5 mm, each transferred pectoralis-major part's insertion
+//   curve lies on the subscapularis footprint (<= 1 mm) and its regenerated sheet penetrates by
+//   <= 0.5 mm;
 // - rsa_moment_arm: the middle deltoid's abduction moment arm about the COR (straight line from
 //   the centroid of its origin curve to that of its insertion curve, scapular plane, no wrapping)
 //   at 30, 60 and 90 deg is longer with the reverse arthroplasty;
@@ -15,11 +17,12 @@
 //   massive tear), each tear (SSP, SSP+ISP, SSP+SSC, massive)
 //   lowers the range of flexion reached (ScenarioStudy's rule: EM and EL within 5 mm), the
 //   prosthesis restores part of it (SSP, massive), an SSC tear raises the mean SSP activation and
-//   lowers the ISP's; the means are over the control steps at which both cases track. About ten
-//   minutes on two cores; not a ctest (ctest runs bookkeeping and rsa_moment_arm).
-// - pending: rows that need what the reduced default shoulder lacks (the pectoralis major for the
-//   transfers, the free scapula and a serratus anterior for winging); they report "needs ..." and
-//   do not pass.
+//   lowers the ISP's, and after either pectoralis-major transfer (clavicular, sternal part) both
+//   means lie between the torn and the healthy shoulder's; the means are over the control steps
+//   at which the compared cases track. About fifteen minutes on two cores; not a ctest (ctest
+//   runs bookkeeping and rsa_moment_arm).
+// - pending: rows that need what the reduced default shoulder lacks (the free scapula for
+//   winging); they report "needs ..." and do not pass.
 // The study's cases are written to $TMPDIR/shellmuscle-verify-scenarios (regenerated muscles in
 // the muscle cache).
 
@@ -50,6 +53,21 @@ namespace {
 
 constexpr double kMaxActiveForceOfParalysed_N = 0.5;  // the muscles solve to 5e-4 relative
 constexpr double kMaxRegeneratedPenetration_m = 0.5e-3;
+constexpr double kMaxTransferFootprintDistance_m = 1e-3;
+
+// Distance (m) from x to the polyline through the columns of p.
+double calcDistanceToPolyline_m(const Eigen::Vector3d& x, const Eigen::Matrix3Xd& p) {
+    double best = INFINITY;
+    for (int k = 0; k + 1 < p.cols(); ++k) {
+        const Eigen::Vector3d a = p.col(k), d = p.col(k + 1) - a;
+        const double t =
+            d.squaredNorm() > 0 ? std::clamp((x - a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
+        best = std::min(best, (a + t * d - x).norm());
+    }
+    if (p.cols() == 1)
+        best = (p.col(0) - x).norm();
+    return best;
+}
 
 // A row that passes when computed > lower (a directional finding): relError = lower / computed.
 Row exceeds(const std::string& check, double lower, double computed) {
@@ -78,6 +96,21 @@ Row needs(const std::string& check, const std::string& what) {
 
 const ScenarioInputs& getInputs() {
     static const ScenarioInputs inputs = makeDefaultScenarioInputs();
+    return inputs;
+}
+
+// The reduced shoulder's muscles and the pectoralis major's three parts: the transfers' set.
+DefaultMuscleOptions makePectoralisSet() {
+    DefaultMuscleOptions o;
+    o.muscleNames = getDefaultCuffAndDeltoidMuscleNames();
+    for (const char* n :
+         {"pectoralis_major_clavicular", "pectoralis_major_sternal", "pectoralis_major_costal"})
+        o.muscleNames.push_back(n);
+    return o;
+}
+
+const ScenarioInputs& getPectoralisInputs() {
+    static const ScenarioInputs inputs = makeDefaultScenarioInputs(makePectoralisSet());
     return inputs;
 }
 
@@ -153,7 +186,8 @@ std::vector<Row> bookkeepingChecks(const Options&) {
             found += model->getMuscles().getMuscle(m).getName() == "supraspinatus";
         rows.push_back(
             match("torn supraspinatus: muscles named so on the humerus", 0, found, 0, 1));
-        rows.push_back(match("torn supraspinatus: muscles kept", 6,
+        rows.push_back(match("torn supraspinatus: muscles kept",
+                             static_cast<double>(in.muscles.size()) - 1,
                              model->getMuscles().getNumMuscles(), 0, 1));
     }
     {
@@ -185,6 +219,43 @@ std::vector<Row> bookkeepingChecks(const Options&) {
                                    calcPassiveForce_N(*healthyModel, part),
                                    calcPassiveForce_N(*rsaModel, part)));
         }
+    }
+    // the transfers: each moved part regenerated onto the subscapularis footprint
+    const ScenarioInputs& withPectoralis = getPectoralisInputs();
+    const GeneratedMuscle* ssc = nullptr;
+    for (const GeneratedMuscle& g : withPectoralis.muscles)
+        if (g.name == "subscapularis")
+            ssc = &g;
+    if (!ssc)
+        throw Error("no subscapularis among the scenario muscles");
+    for (const char* name : {"transfer_pmc", "transfer_pms"}) {
+        const ScenarioModel moved = applyScenario(Scenario::makePredefined(name), withPectoralis);
+        const MuscleBoneSet bones(makeMuscleGeneratorBones(moved.description));
+        if (moved.transferredMuscles.empty())
+            throw Error(std::string(name) + ": no muscle transferred");
+        for (const std::string& muscle : moved.transferredMuscles)
+            for (const GeneratedMuscle& g : moved.muscles)
+                if (g.name == muscle) {
+                    // the regenerated sheet's insertion edge (u = 1) against the footprint
+                    const BSplineSurface& s = *g.restSurface;
+                    const std::vector<double>& ku = s.getKnotsU().getKnots();
+                    const std::vector<double>& kv = s.getKnotsV().getKnots();
+                    double worst_m = 0;
+                    for (int k = 0; k <= 20; ++k) {
+                        const double v = kv.front() + (kv.back() - kv.front()) * k / 20;
+                        worst_m =
+                            std::max(worst_m, calcDistanceToPolyline_m(s.calcPoint(ku.back(), v),
+                                                                       ssc->insertionCurve_G));
+                    }
+                    rows.push_back(bound(std::string(name) + ": " + muscle +
+                                             " insertion edge, farthest point from the SSC "
+                                             "footprint (m)",
+                                         kMaxTransferFootprintDistance_m, worst_m));
+                    rows.push_back(bound(
+                        std::string(name) + ": " + muscle + " regenerated, largest penetration (m)",
+                        kMaxRegeneratedPenetration_m,
+                        MuscleGenerationMetrics::calc(g, bones).maxPenetration_m));
+                }
     }
     return rows;
 }
@@ -222,9 +293,15 @@ std::vector<Row> momentArmChecks(const Options&) {
     return rows;
 }
 
-StudySettings makeStudySettings() {
+// The study's settings; `pectoralis`: the cases of the transfer rows, with the pectoralis major
+// in every case (healthy, torn and transferred alike), in their own folder.
+StudySettings makeStudySettings(bool pectoralis = false) {
     StudySettings s;
-    s.out = (std::filesystem::temp_directory_path() / "shellmuscle-verify-scenarios").string();
+    s.out = (std::filesystem::temp_directory_path() /
+             (pectoralis ? "shellmuscle-verify-scenarios-pm" : "shellmuscle-verify-scenarios"))
+                .string();
+    if (pectoralis)
+        s.muscles = makePectoralisSet();
     s.activities = {"flexion"};
     s.angle_deg = 90;
     s.duration_s = 3;
@@ -232,16 +309,17 @@ StudySettings makeStudySettings() {
 }
 
 // The case's result, run once per process.
-const StudyCaseResult& runCase(const std::string& scenario) {
-    static std::map<std::string, StudyCaseResult> results;
-    const auto it = results.find(scenario);
+const StudyCaseResult& runCase(const std::string& scenario, bool pectoralis = false) {
+    static std::map<std::pair<std::string, bool>, StudyCaseResult> results;
+    const auto it = results.find({scenario, pectoralis});
     if (it != results.end())
         return it->second;
-    const StudyCaseResult r = runStudyCase({scenario, "flexion", "default"}, makeStudySettings());
-    std::cerr << "scenarios: " << scenario
+    const StudyCaseResult r =
+        runStudyCase({scenario, "flexion", "default"}, makeStudySettings(pectoralis));
+    std::cerr << "scenarios: " << scenario << (pectoralis ? " (with the pectoralis major)" : "")
               << " flexion: " << (r.completed ? "completed" : "INCOMPLETE " + r.stopReason)
               << ", range of motion " << r.rangeOfMotion_deg << " deg, " << r.wallTime_s << " s\n";
-    return results[scenario] = r;
+    return results[{scenario, pectoralis}] = r;
 }
 
 // Means of `column` in cases a and b over the control steps at which both track EM and EL within
@@ -265,6 +343,36 @@ std::pair<double, double> calcMeansWhileBothTrack(const std::string& a, const st
             vb.push_back(xb[i]);
         }
     return {calcMeanSdMax(va).mean, calcMeanSdMax(vb).mean};
+}
+
+// Means of `column` in each case over the control steps at which every case tracks EM and EL.
+std::vector<double> calcMeansWhileAllTrack(const std::vector<std::string>& cases,
+                                           const std::string& column, bool pectoralis) {
+    const StudySettings settings = makeStudySettings(pectoralis);
+    const double tolerance_mm = 1e3 * settings.romTolerance_m;
+    std::vector<std::vector<double>> x, em, el;
+    size_t n = SIZE_MAX;
+    for (const std::string& c : cases) {
+        if (!runCase(c, pectoralis).completed)
+            throw Error("case " + c + " did not complete: " + runCase(c, pectoralis).stopReason);
+        x.push_back(readStudyCaseColumn({c, "flexion", "default"}, settings, column));
+        em.push_back(readStudyCaseColumn({c, "flexion", "default"}, settings, "EM_error_mm"));
+        el.push_back(readStudyCaseColumn({c, "flexion", "default"}, settings, "EL_error_mm"));
+        n = std::min(n, x.back().size());
+    }
+    std::vector<std::vector<double>> kept(cases.size());
+    for (size_t i = 0; i < n; ++i) {
+        bool all = true;
+        for (size_t c = 0; c < cases.size(); ++c)
+            all = all && std::max(em[c][i], el[c][i]) <= tolerance_mm;
+        if (all)
+            for (size_t c = 0; c < cases.size(); ++c)
+                kept[c].push_back(x[c][i]);
+    }
+    std::vector<double> means;
+    for (const std::vector<double>& k : kept)
+        means.push_back(calcMeanSdMax(k).mean);
+    return means;
 }
 
 std::vector<Row> studyChecks(const Options&) {
@@ -306,18 +414,35 @@ std::vector<Row> studyChecks(const Options&) {
         rows.push_back(bound("flexion, while both track: mean ISP activation, tear_ssc < healthy",
                              healthy, torn));
     }
+    // after a pectoralis-major transfer the SSC tear's compensation moves back toward healthy:
+    // each mean between the torn and the healthy shoulder's, over the steps all three track (the
+    // three with the pectoralis major)
+    for (const char* transfer : {"transfer_pmc", "transfer_pms"})
+        for (const char* muscle : {"supraspinatus", "infraspinatus"}) {
+            const std::vector<double> m = calcMeansWhileAllTrack(
+                {"healthy", "tear_ssc", transfer}, std::string("activation_") + muscle, true);
+            const double lo = std::min(m[0], m[1]), hi = std::max(m[0], m[1]);
+            Row row;
+            row.check = std::string("flexion, while all track: mean ") + muscle +
+                        " activation, with the pectoralis major: " + transfer +
+                        " between tear_ssc and healthy (" + std::to_string(m[1]) + ", " +
+                        std::to_string(m[0]) + ")";
+            row.reference = 0.5 * (lo + hi);
+            row.computed = m[2];
+            row.tolerance = 0.5 * (hi - lo);
+            row.relError =
+                row.tolerance > 0 ? std::abs(m[2] - row.reference) / row.tolerance : INFINITY;
+            row.passed = m[2] > lo && m[2] < hi;
+            row.status = row.passed ? "pass" : "FAIL";
+            rows.push_back(row);
+        }
     return rows;
 }
 
 std::vector<Row> pendingChecks(const Options&) {
-    const std::string pm =
-        "a pectoralis major (the default model has none; the thoracoscapular model's three "
-        "segments on the reduced shoulder)";
-    return {needs("transferred pectoralis major: insertion on the SSC footprint (<= 1 mm)", pm),
-            needs("SSC tear -> transfers: SSP activation between torn and healthy", pm),
-            needs("SSC tear -> transfers: ISP activation between torn and healthy", pm),
-            needs("serratus anterior paralysis: scapular winging angle up",
-                  "the free scapula (FullShoulderModel) and a serratus anterior muscle")};
+    return {needs("serratus anterior paralysis: scapular winging angle up",
+                  "the free scapula (FullShoulderModel) under control with the serratus "
+                  "anterior's surface sheets")};
 }
 
 SHELLMUSCLE_VERIFY_CHECK("scenarios", "bookkeeping", bookkeepingChecks);

@@ -10,6 +10,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <optional>
 #include <sstream>
 
 #include <unistd.h>
@@ -154,16 +156,67 @@ std::string findDefaultMuscleDefinitionFile() {
     return (fs::path(findDefaultShoulderModelDirectory()) / "muscles.json").string();
 }
 
+std::vector<std::string> getDefaultCuffAndDeltoidMuscleNames() {
+    return {"supraspinatus",    "infraspinatus",  "teres_minor",      "subscapularis",
+            "deltoid_anterior", "deltoid_middle", "deltoid_posterior"};
+}
+
 std::vector<GeneratedMuscle> loadDefaultMuscles(const ShoulderModelDescription& model,
                                                 const DefaultMuscleOptions& options) {
     const std::string folder = findDefaultShoulderModelDirectory();
     const std::string definitionPath = (fs::path(folder) / "muscles.json").string();
     const std::string definitions = readText(definitionPath);
     const std::string modelText = readText((fs::path(folder) / "model.json").string());
-    return generateMusclesCached(
-        "default_muscles", modelText + "\n" + definitions,
-        [&] { return MuscleDefinitionFile::parse(definitions, definitionPath, model); },
-        [&] { return makeMuscleGeneratorBones(model); }, options);
+    // the whole file is validated (errors with their JSON path) before anything is generated,
+    // and only once, however many muscles miss the cache
+    std::optional<std::vector<MuscleSegmentDefinition>> parsed;
+    std::optional<std::vector<MuscleGeneratorBone>> bones;
+    auto getParsed = [&]() -> const std::vector<MuscleSegmentDefinition>& {
+        if (!parsed)
+            parsed = MuscleDefinitionFile::parse(definitions, definitionPath, model);
+        return *parsed;
+    };
+    const json root = json::parse(definitions, nullptr, false);
+    if (root.is_discarded() || !root.is_object() || !root.contains("muscles") ||
+        !root["muscles"].is_array())
+        getParsed();  // throws, naming what is wrong
+    std::vector<std::string> available;
+    std::map<std::string, std::string> entryText;
+    for (const json& m : root["muscles"]) {
+        if (!m.is_object() || !m.contains("name") || !m["name"].is_string())
+            getParsed();
+        available.push_back(m["name"].get<std::string>());
+        entryText[available.back()] = m.dump();
+    }
+    const std::vector<std::string> names =
+        options.muscleNames.empty() ? available : options.muscleNames;
+    for (const std::string& name : names)
+        if (!entryText.count(name)) {
+            std::string list;
+            for (const std::string& a : available)
+                list += (list.empty() ? "" : ", ") + a;
+            throw Error(definitionPath + ": no muscle named '" + name + "' (it defines " + list +
+                        ")");
+        }
+    std::vector<GeneratedMuscle> out;
+    for (const std::string& name : names) {
+        std::vector<GeneratedMuscle> one = generateMusclesCached(
+            "default_muscle-" + name, modelText + "\n" + entryText[name],
+            [&] {
+                for (const MuscleSegmentDefinition& d : getParsed())
+                    if (d.name == name)
+                        return std::vector<MuscleSegmentDefinition>{d};
+                throw Error(definitionPath + ": no muscle named '" + name + "'");
+            },
+            [&] {
+                if (!bones)
+                    bones = makeMuscleGeneratorBones(model);
+                return *bones;
+            },
+            options);
+        out.push_back(std::move(one.front()));
+    }
+    return out;
 }
 
 std::vector<GeneratedMuscle> generateMusclesCached(

@@ -24,7 +24,8 @@ std::vector<std::string> getStems(MuscleRole role) {
         case MuscleRole::PectoralisMajorClavicular:
             return {"pectoralismajorclavic"};
         case MuscleRole::PectoralisMajorSternal:
-            return {"pectoralismajorthorax", "pectoralismajorstern", "pectoralismajorabdom"};
+            return {"pectoralismajorthorax", "pectoralismajorstern", "pectoralismajorcost",
+                    "pectoralismajorabdom"};
     }
     return {};
 }

@@ -334,7 +334,11 @@ ScenarioInputs makeDefaultScenarioInputs(const DefaultMuscleOptions& muscles) {
     in.keyText = readText((fs::path(folder) / "model.json").string()) + "\n" +
                  readText(findDefaultMuscleDefinitionFile());
     in.definitions = MuscleDefinitionFile::read(findDefaultMuscleDefinitionFile(), in.description);
-    in.muscles = loadDefaultMuscles(in.description, muscles);
+    // the reduced shoulder's muscles unless told (the others of muscles.json are not generated)
+    DefaultMuscleOptions selected = muscles;
+    if (selected.muscleNames.empty())
+        selected.muscleNames = getDefaultCuffAndDeltoidMuscleNames();
+    in.muscles = loadDefaultMuscles(in.description, selected);
     return in;
 }
 

@@ -40,7 +40,12 @@ FullShoulderModel::~FullShoulderModel() = default;
 std::unique_ptr<FullShoulderModel> FullShoulderModel::makeDefault(
     const FullShoulderOptions& options, const DefaultMuscleOptions& muscles) {
     ShoulderModelDescription d = loadDefaultShoulderModel();
-    const std::vector<GeneratedMuscle> generated = loadDefaultMuscles(d, muscles);
+    // the model's muscles only: the others of muscles.json are not generated
+    DefaultMuscleOptions selected = muscles;
+    if (selected.muscleNames.empty())
+        selected.muscleNames = options.muscleNames.empty() ? getDefaultCuffAndDeltoidMuscleNames()
+                                                           : options.muscleNames;
+    const std::vector<GeneratedMuscle> generated = loadDefaultMuscles(d, selected);
     const std::vector<MuscleSegmentDefinition> definitions =
         MuscleDefinitionFile::read(findDefaultMuscleDefinitionFile(), d);
     ShoulderModel::ContactSurfaceMap surfaces = makeSkeletonContactSurfaces(d);

@@ -8,6 +8,7 @@
 #include <shellmuscle/bodies/model/DefaultMuscles.h>
 #include <shellmuscle/bodies/model/DefaultShoulderModel.h>
 #include <shellmuscle/bodies/model/MuscleDefinitionFile.h>
+#include <shellmuscle/bodies/opensim/ImportedSurfaceMuscles.h>
 #include <shellmuscle/bodies/opensim/OpenSimShoulderImporter.h>
 #include <shellmuscle/controllers/activities/ShoulderActivity.h>
 
@@ -15,6 +16,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <sstream>
 
@@ -56,6 +58,15 @@ py::dict describeModel(const std::string& model) {
             muscles.push_back(p.name);
     }
     out["muscles"] = muscles;
+    // the surface muscles a run builds: the default set, or the imported cuff and deltoid paths
+    std::vector<std::string> run;
+    if (model == "default")
+        run = getDefaultCuffAndDeltoidMuscleNames();
+    else
+        for (const std::string& p : getThoracoscapularCuffAndDeltoidPaths())
+            if (std::find(muscles.begin(), muscles.end(), p) != muscles.end())
+                run.push_back(p);
+    out["run_muscles"] = run;
     return out;
 }
 
@@ -224,7 +235,8 @@ PYBIND11_MODULE(shellmuscle, m) {
           "The built-in activities: name, title, description, reference, default duration, "
           "joint ranges (deg).");
     m.def("describe_model", &describeModel, py::arg("model") = "default",
-          "Bones, landmarks per bone and muscles of 'default' or an .osim file.");
+          "Bones, landmarks per bone and muscles of 'default' or an .osim file (run_muscles: "
+          "those a run builds as surface muscles).");
     m.def(
         "model_info",
         [](const std::string& model) {

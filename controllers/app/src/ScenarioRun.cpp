@@ -303,7 +303,9 @@ ScenarioComparison runScenarioComparison(const ScenarioRunOptions& options,
     {
         ScenarioOptions quick;
         quick.regenerate = false;
-        applyScenario(scenario, makeDefaultScenarioInputs(), quick);
+        DefaultMuscleOptions selected;
+        selected.muscleNames = options.run.muscles;
+        applyScenario(scenario, makeDefaultScenarioInputs(selected), quick);
     }
     auto say = [&callbacks](const std::string& m) {
         if (callbacks.message)

@@ -354,7 +354,13 @@ RunOutcome runShoulder(const RunOptions& o, const RunCallbacks& callbacks) {
     } else if (o.scenario.isHealthy()) {
         model = ReducedShoulderModel::makeDefault(modelOptions);
     } else {
-        const ScenarioModel changed = applyScenario(o.scenario, makeDefaultScenarioInputs());
+        // --muscles picks the default muscles the scenario starts from (e.g. the pectoralis
+        // major's parts for a transfer); the scenario's model then holds exactly its muscles
+        DefaultMuscleOptions selected;
+        selected.muscleNames = o.muscles;
+        const ScenarioModel changed =
+            applyScenario(o.scenario, makeDefaultScenarioInputs(selected));
+        modelOptions.muscleNames.clear();
         modelOptions.activationScaleTextures = changed.activationScaleTextures;
         modelOptions.optimalFibreStretch = changed.optimalFibreStretch;
         model = std::make_unique<ReducedShoulderModel>(changed.description, changed.muscles,

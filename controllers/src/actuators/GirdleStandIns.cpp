@@ -3,18 +3,39 @@
 #include <shellmuscle/controllers/actuators/GirdleStandIns.h>
 #include <shellmuscle/simbody/SimbodyEigen.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
 namespace shellmuscle {
 
+std::vector<std::pair<std::string, std::vector<std::string>>> getDefaultGirdleSheetsReplacing() {
+    return {{"serratus_anterior_upper", {"serratus_anterior_superior", "serratus_anterior_middle"}},
+            {"serratus_anterior_lower", {"serratus_anterior_inferior"}},
+            {"rhomboids", {"rhomboid_minor", "rhomboid_major"}},
+            {"pectoralis_minor", {"pectoralis_minor"}}};
+}
+
 void addDefaultGirdleStandIns(const FullShoulderModel& model, LineMuscleActuatorModel& lines,
-                              int linesPerMuscle, double strengthScale) {
+                              int linesPerMuscle, double strengthScale,
+                              const std::vector<std::string>& omitted) {
     if (!std::isfinite(strengthScale) || !(strengthScale >= 0))
         throw Error("addDefaultGirdleStandIns: the strength scale must be finite and >= 0, got " +
                     std::to_string(strengthScale));
-    for (const MusclePathDescription& path :
-         makeDefaultGirdleMusclePaths(model.getDescription(), linesPerMuscle)) {
+    const std::vector<MusclePathDescription> paths =
+        makeDefaultGirdleMusclePaths(model.getDescription(), linesPerMuscle);
+    // a path's muscle: its name, or its name without the "_<k>" of a fan
+    const auto isOf = [linesPerMuscle](const std::string& path, const std::string& muscle) {
+        return linesPerMuscle == 1 ? path == muscle : path.rfind(muscle + "_", 0) == 0;
+    };
+    for (const std::string& name : omitted)
+        if (std::none_of(paths.begin(), paths.end(),
+                         [&](const MusclePathDescription& p) { return isOf(p.name, name); }))
+            throw Error("addDefaultGirdleStandIns: no stand-in named '" + name + "'");
+    for (const MusclePathDescription& path : paths) {
+        if (std::any_of(omitted.begin(), omitted.end(),
+                        [&](const std::string& name) { return isOf(path.name, name); }))
+            continue;
         LineMuscle m;
         m.name = path.name;
         m.originBody = model.getBodyIndex(path.pathPoints.front().bone);

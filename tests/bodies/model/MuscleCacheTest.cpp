@@ -1,8 +1,11 @@
 // The generated-muscle cache (generateMusclesCached): a second call with the same key reads the
 // muscles back from the cache file instead of generating them, with every cached field as it was
-// generated; another generator option is another key.
+// generated; another generator option is another key. loadDefaultMuscles generates and caches
+// only the muscles it is asked for, one cache file each.
 
+#include <shellmuscle/Error.h>
 #include <shellmuscle/bodies/model/DefaultMuscles.h>
+#include <shellmuscle/bodies/model/DefaultShoulderModel.h>
 #include <shellmuscle/contact/SphereContactSurface.h>
 #include <shellmuscle/generation/MuscleGenerator.h>
 
@@ -11,6 +14,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <memory>
@@ -88,4 +92,53 @@ TEST(MuscleCache, ReadsBackWhatItGenerated) {
     generateMusclesCached("wrap", "cache test", definitions, makeBones, options);
     EXPECT_EQ(generated, 2);
     fs::remove_all(dir);
+}
+
+// Two of the default muscles by name (fit only, no mechanics, to keep it fast): they come back in
+// the order asked, and the cache holds one file for each and none for the others.
+TEST(MuscleCache, DefaultMusclesGeneratesOnlyTheNamedOnes) {
+    const fs::path dir =
+        fs::temp_directory_path() / ("shellmuscle-cache-named-" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    DefaultMuscleOptions options;
+    options.cacheDirectory = dir.string();
+    options.generator.runMechanics = false;
+    options.muscleNames = {"coracobrachialis", "teres_minor"};
+    const ShoulderModelDescription model = loadDefaultShoulderModel();
+    const std::vector<GeneratedMuscle> muscles = loadDefaultMuscles(model, options);
+    ASSERT_EQ(muscles.size(), 2u);
+    EXPECT_EQ(muscles[0].name, "coracobrachialis");
+    EXPECT_EQ(muscles[1].name, "teres_minor");
+    std::vector<std::string> files;
+    for (const auto& entry : fs::directory_iterator(dir))
+        files.push_back(entry.path().filename().string());
+    std::sort(files.begin(), files.end());
+    ASSERT_EQ(files.size(), 2u);
+    EXPECT_EQ(files[0].rfind("default_muscle-coracobrachialis-", 0), 0u) << files[0];
+    EXPECT_EQ(files[1].rfind("default_muscle-teres_minor-", 0), 0u) << files[1];
+    // read back from those files: the same surfaces
+    const std::vector<GeneratedMuscle> again = loadDefaultMuscles(model, options);
+    ASSERT_EQ(again.size(), 2u);
+    EXPECT_EQ(
+        (again[1].restSurface->getControlPoints() - muscles[1].restSurface->getControlPoints())
+            .cwiseAbs()
+            .maxCoeff(),
+        0.0);
+    fs::remove_all(dir);
+}
+
+// A name muscles.json does not define is an error naming the file, the name and what it defines.
+TEST(MuscleCache, UnknownDefaultMuscleNameIsAnError) {
+    DefaultMuscleOptions options;
+    options.useCache = false;
+    options.muscleNames = {"deltoid"};
+    try {
+        loadDefaultMuscles(loadDefaultShoulderModel(), options);
+        FAIL() << "no error for an unknown muscle";
+    } catch (const Error& e) {
+        const std::string message = e.what();
+        EXPECT_NE(message.find("muscles.json: no muscle named 'deltoid'"), std::string::npos)
+            << message;
+        EXPECT_NE(message.find("deltoid_anterior"), std::string::npos) << message;
+    }
 }

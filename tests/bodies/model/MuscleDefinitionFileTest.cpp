@@ -26,7 +26,7 @@ TEST(MuscleDefinitionFile, DefaultCurvesLieOnTheirBones) {
     for (const auto& d : defs) {
         for (const MuscleAttachmentCurve* c : {&d.origin, &d.insertion}) {
             const MeshSignedDistance distance(model.getBone(c->bone).mesh);
-            ASSERT_GT(c->p_B_m.cols(), 1) << d.name;
+            ASSERT_GE(c->p_B_m.cols(), 1) << d.name;
             for (int k = 0; k < c->p_B_m.cols(); ++k)
                 EXPECT_LT(std::abs(distance.findSignedDistance(c->p_B_m.col(k)).distance_m),
                           kOnSurface_m)

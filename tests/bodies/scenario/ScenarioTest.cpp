@@ -38,9 +38,15 @@ ScenarioInputs makeInputs(const std::vector<MuscleSegmentDefinition>& definition
     return in;
 }
 
-ScenarioInputs makeDefaultInputs() {
-    return makeInputs(
-        MuscleDefinitionFile::read(findDefaultMuscleDefinitionFile(), loadDefaultShoulderModel()));
+// The default definitions of `names` (the reduced shoulder's by default).
+ScenarioInputs makeDefaultInputs(
+    const std::vector<std::string>& names = getDefaultCuffAndDeltoidMuscleNames()) {
+    std::vector<MuscleSegmentDefinition> defs;
+    for (const MuscleSegmentDefinition& d :
+         MuscleDefinitionFile::read(findDefaultMuscleDefinitionFile(), loadDefaultShoulderModel()))
+        if (contains(names, d.name))
+            defs.push_back(d);
+    return makeInputs(defs);
 }
 
 TEST(MuscleRole, FindsSegmentsOfDefaultAndImportedNames) {
@@ -153,6 +159,7 @@ TEST(ApplyScenario, MissingMuscleIsAnErrorOrANote) {
     const ScenarioModel m = applyScenario(Scenario::makePredefined("paralysis_sa"), in, options);
     ASSERT_EQ(m.notes.size(), 1u);
     EXPECT_NE(m.notes[0].find("no SA muscle"), std::string::npos);
+    // without the pectoralis major there is nothing to transfer
     EXPECT_THROW(applyScenario(Scenario::makePredefined("transfer_pmc"), in), Error);
 }
 
@@ -182,7 +189,7 @@ TEST(ApplyScenario, ReverseArthroplastyMovesTheCentreAndTheHumerus) {
         EXPECT_NEAR(shift.dot(s_T), -13e-3, 1e-12) << b;
         EXPECT_TRUE(d.getBone(b).X_TB.linear().isApprox(d0.getBone(b).X_TB.linear()));
     }
-    // every default muscle inserts on the humerus: all would be regenerated
+    // every muscle of the reduced shoulder inserts on the humerus: all would be regenerated
     EXPECT_EQ(m.staleMuscles.size(), 7u);
     EXPECT_TRUE(m.regeneratedMuscles.empty());
     EXPECT_TRUE(m.reverseArthroplasty);

@@ -23,19 +23,31 @@ struct DefaultMuscleOptions {
     bool useCache = true;
     /// Cache folder; empty = findMuscleCacheDirectory().
     std::string cacheDirectory;
+    /// Muscles to load, by name, in this order; empty = every muscle of muscles.json in the
+    /// file's order.
+    std::vector<std::string> muscleNames;
     MuscleGeneratorOptions generator;
 };
 
-/// Generates (or reads from the cache) every muscle of muscles.json in the default model's
-/// folder against the default model's bones in the rest posture (frame G = thorax T).
+/// The seven muscles of the default model that ReducedShoulderModel and FullShoulderModel use
+/// unless told otherwise: supraspinatus, infraspinatus, teres_minor, subscapularis and the
+/// deltoid's anterior, middle and posterior parts.
+std::vector<std::string> getDefaultCuffAndDeltoidMuscleNames();
+
+/// Generates (or reads from the cache) the muscles of muscles.json in the default model's
+/// folder (all, or options.muscleNames) against the default model's bones in the rest posture
+/// (frame G = thorax T). Each muscle is generated on its own, so that loading some of them does
+/// not generate the others.
 ///
-/// The cache file is `default_muscles-<key>.json` in the cache folder, key = FNV-1a hash of the
-/// text of model.json, muscles.json, the generator options and a format version, so that any
-/// change of the bones, the definitions or the options regenerates. It holds the rest control
+/// Each muscle has its own cache file, `default_muscle-<name>-<key>.json` in the cache folder,
+/// key = FNV-1a hash of the text of model.json, the muscle's entry in muscles.json, the
+/// generator options and a format version, so that any change of the bones, that definition or
+/// the options regenerates it. It holds the rest control
 /// points, knots, attachment curves, fixed control points and rest fibre lengths; a muscle read
 /// from it has no fittedSurface or initial path (they are not cached) and its fibre field is
 /// solved again.
-/// @throws shellmuscle::Error as ModelJson, MuscleDefinitionFile and MuscleGenerator do
+/// @throws shellmuscle::Error as ModelJson, MuscleDefinitionFile and MuscleGenerator do, and for
+///         a name in options.muscleNames that muscles.json does not define
 std::vector<GeneratedMuscle> loadDefaultMuscles(const ShoulderModelDescription& model,
                                                 const DefaultMuscleOptions& options = {});
 

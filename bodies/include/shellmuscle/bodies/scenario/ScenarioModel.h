@@ -96,7 +96,9 @@ ScenarioModel applyScenario(const Scenario& scenario, const ScenarioInputs& inpu
                             const ScenarioOptions& options = {});
 
 /// The default model, its muscle definitions and its generated muscles (loadDefaultMuscles,
-/// cached as `muscles` says), keyed by the text of model.json and muscles.json.
+/// cached as `muscles` says; muscles.muscleNames, else the rotator cuff and deltoid of
+/// getDefaultCuffAndDeltoidMuscleNames(); the transfers need the pectoralis major's parts named
+/// too), keyed by the text of model.json and muscles.json.
 ScenarioInputs makeDefaultScenarioInputs(const DefaultMuscleOptions& muscles = {});
 
 /// The text of a muscle definition (names, bones, every point with 17 digits), for cache keys.

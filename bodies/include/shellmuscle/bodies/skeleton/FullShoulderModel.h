@@ -55,7 +55,9 @@ public:
     ~FullShoulderModel();
 
     /// The default model (loadDefaultShoulderModel(), its meshes' exact signed distances for the
-    /// skeleton) with its default muscles (loadDefaultMuscles(), cached as `muscles` says).
+    /// skeleton) with its default muscles (loadDefaultMuscles(), cached as `muscles` says): those
+    /// of muscles.muscleNames, else of options.muscleNames, else the rotator cuff and deltoid
+    /// (getDefaultCuffAndDeltoidMuscleNames()); only those are generated.
     static std::unique_ptr<FullShoulderModel> makeDefault(const FullShoulderOptions& options = {},
                                                           const DefaultMuscleOptions& muscles = {});
 

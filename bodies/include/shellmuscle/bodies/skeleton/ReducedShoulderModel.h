@@ -68,7 +68,9 @@ public:
     ReducedShoulderModel& operator=(const ReducedShoulderModel&) = delete;
 
     /// The default model (loadDefaultShoulderModel()) with its default muscles
-    /// (loadDefaultMuscles(), cached as DefaultMuscleOptions says).
+    /// (loadDefaultMuscles(), cached as DefaultMuscleOptions says): those of
+    /// muscles.muscleNames, else of options.muscleNames, else the rotator cuff and deltoid
+    /// (getDefaultCuffAndDeltoidMuscleNames()); only those are generated.
     static std::unique_ptr<ReducedShoulderModel> makeDefault(
         const ReducedShoulderOptions& options = {}, const DefaultMuscleOptions& muscles = {});
 

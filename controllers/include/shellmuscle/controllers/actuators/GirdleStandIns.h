@@ -6,14 +6,28 @@
 #include <shellmuscle/bodies/skeleton/FullShoulderModel.h>
 #include <shellmuscle/controllers/actuators/LineMuscleActuatorModel.h>
 
+#include <string>
+#include <utility>
+#include <vector>
+
 namespace shellmuscle {
 
 /// Adds each path of makeDefaultGirdleMusclePaths(model's description, linesPerMuscle) to
 /// `lines` as a LineMuscle between its first and last point, with strengthScale times the path's
-/// maximum isometric force (N). Names as the paths'.
-/// @throws shellmuscle::Error as makeDefaultGirdleMusclePaths, or for strengthScale not finite
-/// and >= 0
+/// maximum isometric force (N). Names as the paths'. The stand-ins named in `omitted` (the
+/// muscle's name, e.g. "rhomboids", for all its lines) are left out: those whose muscle the model
+/// has as surface sheets (getDefaultGirdleSheetsReplacing()).
+/// @throws shellmuscle::Error as makeDefaultGirdleMusclePaths, for strengthScale not finite
+/// and >= 0, or a name in `omitted` that is no stand-in
 void addDefaultGirdleStandIns(const FullShoulderModel& model, LineMuscleActuatorModel& lines,
-                              int linesPerMuscle = 1, double strengthScale = 1);
+                              int linesPerMuscle = 1, double strengthScale = 1,
+                              const std::vector<std::string>& omitted = {});
+
+/// The default model's scapulothoracic surface muscles (muscles.json) that stand for a girdle
+/// stand-in of makeDefaultGirdleMusclePaths: serratus_anterior_superior and _middle for
+/// "serratus_anterior_upper", serratus_anterior_inferior for "serratus_anterior_lower",
+/// rhomboid_minor and rhomboid_major for "rhomboids", pectoralis_minor for "pectoralis_minor".
+/// The trapezius' three parts and the levator scapulae have no sheets yet.
+std::vector<std::pair<std::string, std::vector<std::string>>> getDefaultGirdleSheetsReplacing();
 
 }  // namespace shellmuscle

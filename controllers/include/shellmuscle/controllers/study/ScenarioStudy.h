@@ -56,6 +56,8 @@ struct StudySettings {
     double activeThreshold = 0.01;
     /// A scenario role the muscle set lacks is a note instead of an error.
     bool allowMissingMuscles = false;
+    /// The default model's muscles (muscleNames; empty: the rotator cuff and deltoid, see
+    /// makeDefaultScenarioInputs) and their cache.
     DefaultMuscleOptions muscles;
 };
 
