@@ -66,9 +66,9 @@ if(SHELLMUSCLE_BUILD_TESTS)
         ENVIRONMENT "SHELLMUSCLE_CACHE_DIR=${CMAKE_BINARY_DIR}/muscle_cache"
         FIXTURES_REQUIRED default_muscle_cache)
     # The scenario suite's bookkeeping and moment-arm rows on the default muscles (the reverse
-    # arthroplasty's seven regenerated muscles go into the same cache: a few minutes on a fresh
-    # cache). Its study rows (reduced_study, about ten minutes) and the rows that need a
-    # pectoralis major or the free scapula (pending) run with `shellmuscle-verify scenarios`.
+    # arthroplasty's seven and the transfers' three regenerated muscles go into the same cache: a
+    # few minutes on a fresh cache). Its study rows (reduced_study, about fifteen minutes) and the
+    # row that needs the free scapula (pending) run with `shellmuscle-verify scenarios`.
     add_test(NAME verify.scenarios
              COMMAND shellmuscle-verify --check bookkeeping --check rsa_moment_arm scenarios)
     set_tests_properties(verify.scenarios PROPERTIES TIMEOUT 1200 LABELS "verify;slow"

@@ -9,6 +9,7 @@
 //   scapula gliding on the thorax by a third of the elevation: the humerus and the scapula
 //   follow their targets within the full-shoulder issue's trial bounds.
 
+#include <shellmuscle/bodies/model/DefaultMuscles.h>
 #include <shellmuscle/bodies/skeleton/FullShoulderModel.h>
 #include <shellmuscle/bodies/skeleton/SurfaceMuscles.h>
 #include <shellmuscle/controllers/activities/FullShoulderOutputs.h>
@@ -116,15 +117,24 @@ TEST(FullShoulderJoint, LockedGirdleTracksSixtyDegreesOnTheBallAndOnTheSoftJoint
 // shoulder"): every damping of the passive stabilisers ten times its default (the example's
 // --damping-scale, for the girdle's fast modes), a passive settling of 1 s, then 60 deg in 3 s
 // and a 1.3 s hold at the top.
-TEST(FullShoulderJoint, FreeGirdleWithPhysiologicalMusclesTracksSixtyDegrees) {
+// `standInsAsSheets`: girdle stand-ins replaced by their surface sheets
+// (getDefaultGirdleSheetsReplacing()).
+void checkFreeGirdleTracksSixtyDegrees(const std::vector<std::string>& standInsAsSheets) {
     FullShoulderOptions options;
     options.physiologicalStrength = true;
     options.sigmaMax_Pa = kPhysiologicalSigmaMax_Pa;
     options.skeleton.passive = options.skeleton.passive.withDampingScaledBy(10);
+    if (!standInsAsSheets.empty()) {
+        options.muscleNames = getDefaultCuffAndDeltoidMuscleNames();
+        for (const auto& [standIn, sheets] : getDefaultGirdleSheetsReplacing())
+            if (std::find(standInsAsSheets.begin(), standInsAsSheets.end(), standIn) !=
+                standInsAsSheets.end())
+                options.muscleNames.insert(options.muscleNames.end(), sheets.begin(), sheets.end());
+    }
     auto model = FullShoulderModel::makeDefault(options);
     LineMuscleActuatorModel lines(model->getMatterSubsystem(),
                                   model->updSkeleton().updForceSubsystem());
-    addDefaultGirdleStandIns(*model, lines);
+    addDefaultGirdleStandIns(*model, lines, 1, 1, standInsAsSheets);
     SimTK::State state = model->initializeState();
     {
         // passive settling: every excitation 0 for 1 s
@@ -222,6 +232,16 @@ TEST(FullShoulderJoint, FreeGirdleWithPhysiologicalMusclesTracksSixtyDegrees) {
         leastCompression_N = std::min(leastCompression_N, step.extraValues[compression_c]);
     }
     EXPECT_GT(leastCompression_N, 0);
+}
+
+TEST(FullShoulderJoint, FreeGirdleWithPhysiologicalMusclesTracksSixtyDegrees) {
+    checkFreeGirdleTracksSixtyDegrees({});
+}
+
+// The same with the serratus anterior's inferior part as a surface sheet on the ribcage (under
+// the blade, to the inferior angle) instead of its line stand-in.
+TEST(FullShoulderJoint, FreeGirdleWithTheSerratusSheetTracksSixtyDegrees) {
+    checkFreeGirdleTracksSixtyDegrees({"serratus_anterior_lower"});
 }
 
 // The clavicle's ISB angles of FullShoulderOutputs take their documented signs: lifting the
