@@ -181,6 +181,11 @@ std::vector<MuscleSegmentDefinition> MuscleDefinitionFile::parse(
             ctx.fail(path + "/name", "expected a string");
         MuscleSegmentDefinition def;
         def.name = j["name"].get<std::string>();
+        // muscles are picked and cached by name
+        for (size_t k = 0; k < out.size(); ++k)
+            if (out[k].name == def.name)
+                ctx.fail(path + "/name",
+                         "'" + def.name + "' is already the name of /muscles/" + std::to_string(k));
         if (!j.contains("shape") || !j["shape"].is_string())
             ctx.fail(path + "/shape", "expected a string");
         try {

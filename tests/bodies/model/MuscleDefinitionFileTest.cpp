@@ -58,6 +58,14 @@ TEST(MuscleDefinitionFile, ReportsBadInput) {
     bad = good;
     bad.replace(bad.find("narrowToNarrow"), 14, "round");
     EXPECT_THROW(MuscleDefinitionFile::parse(head + bad + "]}", "t.json", model), Error);
+    // two muscles of one name: the second's name is the error
+    try {
+        MuscleDefinitionFile::parse(head + good + ", " + good + "]}", "t.json", model);
+        FAIL() << "expected an error for a repeated name";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("/muscles/1/name"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("/muscles/0"), std::string::npos) << e.what();
+    }
     // strength fields: optional, PCSA positive, tendon fraction in [0, 0.8]
     const std::string strong = R"({"name": "m", "shape": "narrowToNarrow", "pcsa_m2": 0.0005,
            "tendonFraction": 0.3,)" +

@@ -32,7 +32,8 @@ namespace shellmuscle {
 class MuscleDefinitionFile {
 public:
     /// @throws shellmuscle::Error naming the file and JSON path of a malformed field, an unknown
-    ///         bone or landmark, a bone without mesh, or weights that do not sum to 1
+    ///         bone or landmark, a bone without mesh, weights that do not sum to 1, or a name
+    ///         that an earlier muscle of the file has
     static std::vector<MuscleSegmentDefinition> read(const std::string& path,
                                                      const ShoulderModelDescription& model);
     static std::vector<MuscleSegmentDefinition> parse(const std::string& text,
