@@ -156,8 +156,9 @@ void addFlags(CLI::App& app, Arguments& a) {
         ->check(examples::between(1, 16));
     app.add_option("--surface-girdle", a.surfaceGirdle,
                    "these girdle stand-ins (serratus_anterior_upper, serratus_anterior_lower, "
-                   "rhomboids, pectoralis_minor; 'all' for the four) replaced by their surface "
-                   "sheets (the trapezius and levator stay lines)")
+                   "rhomboids, pectoralis_minor, trapezius_ascending; 'all' for the five) "
+                   "replaced by their surface sheets (the other trapezius parts and the levator "
+                   "stay lines)")
         ->delimiter(',')
         ->type_name("STAND_INS");
     app.add_flag("--line-muscles", a.lineMuscles,
@@ -336,7 +337,7 @@ int run(const Arguments& args) {
         if (!all && omittedStandIns.size() != args.surfaceGirdle.size())
             throw Error(
                 "--surface-girdle: a name is not one of serratus_anterior_upper, "
-                "serratus_anterior_lower, rhomboids, pectoralis_minor, all");
+                "serratus_anterior_lower, rhomboids, pectoralis_minor, trapezius_ascending, all");
     }
     auto model = FullShoulderModel::makeDefault(options);
     // line-muscle stand-ins of the scapulothoracic muscles

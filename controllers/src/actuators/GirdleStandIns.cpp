@@ -13,7 +13,8 @@ std::vector<std::pair<std::string, std::vector<std::string>>> getDefaultGirdleSh
     return {{"serratus_anterior_upper", {"serratus_anterior_superior", "serratus_anterior_middle"}},
             {"serratus_anterior_lower", {"serratus_anterior_inferior"}},
             {"rhomboids", {"rhomboid_minor", "rhomboid_major"}},
-            {"pectoralis_minor", {"pectoralis_minor"}}};
+            {"pectoralis_minor", {"pectoralis_minor"}},
+            {"trapezius_ascending", {"trapezius_ascending"}}};
 }
 
 void addDefaultGirdleStandIns(const FullShoulderModel& model, LineMuscleActuatorModel& lines,

@@ -238,10 +238,11 @@ TEST(FullShoulderJoint, FreeGirdleWithPhysiologicalMusclesTracksSixtyDegrees) {
     checkFreeGirdleTracksSixtyDegrees({});
 }
 
-// The same with the serratus anterior's inferior part as a surface sheet on the ribcage (under
-// the blade, to the inferior angle) instead of its line stand-in.
-TEST(FullShoulderJoint, FreeGirdleWithTheSerratusSheetTracksSixtyDegrees) {
-    checkFreeGirdleTracksSixtyDegrees({"serratus_anterior_lower"});
+// The same with the lower upward rotators as surface sheets instead of their line stand-ins: the
+// serratus anterior's inferior part on the ribcage (under the blade, to the inferior angle) and
+// the trapezius' ascending part (from the thoracic spine to the root of the scapular spine).
+TEST(FullShoulderJoint, FreeGirdleWithSerratusAndTrapeziusSheetsTracksSixtyDegrees) {
+    checkFreeGirdleTracksSixtyDegrees({"serratus_anterior_lower", "trapezius_ascending"});
 }
 
 // The clavicle's ISB angles of FullShoulderOutputs take their documented signs: lifting the

@@ -26,8 +26,9 @@ void addDefaultGirdleStandIns(const FullShoulderModel& model, LineMuscleActuator
 /// The default model's scapulothoracic surface muscles (muscles.json) that stand for a girdle
 /// stand-in of makeDefaultGirdleMusclePaths: serratus_anterior_superior and _middle for
 /// "serratus_anterior_upper", serratus_anterior_inferior for "serratus_anterior_lower",
-/// rhomboid_minor and rhomboid_major for "rhomboids", pectoralis_minor for "pectoralis_minor".
-/// The trapezius' three parts and the levator scapulae have no sheets yet.
+/// rhomboid_minor and rhomboid_major for "rhomboids", pectoralis_minor for "pectoralis_minor",
+/// trapezius_ascending for "trapezius_ascending". The trapezius' transverse and descending parts
+/// and the levator scapulae have no sheets yet.
 std::vector<std::pair<std::string, std::vector<std::string>>> getDefaultGirdleSheetsReplacing();
 
 }  // namespace shellmuscle
