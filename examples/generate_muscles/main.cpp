@@ -64,25 +64,19 @@ void writeStraightLines(const std::string& path, const MuscleGenerator& generato
         .write(path);
 }
 
-// The rest surface as a triangle grid of n x m points.
-TriangleMesh tessellate(const BSplineSurface& s, int n, int m) {
-    const std::vector<double>& ku = s.getKnotsU().getKnots();
-    const std::vector<double>& kv = s.getKnotsV().getKnots();
+// The rest surface on a uniform grid of nU x nV parameter points (point i + nU j), triangulated
+// as SurfaceVtpWriter does.
+TriangleMesh tessellate(const BSplineSurface& s, int nU, int nV) {
+    const KnotVector& ku = s.getKnotsU();
+    const KnotVector& kv = s.getKnotsV();
     TriangleMesh mesh;
-    mesh.vertices_m.resize(3, n * m);
-    for (int i = 0; i < n; ++i)
-        for (int j = 0; j < m; ++j)
-            mesh.vertices_m.col(i * m + j) =
-                s.calcPoint(ku.front() + (ku.back() - ku.front()) * i / (n - 1),
-                            kv.front() + (kv.back() - kv.front()) * j / (m - 1));
-    mesh.triangles.resize(3, 2 * (n - 1) * (m - 1));
-    int t = 0;
-    for (int i = 0; i + 1 < n; ++i)
-        for (int j = 0; j + 1 < m; ++j) {
-            const int a = i * m + j, b = a + m;
-            mesh.triangles.col(t++) << a, b, b + 1;
-            mesh.triangles.col(t++) << a, b + 1, a + 1;
-        }
+    mesh.vertices_m.resize(3, nU * nV);
+    for (int j = 0; j < nV; ++j)
+        for (int i = 0; i < nU; ++i)
+            mesh.vertices_m.col(i + nU * j) = s.calcPoint(
+                ku.getDomainStart() + (ku.getDomainEnd() - ku.getDomainStart()) * i / (nU - 1),
+                kv.getDomainStart() + (kv.getDomainEnd() - kv.getDomainStart()) * j / (nV - 1));
+    mesh.triangles = SurfaceVtpWriter::calcGridTriangles(nU, nV);
     return mesh;
 }
 

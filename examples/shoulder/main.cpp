@@ -324,20 +324,20 @@ int run(const Arguments& args) {
     passive.acromioclavicular.neutralZone_rad = args.girdleNeutralZone_deg * M_PI / 180;
     if (args.ghBall)
         options.skeleton.glenohumeralJoint = GlenohumeralJointType::Ball;
-    std::vector<std::string> omittedStandIns;
-    if (!args.surfaceGirdle.empty()) {
+    std::vector<std::string> omittedStandIns = args.surfaceGirdle;
+    if (omittedStandIns == std::vector<std::string>{"all"}) {
+        omittedStandIns.clear();
+        for (const auto& r : getDefaultGirdleSheetsReplacing())
+            omittedStandIns.push_back(r.first);
+    }
+    if (!omittedStandIns.empty()) {
         options.muscleNames = getDefaultCuffAndDeltoidMuscleNames();
-        const bool all = args.surfaceGirdle == std::vector<std::string>{"all"};
-        for (const auto& [standIn, sheets] : getDefaultGirdleSheetsReplacing())
-            if (all || std::find(args.surfaceGirdle.begin(), args.surfaceGirdle.end(), standIn) !=
-                           args.surfaceGirdle.end()) {
-                omittedStandIns.push_back(standIn);
-                options.muscleNames.insert(options.muscleNames.end(), sheets.begin(), sheets.end());
-            }
-        if (!all && omittedStandIns.size() != args.surfaceGirdle.size())
-            throw Error(
-                "--surface-girdle: a name is not one of serratus_anterior_upper, "
-                "serratus_anterior_lower, rhomboids, pectoralis_minor, trapezius_ascending, all");
+        try {
+            const std::vector<std::string> sheets = getDefaultGirdleSheetsFor(omittedStandIns);
+            options.muscleNames.insert(options.muscleNames.end(), sheets.begin(), sheets.end());
+        } catch (const Error& e) {
+            throw Error(std::string("--surface-girdle: ") + e.what());
+        }
     }
     auto model = FullShoulderModel::makeDefault(options);
     // line-muscle stand-ins of the scapulothoracic muscles
@@ -349,10 +349,8 @@ int run(const Arguments& args) {
         const ShoulderModelDescription& description = model->getDescription();
         const std::vector<MuscleSegmentDefinition> definitions =
             MuscleDefinitionFile::read(findDefaultMuscleDefinitionFile(), description);
-        DefaultMuscleOptions selected;
-        selected.muscleNames = options.muscleNames.empty() ? getDefaultCuffAndDeltoidMuscleNames()
-                                                           : options.muscleNames;
-        for (const GeneratedMuscle& g : loadDefaultMuscles(description, selected)) {
+        for (const GeneratedMuscle& g :
+             loadDefaultMuscles(description, withDefaultMuscleNames({}, options.muscleNames))) {
             LineMuscle m;
             m.name = g.name;
             m.originBody = model->getBodyIndex(g.originBone);

@@ -64,9 +64,8 @@ HoldRun runFullShoulder(bool surface) {
     };
     addDefaultGirdleStandIns(*model, lines);
     if (!surface) {
-        DefaultMuscleOptions selected;
-        selected.muscleNames = getDefaultCuffAndDeltoidMuscleNames();
-        const std::vector<GeneratedMuscle> muscles = loadDefaultMuscles(description, selected);
+        const std::vector<GeneratedMuscle> muscles =
+            loadDefaultMuscles(description, withDefaultMuscleNames({}));
         const std::vector<MuscleSegmentDefinition> definitions =
             MuscleDefinitionFile::read(findDefaultMuscleDefinitionFile(), description);
         for (const GeneratedMuscle& g : muscles) {

@@ -37,6 +37,7 @@
 #include <shellmuscle/controllers/study/StudyStatistics.h>
 #include <shellmuscle/generation/MuscleBoneSet.h>
 #include <shellmuscle/generation/MuscleGenerationMetrics.h>
+#include <shellmuscle/generation/Polyline.h>
 #include <shellmuscle/simbody/SimbodyEigen.h>
 
 #include <Eigen/Geometry>
@@ -54,20 +55,6 @@ namespace {
 constexpr double kMaxActiveForceOfParalysed_N = 0.5;  // the muscles solve to 5e-4 relative
 constexpr double kMaxRegeneratedPenetration_m = 0.5e-3;
 constexpr double kMaxTransferFootprintDistance_m = 1e-3;
-
-// Distance (m) from x to the polyline through the columns of p.
-double calcDistanceToPolyline_m(const Eigen::Vector3d& x, const Eigen::Matrix3Xd& p) {
-    double best = INFINITY;
-    for (int k = 0; k + 1 < p.cols(); ++k) {
-        const Eigen::Vector3d a = p.col(k), d = p.col(k + 1) - a;
-        const double t =
-            d.squaredNorm() > 0 ? std::clamp((x - a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
-        best = std::min(best, (a + t * d - x).norm());
-    }
-    if (p.cols() == 1)
-        best = (p.col(0) - x).norm();
-    return best;
-}
 
 // A row that passes when computed > lower (a directional finding): relError = lower / computed.
 Row exceeds(const std::string& check, double lower, double computed) {
@@ -238,14 +225,15 @@ std::vector<Row> bookkeepingChecks(const Options&) {
                 if (g.name == muscle) {
                     // the regenerated sheet's insertion edge (u = 1) against the footprint
                     const BSplineSurface& s = *g.restSurface;
-                    const std::vector<double>& ku = s.getKnotsU().getKnots();
-                    const std::vector<double>& kv = s.getKnotsV().getKnots();
+                    const KnotVector& ku = s.getKnotsU();
+                    const KnotVector& kv = s.getKnotsV();
                     double worst_m = 0;
                     for (int k = 0; k <= 20; ++k) {
-                        const double v = kv.front() + (kv.back() - kv.front()) * k / 20;
-                        worst_m =
-                            std::max(worst_m, calcDistanceToPolyline_m(s.calcPoint(ku.back(), v),
-                                                                       ssc->insertionCurve_G));
+                        const double v = kv.getDomainStart() +
+                                         (kv.getDomainEnd() - kv.getDomainStart()) * k / 20;
+                        worst_m = std::max(worst_m,
+                                           Polyline::calcDistance(s.calcPoint(ku.getDomainEnd(), v),
+                                                                  ssc->insertionCurve_G));
                     }
                     rows.push_back(bound(std::string(name) + ": " + muscle +
                                              " insertion edge, farthest point from the SSC "
@@ -322,29 +310,6 @@ const StudyCaseResult& runCase(const std::string& scenario, bool pectoralis = fa
     return results[{scenario, pectoralis}] = r;
 }
 
-// Means of `column` in cases a and b over the control steps at which both track EM and EL within
-// StudySettings::romTolerance_m: the same part of the motion in both.
-std::pair<double, double> calcMeansWhileBothTrack(const std::string& a, const std::string& b,
-                                                  const std::string& column) {
-    const StudySettings settings = makeStudySettings();
-    auto read = [&](const std::string& scenario, const std::string& c) {
-        if (!runCase(scenario).completed)
-            throw Error("case " + scenario + " did not complete: " + runCase(scenario).stopReason);
-        return readStudyCaseColumn({scenario, "flexion", "default"}, settings, c);
-    };
-    const std::vector<double> xa = read(a, column), xb = read(b, column);
-    const std::vector<double> ea = read(a, "EM_error_mm"), la = read(a, "EL_error_mm");
-    const std::vector<double> eb = read(b, "EM_error_mm"), lb = read(b, "EL_error_mm");
-    const double tolerance_mm = 1e3 * settings.romTolerance_m;
-    std::vector<double> va, vb;
-    for (size_t i = 0; i < std::min(xa.size(), xb.size()); ++i)
-        if (std::max(ea[i], la[i]) <= tolerance_mm && std::max(eb[i], lb[i]) <= tolerance_mm) {
-            va.push_back(xa[i]);
-            vb.push_back(xb[i]);
-        }
-    return {calcMeanSdMax(va).mean, calcMeanSdMax(vb).mean};
-}
-
 // Means of `column` in each case over the control steps at which every case tracks EM and EL.
 std::vector<double> calcMeansWhileAllTrack(const std::vector<std::string>& cases,
                                            const std::string& column, bool pectoralis) {
@@ -373,6 +338,14 @@ std::vector<double> calcMeansWhileAllTrack(const std::vector<std::string>& cases
     for (const std::vector<double>& k : kept)
         means.push_back(calcMeanSdMax(k).mean);
     return means;
+}
+
+// Means of `column` in cases a and b over the control steps at which both track EM and EL within
+// StudySettings::romTolerance_m: the same part of the motion in both.
+std::pair<double, double> calcMeansWhileBothTrack(const std::string& a, const std::string& b,
+                                                  const std::string& column) {
+    const std::vector<double> m = calcMeansWhileAllTrack({a, b}, column, false);
+    return {m[0], m[1]};
 }
 
 std::vector<Row> studyChecks(const Options&) {

@@ -161,6 +161,14 @@ std::vector<std::string> getDefaultCuffAndDeltoidMuscleNames() {
             "deltoid_anterior", "deltoid_middle", "deltoid_posterior"};
 }
 
+DefaultMuscleOptions withDefaultMuscleNames(DefaultMuscleOptions options,
+                                            const std::vector<std::string>& modelNames) {
+    if (options.muscleNames.empty())
+        options.muscleNames =
+            modelNames.empty() ? getDefaultCuffAndDeltoidMuscleNames() : modelNames;
+    return options;
+}
+
 std::vector<GeneratedMuscle> loadDefaultMuscles(const ShoulderModelDescription& model,
                                                 const DefaultMuscleOptions& options) {
     const std::string folder = findDefaultShoulderModelDirectory();

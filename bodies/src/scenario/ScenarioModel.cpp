@@ -335,10 +335,7 @@ ScenarioInputs makeDefaultScenarioInputs(const DefaultMuscleOptions& muscles) {
                  readText(findDefaultMuscleDefinitionFile());
     in.definitions = MuscleDefinitionFile::read(findDefaultMuscleDefinitionFile(), in.description);
     // the reduced shoulder's muscles unless told (the others of muscles.json are not generated)
-    DefaultMuscleOptions selected = muscles;
-    if (selected.muscleNames.empty())
-        selected.muscleNames = getDefaultCuffAndDeltoidMuscleNames();
-    in.muscles = loadDefaultMuscles(in.description, selected);
+    in.muscles = loadDefaultMuscles(in.description, withDefaultMuscleNames(muscles));
     return in;
 }
 

@@ -41,11 +41,8 @@ std::unique_ptr<FullShoulderModel> FullShoulderModel::makeDefault(
     const FullShoulderOptions& options, const DefaultMuscleOptions& muscles) {
     ShoulderModelDescription d = loadDefaultShoulderModel();
     // the model's muscles only: the others of muscles.json are not generated
-    DefaultMuscleOptions selected = muscles;
-    if (selected.muscleNames.empty())
-        selected.muscleNames = options.muscleNames.empty() ? getDefaultCuffAndDeltoidMuscleNames()
-                                                           : options.muscleNames;
-    const std::vector<GeneratedMuscle> generated = loadDefaultMuscles(d, selected);
+    const std::vector<GeneratedMuscle> generated =
+        loadDefaultMuscles(d, withDefaultMuscleNames(muscles, options.muscleNames));
     const std::vector<MuscleSegmentDefinition> definitions =
         MuscleDefinitionFile::read(findDefaultMuscleDefinitionFile(), d);
     ShoulderModel::ContactSurfaceMap surfaces = makeSkeletonContactSurfaces(d);

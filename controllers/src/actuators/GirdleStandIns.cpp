@@ -17,6 +17,24 @@ std::vector<std::pair<std::string, std::vector<std::string>>> getDefaultGirdleSh
             {"trapezius_ascending", {"trapezius_ascending"}}};
 }
 
+std::vector<std::string> getDefaultGirdleSheetsFor(const std::vector<std::string>& standIns) {
+    const auto replacing = getDefaultGirdleSheetsReplacing();
+    for (const std::string& name : standIns)
+        if (std::none_of(replacing.begin(), replacing.end(),
+                         [&](const auto& r) { return r.first == name; })) {
+            std::string known;
+            for (const auto& r : replacing)
+                known += (known.empty() ? "" : ", ") + r.first;
+            throw Error("no girdle stand-in with surface sheets named '" + name + "' (they are " +
+                        known + ")");
+        }
+    std::vector<std::string> sheets;
+    for (const auto& [standIn, names] : replacing)
+        if (std::find(standIns.begin(), standIns.end(), standIn) != standIns.end())
+            sheets.insert(sheets.end(), names.begin(), names.end());
+    return sheets;
+}
+
 void addDefaultGirdleStandIns(const FullShoulderModel& model, LineMuscleActuatorModel& lines,
                               int linesPerMuscle, double strengthScale,
                               const std::vector<std::string>& omitted) {

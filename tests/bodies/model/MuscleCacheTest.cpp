@@ -47,12 +47,18 @@ std::vector<MuscleGeneratorBone> makeBones() {
         {"head", std::make_shared<SphereContactSurface>(kRadius), Eigen::Isometry3d::Identity()}};
 }
 
+// An empty folder of this process for a test's cache.
+fs::path makeEmptyCacheDirectory(const std::string& stem) {
+    const fs::path dir = fs::temp_directory_path() /
+                         ("shellmuscle-cache-" + stem + "-" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    return dir;
+}
+
 }  // namespace
 
 TEST(MuscleCache, ReadsBackWhatItGenerated) {
-    const fs::path dir =
-        fs::temp_directory_path() / ("shellmuscle-cache-test-" + std::to_string(::getpid()));
-    fs::remove_all(dir);
+    const fs::path dir = makeEmptyCacheDirectory("test");
     DefaultMuscleOptions options;
     options.cacheDirectory = dir.string();
     int generated = 0;
@@ -97,9 +103,7 @@ TEST(MuscleCache, ReadsBackWhatItGenerated) {
 // Two of the default muscles by name (fit only, no mechanics, to keep it fast): they come back in
 // the order asked, and the cache holds one file for each and none for the others.
 TEST(MuscleCache, DefaultMusclesGeneratesOnlyTheNamedOnes) {
-    const fs::path dir =
-        fs::temp_directory_path() / ("shellmuscle-cache-named-" + std::to_string(::getpid()));
-    fs::remove_all(dir);
+    const fs::path dir = makeEmptyCacheDirectory("named");
     DefaultMuscleOptions options;
     options.cacheDirectory = dir.string();
     options.generator.runMechanics = false;

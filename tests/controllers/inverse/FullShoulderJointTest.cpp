@@ -126,10 +126,8 @@ void checkFreeGirdleTracksSixtyDegrees(const std::vector<std::string>& standInsA
     options.skeleton.passive = options.skeleton.passive.withDampingScaledBy(10);
     if (!standInsAsSheets.empty()) {
         options.muscleNames = getDefaultCuffAndDeltoidMuscleNames();
-        for (const auto& [standIn, sheets] : getDefaultGirdleSheetsReplacing())
-            if (std::find(standInsAsSheets.begin(), standInsAsSheets.end(), standIn) !=
-                standInsAsSheets.end())
-                options.muscleNames.insert(options.muscleNames.end(), sheets.begin(), sheets.end());
+        const std::vector<std::string> sheets = getDefaultGirdleSheetsFor(standInsAsSheets);
+        options.muscleNames.insert(options.muscleNames.end(), sheets.begin(), sheets.end());
     }
     auto model = FullShoulderModel::makeDefault(options);
     LineMuscleActuatorModel lines(model->getMatterSubsystem(),

@@ -34,6 +34,11 @@ struct DefaultMuscleOptions {
 /// deltoid's anterior, middle and posterior parts.
 std::vector<std::string> getDefaultCuffAndDeltoidMuscleNames();
 
+/// `options` with its muscleNames filled when they are empty: with `modelNames` if those are not
+/// empty, else with getDefaultCuffAndDeltoidMuscleNames() (the muscles a default model builds).
+DefaultMuscleOptions withDefaultMuscleNames(DefaultMuscleOptions options,
+                                            const std::vector<std::string>& modelNames = {});
+
 /// Generates (or reads from the cache) the muscles of muscles.json in the default model's
 /// folder (all, or options.muscleNames) against the default model's bones in the rest posture
 /// (frame G = thorax T). Each muscle is generated on its own, so that loading some of them does

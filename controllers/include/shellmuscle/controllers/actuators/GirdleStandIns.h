@@ -31,4 +31,9 @@ void addDefaultGirdleStandIns(const FullShoulderModel& model, LineMuscleActuator
 /// and the levator scapulae have no sheets yet.
 std::vector<std::pair<std::string, std::vector<std::string>>> getDefaultGirdleSheetsReplacing();
 
+/// The sheets of getDefaultGirdleSheetsReplacing() for the stand-ins named in `standIns`, in that
+/// list's order.
+/// @throws shellmuscle::Error for a name that is not a stand-in with sheets, naming those that are
+std::vector<std::string> getDefaultGirdleSheetsFor(const std::vector<std::string>& standIns);
+
 }  // namespace shellmuscle
