@@ -143,6 +143,14 @@ ForwardController::ForwardController(const SimTK::MultibodySystem& system,
     }
 }
 
+void ForwardController::setMaxBodyAngularSpeed(double maxAngularSpeed_radps) {
+    if (!(maxAngularSpeed_radps > 0))
+        throw Error(
+            "ForwardController: the largest angular speed of a body must be > 0 rad/s, got " +
+            std::to_string(maxAngularSpeed_radps));
+    m_maxAngularSpeed_radps = maxAngularSpeed_radps;
+}
+
 ControlRunResult ForwardController::run(SimTK::State& state, double endTime_s) {
     std::vector<std::string> names;
     for (const Landmark& l : m_landmarks) {
@@ -178,6 +186,7 @@ ControlRunResult ForwardController::run(SimTK::State& state, double endTime_s) {
     };
     ControlLoop loop(m_system, m_actuators, m_rate_Hz, m_accuracy);
     loop.setBodyNames(m_bodyNames);
+    loop.setMaxBodyAngularSpeed(m_maxAngularSpeed_radps);
     return loop.run(state, endTime_s, std::move(names), step, [](const ControlEvent&, int) {});
 }
 

@@ -191,6 +191,8 @@ InverseController::InverseController(const SimTK::MultibodySystem& system,
             options.differenceStep, "finite and > 0");
     require(options.maxIntegratorStepsPerInterval >= 1, "maxIntegratorStepsPerInterval",
             options.maxIntegratorStepsPerInterval, ">= 1");
+    require(options.maxBodyAngularSpeed_radps > 0, "maxBodyAngularSpeed_radps",
+            options.maxBodyAngularSpeed_radps, "> 0 (infinity for no limit)");
     if (actuators.getNumActuators() < 1) {
         throw Error("InverseController: the actuator model has no actuators");
     }
@@ -382,6 +384,7 @@ ControlRunResult InverseController::run(SimTK::State& state, double endTime_s) {
     loop.setObserver(m_options.observeStep, m_options.extraColumnNames);
     loop.setBodyNames(m_options.bodyNames);
     loop.setMaxIntegratorStepsPerInterval(m_options.maxIntegratorStepsPerInterval);
+    loop.setMaxBodyAngularSpeed(m_options.maxBodyAngularSpeed_radps);
     ControlRunResult result = loop.run(
         state, endTime_s, std::move(landmarkNames),
         [this](SimTK::State& s, double h) { return solveStep(s, false, h); },

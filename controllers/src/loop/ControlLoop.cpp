@@ -30,6 +30,15 @@ void ControlLoop::checkSettings(const std::string& owner, double rate_Hz, double
     }
 }
 
+void ControlLoop::setMaxBodyAngularSpeed(double maxAngularSpeed_radps) {
+    if (!(maxAngularSpeed_radps > 0))
+        throw Error(
+            "controller: the largest angular speed of a body must be > 0 rad/s (infinity "
+            "for no limit), got " +
+            std::to_string(maxAngularSpeed_radps));
+    m_maxAngularSpeed_radps = maxAngularSpeed_radps;
+}
+
 void ControlLoop::setMaxIntegratorStepsPerInterval(int steps) {
     if (steps < 1)
         throw Error("controller: maxIntegratorStepsPerInterval must be at least 1, got " +
@@ -147,6 +156,7 @@ ControlRunResult ControlLoop::run(
         // this step fails, and the run stops there with the reason instead of throwing away the
         // steps already logged.
         std::string failure;
+        std::string runaway;
         try {
             const auto integrationStart = std::chrono::steady_clock::now();
             integrator.initialize(state);
@@ -191,14 +201,22 @@ ControlRunResult ControlLoop::run(
                     std::chrono::duration<double>(std::chrono::steady_clock::now() - integrationEnd)
                         .count();
             }
+            if (failure.empty()) {
+                m_system.realize(m_next, SimTK::Stage::Velocity);
+                runaway = findRunawayBody(m_system, m_next, m_maxAngularSpeed_radps, m_bodyNames);
+            }
         } catch (const std::exception& ex) {
             failure = ex.what();
         }
-        if (!failure.empty()) {
+        if (!failure.empty() || !runaway.empty()) {
             std::ostringstream msg;
-            msg << "controller: the integrator failed between t = " << state.getTime() << " s and "
-                << tNext << " s: " << failure << "; the run stops at t = " << state.getTime()
-                << " s";
+            if (!runaway.empty())
+                msg << "controller: the model ran away between t = " << state.getTime() << " s and "
+                    << tNext << " s: at t = " << tNext << " s " << runaway;
+            else
+                msg << "controller: the integrator failed between t = " << state.getTime()
+                    << " s and " << tNext << " s: " << failure;
+            msg << "; the run stops at t = " << state.getTime() << " s";
             const std::string cause = m_actuators.getLastFailure();
             if (!cause.empty() && cause != failureBefore)
                 msg << " (last actuator failure: " << cause << ")";

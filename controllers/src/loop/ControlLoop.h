@@ -46,6 +46,12 @@ public:
     /// @throws shellmuscle::Error for a limit below 1.
     void setMaxIntegratorStepsPerInterval(int steps);
 
+    /// The run stops, keeping the last accepted state, when a body turns faster than this
+    /// (rad/s, > 0; infinity, the default, for no limit) at the end of an interval
+    /// (findRunawayBody).
+    /// @throws shellmuscle::Error for a limit that is not > 0.
+    void setMaxBodyAngularSpeed(double maxAngularSpeed_radps);
+
     /// Names of the bodies in the messages of findNonFiniteValue (findNonFiniteStateValue).
     void setBodyNames(BodyNames bodyNames) { m_bodyNames = std::move(bodyNames); }
 
@@ -62,6 +68,7 @@ private:
     double m_rate_Hz;
     double m_accuracy;
     int m_maxIntegratorSteps = ControlRunResult::kDefaultMaxIntegratorStepsPerInterval;
+    double m_maxAngularSpeed_radps = SimTK::Infinity;
     std::function<void(const SimTK::State&, TrackingStep&)> m_observer;
     std::vector<std::string> m_extraColumnNames;
     BodyNames m_bodyNames;

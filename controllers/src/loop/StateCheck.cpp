@@ -1,6 +1,7 @@
 #include <shellmuscle/controllers/loop/StateCheck.h>
 
 #include <cmath>
+#include <sstream>
 
 namespace shellmuscle {
 namespace {
@@ -35,6 +36,24 @@ std::string findNonFiniteStateValue(const SimTK::MultibodySystem& system, const 
     }
     if (const int i = findNonFinite(state.getZ()); i >= 0)
         return "an auxiliary state variable z[" + std::to_string(i) + "]";
+    return {};
+}
+
+std::string findRunawayBody(const SimTK::MultibodySystem& system, const SimTK::State& state,
+                            double maxAngularSpeed_radps, const BodyNames& bodyNames) {
+    if (std::isinf(maxAngularSpeed_radps))
+        return {};
+    const SimTK::SimbodyMatterSubsystem& matter = system.getMatterSubsystem();
+    for (SimTK::MobilizedBodyIndex b(1); b < matter.getNumBodies(); ++b) {
+        const double w = matter.getMobilizedBody(b).getBodyAngularVelocity(state).norm();
+        if (!(w > maxAngularSpeed_radps))
+            continue;
+        std::ostringstream msg;
+        msg << describeBody(b, bodyNames) << " turns at " << w << " rad/s ("
+            << w * 180.0 / SimTK::Pi << " deg/s), more than the limit of " << maxAngularSpeed_radps
+            << " rad/s";
+        return msg.str();
+    }
     return {};
 }
 

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <stdexcept>
@@ -109,6 +110,46 @@ TEST(ForwardController, ActivationsFollowSampledExcitations) {
                      Error);
     for (const double end : {state.getTime(), HUGE_VAL, std::nan(""), 1e7})
         EXPECT_THROW(controller.run(state, end), Error);
+}
+
+// Prescribed excitations may spin a body up: no limit by default, and with one the run stops at
+// the start of the interval that passes it, the state within the limit.
+TEST(ForwardController, AngularSpeedLimitStopsASpunUpArm) {
+    PlanarArmModel arm;
+    Eigen::VectorXd t(2);
+    t << 0.0, 0.3;
+    Eigen::MatrixXd v(2, 2);
+    v << 0.0, 1.0, 0.5, 0.5;
+    const ExcitationTable table({"shoulder_flexor", "elbow_flexor"}, t, v);
+    const auto fastest = [&arm](const SimTK::State& s) {
+        arm.getSystem().realize(s, SimTK::Stage::Velocity);
+        const SimTK::SimbodyMatterSubsystem& matter = arm.getSystem().getMatterSubsystem();
+        double w = 0;
+        for (SimTK::MobilizedBodyIndex b(1); b < matter.getNumBodies(); ++b)
+            w = std::max(w, matter.getMobilizedBody(b).getBodyAngularVelocity(s).norm());
+        return w;
+    };
+    SimTK::State state = arm.makeState();
+    state.updQ()[1] = 1.0;
+    ForwardController free(arm.getSystem(), arm.getActuators(), table, {}, 100, 1e-9);
+    ASSERT_TRUE(free.run(state, 0.3).completed);
+    const double w_end = fastest(state);
+    ASSERT_GT(w_end, 1.0);
+
+    state = arm.makeState();
+    state.updQ()[1] = 1.0;
+    ForwardController limited(arm.getSystem(), arm.getActuators(), table, {}, 100, 1e-9);
+    limited.setBodyNames(arm.getBodyNames());
+    limited.setMaxBodyAngularSpeed(0.5 * w_end);
+    const ControlRunResult r = limited.run(state, 0.3);
+    EXPECT_FALSE(r.completed);
+    EXPECT_NE(r.stopReason.find("the model ran away"), std::string::npos) << r.stopReason;
+    EXPECT_NE(r.stopReason.find("turns at"), std::string::npos) << r.stopReason;
+    EXPECT_GE(r.steps, 1);
+    EXPECT_LT(r.steps, 30);
+    EXPECT_NEAR(state.getTime(), 0.01 * r.steps, 1e-12);
+    EXPECT_LE(fastest(state), 0.5 * w_end);
+    EXPECT_THROW(limited.setMaxBodyAngularSpeed(0.0), Error);
 }
 
 // A force that fails once the time passes failAfter_s, as a muscle solve without equilibrium does.

@@ -264,6 +264,66 @@ TEST(InverseController, OptionsOutOfRangeAreAnError) {
     options = InverseController::Options();
     options.maxIntegratorStepsPerInterval = 0;
     expectOptionError(options, "maxIntegratorStepsPerInterval");
+    options = InverseController::Options();
+    options.maxBodyAngularSpeed_radps = 0;
+    expectOptionError(options, "maxBodyAngularSpeed_radps");
+}
+
+// A run in which a body turns faster than the limit stops at the start of that interval, with
+// the body and its speed in the reason, and keeps the steps before it: here a limit below the
+// speeds the arm reaches following the circle from rest stands in for a model that has blown
+// up.
+TEST(InverseController, BodyTurningFasterThanTheLimitStopsTheRun) {
+    PlanarArmModel arm;
+    LandmarkTarget target{arm.getHandLandmark(), circle(kCentre_m, kRadius_m), 1.0};
+    Eigen::Vector3d p, v, a;
+    target.target->calcTarget(0, p, v, a);
+    InverseController::Options options;
+    options.warn = [](const std::string&) {};
+    double fastest_radps = 0;
+    options.observeStep = [&](const SimTK::State& s, TrackingStep&) {
+        const SimTK::SimbodyMatterSubsystem& matter = arm.getSystem().getMatterSubsystem();
+        for (SimTK::MobilizedBodyIndex b(1); b < matter.getNumBodies(); ++b)
+            fastest_radps = std::max(fastest_radps,
+                                     matter.getMobilizedBody(b).getBodyAngularVelocity(s).norm());
+    };
+    SimTK::State state = arm.makeState();
+    arm.setHandState(state, p, Eigen::Vector3d::Zero());
+    {
+        InverseController controller(arm.getSystem(), arm.getActuators(), {target}, options);
+        controller.initializeActivations(state);
+        const ControlRunResult free = controller.run(state, 0.5);
+        ASSERT_TRUE(free.completed) << free.stopReason;
+    }
+    ASSERT_LT(fastest_radps, kDefaultMaxBodyAngularSpeed_radps);  // the default lets it run
+    state = arm.makeState();
+    arm.setHandState(state, p, Eigen::Vector3d::Zero());
+    // a limit between the start's speeds and the fastest later on
+    double start_radps = 0;
+    arm.getSystem().realize(state, SimTK::Stage::Velocity);
+    for (SimTK::MobilizedBodyIndex b(1); b < arm.getSystem().getMatterSubsystem().getNumBodies();
+         ++b)
+        start_radps = std::max(start_radps, arm.getSystem()
+                                                .getMatterSubsystem()
+                                                .getMobilizedBody(b)
+                                                .getBodyAngularVelocity(state)
+                                                .norm());
+    ASSERT_GT(fastest_radps, 1.1 * start_radps);
+    options.maxBodyAngularSpeed_radps = 0.5 * (start_radps + fastest_radps);
+    InverseController controller(arm.getSystem(), arm.getActuators(), {target}, options);
+    controller.initializeActivations(state);
+    const ControlRunResult limited = controller.run(state, 0.5);
+    EXPECT_FALSE(limited.completed);
+    EXPECT_NE(limited.stopReason.find("the model ran away"), std::string::npos)
+        << limited.stopReason;
+    EXPECT_NE(limited.stopReason.find("turns at"), std::string::npos) << limited.stopReason;
+    EXPECT_GE(limited.steps, 1);
+    EXPECT_LT(limited.steps, 50);
+    // the state is the last accepted one, within the limit, and every accepted step is logged
+    EXPECT_NEAR(state.getTime(), 0.01 * limited.steps, 1e-12);
+    EXPECT_EQ(static_cast<int>(limited.log.getSteps().size()), limited.steps + 1);
+    arm.getSystem().realize(state, SimTK::Stage::Velocity);
+    EXPECT_EQ(findRunawayBody(arm.getSystem(), state, options.maxBodyAngularSpeed_radps), "");
 }
 
 // The integrator's step count per interval is recorded, and a run whose intervals need more

@@ -58,6 +58,13 @@ public:
     /// InverseController::Options::bodyNames).
     void setBodyNames(BodyNames bodyNames) { m_bodyNames = std::move(bodyNames); }
 
+    /// The run stops, keeping the state of the last control time, when a body turns faster than
+    /// this (rad/s, > 0; findRunawayBody). Default infinity: the excitations are prescribed, and
+    /// a body they spin up is their result; kDefaultMaxBodyAngularSpeed_radps is the inverse
+    /// controller's limit for a shoulder.
+    /// @throws shellmuscle::Error for a limit that is not > 0.
+    void setMaxBodyAngularSpeed(double maxAngularSpeed_radps);
+
 private:
     const SimTK::MultibodySystem& m_system;
     const ActuatorModel& m_actuators;
@@ -66,6 +73,7 @@ private:
     std::vector<Landmark> m_landmarks;
     double m_rate_Hz;
     double m_accuracy;
+    double m_maxAngularSpeed_radps = SimTK::Infinity;
     BodyNames m_bodyNames;
 };
 

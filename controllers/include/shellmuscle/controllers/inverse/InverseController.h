@@ -114,6 +114,10 @@ public:
         /// become too stiff for an explicit integrator, would otherwise take hours per interval
         /// with step sizes near round-off. At least 1.
         int maxIntegratorStepsPerInterval = ControlRunResult::kDefaultMaxIntegratorStepsPerInterval;
+        /// The run stops (not completed, stopReason names the body), keeping the state of the
+        /// last control time, when a body turns faster than this (rad/s, > 0; infinity for no
+        /// limit): the model has run away (see kDefaultMaxBodyAngularSpeed_radps).
+        double maxBodyAngularSpeed_radps = kDefaultMaxBodyAngularSpeed_radps;
         Prediction prediction = Prediction::Instantaneous;
         /// Step of the forward differences of Prediction::ImplicitStep, in q (rad, m: along
         /// N e_j for mobility j) and u (rad/s, m/s), finite and > 0.
