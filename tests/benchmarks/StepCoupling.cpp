@@ -7,6 +7,10 @@
 //   against a condensed run at 1 ms, and the integrator's steps.
 // - BM_StepCouplingAbduction: the reduced shoulder's 3 s scapular-plane abduction under inverse
 //   control with each coupling: wall per simulated second and EM/EL RMSE.
+// - BM_StepTangentAbduction: the same abduction with the step's tangent taking the geometric
+//   stiffness of the tension only (MuscleStepOptions::tensionOnlyGeometricStiffness, the
+//   default) and with the exact tangent: wall per simulated second, EM/EL RMSE, factorisations
+//   and sub-stepped steps.
 // Run: SHELLMUSCLE_CACHE_DIR=build/muscle_cache build/bin/bench_StepCoupling
 
 #include <shellmuscle/controllers/actuators/ShellMuscleActuatorModel.h>
@@ -85,11 +89,13 @@ void BM_StepCouplingLightArm(benchmark::State& bench) {
 struct AbductionRun {
     double wall_s = 0, simulated_s = 0, rmse_m = 0;
     bool completed = false;
+    long long factorizations = 0, substeppedSteps = 0;
 };
 
-AbductionRun runAbduction(bool condensed) {
+AbductionRun runAbduction(bool condensed, bool tensionOnly = true) {
     ReducedShoulderOptions options;
     options.condensedCoupling = condensed;
+    options.step.tensionOnlyGeometricStiffness = tensionOnly;
     auto model = ReducedShoulderModel::makeDefault(options);
     SimTK::State state = model->initializeState();
     ShellMuscleActuatorModel actuators(model->getMuscles());
@@ -105,6 +111,9 @@ AbductionRun runAbduction(bool condensed) {
     run.simulated_s = state.getTime();
     run.rmse_m = std::max(r.log.calcRmsError_m(0), r.log.calcRmsError_m(1));
     run.completed = r.completed;
+    const ShellMuscleStepStatistics statistics = model->getMuscles().getStepStatistics();
+    run.factorizations = statistics.factorizations;
+    run.substeppedSteps = statistics.substeps;
     return run;
 }
 
@@ -125,6 +134,27 @@ void BM_StepCouplingAbduction(benchmark::State& bench) {
     bench.counters["failed"] = (condensed.completed ? 0 : 1) + (explicitCoupling.completed ? 0 : 1);
 }
 
+void BM_StepTangentAbduction(benchmark::State& bench) {
+    AbductionRun tensionOnly, exact;
+    for (auto _ : bench) {
+        tensionOnly = runAbduction(true, true);
+        exact = runAbduction(true, false);
+    }
+    bench.counters["tension_only_wall_per_simulated_s"] =
+        tensionOnly.wall_s / tensionOnly.simulated_s;
+    bench.counters["exact_wall_per_simulated_s"] = exact.wall_s / exact.simulated_s;
+    bench.counters["ratio_tension_only_over_exact"] =
+        (tensionOnly.wall_s / tensionOnly.simulated_s) / (exact.wall_s / exact.simulated_s);
+    bench.counters["tension_only_rmse_mm"] = 1e3 * tensionOnly.rmse_m;
+    bench.counters["exact_rmse_mm"] = 1e3 * exact.rmse_m;
+    bench.counters["tension_only_factorizations"] = static_cast<double>(tensionOnly.factorizations);
+    bench.counters["exact_factorizations"] = static_cast<double>(exact.factorizations);
+    bench.counters["tension_only_substepped_steps"] =
+        static_cast<double>(tensionOnly.substeppedSteps);
+    bench.counters["exact_substepped_steps"] = static_cast<double>(exact.substeppedSteps);
+    bench.counters["failed"] = (tensionOnly.completed ? 0 : 1) + (exact.completed ? 0 : 1);
+}
+
 }  // namespace
 
 // forearm mass in units of 0.1 g: 1 kg, 10 g, 1 g, 0.1 g
@@ -136,5 +166,6 @@ BENCHMARK(BM_StepCouplingLightArm)
     ->Iterations(1)
     ->Unit(benchmark::kSecond);
 BENCHMARK(BM_StepCouplingAbduction)->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(BM_StepTangentAbduction)->Iterations(1)->Unit(benchmark::kSecond);
 
 BENCHMARK_MAIN();

@@ -112,6 +112,7 @@ MuscleShellStepper::MuscleShellStepper(ShellModel& model, const ShellDofMap& dof
             throw Error(where + "the term '" + term->getName() +
                         "' is not symmetric; the stepper needs a potential");
     m_assembler.initialize(model, dofs, terms, true);
+    m_assembler.setTensionOnlyGeometricStiffness(m_options.tensionOnlyGeometricStiffness);
 
     m_masses = calcLumpedMasses(model, options.density_kg_per_m3);
     for (const MuscleBoneAttachment& a : m_attachments)

@@ -8,6 +8,28 @@
 #include <limits>
 
 namespace shellmuscle {
+namespace {
+
+// The positive part of the symmetric 2 x 2 stress resultant [[n0, n2], [n2, n1]] (stored as
+// (n0, n1, n2)): its negative eigenvalues set to zero.
+Eigen::Vector3d calcTensionPart(const Eigen::Vector3d& n) {
+    const double mean = 0.5 * (n[0] + n[1]);
+    const double radius = std::hypot(0.5 * (n[0] - n[1]), n[2]);
+    const double larger = mean + radius, smaller = mean - radius;
+    if (smaller >= 0)
+        return n;
+    if (larger <= 0)
+        return Eigen::Vector3d::Zero();
+    // the unit eigenvector of the larger eigenvalue: (larger - n1, n2), or an axis when the
+    // resultant is diagonal
+    Eigen::Vector2d e(larger - n[1], n[2]);
+    if (!(e.norm() > 1e-12 * radius))
+        e = n[0] >= n[1] ? Eigen::Vector2d(1, 0) : Eigen::Vector2d(0, 1);
+    e.normalize();
+    return larger * Eigen::Vector3d(e[0] * e[0], e[1] * e[1], e[0] * e[1]);
+}
+
+}  // namespace
 
 void ShellAssembler::initialize(const ShellModel& model, const ShellDofMap& dofs,
                                 const Terms& terms, bool symmetric) {
@@ -157,6 +179,8 @@ void ShellAssembler::assembleInternal(const Eigen::Matrix3Xd& x_G, bool wantTang
                 continue;
 
             const Eigen::Matrix<double, 6, 6> D = w * response.tangent;
+            // the stress resultant of the geometric stiffness (setTensionOnlyGeometricStiffness)
+            const Eigen::Vector3d wnGeometric = m_tensionOnly ? calcTensionPart(wn) : wn;
             if (!bending) {
                 // Block (k, l) = Bm_k^T D Bm_l + g_kl I with Bm_k^T = [R_k,u a1 | R_k,v a2 |
                 // R_k,u a2 + R_k,v a1], so it is R_k,u U_l + R_k,v V_l with
@@ -169,8 +193,8 @@ void ShellAssembler::assembleInternal(const Eigen::Matrix3Xd& x_G, bool wantTang
                     Eigen::Map<Eigen::Matrix3d> U(m_U.col(l).data()), V(m_V.col(l).data());
                     U.noalias() = g.a1 * DB.row(0) + g.a2 * DB.row(2);
                     V.noalias() = g.a2 * DB.row(1) + g.a1 * DB.row(2);
-                    U.diagonal().array() += wn[0] * Ru + wn[2] * Rv;
-                    V.diagonal().array() += wn[1] * Rv + wn[2] * Ru;
+                    U.diagonal().array() += wnGeometric[0] * Ru + wnGeometric[2] * Rv;
+                    V.diagonal().array() += wnGeometric[1] * Rv + wnGeometric[2] * Ru;
                 }
                 for (int l = 0; l < nE; ++l) {
                     const auto Ul = m_U.col(l);
@@ -180,7 +204,7 @@ void ShellAssembler::assembleInternal(const Eigen::Matrix3Xd& x_G, bool wantTang
                             basis(1, k) * Ul + basis(2, k) * Vl;
                 }
             } else {
-                m_kinematics.prepareSecondDerivatives(wn, wm);
+                m_kinematics.prepareSecondDerivatives(wnGeometric, wm);
                 const Eigen::Matrix3d Dmm = D.topLeftCorner<3, 3>(), Dmb = D.topRightCorner<3, 3>(),
                                       Dbm = D.bottomLeftCorner<3, 3>(),
                                       Dbb = D.bottomRightCorner<3, 3>();

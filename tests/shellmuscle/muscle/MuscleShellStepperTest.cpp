@@ -16,9 +16,12 @@ using stepping::StripRig;
 using stepping::StripSetup;
 
 // A strip pulled by its two bones over a cylinder on a third bone: every coupling path (both
-// attachments, contact, geometric terms) is active.
+// attachments, contact, geometric terms) is active. With the exact tangent, whose element the
+// finite-difference checks compare against: over the cylinder the strip is compressed across
+// its width, where the default tension-only tangent leaves out the compressive part.
 StripSetup makeWrappedSetup() {
     StripSetup setup;
+    setup.step.tensionOnlyGeometricStiffness = false;
     setup.cylinderRadius_m = 0.02;
     setup.contactStiffness_Pa_per_m = 1e6;
     setup.contactSmoothing_m = 1e-4;
@@ -130,6 +133,35 @@ TEST(MuscleShellStepper, FinishAtOtherPosesIsTheLinearisedStep) {
         EXPECT_GT(a2.norm(), 0.1) << "bone " << bone;
         EXPECT_LE((a1 - a2).norm(), 1e-5 * a2.norm()) << "bone " << bone;
     }
+}
+
+// A strip whose end bone moves 10 mm towards the other in one step is compressed along its
+// length: with the exact tangent its step matrix is indefinite and needs the shift, with the
+// tension-only geometric stiffness (the default) it factorises as it is, and both steps end in
+// a valid state with the same residual tolerance.
+TEST(MuscleShellStepper, CompressedStripNeedsNoShiftWithTheTensionOnlyTangent) {
+    int shifted[2] = {-1, -1};
+    for (const bool tensionOnly : {false, true}) {
+        StripSetup setup;
+        setup.step.tensionOnlyGeometricStiffness = tensionOnly;
+        StripRig rig(setup);
+        const MuscleShellState state = rig.makeRestState();
+        const BonePoses rest = rig.makeRestPoses();
+        BonePoses X = rest;
+        X[1].translation().x() -= 0.01;
+        MuscleBoneElement element;
+        MuscleStepReport report;
+        MuscleShellState next;
+        rig.updStepper().prepare(state, rest, X, 0.0, 0.01, 0.0, element);
+        rig.updStepper().finish(X, 0.0, next, report);
+        EXPECT_TRUE(element.isValid());
+        EXPECT_TRUE(next.x_G.allFinite());
+        EXPECT_LE(report.residualNorm_N, setup.step.residualTolerance * report.forceScale_N)
+            << (tensionOnly ? "tension-only" : "exact");
+        shifted[tensionOnly ? 1 : 0] = report.shiftedFactorizations;
+    }
+    EXPECT_GT(shifted[0], 0);
+    EXPECT_EQ(shifted[1], 0);
 }
 
 TEST(MuscleShellStepper, ConvergedStepBalancesForcesAndMoments) {

@@ -1,12 +1,14 @@
 #include <shellmuscle/geometry/BSplinePrimitives.h>
 #include <shellmuscle/material/NeoHookeanShellMaterial.h>
 #include <shellmuscle/material/StVenantKirchhoffShellMaterial.h>
+#include <shellmuscle/shell/ShellAssembler.h>
 #include <shellmuscle/shell/ShellDeadLoad.h>
 #include <shellmuscle/shell/ShellEndMoment.h>
 #include <shellmuscle/shell/ShellNewtonSolver.h>
 #include <shellmuscle/shell/ShellPressureLoad.h>
 
 #include <gtest/gtest.h>
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
 #include <cmath>
@@ -139,6 +141,65 @@ INSTANTIATE_TEST_SUITE_P(
                       SystemCase{true, true, false, false}, SystemCase{false, true, false, false},
                       SystemCase{true, false, true, false}, SystemCase{false, true, true, false},
                       SystemCase{true, false, false, true}, SystemCase{true, true, true, true}));
+
+// The tension-only geometric stiffness: a flat sheet stretched both ways has the exact tangent;
+// stretched along x and compressed along y its exact tangent is indefinite (the sheet would
+// wrinkle) and the tension-only one positive semidefinite, with the same energy gradient.
+void checkTensionOnlyGeometricStiffness(bool bending) {
+    const BSplineSurface surface = makeRectangle(0.08, 0.04, 2, 2).refine(2, 2);
+    ShellMaterialParameters params;
+    params.thickness_m = 1e-3;
+    ShellModelOptions options;
+    options.bending = bending;
+    const ShellModel model(surface, std::make_shared<StVenantKirchhoffShellMaterial>(1e6, 0.3),
+                           params, options);
+    const ShellDofMap dofs(model);
+    const ShellAssembler::Terms terms;
+    ShellAssembler exact, tensionOnly;
+    exact.initialize(model, dofs, terms, true);
+    tensionOnly.initialize(model, dofs, terms, true);
+    tensionOnly.setTensionOnlyGeometricStiffness(true);
+    EXPECT_FALSE(exact.getTensionOnlyGeometricStiffness());
+    EXPECT_TRUE(tensionOnly.getTensionOnlyGeometricStiffness());
+    const auto stretched = [&](double sx, double sy) {
+        Eigen::Matrix3Xd x = model.getReferenceControlPoints();
+        x.row(0) *= sx;
+        x.row(1) *= sy;
+        return x;
+    };
+    const auto minEigenvalue = [](const Eigen::MatrixXd& K) {
+        return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(K).eigenvalues().minCoeff();
+    };
+
+    const Eigen::Matrix3Xd both = stretched(1.05, 1.03);
+    ASSERT_TRUE(exact.assemble(both, 1.0, true).valid);
+    ASSERT_TRUE(tensionOnly.assemble(both, 1.0, true).valid);
+    const Eigen::MatrixXd K = exact.calcDenseTangent();
+    EXPECT_LE((tensionOnly.calcDenseTangent() - K).lpNorm<Eigen::Infinity>(),
+              1e-12 * K.lpNorm<Eigen::Infinity>());
+
+    const Eigen::Matrix3Xd mixed = stretched(1.05, 0.97);
+    ASSERT_TRUE(exact.assemble(mixed, 1.0, true).valid);
+    ASSERT_TRUE(tensionOnly.assemble(mixed, 1.0, true).valid);
+    const Eigen::MatrixXd exactK = exact.calcDenseTangent();
+    const Eigen::MatrixXd tensionK = tensionOnly.calcDenseTangent();
+    const double scale = exactK.lpNorm<Eigen::Infinity>();
+    EXPECT_LT(minEigenvalue(exactK), -1e-4 * scale);
+    EXPECT_GE(minEigenvalue(tensionK), -1e-10 * scale);
+    EXPECT_GT((tensionK - exactK).lpNorm<Eigen::Infinity>(), 1e-4 * scale);
+    EXPECT_LE((tensionOnly.getFullGradient() - exact.getFullGradient()).lpNorm<Eigen::Infinity>(),
+              1e-12 * exact.getFullGradient().lpNorm<Eigen::Infinity>());
+    std::printf("bending %d: smallest eigenvalue %.3e exact, %.3e tension-only (scale %.3e)\n",
+                bending ? 1 : 0, minEigenvalue(exactK), minEigenvalue(tensionK), scale);
+}
+
+TEST(ShellAssembler, TensionOnlyGeometricStiffnessOfAMembrane) {
+    checkTensionOnlyGeometricStiffness(false);
+}
+
+TEST(ShellAssembler, TensionOnlyGeometricStiffnessWithBending) {
+    checkTensionOnlyGeometricStiffness(true);
+}
 
 }  // namespace
 }  // namespace shellmuscle

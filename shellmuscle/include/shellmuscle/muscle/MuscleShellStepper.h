@@ -64,6 +64,16 @@ struct MuscleStepOptions {
     /// tau I is added with tau growing tenfold from indefiniteShift * max diag until it is
     /// (dimensionless, > 0). Default 1e-8.
     double indefiniteShift = 1e-8;
+    /// The step's matrix takes the geometric stiffness of the membrane's tension only
+    /// (ShellAssembler::setTensionOnlyGeometricStiffness). Where a sheet is compressed (a slack
+    /// tendon, a wrinkling belly) the exact M / h^2 + K is indefinite, and the shift above, once
+    /// large enough, also keeps the step from relaxing the rows next to the moved attachments:
+    /// the element's wrench at the predicted poses then carries their unrelaxed strain, many
+    /// times the muscle's force, and the skeleton can run away within one step. The residual
+    /// stays exact, so the corrections and the end state are the nonlinear step's, and the
+    /// element is the exact linearisation wherever the sheet is in tension. Default true; false
+    /// for the exact tangent.
+    bool tensionOnlyGeometricStiffness = true;
 };
 
 /// Throws shellmuscle::Error, its message starting with `where`, if an option is out of range

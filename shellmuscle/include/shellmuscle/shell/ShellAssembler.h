@@ -50,6 +50,17 @@ public:
                     bool symmetric);
     bool isInitialized() const { return m_model != nullptr; }
 
+    /// With `tensionOnly`, the tangent's geometric stiffness (the membrane stress resultant times
+    /// the second derivative of the strain) uses the positive part of the membrane stress: its
+    /// compressive principal part is dropped from the tangent, the energy and gradient stay
+    /// exact. A compressed sheet's exact tangent is indefinite (it would buckle or wrinkle), so
+    /// a solver has to shift it to factorise it, and a shift large enough for a stiff tendon in
+    /// compression also stops the step from relaxing the rest of the sheet; the tension-only
+    /// tangent is positive semidefinite in its geometric part and exact wherever the sheet is
+    /// in tension. Default false (the exact tangent, as the finite-difference checks use).
+    void setTensionOnlyGeometricStiffness(bool tensionOnly) { m_tensionOnly = tensionOnly; }
+    bool getTensionOnlyGeometricStiffness() const { return m_tensionOnly; }
+
     /// Assembles at control points x_G (3 x N) and load factor: energy, full gradient, reduced
     /// residual and (if wantTangent) the reduced tangent.
     ShellAssemblyResult assemble(const Eigen::Matrix3Xd& x_G, double loadFactor, bool wantTangent);
@@ -97,6 +108,7 @@ private:
     std::vector<int> m_permutation;     // dof -> row/column of the tangent
     std::vector<int> m_diagonalIndex;   // value index of each diagonal entry
     bool m_symmetric = true;
+    bool m_tensionOnly = false;
     std::vector<Eigen::Matrix3d> m_blocks;
     Eigen::Matrix3Xd m_gradient, m_termGradient;
     Eigen::VectorXd m_residual;
