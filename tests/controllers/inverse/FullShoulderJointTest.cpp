@@ -116,10 +116,12 @@ TEST(FullShoulderJoint, LockedGirdleTracksSixtyDegreesOnTheBallAndOnTheSoftJoint
 // --duration 3 --scapula-glide --scapula-weight 0.3 --physiological` (docs/results.md, "Full
 // shoulder"): every damping of the passive stabilisers ten times its default (the example's
 // --damping-scale, for the girdle's fast modes), a passive settling of 1 s, then 60 deg in 3 s
-// and a 1.3 s hold at the top.
+// and a 1.3 s hold at the top (`angle_deg` instead of 60 for the example's --angle).
 // `standInsAsSheets`: girdle stand-ins replaced by their surface sheets
-// (getDefaultGirdleSheetsReplacing()).
-void checkFreeGirdleTracksSixtyDegrees(const std::vector<std::string>& standInsAsSheets) {
+// (getDefaultGirdleSheetsReplacing()). `worstScapula_m`: the largest error of a scapula landmark
+// at any step (the humerus' is 2 mm).
+void checkFreeGirdleTracks(double angle_deg, const std::vector<std::string>& standInsAsSheets,
+                           double worstScapula_m) {
     FullShoulderOptions options;
     options.physiologicalStrength = true;
     options.sigmaMax_Pa = kPhysiologicalSigmaMax_Pa;
@@ -149,7 +151,7 @@ void checkFreeGirdleTracksSixtyDegrees(const std::vector<std::string>& standInsA
     }
     model->getSystem().realize(state, SimTK::Stage::Velocity);
     FullShoulderElevationOptions eo;
-    eo.angle_rad = 60 * M_PI / 180;
+    eo.angle_rad = angle_deg * M_PI / 180;
     eo.duration_s = 3;
     eo.start_s = state.getTime() + 0.3;
     eo.scapulaWeight = 0.3;
@@ -179,13 +181,14 @@ void checkFreeGirdleTracksSixtyDegrees(const std::vector<std::string>& standInsA
     EXPECT_EQ(r.solverFailedSteps, 0);
     const TrackingLog& log = r.log;
     ASSERT_EQ(log.getLandmarkNames().size(), 5u);
-    double worst = 0;
+    double worstHumerus = 0, worstScapula = 0;
     std::vector<double> rms(5);
     for (int l = 0; l < 5; ++l) {
         rms[l] = log.calcRmsError_m(l);
         double worstOfLandmark = 0;
         for (size_t k = 0; k < log.getSteps().size(); ++k)
             worstOfLandmark = std::max(worstOfLandmark, log.calcError_m(k, l));
+        double& worst = l < 2 ? worstHumerus : worstScapula;
         worst = std::max(worst, worstOfLandmark);
         std::printf("%s: RMSE %.4g mm, max %.4g mm\n", log.getLandmarkNames()[l].c_str(),
                     1e3 * rms[l], 1e3 * worstOfLandmark);
@@ -197,12 +200,13 @@ void checkFreeGirdleTracksSixtyDegrees(const std::vector<std::string>& standInsA
     for (int l = 2; l < 5; ++l)
         EXPECT_LE(rms[l], 4e-3) << log.getLandmarkNames()[l];
     // no landmark is ever lost, and the humerus reaches the top and stays there
-    EXPECT_LE(worst, 2e-3);
+    EXPECT_LE(worstHumerus, 2e-3);
+    EXPECT_LE(worstScapula, worstScapula_m);
     const size_t last = log.getSteps().size() - 1;
     EXPECT_LE(std::max(log.calcError_m(last, 0), log.calcError_m(last, 1)), 1e-3);
 
-    // the per-step outputs: the humerus rises by the 60 deg, the scapula turns upward by about
-    // the third the targets give it, the joint is compressed throughout
+    // the per-step outputs: the humerus rises by the angle (within 5 %), the scapula turns
+    // upward by about the third the targets give it, the joint is compressed throughout
     const std::vector<std::string>& names = log.getExtraColumnNames();
     auto column = [&](const char* name) {
         const auto it = std::find(names.begin(), names.end(), name);
@@ -221,8 +225,8 @@ void checkFreeGirdleTracksSixtyDegrees(const std::vector<std::string>& standInsA
         "humerothoracic elevation +%.2f deg, scapular upward rotation %.2f deg, clavicle "
         "elevation %+.2f deg\n",
         rise_deg, upward_deg, end.extraValues[clavicle_c] - first.extraValues[clavicle_c]);
-    EXPECT_NEAR(rise_deg, 60, 3);
-    EXPECT_NEAR(upward_deg, 20, 4);
+    EXPECT_NEAR(rise_deg, angle_deg, 0.05 * angle_deg);
+    EXPECT_NEAR(upward_deg, angle_deg / 3, 4);
     double leastCompression_N = 1e300;
     for (const TrackingStep& step : log.getSteps()) {
         ASSERT_EQ(step.extraValues.size(), static_cast<Eigen::Index>(names.size()));
@@ -233,14 +237,21 @@ void checkFreeGirdleTracksSixtyDegrees(const std::vector<std::string>& standInsA
 }
 
 TEST(FullShoulderJoint, FreeGirdleWithPhysiologicalMusclesTracksSixtyDegrees) {
-    checkFreeGirdleTracksSixtyDegrees({});
+    checkFreeGirdleTracks(60, {}, 2e-3);
+}
+
+// 90 deg in the same 3 s, the girdle's upward rotators (stand-ins), the middle deltoid and the
+// supraspinatus at their bounds through much of the rise; the scapula landmarks within the
+// trials' RMSE bound of 4 mm at every step.
+TEST(FullShoulderJoint, FreeGirdleWithPhysiologicalMusclesTracksNinetyDegrees) {
+    checkFreeGirdleTracks(90, {}, 4e-3);
 }
 
 // The same with the lower upward rotators as surface sheets instead of their line stand-ins: the
 // serratus anterior's inferior part on the ribcage (under the blade, to the inferior angle) and
 // the trapezius' ascending part (from the thoracic spine to the root of the scapular spine).
 TEST(FullShoulderJoint, FreeGirdleWithSerratusAndTrapeziusSheetsTracksSixtyDegrees) {
-    checkFreeGirdleTracksSixtyDegrees({"serratus_anterior_lower", "trapezius_ascending"});
+    checkFreeGirdleTracks(60, {"serratus_anterior_lower", "trapezius_ascending"}, 2e-3);
 }
 
 // The clavicle's ISB angles of FullShoulderOutputs take their documented signs: lifting the
