@@ -40,13 +40,15 @@ set(shellmuscle_data_tests_controllers_motion_TrcFileTest "TrcFile.Abd01*")
 set(shellmuscle_data_tests_controllers_app_MotMarkersTest "*")
 set(shellmuscle_data_tests_controllers_activities_UeAdlJointAnglesTest "*")
 set(shellmuscle_data_tests_controllers_app_ShellmuscleCommandTest "ShellmuscleCommand.*Osim*")
+set(shellmuscle_data_tests_controllers_study_ScenarioStudyTrialTest "*")
 # Test executables whose data tests are also slow (each generates muscles for tens of seconds).
 set(SHELLMUSCLE_SLOW_DATA_TESTS bodies_opensim_ThoracoscapularGenerationTest)
 
 # Test executables that build the default model: they read the muscles the fixture generated into
 # the build's cache.
 set(SHELLMUSCLE_MUSCLE_CACHE_TESTS controllers_app_ShellmuscleCommandTest
-    controllers_app_MotMarkersTest controllers_inverse_FullShoulderJointTest)
+    controllers_app_MotMarkersTest controllers_inverse_FullShoulderJointTest
+    controllers_study_ScenarioStudyTrialTest)
 
 # One executable per test file (tests/<folder>/<layer>/<Name>Test.cpp), so that a test file can be
 # built and run on its own; ctest names are <folder>.<layer>.<Suite>.<Test>.
