@@ -1,7 +1,9 @@
 #include "support/PlanarArmModel.h"
+
 #include <shellmuscle/Error.h>
 #include <shellmuscle/simbody/SimbodyEigen.h>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -147,6 +149,15 @@ Eigen::Vector3d PlanarArmModel::findHandLocation(const SimTK::State& state) cons
     const Landmark hand = getHandLandmark();
     return toEigen(
         m_matter.getMobilizedBody(hand.body).findStationLocationInGround(state, hand.p_BL_m));
+}
+
+double PlanarArmModel::calcLargestAngularSpeed_radps(const SimTK::State& state) const {
+    m_system.realize(state, SimTK::Stage::Velocity);
+    double largest = 0;
+    for (SimTK::MobilizedBodyIndex b(1); b < m_matter.getNumBodies(); ++b)
+        largest =
+            std::max(largest, m_matter.getMobilizedBody(b).getBodyAngularVelocity(state).norm());
+    return largest;
 }
 
 }  // namespace shellmuscle

@@ -69,6 +69,8 @@ public:
     Eigen::Vector3d findHandLocation(const SimTK::State& state) const;
     /// Translation of the soft shoulder from its rest point (m, ground); zero for a pin.
     Eigen::Vector3d findShoulderTranslation(const SimTK::State& state) const;
+    /// The largest angular speed of a body in ground (rad/s); realizes `state` to Velocity.
+    double calcLargestAngularSpeed_radps(const SimTK::State& state) const;
 
 private:
     Options m_options;

@@ -144,10 +144,7 @@ ForwardController::ForwardController(const SimTK::MultibodySystem& system,
 }
 
 void ForwardController::setMaxBodyAngularSpeed(double maxAngularSpeed_radps) {
-    if (!(maxAngularSpeed_radps > 0))
-        throw Error(
-            "ForwardController: the largest angular speed of a body must be > 0 rad/s, got " +
-            std::to_string(maxAngularSpeed_radps));
+    ControlLoop::checkMaxBodyAngularSpeed("ForwardController", maxAngularSpeed_radps);
     m_maxAngularSpeed_radps = maxAngularSpeed_radps;
 }
 

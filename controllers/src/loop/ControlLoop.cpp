@@ -30,12 +30,19 @@ void ControlLoop::checkSettings(const std::string& owner, double rate_Hz, double
     }
 }
 
+void ControlLoop::checkMaxBodyAngularSpeed(const std::string& owner, double maxAngularSpeed_radps) {
+    if (!(maxAngularSpeed_radps > 0)) {
+        std::ostringstream msg;
+        msg << owner
+            << ": the largest angular speed of a body must be > 0 rad/s (infinity for no limit), "
+               "got "
+            << maxAngularSpeed_radps;
+        throw Error(msg.str());
+    }
+}
+
 void ControlLoop::setMaxBodyAngularSpeed(double maxAngularSpeed_radps) {
-    if (!(maxAngularSpeed_radps > 0))
-        throw Error(
-            "controller: the largest angular speed of a body must be > 0 rad/s (infinity "
-            "for no limit), got " +
-            std::to_string(maxAngularSpeed_radps));
+    checkMaxBodyAngularSpeed("controller", maxAngularSpeed_radps);
     m_maxAngularSpeed_radps = maxAngularSpeed_radps;
 }
 

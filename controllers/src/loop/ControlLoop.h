@@ -46,6 +46,10 @@ public:
     /// @throws shellmuscle::Error for a limit below 1.
     void setMaxIntegratorStepsPerInterval(int steps);
 
+    /// Checks a limit of setMaxBodyAngularSpeed: > 0 rad/s (infinity for no limit).
+    /// @throws shellmuscle::Error naming `owner` and the value.
+    static void checkMaxBodyAngularSpeed(const std::string& owner, double maxAngularSpeed_radps);
+
     /// The run stops, keeping the last accepted state, when a body turns faster than this
     /// (rad/s, > 0; infinity, the default, for no limit) at the end of an interval
     /// (findRunawayBody).

@@ -121,19 +121,11 @@ TEST(ForwardController, AngularSpeedLimitStopsASpunUpArm) {
     Eigen::MatrixXd v(2, 2);
     v << 0.0, 1.0, 0.5, 0.5;
     const ExcitationTable table({"shoulder_flexor", "elbow_flexor"}, t, v);
-    const auto fastest = [&arm](const SimTK::State& s) {
-        arm.getSystem().realize(s, SimTK::Stage::Velocity);
-        const SimTK::SimbodyMatterSubsystem& matter = arm.getSystem().getMatterSubsystem();
-        double w = 0;
-        for (SimTK::MobilizedBodyIndex b(1); b < matter.getNumBodies(); ++b)
-            w = std::max(w, matter.getMobilizedBody(b).getBodyAngularVelocity(s).norm());
-        return w;
-    };
     SimTK::State state = arm.makeState();
     state.updQ()[1] = 1.0;
     ForwardController free(arm.getSystem(), arm.getActuators(), table, {}, 100, 1e-9);
     ASSERT_TRUE(free.run(state, 0.3).completed);
-    const double w_end = fastest(state);
+    const double w_end = arm.calcLargestAngularSpeed_radps(state);
     ASSERT_GT(w_end, 1.0);
 
     state = arm.makeState();
@@ -148,7 +140,7 @@ TEST(ForwardController, AngularSpeedLimitStopsASpunUpArm) {
     EXPECT_GE(r.steps, 1);
     EXPECT_LT(r.steps, 30);
     EXPECT_NEAR(state.getTime(), 0.01 * r.steps, 1e-12);
-    EXPECT_LE(fastest(state), 0.5 * w_end);
+    EXPECT_LE(arm.calcLargestAngularSpeed_radps(state), 0.5 * w_end);
     EXPECT_THROW(limited.setMaxBodyAngularSpeed(0.0), Error);
 }
 

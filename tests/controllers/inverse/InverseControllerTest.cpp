@@ -282,10 +282,7 @@ TEST(InverseController, BodyTurningFasterThanTheLimitStopsTheRun) {
     options.warn = [](const std::string&) {};
     double fastest_radps = 0;
     options.observeStep = [&](const SimTK::State& s, TrackingStep&) {
-        const SimTK::SimbodyMatterSubsystem& matter = arm.getSystem().getMatterSubsystem();
-        for (SimTK::MobilizedBodyIndex b(1); b < matter.getNumBodies(); ++b)
-            fastest_radps = std::max(fastest_radps,
-                                     matter.getMobilizedBody(b).getBodyAngularVelocity(s).norm());
+        fastest_radps = std::max(fastest_radps, arm.calcLargestAngularSpeed_radps(s));
     };
     SimTK::State state = arm.makeState();
     arm.setHandState(state, p, Eigen::Vector3d::Zero());
@@ -299,15 +296,7 @@ TEST(InverseController, BodyTurningFasterThanTheLimitStopsTheRun) {
     state = arm.makeState();
     arm.setHandState(state, p, Eigen::Vector3d::Zero());
     // a limit between the start's speeds and the fastest later on
-    double start_radps = 0;
-    arm.getSystem().realize(state, SimTK::Stage::Velocity);
-    for (SimTK::MobilizedBodyIndex b(1); b < arm.getSystem().getMatterSubsystem().getNumBodies();
-         ++b)
-        start_radps = std::max(start_radps, arm.getSystem()
-                                                .getMatterSubsystem()
-                                                .getMobilizedBody(b)
-                                                .getBodyAngularVelocity(state)
-                                                .norm());
+    const double start_radps = arm.calcLargestAngularSpeed_radps(state);
     ASSERT_GT(fastest_radps, 1.1 * start_radps);
     options.maxBodyAngularSpeed_radps = 0.5 * (start_radps + fastest_radps);
     InverseController controller(arm.getSystem(), arm.getActuators(), {target}, options);
