@@ -11,6 +11,7 @@
 #include <shellmuscle/controllers/forward/ForwardController.h>
 #include <shellmuscle/controllers/inverse/InverseController.h>
 #include <shellmuscle/controllers/motion/FullShoulderElevation.h>
+#include <shellmuscle/controllers/motion/FullShoulderTrial.h>
 #include <shellmuscle/controllers/motion/ShoulderAbduction.h>
 #include <shellmuscle/simbody/SimbodyEigen.h>
 
@@ -57,11 +58,15 @@ struct Arguments {
     std::string csv;
     bool physiological = false;
     double lineStrengthScale = 1;
+    double sigmaMax_Pa = 0;
     bool girdleLines = true;
     int girdleLinesPerMuscle = 1;
     std::vector<std::string> surfaceGirdle;
     bool muscles = true;
     bool lineMuscles = false;
+    std::string trial;
+    double trialStart_s = 0, trialEnd_s = 1e300;
+    bool trialMarkers = false;
 };
 
 void addFlags(CLI::App& app, Arguments& a) {
@@ -139,6 +144,10 @@ void addFlags(CLI::App& app, Arguments& a) {
     app.add_option("--rate", a.rate_Hz, "control rate (Hz)")->check(examples::between(1, 1e4));
     app.add_flag("--physiological", a.physiological,
                  "each surface muscle's strength from its PCSA (sigma_max 0.35 MPa)");
+    app.add_option("--sigma-max", a.sigmaMax_Pa,
+                   "with --physiological: the maximum fibre stress of the surface muscles (Pa); "
+                   "the line stand-ins scale with it from 0.35 MPa")
+        ->check(examples::between(1e4, 1e7));
     app.add_option("--line-strength-scale", a.lineStrengthScale,
                    "factor on the line stand-ins' maximum forces")
         ->check(examples::between(0, 1e3));
@@ -176,6 +185,16 @@ void addFlags(CLI::App& app, Arguments& a) {
                    "minimum excitation (s); the motion then starts from where it left the girdle")
         ->check(examples::between(0, 100));
     app.add_flag("--no-settle", "")->each([&a](const std::string&) { a.settle = false; });
+    app.add_option("--trial", a.trial,
+                   "track a motion-capture trial instead of the synthetic elevation: a name of "
+                   "the Seth et al. 2019 trials (ABD01, FLX01, ...) or a .trc file with their "
+                   "marker names; the thorax registered frame by frame, the subject's scapula "
+                   "and humerus motion applied to the model's landmarks (FullShoulderTrial)");
+    app.add_option("--trial-start", a.trialStart_s, "start of the trial's window (s)");
+    app.add_option("--trial-end", a.trialEnd_s, "end of the trial's window (s)")
+        ->default_str("the trial's end");
+    app.add_flag("--trial-markers", a.trialMarkers,
+                 "the registered markers themselves as targets (for the subject's own model)");
 }
 
 double seconds(std::chrono::steady_clock::time_point t0) {
@@ -306,8 +325,13 @@ int run(const Arguments& args) {
     options.condensedCoupling = !args.explicitCoupling;
     if (args.physiological) {
         options.physiologicalStrength = true;
-        options.sigmaMax_Pa = kPhysiologicalSigmaMax_Pa;
+        options.sigmaMax_Pa = args.sigmaMax_Pa > 0 ? args.sigmaMax_Pa : kPhysiologicalSigmaMax_Pa;
     }
+    // the line stand-ins are as strong as the sheets' fibre stress says
+    const double lineStrengthScale =
+        args.lineStrengthScale * (args.physiological && args.sigmaMax_Pa > 0
+                                      ? args.sigmaMax_Pa / kPhysiologicalSigmaMax_Pa
+                                      : 1.0);
     PassiveStabilizerParameters& passive = options.skeleton.passive;
     const double ghCapsuleDamping_Nmsprad = passive.glenohumeral.damping_Nmsprad;
     passive = passive.withDampingScaledBy(args.dampingScale);
@@ -361,12 +385,13 @@ int run(const Arguments& args) {
                               Eigen::Vector3d(g.insertionCurve_G.rowwise().mean()));
             for (const MuscleSegmentDefinition& d : definitions)
                 if (d.name == g.name)
-                    m.maxForce_N = d.pcsa_m2 * kPhysiologicalSigmaMax_Pa;
+                    m.maxForce_N = d.pcsa_m2 * (args.sigmaMax_Pa > 0 ? args.sigmaMax_Pa
+                                                                     : kPhysiologicalSigmaMax_Pa);
             lines->addMuscle(m);
         }
     }
     if (args.girdleLines)
-        addDefaultGirdleStandIns(*model, *lines, args.girdleLinesPerMuscle, args.lineStrengthScale,
+        addDefaultGirdleStandIns(*model, *lines, args.girdleLinesPerMuscle, lineStrengthScale,
                                  omittedStandIns);
     SimTK::State state = model->initializeState();
     std::cout << "built in " << seconds(t0) << " s, " << model->getMuscles().getNumMuscles()
@@ -450,7 +475,30 @@ int run(const Arguments& args) {
     };
     const double rs = args.rhythm;
     std::vector<LandmarkTarget> targets;
-    if (args.clavicleRhythm) {
+    if (!args.trial.empty()) {
+        std::string path = args.trial;
+        if (!std::filesystem::exists(path) && path.find('/') == std::string::npos &&
+            std::filesystem::path(path).extension() != ".trc")
+            path = SHELLMUSCLE_SHARED_DATA_DIR "/thoracoscapular-seth2019/markers/" + path + ".trc";
+        FullShoulderTrialOptions to;
+        to.start_s = args.trialStart_s;
+        to.end_s = args.trialEnd_s;
+        to.modelStart_s = angle.start_s;
+        to.scapulaWeight = args.scapulaWeight;
+        to.placement = args.trialMarkers ? TrialPlacement::Markers : TrialPlacement::SubjectMotion;
+        const FullShoulderTrial trial = makeFullShoulderTrial(*model, state, path, to);
+        std::cout << "trial " << path << ": " << trial.duration_s << " s from " << args.trialStart_s
+                  << " s, elevation " << trial.startElevation_deg << " -> at most "
+                  << trial.maxElevation_deg << " deg, scapula turns by up to "
+                  << trial.maxScapulaRotation_deg << " deg, thorax registration residual at most "
+                  << 1e3 * trial.worstThoraxResidual_m << " mm"
+                  << (trial.mirrored ? ", mirrored" : "") << "; girdle fit: scapula targets within "
+                  << 1e3 * trial.worstScapulaFit_m
+                  << " mm of the subject's motion, contact distances change by at most "
+                  << 1e3 * trial.worstContactDistanceChange_m << " mm"
+                  << "\n";
+        targets = trial.targets;
+    } else if (args.clavicleRhythm) {
         // The clavicle turns about SC, the scapula rides on it (AC and the coracoclavicular
         // ligaments as at rest), the humerus keeps its centre on the scapula and turns by the
         // whole elevation about the plane's normal. Shares of the humerothoracic elevation from
