@@ -41,14 +41,17 @@ set(shellmuscle_data_tests_controllers_app_MotMarkersTest "*")
 set(shellmuscle_data_tests_controllers_activities_UeAdlJointAnglesTest "*")
 set(shellmuscle_data_tests_controllers_app_ShellmuscleCommandTest "ShellmuscleCommand.*Osim*")
 set(shellmuscle_data_tests_controllers_study_ScenarioStudyTrialTest "*")
-# Test executables whose data tests are also slow (each generates muscles for tens of seconds).
-set(SHELLMUSCLE_SLOW_DATA_TESTS bodies_opensim_ThoracoscapularGenerationTest)
+set(shellmuscle_data_tests_controllers_activities_FullShoulderTrialRunTest "*")
+# Test executables whose data tests are also slow (each generates muscles or tracks a trial for
+# tens of seconds).
+set(SHELLMUSCLE_SLOW_DATA_TESTS bodies_opensim_ThoracoscapularGenerationTest
+    controllers_activities_FullShoulderTrialRunTest)
 
 # Test executables that build the default model: they read the muscles the fixture generated into
 # the build's cache.
 set(SHELLMUSCLE_MUSCLE_CACHE_TESTS controllers_app_ShellmuscleCommandTest
     controllers_app_MotMarkersTest controllers_inverse_FullShoulderJointTest
-    controllers_study_ScenarioStudyTrialTest)
+    controllers_study_ScenarioStudyTrialTest controllers_activities_FullShoulderTrialRunTest)
 
 # One executable per test file (tests/<folder>/<layer>/<Name>Test.cpp), so that a test file can be
 # built and run on its own; ctest names are <folder>.<layer>.<Suite>.<Test>.

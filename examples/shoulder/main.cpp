@@ -59,6 +59,7 @@ struct Arguments {
     bool physiological = false;
     double lineStrengthScale = 1;
     double sigmaMax_Pa = 0;
+    double handLoad_kg = 0;
     bool girdleLines = true;
     int girdleLinesPerMuscle = 1;
     std::vector<std::string> surfaceGirdle;
@@ -67,6 +68,7 @@ struct Arguments {
     std::string trial;
     double trialStart_s = 0, trialEnd_s = 1e300;
     bool trialMarkers = false;
+    double trialCutoff_Hz = 6;
 };
 
 void addFlags(CLI::App& app, Arguments& a) {
@@ -144,6 +146,8 @@ void addFlags(CLI::App& app, Arguments& a) {
     app.add_option("--rate", a.rate_Hz, "control rate (Hz)")->check(examples::between(1, 1e4));
     app.add_flag("--physiological", a.physiological,
                  "each surface muscle's strength from its PCSA (sigma_max 0.35 MPa)");
+    app.add_option("--hand-load", a.handLoad_kg, "mass held in the hand (kg)")
+        ->check(examples::between(0, 50));
     app.add_option("--sigma-max", a.sigmaMax_Pa,
                    "with --physiological: the maximum fibre stress of the surface muscles (Pa); "
                    "the line stand-ins scale with it from 0.35 MPa")
@@ -193,6 +197,9 @@ void addFlags(CLI::App& app, Arguments& a) {
     app.add_option("--trial-start", a.trialStart_s, "start of the trial's window (s)");
     app.add_option("--trial-end", a.trialEnd_s, "end of the trial's window (s)")
         ->default_str("the trial's end");
+    app.add_option("--trial-cutoff", a.trialCutoff_Hz,
+                   "low-pass cut-off of the trial's markers (Hz; 0: none)")
+        ->check(examples::between(0, 50));
     app.add_flag("--trial-markers", a.trialMarkers,
                  "the registered markers themselves as targets (for the subject's own model)");
 }
@@ -332,6 +339,7 @@ int run(const Arguments& args) {
         args.lineStrengthScale * (args.physiological && args.sigmaMax_Pa > 0
                                       ? args.sigmaMax_Pa / kPhysiologicalSigmaMax_Pa
                                       : 1.0);
+    options.skeleton.handLoad_kg = args.handLoad_kg;
     PassiveStabilizerParameters& passive = options.skeleton.passive;
     const double ghCapsuleDamping_Nmsprad = passive.glenohumeral.damping_Nmsprad;
     passive = passive.withDampingScaledBy(args.dampingScale);
@@ -483,6 +491,7 @@ int run(const Arguments& args) {
         FullShoulderTrialOptions to;
         to.start_s = args.trialStart_s;
         to.end_s = args.trialEnd_s;
+        to.cutoff_Hz = args.trialCutoff_Hz;
         to.modelStart_s = angle.start_s;
         to.scapulaWeight = args.scapulaWeight;
         to.placement = args.trialMarkers ? TrialPlacement::Markers : TrialPlacement::SubjectMotion;

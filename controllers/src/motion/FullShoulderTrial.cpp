@@ -304,6 +304,7 @@ FullShoulderTrial makeFullShoulderTrial(const FullShoulderModel& model, const Si
 
     Eigen::VectorXd t(F);
     std::vector<Eigen::Matrix3Xd> samples(5, Eigen::Matrix3Xd(3, F));
+    std::vector<Eigen::Matrix3Xd> subject(6, Eigen::Matrix3Xd(3, F));
     const Frame& first = registered[0];
     const std::vector<Eigen::Vector3d> scapulaFirst = {first.aa, first.ts, first.ai};
     out.maxElevation_deg = -1;
@@ -359,6 +360,9 @@ FullShoulderTrial makeFullShoulderTrial(const FullShoulderModel& model, const Si
             em = centre + R_h * (em0 - c0);
             el = centre + R_h * (el0 - c0);
         }
+        const Eigen::Vector3d* measured[] = {&f.gu, &f.em, &f.el, &f.aa, &f.ts, &f.ai};
+        for (int j = 0; j < 6; ++j)
+            subject[j].col(i) = *measured[j];
         samples[0].col(i) = em;
         samples[1].col(i) = el;
         for (int j = 0; j < 3; ++j)
@@ -369,6 +373,7 @@ FullShoulderTrial makeFullShoulderTrial(const FullShoulderModel& model, const Si
         out.maxElevation_deg = std::max(out.maxElevation_deg, e);
     }
     out.samples = MarkerTrajectories({"EM", "EL", "AA", "TS", "AI"}, t, samples, source);
+    out.subject = MarkerTrajectories({"GH", "EM", "EL", "AA", "TS", "AI"}, t, subject, source);
 
     const auto addTarget = [&](const char* bone, const char* name, int sample, double weight) {
         const SimTK::MobilizedBody& body =

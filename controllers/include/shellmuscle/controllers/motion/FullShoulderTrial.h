@@ -92,6 +92,10 @@ struct FullShoulderTrial {
     double worstScapulaFit_m = 0, worstContactDistanceChange_m = 0;
     /// The targets' samples (EM, EL, AA, TS, AI, model time, ground).
     MarkerTrajectories samples;
+    /// The subject's registered (and mirrored) markers at the same times: GH (gu), EM, EL, AA,
+    /// TS, AI (model time, ground), e.g. to compare the model's scapula angles with the
+    /// subject's.
+    MarkerTrajectories subject;
     /// EM and EL (weight 1), then AA, TS and AI (scapulaWeight) when that is > 0.
     std::vector<LandmarkTarget> targets;
 };

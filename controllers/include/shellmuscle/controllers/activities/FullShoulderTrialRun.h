@@ -1,0 +1,65 @@
+#pragma once
+/// @file
+/// A motion-capture trial tracked by the full shoulder (FullShoulderModel: free clavicle and
+/// scapula) under inverse control, in one call: the default model with its surface muscles and
+/// the girdle's line stand-ins, a passive settling, the trial's targets (makeFullShoulderTrial)
+/// and the controlled run with the per-step outputs of FullShoulderOutputs.
+
+#include <shellmuscle/controllers/inverse/InverseController.h>
+#include <shellmuscle/controllers/motion/FullShoulderTrial.h>
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace shellmuscle {
+
+/// Settings of runFullShoulderTrial().
+struct FullShoulderTrialRunOptions {
+    /// The trial (.trc with the marker names of targets; FullShoulderTrialOptions).
+    std::string trcPath;
+    /// Window, placement and weights of the targets; their model start is set by the run (after
+    /// the settling and the hold).
+    FullShoulderTrialOptions targets;
+    double handLoad_kg = 0;  ///< mass held in the hand (kg, >= 0)
+    /// Maximum fibre stress of the surface muscles (Pa, each muscle's strength its PCSA times
+    /// it) and, relative to kPhysiologicalSigmaMax_Pa, the factor on the line stand-ins'
+    /// forces. 1 MPa, the top of the physiological range: at 0.35 MPa the default muscles
+    /// saturate from about 25 deg of the trials' abductions and lose them (docs/results.md,
+    /// "Trials on the full shoulder").
+    double sigmaMax_Pa = 1e6;
+    /// Factor on every damping of the passive stabilisers (the girdle's fast modes).
+    double dampingScale = 10;
+    /// Passive settling at zero excitation before the motion (s, >= 0), then the targets hold
+    /// the trial's first frame for hold_s.
+    double settle_s = 1, hold_s = 0.3;
+    /// Girdle stand-ins replaced by their surface sheets (getDefaultGirdleSheetsReplacing()).
+    std::vector<std::string> standInsAsSheets;
+    double integratorAccuracy = 1e-4;
+    /// Output folder (empty: nothing is written): run.csv and run.sto (run_partial.* for a run
+    /// that stopped early) and, with vtpFrames > 0, that many .vtp frames of the muscles and
+    /// bones evenly over the controlled run plus one at its start (run.pvd).
+    std::string outDirectory;
+    int vtpFrames = 0;
+    /// Receives the controller's warnings (none if empty).
+    std::function<void(const std::string&)> warn;
+};
+
+/// What runFullShoulderTrial() did.
+struct FullShoulderTrialRun {
+    FullShoulderTrial trial;  ///< the targets and their registration
+    ControlRunResult result;  ///< the controlled run (log with FullShoulderOutputs' columns)
+    double buildWall_s = 0, settleWall_s = 0;
+    std::vector<std::string> notes;  ///< the model's notes
+    std::vector<std::string> files;  ///< written, relative to outDirectory
+};
+
+/// Builds the default full shoulder (FullShoulderModel::makeDefault with physiological strength
+/// at options.sigmaMax_Pa, the cuff and deltoid plus the sheets of standInsAsSheets, the other
+/// girdle stand-ins as lines), settles it passively, places the trial's targets on its settled
+/// pose and tracks them to the end of the window.
+/// @throws shellmuscle::Error for a missing or malformed trial, options out of range, or a
+///         settling run that stops (the controlled run's own stop is in result.stopReason)
+FullShoulderTrialRun runFullShoulderTrial(const FullShoulderTrialRunOptions& options);
+
+}  // namespace shellmuscle
