@@ -69,6 +69,7 @@ struct Arguments {
     double trialStart_s = 0, trialEnd_s = 1e300;
     bool trialMarkers = false;
     double trialCutoff_Hz = 6;
+    std::vector<std::string> extraMuscles;
 };
 
 void addFlags(CLI::App& app, Arguments& a) {
@@ -197,6 +198,10 @@ void addFlags(CLI::App& app, Arguments& a) {
     app.add_option("--trial-start", a.trialStart_s, "start of the trial's window (s)");
     app.add_option("--trial-end", a.trialEnd_s, "end of the trial's window (s)")
         ->default_str("the trial's end");
+    app.add_option("--add-muscles", a.extraMuscles,
+                   "default surface muscles added to the cuff and deltoid (e.g. "
+                   "pectoralis_major_clavicular,coracobrachialis)")
+        ->delimiter(',');
     app.add_option("--trial-cutoff", a.trialCutoff_Hz,
                    "low-pass cut-off of the trial's markers (Hz; 0: none)")
         ->check(examples::between(0, 50));
@@ -362,8 +367,10 @@ int run(const Arguments& args) {
         for (const auto& r : getDefaultGirdleSheetsReplacing())
             omittedStandIns.push_back(r.first);
     }
-    if (!omittedStandIns.empty()) {
+    if (!omittedStandIns.empty() || !args.extraMuscles.empty()) {
         options.muscleNames = getDefaultCuffAndDeltoidMuscleNames();
+        options.muscleNames.insert(options.muscleNames.end(), args.extraMuscles.begin(),
+                                   args.extraMuscles.end());
         try {
             const std::vector<std::string> sheets = getDefaultGirdleSheetsFor(omittedStandIns);
             options.muscleNames.insert(options.muscleNames.end(), sheets.begin(), sheets.end());
