@@ -60,6 +60,7 @@ struct Arguments {
     double lineStrengthScale = 1;
     double sigmaMax_Pa = 0;
     double handLoad_kg = 0;
+    double clavicleMinInertia_kgm2 = 0;
     bool girdleLines = true;
     int girdleLinesPerMuscle = 1;
     std::vector<std::string> surfaceGirdle;
@@ -147,6 +148,9 @@ void addFlags(CLI::App& app, Arguments& a) {
     app.add_option("--rate", a.rate_Hz, "control rate (Hz)")->check(examples::between(1, 1e4));
     app.add_flag("--physiological", a.physiological,
                  "each surface muscle's strength from its PCSA (sigma_max 0.35 MPa)");
+    app.add_option("--clavicle-min-inertia", a.clavicleMinInertia_kgm2,
+                   "lower bound of the clavicle's principal inertias (kg m^2)")
+        ->check(examples::between(0, 1));
     app.add_option("--hand-load", a.handLoad_kg, "mass held in the hand (kg)")
         ->check(examples::between(0, 50));
     app.add_option("--sigma-max", a.sigmaMax_Pa,
@@ -345,6 +349,7 @@ int run(const Arguments& args) {
                                       ? args.sigmaMax_Pa / kPhysiologicalSigmaMax_Pa
                                       : 1.0);
     options.skeleton.handLoad_kg = args.handLoad_kg;
+    options.skeleton.clavicleMinInertia_kgm2 = args.clavicleMinInertia_kgm2;
     PassiveStabilizerParameters& passive = options.skeleton.passive;
     const double ghCapsuleDamping_Nmsprad = passive.glenohumeral.damping_Nmsprad;
     passive = passive.withDampingScaledBy(args.dampingScale);

@@ -18,20 +18,28 @@
 // - ABD01: glenohumeral compression positive throughout the raise, higher at 90 deg than at
 //   30 deg, and the joint force at 90 deg within 0.6-1.1 body weights (75 kg;
 //   ../shared/REFERENCES.md).
+// - SHRUG01_tsm, ABD01_tsm: the same rows on the imported subject model (TSM_subject_noWeight:
+//   its cuff and deltoid paths generated as surface muscles, its eleven scapulothoracic paths as
+//   lines at the file's forces).
 // About a minute per trial on one core; not a ctest (its rows do not all pass yet).
 
 #include "VerifyRegistry.h"
 
 #include <shellmuscle/Error.h>
 #include <shellmuscle/bodies/model/IsbFrames.h>
+#include <shellmuscle/bodies/model/ThoraxEllipsoidStandIn.h>
+#include <shellmuscle/bodies/opensim/ImportedSurfaceMuscles.h>
 #include <shellmuscle/controllers/activities/FullShoulderTrialRun.h>
 #include <shellmuscle/controllers/activities/IsbJointAngles.h>
+#include <shellmuscle/controllers/actuators/GirdleStandIns.h>
 
 #include "support/SharedData.h"
 
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <iostream>
+#include <memory>
 #include <sstream>
 
 namespace shellmuscle::verify {
@@ -118,7 +126,40 @@ double atFirstCrossing(const Column& x, const Column& y, size_t last, double lev
     return NAN;
 }
 
-std::vector<Row> checkTrial(const std::string& name, double handLoad_kg, const char* rhythmPlane) {
+// The scapulothoracic paths of the thoracoscapular models, the girdle's line muscles of the
+// imported full shoulder.
+const std::vector<std::string> kThoracoscapularGirdlePaths = {
+    "TrapeziusScapula_S", "TrapeziusScapula_M", "TrapeziusScapula_I", "TrapeziusClavicle_S",
+    "SerratusAnterior_S", "SerratusAnterior_M", "SerratusAnterior_I", "Rhomboideus_S",
+    "Rhomboideus_I",      "LevatorScapulae",    "PectoralisMinor"};
+
+// The full shoulder of an imported thoracoscapular model: its rotator cuff and deltoid paths
+// generated as surface muscles (the cache of the generation suite), touching the closed offset
+// surfaces they were generated on, the scapula on an ellipsoid fitted to the thorax mesh.
+std::unique_ptr<FullShoulderModel> makeImportedFullShoulder(const std::string& osim,
+                                                            FullShoulderOptions options) {
+    OpenSimShoulderImportOptions importOptions;
+    // the generation's rest pose: the arm at 0 degrees of elevation (the file's default is 18)
+    importOptions.coordinateOverrides["shoulder_elv"] = 0.0;
+    const ImportedSurfaceMuscles imported =
+        loadImportedSurfaceMuscles(osim, importOptions, getThoracoscapularCuffAndDeltoidPaths(),
+                                   DefaultMuscleOptions{}, "thoracoscapular");
+    for (const ImportedSurfaceMuscles::Failure& f : imported.failures)
+        std::cerr << "trials: " << osim << ": path " << f.path << " not used (" << f.stage << ": "
+                  << f.message << ")\n";
+    for (const MuscleGeneratorBone& b : imported.bones)
+        if (b.surface)
+            options.muscleContactSurfaces[b.name] = b.contactSurface ? b.contactSurface : b.surface;
+    const ThoraxEllipsoidStandIn standIn =
+        ThoraxEllipsoidStandIn::calcFromDescription(imported.model);
+    return std::make_unique<FullShoulderModel>(
+        imported.model, ShoulderModel::ContactSurfaceMap{{bone::kThorax, standIn.surface}},
+        imported.muscles, imported.getDefinitions(), options);
+}
+
+std::vector<Row> checkTrial(const std::string& name, double handLoad_kg, const char* rhythmPlane,
+                            const std::string& osim = "",
+                            TrialPlacement placement = TrialPlacement::SubjectMotion) {
     std::vector<Row> rows;
     const std::filesystem::path trc =
         test::getSharedDataPath("thoracoscapular-seth2019/markers/" + name + ".trc");
@@ -127,12 +168,30 @@ std::vector<Row> checkTrial(const std::string& name, double handLoad_kg, const c
     FullShoulderTrialRunOptions options;
     options.trcPath = trc.string();
     options.handLoad_kg = handLoad_kg;
+    options.targets.placement = placement;
+    std::string label = name;
+    if (!osim.empty()) {
+        const std::filesystem::path model = test::getSharedDataPath(osim);
+        if (!hasSharedData(model, "trials " + name + " on " + osim, rows))
+            return rows;
+        label = name + " on " + model.filename().string() +
+                (placement == TrialPlacement::Markers ? " (markers)" : "");
+        // the subject model's own strengths (sigma_max only sets the sheets' thickness)
+        options.makeModel = [model](const FullShoulderOptions& o) {
+            return makeImportedFullShoulder(model.string(), o);
+        };
+        options.addGirdleLines = [](const FullShoulderModel& m, LineMuscleActuatorModel& lines,
+                                    double) {
+            addDescriptionPathLines(m, lines, kThoracoscapularGirdlePaths, 1.0);
+        };
+    }
     const FullShoulderTrialRun run = runFullShoulderTrial(options);
     const ControlRunResult& r = run.result;
     const TrackingLog& log = r.log;
     const size_t n = log.getSteps().size();
     if (n == 0) {
-        rows.push_back(passIf(name + ": the run takes a step (" + r.stopReason + ")", 1, 0, false));
+        rows.push_back(
+            passIf(label + ": the run takes a step (" + r.stopReason + ")", 1, 0, false));
         return rows;
     }
     rows.push_back(passIf(
@@ -156,10 +215,10 @@ std::vector<Row> checkTrial(const std::string& name, double handLoad_kg, const c
     double scapula = 0;
     for (int l = 2; l < 5; ++l)
         scapula = std::max(scapula, log.calcRmsError_m(l));
-    rows.push_back(bound(name + ": humerus RMSE, the worse of EM and EL (m)" + note.str(),
+    rows.push_back(bound(label + ": humerus RMSE, the worse of EM and EL (m)" + note.str(),
                          kHumerusRmse_m, humerus));
     rows.push_back(
-        bound(name + ": scapula RMSE, the worst of AA, TS and AI (m)", kScapulaRmse_m, scapula));
+        bound(label + ": scapula RMSE, the worst of AA, TS and AI (m)", kScapulaRmse_m, scapula));
 
     // the scapula's ISB angles in ground (the model's thorax frame at rest; the subject's
     // markers are registered onto it and mirrored to the model's side), the model's against the
@@ -198,7 +257,7 @@ std::vector<Row> checkTrial(const std::string& name, double handLoad_kg, const c
     }
     const char* angleNames[3] = {"protraction", "lateral rotation", "tilt"};
     for (int j = 0; j < 3; ++j)
-        rows.push_back(bound(name + ": scapula " + angleNames[j] +
+        rows.push_back(bound(label + ": scapula " + angleNames[j] +
                                  " change, RMSE against the subject's markers (deg)",
                              kScapulaAngleRmse_deg, std::sqrt(sum[j]) * 180 / M_PI));
 
@@ -212,14 +271,14 @@ std::vector<Row> checkTrial(const std::string& name, double handLoad_kg, const c
             test::getSharedDataPath(std::string("spartacus-shoulder-kinematics/Ludewig_2009/"
                                                 "ST_medRotation_elevation") +
                                     rhythmPlane + ".csv");
-        if (hasSharedData(curvePath, "trials " + name + " rhythm", rows)) {
+        if (hasSharedData(curvePath, "trials " + label + " rhythm", rows)) {
             const auto curve = readCurve(curvePath);
             const Column upward = column(log, "scapula_lateral_rotation_deg");
             for (double at_deg : {30.0, 60.0, 90.0, 120.0}) {
                 // Ludewig's medial rotation is the ISB lateral rotation's sign (upward negative)
                 const double reference = interpolate(curve, at_deg);
                 const double computed = atFirstCrossing(elevation, upward, top, at_deg);
-                Row row = match(name + ": scapular upward rotation at " +
+                Row row = match(label + ": scapular upward rotation at " +
                                     std::to_string(static_cast<int>(at_deg)) +
                                     " deg of elevation against Ludewig et al. 2009 (" +
                                     rhythmPlane + ", deg)",
@@ -242,11 +301,11 @@ std::vector<Row> checkTrial(const std::string& name, double handLoad_kg, const c
             passIf(name + ": least GH compression during the raise > 0 (N)", 0, least, least > 0));
         const double at30 = atFirstCrossing(elevation, compression, top, 30);
         const double at90 = atFirstCrossing(elevation, compression, top, 90);
-        rows.push_back(passIf(name + ": GH compression at 90 deg above that at 30 deg (N)", at30,
+        rows.push_back(passIf(label + ": GH compression at 90 deg above that at 30 deg (N)", at30,
                               at90, at90 > at30));
         const double f90 = atFirstCrossing(elevation, force, top, 90) / kBodyWeight_N;
-        Row row =
-            match(name + ": GH force at 90 deg in 0.6-1.1 body weights (BW)", 0.85, f90, 0.25, 1.0);
+        Row row = match(label + ": GH force at 90 deg in 0.6-1.1 body weights (BW)", 0.85, f90,
+                        0.25, 1.0);
         row.passed = f90 >= 0.6 && f90 <= 1.1;
         row.status = row.passed ? "pass" : "FAIL";
         rows.push_back(row);
@@ -266,6 +325,13 @@ SHELLMUSCLE_VERIFY_CHECK("trials", "SHRUG01",
                          [](const Options&) { return checkTrial("SHRUG01", 0, nullptr); });
 SHELLMUSCLE_VERIFY_CHECK("trials", "SHRUG21",
                          [](const Options&) { return checkTrial("SHRUG21", 2, nullptr); });
+// the subject's own model (imported), the subject's motion from the model's settled pose
+SHELLMUSCLE_VERIFY_CHECK("trials", "SHRUG01_tsm", [](const Options&) {
+    return checkTrial("SHRUG01", 0, nullptr, "thoracoscapular-seth2019/TSM_subject_noWeight.osim");
+});
+SHELLMUSCLE_VERIFY_CHECK("trials", "ABD01_tsm", [](const Options&) {
+    return checkTrial("ABD01", 0, "Frontal", "thoracoscapular-seth2019/TSM_subject_noWeight.osim");
+});
 
 }  // namespace
 }  // namespace shellmuscle::verify

@@ -24,6 +24,7 @@ FullShoulderModel::FullShoulderModel(ShoulderModelDescription description,
     for (const std::string& bone : m_skeleton->getBoneNames())
         bodies[bone] = m_skeleton->getBodyIndex(bone);
     if (options.surfaceMuscles) {
+        m_muscleSurfaces = options.muscleContactSurfaces;
         m_notes = addSurfaceMuscles(*m_muscles, d, muscles, definitions, options.muscleNames,
                                     options, bodies, m_muscleSurfaces);
     } else {

@@ -11,6 +11,8 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+
+#include <Eigen/Eigenvalues>
 #include <utility>
 
 namespace shellmuscle {
@@ -35,7 +37,8 @@ std::string formatVector(const Eigen::Vector3d& v) {
 // Mass properties about B's origin (Simbody's convention) from the description's COM inertia.
 SimTK::MassProperties makeMassProperties(const ShoulderModelDescription& d,
                                          const BoneDescription& b, double pointMass_kg,
-                                         const Eigen::Vector3d& p_BPointMass) {
+                                         const Eigen::Vector3d& p_BPointMass,
+                                         double minPrincipalInertia_kgm2 = 0) {
     if (!(b.mass_kg > 0) || !std::isfinite(b.mass_kg))
         throw Error(describe(d) + ": bone '" + b.name + "' has mass " + std::to_string(b.mass_kg) +
                     " kg, must be > 0");
@@ -45,7 +48,11 @@ SimTK::MassProperties makeMassProperties(const ShoulderModelDescription& d,
         !((I - I.transpose()).cwiseAbs().maxCoeff() <= kInertiaSymmetryTolerance * scale))
         throw Error(describe(d) + ": bone '" + b.name + "' has a non-symmetric inertia matrix");
     try {
-        const SimTK::Inertia I_BCom(toMat33(0.5 * (I + I.transpose())));
+        Eigen::Matrix3d I_sym = 0.5 * (I + I.transpose());
+        const double least = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(I_sym).eigenvalues()[0];
+        if (least < minPrincipalInertia_kgm2)
+            I_sym += (minPrincipalInertia_kgm2 - least) * Eigen::Matrix3d::Identity();
+        const SimTK::Inertia I_BCom(toMat33(I_sym));
         const SimTK::Vec3 p_BCom = toVec3(b.p_BCom_m);
         SimTK::Inertia I_Bo = I_BCom.shiftFromMassCenter(p_BCom, b.mass_kg);
         double mass_kg = b.mass_kg;
@@ -169,7 +176,11 @@ void ShoulderModel::build() {
     const JointFrames sc = makeJointFrames(d, d.sternoclavicular.name, thoraxD, clavicleD,
                                            d.sternoclavicular.p_ParentCentre_m,
                                            d.sternoclavicular.p_ChildCentre_m, R_TC);
-    SimTK::Body::Rigid clavicleBody(makeMassProperties(d, clavicleD, 0, Eigen::Vector3d::Zero()));
+    if (!(m_options.clavicleMinInertia_kgm2 >= 0) ||
+        !std::isfinite(m_options.clavicleMinInertia_kgm2))
+        throw Error(describe(d) + ": the clavicle's least inertia must be finite and >= 0 kg m^2");
+    SimTK::Body::Rigid clavicleBody(makeMassProperties(d, clavicleD, 0, Eigen::Vector3d::Zero(),
+                                                       m_options.clavicleMinInertia_kgm2));
     SimTK::MobilizedBody::Ball clavicle(thorax, sc.X_PF, clavicleBody, sc.X_CM);
 
     // scapula on the acromioclavicular ball

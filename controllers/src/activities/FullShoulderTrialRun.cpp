@@ -77,12 +77,18 @@ FullShoulderTrialRun runFullShoulderTrial(const FullShoulderTrialRunOptions& opt
         const std::vector<std::string> sheets = getDefaultGirdleSheetsFor(options.standInsAsSheets);
         mo.muscleNames.insert(mo.muscleNames.end(), sheets.begin(), sheets.end());
     }
-    auto model = FullShoulderModel::makeDefault(mo);
+    std::unique_ptr<FullShoulderModel> model =
+        options.makeModel ? options.makeModel(mo) : FullShoulderModel::makeDefault(mo);
+    if (!model)
+        throw Error(where + "the model builder returned no model");
     out.notes = model->getNotes();
     LineMuscleActuatorModel lines(model->getMatterSubsystem(),
                                   model->updSkeleton().updForceSubsystem());
-    addDefaultGirdleStandIns(*model, lines, 1, options.sigmaMax_Pa / kPhysiologicalSigmaMax_Pa,
-                             options.standInsAsSheets);
+    const double lineScale = options.sigmaMax_Pa / kPhysiologicalSigmaMax_Pa;
+    if (options.addGirdleLines)
+        options.addGirdleLines(*model, lines, lineScale);
+    else
+        addDefaultGirdleStandIns(*model, lines, 1, lineScale, options.standInsAsSheets);
     SimTK::State state = model->initializeState();
     out.buildWall_s = secondsSince(buildStart);
 

@@ -66,4 +66,33 @@ void addDefaultGirdleStandIns(const FullShoulderModel& model, LineMuscleActuator
     }
 }
 
+void addDescriptionPathLines(const FullShoulderModel& model, LineMuscleActuatorModel& lines,
+                             const std::vector<std::string>& names, double strengthScale) {
+    if (!std::isfinite(strengthScale) || !(strengthScale >= 0))
+        throw Error("addDescriptionPathLines: the strength scale must be finite and >= 0, got " +
+                    std::to_string(strengthScale));
+    const std::vector<MusclePathDescription>& paths = model.getDescription().musclePaths;
+    for (const std::string& name : names) {
+        const auto it =
+            std::find_if(paths.begin(), paths.end(),
+                         [&](const MusclePathDescription& p) { return p.name == name; });
+        if (it == paths.end() || it->pathPoints.size() < 2) {
+            std::string known;
+            for (const MusclePathDescription& p : paths)
+                known += (known.empty() ? "" : " ") + p.name;
+            throw Error("addDescriptionPathLines: model '" + model.getDescription().name +
+                        "' has no muscle path '" + name +
+                        "' of two or more points (paths: " + known + ")");
+        }
+        LineMuscle m;
+        m.name = name;
+        m.originBody = model.getBodyIndex(it->pathPoints.front().bone);
+        m.p_AO_m = toVec3(it->pathPoints.front().p_B_m);
+        m.insertionBody = model.getBodyIndex(it->pathPoints.back().bone);
+        m.p_BI_m = toVec3(it->pathPoints.back().p_B_m);
+        m.maxForce_N = strengthScale * it->maxIsometricForce_N;
+        lines.addMuscle(m);
+    }
+}
+
 }  // namespace shellmuscle

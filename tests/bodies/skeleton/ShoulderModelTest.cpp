@@ -17,6 +17,8 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -189,6 +191,34 @@ TEST(ShoulderModel, HandLoadIsAPointMassInTheForearm) {
     EXPECT_NEAR(mp.getMass(), 1.65 + 2.0, 1e-14);
     EXPECT_NEAR(mp.getMassCenter()[1], (1.65 * -0.167 + 2.0 * -0.33) / 3.65, 1e-14);
     EXPECT_NEAR(model.getMassBelowGlenohumeral_kg(), 2.0 + 1.65 + 2.0, 1e-14);
+}
+
+// The clavicle's least principal inertia is raised to the floor by an isotropic inertia about
+// its centre of mass: mass and centre unchanged, the larger moments raised by the same amount.
+TEST(ShoulderModel, ClavicleInertiaFloorRaisesItsLeastMoment) {
+    const ShoulderModelDescription d = makePrimitiveShoulderDescription();
+    const auto principal = [&](double floor) {
+        ShoulderModelOptions options;
+        options.clavicleMinInertia_kgm2 = floor;
+        ShoulderModel model(d, makePrimitiveShoulderContactSurfaces(), options);
+        const SimTK::State state = model.initializeState();
+        const SimTK::MassProperties& mp =
+            model.getMobilizedBody(bone::kClavicle).getBodyMassProperties(state);
+        const SimTK::Inertia I_com = mp.calcCentralInertia();
+        EXPECT_NEAR(mp.getMass(), d.getBone(bone::kClavicle).mass_kg, 1e-15);
+        return Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(toEigen(I_com.toMat33()))
+            .eigenvalues()
+            .eval();
+    };
+    const Eigen::Vector3d before = principal(0);
+    const double floor = 10 * before[0];
+    const Eigen::Vector3d after = principal(floor);
+    EXPECT_NEAR(after[0], floor, 1e-12 * floor);
+    EXPECT_NEAR(after[2] - before[2], floor - before[0], 1e-12 * floor);
+    EXPECT_LT((principal(0.5 * before[0]) - before).norm(), 1e-15);
+    ShoulderModelOptions bad;
+    bad.clavicleMinInertia_kgm2 = -1;
+    EXPECT_THROW(ShoulderModel(d, makePrimitiveShoulderContactSurfaces(), bad), Error);
 }
 
 TEST(ShoulderModel, EnergyIsConservedWithoutDamping) {

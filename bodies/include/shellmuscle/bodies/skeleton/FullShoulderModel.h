@@ -30,6 +30,10 @@ struct FullShoulderOptions : SurfaceMuscleOptions {
     std::vector<std::string> muscleNames;
     /// False: the skeleton without surface muscles.
     bool surfaceMuscles = true;
+    /// The muscles' contact surfaces of bones (in each bone's frame) to use instead of grids of
+    /// the description's meshes, e.g. the closed offset surfaces an imported model's muscles were
+    /// generated on (ImportedSurfaceMuscles::bones), whose open meshes give no signed distance.
+    std::map<std::string, std::shared_ptr<const ContactSurface>> muscleContactSurfaces;
 };
 
 /// The shoulder of ShoulderModel (thorax welded or moved, clavicle on the SC ball, scapula on the

@@ -40,6 +40,11 @@ struct ShoulderModelOptions {
     /// +-90 deg). Gravity stays along -Y of ground.
     std::vector<std::shared_ptr<const SimTK::Function>> thoraxMotion;
     PassiveStabilizerParameters passive;
+    /// Lower bound of the clavicle's principal moments of inertia about its centre of mass
+    /// (kg m^2, >= 0): raised to it by an isotropic inertia added about the centre. The clavicle's
+    /// moment about its long axis is tiny (about 5e-6 kg m^2 on the default model), the fastest
+    /// mode of the skeleton against the SC and AC capsules; 0 (default) keeps the description's.
+    double clavicleMinInertia_kgm2 = 0;
     /// Soft (default) or rigid ball glenohumeral joint; with Ball the translation parameters of
     /// `passive` are unused.
     GlenohumeralJointType glenohumeralJoint = GlenohumeralJointType::Soft;

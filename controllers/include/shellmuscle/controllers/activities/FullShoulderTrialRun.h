@@ -5,10 +5,13 @@
 /// the girdle's line stand-ins, a passive settling, the trial's targets (makeFullShoulderTrial)
 /// and the controlled run with the per-step outputs of FullShoulderOutputs.
 
+#include <shellmuscle/bodies/skeleton/FullShoulderModel.h>
+#include <shellmuscle/controllers/actuators/LineMuscleActuatorModel.h>
 #include <shellmuscle/controllers/inverse/InverseController.h>
 #include <shellmuscle/controllers/motion/FullShoulderTrial.h>
 
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -41,6 +44,14 @@ struct FullShoulderTrialRunOptions {
     /// bones evenly over the controlled run plus one at its start (run.pvd).
     std::string outDirectory;
     int vtpFrames = 0;
+    /// Builds the model from the FullShoulderOptions made of the settings above (strength, hand
+    /// load, damping; muscleNames with standInsAsSheets); empty: FullShoulderModel::makeDefault.
+    /// E.g. an imported OpenSim model with its generated muscles.
+    std::function<std::unique_ptr<FullShoulderModel>(const FullShoulderOptions&)> makeModel;
+    /// Adds the girdle's line muscles with their forces times the given factor (sigmaMax_Pa over
+    /// kPhysiologicalSigmaMax_Pa); empty: the default model's stand-ins
+    /// (addDefaultGirdleStandIns, less standInsAsSheets).
+    std::function<void(const FullShoulderModel&, LineMuscleActuatorModel&, double)> addGirdleLines;
     /// Receives the controller's warnings (none if empty).
     std::function<void(const std::string&)> warn;
 };
@@ -54,10 +65,10 @@ struct FullShoulderTrialRun {
     std::vector<std::string> files;  ///< written, relative to outDirectory
 };
 
-/// Builds the default full shoulder (FullShoulderModel::makeDefault with physiological strength
-/// at options.sigmaMax_Pa, the cuff and deltoid plus the sheets of standInsAsSheets, the other
-/// girdle stand-ins as lines), settles it passively, places the trial's targets on its settled
-/// pose and tracks them to the end of the window.
+/// Builds the full shoulder (by default FullShoulderModel::makeDefault with physiological
+/// strength at options.sigmaMax_Pa, the cuff and deltoid plus the sheets of standInsAsSheets, the
+/// other girdle stand-ins as lines), settles it passively, places the trial's targets on its
+/// settled pose and tracks them to the end of the window.
 /// @throws shellmuscle::Error for a missing or malformed trial, options out of range, or a
 ///         settling run that stops (the controlled run's own stop is in result.stopReason)
 FullShoulderTrialRun runFullShoulderTrial(const FullShoulderTrialRunOptions& options);

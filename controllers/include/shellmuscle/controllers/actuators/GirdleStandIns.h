@@ -23,6 +23,14 @@ void addDefaultGirdleStandIns(const FullShoulderModel& model, LineMuscleActuator
                               int linesPerMuscle = 1, double strengthScale = 1,
                               const std::vector<std::string>& omitted = {});
 
+/// Adds the model description's muscle paths named `names` (ShoulderModelDescription::
+/// musclePaths, e.g. an imported OpenSim model's) to `lines`, each a LineMuscle between its
+/// first and last point with strengthScale times its maximum isometric force (N).
+/// @throws shellmuscle::Error for a name that is no path of the description (listing them), a
+/// path on a bone without a body, or strengthScale not finite and >= 0
+void addDescriptionPathLines(const FullShoulderModel& model, LineMuscleActuatorModel& lines,
+                             const std::vector<std::string>& names, double strengthScale = 1);
+
 /// The default model's scapulothoracic surface muscles (muscles.json) that stand for a girdle
 /// stand-in of makeDefaultGirdleMusclePaths: serratus_anterior_superior and _middle for
 /// "serratus_anterior_upper", serratus_anterior_inferior for "serratus_anterior_lower",
