@@ -21,17 +21,22 @@
 //   means lie between the torn and the healthy shoulder's; the means are over the control steps
 //   at which the compared cases track. About fifteen minutes on two cores; not a ctest (ctest
 //   runs bookkeeping and rsa_moment_arm).
-// - pending: rows that need what the reduced default shoulder lacks (the free scapula for
-//   winging); they report "needs ..." and do not pass.
+// - serratus_winging (needs the data): on the free girdle of the full shoulder, a paralysed
+//   serratus anterior lets the scapula's medial border lift off the thorax during FLX01's raise:
+//   the scapula's internal rotation rises more than the healthy shoulder's, both tracking the
+//   humerus within 2 mm RMS.
 // The study's cases are written to $TMPDIR/shellmuscle-verify-scenarios (regenerated muscles in
 // the muscle cache).
 
 #include "VerifyRegistry.h"
 
+#include "support/SharedData.h"
+
 #include <shellmuscle/Error.h>
 #include <shellmuscle/bodies/model/MuscleDefinitionFile.h>
 #include <shellmuscle/bodies/scenario/ScenarioModel.h>
 #include <shellmuscle/bodies/skeleton/ReducedShoulderModel.h>
+#include <shellmuscle/controllers/activities/FullShoulderTrialRun.h>
 #include <shellmuscle/controllers/motion/ShoulderAbduction.h>
 #include <shellmuscle/controllers/study/ScenarioStudy.h>
 #include <shellmuscle/controllers/study/StudyStatistics.h>
@@ -66,18 +71,6 @@ Row exceeds(const std::string& check, double lower, double computed) {
     row.relError = computed != 0 ? lower / computed : INFINITY;
     row.passed = std::isfinite(computed) && computed > lower;
     row.status = row.passed ? "pass" : "FAIL";
-    return row;
-}
-
-// A row for a finding this model cannot check yet.
-Row needs(const std::string& check, const std::string& what) {
-    Row row;
-    row.check = check;
-    row.reference = NAN;
-    row.computed = NAN;
-    row.relError = NAN;
-    row.passed = false;
-    row.status = "needs " + what;
     return row;
 }
 
@@ -412,16 +405,71 @@ std::vector<Row> studyChecks(const Options&) {
     return rows;
 }
 
-std::vector<Row> pendingChecks(const Options&) {
-    return {needs("serratus anterior paralysis: scapular winging angle up",
-                  "the free scapula (FullShoulderModel) under control with the serratus "
-                  "anterior's surface sheets")};
+// The free girdle (runFullShoulderTrial) through FLX01's raise to 99 deg (0.8-2.0 s of the
+// trial), the humerus tracked and the scapula only loosely (its targets at weight 0.05, so that
+// its own balance decides its pose): healthy, and with the serratus anterior paralysed (its
+// upper and lower stand-ins left out). The winging angle is the scapula's ISB internal rotation
+// (the first angle of the Y-X-Z sequence), its largest rise over the raise; the row passes only
+// when both runs complete.
+std::vector<Row> wingingChecks(const Options&) {
+    std::vector<Row> rows;
+    const std::filesystem::path trc =
+        test::getSharedDataPath("thoracoscapular-seth2019/markers/FLX01.trc");
+    if (!hasSharedData(trc, "scenarios serratus_winging", rows))
+        return rows;
+    struct Result {
+        double winging_deg = -INFINITY, humerusRmse_m = 0;
+        bool completed = false;
+        std::string stop;
+    };
+    const auto run = [&](bool paralysed) {
+        FullShoulderTrialRunOptions o;
+        o.trcPath = trc.string();
+        o.targets.start_s = 0.8;
+        o.targets.end_s = 2.0;
+        o.targets.scapulaWeight = 0.05;
+        if (paralysed)
+            o.omittedStandIns = {"serratus_anterior_upper", "serratus_anterior_lower"};
+        const FullShoulderTrialRun r = runFullShoulderTrial(o);
+        Result out;
+        out.completed = r.result.completed;
+        out.stop = r.result.stopReason;
+        const TrackingLog& log = r.result.log;
+        if (log.getSteps().empty())
+            return out;
+        out.humerusRmse_m = std::max(log.calcRmsError_m(0), log.calcRmsError_m(1));
+        const std::vector<std::string>& names = log.getExtraColumnNames();
+        const auto c =
+            std::find(names.begin(), names.end(), "scapula_protraction_deg") - names.begin();
+        const double start = log.getSteps().front().extraValues[c];
+        for (const TrackingStep& step : log.getSteps())
+            out.winging_deg = std::max(out.winging_deg, step.extraValues[c] - start);
+        return out;
+    };
+    const Result healthy = run(false), paralysed = run(true);
+    for (const auto& [what, r] : {std::pair<const char*, const Result&>{"healthy", healthy},
+                                  {"serratus paralysed", paralysed}}) {
+        Row row = bound(std::string("serratus_winging: ") + what +
+                            ", FLX01 raise to 99 deg, humerus RMSE (m)" +
+                            (r.completed ? "" : " (stopped: " + r.stop + ")"),
+                        2e-3, r.humerusRmse_m);
+        if (!r.completed) {
+            row.passed = false;
+            row.status = "FAIL";
+        }
+        rows.push_back(row);
+    }
+    rows.push_back(
+        exceeds("serratus anterior paralysis: scapular winging angle up (the largest rise of the "
+                "scapula's internal rotation over the raise, deg; reference = healthy)",
+                healthy.winging_deg, paralysed.winging_deg));
+    return rows;
 }
 
 SHELLMUSCLE_VERIFY_CHECK("scenarios", "bookkeeping", bookkeepingChecks);
 SHELLMUSCLE_VERIFY_CHECK("scenarios", "rsa_moment_arm", momentArmChecks);
 SHELLMUSCLE_VERIFY_CHECK("scenarios", "reduced_study", studyChecks);
-SHELLMUSCLE_VERIFY_CHECK("scenarios", "pending", pendingChecks);
+SHELLMUSCLE_VERIFY_CHECK("scenarios", "serratus_winging", wingingChecks);
 
 }  // namespace
 }  // namespace shellmuscle::verify

@@ -87,8 +87,12 @@ FullShoulderTrialRun runFullShoulderTrial(const FullShoulderTrialRunOptions& opt
     const double lineScale = options.sigmaMax_Pa / kPhysiologicalSigmaMax_Pa;
     if (options.addGirdleLines)
         options.addGirdleLines(*model, lines, lineScale);
-    else
-        addDefaultGirdleStandIns(*model, lines, 1, lineScale, options.standInsAsSheets);
+    else {
+        std::vector<std::string> omitted = options.standInsAsSheets;
+        omitted.insert(omitted.end(), options.omittedStandIns.begin(),
+                       options.omittedStandIns.end());
+        addDefaultGirdleStandIns(*model, lines, 1, lineScale, omitted);
+    }
     SimTK::State state = model->initializeState();
     out.buildWall_s = secondsSince(buildStart);
 

@@ -215,6 +215,9 @@ FullShoulderTrial makeFullShoulderTrial(const FullShoulderModel& model, const Si
     if (!(options.scapulaWeight >= 0) || !std::isfinite(options.scapulaWeight))
         throw Error(where + "the scapula weight must be finite and >= 0, got " +
                     std::to_string(options.scapulaWeight));
+    for (const std::string& name : options.scapulaLandmarks)
+        if (name != "AA" && name != "TS" && name != "AI")
+            throw Error(where + "no scapula landmark '" + name + "' to track (AA, TS, AI)");
     if (!(options.contactWeight > 0) || !std::isfinite(options.contactWeight))
         throw Error(where + "the contact weight must be finite and > 0, got " +
                     std::to_string(options.contactWeight));
@@ -385,9 +388,11 @@ FullShoulderTrial makeFullShoulderTrial(const FullShoulderModel& model, const Si
     addTarget("humerus", "EM", 0, 1.0);
     addTarget("humerus", "EL", 1, 1.0);
     if (options.scapulaWeight > 0) {
-        addTarget("scapula", "AA", 2, options.scapulaWeight);
-        addTarget("scapula", "TS", 3, options.scapulaWeight);
-        addTarget("scapula", "AI", 4, options.scapulaWeight);
+        const char* names[] = {"AA", "TS", "AI"};
+        for (int j = 0; j < 3; ++j)
+            if (std::find(options.scapulaLandmarks.begin(), options.scapulaLandmarks.end(),
+                          names[j]) != options.scapulaLandmarks.end())
+                addTarget("scapula", names[j], 2 + j, options.scapulaWeight);
     }
     return out;
 }

@@ -38,6 +38,9 @@ struct FullShoulderTrialRunOptions {
     double settle_s = 1, hold_s = 0.3;
     /// Girdle stand-ins replaced by their surface sheets (getDefaultGirdleSheetsReplacing()).
     std::vector<std::string> standInsAsSheets;
+    /// Girdle stand-ins left out (paralysed: a line muscle has no passive force), e.g.
+    /// serratus_anterior_upper and _lower for a paralysed serratus anterior.
+    std::vector<std::string> omittedStandIns;
     double integratorAccuracy = 1e-4;
     /// Output folder (empty: nothing is written): run.csv and run.sto (run_partial.* for a run
     /// that stopped early) and, with vtpFrames > 0, that many .vtp frames of the muscles and

@@ -54,6 +54,9 @@ struct FullShoulderTrialOptions {
     double modelStart_s = 0;
     /// Weights of the scapula's targets relative to EM and EL (weight 1); 0: no scapula targets.
     double scapulaWeight = 0.3;
+    /// The scapula's landmarks that get targets, a subset of AA, TS and AI (e.g. AA alone, so
+    /// that the medial border is free to lift off the thorax).
+    std::vector<std::string> scapulaLandmarks = {"AA", "TS", "AI"};
     /// SubjectMotion's girdle fit, in metres of a scapula landmark's distance from its wanted
     /// place per metre: a scapulothoracic contact point's entering the thorax (a point within
     /// 2 mm of it in the model's state: its coming closer than there) and the stretching of a
@@ -96,7 +99,8 @@ struct FullShoulderTrial {
     /// TS, AI (model time, ground), e.g. to compare the model's scapula angles with the
     /// subject's.
     MarkerTrajectories subject;
-    /// EM and EL (weight 1), then AA, TS and AI (scapulaWeight) when that is > 0.
+    /// EM and EL (weight 1), then those of AA, TS and AI in scapulaLandmarks (scapulaWeight)
+    /// when that is > 0.
     std::vector<LandmarkTarget> targets;
 };
 
