@@ -273,6 +273,15 @@ TEST_F(FullShoulderTrialTest, BadInputIsReportedWithTheFileAndTheName) {
     FullShoulderTrialOptions weight;
     weight.scapulaWeight = -1;
     EXPECT_NE(message(weight).find("scapula weight"), std::string::npos);
+    FullShoulderTrialOptions landmark;
+    landmark.scapulaLandmarks = {"AA", "PC"};
+    EXPECT_NE(message(landmark).find("'PC'"), std::string::npos) << message(landmark);
+    FullShoulderTrialOptions acromion;
+    acromion.scapulaLandmarks = {"AA"};
+    const FullShoulderTrial onlyAa =
+        makeFullShoulderTrial(*s_model, *s_state, markers, "synthetic.trc", acromion);
+    ASSERT_EQ(onlyAa.targets.size(), 3u);
+    EXPECT_EQ(onlyAa.targets[2].landmark.name, "AA");
     FullShoulderTrialOptions contact;
     contact.contactWeight = 0;
     EXPECT_NE(message(contact).find("contact weight"), std::string::npos);
