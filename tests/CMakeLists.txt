@@ -39,7 +39,8 @@ set(shellmuscle_data_tests_controllers_motion_ShoulderLandmarksTest
 set(shellmuscle_data_tests_controllers_motion_TrcFileTest "TrcFile.Abd01*")
 set(shellmuscle_data_tests_controllers_app_MotMarkersTest "*")
 set(shellmuscle_data_tests_controllers_activities_UeAdlJointAnglesTest "*")
-set(shellmuscle_data_tests_controllers_app_ShellmuscleCommandTest "ShellmuscleCommand.*Osim*")
+set(shellmuscle_data_tests_controllers_app_ShellmuscleCommandTest
+    "ShellmuscleCommand.*Osim*:ShellmuscleCommand.RunTrialOnTheFreeGirdle")
 set(shellmuscle_data_tests_controllers_study_ScenarioStudyTrialTest "*")
 set(shellmuscle_data_tests_controllers_activities_FullShoulderTrialRunTest "*")
 # Test executables whose data tests are also slow (each generates muscles or tracks a trial for

@@ -255,6 +255,9 @@ int main(int argc, char** argv) {
         ->check(examples::integerBetween(0, 100000));
     runApp->add_option("--pictures", run.pictures, "pictures of the shoulder (frames)")
         ->check(examples::integerBetween(0, 1000));
+    runApp->add_flag("--free-girdle", run.freeGirdle,
+                     "the full shoulder (free clavicle and scapula) tracking a .trc trial on the "
+                     "default model, from its markers registered on the thorax");
     runApp->add_flag("--no-plots", "skip the PNG/SVG plots")->each([&run](const std::string&) {
         run.plots = false;
     });

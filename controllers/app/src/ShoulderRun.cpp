@@ -11,6 +11,7 @@
 #include <shellmuscle/bodies/skeleton/ReducedShoulderModel.h>
 #include <shellmuscle/controllers/activities/ActivityTargets.h>
 #include <shellmuscle/controllers/activities/FullShoulderOutputs.h>
+#include <shellmuscle/controllers/activities/FullShoulderTrialRun.h>
 #include <shellmuscle/controllers/activities/IsbJointAngles.h>
 #include <shellmuscle/controllers/actuators/ShellMuscleActuatorModel.h>
 #include <shellmuscle/controllers/motion/ShoulderAbduction.h>
@@ -284,6 +285,43 @@ std::unique_ptr<ReducedShoulderModel> makeImportedModel(const std::string& osim,
                                                   imported.getDefinitions(), options);
 }
 
+// The summary's figures of a controlled run that ended at simulated_s.
+void summarizeRun(const ControlRunResult& r, double simulated_s, RunSummary& summary) {
+    const TrackingLog& log = r.log;
+    summary.completed = r.completed;
+    summary.stopReason = r.stopReason;
+    summary.steps = static_cast<int>(log.getSteps().size());
+    summary.saturatedSteps = r.saturatedSteps;
+    summary.failedSteps = r.solverFailedSteps;
+    summary.simulated_s = simulated_s;
+    summary.wall_s = r.wallTime_s;
+    summary.realTimeFactor = r.wallTime_s > 0 ? summary.simulated_s / r.wallTime_s : 0;
+    summary.integratorSteps = r.integratorSteps;
+    summary.maxIntegratorStepsPerInterval = r.maxIntegratorStepsPerInterval;
+    summary.landmarks = log.getLandmarkNames();
+    for (size_t l = 0; l < summary.landmarks.size(); ++l) {
+        summary.rmse_mm.push_back(1e3 * log.calcRmsError_m(static_cast<int>(l)));
+        double maxError = 0;
+        for (size_t k = 0; k < log.getSteps().size(); ++k) {
+            const double e = log.calcError_m(k, static_cast<int>(l));
+            if (std::isfinite(e))
+                maxError = std::max(maxError, e);
+        }
+        summary.maxError_mm.push_back(1e3 * maxError);
+    }
+    summary.peakActivation.assign(summary.muscles.size(), 0.0);
+    double ghSum = 0;
+    for (const TrackingStep& s : log.getSteps()) {
+        for (Eigen::Index m = 0; m < s.activations.size(); ++m)
+            summary.peakActivation[m] = std::max(summary.peakActivation[m], s.activations[m]);
+        if (s.extraValues.size() > 0) {
+            summary.peakGhForce_N = std::max(summary.peakGhForce_N, s.extraValues[0]);
+            ghSum += s.extraValues[0];
+        }
+    }
+    summary.meanGhForce_N = log.getSteps().empty() ? 0 : ghSum / log.getSteps().size();
+}
+
 // one line per kind of change, then the scenario's own notes
 std::vector<std::string> describeScenarioChanges(const ScenarioModel& m) {
     std::vector<std::string> out;
@@ -319,6 +357,67 @@ std::vector<std::string> makeRunColumnNames(const std::vector<std::string>& musc
     return c;
 }
 
+namespace {
+
+// A trial on the default full shoulder (RunOptions::freeGirdle).
+RunOutcome runFreeGirdle(const RunOptions& o, const RunCallbacks& callbacks) {
+    if (lowerExtension(o.input) != ".trc")
+        throw Error("--free-girdle tracks a .trc trial (got '" + o.input + "')");
+    if (o.model != "default")
+        throw Error(
+            "--free-girdle runs on the default model: an imported model's girdle does "
+            "not settle yet (docs/results.md, 'Trials on the full shoulder')");
+    if (!o.scenario.isHealthy())
+        throw Error("--free-girdle: scenarios run on the reduced shoulder");
+    if (!o.muscles.empty())
+        throw Error("--free-girdle: the muscles are the cuff, deltoid and girdle stand-ins");
+    FullShoulderTrialRunOptions ro;
+    ro.trcPath = o.input;
+    ro.handLoad_kg = o.handLoad_kg;
+    ro.targets.start_s = o.trialStart_s;
+    if (o.duration_s > 0)
+        ro.targets.end_s = o.trialStart_s + o.duration_s;
+    ro.outDirectory = o.out;
+    ro.vtpFrames = o.out.empty() ? 0 : o.vtpFrames;
+    ro.warn = [&callbacks](const std::string& m) {
+        if (callbacks.message)
+            callbacks.message(m);
+    };
+    // the model's time: the passive settling, the hold, then the trial's window
+    if (callbacks.start)
+        callbacks.start(o.duration_s > 0 ? ro.settle_s + ro.hold_s + o.duration_s : 0);
+    const FullShoulderTrialRun run = runFullShoulderTrial(ro);
+    RunOutcome outcome;
+    outcome.control = run.result;
+    const ControlRunResult& r = outcome.control;
+    RunSummary& summary = outcome.summary;
+    summary.input = o.input;
+    summary.model = o.model + " (free girdle)";
+    summary.scenario = o.scenario.getName();
+    summary.notes = run.notes;
+    if (o.handLoad_kg > 0)
+        summary.notes.push_back("hand load " + std::to_string(o.handLoad_kg) + " kg");
+    summary.muscles = r.log.getActuatorNames();
+    const double end_s = r.log.getSteps().empty() ? 0 : r.log.getSteps().back().time_s;
+    summarizeRun(r, end_s, summary);
+    summary.buildWall_s = run.buildWall_s + run.settleWall_s;
+    if (callbacks.finish)
+        callbacks.finish(end_s, r.saturatedSteps, r.completed);
+    if (!o.out.empty()) {
+        summary.files = run.files;
+        for (const char* ext : {".csv", ".sto"})
+            std::filesystem::remove(o.out + (r.completed ? "/run_partial" : "/run") + ext);
+        if (o.plots)
+            for (const std::string& p : writeRunPlots(r.log, o.out + "/plots"))
+                summary.files.push_back("plots/" + p);
+        summary.files.push_back("summary.json");
+        writeSummary(summary, o.out + "/summary.json");
+    }
+    return outcome;
+}
+
+}  // namespace
+
 RunOutcome runShoulder(const RunOptions& o, const RunCallbacks& callbacks) {
     validate(o);
     auto say = [&callbacks](const std::string& m) {
@@ -335,6 +434,8 @@ RunOutcome runShoulder(const RunOptions& o, const RunCallbacks& callbacks) {
     // a malformed or absurd file is an error naming its line now, not after the build
     if (ext == ".trc")
         readTrcFile(o.input);
+    if (o.freeGirdle)
+        return runFreeGirdle(o, callbacks);
     if (ext == ".mot") {
         readMotFile(o.input);
         readOpenSimModel(findMotionModel(o));
@@ -470,38 +571,7 @@ RunOutcome runShoulder(const RunOptions& o, const RunCallbacks& callbacks) {
     }
 
     const TrackingLog& log = r.log;
-    summary.completed = r.completed;
-    summary.stopReason = r.stopReason;
-    summary.steps = static_cast<int>(log.getSteps().size());
-    summary.saturatedSteps = r.saturatedSteps;
-    summary.failedSteps = r.solverFailedSteps;
-    summary.simulated_s = state.getTime();
-    summary.wall_s = r.wallTime_s;
-    summary.realTimeFactor = r.wallTime_s > 0 ? summary.simulated_s / r.wallTime_s : 0;
-    summary.integratorSteps = r.integratorSteps;
-    summary.maxIntegratorStepsPerInterval = r.maxIntegratorStepsPerInterval;
-    summary.landmarks = log.getLandmarkNames();
-    for (size_t l = 0; l < summary.landmarks.size(); ++l) {
-        summary.rmse_mm.push_back(1e3 * log.calcRmsError_m(static_cast<int>(l)));
-        double maxError = 0;
-        for (size_t k = 0; k < log.getSteps().size(); ++k) {
-            const double e = log.calcError_m(k, static_cast<int>(l));
-            if (std::isfinite(e))
-                maxError = std::max(maxError, e);
-        }
-        summary.maxError_mm.push_back(1e3 * maxError);
-    }
-    summary.peakActivation.assign(summary.muscles.size(), 0.0);
-    double ghSum = 0;
-    for (const TrackingStep& s : log.getSteps()) {
-        for (Eigen::Index m = 0; m < s.activations.size(); ++m)
-            summary.peakActivation[m] = std::max(summary.peakActivation[m], s.activations[m]);
-        if (s.extraValues.size() > 0) {
-            summary.peakGhForce_N = std::max(summary.peakGhForce_N, s.extraValues[0]);
-            ghSum += s.extraValues[0];
-        }
-    }
-    summary.meanGhForce_N = log.getSteps().empty() ? 0 : ghSum / log.getSteps().size();
+    summarizeRun(r, state.getTime(), summary);
 
     if (writing) {
         // a run that stopped early is kept apart from a complete one by its name

@@ -445,3 +445,37 @@ TEST(ShellmuscleCommand, RunOnImportedOsimModel) {
     for (const auto& f : summary.at("files"))
         EXPECT_TRUE(fs::exists(out / f.get<std::string>())) << f;
 }
+
+// `run --free-girdle`: the full shoulder (free clavicle and scapula) tracks the first second of
+// SHRUG01 from its markers registered on the thorax, and writes the run's files and summary.
+TEST(ShellmuscleCommand, RunTrialOnTheFreeGirdle) {
+    const fs::path trc = test::getSharedDataPath("thoracoscapular-seth2019/markers/SHRUG01.trc");
+    SHELLMUSCLE_REQUIRE_SHARED_DATA(trc);
+    const test::TempDir dir;
+    const fs::path out = dir.getPath() / "free";
+    const CommandResult r = runCommand(
+        "run " + trc.string() + " --free-girdle --duration 1 --vtp-frames 1 --out " + out.string());
+    ASSERT_EQ(r.status, 0) << r.out << r.err;
+    const nlohmann::json summary = nlohmann::json::parse(readText(out / "summary.json"));
+    EXPECT_EQ(summary.at("model").get<std::string>(), "default (free girdle)");
+    EXPECT_TRUE(summary.at("completed").get<bool>());
+    EXPECT_EQ(summary.at("failed_steps").get<int>(), 0);
+    for (const char* landmark : {"EM", "EL"})
+        EXPECT_LT(summary.at("rmse_mm").at(landmark).get<double>(), 2.0) << landmark;
+    for (const char* landmark : {"AA", "TS", "AI"})
+        EXPECT_LT(summary.at("rmse_mm").at(landmark).get<double>(), 4.0) << landmark;
+    // the girdle's stand-ins are actuators of the run too
+    EXPECT_TRUE(summary.at("peak_activation").contains("levator_scapulae"));
+    const std::string csv = readText(out / "run.csv");
+    for (const char* column : {"gh_compression_N", "gh_outside_rim", "scapula_lateral_rotation_deg",
+                               "activation_supraspinatus"})
+        EXPECT_NE(csv.find(column), std::string::npos) << column;
+    for (const auto& f : summary.at("files"))
+        EXPECT_TRUE(fs::exists(out / f.get<std::string>())) << f;
+    // the command runs the default model only
+    const CommandResult imported = runCommand(
+        "run " + trc.string() + " --free-girdle --model " +
+        test::getSharedDataPath("thoracoscapular-seth2019/TSM_subject_noWeight.osim").string());
+    EXPECT_EQ(imported.status, 1) << imported.out << imported.err;
+    EXPECT_NE(imported.err.find("--free-girdle"), std::string::npos) << imported.err;
+}

@@ -53,6 +53,11 @@ struct RunOptions {
     int vtpFrames = 10;  ///< .vtp frames after t = 0, evenly spaced (>= 0)
     int pictures = 3;    ///< pictures of the shoulder (frames evenly spaced, >= 0)
     bool plots = true;   ///< PNG and SVG plots
+    /// The full shoulder instead of the reduced one: free clavicle and scapula, the seven
+    /// surface muscles and the girdle's line stand-ins at sigma_max 1 MPa, tracking a `.trc`
+    /// trial on the default model from its markers registered on the thorax
+    /// (runFullShoulderTrial; the scapula's landmarks tracked too). No pictures.
+    bool freeGirdle = false;
     /// A test of the run's numerical guard (s; < 0 = off): every target is NaN after this time,
     /// so the run stops at the first control step after it and is written as a partial run.
     double nanTargetAfter_s = -1;
