@@ -60,6 +60,8 @@ FullShoulderTrialRun runFullShoulderTrial(const FullShoulderTrialRunOptions& opt
     if (!(options.settle_s >= 0) || !(options.hold_s >= 0) || !std::isfinite(options.settle_s) ||
         !std::isfinite(options.hold_s))
         throw Error(where + "the settling and hold times must be finite and >= 0 s");
+    if (!(options.girdleNeutralZone_deg >= 0 && options.girdleNeutralZone_deg < 180))
+        throw Error(where + "the girdle's neutral zone must be in [0, 180) deg");
     if (options.vtpFrames < 0)
         throw Error(where + "the number of .vtp frames must be >= 0");
     // the trial is read before the model is built: a bad file costs nothing
@@ -72,6 +74,10 @@ FullShoulderTrialRun runFullShoulderTrial(const FullShoulderTrialRunOptions& opt
     mo.sigmaMax_Pa = options.sigmaMax_Pa;
     mo.skeleton.handLoad_kg = options.handLoad_kg;
     mo.skeleton.passive = mo.skeleton.passive.withDampingScaledBy(options.dampingScale);
+    mo.skeleton.passive.sternoclavicular.neutralZone_rad =
+        options.girdleNeutralZone_deg * M_PI / 180;
+    mo.skeleton.passive.acromioclavicular.neutralZone_rad =
+        options.girdleNeutralZone_deg * M_PI / 180;
     if (!options.standInsAsSheets.empty()) {
         mo.muscleNames = getDefaultCuffAndDeltoidMuscleNames();
         const std::vector<std::string> sheets = getDefaultGirdleSheetsFor(options.standInsAsSheets);

@@ -33,6 +33,12 @@ struct FullShoulderTrialRunOptions {
     double sigmaMax_Pa = 1e6;
     /// Factor on every damping of the passive stabilisers (the girdle's fast modes).
     double dampingScale = 10;
+    /// Neutral zone of the SC and AC capsules (deg, JointCapsuleParameters::neutralZone_rad):
+    /// they resist only beyond it. 0 (default): the capsules resist from the rest posture. 20
+    /// deg tracks ABD01 to its 145 deg within 5 mm but loses the shrugs and the flexions and
+    /// lets the clavicle run away in five of the six trials (docs/results.md, "Trials on the
+    /// full shoulder").
+    double girdleNeutralZone_deg = 0;
     /// Passive settling at zero excitation before the motion (s, >= 0), then the targets hold
     /// the trial's first frame for hold_s.
     double settle_s = 1, hold_s = 0.3;
