@@ -4,6 +4,11 @@ add_executable(shellmuscle-verify main.cpp VerifyRegistry.cpp ThoracoscapularMus
                                   ${check_sources})
 target_link_libraries(shellmuscle-verify PRIVATE ShellMuscle::opensim ShellMuscle::controllers
                                                  shellmuscle_support shellmuscle_example_cli)
+# the trials suite's rows against an IK solution read it through the command's .mot support
+if(TARGET shellmuscle_app)
+    target_link_libraries(shellmuscle-verify PRIVATE shellmuscle_app)
+    target_compile_definitions(shellmuscle-verify PRIVATE SHELLMUSCLE_VERIFY_HAS_APP)
+endif()
 target_compile_definitions(shellmuscle-verify PRIVATE
     SHELLMUSCLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     SHELLMUSCLE_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"

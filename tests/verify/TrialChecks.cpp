@@ -8,9 +8,11 @@
 // - RMSE of the humerus landmarks (EM, EL) <= 2 mm and of the scapula's (AA, TS, AI) <= 4 mm
 //   over the whole trial (the check's name gives the saturated steps and the elevation reached
 //   before an epicondyle first strays 5 mm);
-// - the scapula's ISB angles (protraction, lateral rotation, tilt) change as the subject's do
-//   (the ISB angles of the registered aa, ts and ai, the markers the trial's IK fits): RMSE of
-//   the changes from the first frame <= 5 deg;
+// - the scapula's ISB angles (protraction, lateral rotation, tilt) change as the subject's do:
+//   against the ISB angles of the registered aa, ts and ai (the markers the trial's IK fits) and
+//   against those of the trial's IK solution (ik/<trial>.mot through the subject model's forward
+//   kinematics, its scapula markers in its ISB thorax frame): RMSE of the changes from the first
+//   frame <= 5 deg;
 // - ABD01 and FLX01: scapular upward rotation at 30, 60, 90 and 120 deg of humerothoracic
 //   elevation of the raise within 10 deg of the bone-pin means of Ludewig et al. 2009 (frontal
 //   and sagittal plane; ../shared/data/spartacus-shoulder-kinematics), a tolerance of our choice
@@ -27,8 +29,12 @@
 
 #include <shellmuscle/Error.h>
 #include <shellmuscle/bodies/model/IsbFrames.h>
+#ifdef SHELLMUSCLE_VERIFY_HAS_APP
+#include <shellmuscle/app/MotMarkers.h>
+#endif
 #include <shellmuscle/bodies/model/ThoraxEllipsoidStandIn.h>
 #include <shellmuscle/bodies/opensim/ImportedSurfaceMuscles.h>
+#include <shellmuscle/bodies/opensim/OpenSimModelReader.h>
 #include <shellmuscle/controllers/activities/FullShoulderTrialRun.h>
 #include <shellmuscle/controllers/activities/IsbJointAngles.h>
 #include <shellmuscle/controllers/actuators/GirdleStandIns.h>
@@ -260,6 +266,58 @@ std::vector<Row> checkTrial(const std::string& name, double handLoad_kg, const c
         rows.push_back(bound(label + ": scapula " + angleNames[j] +
                                  " change, RMSE against the subject's markers (deg)",
                              kScapulaAngleRmse_deg, std::sqrt(sum[j]) * 180 / M_PI));
+
+#ifdef SHELLMUSCLE_VERIFY_HAS_APP
+    // the same against the trial's IK solution: the subject model's markers at the IK's
+    // coordinates (its own forward kinematics), the scapula's ISB angles in its ISB thorax frame
+    const std::filesystem::path mot =
+        test::getSharedDataPath("thoracoscapular-seth2019/ik/" + name + ".mot");
+    const std::filesystem::path ikModel = test::getSharedDataPath(
+        handLoad_kg > 0 ? "thoracoscapular-seth2019/TSM_subject_2kgWeight.osim"
+                        : "thoracoscapular-seth2019/TSM_subject_noWeight.osim");
+    if (hasSharedData(mot, "trials " + label + " IK", rows) &&
+        hasSharedData(ikModel, "trials " + label + " IK model", rows)) {
+        const MarkerTrajectories ik = app::calcMotMarkerTrajectories(
+            readOpenSimModel(ikModel.string()), readMotFile(mot.string()));
+        const auto marker = [&](const char* m, Eigen::Index k) -> Eigen::Vector3d {
+            return ik.getPositions_m(ik.getMarkerIndex(m)).col(k);
+        };
+        const Eigen::VectorXd& ikTimes = ik.getTimes_s();
+        // the IK's row at a model time (the trial's window starts at the subject's first time)
+        const double offset_s = options.targets.start_s - subjectTimes[0];
+        const auto ikAngles = [&](double t) {
+            const double trialTime = t + offset_s;
+            const Eigen::Index k = std::min<Eigen::Index>(
+                ikTimes.size() - 1,
+                std::lower_bound(ikTimes.data(), ikTimes.data() + ikTimes.size(),
+                                 trialTime - 1e-9) -
+                    ikTimes.data());
+            const Eigen::Matrix3d R_T = IsbFrames::calcThoraxFrame(marker("ij", k), marker("px", k),
+                                                                   marker("c7", k), marker("t8", k))
+                                            .linear();
+            const Eigen::Matrix3d R_S =
+                IsbFrames::calcScapulaFrame(marker("aa", k), marker("ts", k), marker("ai", k))
+                    .linear();
+            return calcScapulothoracicAngles(R_T.transpose() * R_S);
+        };
+        const ScapulothoracicAngles i0 = ikAngles(log.getSteps()[0].time_s);
+        double ikSum[3] = {0, 0, 0};
+        for (size_t k = 0; k < n; ++k) {
+            const ScapulothoracicAngles i = ikAngles(log.getSteps()[k].time_s), m = modelAngles(k);
+            const double d[3] = {
+                (m.protraction_rad - m0.protraction_rad) - (i.protraction_rad - i0.protraction_rad),
+                (m.lateralRotation_rad - m0.lateralRotation_rad) -
+                    (i.lateralRotation_rad - i0.lateralRotation_rad),
+                (m.tilt_rad - m0.tilt_rad) - (i.tilt_rad - i0.tilt_rad)};
+            for (int j = 0; j < 3; ++j)
+                ikSum[j] += d[j] * d[j] / n;
+        }
+        for (int j = 0; j < 3; ++j)
+            rows.push_back(bound(
+                label + ": scapula " + angleNames[j] + " change, RMSE against the trial's IK (deg)",
+                kScapulaAngleRmse_deg, std::sqrt(ikSum[j]) * 180 / M_PI));
+    }
+#endif
 
     // the raise: up to the largest elevation
     size_t top = 0;
