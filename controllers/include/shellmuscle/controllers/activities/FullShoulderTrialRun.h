@@ -39,6 +39,11 @@ struct FullShoulderTrialRunOptions {
     /// lets the clavicle run away in five of the six trials (docs/results.md, "Trials on the
     /// full shoulder").
     double girdleNeutralZone_deg = 0;
+    /// Factor on the SC and AC capsules' stiffnesses (> 0; PassiveStabilizerParameters: 100 and
+    /// 50 N m/rad). 0.3 tracks ABD01 to 148 deg and ABD21 to 107 deg (instead of 122 and 47)
+    /// but FLX01 only to 78 deg (instead of 121), and SHRUG21 no longer passes
+    /// (docs/results.md, "Trials on the full shoulder"); 1 (default) keeps the model's.
+    double girdleCapsuleScale = 1;
     /// Passive settling at zero excitation before the motion (s, >= 0), then the targets hold
     /// the trial's first frame for hold_s.
     double settle_s = 1, hold_s = 0.3;
