@@ -127,18 +127,7 @@ ControlRunResult runWithFrames(InverseController& controller, const ReducedShoul
         if (p == 1) {
             all = r;
         } else {
-            for (const TrackingStep& s : r.log.getSteps())
-                all.log.append(s);
-            all.steps += r.steps;
-            all.saturatedSteps += r.saturatedSteps;
-            all.solverFailedSteps += r.solverFailedSteps;
-            all.events.insert(all.events.end(), r.events.begin(), r.events.end());
-            all.minActivation = std::min(all.minActivation, r.minActivation);
-            all.maxActivation = std::max(all.maxActivation, r.maxActivation);
-            all.wallTime_s += r.wallTime_s;
-            all.solveWallTime_s += r.solveWallTime_s;
-            all.completed = r.completed;
-            all.stopReason = r.stopReason;
+            appendControlRun(all, r);
         }
         if (!r.completed)
             return all;

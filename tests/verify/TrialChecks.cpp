@@ -153,9 +153,7 @@ std::unique_ptr<FullShoulderModel> makeImportedFullShoulder(const std::string& o
     for (const ImportedSurfaceMuscles::Failure& f : imported.failures)
         std::cerr << "trials: " << osim << ": path " << f.path << " not used (" << f.stage << ": "
                   << f.message << ")\n";
-    for (const MuscleGeneratorBone& b : imported.bones)
-        if (b.surface)
-            options.muscleContactSurfaces[b.name] = b.contactSurface ? b.contactSurface : b.surface;
+    options.muscleContactSurfaces = imported.getMuscleContactSurfaces();
     const ThoraxEllipsoidStandIn standIn =
         ThoraxEllipsoidStandIn::calcFromDescription(imported.model);
     return std::make_unique<FullShoulderModel>(

@@ -50,6 +50,15 @@ std::string describeInputs(const ShoulderModelDescription& model,
 
 }  // namespace
 
+std::map<std::string, std::shared_ptr<const ContactSurface>>
+ImportedSurfaceMuscles::getMuscleContactSurfaces() const {
+    std::map<std::string, std::shared_ptr<const ContactSurface>> surfaces;
+    for (const MuscleGeneratorBone& b : bones)
+        if (b.surface)
+            surfaces[b.name] = b.contactSurface ? b.contactSurface : b.surface;
+    return surfaces;
+}
+
 std::vector<MuscleSegmentDefinition> ImportedSurfaceMuscles::getDefinitions() const {
     std::vector<MuscleSegmentDefinition> out;
     for (const OpenSimMuscleAttachments& a : spread)

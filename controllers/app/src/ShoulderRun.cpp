@@ -278,9 +278,8 @@ std::unique_ptr<ReducedShoulderModel> makeImportedModel(const std::string& osim,
                     ": none of the rotator cuff and deltoid paths of the thoracoscapular models "
                     "could be made into surface muscles (see 'shellmuscle info " +
                     osim + "')");
-    for (const MuscleGeneratorBone& b : imported.bones)
-        if (b.surface)
-            options.contactSurfaces[b.name] = b.contactSurface ? b.contactSurface : b.surface;
+    for (const auto& [bone, surface] : imported.getMuscleContactSurfaces())
+        options.contactSurfaces[bone] = surface;
     return std::make_unique<ReducedShoulderModel>(imported.model, imported.muscles,
                                                   imported.getDefinitions(), options);
 }

@@ -27,26 +27,6 @@ double secondsSince(std::chrono::steady_clock::time_point t0) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-void append(ControlRunResult& all, const ControlRunResult& r) {
-    for (const TrackingStep& s : r.log.getSteps())
-        all.log.append(s);
-    all.steps += r.steps;
-    all.saturatedSteps += r.saturatedSteps;
-    all.solverFailedSteps += r.solverFailedSteps;
-    all.events.insert(all.events.end(), r.events.begin(), r.events.end());
-    all.minActivation = std::min(all.minActivation, r.minActivation);
-    all.maxActivation = std::max(all.maxActivation, r.maxActivation);
-    all.wallTime_s += r.wallTime_s;
-    all.solveWallTime_s += r.solveWallTime_s;
-    all.integratorWallTime_s += r.integratorWallTime_s;
-    all.intervalWallTime_s += r.intervalWallTime_s;
-    all.integratorSteps += r.integratorSteps;
-    all.maxIntegratorStepsPerInterval =
-        std::max(all.maxIntegratorStepsPerInterval, r.maxIntegratorStepsPerInterval);
-    all.completed = r.completed;
-    all.stopReason = r.stopReason;
-}
-
 }  // namespace
 
 FullShoulderTrialRun runFullShoulderTrial(const FullShoulderTrialRunOptions& options) {
@@ -166,7 +146,7 @@ FullShoulderTrialRun runFullShoulderTrial(const FullShoulderTrialRunOptions& opt
         if (p == 1)
             out.result = r;
         else
-            append(out.result, r);
+            appendControlRun(out.result, r);
         if (!r.completed)
             break;
         if (vtp) {

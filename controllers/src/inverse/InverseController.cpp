@@ -6,12 +6,33 @@
 
 #include <Eigen/LU>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <iostream>
 #include <sstream>
 
 namespace shellmuscle {
+
+void appendControlRun(ControlRunResult& all, const ControlRunResult& next) {
+    for (const TrackingStep& s : next.log.getSteps())
+        all.log.append(s);
+    all.steps += next.steps;
+    all.saturatedSteps += next.saturatedSteps;
+    all.solverFailedSteps += next.solverFailedSteps;
+    all.events.insert(all.events.end(), next.events.begin(), next.events.end());
+    all.minActivation = std::min(all.minActivation, next.minActivation);
+    all.maxActivation = std::max(all.maxActivation, next.maxActivation);
+    all.wallTime_s += next.wallTime_s;
+    all.solveWallTime_s += next.solveWallTime_s;
+    all.integratorWallTime_s += next.integratorWallTime_s;
+    all.intervalWallTime_s += next.intervalWallTime_s;
+    all.integratorSteps += next.integratorSteps;
+    all.maxIntegratorStepsPerInterval =
+        std::max(all.maxIntegratorStepsPerInterval, next.maxIntegratorStepsPerInterval);
+    all.completed = next.completed;
+    all.stopReason = next.stopReason;
+}
 
 class InverseController::Impl {
 public:

@@ -15,22 +15,6 @@ namespace shellmuscle {
 
 namespace {
 
-// Rotation R minimising sum |R a_i - b_i|^2 about the origin: the points and their mirror
-// images through the origin have their centroid there, so Umeyama's rotation about the
-// centroids is the one about the origin.
-Eigen::Matrix3d fitRotationAboutOrigin(const std::vector<Eigen::Vector3d>& a,
-                                       const std::vector<Eigen::Vector3d>& b) {
-    const Eigen::Index n = static_cast<Eigen::Index>(a.size());
-    Eigen::Matrix3Xd from(3, 2 * n), to(3, 2 * n);
-    for (Eigen::Index i = 0; i < n; ++i) {
-        from.col(2 * i) = a[i];
-        from.col(2 * i + 1) = -a[i];
-        to.col(2 * i) = b[i];
-        to.col(2 * i + 1) = -b[i];
-    }
-    return Eigen::umeyama(from, to, /*with_scaling=*/false).topLeftCorner<3, 3>();
-}
-
 double rotationAngle_deg(const Eigen::Matrix3d& R) {
     return std::acos(std::clamp(0.5 * (R.trace() - 1), -1.0, 1.0)) * 180 / M_PI;
 }
@@ -358,7 +342,7 @@ FullShoulderTrial makeFullShoulderTrial(const FullShoulderModel& model, const Si
             out.worstContactDistanceChange_m =
                 std::max(out.worstContactDistanceChange_m, fit->calcWorstDistanceChange_m());
             centre = toEigen(fit->getScapula().findStationLocationInGround(probe, centre_S));
-            const Eigen::Matrix3d R_h = fitRotationAboutOrigin(
+            const Eigen::Matrix3d R_h = calcRotationAboutOrigin(
                 {first.em - first.gu, first.el - first.gu}, {f.em - f.gu, f.el - f.gu});
             em = centre + R_h * (em0 - c0);
             el = centre + R_h * (el0 - c0);

@@ -47,6 +47,19 @@ RigidTransform calcRigidRegistration(const std::vector<Eigen::Vector3d>& measure
     return X;
 }
 
+Eigen::Matrix3d calcRotationAboutOrigin(const std::vector<Eigen::Vector3d>& a,
+                                        const std::vector<Eigen::Vector3d>& b) {
+    const Eigen::Index n = static_cast<Eigen::Index>(a.size());
+    Eigen::Matrix3Xd from(3, 2 * n), to(3, 2 * n);
+    for (Eigen::Index i = 0; i < n; ++i) {
+        from.col(2 * i) = a[i];
+        from.col(2 * i + 1) = -a[i];
+        to.col(2 * i) = b[i];
+        to.col(2 * i + 1) = -b[i];
+    }
+    return Eigen::umeyama(from, to, /*with_scaling=*/false).topLeftCorner<3, 3>();
+}
+
 RigidTransform registerToModel(MarkerTrajectories& trajectories,
                                const std::vector<std::string>& markerNames,
                                const std::vector<Eigen::Vector3d>& modelPositions_m, int firstFrame,

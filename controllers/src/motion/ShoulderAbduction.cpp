@@ -23,22 +23,6 @@ Eigen::Matrix3d thoraxAxes_G(const ReducedShoulderModel& model) {
     return model.getDescription().getBone(bone::kThorax).X_TB.linear();
 }
 
-// Rotation R minimising sum |R a_i - b_i|^2 (a rotation about the origin, no translation).
-// The points together with their mirror images through the origin have their centroid there,
-// so Umeyama's rotation about the centroids is the rotation about the origin.
-Eigen::Matrix3d fitRotation(const std::vector<Eigen::Vector3d>& a,
-                            const std::vector<Eigen::Vector3d>& b) {
-    const Eigen::Index n = static_cast<Eigen::Index>(a.size());
-    Eigen::Matrix3Xd from(3, 2 * n), to(3, 2 * n);
-    for (Eigen::Index i = 0; i < n; ++i) {
-        from.col(2 * i) = a[i];
-        from.col(2 * i + 1) = -a[i];
-        to.col(2 * i) = b[i];
-        to.col(2 * i + 1) = -b[i];
-    }
-    return Eigen::umeyama(from, to, /*with_scaling=*/false).topLeftCorner<3, 3>();
-}
-
 double elevation_deg(const Eigen::Vector3d& arm_G, const Eigen::Vector3d& up_G) {
     return std::acos(std::clamp(-arm_G.normalized().dot(up_G), -1.0, 1.0)) * 180 / M_PI;
 }
@@ -193,7 +177,7 @@ MarkerAbduction makeMarkerAbduction(const ReducedShoulderModel& model, MarkerTra
         el.col(i) = c + out.scale * (pel - origin);
         if (options.modelLandmarks) {
             const Eigen::Matrix3d R =
-                fitRotation({em0 - c, el0 - c}, {em.col(i) - c, el.col(i) - c});
+                calcRotationAboutOrigin({em0 - c, el0 - c}, {em.col(i) - c, el.col(i) - c});
             em.col(i) = c + R * (em0 - c);
             el.col(i) = c + R * (el0 - c);
         }
@@ -211,7 +195,7 @@ MarkerAbduction makeMarkerAbduction(const ReducedShoulderModel& model, MarkerTra
         LandmarkTarget{landmarks[1], std::make_shared<MarkerTargetTrajectory>(targets, 1), 1.0});
     const std::vector<Eigen::Vector3d> a = {em0 - c, el0 - c};
     const std::vector<Eigen::Vector3d> b = {em.col(0) - c, el.col(0) - c};
-    out.R_initial = fitRotation(a, b);
+    out.R_initial = calcRotationAboutOrigin(a, b);
     out.initialFitResidual_m = std::sqrt(0.5 * ((out.R_initial * a[0] - b[0]).squaredNorm() +
                                                 (out.R_initial * a[1] - b[1]).squaredNorm()));
     return out;

@@ -12,6 +12,8 @@
 #include <shellmuscle/bodies/opensim/OpenSimShoulderImporter.h>
 #include <shellmuscle/generation/MuscleGenerator.h>
 
+#include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -34,6 +36,9 @@ struct ImportedSurfaceMuscles {
 
     /// The definitions of `muscles` (spread[k].definition), in their order.
     std::vector<MuscleSegmentDefinition> getDefinitions() const;
+    /// The muscles' contact surfaces by bone: the closed offset surfaces they were generated on
+    /// (the open meshes give no signed distance), for SurfaceMuscleOptions' contact maps.
+    std::map<std::string, std::shared_ptr<const ContactSurface>> getMuscleContactSurfaces() const;
 };
 
 /// The rotator cuff and deltoid elements of the thoracoscapular models (Seth et al. 2019): the

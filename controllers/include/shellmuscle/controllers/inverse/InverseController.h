@@ -54,6 +54,11 @@ struct ControlRunResult {
     int maxIntegratorStepsPerInterval = 0;
 };
 
+/// Appends `next`, a run that continued `all` from its end state, to `all`: its steps and events,
+/// the counts, wall times and integrator figures added, the activation range widened, and its
+/// completion and stop reason (the later run's).
+void appendControlRun(ControlRunResult& all, const ControlRunResult& next);
+
 /// Per step k at t_k (every 1 / rate_Hz s), with the state realized at t_k:
 /// 1. wanted landmark accelerations by a critically damped PD chase of the targets,
 ///    acc_wanted = acc_T + kv (v_T - v) + kp clamp(p_T - p), kp = omega^2, kv = 2 zeta omega

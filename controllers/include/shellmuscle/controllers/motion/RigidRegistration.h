@@ -24,6 +24,12 @@ struct RigidTransform {
 RigidTransform calcRigidRegistration(const std::vector<Eigen::Vector3d>& measured,
                                      const std::vector<Eigen::Vector3d>& model);
 
+/// The rotation R minimising sum |R a_i - b_i|^2, about the origin (no translation): Umeyama on
+/// the points together with their mirror images through the origin, whose centroid is there.
+/// Two non-parallel vectors fix it.
+Eigen::Matrix3d calcRotationAboutOrigin(const std::vector<Eigen::Vector3d>& a,
+                                        const std::vector<Eigen::Vector3d>& b);
+
 /// Registers trajectories to the model from chosen markers: the markers' mean positions over the
 /// frames [firstFrame, firstFrame + frameCount) (missing samples skipped) are matched to their
 /// model positions (m, model ground frame); the transform is applied to all markers and returned.
