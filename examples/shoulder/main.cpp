@@ -36,6 +36,7 @@ struct Arguments {
     double settlePassive_s = 0;
     double settleTolerance = 1e-6;
     double accuracy = 1e-4;
+    std::string integrator = "rk-merson";
     double scapulaWeight = 0;
     bool passive = false;
     double excitation = 0;
@@ -82,6 +83,11 @@ void addFlags(CLI::App& app, Arguments& a) {
     app.add_flag("--instantaneous", a.instantaneous);
     app.add_option("--accuracy", a.accuracy, "integrator accuracy")
         ->check(examples::strictlyBetween(0, 1));
+    app.add_option("--integrator", a.integrator,
+                   "integrator of the controlled and settling runs: rk-merson (explicit) or "
+                   "cpodes (implicit BDF, steps over the girdle's stiff damped modes; the "
+                   "default of runFullShoulderTrial)")
+        ->check(CLI::IsMember({"rk-merson", "cpodes"}));
     app.add_option("--scapula-weight", a.scapulaWeight, "weight of the scapula landmarks' targets")
         ->check(examples::between(0, 1e6));
     app.add_flag("--passive", a.passive);
@@ -309,6 +315,11 @@ void diagnose(InverseController& controller, const ActuatorModel& actuators,
 
 // A forward run of the surface muscles and the line stand-ins (if any) at one constant
 // excitation from the state's time to end_s, recording `recorded`.
+IntegratorMethod integratorMethod(const Arguments& args) {
+    return args.integrator == "cpodes" ? IntegratorMethod::CPodesBdf
+                                       : IntegratorMethod::RungeKuttaMerson;
+}
+
 ControlRunResult runAtConstantExcitation(const FullShoulderModel& model,
                                          const LineMuscleActuatorModel* lines, SimTK::State& state,
                                          double excitation, double end_s,
@@ -331,6 +342,7 @@ ControlRunResult runAtConstantExcitation(const FullShoulderModel& model,
                           Eigen::MatrixXd::Constant(static_cast<int>(names.size()), 1, excitation));
     ForwardController forward(model.getSystem(), actuators, table, recorded, args.rate_Hz,
                               args.accuracy);
+    forward.setIntegrator(integratorMethod(args));
     return forward.run(state, end_s);
 }
 
@@ -677,6 +689,7 @@ int run(const Arguments& args) {
     CompositeActuatorModel actuators(parts);
     InverseController::Options co;
     co.integratorAccuracy = args.accuracy;
+    co.integrator = integratorMethod(args);
     co.rate_Hz = args.rate_Hz;
     co.smoothness = args.smoothness;
     co.naturalFrequency_radps = args.pdFrequency_radps;

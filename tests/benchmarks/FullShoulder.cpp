@@ -6,7 +6,9 @@
 // normal through the GH centre in 0.5 s with the scapula's landmarks held (weight 0.3), 0.6 s in
 // all. Counters: wall time per simulated second of the controlled run, the real-time factor, the
 // largest landmark error, saturated steps; BM_FullShoulderSurfaceOverLines reports the ratio of
-// the two costs. The passive dampings are those of examples/shoulder (x10).
+// the two costs. The passive dampings are those of examples/shoulder (x10). Both use the
+// integrator of runFullShoulderTrial (CPodes BDF); BM_FullShoulderBdfOverRkMerson runs the
+// surface model with CPodes BDF and with RK-Merson and reports the ratio of their costs.
 // Run: SHELLMUSCLE_CACHE_DIR=build/muscle_cache build/bin/bench_FullShoulder
 
 #include <shellmuscle/bodies/model/DefaultMuscles.h>
@@ -39,10 +41,11 @@ constexpr double kLineStress_Pa = 0.35e6;
 struct HoldRun {
     double wall_s = 0, simulated_s = 0, maxError_m = 0;
     int saturated = 0;
+    long long integratorSteps = 0;
     bool completed = false;
 };
 
-HoldRun runFullShoulder(bool surface) {
+HoldRun runFullShoulder(bool surface, IntegratorMethod method) {
     FullShoulderOptions options;
     options.surfaceMuscles = surface;
     options.skeleton.passive = options.skeleton.passive.withDampingScaledBy(10);
@@ -99,6 +102,7 @@ HoldRun runFullShoulder(bool surface) {
         const ExcitationTable table(names, Eigen::VectorXd::Zero(1),
                                     Eigen::MatrixXd::Zero(static_cast<int>(names.size()), 1));
         ForwardController settle(model->getSystem(), actuators, table, {}, 100, 1e-4);
+        settle.setIntegrator(method);
         if (!settle.run(state, kSettle_s).completed)
             return {};
     }
@@ -134,6 +138,7 @@ HoldRun runFullShoulder(bool surface) {
     }
     InverseController::Options co;
     co.integratorAccuracy = 1e-4;
+    co.integrator = method;
     co.prediction = InverseController::Prediction::ImplicitStep;
     co.warn = [](const std::string&) {};
     co.bodyNames = model->getBodyNames();
@@ -146,6 +151,7 @@ HoldRun runFullShoulder(bool surface) {
     out.wall_s = r.wallTime_s;
     out.simulated_s = state.getTime() - start_s;
     out.saturated = r.saturatedSteps;
+    out.integratorSteps = r.integratorSteps;
     for (size_t k = 0; k < r.log.getSteps().size(); ++k)
         for (int l = 0; l < static_cast<int>(targets.size()); ++l)
             out.maxError_m = std::max(out.maxError_m, r.log.calcError_m(k, l));
@@ -161,13 +167,14 @@ void report(benchmark::State& bench, const HoldRun& run, const std::string& pref
     bench.counters[prefix + "real_time_factor"] = run.simulated_s / run.wall_s;
     bench.counters[prefix + "max_error_mm"] = 1e3 * run.maxError_m;
     bench.counters[prefix + "saturated_steps"] = run.saturated;
+    bench.counters[prefix + "integrator_steps"] = static_cast<double>(run.integratorSteps);
 }
 
 void BM_FullShoulderSurfaceOverLines(benchmark::State& bench) {
     HoldRun surface, lines;
     for (auto _ : bench) {
-        surface = runFullShoulder(true);
-        lines = runFullShoulder(false);
+        surface = runFullShoulder(true, IntegratorMethod::CPodesBdf);
+        lines = runFullShoulder(false, IntegratorMethod::CPodesBdf);
     }
     report(bench, surface, "surface_");
     report(bench, lines, "lines_");
@@ -176,6 +183,20 @@ void BM_FullShoulderSurfaceOverLines(benchmark::State& bench) {
             (surface.wall_s / surface.simulated_s) / (lines.wall_s / lines.simulated_s);
 }
 BENCHMARK(BM_FullShoulderSurfaceOverLines)->Unit(benchmark::kSecond)->Iterations(1);
+
+void BM_FullShoulderBdfOverRkMerson(benchmark::State& bench) {
+    HoldRun bdf, merson;
+    for (auto _ : bench) {
+        bdf = runFullShoulder(true, IntegratorMethod::CPodesBdf);
+        merson = runFullShoulder(true, IntegratorMethod::RungeKuttaMerson);
+    }
+    report(bench, bdf, "bdf_");
+    report(bench, merson, "rk_merson_");
+    if (bdf.completed && merson.completed)
+        bench.counters["cost_ratio_bdf_over_rk_merson"] =
+            (bdf.wall_s / bdf.simulated_s) / (merson.wall_s / merson.simulated_s);
+}
+BENCHMARK(BM_FullShoulderBdfOverRkMerson)->Unit(benchmark::kSecond)->Iterations(1);
 
 }  // namespace
 

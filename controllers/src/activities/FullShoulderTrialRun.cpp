@@ -100,6 +100,7 @@ FullShoulderTrialRun runFullShoulderTrial(const FullShoulderTrialRunOptions& opt
                                  options.integratorAccuracy);
         settle.setBodyNames(model->getBodyNames());
         settle.setMaxBodyAngularSpeed(kDefaultMaxBodyAngularSpeed_radps);
+        settle.setIntegrator(options.integrator);
         const ControlRunResult r = settle.run(state, options.settle_s);
         if (!r.completed)
             throw Error(where + "the passive settling stopped: " + r.stopReason);
@@ -118,6 +119,7 @@ FullShoulderTrialRun runFullShoulderTrial(const FullShoulderTrialRunOptions& opt
     const FullShoulderOutputs outputs(*model);
     InverseController::Options co;
     co.integratorAccuracy = options.integratorAccuracy;
+    co.integrator = options.integrator;
     co.prediction = InverseController::Prediction::ImplicitStep;
     co.warn = options.warn ? options.warn : [](const std::string&) {};
     co.bodyNames = model->getBodyNames();

@@ -184,6 +184,7 @@ ControlRunResult ForwardController::run(SimTK::State& state, double endTime_s) {
     ControlLoop loop(m_system, m_actuators, m_rate_Hz, m_accuracy);
     loop.setBodyNames(m_bodyNames);
     loop.setMaxBodyAngularSpeed(m_maxAngularSpeed_radps);
+    loop.setIntegrator(m_integrator);
     return loop.run(state, endTime_s, std::move(names), step, [](const ControlEvent&, int) {});
 }
 

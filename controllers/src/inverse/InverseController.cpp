@@ -406,6 +406,7 @@ ControlRunResult InverseController::run(SimTK::State& state, double endTime_s) {
     loop.setBodyNames(m_options.bodyNames);
     loop.setMaxIntegratorStepsPerInterval(m_options.maxIntegratorStepsPerInterval);
     loop.setMaxBodyAngularSpeed(m_options.maxBodyAngularSpeed_radps);
+    loop.setIntegrator(m_options.integrator);
     ControlRunResult result = loop.run(
         state, endTime_s, std::move(landmarkNames),
         [this](SimTK::State& s, double h) { return solveStep(s, false, h); },

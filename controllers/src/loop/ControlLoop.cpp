@@ -7,9 +7,20 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <memory>
 #include <sstream>
 
 namespace shellmuscle {
+
+const char* getIntegratorMethodName(IntegratorMethod method) {
+    switch (method) {
+        case IntegratorMethod::RungeKuttaMerson:
+            return "RK-Merson";
+        case IntegratorMethod::CPodesBdf:
+            return "CPodes BDF";
+    }
+    return "unknown integrator";
+}
 
 ControlLoop::ControlLoop(const SimTK::MultibodySystem& system, const ActuatorModel& actuators,
                          double rate_Hz, double accuracy)
@@ -105,7 +116,13 @@ ControlRunResult ControlLoop::run(
         result.maxActivation = std::max(result.maxActivation, a.maxCoeff());
     };
 
-    SimTK::RungeKuttaMersonIntegrator integrator(m_system);
+    std::unique_ptr<SimTK::Integrator> integratorPtr;
+    if (m_method == IntegratorMethod::CPodesBdf)
+        integratorPtr = std::make_unique<SimTK::CPodesIntegrator>(m_system, SimTK::CPodes::BDF,
+                                                                  SimTK::CPodes::Newton);
+    else
+        integratorPtr = std::make_unique<SimTK::RungeKuttaMersonIntegrator>(m_system);
+    SimTK::Integrator& integrator = *integratorPtr;
     integrator.setAccuracy(m_accuracy);
     // stepTo returns after this many internal steps, so that the loop below can stop the run
     integrator.setInternalStepLimit(m_maxIntegratorSteps);
@@ -178,7 +195,8 @@ ControlRunResult ControlLoop::run(
                 if (integrator.getNumStepsTaken() >= m_maxIntegratorSteps &&
                     integrator.getTime() < tNext - 1e-12 * std::max(1.0, std::abs(tNext))) {
                     std::ostringstream msg;
-                    msg << "RK-Merson took " << integrator.getNumStepsTaken()
+                    msg << getIntegratorMethodName(m_method) << " took "
+                        << integrator.getNumStepsTaken()
                         << " internal steps (the limit, maxIntegratorStepsPerInterval) and reached "
                            "only t = "
                         << integrator.getTime() << " s, last step "

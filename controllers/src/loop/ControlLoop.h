@@ -2,8 +2,8 @@
 // The fixed-rate loop shared by the inverse and forward controllers: at every control time the
 // actuators begin the interval (stepped muscles linearise their step), the step function chooses
 // the excitations (given the length of the coming interval, shorter for a last partial one), the
-// excitations are held while RK-Merson integrates to the next control time, and the actuators end
-// the interval; the records and the summary are collected.
+// excitations are held while the integrator (RK-Merson or CPodes) goes to the next control time,
+// and the actuators end the interval; the records and the summary are collected.
 
 #include <shellmuscle/controllers/actuators/ActuatorModel.h>
 #include <shellmuscle/controllers/inverse/InverseController.h>
@@ -21,7 +21,7 @@ public:
                 double rate_Hz, double accuracy);
 
     /// The controllers check their settings with this when they are made: the rate finite and
-    /// > 0 (Hz), the integrator accuracy in (0, 1) (RK-Merson's relative accuracy).
+    /// > 0 (Hz), the integrator accuracy in (0, 1) (the integrator's relative accuracy).
     /// @throws shellmuscle::Error naming `owner` and the setting.
     static void checkSettings(const std::string& owner, double rate_Hz, double accuracy);
 
@@ -42,7 +42,10 @@ public:
         m_extraColumnNames = std::move(extraColumnNames);
     }
 
-    /// The most RK-Merson internal steps one interval may take before the run stops (at least 1).
+    /// The integrator of the intervals (default RK-Merson).
+    void setIntegrator(IntegratorMethod method) { m_method = method; }
+
+    /// The most internal steps one interval may take before the run stops (at least 1).
     /// @throws shellmuscle::Error for a limit below 1.
     void setMaxIntegratorStepsPerInterval(int steps);
 
@@ -71,6 +74,7 @@ private:
     const ActuatorModel& m_actuators;
     double m_rate_Hz;
     double m_accuracy;
+    IntegratorMethod m_method = IntegratorMethod::RungeKuttaMerson;
     int m_maxIntegratorSteps = ControlRunResult::kDefaultMaxIntegratorStepsPerInterval;
     double m_maxAngularSpeed_radps = SimTK::Infinity;
     std::function<void(const SimTK::State&, TrackingStep&)> m_observer;

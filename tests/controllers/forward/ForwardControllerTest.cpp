@@ -162,24 +162,88 @@ private:
 TEST(ForwardController, IntegratorFailureStopsAtTheLastValidStateWithTheReason) {
     PlanarArmModel arm;
     SimTK::Force::Custom(arm.updForces(), new FailingForce(0.055));
-    SimTK::State state = arm.makeState();
-    state.updQ()[1] = 1.0;
     Eigen::VectorXd t(2);
     t << 0.0, 0.3;
     Eigen::MatrixXd v(1, 2);
     v << 0.2, 0.2;
     ExcitationTable table({"shoulder_flexor"}, t, v);
-    ForwardController controller(arm.getSystem(), arm.getActuators(), table,
-                                 {arm.getHandLandmark()}, 100, 1e-9);
-    const ControlRunResult result = controller.run(state, 0.3);
-    EXPECT_FALSE(result.completed);
-    EXPECT_EQ(result.steps, 5);  // 0 -> 0.05 s
-    EXPECT_EQ(result.log.getSteps().size(), 6u);
-    EXPECT_NEAR(state.getTime(), 0.05, 1e-12);  // the last valid state, not a failed one
-    for (int i = 0; i < state.getNQ(); ++i)
-        EXPECT_TRUE(std::isfinite(state.getQ()[i]));
-    EXPECT_NE(result.stopReason.find("integrator failed"), std::string::npos) << result.stopReason;
-    EXPECT_NE(result.stopReason.find("t = 0.05"), std::string::npos) << result.stopReason;
+    for (const IntegratorMethod method :
+         {IntegratorMethod::RungeKuttaMerson, IntegratorMethod::CPodesBdf}) {
+        SCOPED_TRACE(getIntegratorMethodName(method));
+        SimTK::State state = arm.makeState();
+        state.updQ()[1] = 1.0;
+        ForwardController controller(arm.getSystem(), arm.getActuators(), table,
+                                     {arm.getHandLandmark()}, 100, 1e-9);
+        controller.setIntegrator(method);
+        const ControlRunResult result = controller.run(state, 0.3);
+        EXPECT_FALSE(result.completed);
+        EXPECT_EQ(result.steps, 5);  // 0 -> 0.05 s
+        EXPECT_EQ(result.log.getSteps().size(), 6u);
+        EXPECT_NEAR(state.getTime(), 0.05, 1e-12);  // the last valid state, not a failed one
+        for (int i = 0; i < state.getNQ(); ++i)
+            EXPECT_TRUE(std::isfinite(state.getQ()[i]));
+        EXPECT_NE(result.stopReason.find("integrator failed"), std::string::npos)
+            << result.stopReason;
+        EXPECT_NE(result.stopReason.find("t = 0.05"), std::string::npos) << result.stopReason;
+    }
+}
+
+// A strong linear damper on one mobility: c/M of order 1e4 1/s, a decay rate that bounds an
+// explicit integrator's step however smooth the motion is.
+class MobilityDamper : public SimTK::Force::Custom::Implementation {
+public:
+    MobilityDamper(int mobility, double damping_Nmsprad)
+        : m_mobility(mobility), m_damping(damping_Nmsprad) {}
+    void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>&,
+                   SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector& mobilityForces) const override {
+        mobilityForces[m_mobility] -= m_damping * state.getU()[m_mobility];
+    }
+    SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
+
+private:
+    int m_mobility;
+    double m_damping;
+};
+
+// The implicit integrator steps over a stiff damped mode that bounds RK-Merson's step, and both
+// arrive at the same state at the same accuracy.
+TEST(ForwardController, BdfIntegratorStepsOverAStiffDampedModeLikeRkMerson) {
+    PlanarArmModel arm;
+    {
+        SimTK::State s = arm.makeState();
+        s.updQ()[1] = 1.0;
+        arm.getSystem().realize(s, SimTK::Stage::Position);
+        SimTK::Matrix M;
+        arm.getSystem().getMatterSubsystem().calcM(s, M);
+        // the elbow's decay rate about c / M_11 = 3e4 1/s
+        SimTK::Force::Custom(arm.updForces(), new MobilityDamper(1, 3e4 * M(1, 1)));
+    }
+    Eigen::VectorXd t(2);
+    t << 0.0, 0.3;
+    Eigen::MatrixXd v(2, 2);
+    v << 0.0, 1.0, 0.5, 0.5;
+    const ExcitationTable table({"shoulder_flexor", "elbow_flexor"}, t, v);
+    ControlRunResult results[2];
+    SimTK::State ends[2];
+    const IntegratorMethod methods[2] = {IntegratorMethod::RungeKuttaMerson,
+                                         IntegratorMethod::CPodesBdf};
+    for (int m = 0; m < 2; ++m) {
+        ends[m] = arm.makeState();
+        ends[m].updQ()[1] = 1.0;
+        ForwardController controller(arm.getSystem(), arm.getActuators(), table, {}, 100, 1e-6);
+        controller.setIntegrator(methods[m]);
+        results[m] = controller.run(ends[m], 0.3);
+        ASSERT_TRUE(results[m].completed) << results[m].stopReason;
+    }
+    // RK-Merson's step is held near 3.5 / 3e4 s: about 85 steps per 10 ms interval
+    EXPECT_GT(results[0].integratorSteps, 30 * 50);
+    EXPECT_LT(5 * results[1].integratorSteps, results[0].integratorSteps)
+        << "RK-Merson " << results[0].integratorSteps << ", CPodes " << results[1].integratorSteps;
+    for (int i = 0; i < ends[0].getNQ(); ++i)
+        EXPECT_NEAR(ends[1].getQ()[i], ends[0].getQ()[i], 1e-5) << "q " << i;
+    for (int i = 0; i < ends[0].getNU(); ++i)
+        EXPECT_NEAR(ends[1].getU()[i], ends[0].getU()[i], 1e-4) << "u " << i;
+    EXPECT_STREQ(getIntegratorMethodName(IntegratorMethod::CPodesBdf), "CPodes BDF");
 }
 
 // A force that turns into NaN once the time passes nanAfter_s, as a broken muscle state would.

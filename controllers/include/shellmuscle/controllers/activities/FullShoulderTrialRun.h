@@ -53,6 +53,11 @@ struct FullShoulderTrialRunOptions {
     /// serratus_anterior_upper and _lower for a paralysed serratus anterior.
     std::vector<std::string> omittedStandIns;
     double integratorAccuracy = 1e-4;
+    /// The integrator of the settling and of the controlled run. CPodes BDF (default): the free
+    /// girdle's strongly damped fast modes (the clavicle's spin about its long axis, the humeral
+    /// head on its spring against the light scapula) bound RK-Merson's step to tens of
+    /// microseconds, and the implicit method steps over them (IntegratorMethod).
+    IntegratorMethod integrator = IntegratorMethod::CPodesBdf;
     /// Output folder (empty: nothing is written): run.csv and run.sto (run_partial.* for a run
     /// that stopped early) and, with vtpFrames > 0, that many .vtp frames of the muscles and
     /// bones evenly over the controlled run plus one at its start (run.pvd).

@@ -42,7 +42,7 @@ private:
 class ForwardController {
 public:
     /// @param rate_Hz control rate (Hz), finite and > 0
-    /// @param integratorAccuracy RK-Merson relative accuracy, in (0, 1)
+    /// @param integratorAccuracy the integrator's relative accuracy, in (0, 1)
     /// @throws shellmuscle::Error when a table column names no actuator of the model, or for a
     /// rate or accuracy out of range.
     ForwardController(const SimTK::MultibodySystem& system, const ActuatorModel& actuators,
@@ -65,6 +65,9 @@ public:
     /// @throws shellmuscle::Error for a limit that is not > 0.
     void setMaxBodyAngularSpeed(double maxAngularSpeed_radps);
 
+    /// The integrator of the intervals (default RK-Merson; see IntegratorMethod).
+    void setIntegrator(IntegratorMethod method) { m_integrator = method; }
+
 private:
     const SimTK::MultibodySystem& m_system;
     const ActuatorModel& m_actuators;
@@ -74,6 +77,7 @@ private:
     double m_rate_Hz;
     double m_accuracy;
     double m_maxAngularSpeed_radps = SimTK::Infinity;
+    IntegratorMethod m_integrator = IntegratorMethod::RungeKuttaMerson;
     BodyNames m_bodyNames;
 };
 

@@ -26,10 +26,28 @@ struct ControlEvent {
     std::string message;
 };
 
+/// The integrator that carries the system from one control time to the next (the excitations
+/// held). Both are Simbody's, with error control at the controller's accuracy.
+enum class IntegratorMethod {
+    /// RK-Merson: explicit, fourth order. Its step is bounded by the fastest decay rate of the
+    /// system's linearisation (h |lambda| below about 3.5), however smooth the motion: a strongly
+    /// damped light body (the clavicle spinning on its 1e-5 kg m^2 axial inertia against its
+    /// capsules' damping, lambda about -4.5e4 1/s) caps it at about 80 microseconds.
+    RungeKuttaMerson,
+    /// CPodes (SUNDIALS) with backward differentiation formulas of order 1-5 and Newton
+    /// iterations on a finite-difference Jacobian: implicit, so that such stiff, strongly damped
+    /// modes do not bound the step and the step follows the accuracy of the motion. Costs a
+    /// Jacobian (n realizations for n states) when it restarts at every control time.
+    CPodesBdf
+};
+
+/// The integrator's name in messages ("RK-Merson", "CPodes BDF").
+const char* getIntegratorMethodName(IntegratorMethod method);
+
 /// The outcome of InverseController::run() / ForwardController::run().
 struct ControlRunResult {
-    /// The default limit of RK-Merson's internal steps in one control interval (the controllers'
-    /// maxIntegratorStepsPerInterval).
+    /// The default limit of the integrator's internal steps in one control interval (the
+    /// controllers' maxIntegratorStepsPerInterval).
     static constexpr int kDefaultMaxIntegratorStepsPerInterval = 20000;
     TrackingLog log;
     int steps = 0;
@@ -49,7 +67,7 @@ struct ControlRunResult {
     /// actuators' interval hooks (stepped muscles: prepare and finish their steps) (s).
     double integratorWallTime_s = 0;
     double intervalWallTime_s = 0;
-    /// RK-Merson's internal steps over the whole run, and the most in one control interval.
+    /// The integrator's internal steps over the whole run, and the most in one control interval.
     long long integratorSteps = 0;
     int maxIntegratorStepsPerInterval = 0;
 };
@@ -113,8 +131,9 @@ public:
         double smoothness = 0;         ///< s, weight of |a - a_prev|^2 ((m/s^2)^2)
         /// RMS acceleration residual above which a step is reported as saturated (m/s^2)
         double saturationResidual_mps2 = 0.05;
-        double integratorAccuracy = 1e-6;  ///< RK-Merson relative accuracy, in (0, 1)
-        /// The run stops (not completed, stopReason says where) when RK-Merson needs more
+        double integratorAccuracy = 1e-6;  ///< the integrator's relative accuracy, in (0, 1)
+        IntegratorMethod integrator = IntegratorMethod::RungeKuttaMerson;
+        /// The run stops (not completed, stopReason says where) when the integrator needs more
         /// internal steps than this for one control interval: a model that has diverged, or has
         /// become too stiff for an explicit integrator, would otherwise take hours per interval
         /// with step sizes near round-off. At least 1.
