@@ -756,6 +756,15 @@ int run(const Arguments& args) {
               << r.solveWallTime_s << ", integrator " << r.integratorWallTime_s << ", interval "
               << r.intervalWallTime_s << "), integrator steps " << r.integratorSteps << " (at most "
               << r.maxIntegratorStepsPerInterval << " in one interval)\n";
+    if (model->getMuscles().getNumMuscles() > 0) {
+        // the muscles' work since the model was built (settling included), over all muscles
+        const ShellMuscleStepStatistics m = model->getMuscles().getStepStatistics();
+        std::cout << "muscle steps " << m.steps << ": " << m.assemblies << " assemblies, "
+                  << m.factorizations << " factorisations, " << m.substeps
+                  << " taken again in sub-steps; prepare " << m.prepareWall_s << " s, finish "
+                  << m.finishWall_s << " s (assembly " << m.assemblyWall_s << ", factorisation "
+                  << m.factorizationWall_s << ", solves " << m.solveWall_s << ")\n";
+    }
     for (size_t l = 0; l < targets.size(); ++l)
         std::cout << "  " << targets[l].landmark.name << " RMSE " << 1e3 * r.log.calcRmsError_m(l)
                   << " mm\n";
