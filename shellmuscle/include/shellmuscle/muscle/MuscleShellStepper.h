@@ -41,14 +41,10 @@ struct MuscleStepOptions {
     /// the linearised backward-Euler step; when its end state leaves a residual of the nonlinear
     /// backward-Euler equations above residualTolerance times the force scale (a contact that
     /// opened or closed within the step, a snap-through), Newton corrects the shape at the
-    /// bones' actual poses, up to this many solves in all; a step still above the tolerance is
-    /// taken again in sub-steps. Default 12. On the bones' interpolated distance grids the
-    /// contact tangent is not exact and Newton converges linearly (each correction cuts the
-    /// residual by a roughly constant factor), so a few more corrections are much cheaper than
-    /// the 2-16 sub-steps that each repeat them. Most steps still take one solve. A tight
-    /// tolerance with many iterations converges each step (the reference, in which forces and
-    /// moments balance to round-off).
-    int maxIterations = 12;
+    /// bones' actual poses, up to this many solves in all. Default 3: most steps take one, and
+    /// the cost of a step stays bounded. A tight tolerance with many iterations converges each
+    /// step (the reference, in which forces and moments balance to round-off).
+    int maxIterations = 3;
     /// Relative residual of the nonlinear backward-Euler equations (of the force scale: the norm
     /// of every control point's energy gradient, reactions included) below which a step needs no
     /// correction (dimensionless, > 0). Default 0.05.
