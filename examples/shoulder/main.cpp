@@ -49,6 +49,7 @@ struct Arguments {
     double pdFrequency_radps = 30;
     double regularization = 1e-4;
     double girdleCapsuleScale = 1, girdleNeutralZone_deg = 0, ghStiffnessScale = 1;
+    double scCapsuleScale = 1;
     bool ghBall = false, lockGirdle = false;
     double ghCapsuleScale = 1, ghCapsuleDampingScale = -1;
     double lookAhead_s = 0;
@@ -136,6 +137,9 @@ void addFlags(CLI::App& app, Arguments& a) {
     app.add_option("--gh-capsule-scale", a.ghCapsuleScale,
                    "factor on the glenohumeral capsule's rotational stiffness")
         ->check(examples::between(0, 1e3));
+    app.add_option("--sc-capsule-scale", a.scCapsuleScale,
+                   "further factor on the SC capsule's stiffness alone (runFullShoulderTrial: 0.5)")
+        ->check(examples::between(0.001, 100));
     app.add_option("--girdle-capsule-scale", a.girdleCapsuleScale,
                    "factor on the SC and AC capsules' stiffness")
         ->check(examples::between(0, 100));
@@ -368,7 +372,7 @@ int run(const Arguments& args) {
     if (args.ghCapsuleDampingScale >= 0)
         passive.glenohumeral.damping_Nmsprad =
             args.ghCapsuleDampingScale * ghCapsuleDamping_Nmsprad;
-    passive.sternoclavicular.stiffness_Nmprad *= args.girdleCapsuleScale;
+    passive.sternoclavicular.stiffness_Nmprad *= args.girdleCapsuleScale * args.scCapsuleScale;
     // a stiffer spring keeps its damping ratio
     passive.glenohumeralTranslation.stiffness_Npm *= args.ghStiffnessScale;
     passive.glenohumeralTranslation.damping_Nspm *= std::sqrt(args.ghStiffnessScale);

@@ -44,6 +44,9 @@ FullShoulderTrialRun runFullShoulderTrial(const FullShoulderTrialRunOptions& opt
         throw Error(where + "the girdle's neutral zone must be in [0, 180) deg");
     if (!(options.girdleCapsuleScale > 0) || !std::isfinite(options.girdleCapsuleScale))
         throw Error(where + "the girdle capsules' stiffness scale must be finite and > 0");
+    if (!(options.sternoclavicularCapsuleScale > 0) ||
+        !std::isfinite(options.sternoclavicularCapsuleScale))
+        throw Error(where + "the SC capsule's stiffness scale must be finite and > 0");
     if (options.vtpFrames < 0)
         throw Error(where + "the number of .vtp frames must be >= 0");
     // the trial is read before the model is built: a bad file costs nothing
@@ -56,7 +59,8 @@ FullShoulderTrialRun runFullShoulderTrial(const FullShoulderTrialRunOptions& opt
     mo.sigmaMax_Pa = options.sigmaMax_Pa;
     mo.skeleton.handLoad_kg = options.handLoad_kg;
     mo.skeleton.passive = mo.skeleton.passive.withDampingScaledBy(options.dampingScale);
-    mo.skeleton.passive.sternoclavicular.stiffness_Nmprad *= options.girdleCapsuleScale;
+    mo.skeleton.passive.sternoclavicular.stiffness_Nmprad *=
+        options.girdleCapsuleScale * options.sternoclavicularCapsuleScale;
     mo.skeleton.passive.acromioclavicular.stiffness_Nmprad *= options.girdleCapsuleScale;
     mo.skeleton.passive.sternoclavicular.neutralZone_rad =
         options.girdleNeutralZone_deg * M_PI / 180;

@@ -44,6 +44,12 @@ struct FullShoulderTrialRunOptions {
     /// but FLX01 only to 78 deg (instead of 121), and SHRUG21 no longer passes
     /// (docs/results.md, "Trials on the full shoulder"); 1 (default) keeps the model's.
     double girdleCapsuleScale = 1;
+    /// Further factor on the SC capsule's stiffness alone (> 0). Default 0.5 (50 N m/rad): the
+    /// stiffer capsule holds the clavicle back by tens of N m as it elevates and protracts with
+    /// the arm, which the clavicle's elevators cannot match above about 120 deg; with 0.5 the
+    /// abductions and FLX01 are tracked higher and the shrugs still pass (docs/results.md,
+    /// "The SC capsule of the trials").
+    double sternoclavicularCapsuleScale = 0.5;
     /// Passive settling at zero excitation before the motion (s, >= 0), then the targets hold
     /// the trial's first frame for hold_s.
     double settle_s = 1, hold_s = 0.3;
