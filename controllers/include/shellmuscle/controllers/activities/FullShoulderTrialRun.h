@@ -45,10 +45,10 @@ struct FullShoulderTrialRunOptions {
     /// (docs/results.md, "Trials on the full shoulder"); 1 (default) keeps the model's.
     double girdleCapsuleScale = 1;
     /// Further factor on the SC capsule's stiffness alone (> 0). Default 0.5 (50 N m/rad): the
-    /// stiffer capsule holds the clavicle back by tens of N m as it elevates and protracts with
-    /// the arm, which the clavicle's elevators cannot match above about 120 deg; with 0.5 the
-    /// abductions and FLX01 are tracked higher and the shrugs still pass (docs/results.md,
-    /// "The SC capsule of the trials").
+    /// model's capsule, resisting from the rest posture, holds the clavicle back as it elevates
+    /// and protracts with the arm, more than the clavicle's elevators can pull at high
+    /// elevations; at half of it the abductions and FLX01 are tracked higher and the shrugs
+    /// still pass (docs/results.md, "The SC capsule of the trials").
     double sternoclavicularCapsuleScale = 0.5;
     /// Passive settling at zero excitation before the motion (s, >= 0), then the targets hold
     /// the trial's first frame for hold_s.
@@ -61,8 +61,8 @@ struct FullShoulderTrialRunOptions {
     double integratorAccuracy = 1e-4;
     /// The integrator of the settling and of the controlled run. CPodes BDF (default): the free
     /// girdle's strongly damped fast modes (the clavicle's spin about its long axis, the humeral
-    /// head on its spring against the light scapula) bound RK-Merson's step to tens of
-    /// microseconds, and the implicit method steps over them (IntegratorMethod).
+    /// head on its spring against the light scapula) bound RK-Merson's step to a small fraction
+    /// of the control interval, and the implicit method steps over them (IntegratorMethod).
     IntegratorMethod integrator = IntegratorMethod::CPodesBdf;
     /// Output folder (empty: nothing is written): run.csv and run.sto (run_partial.* for a run
     /// that stopped early) and, with vtpFrames > 0, that many .vtp frames of the muscles and

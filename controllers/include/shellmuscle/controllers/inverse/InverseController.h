@@ -31,8 +31,9 @@ struct ControlEvent {
 enum class IntegratorMethod {
     /// RK-Merson: explicit, fourth order. Its step is bounded by the fastest decay rate of the
     /// system's linearisation (h |lambda| below about 3.5), however smooth the motion: a strongly
-    /// damped light body (the clavicle spinning on its 1e-5 kg m^2 axial inertia against its
-    /// capsules' damping, lambda about -4.5e4 1/s) caps it at about 80 microseconds.
+    /// damped light body (the clavicle spinning about its long axis against its capsules'
+    /// damping) holds it to a small fraction of a control interval (docs/results.md, "The
+    /// girdle's stiff modes and the integrator").
     RungeKuttaMerson,
     /// CPodes (SUNDIALS) with backward differentiation formulas of order 1-5 and Newton
     /// iterations on a finite-difference Jacobian: implicit, so that such stiff, strongly damped
