@@ -213,7 +213,8 @@ std::vector<Row> checkTrial(const std::string& name, double handLoad_kg, const c
     }
     std::ostringstream note;
     note.precision(3);
-    note << " [" << r.saturatedSteps << " of " << r.steps << " steps saturated; within 5 mm up to "
+    // over the logged control steps: a run that stopped logged the step it could not finish
+    note << " [" << r.saturatedSteps << " of " << n << " steps saturated; within 5 mm up to "
          << reached_deg << " deg of elevation, the trial's " << run.trial.maxElevation_deg << "]";
     const double humerus = std::max(log.calcRmsError_m(0), log.calcRmsError_m(1));
     double scapula = 0;

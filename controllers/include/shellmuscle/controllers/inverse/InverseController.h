@@ -50,9 +50,11 @@ struct ControlRunResult {
     /// The default limit of the integrator's internal steps in one control interval (the
     /// controllers' maxIntegratorStepsPerInterval).
     static constexpr int kDefaultMaxIntegratorStepsPerInterval = 20000;
+    /// One record per control step whose excitations were chosen: a run stopped by the
+    /// integrator or a runaway has also logged the step it could not finish.
     TrackingLog log;
-    int steps = 0;
-    int saturatedSteps = 0;     ///< steps with StepStatus::Saturated
+    int steps = 0;              ///< control steps completed (the intervals integrated)
+    int saturatedSteps = 0;     ///< logged steps with StepStatus::Saturated
     int solverFailedSteps = 0;  ///< steps with StepStatus::SolverFailed
     std::vector<ControlEvent> events;
     double minActivation = 0;  ///< smallest activation seen at any step (including the end)
