@@ -170,17 +170,23 @@ void report(benchmark::State& bench, const HoldRun& run, const std::string& pref
     bench.counters[prefix + "integrator_steps"] = static_cast<double>(run.integratorSteps);
 }
 
+// Reports both runs and the ratio of their costs (wall time per simulated second, a over b).
+void reportPair(benchmark::State& bench, const HoldRun& a, const std::string& nameA,
+                const HoldRun& b, const std::string& nameB) {
+    report(bench, a, nameA + "_");
+    report(bench, b, nameB + "_");
+    if (a.completed && b.completed)
+        bench.counters["cost_ratio_" + nameA + "_over_" + nameB] =
+            (a.wall_s / a.simulated_s) / (b.wall_s / b.simulated_s);
+}
+
 void BM_FullShoulderSurfaceOverLines(benchmark::State& bench) {
     HoldRun surface, lines;
     for (auto _ : bench) {
         surface = runFullShoulder(true, IntegratorMethod::CPodesBdf);
         lines = runFullShoulder(false, IntegratorMethod::CPodesBdf);
     }
-    report(bench, surface, "surface_");
-    report(bench, lines, "lines_");
-    if (surface.completed && lines.completed)
-        bench.counters["cost_ratio_surface_over_lines"] =
-            (surface.wall_s / surface.simulated_s) / (lines.wall_s / lines.simulated_s);
+    reportPair(bench, surface, "surface", lines, "lines");
 }
 BENCHMARK(BM_FullShoulderSurfaceOverLines)->Unit(benchmark::kSecond)->Iterations(1);
 
@@ -190,11 +196,7 @@ void BM_FullShoulderBdfOverRkMerson(benchmark::State& bench) {
         bdf = runFullShoulder(true, IntegratorMethod::CPodesBdf);
         merson = runFullShoulder(true, IntegratorMethod::RungeKuttaMerson);
     }
-    report(bench, bdf, "bdf_");
-    report(bench, merson, "rk_merson_");
-    if (bdf.completed && merson.completed)
-        bench.counters["cost_ratio_bdf_over_rk_merson"] =
-            (bdf.wall_s / bdf.simulated_s) / (merson.wall_s / merson.simulated_s);
+    reportPair(bench, bdf, "bdf", merson, "rk_merson");
 }
 BENCHMARK(BM_FullShoulderBdfOverRkMerson)->Unit(benchmark::kSecond)->Iterations(1);
 
