@@ -51,10 +51,13 @@ struct Arguments {
     double girdleCapsuleScale = 1, girdleNeutralZone_deg = 0, ghStiffnessScale = 1;
     double scCapsuleScale = 1;
     bool ghBall = false, lockGirdle = false;
-    double ghCapsuleScale = 1, ghCapsuleDampingScale = -1;
+    double ghCapsuleScale = 1, ghCapsuleDampingScale = -1, ghNeutralZone_deg = 0;
     double lookAhead_s = 0;
     double hold_s = 0;
     bool explicitCoupling = false;
+    int stepIterations = 0;
+    double stepTolerance = 0;
+    std::string stepLinearization = "prediction";
     double rate_Hz = 100;
     double dampingScale = 10;
     std::string csv;
@@ -137,6 +140,9 @@ void addFlags(CLI::App& app, Arguments& a) {
     app.add_option("--gh-capsule-scale", a.ghCapsuleScale,
                    "factor on the glenohumeral capsule's rotational stiffness")
         ->check(examples::between(0, 1e3));
+    app.add_option("--gh-neutral-zone", a.ghNeutralZone_deg,
+                   "neutral zone of the glenohumeral capsule (deg): no capsule moment inside it")
+        ->check(examples::between(0, 179));
     app.add_option("--sc-capsule-scale", a.scCapsuleScale,
                    "further factor on the SC capsule's stiffness alone (runFullShoulderTrial: 0.5)")
         ->check(examples::between(0.001, 100));
@@ -155,6 +161,18 @@ void addFlags(CLI::App& app, Arguments& a) {
                    "natural frequency of the controller's critically damped chase (rad/s)")
         ->check(examples::between(0.1, 1e4));
     app.add_flag("--explicit-coupling", a.explicitCoupling);
+    app.add_option("--step-iterations", a.stepIterations,
+                   "linear solves per muscle step at most (MuscleStepOptions::maxIterations; 0: "
+                   "its default)")
+        ->check(examples::between(0, 1000));
+    app.add_option("--step-tolerance", a.stepTolerance,
+                   "relative residual below which a muscle step needs no Newton correction "
+                   "(MuscleStepOptions::residualTolerance; 0: its default)")
+        ->check(examples::between(0, 1));
+    app.add_option("--step-linearization", a.stepLinearization,
+                   "where a muscle step is linearised: at the inertial prediction or at the "
+                   "start shape (MuscleStepOptions::linearizeAtInertialPrediction)")
+        ->check(CLI::IsMember({"prediction", "start"}));
     app.add_option("--rate", a.rate_Hz, "control rate (Hz)")->check(examples::between(1, 1e4));
     app.add_flag("--physiological", a.physiological,
                  "each surface muscle's strength from its PCSA (sigma_max 0.35 MPa)");
@@ -355,6 +373,11 @@ int run(const Arguments& args) {
     FullShoulderOptions options;
     options.surfaceMuscles = args.muscles && !args.lineMuscles;
     options.condensedCoupling = !args.explicitCoupling;
+    if (args.stepIterations > 0)
+        options.step.maxIterations = args.stepIterations;
+    if (args.stepTolerance > 0)
+        options.step.residualTolerance = args.stepTolerance;
+    options.step.linearizeAtInertialPrediction = args.stepLinearization == "prediction";
     if (args.physiological) {
         options.physiologicalStrength = true;
         options.sigmaMax_Pa = args.sigmaMax_Pa > 0 ? args.sigmaMax_Pa : kPhysiologicalSigmaMax_Pa;
@@ -380,6 +403,7 @@ int run(const Arguments& args) {
     passive.glenohumeral.stiffness_Nmprad *= args.ghCapsuleScale;
     passive.sternoclavicular.neutralZone_rad = args.girdleNeutralZone_deg * M_PI / 180;
     passive.acromioclavicular.neutralZone_rad = args.girdleNeutralZone_deg * M_PI / 180;
+    passive.glenohumeral.neutralZone_rad = args.ghNeutralZone_deg * M_PI / 180;
     if (args.ghBall)
         options.skeleton.glenohumeralJoint = GlenohumeralJointType::Ball;
     std::vector<std::string> omittedStandIns = args.surfaceGirdle;

@@ -19,7 +19,8 @@
 //   of the order of the spread between subjects;
 // - ABD01: glenohumeral compression positive throughout the raise, higher at 90 deg than at
 //   30 deg, and the joint force at 90 deg within 0.6-1.1 body weights (75 kg;
-//   ../shared/REFERENCES.md).
+//   ../shared/REFERENCES.md), both at the default muscle steps and in a second run with converged
+//   ones (FullShoulderTrialRunOptions::muscleStep).
 // - SHRUG01_tsm, ABD01_tsm: the same rows on the imported subject model (TSM_subject_noWeight:
 //   its cuff and deltoid paths generated as surface muscles, its eleven scapulothoracic paths as
 //   lines at the file's forces).
@@ -361,9 +362,29 @@ std::vector<Row> checkTrial(const std::string& name, double handLoad_kg, const c
         rows.push_back(passIf(label + ": GH compression at 90 deg above that at 30 deg (N)", at30,
                               at90, at90 > at30));
         const double f90 = atFirstCrossing(elevation, force, top, 90) / kBodyWeight_N;
-        Row row = match(label + ": GH force at 90 deg in 0.6-1.1 body weights (BW)", 0.85, f90,
-                        0.25, 1.0);
-        row.passed = f90 >= 0.6 && f90 <= 1.1;
+        // the same run with converged muscle steps: a force that only one of the two puts in
+        // the band is a property of the step's tolerance, not of the shoulder
+        FullShoulderTrialRunOptions converged = options;
+        converged.muscleStep.maxIterations = 40;
+        converged.muscleStep.residualTolerance = 1e-3;
+        const FullShoulderTrialRun rerun = runFullShoulderTrial(converged);
+        const TrackingLog& log2 = rerun.result.log;
+        double f90Converged = NAN;
+        if (!log2.getSteps().empty()) {
+            const Column elevation2 = column(log2, "humerus_elevation_deg");
+            size_t top2 = 0;
+            for (size_t k = 0; k < log2.getSteps().size(); ++k)
+                if (elevation2.at(k) > elevation2.at(top2))
+                    top2 = k;
+            f90Converged =
+                atFirstCrossing(elevation2, column(log2, "gh_force_N"), top2, 90) / kBodyWeight_N;
+        }
+        std::ostringstream both;
+        both << label << ": GH force at 90 deg in 0.6-1.1 body weights (BW), with the default "
+             << "and with converged muscle steps (converged: " << f90Converged << " BW)";
+        Row row = match(both.str(), 0.85, f90, 0.25, 1.0);
+        const auto inBand = [](double f) { return f >= 0.6 && f <= 1.1; };
+        row.passed = inBand(f90) && inBand(f90Converged);
         row.status = row.passed ? "pass" : "FAIL";
         rows.push_back(row);
     }

@@ -49,6 +49,7 @@ FullShoulderTrialRun runFullShoulderTrial(const FullShoulderTrialRunOptions& opt
         throw Error(where + "the SC capsule's stiffness scale must be finite and > 0");
     if (options.vtpFrames < 0)
         throw Error(where + "the number of .vtp frames must be >= 0");
+    checkMuscleStepOptions(options.muscleStep, where);
     // the trial is read before the model is built: a bad file costs nothing
     MarkerTrajectories markers = readTrcFile(options.trcPath);
 
@@ -58,6 +59,7 @@ FullShoulderTrialRun runFullShoulderTrial(const FullShoulderTrialRunOptions& opt
     mo.physiologicalStrength = true;
     mo.sigmaMax_Pa = options.sigmaMax_Pa;
     mo.skeleton.handLoad_kg = options.handLoad_kg;
+    mo.step = options.muscleStep;
     mo.skeleton.passive = mo.skeleton.passive.withDampingScaledBy(options.dampingScale);
     mo.skeleton.passive.sternoclavicular.stiffness_Nmprad *=
         options.girdleCapsuleScale * options.sternoclavicularCapsuleScale;

@@ -266,10 +266,8 @@ void MuscleShellStepper::prepare(const MuscleShellState& state, const BonePoses&
     m_predictedPoses = X_GB_predicted;
     m_activation = std::clamp(activation, 0.0, 1.0);
 
-    m_y = state.x_G;
-    setPoses(X_GB_predicted, m_y);
     setActivation(m_activation);
-    if (!assembleGradient(m_y, true, m_gradient))
+    if (!linearizationShape(state, X_GB_predicted, h_s, m_y, m_gradient))
         fail(
             "the shape at the predicted bone poses is invalid (a folded element or a strain "
             "outside the material's domain)",
@@ -292,8 +290,7 @@ void MuscleShellStepper::prepare(const MuscleShellState& state, const BonePoses&
         fail("M / h^2 + K could not be factorised", 0);
 
     // the step at the predicted poses
-    for (int k = 0; k < m_field.cols(); ++k)
-        m_field.col(k) = (m_masses[k] / h_s) * state.v_G.col(k) - m_gradient.col(k);
+    setInertialResidual(state, m_y, h_s, m_gradient, m_field);
     m_dofs.reduce(m_field, m_rhs);
     solve(m_rhs, m_dx0);
 
@@ -412,16 +409,39 @@ void MuscleShellStepper::prepare(const MuscleShellState& state, const BonePoses&
     m_prepared = true;
 }
 
+bool MuscleShellStepper::linearizationShape(const MuscleShellState& from, const BonePoses& X_GB,
+                                            double h_s, Eigen::Matrix3Xd& y,
+                                            Eigen::Matrix3Xd& gradient) {
+    if (m_options.linearizeAtInertialPrediction) {
+        y = from.x_G + h_s * from.v_G;
+        setPoses(X_GB, y);
+        if (assembleGradient(y, true, gradient))
+            return true;
+        // a shape folded by the extrapolation: the step starts from the start shape instead
+    }
+    y = from.x_G;
+    setPoses(X_GB, y);
+    return assembleGradient(y, true, gradient);
+}
+
+void MuscleShellStepper::setInertialResidual(const MuscleShellState& from,
+                                             const Eigen::Matrix3Xd& y, double h_s,
+                                             const Eigen::Matrix3Xd& gradient,
+                                             Eigen::Matrix3Xd& field) const {
+    // M (x0 + h v0 - y) / h^2 - dE/dx at y; attached control points have no mass
+    for (int k = 0; k < field.cols(); ++k)
+        field.col(k) =
+            (m_masses[k] / (h_s * h_s)) * (from.x_G.col(k) + h_s * from.v_G.col(k) - y.col(k)) -
+            gradient.col(k);
+}
+
 bool MuscleShellStepper::takeStep(const MuscleShellState& from, const BonePoses& X_GB, double a,
                                   double h_s, Eigen::Matrix3Xd& x, MuscleStepReport& report) {
-    x = from.x_G;
-    setPoses(X_GB, x);
     setActivation(a);
     ++report.assemblies;
-    if (!assembleGradient(x, true, m_gradient) || !factorize(h_s, &report))
+    if (!linearizationShape(from, X_GB, h_s, x, m_gradient) || !factorize(h_s, &report))
         return false;
-    for (int k = 0; k < m_field.cols(); ++k)
-        m_field.col(k) = (m_masses[k] / h_s) * from.v_G.col(k) - m_gradient.col(k);
+    setInertialResidual(from, x, h_s, m_gradient, m_field);
     m_dofs.reduce(m_field, m_rhs);
     solve(m_rhs, m_solution);
     m_dofs.addIncrement(m_solution, 1.0, x);

@@ -103,6 +103,75 @@ TEST(MuscleShellStepper, ElementIsTheLinearisationOfTheStepInTheActivation) {
     EXPECT_LE((fd - element.wrenchPerActivation).norm(), 1e-6 * fd.norm());
 }
 
+// A stretched strip turning rigidly with its bones at 3 rad/s: the step is linearised at the
+// inertial prediction, where the rows next to the attachments keep their strain, so its element
+// is the step's linearisation in the bones' motion (as at rest) and a rigid turn of both bones
+// meets the positive stiffness of the strip's inertia, below its tension times its length
+// (linearised at the start shape instead, the attached rows carry the whole step's turn).
+TEST(MuscleShellStepper, ElementOfATurningStripIsTheLinearisationOfItsStep) {
+    StripSetup setup;
+    StripRig rig(setup);
+    const double a = 0.3, h = 0.01;
+    const BonePoses rest = rig.makeRestPoses();
+    BonePoses stretched = rest;
+    stretched[1] = moveBone(rest[1], Eigen::Vector3d::Zero(), Eigen::Vector3d(0.01, 0, 0));
+    MuscleShellState state = makeEquilibriumState(rig, stretched, a);
+    const Eigen::Vector3d centre(0.05, 0, 0), omega(0, 0, 3.0);
+    for (int k = 0; k < state.v_G.cols(); ++k)
+        state.v_G.col(k) = omega.cross(Eigen::Vector3d(state.x_G.col(k)) - centre);
+    const auto turned = [&](const BonePoses& X, const Eigen::Vector3d& rotation) {
+        Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+        T.translation() = centre;
+        Eigen::Isometry3d R = Eigen::Isometry3d::Identity();
+        R.linear() = Eigen::AngleAxisd(rotation.norm(), rotation.normalized()).matrix();
+        BonePoses out = X;
+        for (Eigen::Isometry3d& pose : out)
+            pose = T * R * T.inverse() * pose;
+        return out;
+    };
+    const BonePoses predicted = turned(stretched, h * omega);
+    MuscleBoneElement element;
+    rig.updStepper().prepare(state, stretched, predicted, a, h, 0.0, element);
+    ASSERT_TRUE(element.isValid());
+    const double tension_N = element.wrench.segment<3>(9).norm();
+    EXPECT_GT(tension_N, 5.0);
+
+    const double eps = 1e-6;
+    for (int bone = 0; bone < 2; ++bone)
+        for (int c = 0; c < 6; ++c) {
+            Eigen::VectorXd W[2], L[2];
+            for (int side = 0; side < 2; ++side) {
+                Eigen::Matrix<double, 6, 1> twist = Eigen::Matrix<double, 6, 1>::Zero();
+                twist[c] = side == 0 ? eps : -eps;
+                BonePoses X = predicted;
+                X[bone] = moveBone(predicted[bone], twist.head<3>(), twist.tail<3>());
+                MuscleBoneElement moved;
+                rig.updStepper().prepare(state, stretched, X, a, h, 0.0, moved);
+                W[side] = moved.wrench;
+                element.calcWrenches(X, a, L[side]);
+            }
+            const Eigen::VectorXd fd = (W[0] - W[1]) / (2 * eps);
+            const Eigen::VectorXd linear = (L[0] - L[1]) / (2 * eps);
+            // the element leaves out the step times the change of the tangent
+            EXPECT_LE((fd - linear).norm(), 0.03 * fd.norm() + 1e-3)
+                << "bone " << bone << " twist component " << c << "\nfd     " << fd.transpose()
+                << "\nlinear " << linear.transpose();
+        }
+    // both bones turned together about each axis through the strip's middle
+    const double length_m = setup.length_m;
+    for (int c = 0; c < 3; ++c) {
+        Eigen::VectorXd twist(12);
+        for (int b = 0; b < 2; ++b) {
+            twist.segment<3>(6 * b) = Eigen::Vector3d::Unit(c);
+            twist.segment<3>(6 * b + 3) = Eigen::Vector3d::Unit(c).cross(
+                Eigen::Vector3d(element.X_GB[b].translation()) - centre);
+        }
+        const double stiffness_Nm = twist.dot(element.stiffness * twist);
+        EXPECT_GE(stiffness_Nm, -1e-3 * tension_N * length_m) << "axis " << c;
+        EXPECT_LE(stiffness_Nm, tension_N * length_m) << "axis " << c;
+    }
+}
+
 TEST(MuscleShellStepper, FinishAtOtherPosesIsTheLinearisedStep) {
     // The shape after finish() at poses X from an element made at the predicted poses changes
     // with X as a step prepared at X does (to first order).

@@ -74,6 +74,16 @@ struct MuscleStepOptions {
     /// element is the exact linearisation wherever the sheet is in tension. Default true; false
     /// for the exact tangent.
     bool tensionOnlyGeometricStiffness = true;
+    /// Where the step is linearised: true (default), at the inertial prediction x0 + h v0 of the
+    /// free control points, with the attached ones at the bones' predicted poses (both
+    /// extrapolated with their velocities, so the rows next to the attachments keep their
+    /// strain); false, at the start shape x0 with only the attached points moved, which strains
+    /// those rows by the whole step's motion relative to the bones. That strain enters the
+    /// tangent, and on a moving sheet turns the element's stiffness along a rigid turn of its
+    /// bones negative, many times the muscle's force times its length (docs/results.md, "The
+    /// linearisation point of the muscle step"). A prediction that folds an element falls back
+    /// to the start shape.
+    bool linearizeAtInertialPrediction = true;
 };
 
 /// Throws shellmuscle::Error, its message starting with `where`, if an option is out of range
@@ -142,19 +152,20 @@ struct MuscleStepTimings {
 };
 
 /// Linearised backward Euler for the free control points x of a shell with lumped masses M,
-///   (M / h^2 + K) dx = M v / h - dE/dx,   x+ = x + dx,   v+ = dx / h,
+///   (M / h^2 + K) dx = M (x0 + h v0 - y) / h^2 - dE/dx,   x+ = y + dx,   v+ = (x+ - x0) / h,
 /// where E is the shell's potential (strain, contact with its bones, gravity) and K its tangent,
-/// both at the step's start shape with the attached control points already at the bones'
-/// predicted poses (Baraff & Witkin 1998; the attached points are prescribed, as ArtiSynth and
-/// SOFA prescribe attached nodes). One step costs one assembly with tangent, one residual assembly
-/// for the activation derivative, one factorisation and 2 + 6 nB back-substitutions in prepare();
-/// finish() places the result at the bones' actual poses with a dense product and checks the end
-/// state with one residual assembly.
+/// both at the linearisation shape y: the inertial prediction x0 + h v0 (or the start shape x0,
+/// MuscleStepOptions::linearizeAtInertialPrediction) with the attached control points at the
+/// bones' predicted poses (Baraff & Witkin 1998 linearise at x0; the attached points are
+/// prescribed, as ArtiSynth and SOFA prescribe attached nodes). One step costs one assembly with
+/// tangent, one residual assembly for the activation derivative, one factorisation and 2 + 6 nB
+/// back-substitutions in prepare(); finish() places the result at the bones' actual poses with a
+/// dense product and checks the end state with one residual assembly.
 ///
 /// The bones (nB of them) act through the attached control points and through the contact bodies
 /// of the shell's ShellContactTerm. prepare() condenses the step onto the bones' motion: with
 /// E~(x_f, theta) the potential as a function of the free dofs and the bones' twists,
-///   A = M / h^2 + E~_ff,  dx(theta) = A^-1 (M v / h - E~_f - E~_f,theta theta),
+///   A = M / h^2 + E~_ff,  dx(theta) = A^-1 (M (x0 + h v0 - y) / h^2 - E~_f - E~_f,theta theta),
 ///   W(theta) = -E~_theta - E~_theta,f dx = W0 - (E~_theta,theta - E~_theta,f A^-1 E~_f,theta)
 ///   theta,
 /// which is MuscleBoneElement. The activation enters the same way (the active stress is linear in
@@ -220,6 +231,14 @@ private:
     // full gradient plus gravity at x (bones as set); false if invalid
     bool assembleGradient(const Eigen::Matrix3Xd& x, bool wantTangent, Eigen::Matrix3Xd& g);
     bool factorize(double h_s, MuscleStepReport* report);
+    // the shape y a step from `from` to the bone poses X_GB is linearised at
+    // (linearizeAtInertialPrediction), with the energy gradient and tangent there; false if
+    // neither shape is valid
+    bool linearizationShape(const MuscleShellState& from, const BonePoses& X_GB, double h_s,
+                            Eigen::Matrix3Xd& y, Eigen::Matrix3Xd& gradient);
+    // right-hand side of the linearised backward-Euler step at y (3 x N)
+    void setInertialResidual(const MuscleShellState& from, const Eigen::Matrix3Xd& y, double h_s,
+                             const Eigen::Matrix3Xd& gradient, Eigen::Matrix3Xd& field) const;
     void solve(const Eigen::VectorXd& rhs, Eigen::VectorXd& solution);
     // residual of the nonlinear backward-Euler equations at x (free dofs) from `from` over h
     void calcStepResidual(const MuscleShellState& from, const Eigen::Matrix3Xd& x,

@@ -9,6 +9,7 @@
 #include <shellmuscle/controllers/actuators/LineMuscleActuatorModel.h>
 #include <shellmuscle/controllers/inverse/InverseController.h>
 #include <shellmuscle/controllers/motion/FullShoulderTrial.h>
+#include <shellmuscle/muscle/MuscleShellStepper.h>
 
 #include <functional>
 #include <memory>
@@ -59,6 +60,12 @@ struct FullShoulderTrialRunOptions {
     /// serratus_anterior_upper and _lower for a paralysed serratus anterior.
     std::vector<std::string> omittedStandIns;
     double integratorAccuracy = 1e-4;
+    /// Time stepping of the surface muscles (MuscleStepOptions, its defaults). Where the
+    /// controller saturates and co-contracts, the step's tolerance can send a run onto another
+    /// sharing of the load between the muscles, with another joint force (docs/results.md, "The
+    /// linearisation point of the muscle step"): compare with converged steps (maxIterations 40,
+    /// residualTolerance 1e-3) before reading a joint force.
+    MuscleStepOptions muscleStep;
     /// The integrator of the settling and of the controlled run. CPodes BDF (default): the free
     /// girdle's strongly damped fast modes (the clavicle's spin about its long axis, the humeral
     /// head on its spring against the light scapula) bound RK-Merson's step to a small fraction
