@@ -122,6 +122,15 @@ Column column(const TrackingLog& log, const std::string& name) {
     return Column{log, it - names.begin()};
 }
 
+// The step of the largest value of `x` in a log of n steps (the top of a raise).
+size_t findLargest(const Column& x, size_t n) {
+    size_t top = 0;
+    for (size_t k = 0; k < n; ++k)
+        if (x.at(k) > x.at(top))
+            top = k;
+    return top;
+}
+
 // The value of `y` where `x` first reaches `level` in steps [0, last] (linear between steps);
 // NaN if it never does.
 double atFirstCrossing(const Column& x, const Column& y, size_t last, double level) {
@@ -320,10 +329,7 @@ std::vector<Row> checkTrial(const std::string& name, double handLoad_kg, const c
 #endif
 
     // the raise: up to the largest elevation
-    size_t top = 0;
-    for (size_t k = 0; k < n; ++k)
-        if (elevation.at(k) > elevation.at(top))
-            top = k;
+    const size_t top = findLargest(elevation, n);
     if (rhythmPlane) {
         const std::filesystem::path curvePath =
             test::getSharedDataPath(std::string("spartacus-shoulder-kinematics/Ludewig_2009/"
@@ -372,12 +378,9 @@ std::vector<Row> checkTrial(const std::string& name, double handLoad_kg, const c
         double f90Converged = NAN;
         if (!log2.getSteps().empty()) {
             const Column elevation2 = column(log2, "humerus_elevation_deg");
-            size_t top2 = 0;
-            for (size_t k = 0; k < log2.getSteps().size(); ++k)
-                if (elevation2.at(k) > elevation2.at(top2))
-                    top2 = k;
-            f90Converged =
-                atFirstCrossing(elevation2, column(log2, "gh_force_N"), top2, 90) / kBodyWeight_N;
+            f90Converged = atFirstCrossing(elevation2, column(log2, "gh_force_N"),
+                                           findLargest(elevation2, log2.getSteps().size()), 90) /
+                           kBodyWeight_N;
         }
         std::ostringstream both;
         both << label << ": GH force at 90 deg in 0.6-1.1 body weights (BW), with the default "

@@ -37,6 +37,34 @@ MuscleShellState makeEquilibriumState(StripRig& rig, const BonePoses& X, double 
     return state;
 }
 
+// Expects the element prepared at `predicted` to give the wrench change of steps prepared at
+// poses moved from there by each twist component of each bone, within
+// relTol |fd| + absTol.
+void expectElementMatchesSteps(StripRig& rig, const MuscleShellState& state, const BonePoses& start,
+                               const BonePoses& predicted, double a, double h,
+                               const MuscleBoneElement& element, double relTol, double absTol) {
+    const double eps = 1e-6;
+    for (int bone = 0; bone < rig.getNumBones(); ++bone)
+        for (int c = 0; c < 6; ++c) {
+            Eigen::VectorXd W[2], L[2];
+            for (int side = 0; side < 2; ++side) {
+                Eigen::Matrix<double, 6, 1> twist = Eigen::Matrix<double, 6, 1>::Zero();
+                twist[c] = side == 0 ? eps : -eps;
+                BonePoses X = predicted;
+                X[bone] = moveBone(predicted[bone], twist.head<3>(), twist.tail<3>());
+                MuscleBoneElement moved;
+                rig.updStepper().prepare(state, start, X, a, h, 0.0, moved);
+                W[side] = moved.wrench;
+                element.calcWrenches(X, a, L[side]);
+            }
+            const Eigen::VectorXd fd = (W[0] - W[1]) / (2 * eps);
+            const Eigen::VectorXd linear = (L[0] - L[1]) / (2 * eps);
+            EXPECT_LE((fd - linear).norm(), relTol * fd.norm() + absTol)
+                << "bone " << bone << " twist component " << c << "\nfd     " << fd.transpose()
+                << "\nlinear " << linear.transpose();
+        }
+}
+
 // Checks the element against steps prepared at perturbed poses, for the cylinder on a bone of its
 // own (3 bones) or on the end bone (2 bones: attachment and contact coupled on one bone).
 void checkBoneMotionLinearisation(bool cylinderOnBone1) {
@@ -57,27 +85,7 @@ void checkBoneMotionLinearisation(bool cylinderOnBone1) {
     EXPECT_GT(element.wrench.segment<3>(9).norm(), 1.0);  // the end bone carries the tension
     if (!cylinderOnBone1)
         EXPECT_GT(element.wrench.segment<3>(15).norm(), 0.1);  // the cylinder is pressed
-
-    const double eps = 1e-6;
-    for (int bone = 0; bone < numBones; ++bone)
-        for (int c = 0; c < 6; ++c) {
-            Eigen::VectorXd W[2], L[2];
-            for (int side = 0; side < 2; ++side) {
-                Eigen::Matrix<double, 6, 1> twist = Eigen::Matrix<double, 6, 1>::Zero();
-                twist[c] = side == 0 ? eps : -eps;
-                BonePoses X = predicted;
-                X[bone] = moveBone(predicted[bone], twist.head<3>(), twist.tail<3>());
-                MuscleBoneElement moved;
-                rig.updStepper().prepare(state, rest, X, a, h, 0.0, moved);
-                W[side] = moved.wrench;
-                element.calcWrenches(X, a, L[side]);
-            }
-            const Eigen::VectorXd fd = (W[0] - W[1]) / (2 * eps);
-            const Eigen::VectorXd linear = (L[0] - L[1]) / (2 * eps);
-            EXPECT_LE((fd - linear).norm(), 1e-5 * (fd.norm() + 1.0))
-                << "bone " << bone << " twist component " << c << "\nfd     " << fd.transpose()
-                << "\nlinear " << linear.transpose();
-        }
+    expectElementMatchesSteps(rig, state, rest, predicted, a, h, element, 1e-5, 1e-5);
 }
 
 TEST(MuscleShellStepper, ElementIsTheLinearisationOfTheStepInTheBoneMotion) {
@@ -136,27 +144,8 @@ TEST(MuscleShellStepper, ElementOfATurningStripIsTheLinearisationOfItsStep) {
     const double tension_N = element.wrench.segment<3>(9).norm();
     EXPECT_GT(tension_N, 5.0);
 
-    const double eps = 1e-6;
-    for (int bone = 0; bone < 2; ++bone)
-        for (int c = 0; c < 6; ++c) {
-            Eigen::VectorXd W[2], L[2];
-            for (int side = 0; side < 2; ++side) {
-                Eigen::Matrix<double, 6, 1> twist = Eigen::Matrix<double, 6, 1>::Zero();
-                twist[c] = side == 0 ? eps : -eps;
-                BonePoses X = predicted;
-                X[bone] = moveBone(predicted[bone], twist.head<3>(), twist.tail<3>());
-                MuscleBoneElement moved;
-                rig.updStepper().prepare(state, stretched, X, a, h, 0.0, moved);
-                W[side] = moved.wrench;
-                element.calcWrenches(X, a, L[side]);
-            }
-            const Eigen::VectorXd fd = (W[0] - W[1]) / (2 * eps);
-            const Eigen::VectorXd linear = (L[0] - L[1]) / (2 * eps);
-            // the element leaves out the step times the change of the tangent
-            EXPECT_LE((fd - linear).norm(), 0.03 * fd.norm() + 1e-3)
-                << "bone " << bone << " twist component " << c << "\nfd     " << fd.transpose()
-                << "\nlinear " << linear.transpose();
-        }
+    // the element leaves out the step times the change of the tangent
+    expectElementMatchesSteps(rig, state, stretched, predicted, a, h, element, 0.03, 1e-3);
     // both bones turned together about each axis through the strip's middle
     const double length_m = setup.length_m;
     for (int c = 0; c < 3; ++c) {
